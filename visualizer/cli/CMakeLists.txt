@@ -1,0 +1,12 @@
+# shadelab: the command line. Links the modules; holds no algorithm of its own.
+add_executable(shadelab
+    main.cpp
+    cmd_scene.cpp
+    cmd_shade.cpp
+    cmd_app.cpp
+)
+target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats CLI11::CLI11
+                      $<$<BOOL:${SHADELAB_BUILD_APP}>:shadelab::app> shadelab_warnings)
+target_compile_definitions(shadelab PRIVATE
+    SHADELAB_HAVE_APP=$<BOOL:${SHADELAB_BUILD_APP}>
+    SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

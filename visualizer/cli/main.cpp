@@ -1,0 +1,29 @@
+// shadelab: the command line. Each subcommand lives in its own cmd_*.cpp; bad input
+// (shadelab::InputError) is printed as "shadelab: place: message" with exit status 1.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "shadelab/error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"ShadeLab: the lecture \"4. Shading\", step by step"};
+    app.require_subcommand(1);
+    shadelab::cli::add_app_command(app);
+    shadelab::cli::add_scene_command(app);
+    shadelab::cli::add_shade_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const shadelab::InputError& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab: internal error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}
