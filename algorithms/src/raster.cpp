@@ -1,0 +1,827 @@
+// The instrumented scanline rasterizer, SPEC §4.4. One template, two instantiations: with
+// NoTrace every `if constexpr (Sink::enabled)` block vanishes and the loop is the bare
+// algorithm; with TraceRecorder the same arithmetic runs and its values are stored.
+//
+// Index: [SECTION] set-up  [SECTION] shadow maps  [SECTION] lighting  [SECTION] triangles
+//        [SECTION] scanlines  [SECTION] objects  [SECTION] entry points
+#include "shadelab/raster.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "shadelab/error.h"
+#include "shadelab/normals.h"
+
+namespace shadelab {
+
+PixelRange pixel_centres_in(float lo, float hi, int limit) {
+    // Centre c + 0.5 >= lo  <=>  c >= lo − 0.5; centre < hi  <=>  c < hi − 0.5.
+    const float first = std::ceil(lo - 0.5f);
+    const float end = std::ceil(hi - 0.5f);
+    const int f = first < 0.0f ? 0 : (first > float(limit) ? limit : int(first));
+    const int e = end < 0.0f ? 0 : (end > float(limit) ? limit : int(end));
+    return {f, std::max(f, e)};
+}
+
+std::vector<std::uint8_t> to_rgb8(const Image& image) {
+    std::vector<std::uint8_t> out(image.color.size() * 3);
+    for (std::size_t i = 0; i < image.color.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            const float v = std::clamp(image.color[i][c], 0.0f, 1.0f);  // NaN never reaches here
+            out[3 * i + c] = std::uint8_t(std::lround(v * 255.0f));
+        }
+    }
+    return out;
+}
+
+namespace {
+
+// [SECTION] set-up ---------------------------------------------------------------------------
+
+constexpr int kMaxImageSide = 16384;
+constexpr float kMaxScreenCoordinate = 1e7f;  // beyond this, float pixels lose precision
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The camera as matrices: world → clip → screen (pixels, y down, origin top-left).
+struct Frame {
+    glm::mat4 view_proj{1.0f};
+    glm::vec3 eye{0.0f};
+    glm::vec3 forward{0.0f, 0.0f, -1.0f};
+    bool orthographic = false;
+    int width = 0, height = 0;
+};
+
+Frame make_frame(const Camera& c, int width, int height) {
+    const glm::vec3 dir = c.target - c.eye;
+    if (!finite(c.eye) || !finite(c.target) || !finite(c.up) || glm::length(dir) == 0.0f)
+        throw InputError(ErrorCode::OutOfRange, "camera",
+                         "eye and target must be finite and distinct");
+    if (glm::length(glm::cross(dir, c.up)) <= 1e-6f * glm::length(dir) * glm::length(c.up))
+        throw InputError(ErrorCode::OutOfRange, "camera/up", "must not be parallel to the view direction");
+    if (!(c.near > 0.0f) || !(c.far > c.near) || !std::isfinite(c.far))
+        throw InputError(ErrorCode::OutOfRange, "camera", "expected 0 < near < far");
+    Frame f;
+    f.eye = c.eye;
+    f.forward = glm::normalize(dir);
+    f.orthographic = c.projection == Projection::Orthographic;
+    f.width = width;
+    f.height = height;
+    const float aspect = float(width) / float(height);
+    glm::mat4 proj;
+    if (f.orthographic) {
+        if (!(c.ortho_height > 0.0f))
+            throw InputError(ErrorCode::OutOfRange, "camera/ortho_height", "expected > 0");
+        const float h = c.ortho_height / 2.0f;
+        proj = glm::ortho(-h * aspect, h * aspect, -h, h, c.near, c.far);
+    } else {
+        if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
+            throw InputError(ErrorCode::OutOfRange, "camera/fov_y_degrees", "expected 0 < fov < 180");
+        proj = glm::perspective(glm::radians(c.fov_y_degrees), aspect, c.near, c.far);
+    }
+    f.view_proj = proj * glm::lookAt(c.eye, c.target, c.up);
+    return f;
+}
+
+void check_scene(const Scene& scene, int width, int height) {
+    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+        throw InputError(ErrorCode::LimitExceeded, "image",
+                         "size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is outside 1.." + std::to_string(kMaxImageSide) + " per side");
+    if (scene.lights.size() > kMaxLights)
+        throw InputError(ErrorCode::LimitExceeded, "lights",
+                         std::to_string(scene.lights.size()) + " lights; at most " +
+                             std::to_string(kMaxLights) + " are supported");
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& l = scene.lights[i];
+        const bool bad_dir = l.type == LightType::Directional && glm::length(l.direction) == 0.0f;
+        if (!finite(l.position) || !finite(l.direction) || !finite(l.L_p) || bad_dir)
+            throw InputError(ErrorCode::OutOfRange, "lights/" + std::to_string(i),
+                             "position, direction and L_p must be finite (direction non-zero)");
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        const std::string place = "objects/" + std::to_string(i) + " (" + o.name + ")";
+        if (o.material >= scene.materials.size())
+            throw InputError(ErrorCode::BadReference, place,
+                             "material " + std::to_string(o.material) + " does not exist");
+        validate_mesh(o.mesh, place);
+    }
+}
+
+// [SECTION] shadow maps ----------------------------------------------------------------------
+// One depth map per shadow-casting light, drawn from the light over the scene's bounding
+// sphere: orthographic for a directional light, perspective for a point light.
+
+struct ShadowMap {
+    bool active = false;
+    glm::mat4 view_proj{1.0f};
+    int size = 0;
+    std::vector<float> depth;
+};
+
+void draw_shadow_triangle(ShadowMap& map, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    std::array<glm::vec3, 3> v = {a, b, c};
+    std::sort(v.begin(), v.end(), [](glm::vec3 p, glm::vec3 q) {
+        return p.y < q.y || (p.y == q.y && p.x < q.x);
+    });
+    const glm::vec3 T = v[0], M = v[1], B = v[2];
+    for (int half = 0; half < 2; ++half) {
+        const glm::vec3 one = half == 0 ? T : B, two = M, three = half == 0 ? B : T;
+        const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, map.size)
+                                          : pixel_centres_in(M.y, B.y, map.size);
+        for (int y = rows.first; y < rows.end; ++y) {
+            const float y_p = float(y) + 0.5f;
+            const EdgeWeights wa = edge_weights(one.y, two.y, y_p);
+            const EdgeWeights wb = edge_weights(one.y, three.y, y_p);
+            const float x_a = interpolate_edge(one.x, two.x, wa);
+            const float x_b = interpolate_edge(one.x, three.x, wb);
+            const float z_a = interpolate_edge(one.z, two.z, wa);
+            const float z_b = interpolate_edge(one.z, three.z, wb);
+            const PixelRange cols = pixel_centres_in(std::min(x_a, x_b), std::max(x_a, x_b), map.size);
+            float* row = map.depth.data() + std::size_t(y) * std::size_t(map.size);
+            for (int x = cols.first; x < cols.end; ++x) {
+                const float z_p = interpolate_span(z_a, z_b, span_weights(x_a, x_b, float(x) + 0.5f));
+                row[x] = std::min(row[x], z_p);
+            }
+        }
+    }
+}
+
+std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions& options) {
+    std::vector<ShadowMap> maps(scene.lights.size());
+    if (!options.shadows) return maps;
+    // The bounding sphere of everything that casts shadows (opaque objects).
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    bool any = false;
+    for (const Object& o : scene.objects) {
+        if (scene.materials[o.material].transparent) continue;
+        for (glm::vec3 p : o.mesh.positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+            any = true;
+        }
+    }
+    if (!any) return maps;
+    const glm::vec3 centre = (lo + hi) / 2.0f;
+    const float radius = std::max(glm::length(hi - lo) / 2.0f, 1e-3f);
+    const int size = std::clamp(options.shadow_map_size, 16, 8192);
+
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (!light.shadows) continue;
+        ShadowMap& map = maps[i];
+        glm::mat4 proj, view;
+        if (light.type == LightType::Directional) {
+            const glm::vec3 d = glm::normalize(light.direction);
+            const glm::vec3 eye = centre - d * (2.0f * radius);
+            const glm::vec3 up = std::abs(d.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+            view = glm::lookAt(eye, centre, up);
+            proj = glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
+        } else {
+            const glm::vec3 to_centre = centre - light.position;
+            const float dist = glm::length(to_centre);
+            if (dist <= radius * 1.05f) continue;  // a light inside the scene: no map (lit)
+            const glm::vec3 d = to_centre / dist;
+            const glm::vec3 up = std::abs(d.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+            view = glm::lookAt(light.position, centre, up);
+            const float half_angle = std::asin(std::min(radius / dist, 0.999f));
+            proj = glm::perspective(2.0f * half_angle * 1.02f, 1.0f, (dist - radius) * 0.9f,
+                                    dist + radius * 1.1f);
+        }
+        map.active = true;
+        map.view_proj = proj * view;
+        map.size = size;
+        map.depth.assign(std::size_t(size) * std::size_t(size), std::numeric_limits<float>::infinity());
+        const float s = float(size);
+        for (const Object& o : scene.objects) {
+            if (scene.materials[o.material].transparent) continue;
+            std::vector<glm::vec3> projected(o.mesh.positions.size());
+            std::vector<bool> ok(o.mesh.positions.size());
+            for (std::size_t k = 0; k < projected.size(); ++k) {
+                const glm::vec4 c = map.view_proj * glm::vec4(o.mesh.positions[k], 1.0f);
+                ok[k] = c.w > 0.0f;
+                const glm::vec3 ndc = glm::vec3(c) / c.w;
+                projected[k] = {(ndc.x + 1.0f) * 0.5f * s, (1.0f - ndc.y) * 0.5f * s, ndc.z};
+            }
+            for (const Triangle& t : o.mesh.triangles) {
+                if (ok[t[0]] && ok[t[1]] && ok[t[2]])
+                    draw_shadow_triangle(map, projected[t[0]], projected[t[1]], projected[t[2]]);
+            }
+        }
+    }
+    return maps;
+}
+
+struct ShadowProbe {
+    ShadowResult result = ShadowResult::NotTested;
+    float depth = 0.0f, occluder = 0.0f;
+};
+
+ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
+    ShadowProbe probe;
+    const glm::vec4 c = map.view_proj * glm::vec4(P, 1.0f);
+    if (!(c.w > 0.0f)) return {ShadowResult::OutsideMap, 0.0f, 0.0f};
+    const glm::vec3 ndc = glm::vec3(c) / c.w;
+    const float u = (ndc.x + 1.0f) * 0.5f * float(map.size);
+    const float v = (1.0f - ndc.y) * 0.5f * float(map.size);
+    if (!(u >= 0.0f && v >= 0.0f && u < float(map.size) && v < float(map.size)))
+        return {ShadowResult::OutsideMap, ndc.z, 0.0f};
+    probe.depth = ndc.z;
+    probe.occluder = map.depth[std::size_t(v) * std::size_t(map.size) + std::size_t(u)];
+    probe.result = probe.depth - bias > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
+    return probe;
+}
+
+// [SECTION] lighting -------------------------------------------------------------------------
+
+struct Context {
+    const Scene& scene;
+    const RenderOptions& options;
+    Frame frame;
+    std::vector<ShadowMap> shadow_maps;
+    Image& image;
+    RenderStats stats;
+};
+
+// The local model at world point P with unit normal N: the light and view vectors are taken
+// at P (SPEC conventions), and each shadow-casting light's map is probed at P.
+template <class Sink>
+LocalModel light_point(Context& ctx, Sink& sink, const Material& material, glm::vec3 P,
+                       glm::vec3 N, std::uint32_t* record) {
+    const Scene& scene = ctx.scene;
+    std::array<LightSample, kMaxLights> samples;
+    std::array<ShadowProbe, kMaxLights> probes;
+    const std::size_t n = scene.lights.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Light& light = scene.lights[i];
+        LightSample& s = samples[i];
+        s.L = light.type == LightType::Directional ? -glm::normalize(light.direction)
+                                                   : glm::normalize(light.position - P);
+        s.L_p = light.L_p;
+        // Only a point the light would reach needs the shadow test.
+        if (ctx.shadow_maps[i].active && glm::dot(N, s.L) > 0.0f) {
+            probes[i] = probe_shadow(ctx.shadow_maps[i], P, ctx.options.shadow_bias);
+            s.in_shadow = probes[i].result == ShadowResult::Blocked;
+        }
+    }
+    const glm::vec3 V = ctx.frame.orthographic ? -ctx.frame.forward : glm::normalize(ctx.frame.eye - P);
+    const LocalModel m = evaluate_local_model(material, N, V, {samples.data(), n});
+    ++ctx.stats.lighting_evaluations;
+    if constexpr (Sink::enabled) {
+        if (record) {
+            Trace& tr = sink.trace;
+            *record = std::uint32_t(tr.lightings.size());
+            LightingRecord r;
+            r.P = P;
+            r.N = N;
+            r.V = V;
+            r.first_light = std::uint32_t(tr.light_terms.size());
+            r.light_count = std::uint32_t(n);
+            r.L_d = m.L_d;
+            r.L_r = m.L_r;
+            r.L_c = m.L_c;
+            r.L_surface = m.L_surface;
+            r.cos_beta = m.cos_beta;
+            r.K_t = m.K_t;
+            r.L = m.L_surface;
+            tr.lightings.push_back(r);
+            for (std::size_t i = 0; i < n; ++i) {
+                const LightTerms& t = m.lights[i];
+                tr.light_terms.push_back({t.L, t.R, t.cos_theta, t.cos_alpha, t.cos_n_alpha, t.K_r,
+                                          t.L_p, t.L_d, t.L_r, std::uint32_t(probes[i].result),
+                                          probes[i].depth, probes[i].occluder});
+            }
+        }
+    }
+    return m;
+}
+
+// [SECTION] triangles ------------------------------------------------------------------------
+
+// A vertex on its way to the screen, with everything that is interpolated across a triangle.
+struct WorkVertex {
+    glm::vec4 clip{0.0f};
+    glm::vec3 P{0.0f}, N{0.0f}, I{0.0f};
+    float K_t = 0.0f;
+    std::uint32_t record = kNone;  // its VertexRecord when traced
+    std::uint32_t key = 0;         // canonical order for clipping (mesh index, clip after)
+    float x = 0.0f, y = 0.0f, z = 0.0f;
+};
+
+// The point where edge a–b crosses the near plane (clip z = −w), always interpolated from
+// the vertex with the smaller key so both triangles sharing the edge get the same bits.
+WorkVertex clip_edge(const WorkVertex& a0, const WorkVertex& b0, float& t_out) {
+    const bool swap = b0.key < a0.key;
+    const WorkVertex& a = swap ? b0 : a0;
+    const WorkVertex& b = swap ? a0 : b0;
+    const float da = a.clip.z + a.clip.w, db = b.clip.z + b.clip.w;
+    const float t = da / (da - db);
+    WorkVertex v;
+    v.clip = a.clip + t * (b.clip - a.clip);
+    v.P = a.P + t * (b.P - a.P);
+    v.N = a.N + t * (b.N - a.N);
+    v.I = a.I + t * (b.I - a.I);
+    v.K_t = a.K_t + t * (b.K_t - a.K_t);
+    v.key = kNone;
+    t_out = swap ? 1.0f - t : t;
+    return v;
+}
+
+struct ObjectContext {
+    std::uint32_t object = 0;
+    const Material* material = nullptr;
+    ShadingMode mode = ShadingMode::Gouraud;
+    bool transparent = false;
+    bool traced = false;  // the sink wants this object
+};
+
+template <ShadingMode Mode, bool Transparent, class Sink>
+void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const WorkVertex* wv[3],
+                   glm::vec3 face_N, glm::vec3 I_flat, std::uint32_t triangle_record);
+
+// Sets up one screen triangle: sorts its vertices, skips it when it has no area, and scans.
+template <class Sink>
+void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std::uint32_t tri,
+                          std::uint32_t clip_part, const WorkVertex* wv[3], glm::vec3 face_N,
+                          glm::vec3 I_flat, std::uint32_t flat_lighting) {
+    // Twice the signed screen area; zero means every pixel centre misses it.
+    const float area2 = (wv[1]->x - wv[0]->x) * (wv[2]->y - wv[0]->y) -
+                        (wv[2]->x - wv[0]->x) * (wv[1]->y - wv[0]->y);
+    std::uint32_t record = kNone;
+    if constexpr (Sink::enabled) {
+        if (oc.traced && sink.options.level >= TraceLevel::Triangles &&
+            sink.wants_triangle(oc.object, tri) && !sink.full()) {
+            Trace& tr = sink.trace;
+            record = std::uint32_t(tr.triangles.size());
+            TriangleRecord r;
+            r.object = oc.object;
+            r.triangle = tri;
+            r.clip_part = clip_part;
+            r.shading = std::uint32_t(oc.mode);
+            r.outcome = std::uint32_t(area2 == 0.0f ? TriangleOutcome::ZeroArea : TriangleOutcome::Drawn);
+            for (int k = 0; k < 3; ++k) r.v[k] = wv[k]->record;
+            r.lighting = flat_lighting;
+            r.I_flat = I_flat;
+            r.transparent = oc.transparent;
+            r.first_scanline = std::uint32_t(tr.scanlines.size());
+            tr.triangles.push_back(r);
+        }
+    }
+    if (area2 == 0.0f) {
+        ++ctx.stats.triangles_skipped;
+        return;
+    }
+    ++ctx.stats.triangles_drawn;
+    switch (oc.mode) {
+        case ShadingMode::Flat:
+            oc.transparent ? scan_triangle<ShadingMode::Flat, true>(ctx, sink, oc, wv, face_N, I_flat, record)
+                           : scan_triangle<ShadingMode::Flat, false>(ctx, sink, oc, wv, face_N, I_flat, record);
+            break;
+        case ShadingMode::Gouraud:
+            oc.transparent ? scan_triangle<ShadingMode::Gouraud, true>(ctx, sink, oc, wv, face_N, I_flat, record)
+                           : scan_triangle<ShadingMode::Gouraud, false>(ctx, sink, oc, wv, face_N, I_flat, record);
+            break;
+        case ShadingMode::Phong:
+            oc.transparent ? scan_triangle<ShadingMode::Phong, true>(ctx, sink, oc, wv, face_N, I_flat, record)
+                           : scan_triangle<ShadingMode::Phong, false>(ctx, sink, oc, wv, face_N, I_flat, record);
+            break;
+    }
+}
+
+// [SECTION] scanlines ------------------------------------------------------------------------
+
+// Scans one triangle whose vertices have screen positions, SPEC §4.4.2 step 3. Split at the
+// middle vertex: above it the crossed edges share the top vertex, below it the bottom one.
+template <ShadingMode Mode, bool Transparent, class Sink>
+void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const WorkVertex* wv[3],
+                   glm::vec3 face_N, glm::vec3 I_flat, std::uint32_t triangle_record) {
+    // Sort by screen y (ties by x, so the order is deterministic): top, middle, bottom.
+    std::array<const WorkVertex*, 3> s = {wv[0], wv[1], wv[2]};
+    std::sort(s.begin(), s.end(), [](const WorkVertex* a, const WorkVertex* b) {
+        return a->y < b->y || (a->y == b->y && a->x < b->x);
+    });
+    const WorkVertex& T = *s[0];
+    const WorkVertex& M = *s[1];
+    const WorkVertex& B = *s[2];
+    const int W = ctx.frame.width;
+    const int H = ctx.frame.height;
+    Image& img = ctx.image;
+    [[maybe_unused]] bool tracing = false;
+    if constexpr (Sink::enabled) {
+        tracing = triangle_record != kNone && sink.options.level >= TraceLevel::Scanlines;
+        if (triangle_record != kNone) {
+            TriangleRecord& r = sink.trace.triangles[triangle_record];
+            r.top = T.record;
+            r.mid = M.record;
+            r.bottom = B.record;
+        }
+    }
+
+    for (int half = 0; half < 2; ++half) {
+        // Roles: vertex 1 is shared by both crossed edges (edge a = 1–2, edge b = 1–3).
+        const WorkVertex& v1 = half == 0 ? T : B;
+        const WorkVertex& v2 = M;
+        const WorkVertex& v3 = half == 0 ? B : T;
+        const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, H) : pixel_centres_in(M.y, B.y, H);
+        for (int y = rows.first; y < rows.end; ++y) {
+            const float y_p = float(y) + 0.5f;
+            // The scanline crosses edge 1–2 at a and edge 1–3 at b.
+            const EdgeWeights wa = edge_weights(v1.y, v2.y, y_p);
+            const EdgeWeights wb = edge_weights(v1.y, v3.y, y_p);
+            const float x_a = interpolate_edge(v1.x, v2.x, wa);
+            const float x_b = interpolate_edge(v1.x, v3.x, wb);
+            const float z_a = interpolate_edge(v1.z, v2.z, wa);
+            const float z_b = interpolate_edge(v1.z, v3.z, wb);
+            // I_a, I_b (Gouraud); N_a, N_b and the surface points P_a, P_b (Phong).
+            glm::vec3 I_a = I_flat, I_b = I_flat, P_a{0.0f}, P_b{0.0f};
+            float K_t_a = 0.0f, K_t_b = 0.0f;
+            if constexpr (Mode == ShadingMode::Gouraud) {
+                I_a = interpolate_edge(v1.I, v2.I, wa);
+                I_b = interpolate_edge(v1.I, v3.I, wb);
+            }
+            if constexpr (Mode == ShadingMode::Phong) {
+                I_a = interpolate_edge(v1.N, v2.N, wa);
+                I_b = interpolate_edge(v1.N, v3.N, wb);
+                P_a = interpolate_edge(v1.P, v2.P, wa);
+                P_b = interpolate_edge(v1.P, v3.P, wb);
+            }
+            if constexpr (Transparent && Mode != ShadingMode::Phong) {
+                K_t_a = interpolate_edge(v1.K_t, v2.K_t, wa);
+                K_t_b = interpolate_edge(v1.K_t, v3.K_t, wb);
+            }
+            const PixelRange cols = pixel_centres_in(std::min(x_a, x_b), std::max(x_a, x_b), W);
+            ++ctx.stats.scanlines;
+
+            [[maybe_unused]] std::uint32_t scan_record = kNone;
+            if constexpr (Sink::enabled) {
+                if (tracing && sink.wants_scanline(y) && !sink.full()) {
+                    Trace& tr = sink.trace;
+                    scan_record = std::uint32_t(tr.scanlines.size());
+                    ScanlineRecord r;
+                    r.triangle = triangle_record;
+                    r.half = std::uint32_t(half);
+                    r.role[0] = v1.record;
+                    r.role[1] = v2.record;
+                    r.role[2] = v3.record;
+                    r.y = y;
+                    r.y_p = y_p;
+                    r.y_1 = v1.y;
+                    r.y_2 = v2.y;
+                    r.y_3 = v3.y;
+                    r.w_a1 = wa.w_1;
+                    r.w_a2 = wa.w_2;
+                    r.w_b1 = wb.w_1;
+                    r.w_b3 = wb.w_2;
+                    r.x_a = x_a;
+                    r.x_b = x_b;
+                    r.z_a = z_a;
+                    r.z_b = z_b;
+                    r.I_a = I_a;
+                    r.I_b = I_b;
+                    r.K_t_a = K_t_a;
+                    r.K_t_b = K_t_b;
+                    r.first_pixel = std::uint32_t(tr.pixels.size());
+                    r.first_x = cols.first;
+                    TriangleRecord& t = tr.triangles[triangle_record];
+                    if (t.scanline_count == 0) t.first_y = y;
+                    ++t.scanline_count;
+                    tr.scanlines.push_back(r);
+                }
+            }
+
+            glm::vec3* color_row = img.color.data() + std::size_t(y) * std::size_t(W);
+            float* depth_row = img.depth.data() + std::size_t(y) * std::size_t(W);
+            for (int x = cols.first; x < cols.end; ++x) {
+                const float x_p = float(x) + 0.5f;
+                const SpanWeights w = span_weights(x_a, x_b, x_p);
+                const float z_p = interpolate_span(z_a, z_b, w);
+                ++ctx.stats.pixels_tested;
+                std::uint8_t flags = 0;
+                const bool beyond_far = z_p > 1.0f;
+                const bool pass = !beyond_far && z_p < depth_row[x];
+                glm::vec3 I_p = I_a;
+                std::uint32_t lighting = kNone, composite = kNone;
+                [[maybe_unused]] bool record_pixel = false;
+                if constexpr (Sink::enabled) record_pixel = scan_record != kNone && sink.wants_pixel(x, y);
+                if (pass) {
+                    float K_t = 0.0f;
+                    if constexpr (Mode == ShadingMode::Phong) {
+                        // N_p interpolated like I_p, renormalised, and lit at the pixel.
+                        glm::vec3 N_p = interpolate_span(I_a, I_b, w);
+                        const float len = glm::length(N_p);
+                        N_p = len > 0.0f ? N_p / len : face_N;  // cancelling normals: the face's
+                        const glm::vec3 P_p = interpolate_span(P_a, P_b, w);
+                        const LocalModel m = light_point(ctx, sink, *oc.material, P_p, N_p,
+                                                         record_pixel ? &lighting : nullptr);
+                        I_p = m.L_surface;
+                        K_t = m.K_t;
+                    } else if constexpr (Mode == ShadingMode::Gouraud) {
+                        I_p = interpolate_span(I_a, I_b, w);
+                    }
+                    if constexpr (Transparent) {
+                        if constexpr (Mode != ShadingMode::Phong) K_t = interpolate_span(K_t_a, K_t_b, w);
+                        // L_t = K_t · L_b + (1 − K_t) · L_p': over what is already drawn.
+                        const glm::vec3 L_b = color_row[x];
+                        color_row[x] = K_t * L_b + (1.0f - K_t) * I_p;
+                        flags |= PixelTransparent;
+                        if constexpr (Sink::enabled) {
+                            if (record_pixel) {
+                                composite = std::uint32_t(sink.trace.composites.size());
+                                sink.trace.composites.push_back({L_b, K_t, color_row[x]});
+                            }
+                        }
+                    } else {
+                        color_row[x] = I_p;
+                        depth_row[x] = z_p;
+                    }
+                    flags |= PixelDepthPass;
+                    ++ctx.stats.pixels_written;
+                } else if (beyond_far) {
+                    flags |= PixelBeyondFar;
+                }
+                if constexpr (Sink::enabled) {
+                    if (record_pixel) {
+                        Trace& tr = sink.trace;
+                        tr.pixels.push_back(
+                            {scan_record, std::uint16_t(x), flags, 0, z_p, I_p, lighting, composite});
+                        ++tr.scanlines[scan_record].pixel_count;
+                    }
+                }
+            }
+        }
+    }
+}
+
+// [SECTION] objects --------------------------------------------------------------------------
+
+template <class Sink>
+void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
+    const Scene& scene = ctx.scene;
+    const Object& object = scene.objects[object_index];
+    const Mesh& mesh = object.mesh;
+    ObjectContext oc;
+    oc.object = object_index;
+    oc.material = &scene.materials[object.material];
+    oc.mode = ctx.options.shading ? *ctx.options.shading : shading_of(scene, object);
+    oc.transparent = oc.material->transparent;
+    if constexpr (Sink::enabled) oc.traced = sink.wants_object(object_index) && !sink.full();
+
+    [[maybe_unused]] std::uint32_t object_record = kNone;
+    if constexpr (Sink::enabled) {
+        if (oc.traced) {
+            Trace& tr = sink.trace;
+            object_record = std::uint32_t(tr.objects.size());
+            ObjectRecord r;
+            r.object = object_index;
+            r.shading = std::uint32_t(oc.mode);
+            r.material = object.material;
+            r.first_normal = std::uint32_t(tr.normals.size());
+            r.first_vertex = std::uint32_t(tr.vertices.size());
+            r.first_triangle = std::uint32_t(tr.triangles.size());
+            tr.objects.push_back(r);
+        }
+    }
+
+    // 1. Vertex normals: the averaged N_v of SPEC §4.4.2 step 1 (not needed by flat shading).
+    NormalAveraging normals;
+    if (oc.mode != ShadingMode::Flat) {
+        normals = average_vertex_normals(mesh, scene.normal_weighting);
+        if constexpr (Sink::enabled) {
+            if (oc.traced) {
+                Trace& tr = sink.trace;
+                const auto base = std::uint32_t(tr.contributions.size());
+                tr.contributions.insert(tr.contributions.end(), normals.contributions.begin(),
+                                        normals.contributions.end());
+                for (const VertexNormalRecord& v : normals.vertices) {
+                    tr.normals.push_back({object_index, v.vertex, base + v.first_contribution, v.m,
+                                          v.sum, v.weight_sum, v.N_v, v.unit,
+                                          std::uint32_t(v.outcome)});
+                }
+                tr.objects[object_record].normal_count = std::uint32_t(normals.vertices.size());
+            }
+        }
+    }
+
+    // 2. Every vertex to clip space; Gouraud lights it here (I_1, I_2, I_3 of the lecture).
+    const float W = float(ctx.frame.width), H = float(ctx.frame.height);
+    std::vector<WorkVertex> work(mesh.positions.size());
+    for (std::uint32_t i = 0; i < mesh.positions.size(); ++i) {
+        WorkVertex& v = work[i];
+        v.P = mesh.positions[i];
+        v.N = oc.mode != ShadingMode::Flat ? normals.vertices[i].unit : glm::vec3(0.0f);
+        v.clip = ctx.frame.view_proj * glm::vec4(v.P, 1.0f);
+        v.key = i;
+        std::uint32_t lighting = kNone;
+        if (oc.mode == ShadingMode::Gouraud) {
+            const LocalModel m = light_point(ctx, sink, *oc.material, v.P, v.N,
+                                             oc.traced ? &lighting : nullptr);
+            v.I = m.L_surface;
+            v.K_t = m.K_t;
+        }
+        if constexpr (Sink::enabled) {
+            if (oc.traced) {
+                v.record = std::uint32_t(sink.trace.vertices.size());
+                VertexRecord r;
+                r.object = object_index;
+                r.vertex = i;
+                r.P = v.P;
+                r.N = v.N;
+                r.I = v.I;
+                r.K_t = v.K_t;
+                r.lighting = lighting;
+                sink.trace.vertices.push_back(r);
+            }
+        }
+    }
+    // `index` names the vertex in the error: a mesh vertex, or (clip) the triangle it cuts.
+    auto to_screen = [&](WorkVertex& v, std::uint32_t index, bool clip) {
+        const glm::vec3 ndc = glm::vec3(v.clip) / v.clip.w;
+        v.x = (ndc.x + 1.0f) * 0.5f * W;
+        v.y = (1.0f - ndc.y) * 0.5f * H;
+        v.z = ndc.z;
+        if (!(std::abs(v.x) < kMaxScreenCoordinate && std::abs(v.y) < kMaxScreenCoordinate &&
+              std::isfinite(v.z)))
+            throw InputError(ErrorCode::BadGeometry,
+                             "objects/" + std::to_string(object_index) + " (" + object.name + ")",
+                             (clip ? "a near-clipped vertex of triangle " : "vertex ") +
+                                 std::to_string(index) + " projects to (" + std::to_string(v.x) + ", " +
+                                 std::to_string(v.y) + "), beyond ±1e7 pixels; scale the scene down");
+        if constexpr (Sink::enabled) {
+            if (v.record != kNone) {
+                VertexRecord& r = sink.trace.vertices[v.record];
+                r.x = v.x;
+                r.y = v.y;
+                r.z = v.z;
+            }
+        }
+    };
+    auto in_front = [](const WorkVertex& v) { return v.clip.z + v.clip.w >= 0.0f; };
+    for (std::uint32_t i = 0; i < work.size(); ++i) {
+        if (in_front(work[i])) to_screen(work[i], i, false);
+    }
+
+    // 3. Triangles (transparent ones back to front, so each composites over what is behind).
+    std::vector<std::uint32_t> order(mesh.triangles.size());
+    std::iota(order.begin(), order.end(), 0u);
+    if (oc.transparent) {
+        std::vector<float> depth(mesh.triangles.size());
+        for (std::uint32_t t = 0; t < depth.size(); ++t) {
+            const Triangle& tri = mesh.triangles[t];
+            depth[t] = work[tri[0]].clip.w + work[tri[1]].clip.w + work[tri[2]].clip.w;
+        }
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return depth[a] > depth[b]; });
+    }
+    ctx.stats.triangles_in += mesh.triangles.size();
+    for (std::uint32_t t : order) {
+        const Triangle& tri = mesh.triangles[t];
+        const FaceNormal face = face_normal(mesh, t);
+        const glm::vec3 face_N = face.unit ? *face.unit : glm::vec3(0.0f, 0.0f, 1.0f);
+        // Flat: one lighting for the whole face, at its centroid, with its unit normal.
+        glm::vec3 I_flat{0.0f};
+        std::uint32_t flat_lighting = kNone;
+        if (oc.mode == ShadingMode::Flat) {
+            const glm::vec3 centroid = (mesh.positions[tri[0]] + mesh.positions[tri[1]] +
+                                        mesh.positions[tri[2]]) / 3.0f;
+            const bool traced = Sink::enabled && oc.traced;
+            const LocalModel m = light_point(ctx, sink, *oc.material, centroid, face_N,
+                                             traced ? &flat_lighting : nullptr);
+            I_flat = m.L_surface;
+            for (std::uint32_t k : tri) work[k].K_t = m.K_t;  // flat transparency: the face's
+        }
+        const bool f0 = in_front(work[tri[0]]), f1 = in_front(work[tri[1]]), f2 = in_front(work[tri[2]]);
+        if (f0 && f1 && f2) {
+            const WorkVertex* wv[3] = {&work[tri[0]], &work[tri[1]], &work[tri[2]]};
+            draw_screen_triangle(ctx, sink, oc, t, 0, wv, face_N, I_flat, flat_lighting);
+            continue;
+        }
+        if (!f0 && !f1 && !f2) {
+            ++ctx.stats.triangles_skipped;
+            if constexpr (Sink::enabled) {
+                if (oc.traced && sink.options.level >= TraceLevel::Triangles && sink.wants_triangle(object_index, t)) {
+                    TriangleRecord r;
+                    r.object = object_index;
+                    r.triangle = t;
+                    r.outcome = std::uint32_t(TriangleOutcome::BehindCamera);
+                    r.shading = std::uint32_t(oc.mode);
+                    for (int k = 0; k < 3; ++k) r.v[k] = work[tri[k]].record;
+                    r.first_scanline = std::uint32_t(sink.trace.scanlines.size());
+                    sink.trace.triangles.push_back(r);
+                }
+            }
+            continue;
+        }
+        // Clip against the near plane: keep the part in front (a triangle or a quad).
+        ++ctx.stats.clipped;
+        std::array<WorkVertex, 4> poly;
+        int count = 0;
+        for (int k = 0; k < 3; ++k) {
+            const WorkVertex& a = work[tri[k]];
+            const WorkVertex& b = work[tri[(k + 1) % 3]];
+            if (in_front(a)) poly[count++] = a;
+            if (in_front(a) != in_front(b)) {
+                float t_clip = 0.0f;
+                WorkVertex c = clip_edge(a, b, t_clip);
+                if constexpr (Sink::enabled) {
+                    if (oc.traced) {
+                        c.record = std::uint32_t(sink.trace.vertices.size());
+                        VertexRecord r;
+                        r.object = object_index;
+                        r.P = c.P;
+                        r.N = c.N;
+                        r.I = c.I;
+                        r.K_t = c.K_t;
+                        r.clip_from = a.record;
+                        r.clip_to = b.record;
+                        r.clip_t = t_clip;
+                        sink.trace.vertices.push_back(r);
+                    }
+                }
+                to_screen(c, t, true);
+                poly[count++] = c;
+            }
+        }
+        const WorkVertex* first[3] = {&poly[0], &poly[1], &poly[2]};
+        draw_screen_triangle(ctx, sink, oc, t, 0, first, face_N, I_flat, flat_lighting);
+        if (count == 4) {
+            const WorkVertex* second[3] = {&poly[0], &poly[2], &poly[3]};
+            draw_screen_triangle(ctx, sink, oc, t, 1, second, face_N, I_flat, flat_lighting);
+        }
+    }
+    if constexpr (Sink::enabled) {
+        if (oc.traced) {
+            Trace& tr = sink.trace;
+            ObjectRecord& r = tr.objects[object_record];
+            r.vertex_count = std::uint32_t(tr.vertices.size()) - r.first_vertex;
+            r.triangle_count = std::uint32_t(tr.triangles.size()) - r.first_triangle;
+        }
+    }
+}
+
+// [SECTION] entry points ---------------------------------------------------------------------
+
+template <class Sink>
+RenderStats render_with(const Scene& scene, const RenderOptions& options, Image& image, Sink& sink) {
+    const int width = options.width > 0 ? options.width : scene.width;
+    const int height = options.height > 0 ? options.height : scene.height;
+    check_scene(scene, width, height);
+    image.width = width;
+    image.height = height;
+    image.color.assign(std::size_t(width) * std::size_t(height), scene.background);
+    image.depth.assign(image.color.size(), std::numeric_limits<float>::infinity());
+
+    Context ctx{scene, options, make_frame(scene.camera, width, height),
+                make_shadow_maps(scene, options), image, {}};
+    if constexpr (Sink::enabled) {
+        TraceHeader& h = sink.trace.header;
+        h.width = std::uint32_t(width);
+        h.height = std::uint32_t(height);
+        h.shading = std::uint32_t(options.shading ? *options.shading : scene.shading);
+        h.light_count = std::uint32_t(scene.lights.size());
+        h.eye = scene.camera.eye;
+        h.level = std::uint32_t(sink.options.level);
+        h.region[0] = sink.options.region_x0;
+        h.region[1] = sink.options.region_y0;
+        h.region[2] = sink.options.region_x1;
+        h.region[3] = sink.options.region_y1;
+        h.object_filter = sink.options.object;
+        h.triangle_filter = sink.options.triangle;
+    }
+    // Opaque objects first, then transparent ones over them.
+    std::vector<std::uint32_t> order;
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
+            if (scene.materials[scene.objects[i].material].transparent == (pass == 1)) order.push_back(i);
+        }
+    }
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        draw_object(ctx, sink, order[k]);
+        if (options.progress) options.progress(float(k + 1) / float(order.size()));
+    }
+    if constexpr (Sink::enabled) sink.trace.header.truncated = sink.full() ? 1u : 0u;
+    return ctx.stats;
+}
+
+}  // namespace
+
+RenderStats render(const Scene& scene, const RenderOptions& options, Image& image) {
+    NoTrace none;
+    return render_with(scene, options, image, none);
+}
+
+RenderStats render(const Scene& scene, const RenderOptions& options, Image& image,
+                   TraceRecorder& recorder) {
+    return render_with(scene, options, image, recorder);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,189 @@
+// The trace's index, seeking, validation and one-line summaries.
+#include "shadelab/trace.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "shadelab/error.h"
+
+namespace shadelab {
+
+// The binary trace file stores these records as they are: their sizes are part of the format
+// (docs/trace-format.md), and a change here must bump its version.
+static_assert(kPlainRecord<ObjectRecord> && sizeof(ObjectRecord) == 36);
+static_assert(kPlainRecord<NormalRecord> && sizeof(NormalRecord) == 60);
+static_assert(kPlainRecord<NormalContribution> && sizeof(NormalContribution) == 20);
+static_assert(kPlainRecord<VertexRecord> && sizeof(VertexRecord) == 76);
+static_assert(kPlainRecord<LightingRecord> && sizeof(LightingRecord) == 112);
+static_assert(kPlainRecord<LightTermRecord> && sizeof(LightTermRecord) == 96);
+static_assert(kPlainRecord<TriangleRecord> && sizeof(TriangleRecord) == 76);
+static_assert(kPlainRecord<ScanlineRecord> && sizeof(ScanlineRecord) == 116);
+static_assert(kPlainRecord<PixelRecord> && sizeof(PixelRecord) == 32);
+static_assert(kPlainRecord<CompositeRecord> && sizeof(CompositeRecord) == 28);
+static_assert(kPlainRecord<TraceHeader> && sizeof(TraceHeader) == 60);
+
+std::string_view to_string(TraceLevel l) {
+    switch (l) {
+        case TraceLevel::Objects: return "object";
+        case TraceLevel::Triangles: return "triangle";
+        case TraceLevel::Scanlines: return "scanline";
+        case TraceLevel::Pixels: return "pixel";
+    }
+    return "?";
+}
+
+template <class T>
+static std::uint64_t bytes(const std::vector<T>& v) {
+    return std::uint64_t(v.size()) * sizeof(T);
+}
+
+std::uint64_t Trace::byte_size() const {
+    return sizeof(TraceHeader) + bytes(objects) + bytes(normals) + bytes(contributions) +
+           bytes(vertices) + bytes(lightings) + bytes(light_terms) + bytes(triangles) +
+           bytes(scanlines) + bytes(pixels) + bytes(composites);
+}
+
+std::optional<std::uint32_t> seek_scanline(const Trace& trace, std::uint32_t t, int y) {
+    if (t >= trace.triangles.size()) return std::nullopt;
+    const TriangleRecord& r = trace.triangles[t];
+    // Scanlines of a triangle are consecutive rows (the two halves meet without a gap), but a
+    // region filter may drop some: search the triangle's range by row.
+    const auto first = trace.scanlines.begin() + r.first_scanline;
+    const auto last = first + r.scanline_count;
+    const auto it = std::lower_bound(first, last, y,
+                                     [](const ScanlineRecord& s, int row) { return s.y < row; });
+    if (it == last || it->y != y) return std::nullopt;
+    return std::uint32_t(it - trace.scanlines.begin());
+}
+
+PixelIndex make_pixel_index(const Trace& trace) {
+    PixelIndex index;
+    index.keys.reserve(trace.pixels.size());
+    const std::uint64_t width = trace.header.width;
+    for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
+        const PixelRecord& p = trace.pixels[i];
+        const std::uint64_t y = std::uint64_t(trace.scanlines[p.scanline].y);
+        index.keys.push_back(((y * width + p.x) << 32) | i);
+    }
+    std::sort(index.keys.begin(), index.keys.end());
+    return index;
+}
+
+std::vector<std::uint32_t> seek_pixel(const Trace& trace, const PixelIndex& index, int x, int y) {
+    std::vector<std::uint32_t> out;
+    if (x < 0 || y < 0 || std::uint32_t(x) >= trace.header.width ||
+        std::uint32_t(y) >= trace.header.height)
+        return out;
+    const std::uint64_t key = (std::uint64_t(y) * trace.header.width + std::uint64_t(x)) << 32;
+    for (auto it = std::lower_bound(index.keys.begin(), index.keys.end(), key);
+         it != index.keys.end() && (*it >> 32) == (key >> 32); ++it)
+        out.push_back(std::uint32_t(*it & 0xffffffffu));
+    return out;
+}
+
+namespace {
+
+void expect(bool ok, const std::string& place, const std::string& what) {
+    if (!ok) throw InputError(ErrorCode::Corrupt, place, what);
+}
+
+bool in_range_or_none(std::uint32_t i, std::size_t n) { return i == kNone || i < n; }
+
+bool range_ok(std::uint64_t first, std::uint64_t count, std::size_t n) {
+    return first <= n && count <= n - first;
+}
+
+}  // namespace
+
+void validate_trace(const Trace& t, const std::string& place) {
+    expect(t.header.width > 0 && t.header.height > 0 && t.header.width <= 65535 &&
+               t.header.height <= 65535,
+           place, "image size " + std::to_string(t.header.width) + "x" +
+                      std::to_string(t.header.height) + " is not 1..65535 per side");
+    for (std::size_t i = 0; i < t.objects.size(); ++i) {
+        const ObjectRecord& o = t.objects[i];
+        const std::string at = place + ": objects[" + std::to_string(i) + "]";
+        expect(range_ok(o.first_normal, o.normal_count, t.normals.size()), at, "normal range out of bounds");
+        expect(range_ok(o.first_vertex, o.vertex_count, t.vertices.size()), at, "vertex range out of bounds");
+        expect(range_ok(o.first_triangle, o.triangle_count, t.triangles.size()), at,
+               "triangle range out of bounds");
+        expect(o.shading <= 2, at, "shading mode " + std::to_string(o.shading) + " is unknown");
+    }
+    for (std::size_t i = 0; i < t.normals.size(); ++i)
+        expect(range_ok(t.normals[i].first_contribution, t.normals[i].m, t.contributions.size()),
+               place + ": normals[" + std::to_string(i) + "]", "contribution range out of bounds");
+    for (std::size_t i = 0; i < t.vertices.size(); ++i) {
+        const VertexRecord& v = t.vertices[i];
+        const std::string at = place + ": vertices[" + std::to_string(i) + "]";
+        expect(in_range_or_none(v.lighting, t.lightings.size()), at, "lighting index out of bounds");
+        expect(in_range_or_none(v.clip_from, t.vertices.size()) &&
+                   in_range_or_none(v.clip_to, t.vertices.size()),
+               at, "clip edge out of bounds");
+    }
+    for (std::size_t i = 0; i < t.lightings.size(); ++i)
+        expect(range_ok(t.lightings[i].first_light, t.lightings[i].light_count, t.light_terms.size()),
+               place + ": lightings[" + std::to_string(i) + "]", "light range out of bounds");
+    for (std::size_t i = 0; i < t.triangles.size(); ++i) {
+        const TriangleRecord& r = t.triangles[i];
+        const std::string at = place + ": triangles[" + std::to_string(i) + "]";
+        for (std::uint32_t v : {r.v[0], r.v[1], r.v[2], r.top, r.mid, r.bottom})
+            expect(in_range_or_none(v, t.vertices.size()), at, "vertex index out of bounds");
+        expect(in_range_or_none(r.lighting, t.lightings.size()), at, "lighting index out of bounds");
+        expect(range_ok(r.first_scanline, r.scanline_count, t.scanlines.size()), at,
+               "scanline range out of bounds");
+        expect(r.outcome <= 3 && r.shading <= 2, at, "unknown outcome or shading mode");
+    }
+    for (std::size_t i = 0; i < t.scanlines.size(); ++i) {
+        const ScanlineRecord& s = t.scanlines[i];
+        const std::string at = place + ": scanlines[" + std::to_string(i) + "]";
+        expect(s.triangle < t.triangles.size(), at, "triangle index out of bounds");
+        for (std::uint32_t v : s.role) expect(in_range_or_none(v, t.vertices.size()), at, "role vertex out of bounds");
+        expect(range_ok(s.first_pixel, s.pixel_count, t.pixels.size()), at, "pixel range out of bounds");
+        expect(s.y >= 0 && std::uint32_t(s.y) < t.header.height, at, "row outside the image");
+    }
+    for (std::size_t i = 0; i < t.pixels.size(); ++i) {
+        const PixelRecord& p = t.pixels[i];
+        const std::string at = place + ": pixels[" + std::to_string(i) + "]";
+        expect(p.scanline < t.scanlines.size(), at, "scanline index out of bounds");
+        expect(p.x < t.header.width, at, "column outside the image");
+        expect(in_range_or_none(p.lighting, t.lightings.size()), at, "lighting index out of bounds");
+        expect(in_range_or_none(p.composite, t.composites.size()), at, "composite index out of bounds");
+    }
+}
+
+std::string to_string(const ScanlineRecord& s) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "scanline{tri %u half %u y_p %.3f y_1 %.3f y_2 %.3f y_3 %.3f x_a %.4f x_b %.4f "
+                  "I_a %.4f I_b %.4f pixels %u}",
+                  s.triangle, s.half, double(s.y_p), double(s.y_1), double(s.y_2), double(s.y_3),
+                  double(s.x_a), double(s.x_b), double(s.I_a.r), double(s.I_b.r), s.pixel_count);
+    return buf;
+}
+
+std::string to_string(const PixelRecord& p) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "pixel{scanline %u x %u flags %u z_p %.5f I_p (%.4f, %.4f, %.4f)}",
+                  p.scanline, unsigned(p.x), unsigned(p.flags), double(p.z_p), double(p.I_p.r),
+                  double(p.I_p.g), double(p.I_p.b));
+    return buf;
+}
+
+TraceRecorder::TraceRecorder(Trace& t, TraceOptions o) : trace(t), options(o) {}
+
+bool TraceRecorder::wants_object(std::uint32_t object) const {
+    return options.object == kNone || options.object == object;
+}
+bool TraceRecorder::wants_triangle(std::uint32_t object, std::uint32_t triangle) const {
+    return wants_object(object) && (options.triangle == kNone || options.triangle == triangle);
+}
+bool TraceRecorder::wants_scanline(int y) const {
+    return options.level >= TraceLevel::Scanlines && y >= options.region_y0 && y < options.region_y1;
+}
+bool TraceRecorder::wants_pixel(int x, int y) const {
+    return options.level >= TraceLevel::Pixels && x >= options.region_x0 && x < options.region_x1 &&
+           y >= options.region_y0 && y < options.region_y1;
+}
+bool TraceRecorder::full() const { return trace.byte_size() >= options.max_bytes; }
+
+}  // namespace shadelab

@@ -1,0 +1,523 @@
+// The scanline rasterizer (SPEC §4.4): exactness against independent barycentric
+// re-computation, the lecture's formulas on every recorded scanline, watertight coverage,
+// edge cases, shadows, transparency, and traced == untraced.
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <random>
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "shadelab/error.h"
+#include "shadelab/raster.h"
+#include "shadelab/trace.h"
+
+using namespace shadelab;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+// An orthographic camera looking down −z whose view is exactly the W × H image: world
+// (x, y) maps to screen (x + W/2, H/2 − y).
+Scene ortho_scene(int W, int H) {
+    Scene s;
+    s.width = W;
+    s.height = H;
+    s.camera.projection = Projection::Orthographic;
+    s.camera.eye = {0, 0, 10};
+    s.camera.target = {0, 0, 0};
+    s.camera.ortho_height = float(H);
+    s.camera.near = 1;
+    s.camera.far = 20;
+    Light light;
+    light.type = LightType::Directional;
+    light.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
+    light.shadows = false;
+    s.lights = {light};
+    Material m;
+    m.K_d = {0.7f, 0.5f, 0.3f};
+    m.n = 5;
+    s.materials = {m};
+    return s;
+}
+
+Object triangles_object(std::vector<glm::vec3> positions, std::vector<Triangle> tris,
+                        std::vector<glm::vec3> normals = {}) {
+    Object o;
+    o.name = "test";
+    o.mesh.positions = std::move(positions);
+    o.mesh.triangles = std::move(tris);
+    o.mesh.normals = std::move(normals);
+    return o;
+}
+
+// Screen (pixel) position → world position for ortho_scene.
+glm::vec3 world(const Scene& s, float x, float y, float z = 0.0f) {
+    return {x - float(s.width) / 2, float(s.height) / 2 - y, z};
+}
+
+// Number of pixel records per pixel (every hit, written or not).
+std::map<std::pair<int, int>, int> hits(const Trace& t) {
+    std::map<std::pair<int, int>, int> h;
+    for (const PixelRecord& p : t.pixels) ++h[{int(p.x), t.scanlines[p.scanline].y}];
+    return h;
+}
+
+double edge_fn(glm::vec2 a, glm::vec2 b, glm::vec2 p) {
+    return double(b.x - a.x) * double(p.y - a.y) - double(b.y - a.y) * double(p.x - a.x);
+}
+
+}  // namespace
+
+TEST_CASE("The fill rule takes pixel centres in [lo, hi)", "[raster]") {
+    // Centres 0.5, 1.5, 2.5, …: [0.5, 3.5) holds 0.5, 1.5, 2.5 → pixels 0..2 (end 3)
+    CHECK(pixel_centres_in(0.5f, 3.5f, 10).first == 0);
+    CHECK(pixel_centres_in(0.5f, 3.5f, 10).end == 3);
+    // [0.6, 3.4): 1.5, 2.5 → pixels 1..2
+    CHECK(pixel_centres_in(0.6f, 3.4f, 10).first == 1);
+    CHECK(pixel_centres_in(0.6f, 3.4f, 10).end == 3);
+    // Clamped to the image, and empty when hi <= lo
+    CHECK(pixel_centres_in(-5.0f, 100.0f, 10).first == 0);
+    CHECK(pixel_centres_in(-5.0f, 100.0f, 10).end == 10);
+    CHECK(pixel_centres_in(2.5f, 2.5f, 10).end - pixel_centres_in(2.5f, 2.5f, 10).first == 0);
+}
+
+TEST_CASE("The edge weights are the lecture's and symmetric in the edge's ends", "[raster]") {
+    // y_1 = 2, y_2 = 10, y_p = 4: w_1 = (4 − 10)/(2 − 10) = 0.75, w_2 = (2 − 4)/(2 − 10) = 0.25
+    const EdgeWeights w = edge_weights(2.0f, 10.0f, 4.0f);
+    CHECK(w.w_1 == 0.75f);
+    CHECK(w.w_2 == 0.25f);
+    // Swapping the ends swaps the weights exactly, so x on a shared edge is the same bits.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-500.0f, 500.0f);
+    for (int i = 0; i < 1000; ++i) {
+        const float y1 = u(rng), y2 = u(rng), yp = u(rng), x1 = u(rng), x2 = u(rng);
+        if (y1 == y2) continue;
+        const float forward = interpolate_edge(x1, x2, edge_weights(y1, y2, yp));
+        const float backward = interpolate_edge(x2, x1, edge_weights(y2, y1, yp));
+        REQUIRE(forward == backward);
+    }
+}
+
+TEST_CASE("Gouraud I_p equals the barycentric value at the pixel centre", "[raster][exact]") {
+    // I is affine in screen space over a triangle; the lecture's two-step interpolation and
+    // barycentric coordinates are two ways to evaluate it. 200 random triangles, fixed seed.
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<float> pos(-40.0f, 140.0f);
+    std::uniform_real_distribution<float> dir(-1.0f, 1.0f);
+    int pixels_checked = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        Scene s = ortho_scene(100, 80);
+        std::vector<glm::vec3> p, n;
+        for (int k = 0; k < 3; ++k) {
+            p.push_back(world(s, pos(rng), pos(rng) * 0.8f, dir(rng)));
+            n.push_back(glm::normalize(glm::vec3(dir(rng), dir(rng), 1.5f)));
+        }
+        s.objects = {triangles_object(p, {{0, 1, 2}}, n)};
+        Trace trace;
+        TraceRecorder rec(trace);
+        Image img;
+        render(s, {}, img, rec);
+        for (const PixelRecord& px : trace.pixels) {
+            const ScanlineRecord& sl = trace.scanlines[px.scanline];
+            const TriangleRecord& tr = trace.triangles[sl.triangle];
+            const VertexRecord* v[3] = {&trace.vertices[tr.v[0]], &trace.vertices[tr.v[1]],
+                                        &trace.vertices[tr.v[2]]};
+            // Barycentric coordinates of (x_p, y_p) in double precision.
+            const glm::dvec2 a(v[0]->x, v[0]->y), b(v[1]->x, v[1]->y), c(v[2]->x, v[2]->y);
+            const glm::dvec2 q(px.x + 0.5, sl.y_p);
+            const double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+            const double l1 = ((b.x - q.x) * (c.y - q.y) - (c.x - q.x) * (b.y - q.y)) / area;
+            const double l2 = ((c.x - q.x) * (a.y - q.y) - (a.x - q.x) * (c.y - q.y)) / area;
+            const double l3 = 1.0 - l1 - l2;
+            for (int ch = 0; ch < 3; ++ch) {
+                const double want = l1 * v[0]->I[ch] + l2 * v[1]->I[ch] + l3 * v[2]->I[ch];
+                INFO("trial " << trial << " " << to_string(px) << " " << to_string(sl));
+                // 1e-5: single-precision interpolation of values <= ~1 over < 200 pixels.
+                REQUIRE_THAT(px.I_p[ch], WithinAbs(want, 1e-5));
+            }
+            ++pixels_checked;
+        }
+    }
+    CHECK(pixels_checked > 10000);
+}
+
+TEST_CASE("Every scanline record satisfies the lecture's three formulas with its own numbers",
+          "[raster][exact]") {
+    Scene s = ortho_scene(64, 64);
+    s.objects = {triangles_object({world(s, 8.3f, 3.1f), world(s, 60.2f, 30.7f), world(s, 20.9f, 61.4f)},
+                                  {{0, 1, 2}}, {{0, 0, 1}, {0.6f, 0, 0.8f}, {0, 0.6f, 0.8f}})};
+    Trace trace;
+    TraceRecorder rec(trace);
+    Image img;
+    render(s, {}, img, rec);
+    REQUIRE(trace.scanlines.size() > 50);
+    for (const ScanlineRecord& sl : trace.scanlines) {
+        INFO(to_string(sl));
+        const VertexRecord& v1 = trace.vertices[sl.role[0]];
+        const VertexRecord& v2 = trace.vertices[sl.role[1]];
+        const VertexRecord& v3 = trace.vertices[sl.role[2]];
+        CHECK(sl.y_1 == v1.y);
+        CHECK(sl.y_p == float(sl.y) + 0.5f);
+        // I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)
+        const double wa1 = (double(sl.y_p) - sl.y_2) / (double(sl.y_1) - sl.y_2);
+        const double wa2 = (double(sl.y_1) - sl.y_p) / (double(sl.y_1) - sl.y_2);
+        const double wb1 = (double(sl.y_p) - sl.y_3) / (double(sl.y_1) - sl.y_3);
+        const double wb3 = (double(sl.y_1) - sl.y_p) / (double(sl.y_1) - sl.y_3);
+        CHECK_THAT(sl.I_a.r, WithinAbs(v1.I.r * wa1 + v2.I.r * wa2, 1e-6));
+        CHECK_THAT(sl.I_b.r, WithinAbs(v1.I.r * wb1 + v3.I.r * wb3, 1e-6));
+        CHECK_THAT(sl.x_a, WithinAbs(v1.x * wa1 + v2.x * wa2, 1e-4));
+        CHECK_THAT(sl.x_b, WithinAbs(v1.x * wb1 + v3.x * wb3, 1e-4));
+        // Vertex 1 is shared by both crossed edges: the top vertex above the middle one.
+        const TriangleRecord& t = trace.triangles[sl.triangle];
+        CHECK(sl.role[0] == (sl.half == 0 ? t.top : t.bottom));
+        CHECK(sl.role[1] == t.mid);
+        // I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)
+        for (std::uint32_t i = sl.first_pixel; i < sl.first_pixel + sl.pixel_count; ++i) {
+            const PixelRecord& p = trace.pixels[i];
+            const double x_p = p.x + 0.5;
+            const double want = sl.I_a.g * (sl.x_b - x_p) / (double(sl.x_b) - sl.x_a) +
+                                sl.I_b.g * (x_p - sl.x_a) / (double(sl.x_b) - sl.x_a);
+            CHECK_THAT(p.I_p.g, WithinAbs(want, 1e-6));
+        }
+    }
+}
+
+TEST_CASE("A tessellated screen-filling grid covers every pixel exactly once",
+          "[raster][coverage]") {
+    // 97 × 61 pixels, a 13 × 9-cell... quad grid 11 × 11 with irrational-ish spacing so that
+    // many edges pass near pixel centres.
+    Scene s = ortho_scene(97, 61);
+    const float hw = 97 / 2.0f, hh = 61 / 2.0f;
+    Object grid;
+    grid.mesh = make_quad({glm::vec3(-hw, -hh, 0), {hw, -hh, 0}, {hw, hh, 0}, {-hw, hh, 0}}, 11);
+    // Jitter the inner vertices: still a tiling, no longer a regular one.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> j(-1.5f, 1.5f);
+    for (int i = 1; i < 11; ++i)
+        for (int k = 1; k < 11; ++k) grid.mesh.positions[i * 12 + k] += glm::vec3(j(rng), j(rng), 0);
+    s.objects = {grid};
+    Trace trace;
+    TraceRecorder rec(trace);
+    Image img;
+    render(s, {}, img, rec);
+    const auto h = hits(trace);
+    CHECK(h.size() == 97u * 61u);
+    for (const auto& [xy, count] : h) {
+        INFO("pixel (" << xy.first << ", " << xy.second << ")");
+        REQUIRE(count == 1);
+    }
+}
+
+TEST_CASE("Fans and strips are watertight: no cracks, no double hits", "[raster][coverage]") {
+    Scene s = ortho_scene(80, 80);
+    SECTION("a fan of 17 triangles round an off-centre point") {
+        std::vector<glm::vec3> p = {world(s, 41.3f, 38.7f)};
+        std::vector<Triangle> tris;
+        const int n = 17;
+        for (int i = 0; i < n; ++i) {
+            const float a = 2.0f * 3.14159265f * float(i) / float(n);
+            p.push_back(world(s, 40.0f + 33.0f * std::cos(a), 40.0f + 33.0f * std::sin(a)));
+        }
+        // The rim runs clockwise on screen = counter-clockwise in world (y up).
+        for (int i = 0; i < n; ++i) tris.push_back({0, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % n)});
+        s.objects = {triangles_object(p, tris)};
+    }
+    SECTION("a strip of needle triangles") {
+        std::vector<glm::vec3> p;
+        std::vector<Triangle> tris;
+        for (int i = 0; i <= 40; ++i) {
+            p.push_back(world(s, 2.0f + 1.9f * float(i), 3.3f));
+            p.push_back(world(s, 2.0f + 1.9f * float(i) + 0.37f, 76.1f));
+        }
+        for (std::uint32_t i = 0; i < 40; ++i) {
+            tris.push_back({2 * i, 2 * i + 1, 2 * i + 2});
+            tris.push_back({2 * i + 1, 2 * i + 3, 2 * i + 2});
+        }
+        s.objects = {triangles_object(p, tris)};
+    }
+    Trace trace;
+    TraceRecorder rec(trace);
+    Image img;
+    render(s, {}, img, rec);
+    const auto h = hits(trace);
+    REQUIRE(h.size() > 1000);
+    for (const auto& [xy, count] : h) {
+        INFO("pixel (" << xy.first << ", " << xy.second << ")");
+        REQUIRE(count == 1);
+    }
+    // No crack: every pixel centre strictly inside the outline (by an independent edge test
+    // against the triangles, with a margin) was hit.
+    const Mesh& m = s.objects[0].mesh;
+    for (int y = 0; y < 80; ++y) {
+        for (int x = 0; x < 80; ++x) {
+            const glm::vec2 q(float(x) + 0.5f, float(y) + 0.5f);
+            bool inside = false;
+            for (const Triangle& t : m.triangles) {
+                glm::vec2 v[3];
+                for (int k = 0; k < 3; ++k) {
+                    const glm::vec3 w = m.positions[t[k]];
+                    v[k] = {w.x + 40.0f, 40.0f - w.y};
+                }
+                const double e0 = edge_fn(v[0], v[1], q), e1 = edge_fn(v[1], v[2], q), e2 = edge_fn(v[2], v[0], q);
+                const double margin = 1e-3;
+                if ((e0 > margin && e1 > margin && e2 > margin) || (e0 < -margin && e1 < -margin && e2 < -margin))
+                    inside = true;
+            }
+            if (inside) {
+                INFO("pixel (" << x << ", " << y << ") is inside but was not drawn");
+                REQUIRE(h.count({x, y}) == 1);
+            }
+        }
+    }
+}
+
+TEST_CASE("Degenerate and awkward triangles take defined paths", "[raster][edge-cases]") {
+    Scene s = ortho_scene(32, 32);
+    Trace trace;
+    TraceRecorder rec(trace);
+    Image img;
+    SECTION("a zero-area triangle is skipped and says why") {
+        s.objects = {triangles_object({world(s, 2, 2), world(s, 10, 10), world(s, 20, 20)}, {{0, 1, 2}})};
+        const RenderStats st = render(s, {}, img, rec);
+        REQUIRE(trace.triangles.size() == 1);
+        CHECK(trace.triangles[0].outcome == std::uint32_t(TriangleOutcome::ZeroArea));
+        CHECK(trace.pixels.empty());
+        CHECK(st.triangles_skipped == 1);
+    }
+    SECTION("horizontal edges (y_1 = y_2) give one half and no division by zero") {
+        // Flat-top triangle: y = 4.5 for two vertices, apex at y = 20.5; rows 4..19 → 16 rows
+        s.objects = {triangles_object({world(s, 4, 4.5f), world(s, 28, 4.5f), world(s, 16, 20.5f)},
+                                      {{0, 2, 1}})};
+        render(s, {}, img, rec);
+        CHECK(trace.scanlines.size() == 16);
+        for (const ScanlineRecord& sl : trace.scanlines) {
+            CHECK(sl.half == 1);
+            CHECK(std::isfinite(sl.x_a));
+            CHECK(std::isfinite(sl.I_a.r));
+        }
+    }
+    SECTION("vertices exactly on pixel centres follow the top-left rule") {
+        // A right triangle with corners on centres (4.5, 4.5), (12.5, 4.5), (4.5, 12.5):
+        // its top edge (y = 4.5) and left edge (x = 4.5) are inside, the hypotenuse centres
+        // x + y = 17 are not (it is a right edge). Rows 4..11; row y has x from 4 to 12 − y
+        // exclusive... count: Σ_{y=4}^{11} (12 − y) − 4 ... = 8 + 7 + … + 1 = 36 pixels.
+        s.objects = {triangles_object({world(s, 4.5f, 4.5f), world(s, 4.5f, 12.5f), world(s, 12.5f, 4.5f)},
+                                      {{0, 1, 2}})};
+        render(s, {}, img, rec);
+        CHECK(trace.pixels.size() == 36);
+    }
+    SECTION("a needle thinner than a pixel draws only the centres it covers") {
+        s.objects = {triangles_object({world(s, 10.4f, 1), world(s, 10.6f, 1), world(s, 10.55f, 30)}, {{0, 2, 1}})};
+        render(s, {}, img, rec);
+        for (const PixelRecord& p : trace.pixels) CHECK(p.x == 10);
+        CHECK(trace.pixels.size() > 5);
+    }
+    SECTION("a triangle far off screen draws nothing") {
+        s.objects = {triangles_object({world(s, 5000, 5000), world(s, 6000, 5000), world(s, 5000, 6000)}, {{0, 1, 2}})};
+        const RenderStats st = render(s, {}, img, rec);
+        CHECK(trace.pixels.empty());
+        CHECK(st.pixels_tested == 0);
+    }
+    SECTION("NaN or inf coordinates are a clear error naming the vertex") {
+        s.objects = {triangles_object({world(s, 5, 5), {NAN, 0, 0}, world(s, 5, 20)}, {{0, 1, 2}})};
+        CHECK_THROWS_WITH(render(s, {}, img), Contains("objects/0 (test): vertex 1 is not finite"));
+        s.objects[0].mesh.positions[1] = {INFINITY, 0, 0};
+        CHECK_THROWS_AS(render(s, {}, img), InputError);
+    }
+}
+
+TEST_CASE("A triangle partly behind the camera is clipped at the near plane",
+          "[raster][edge-cases][clipping]") {
+    // Perspective camera at the origin looking down −z; one vertex behind it (z = +2).
+    Scene s = ortho_scene(64, 64);
+    s.camera.projection = Projection::Perspective;
+    s.camera.eye = {0, 0, 0};
+    s.camera.target = {0, 0, -1};
+    s.camera.fov_y_degrees = 90;
+    s.camera.near = 0.5f;
+    s.objects = {triangles_object({{-1, -1, -3}, {1, -1, -3}, {0, 0.5f, 2}}, {{0, 1, 2}})};
+    Trace trace;
+    TraceRecorder rec(trace);
+    Image img;
+    const RenderStats st = render(s, {}, img, rec);
+    CHECK(st.clipped == 1);
+    // One vertex behind: the part in front is a quad → two sub-triangles, two clip vertices.
+    REQUIRE(trace.triangles.size() == 2);
+    CHECK(trace.triangles[1].clip_part == 1);
+    int clip_vertices = 0;
+    for (const VertexRecord& v : trace.vertices) clip_vertices += v.vertex == kNone;
+    CHECK(clip_vertices == 2);
+    CHECK(!trace.pixels.empty());
+    for (const PixelRecord& p : trace.pixels) CHECK((std::isfinite(p.I_p.r) && p.z_p >= -1.0f));
+    // The two halves of the quad share their diagonal: no double hits.
+    for (const auto& [xy, count] : hits(trace)) REQUIRE(count == 1);
+}
+
+TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][trace]") {
+    Scene s = ortho_scene(120, 90);
+    s.camera.projection = Projection::Perspective;
+    s.camera.eye = {0, 3, 8};
+    s.camera.fov_y_degrees = 40;
+    s.lights[0] = Light{};  // a point light with shadows
+    s.lights[0].position = {3, 8, 4};
+    Material glass;
+    glass.transparent = true;
+    s.materials.push_back(glass);
+    Object floor;
+    floor.mesh = make_quad({glm::vec3(-4, -1, 4), {4, -1, 4}, {4, -1, -4}, {-4, -1, -4}}, 8);
+    Object ball;
+    ball.mesh = make_uv_sphere({0, 0, 0}, 1, 10, 16);
+    Object pane;
+    pane.mesh = make_quad({glm::vec3(-2, -1, 2), {2, -1, 2}, {2, 2, 2}, {-2, 2, 2}});
+    pane.material = 1;
+    s.objects = {floor, ball, pane};
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        RenderOptions o;
+        o.shading = mode;
+        Image plain, traced;
+        render(s, o, plain);
+        Trace trace;
+        TraceRecorder rec(trace);
+        render(s, o, traced, rec);
+        INFO("mode " << to_string(mode));
+        REQUIRE(plain.color.size() == traced.color.size());
+        CHECK(std::memcmp(plain.color.data(), traced.color.data(), plain.color.size() * sizeof(glm::vec3)) == 0);
+        CHECK(std::memcmp(plain.depth.data(), traced.depth.data(), plain.depth.size() * sizeof(float)) == 0);
+        CHECK_NOTHROW(validate_trace(trace, "trace"));
+    }
+}
+
+TEST_CASE("A point under a sphere is in its shadow, and the trace says which light",
+          "[raster][shadow]") {
+    // Floor y = −1, sphere radius 1 at (0, 0.5, 0), point light straight above at y = 8.
+    Scene s = ortho_scene(64, 64);
+    s.camera.projection = Projection::Orthographic;
+    s.camera.eye = {0, 10, 0.001f};
+    s.camera.target = {0, 0, 0};
+    s.camera.up = {0, 0, -1};
+    s.camera.ortho_height = 8;
+    s.lights[0] = Light{};
+    s.lights[0].position = {0, 8, 0};
+    Object floor;
+    floor.mesh = make_quad({glm::vec3(-4, -1, 4), {4, -1, 4}, {4, -1, -4}, {-4, -1, -4}}, 4);
+    s.objects = {floor};
+    Object ball;
+    ball.mesh = make_uv_sphere({0, 0.5f, 0}, 1, 12, 16);
+    s.objects.push_back(ball);
+    RenderOptions o;
+    o.shading = ShadingMode::Phong;
+    Trace trace;
+    TraceOptions to;
+    to.object = 0;  // the floor only
+    TraceRecorder rec(trace, to);
+    Image img;
+    render(s, o, img, rec);
+    const PixelIndex index = make_pixel_index(trace);
+    auto shadow_at = [&](int x, int y) {
+        const auto hits_xy = seek_pixel(trace, index, x, y);
+        REQUIRE(hits_xy.size() == 1);
+        const PixelRecord& p = trace.pixels[hits_xy[0]];
+        REQUIRE(p.lighting != kNone);
+        return ShadowResult(trace.light_terms[trace.lightings[p.lighting].first_light].shadow);
+    };
+    // Screen centre (32, 32) is world (0, ·, 0): right below the sphere. The image corner
+    // (2, 2) is world (−3.75, ·, −3.75): in the open.
+    CHECK(shadow_at(32, 32) == ShadowResult::Blocked);
+    CHECK(shadow_at(2, 2) == ShadowResult::Lit);
+    // The floor under the sphere keeps only the ambient of nothing: the fraction rule gives 0
+    // (the image there shows the sphere, drawn later and nearer).
+    CHECK(trace.pixels[seek_pixel(trace, index, 32, 32)[0]].I_p == glm::vec3(0.0f));
+    CHECK(trace.pixels[seek_pixel(trace, index, 2, 2)[0]].I_p.r > 0.1f);
+}
+
+TEST_CASE("A transparent pane composites K_t · L_b + (1 − K_t) · I_p", "[raster][transparency]") {
+    Scene s = ortho_scene(32, 32);
+    s.background = {0.0f, 0.0f, 1.0f};
+    Material glass;
+    glass.transparent = true;
+    glass.K_0 = 0.9f;
+    glass.K_1 = 0.2f;
+    s.materials.push_back(glass);
+    Object pane = triangles_object({world(s, 0, 0, 1), world(s, 0, 32, 1), world(s, 32, 0, 1)}, {{0, 1, 2}});
+    pane.material = 1;
+    s.objects = {pane};
+    Trace trace;
+    TraceRecorder rec(trace);
+    Image img;
+    render(s, {}, img, rec);
+    REQUIRE(!trace.pixels.empty());
+    for (const PixelRecord& p : trace.pixels) {
+        REQUIRE(p.composite != kNone);
+        const CompositeRecord& c = trace.composites[p.composite];
+        CHECK(c.L_b == glm::vec3(0, 0, 1));  // the background behind the pane
+        // The view is head-on (β = 0): K_t = K_0 = 0.9
+        CHECK_THAT(c.K_t, WithinAbs(0.9, 1e-6));
+        for (int ch = 0; ch < 3; ++ch)
+            CHECK_THAT(c.L_t[ch], WithinAbs(0.9 * c.L_b[ch] + 0.1 * p.I_p[ch], 1e-6));
+        const int y = trace.scanlines[p.scanline].y;
+        CHECK(img.color[std::size_t(y) * 32 + p.x] == c.L_t);
+    }
+}
+
+TEST_CASE("Flat shading lights each face once; Phong lights every pixel", "[raster]") {
+    Scene s = ortho_scene(48, 48);
+    Object ball;
+    ball.mesh = make_uv_sphere({0, 0, 0}, 20, 6, 8);
+    s.objects = {ball};
+    RenderOptions o;
+    Image img;
+    o.shading = ShadingMode::Flat;
+    Trace flat;
+    TraceRecorder rec(flat);
+    const RenderStats f = render(s, o, img, rec);
+    CHECK(f.lighting_evaluations == ball.mesh.triangles.size());  // 2·8·5 = 80 faces
+    for (const PixelRecord& p : flat.pixels) {
+        const TriangleRecord& t = flat.triangles[flat.scanlines[p.scanline].triangle];
+        CHECK(p.I_p == t.I_flat);
+    }
+    o.shading = ShadingMode::Gouraud;
+    CHECK(render(s, o, img).lighting_evaluations == ball.mesh.positions.size());  // 2 + 5·8 = 42
+    o.shading = ShadingMode::Phong;
+    const RenderStats ph = render(s, o, img);
+    CHECK(ph.lighting_evaluations == ph.pixels_written);
+}
+
+TEST_CASE("Seeking finds a scanline of a triangle and every record of a pixel", "[raster][trace]") {
+    Scene s = ortho_scene(40, 40);
+    s.objects = {triangles_object({world(s, 2, 2), world(s, 3, 38), world(s, 38, 20)}, {{0, 1, 2}})};
+    Trace trace;
+    TraceRecorder rec(trace);
+    Image img;
+    render(s, {}, img, rec);
+    const auto sl = seek_scanline(trace, 0, 20);
+    REQUIRE(sl);
+    CHECK(trace.scanlines[*sl].y == 20);
+    CHECK_FALSE(seek_scanline(trace, 0, 39));
+    const PixelIndex index = make_pixel_index(trace);
+    const auto px = seek_pixel(trace, index, 10, 20);
+    REQUIRE(px.size() == 1);
+    CHECK(trace.pixels[px[0]].x == 10);
+    CHECK(trace.scanlines[trace.pixels[px[0]].scanline].y == 20);
+    CHECK(seek_pixel(trace, index, 39, 0).empty());
+}
+
+TEST_CASE("Selective tracing records only the region asked for", "[raster][trace]") {
+    Scene s = ortho_scene(40, 40);
+    s.objects = {triangles_object({world(s, 0, 0), world(s, 0, 40), world(s, 40, 0)}, {{0, 1, 2}})};
+    Trace trace;
+    TraceOptions o;
+    o.region_x0 = 5;
+    o.region_y0 = 6;
+    o.region_x1 = 10;
+    o.region_y1 = 8;
+    TraceRecorder rec(trace, o);
+    Image img;
+    render(s, {}, img, rec);
+    CHECK(trace.scanlines.size() == 2);  // rows 6 and 7
+    CHECK(trace.pixels.size() == 10);    // x = 5..9 on each, all inside the triangle
+    for (const PixelRecord& p : trace.pixels) CHECK((p.x >= 5 && p.x < 10));
+}
