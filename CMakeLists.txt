@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.10 REQUIRED)      # nlohmann-json3-dev
 find_package(tinyobjloader REQUIRED)           # libtinyobjloader-dev
 find_package(CLI11 REQUIRED)                   # libcli11-dev
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)   # libstb-dev: PNG writing
 if(SHADELAB_BUILD_FIGURES)
     pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo cairo-pdf cairo-svg cairo-png)
 endif()

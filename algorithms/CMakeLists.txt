@@ -5,8 +5,18 @@ add_library(shadelab_algorithms
     src/normals.cpp
     src/lighting.cpp
     src/scene.cpp
+    src/raster.cpp
+    src/trace.cpp
+    src/derivation.cpp
     src/formula.cpp
 )
 add_library(shadelab::algorithms ALIAS shadelab_algorithms)
 target_include_directories(shadelab_algorithms PUBLIC include)
 target_link_libraries(shadelab_algorithms PUBLIC glm::glm PRIVATE shadelab_warnings)
+# The rasterizer's inner loop calls the local model in lighting.cpp: let the optimiser inline
+# across the two files (link-time optimisation) in optimised builds.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+    set_property(TARGET shadelab_algorithms PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+endif()
+# No fused multiply-add: a shared edge must give the same bits from both triangles.
+target_compile_options(shadelab_algorithms PUBLIC -ffp-contract=off)

@@ -28,8 +28,21 @@ glm::vec3 lambert_diffuse(glm::vec3 K_d, glm::vec3 L_p, float cos_theta) {
 }
 
 // cos^n α, and 0 when R points away from the viewer (cos α <= 0), for every n >= 0.
+// A whole n up to 128 (the usual case: the lecture's 0–10) is computed by repeated squaring,
+// which is exact to a few ulps and several times faster than std::pow.
 float specular_power(float cos_alpha, float n) {
-    return cos_alpha > 0.0f ? std::pow(cos_alpha, n) : 0.0f;
+    if (!(cos_alpha > 0.0f)) return 0.0f;
+    if (n >= 0.0f && n <= 128.0f && n == std::floor(n)) {
+        auto e = unsigned(n);
+        float result = 1.0f, base = cos_alpha;
+        while (e) {
+            if (e & 1u) result *= base;
+            base *= base;
+            e >>= 1;
+        }
+        return result;
+    }
+    return std::pow(cos_alpha, n);
 }
 
 // Schlick's approximation of the Fresnel factor: K_r(θ) = K_r0 + (1 − K_r0)(1 − cos θ)^5.
@@ -48,19 +61,28 @@ float transmission_K_t(float K_0, float K_1, float p, float cos_beta) {
     return K_0 - (K_0 - K_1) * std::pow(1.0f - cos_beta, p);
 }
 
-LightTerms light_terms(const Material& material, float cos_theta, float cos_alpha,
-                       glm::vec3 L_p, bool in_shadow) {
-    LightTerms t;
+void light_terms(const Material& material, float cos_theta, float cos_alpha, glm::vec3 L_p,
+                 bool in_shadow, LightTerms& t) {
     t.L_p = L_p;
     t.cos_theta = cos_theta;
     t.cos_alpha = cos_alpha;
     t.in_shadow = in_shadow;
     t.K_r = specular_coefficient(material, cos_theta);
-    if (in_shadow) return t;  // no direct light reaches the point: L_d = L_r = 0
+    if (in_shadow) {  // no direct light reaches the point: L_d = L_r = 0
+        t.cos_n_alpha = 0.0f;
+        t.L_d = t.L_r = glm::vec3(0.0f);
+        return;
+    }
     t.L_d = lambert_diffuse(material.K_d, L_p, cos_theta);
     // No specular highlight on a face the light does not reach (cos θ <= 0).
     t.cos_n_alpha = cos_theta > 0.0f ? specular_power(cos_alpha, material.n) : 0.0f;
     t.L_r = t.K_r * L_p * t.cos_n_alpha;
+}
+
+LightTerms light_terms(const Material& material, float cos_theta, float cos_alpha,
+                       glm::vec3 L_p, bool in_shadow) {
+    LightTerms t;
+    light_terms(material, cos_theta, cos_alpha, L_p, in_shadow, t);
     return t;
 }
 
@@ -88,26 +110,32 @@ void finish_local_model(const Material& material, LocalModel& model) {
     model.L = model.L_t;
 }
 
-LocalModel evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,
-                                std::span<const LightSample> lights, glm::vec3 L_b) {
+void evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,
+                          std::span<const LightSample> lights, glm::vec3 L_b, LocalModel& model) {
     assert(lights.size() <= kMaxLights && "at most kMaxLights lights");
-    LocalModel model;
     model.N = N;
     model.V = V;
     model.L_b = L_b;
     model.light_count = std::min(lights.size(), kMaxLights);
     for (std::size_t i = 0; i < model.light_count; ++i) {
         const LightSample& s = lights[i];
+        // cos θ = N·L; the perfect reflection R = 2(N·L)N − L; cos α = R·V.
         const float cos_theta = glm::dot(N, s.L);
         const glm::vec3 R = reflect_about_normal(N, s.L);
         const float cos_alpha = glm::dot(R, V);
         LightTerms& t = model.lights[i];
-        t = light_terms(material, cos_theta, cos_alpha, s.L_p, s.in_shadow);
+        light_terms(material, cos_theta, cos_alpha, s.L_p, s.in_shadow, t);
         t.L = s.L;
         t.R = R;
     }
     model.cos_beta = std::min(std::abs(glm::dot(N, V)), 1.0f);
     finish_local_model(material, model);
+}
+
+LocalModel evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,
+                                std::span<const LightSample> lights, glm::vec3 L_b) {
+    LocalModel model;
+    evaluate_local_model(material, N, V, lights, L_b, model);
     return model;
 }
 

@@ -119,40 +119,82 @@ void check_scene(const Scene& scene, int width, int height) {
 }
 
 // [SECTION] shadow maps ----------------------------------------------------------------------
-// One depth map per shadow-casting light, drawn from the light over the scene's bounding
-// sphere: orthographic for a directional light, perspective for a point light.
+// Each shadow-casting light gets depth maps drawn from the light: one orthographic map over
+// the scene's bounding sphere for a directional light, a cube of six 90° maps for a point
+// light (so a lamp inside the scene sees every direction). A map stores the linear depth
+// along its view axis, d = −(view · P).z, of the nearest opaque surface per texel.
+
+struct ShadowFace {
+    glm::mat4 view{1.0f};
+    glm::mat4 view_proj{1.0f};
+    std::vector<float> depth;  // linear depth per texel, +inf where nothing
+};
 
 struct ShadowMap {
     bool active = false;
-    glm::mat4 view_proj{1.0f};
+    bool cube = false;         // point light: faces +x −x +y −y +z −z; else faces[0] only
+    bool orthographic = false;
     int size = 0;
-    std::vector<float> depth;
+    float radius = 1.0f;       // the scene's bounding radius (scales the directional bias)
+    glm::vec3 position{0.0f};
+    std::array<ShadowFace, 6> faces;
 };
 
-void draw_shadow_triangle(ShadowMap& map, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+// Rasterizes one triangle into a face, keeping the nearest depth per texel. Orthographic
+// depth is affine in screen space; perspective depth is not, but 1/d is: interpolate that.
+void draw_shadow_triangle(ShadowFace& face, int size, bool orthographic, glm::vec3 a, glm::vec3 b,
+                          glm::vec3 c) {
     std::array<glm::vec3, 3> v = {a, b, c};
+    if (!orthographic)
+        for (glm::vec3& p : v) p.z = 1.0f / p.z;
     std::sort(v.begin(), v.end(), [](glm::vec3 p, glm::vec3 q) {
         return p.y < q.y || (p.y == q.y && p.x < q.x);
     });
     const glm::vec3 T = v[0], M = v[1], B = v[2];
     for (int half = 0; half < 2; ++half) {
         const glm::vec3 one = half == 0 ? T : B, two = M, three = half == 0 ? B : T;
-        const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, map.size)
-                                          : pixel_centres_in(M.y, B.y, map.size);
+        const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, size)
+                                          : pixel_centres_in(M.y, B.y, size);
         for (int y = rows.first; y < rows.end; ++y) {
             const float y_p = float(y) + 0.5f;
             const EdgeWeights wa = edge_weights(one.y, two.y, y_p);
             const EdgeWeights wb = edge_weights(one.y, three.y, y_p);
             const float x_a = interpolate_edge(one.x, two.x, wa);
             const float x_b = interpolate_edge(one.x, three.x, wb);
-            const float z_a = interpolate_edge(one.z, two.z, wa);
-            const float z_b = interpolate_edge(one.z, three.z, wb);
-            const PixelRange cols = pixel_centres_in(std::min(x_a, x_b), std::max(x_a, x_b), map.size);
-            float* row = map.depth.data() + std::size_t(y) * std::size_t(map.size);
+            const float q_a = interpolate_edge(one.z, two.z, wa);
+            const float q_b = interpolate_edge(one.z, three.z, wb);
+            const PixelRange cols = pixel_centres_in(std::min(x_a, x_b), std::max(x_a, x_b), size);
+            float* row = face.depth.data() + std::size_t(y) * std::size_t(size);
+            const float inv_dx = span_inverse(x_a, x_b);
             for (int x = cols.first; x < cols.end; ++x) {
-                const float z_p = interpolate_span(z_a, z_b, span_weights(x_a, x_b, float(x) + 0.5f));
-                row[x] = std::min(row[x], z_p);
+                const float q = interpolate_span(q_a, q_b, span_weights(x_a, x_b, inv_dx, float(x) + 0.5f));
+                row[x] = std::min(row[x], orthographic ? q : 1.0f / q);
             }
+        }
+    }
+}
+
+void draw_shadow_face(const Scene& scene, ShadowFace& face, int size, bool orthographic) {
+    face.depth.assign(std::size_t(size) * std::size_t(size), std::numeric_limits<float>::infinity());
+    const float s = float(size);
+    std::vector<glm::vec3> projected;
+    std::vector<char> ok;
+    for (const Object& o : scene.objects) {
+        if (scene.materials[o.material].transparent) continue;  // glass casts no shadow
+        projected.resize(o.mesh.positions.size());
+        ok.resize(o.mesh.positions.size());
+        for (std::size_t k = 0; k < projected.size(); ++k) {
+            const glm::vec4 c = face.view_proj * glm::vec4(o.mesh.positions[k], 1.0f);
+            const float d = -(face.view * glm::vec4(o.mesh.positions[k], 1.0f)).z;
+            ok[k] = c.w > 0.0f && d > 0.0f;
+            projected[k] = {(c.x / c.w + 1.0f) * 0.5f * s, (1.0f - c.y / c.w) * 0.5f * s, d};
+        }
+        for (const Triangle& t : o.mesh.triangles) {
+            // A triangle reaching behind the light is left out of this face: the other faces
+            // of the cube see it (a directional map encloses the whole scene).
+            if (ok[t[0]] && ok[t[1]] && ok[t[2]])
+                draw_shadow_triangle(face, size, orthographic, projected[t[0]], projected[t[1]],
+                                     projected[t[2]]);
         }
     }
 }
@@ -180,43 +222,35 @@ std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions&
         const Light& light = scene.lights[i];
         if (!light.shadows) continue;
         ShadowMap& map = maps[i];
-        glm::mat4 proj, view;
+        map.active = true;
+        map.size = size;
+        map.radius = radius;
         if (light.type == LightType::Directional) {
             const glm::vec3 d = glm::normalize(light.direction);
             const glm::vec3 eye = centre - d * (2.0f * radius);
             const glm::vec3 up = std::abs(d.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-            view = glm::lookAt(eye, centre, up);
-            proj = glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
-        } else {
-            const glm::vec3 to_centre = centre - light.position;
-            const float dist = glm::length(to_centre);
-            if (dist <= radius * 1.05f) continue;  // a light inside the scene: no map (lit)
-            const glm::vec3 d = to_centre / dist;
-            const glm::vec3 up = std::abs(d.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-            view = glm::lookAt(light.position, centre, up);
-            const float half_angle = std::asin(std::min(radius / dist, 0.999f));
-            proj = glm::perspective(2.0f * half_angle * 1.02f, 1.0f, (dist - radius) * 0.9f,
-                                    dist + radius * 1.1f);
+            ShadowFace& face = map.faces[0];
+            face.view = glm::lookAt(eye, centre, up);
+            face.view_proj = glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f) * face.view;
+            map.orthographic = true;
+            draw_shadow_face(scene, face, size, true);
+            continue;
         }
-        map.active = true;
-        map.view_proj = proj * view;
-        map.size = size;
-        map.depth.assign(std::size_t(size) * std::size_t(size), std::numeric_limits<float>::infinity());
-        const float s = float(size);
-        for (const Object& o : scene.objects) {
-            if (scene.materials[o.material].transparent) continue;
-            std::vector<glm::vec3> projected(o.mesh.positions.size());
-            std::vector<bool> ok(o.mesh.positions.size());
-            for (std::size_t k = 0; k < projected.size(); ++k) {
-                const glm::vec4 c = map.view_proj * glm::vec4(o.mesh.positions[k], 1.0f);
-                ok[k] = c.w > 0.0f;
-                const glm::vec3 ndc = glm::vec3(c) / c.w;
-                projected[k] = {(ndc.x + 1.0f) * 0.5f * s, (1.0f - ndc.y) * 0.5f * s, ndc.z};
-            }
-            for (const Triangle& t : o.mesh.triangles) {
-                if (ok[t[0]] && ok[t[1]] && ok[t[2]])
-                    draw_shadow_triangle(map, projected[t[0]], projected[t[1]], projected[t[2]]);
-            }
+        // A point light: six 90° faces round the lamp, reaching to the far side of the scene,
+        // each half the side of a directional map (together 1.5 times its texels).
+        map.cube = true;
+        map.size = std::max(size / 2, 16);
+        map.position = light.position;
+        const float far = glm::length(centre - light.position) + radius * 1.01f;
+        const float near = std::max(far * 1e-4f, 1e-4f);
+        const glm::mat4 proj = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
+        const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+        for (int f = 0; f < 6; ++f) {
+            ShadowFace& face = map.faces[std::size_t(f)];
+            face.view = glm::lookAt(light.position, light.position + axes[f], ups[f]);
+            face.view_proj = proj * face.view;
+            draw_shadow_face(scene, face, map.size, false);
         }
     }
     return maps;
@@ -224,21 +258,32 @@ std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions&
 
 struct ShadowProbe {
     ShadowResult result = ShadowResult::NotTested;
-    float depth = 0.0f, occluder = 0.0f;
+    float depth = 0.0f, occluder = 0.0f;  // linear depths from the light
 };
 
+// Is P hidden from the light? The bias keeps a surface from shadowing itself: relative to
+// the depth for a point light, to the scene's size for a directional one.
 ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
+    std::size_t f = 0;
+    if (map.cube) {  // the face of the cube whose axis is the major axis of P − lamp
+        const glm::vec3 d = P - map.position;
+        const glm::vec3 a = glm::abs(d);
+        f = a.x >= a.y && a.x >= a.z ? (d.x >= 0 ? 0 : 1) : a.y >= a.z ? (d.y >= 0 ? 2 : 3) : (d.z >= 0 ? 4 : 5);
+    }
+    const ShadowFace& face = map.faces[f];
+    const glm::vec4 c = face.view_proj * glm::vec4(P, 1.0f);
     ShadowProbe probe;
-    const glm::vec4 c = map.view_proj * glm::vec4(P, 1.0f);
-    if (!(c.w > 0.0f)) return {ShadowResult::OutsideMap, 0.0f, 0.0f};
-    const glm::vec3 ndc = glm::vec3(c) / c.w;
-    const float u = (ndc.x + 1.0f) * 0.5f * float(map.size);
-    const float v = (1.0f - ndc.y) * 0.5f * float(map.size);
-    if (!(u >= 0.0f && v >= 0.0f && u < float(map.size) && v < float(map.size)))
-        return {ShadowResult::OutsideMap, ndc.z, 0.0f};
-    probe.depth = ndc.z;
-    probe.occluder = map.depth[std::size_t(v) * std::size_t(map.size) + std::size_t(u)];
-    probe.result = probe.depth - bias > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
+    probe.depth = -(face.view * glm::vec4(P, 1.0f)).z;
+    if (!(c.w > 0.0f)) return {ShadowResult::OutsideMap, probe.depth, 0.0f};
+    const float s = float(map.size);
+    const float u = (c.x / c.w + 1.0f) * 0.5f * s;
+    const float v = (1.0f - c.y / c.w) * 0.5f * s;
+    if (!(u >= 0.0f && v >= 0.0f && u <= s && v <= s)) return {ShadowResult::OutsideMap, probe.depth, 0.0f};
+    const auto ui = std::min(std::size_t(u), std::size_t(map.size - 1));
+    const auto vi = std::min(std::size_t(v), std::size_t(map.size - 1));
+    probe.occluder = face.depth[vi * std::size_t(map.size) + ui];
+    const float margin = bias * (map.orthographic ? map.radius : probe.depth);
+    probe.result = probe.depth - margin > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
     return probe;
 }
 
@@ -251,23 +296,31 @@ struct Context {
     std::vector<ShadowMap> shadow_maps;
     Image& image;
     RenderStats stats;
+    // Per light, the constant part of each lighting: L for a directional light.
+    std::array<glm::vec3, kMaxLights> directional_L{};
+    // Scratch reused by every lighting (no clearing of kMaxLights entries per pixel).
+    std::array<LightSample, kMaxLights> samples{};
+    std::array<ShadowProbe, kMaxLights> probes{};
+    LocalModel model;
 };
 
 // The local model at world point P with unit normal N: the light and view vectors are taken
 // at P (SPEC conventions), and each shadow-casting light's map is probed at P.
 template <class Sink>
-LocalModel light_point(Context& ctx, Sink& sink, const Material& material, glm::vec3 P,
+const LocalModel& light_point(Context& ctx, Sink& sink, const Material& material, glm::vec3 P,
                        glm::vec3 N, std::uint32_t* record) {
     const Scene& scene = ctx.scene;
-    std::array<LightSample, kMaxLights> samples;
-    std::array<ShadowProbe, kMaxLights> probes;
+    auto& samples = ctx.samples;
+    auto& probes = ctx.probes;
     const std::size_t n = scene.lights.size();
     for (std::size_t i = 0; i < n; ++i) {
         const Light& light = scene.lights[i];
         LightSample& s = samples[i];
-        s.L = light.type == LightType::Directional ? -glm::normalize(light.direction)
+        s.L = light.type == LightType::Directional ? ctx.directional_L[i]
                                                    : glm::normalize(light.position - P);
         s.L_p = light.L_p;
+        s.in_shadow = false;
+        if constexpr (Sink::enabled) probes[i] = ShadowProbe{};  // only the trace reads it
         // Only a point the light would reach needs the shadow test.
         if (ctx.shadow_maps[i].active && glm::dot(N, s.L) > 0.0f) {
             probes[i] = probe_shadow(ctx.shadow_maps[i], P, ctx.options.shadow_bias);
@@ -275,7 +328,8 @@ LocalModel light_point(Context& ctx, Sink& sink, const Material& material, glm::
         }
     }
     const glm::vec3 V = ctx.frame.orthographic ? -ctx.frame.forward : glm::normalize(ctx.frame.eye - P);
-    const LocalModel m = evaluate_local_model(material, N, V, {samples.data(), n});
+    LocalModel& m = ctx.model;
+    evaluate_local_model(material, N, V, {samples.data(), n}, glm::vec3(0.0f), m);
     ++ctx.stats.lighting_evaluations;
     if constexpr (Sink::enabled) {
         if (record) {
@@ -501,9 +555,10 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
 
             glm::vec3* color_row = img.color.data() + std::size_t(y) * std::size_t(W);
             float* depth_row = img.depth.data() + std::size_t(y) * std::size_t(W);
+            const float inv_dx = span_inverse(x_a, x_b);
             for (int x = cols.first; x < cols.end; ++x) {
                 const float x_p = float(x) + 0.5f;
-                const SpanWeights w = span_weights(x_a, x_b, x_p);
+                const SpanWeights w = span_weights(x_a, x_b, inv_dx, x_p);
                 const float z_p = interpolate_span(z_a, z_b, w);
                 ++ctx.stats.pixels_tested;
                 std::uint8_t flags = 0;
@@ -521,7 +576,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         const float len = glm::length(N_p);
                         N_p = len > 0.0f ? N_p / len : face_N;  // cancelling normals: the face's
                         const glm::vec3 P_p = interpolate_span(P_a, P_b, w);
-                        const LocalModel m = light_point(ctx, sink, *oc.material, P_p, N_p,
+                        const LocalModel& m = light_point(ctx, sink, *oc.material, P_p, N_p,
                                                          record_pixel ? &lighting : nullptr);
                         I_p = m.L_surface;
                         K_t = m.K_t;
@@ -623,7 +678,7 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         v.key = i;
         std::uint32_t lighting = kNone;
         if (oc.mode == ShadingMode::Gouraud) {
-            const LocalModel m = light_point(ctx, sink, *oc.material, v.P, v.N,
+            const LocalModel& m = light_point(ctx, sink, *oc.material, v.P, v.N,
                                              oc.traced ? &lighting : nullptr);
             v.I = m.L_surface;
             v.K_t = m.K_t;
@@ -694,7 +749,7 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
             const glm::vec3 centroid = (mesh.positions[tri[0]] + mesh.positions[tri[1]] +
                                         mesh.positions[tri[2]]) / 3.0f;
             const bool traced = Sink::enabled && oc.traced;
-            const LocalModel m = light_point(ctx, sink, *oc.material, centroid, face_N,
+            const LocalModel& m = light_point(ctx, sink, *oc.material, centroid, face_N,
                                              traced ? &flat_lighting : nullptr);
             I_flat = m.L_surface;
             for (std::uint32_t k : tri) work[k].K_t = m.K_t;  // flat transparency: the face's
@@ -781,7 +836,10 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     image.depth.assign(image.color.size(), std::numeric_limits<float>::infinity());
 
     Context ctx{scene, options, make_frame(scene.camera, width, height),
-                make_shadow_maps(scene, options), image, {}};
+                make_shadow_maps(scene, options), image, {}, {}, {}, {}, {}};
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        if (scene.lights[i].type == LightType::Directional)
+            ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
     if constexpr (Sink::enabled) {
         TraceHeader& h = sink.trace.header;
         h.width = std::uint32_t(width);
@@ -796,6 +854,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
         h.region[3] = sink.options.region_y1;
         h.object_filter = sink.options.object;
         h.triangle_filter = sink.options.triangle;
+        for (const Material& m : scene.materials) sink.trace.materials.push_back(to_record(m));
     }
     // Opaque objects first, then transparent ones over them.
     std::vector<std::uint32_t> order;

@@ -21,6 +21,28 @@ static_assert(kPlainRecord<ScanlineRecord> && sizeof(ScanlineRecord) == 116);
 static_assert(kPlainRecord<PixelRecord> && sizeof(PixelRecord) == 32);
 static_assert(kPlainRecord<CompositeRecord> && sizeof(CompositeRecord) == 28);
 static_assert(kPlainRecord<TraceHeader> && sizeof(TraceHeader) == 60);
+static_assert(kPlainRecord<MaterialRecord> && sizeof(MaterialRecord) == 68);
+
+MaterialRecord to_record(const Material& m) {
+    return {m.K_d, m.K_r, std::uint32_t(m.specular), m.n, std::uint32_t(m.ambient),
+            m.ambient_fraction, m.ambient_constant, m.transparent ? 1u : 0u, m.K_0, m.K_1, m.p};
+}
+
+Material from_record(const MaterialRecord& r) {
+    Material m;
+    m.K_d = r.K_d;
+    m.K_r = r.K_r;
+    m.specular = r.specular == 1 ? SpecularModel::Schlick : SpecularModel::Constant;
+    m.n = r.n;
+    m.ambient = r.ambient == 1 ? AmbientMode::Constant : AmbientMode::Fraction;
+    m.ambient_fraction = r.ambient_fraction;
+    m.ambient_constant = r.ambient_constant;
+    m.transparent = r.transparent != 0;
+    m.K_0 = r.K_0;
+    m.K_1 = r.K_1;
+    m.p = r.p;
+    return m;
+}
 
 std::string_view to_string(TraceLevel l) {
     switch (l) {
@@ -38,7 +60,7 @@ static std::uint64_t bytes(const std::vector<T>& v) {
 }
 
 std::uint64_t Trace::byte_size() const {
-    return sizeof(TraceHeader) + bytes(objects) + bytes(normals) + bytes(contributions) +
+    return sizeof(TraceHeader) + bytes(materials) + bytes(objects) + bytes(normals) + bytes(contributions) +
            bytes(vertices) + bytes(lightings) + bytes(light_terms) + bytes(triangles) +
            bytes(scanlines) + bytes(pixels) + bytes(composites);
 }
@@ -108,6 +130,12 @@ void validate_trace(const Trace& t, const std::string& place) {
         expect(range_ok(o.first_triangle, o.triangle_count, t.triangles.size()), at,
                "triangle range out of bounds");
         expect(o.shading <= 2, at, "shading mode " + std::to_string(o.shading) + " is unknown");
+        expect(o.material < t.materials.size(), at, "material index out of bounds");
+    }
+    for (std::size_t i = 0; i < t.materials.size(); ++i) {
+        const MaterialRecord& m = t.materials[i];
+        expect(m.specular <= 1 && m.ambient <= 1 && m.transparent <= 1,
+               place + ": materials[" + std::to_string(i) + "]", "unknown specular or ambient mode");
     }
     for (std::size_t i = 0; i < t.normals.size(); ++i)
         expect(range_ok(t.normals[i].first_contribution, t.normals[i].m, t.contributions.size()),

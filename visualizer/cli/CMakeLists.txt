@@ -4,6 +4,10 @@ add_executable(shadelab
     cmd_scene.cpp
     cmd_shade.cpp
     cmd_app.cpp
+    cmd_render.cpp
+    cmd_trace.cpp
+    cmd_bench.cpp
+    options.cpp
 )
 target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats CLI11::CLI11
                       $<$<BOOL:${SHADELAB_BUILD_APP}>:shadelab::app> shadelab_warnings)

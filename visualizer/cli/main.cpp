@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
     shadelab::cli::add_app_command(app);
     shadelab::cli::add_scene_command(app);
     shadelab::cli::add_shade_command(app);
+    shadelab::cli::add_render_command(app);
+    shadelab::cli::add_trace_command(app);
+    shadelab::cli::add_bench_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

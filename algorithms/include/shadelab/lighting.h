@@ -88,7 +88,7 @@ struct LocalModel {
 // --- The single steps, as plain functions (the self-check exercises replace these) -------
 glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L);                    // 2(N·L)N − L
 glm::vec3 lambert_diffuse(glm::vec3 K_d, glm::vec3 L_p, float cos_theta);    // L_d
-float specular_power(float cos_alpha, float n);                              // cos^n α, 0 if cos α <= 0
+float specular_power(float cos_alpha, float n);  // cos^n α, 0 if cos α <= 0 (whole n: by squaring)
 glm::vec3 schlick_K_r(glm::vec3 K_r0, float cos_theta);                      // Schlick's K_r(θ)
 glm::vec3 specular_coefficient(const Material& m, float cos_theta);         // constant or Schlick
 float transmission_K_t(float K_0, float K_1, float p, float cos_beta);       // K_t
@@ -100,10 +100,17 @@ float transmission_K_t(float K_0, float K_1, float p, float cos_beta);       // 
 LocalModel evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,
                                 std::span<const LightSample> lights,
                                 glm::vec3 L_b = glm::vec3(0.0f));
+// The same into `out`, for the rasterizer's inner loop: every field the result depends on is
+// written (lights beyond lights.size() are left as they were), so one LocalModel can be
+// reused from pixel to pixel without clearing its kMaxLights entries each time.
+void evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,
+                          std::span<const LightSample> lights, glm::vec3 L_b, LocalModel& out);
 
 // One light's terms from its cosines: the arithmetic shared by both entry points.
 LightTerms light_terms(const Material& material, float cos_theta, float cos_alpha,
                        glm::vec3 L_p, bool in_shadow);
+void light_terms(const Material& material, float cos_theta, float cos_alpha, glm::vec3 L_p,
+                 bool in_shadow, LightTerms& out);  // the same, written in place
 
 // The ambient, transparency and total of a LocalModel whose lights are filled in.
 void finish_local_model(const Material& material, LocalModel& model);

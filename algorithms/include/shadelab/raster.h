@@ -34,11 +34,16 @@ inline T interpolate_edge(T v_1, T v_2, EdgeWeights w) {
     return v_1 * w.w_1 + v_2 * w.w_2;
 }
 // The span weights at x_p: (x_b − x_p)/(x_b − x_a) for I_a and (x_p − x_a)/(x_b − x_a) for I_b.
+// The division by x_b − x_a is done once per scanline: `inv_dx` = 1/(x_b − x_a).
 struct SpanWeights {
     float w_a, w_b;
 };
+inline float span_inverse(float x_a, float x_b) { return 1.0f / (x_b - x_a); }
+inline SpanWeights span_weights(float x_a, float x_b, float inv_dx, float x_p) {
+    return {(x_b - x_p) * inv_dx, (x_p - x_a) * inv_dx};
+}
 inline SpanWeights span_weights(float x_a, float x_b, float x_p) {
-    return {(x_b - x_p) / (x_b - x_a), (x_p - x_a) / (x_b - x_a)};
+    return span_weights(x_a, x_b, span_inverse(x_a, x_b), x_p);
 }
 // I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a).
 template <class T>
@@ -59,8 +64,10 @@ struct RenderOptions {
     int width = 0, height = 0;              // 0: the scene's image size
     std::optional<ShadingMode> shading;     // overrides the scene's and objects' modes
     bool shadows = true;                    // false: ignore every light's shadows flag
-    int shadow_map_size = 1024;             // texels per side of each light's shadow map
-    float shadow_bias = 0.004f;             // depth bias against self-shadowing (NDC units)
+    int shadow_map_size = 1024;             // texels per side of a directional light's map;
+                                            // a point light's six cube faces get half each
+    float shadow_bias = 0.01f;              // self-shadowing margin: a fraction of the depth
+                                            // (point lights) or of the scene radius (directional)
     std::function<void(float)> progress;    // called with 0..1 as objects are drawn
 };
 

@@ -185,6 +185,21 @@ struct CompositeRecord {
     glm::vec3 L_t{0.0f};
 };
 
+// A material as the render used it (so a trace file explains its numbers on its own).
+struct MaterialRecord {
+    glm::vec3 K_d{0.0f};
+    glm::vec3 K_r{0.0f};
+    std::uint32_t specular = 0;        // SpecularModel
+    float n = 0.0f;
+    std::uint32_t ambient = 0;         // AmbientMode
+    float ambient_fraction = 0.0f;
+    glm::vec3 ambient_constant{0.0f};
+    std::uint32_t transparent = 0;
+    float K_0 = 0.0f, K_1 = 0.0f, p = 0.0f;
+};
+MaterialRecord to_record(const Material& m);
+Material from_record(const MaterialRecord& r);
+
 // [SECTION] the trace ------------------------------------------------------------------------
 
 enum class TraceLevel : std::uint32_t { Objects = 0, Triangles = 1, Scanlines = 2, Pixels = 3 };
@@ -213,6 +228,7 @@ struct TraceHeader {
 
 struct Trace {
     TraceHeader header;
+    std::vector<MaterialRecord> materials;  // Scene::materials, in order
     std::vector<ObjectRecord> objects;
     std::vector<NormalRecord> normals;
     std::vector<NormalContribution> contributions;

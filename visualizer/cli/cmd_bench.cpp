@@ -1,0 +1,107 @@
+// `shadelab bench SCENE --shading MODE [--trace] [--frames N] [--size WxH]`: loads the scene
+// once and times rendering alone, frame by frame; prints the median, minimum and maximum.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "options.h"
+#include "shadelab/formats/scene_file.h"
+
+namespace shadelab::cli {
+
+namespace {
+
+struct BenchArgs {
+    std::string scene, shading, size;
+    int frames = 20;
+    bool trace = false, no_shadows = false;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0;
+}
+
+void run_bench(const BenchArgs& a) {
+    const Scene scene = load_scene(a.scene);
+    RenderOptions options;
+    if (!a.shading.empty()) options.shading = parse_shading(a.shading, "--shading");
+    if (!a.size.empty()) parse_size(a.size, "--size", options.width, options.height);
+    options.shadows = !a.no_shadows;
+    using clock = std::chrono::steady_clock;
+    std::vector<double> ms;
+    RenderStats stats;
+    Image image;
+    Trace trace;
+    for (int f = -1; f < a.frames; ++f) {  // frame −1 warms the caches and is not counted
+        trace = Trace{};
+        const auto start = clock::now();
+        if (a.trace) {
+            TraceRecorder recorder(trace);
+            stats = render(scene, options, image, recorder);
+        } else {
+            stats = render(scene, options, image);
+        }
+        const double t = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+        if (f >= 0) ms.push_back(t);
+    }
+    const double med = median(ms);
+    std::printf("%s: %dx%d, %s shading, %s, %d frames\n", a.scene.c_str(), image.width, image.height,
+                std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
+                a.trace ? "fully traced" : "untraced", a.frames);
+    std::printf("  ms per frame: median %.3f  min %.3f  max %.3f\n", med, *std::min_element(ms.begin(), ms.end()),
+                *std::max_element(ms.begin(), ms.end()));
+    std::printf("  %llu triangles in, %llu drawn; %llu pixels written; %llu lighting evaluations\n",
+                static_cast<unsigned long long>(stats.triangles_in),
+                static_cast<unsigned long long>(stats.triangles_drawn),
+                static_cast<unsigned long long>(stats.pixels_written),
+                static_cast<unsigned long long>(stats.lighting_evaluations));
+    std::printf("  %.2f M triangles/s, %.2f M pixels/s (median frame)\n",
+                double(stats.triangles_in) / med / 1e3, double(stats.pixels_tested) / med / 1e3);
+    if (a.trace && !trace.pixels.empty()) {
+        std::printf("  trace %s: %.1f bytes per pixel record (%zu pixel records, %zu scanlines)\n",
+                    format_bytes(trace.byte_size()).c_str(), double(trace.byte_size()) / double(trace.pixels.size()),
+                    trace.pixels.size(), trace.scanlines.size());
+        // Seeking: build the pixel index once, then random pixels and random scanlines.
+        const auto t0 = clock::now();
+        const PixelIndex index = make_pixel_index(trace);
+        const double index_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+        std::mt19937 rng(1);
+        std::vector<double> seek_us;
+        std::size_t found = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const auto& p = trace.pixels[rng() % trace.pixels.size()];
+            const int y = trace.scanlines[p.scanline].y;
+            const auto s0 = clock::now();
+            found += seek_pixel(trace, index, p.x, y).size();
+            const auto sl = seek_scanline(trace, trace.scanlines[p.scanline].triangle, y);
+            found += sl ? 1 : 0;
+            seek_us.push_back(std::chrono::duration<double, std::micro>(clock::now() - s0).count());
+        }
+        std::printf("  seek: pixel index built in %.2f ms; pixel + scanline seek median %.3f us (%zu hits)\n",
+                    index_ms, median(seek_us), found);
+    }
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+    auto args = std::make_shared<BenchArgs>();
+    CLI::App* cmd = app.add_subcommand("bench", "Time the renderer on a scene (rendering alone)");
+    cmd->add_option("scene", args->scene, "Scene file (JSON)")->required();
+    cmd->add_option("--shading", args->shading, "flat | gouraud | phong (default: the scene's)");
+    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (default: the scene's)");
+    cmd->add_option("--frames", args->frames, "Frames to time (default 20)")->check(CLI::Range(1, 100000));
+    cmd->add_flag("--trace", args->trace, "Record a full trace every frame");
+    cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
+    cmd->callback([args] { run_bench(*args); });
+}
+
+}  // namespace shadelab::cli

@@ -1,0 +1,158 @@
+// `shadelab trace show|stats|export FILE`: read a trace file and explain what it holds.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "options.h"
+#include "shadelab/derivation.h"
+#include "shadelab/error.h"
+#include "shadelab/formats/trace_file.h"
+
+namespace shadelab::cli {
+
+namespace {
+
+struct TraceArgs {
+    std::string file, pixel, scanline, out, format = "json";
+    std::int64_t vertex = -1;
+    bool all = false;
+    int precision = 3;
+};
+
+void print_lines(const std::vector<std::string>& lines) {
+    for (const std::string& l : lines) std::printf("%s\n", l.c_str());
+}
+
+void run_show(const TraceArgs& a) {
+    const Trace trace = formats::read_trace(a.file);
+    DerivationOptions o;
+    o.precision = a.precision;
+    if (!a.pixel.empty()) {
+        int x = 0, y = 0;
+        parse_xy(a.pixel, "--pixel", x, y);
+        const PixelIndex index = make_pixel_index(trace);
+        const auto hits = seek_pixel(trace, index, x, y);
+        if (hits.empty())
+            throw InputError(ErrorCode::BadArgument, "--pixel",
+                             "no pixel record at (" + std::to_string(x) + ", " + std::to_string(y) +
+                                 "): nothing drawn there, or outside the traced region");
+        // By default the record that decided the colour: the last one written.
+        std::vector<std::uint32_t> shown;
+        if (a.all) {
+            shown = hits;
+        } else {
+            shown = {hits.back()};
+            for (auto it = hits.rbegin(); it != hits.rend(); ++it)
+                if (trace.pixels[*it].flags & PixelDepthPass) {
+                    shown = {*it};
+                    break;
+                }
+        }
+        if (!a.all && hits.size() > 1)
+            std::printf("(%zu triangles touch this pixel; showing the one that set its colour; --all shows every one)\n\n",
+                        hits.size());
+        for (std::size_t i = 0; i < shown.size(); ++i) {
+            if (i) std::printf("\n----\n\n");
+            print_lines(derive_pixel(trace, shown[i], o));
+        }
+        return;
+    }
+    if (!a.scanline.empty()) {
+        int t = 0, y = 0;
+        parse_xy(a.scanline, "--scanline", t, y);
+        const auto s = seek_scanline(trace, std::uint32_t(t), y);
+        if (!s)
+            throw InputError(ErrorCode::BadArgument, "--scanline",
+                             "triangle record " + std::to_string(t) + " has no scanline at row " + std::to_string(y));
+        print_lines(derive_scanline(trace, *s, o));
+        return;
+    }
+    if (a.vertex >= 0) {
+        if (std::uint64_t(a.vertex) >= trace.vertices.size())
+            throw InputError(ErrorCode::BadArgument, "--vertex",
+                             "the trace holds " + std::to_string(trace.vertices.size()) + " vertex records");
+        print_lines(derive_vertex(trace, std::uint32_t(a.vertex), o));
+        return;
+    }
+    throw InputError(ErrorCode::BadArgument, "trace show", "give --pixel X,Y, --scanline T,Y or --vertex N");
+}
+
+void run_stats(const TraceArgs& a) {
+    const Trace t = formats::read_trace(a.file);
+    const TraceHeader& h = t.header;
+    std::printf("%s: %ux%u, %s shading, %u lights, level %s%s\n", a.file.c_str(), h.width, h.height,
+                std::string(to_string(ShadingMode(h.shading))).c_str(), h.light_count,
+                std::string(to_string(TraceLevel(h.level))).c_str(), h.truncated ? " (TRUNCATED)" : "");
+    auto row = [](const char* name, std::size_t n, std::size_t size) {
+        std::printf("  %-14s %10zu records  %10s\n", name, n, format_bytes(std::uint64_t(n) * size).c_str());
+    };
+    row("objects", t.objects.size(), sizeof(ObjectRecord));
+    row("normals", t.normals.size(), sizeof(NormalRecord));
+    row("contributions", t.contributions.size(), sizeof(NormalContribution));
+    row("vertices", t.vertices.size(), sizeof(VertexRecord));
+    row("lightings", t.lightings.size(), sizeof(LightingRecord));
+    row("light terms", t.light_terms.size(), sizeof(LightTermRecord));
+    row("triangles", t.triangles.size(), sizeof(TriangleRecord));
+    row("scanlines", t.scanlines.size(), sizeof(ScanlineRecord));
+    row("pixels", t.pixels.size(), sizeof(PixelRecord));
+    row("composites", t.composites.size(), sizeof(CompositeRecord));
+    std::size_t outcome[4] = {}, written = 0, hidden = 0, shadowed = 0;
+    for (const TriangleRecord& r : t.triangles) ++outcome[std::min<std::uint32_t>(r.outcome, 3)];
+    for (const PixelRecord& p : t.pixels) (p.flags & PixelDepthPass ? written : hidden)++;
+    for (const LightTermRecord& l : t.light_terms) shadowed += ShadowResult(l.shadow) == ShadowResult::Blocked;
+    std::printf("  triangles: %zu drawn, %zu zero-area, %zu behind the camera\n", outcome[0], outcome[1], outcome[2]);
+    std::printf("  pixels: %zu written, %zu hidden by the depth test\n", written, hidden);
+    std::printf("  lighting evaluations: %zu (%zu light terms in shadow)\n", t.lightings.size(), shadowed);
+    std::printf("  total %s", format_bytes(t.byte_size()).c_str());
+    if (!t.pixels.empty())
+        std::printf(", %.1f bytes per pixel record", double(t.byte_size()) / double(t.pixels.size()));
+    std::printf("\n");
+}
+
+void run_export(const TraceArgs& a) {
+    if (a.format != "json")
+        throw InputError(ErrorCode::BadArgument, "--format", "only json is supported, got '" + a.format + "'");
+    const Trace t = formats::read_trace(a.file);
+    if (a.out.empty()) {
+        formats::export_trace_json(t, std::cout);
+        return;
+    }
+    std::ofstream out(a.out);
+    if (!out) throw InputError(ErrorCode::MissingFile, a.out, "cannot be written");
+    formats::export_trace_json(t, out);
+}
+
+}  // namespace
+
+void add_trace_command(CLI::App& app) {
+    CLI::App* trace = app.add_subcommand("trace", "Inspect a trace file (.sltrace)");
+    trace->require_subcommand(1);
+
+    auto show = std::make_shared<TraceArgs>();
+    CLI::App* s = trace->add_subcommand("show", "Print the derivation of a pixel, scanline or vertex");
+    s->add_option("file", show->file, "Trace file")->required();
+    s->add_option("--pixel", show->pixel, "X,Y: the full derivation of that pixel");
+    s->add_option("--scanline", show->scanline, "T,Y: scanline at row Y of triangle record T");
+    s->add_option("--vertex", show->vertex, "N: vertex record N (normal averaging and lighting)");
+    s->add_flag("--all", show->all, "With --pixel: every triangle that touched the pixel");
+    s->add_option("--precision", show->precision, "Decimals (default 3)")->check(CLI::Range(1, 9));
+    s->callback([show] { run_show(*show); });
+
+    auto stats = std::make_shared<TraceArgs>();
+    CLI::App* st = trace->add_subcommand("stats", "Count the records of each level and their size");
+    st->add_option("file", stats->file, "Trace file")->required();
+    st->callback([stats] { run_stats(*stats); });
+
+    auto exp = std::make_shared<TraceArgs>();
+    CLI::App* e = trace->add_subcommand("export", "Write the trace as JSON (small traces)");
+    e->add_option("file", exp->file, "Trace file")->required();
+    e->add_option("--format", exp->format, "json (the only one)");
+    e->add_option("--out,-o", exp->out, "Output file (default: standard output)");
+    e->callback([exp] { run_export(*exp); });
+}
+
+}  // namespace shadelab::cli
