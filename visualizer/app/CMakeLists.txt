@@ -1,9 +1,15 @@
-# shadelab::app: the SDL2 + Dear ImGui visualizer. + SDL2, ImGui 1.86, OpenGL, fontconfig.
+# shadelab::app: the SDL2 + Dear ImGui visualizer. + SDL2, ImGui 1.86, OpenGL, fontconfig, stb.
 add_library(shadelab_app
     src/app.cpp
+    src/explorer.cpp
+    src/explorer_panel.cpp
+    src/fonts.cpp
+    src/labels.cpp
+    src/screenshot.cpp
 )
 add_library(shadelab::app ALIAS shadelab_app)
 target_include_directories(shadelab_app PUBLIC include)
 target_link_libraries(shadelab_app PUBLIC shadelab::algorithms
                       PRIVATE PkgConfig::IMGUI PkgConfig::SDL2 PkgConfig::FREETYPE
-                              PkgConfig::FONTCONFIG OpenGL::GL ${CMAKE_DL_LIBS} shadelab_warnings)
+                              PkgConfig::FONTCONFIG PkgConfig::STB OpenGL::GL ${CMAKE_DL_LIBS}
+                              shadelab_warnings)

@@ -17,7 +17,7 @@ namespace {
 
 // Printed when no window can be opened: how to run it anyway, and the tools that work
 // without a display.
-void print_no_display(const std::string& detail) {
+[[maybe_unused]] void print_no_display(const std::string& detail) {
     std::fprintf(stderr,
                  "shadelab app: no display found (%s).\n"
                  "  To run the visualizer without a screen, use a virtual X server:\n"

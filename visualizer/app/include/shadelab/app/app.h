@@ -1,0 +1,74 @@
+// The visualizer: one AppState, one free function per panel, and the frame loop (run_app).
+// SDL2 + OpenGL 3.3 core + Dear ImGui 1.86. What a panel says comes from plain functions
+// (explorer.h, labels.h, formula.h) that tests call without a window.
+#pragma once
+
+#include <string>
+
+#include "shadelab/app/explorer.h"
+#include "shadelab/app/labels.h"
+
+namespace shadelab::app {
+
+inline constexpr float kDefaultFontScale = 1.0f;
+inline constexpr float kMinFontScale = 0.6f;
+inline constexpr float kMaxFontScale = 2.5f;
+inline constexpr float kFontScaleStep = 0.1f;
+inline constexpr float kBaseFontPixels = 22.0f;  // at font scale 1: readable on a projector
+
+// The view: how things are shown, not what.
+struct ViewState {
+    Language language = Language::JapaneseEnglish;
+    float font_scale = kDefaultFontScale;  // kMinFontScale–kMaxFontScale; rebuilds the font atlas
+    bool show_shortcuts = false;           // the Help → Keyboard shortcuts window
+};
+
+struct AppState {
+    ExplorerState explorer;
+    ViewState view;
+    bool japanese_font = true;   // false: no font with Japanese glyphs was found: English only
+    std::string font_message;    // why the fonts are not the preferred ones, else empty
+    bool fonts_dirty = false;    // font_scale changed: rebuild the atlas before the next frame
+    bool quit = false;
+};
+
+// The keyboard shortcuts, independent of SDL so tests can press them.
+enum class Shortcut { Language, Larger, Smaller, ResetSize, Help, Quit };
+struct ShortcutInfo {
+    Shortcut shortcut;
+    const char* keys;  // "L", "+ / =", ...
+    Text description;
+};
+inline constexpr ShortcutInfo kShortcuts[] = {
+    {Shortcut::Language, "L", Text::KeyLanguage},
+    {Shortcut::Larger, "+ / =", Text::KeyLarger},
+    {Shortcut::Smaller, "\u2212 / -", Text::KeySmaller},
+    {Shortcut::ResetSize, "0", Text::KeyReset},
+    {Shortcut::Help, "F1", Text::KeyHelp},
+    {Shortcut::Quit, "Esc", Text::KeyQuit},
+};
+void apply_shortcut(AppState& s, Shortcut k);
+void set_font_scale(AppState& s, float scale);  // clamps, marks the fonts dirty on change
+Language effective_language(const AppState& s);  // English when no Japanese font was found
+
+// --- Panels: free functions over AppState, called in order by the frame function --------
+void draw_main_menu(AppState& s);
+void draw_local_model_explorer(AppState& s);
+void draw_shortcuts_window(AppState& s);
+
+// --- Running the window -------------------------------------------------------------------
+struct RunOptions {
+    std::string screenshot;  // non-empty: render `frames` frames, save this PNG, exit
+    int frames = 3;          // frames rendered before the screenshot (>= 1)
+    Language language = Language::JapaneseEnglish;
+    int width = 1600;
+    int height = 1000;
+};
+enum class RunStatus { Ok, NoDisplay, Failed };
+struct RunResult {
+    RunStatus status = RunStatus::Ok;
+    std::string detail;  // what failed (SDL's message, a file name)
+};
+RunResult run_app(const RunOptions& options);
+
+}  // namespace shadelab::app
