@@ -10,7 +10,6 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # --- Options -------------------------------------------------------------------------------
 option(SHADELAB_BUILD_APP "Build the SDL2 + Dear ImGui visualizer" ON)
-option(SHADELAB_BUILD_FIGURES "Build the Cairo/Pango figure exporter" ON)
 option(SHADELAB_BUILD_TESTS "Build the Catch2 test suites" ${PROJECT_IS_TOP_LEVEL})
 option(SHADELAB_BUILD_BENCHMARKS "Build the Google Benchmark target" ${PROJECT_IS_TOP_LEVEL})
 
@@ -28,9 +27,6 @@ find_package(tinyobjloader REQUIRED)           # libtinyobjloader-dev
 find_package(CLI11 REQUIRED)                   # libcli11-dev
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)   # libstb-dev: PNG writing
-if(SHADELAB_BUILD_FIGURES)
-    pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo cairo-pdf cairo-svg cairo-png)
-endif()
 if(SHADELAB_BUILD_APP)
     pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
     pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)   # 1.86, backends in libimgui.a
@@ -50,9 +46,6 @@ endif()
 # --- Modules: dependencies point towards algorithms ---------------------------------------
 add_subdirectory(algorithms)            # shadelab::algorithms  GLM + std only
 add_subdirectory(visualizer/formats)    # shadelab::formats     + JSON, OBJ
-if(SHADELAB_BUILD_FIGURES)
-    add_subdirectory(visualizer/figures)   # shadelab::figures  + Cairo, Pango
-endif()
 if(SHADELAB_BUILD_APP)
     add_subdirectory(visualizer/app)       # shadelab::app      + SDL2, ImGui, GL
 endif()

@@ -10,10 +10,8 @@ function(shadelab_add_tests name dir)
 endfunction()
 
 shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
-shadelab_add_tests(tests_formats formats shadelab::formats)
-if(SHADELAB_BUILD_FIGURES)
-    shadelab_add_tests(tests_figures figures shadelab::figures)
-endif()
+# nlohmann_json: trace_file_test parses the JSON export (formats keeps it PRIVATE).
+shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)
 if(SHADELAB_BUILD_APP)
     shadelab_add_tests(tests_app app shadelab::app)
 endif()

@@ -307,7 +307,7 @@ struct Context {
 // The local model at world point P with unit normal N: the light and view vectors are taken
 // at P (SPEC conventions), and each shadow-casting light's map is probed at P.
 template <class Sink>
-const LocalModel& light_point(Context& ctx, Sink& sink, const Material& material, glm::vec3 P,
+[[gnu::flatten]] const LocalModel& light_point(Context& ctx, Sink& sink, const Material& material, glm::vec3 P,
                        glm::vec3 N, std::uint32_t* record) {
     const Scene& scene = ctx.scene;
     auto& samples = ctx.samples;
