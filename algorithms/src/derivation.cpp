@@ -201,6 +201,10 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel, const
     const ShadingMode mode = ShadingMode(tri.shading);
     const int p = o.precision;
     const float x_p = float(px.x) + 0.5f;
+    // A pixel that fails the depth test is never interpolated or lit: its record holds the
+    // scanline's I_a (N_a for Phong) as a placeholder, which must not be shown as a result.
+    const bool shaded = (px.flags & PixelDepthPass) != 0;
+    const char* const kNotShaded = "  (not evaluated: the depth test below failed, so I_p was never computed)";
     out.push_back("pixel (" + std::to_string(px.x) + ", " + std::to_string(sl.y) + "): centre (x_p, y_p) = (" +
                   num(x_p, 1) + ", " + num(sl.y_p, 1) + ")");
     out.push_back("object " + std::to_string(tri.object) + ", triangle " + std::to_string(tri.triangle) +
@@ -235,14 +239,16 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel, const
             out.push_back("  N_p / |N_p| and the local model at the pixel:");
             append(out, derive_lighting(t, px.lighting, material_of_object(t, tri.object), o), "    ");
         }
-        out.push_back("  I_p = " + format_rgb(px.I_p, p));
+        if (shaded) out.push_back("  I_p = " + format_rgb(px.I_p, p));
+        else out.push_back(kNotShaded);
     } else if (mode == ShadingMode::Flat) {
         out.push_back("  I_p = I_a = I_b = " + format_rgb(px.I_p, p));
     } else {
         out.push_back(std::string("  ") + formula_text(Formula::Span));
         out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + xs + " + " + format_rgb(sl.I_b, p) + " · " + xs2);
         out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " + format_rgb(sl.I_b, p) +
-                      " · " + num(w.w_b, 4) + " = " + format_rgb(px.I_p, p));
+                      " · " + num(w.w_b, 4) + (shaded ? " = " + format_rgb(px.I_p, p) : std::string()));
+        if (!shaded) out.push_back(kNotShaded);
     }
     out.push_back("");
     const float z_a = sl.z_a, z_b = sl.z_b;

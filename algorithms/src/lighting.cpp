@@ -93,10 +93,7 @@ void finish_local_model(const Material& material, LocalModel& model) {
         model.L_d += model.lights[i].L_d;
         model.L_r += model.lights[i].L_r;
     }
-    // Ambient: the slide's fraction of the direct light at this point, or a constant.
-    model.L_c = material.ambient == AmbientMode::Fraction
-                    ? material.ambient_fraction * (model.L_d + model.L_r)
-                    : material.ambient_constant;
+    model.L_c = ambient_term(material, model.L_d, model.L_r);
     model.L_surface = model.L_d + model.L_r + model.L_c;
     if (!material.transparent) {
         model.K_t = 0.0f;
@@ -130,6 +127,25 @@ void evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,
     }
     model.cos_beta = std::min(std::abs(glm::dot(N, V)), 1.0f);
     finish_local_model(material, model);
+}
+
+SurfaceLight evaluate_surface_light(const Material& material, glm::vec3 N, glm::vec3 V,
+                                    std::span<const LightSample> lights) {
+    glm::vec3 L_d(0.0f), L_r(0.0f);
+    for (const LightSample& s : lights) {
+        const float cos_theta = glm::dot(N, s.L);
+        const float cos_alpha = glm::dot(reflect_about_normal(N, s.L), V);
+        LightTerms t;
+        light_terms(material, cos_theta, cos_alpha, s.L_p, s.in_shadow, t);
+        L_d += t.L_d;
+        L_r += t.L_r;
+    }
+    SurfaceLight out;
+    out.L_surface = L_d + L_r + ambient_term(material, L_d, L_r);
+    if (material.transparent)
+        out.K_t = transmission_K_t(material.K_0, material.K_1, material.p,
+                                   std::min(std::abs(glm::dot(N, V)), 1.0f));
+    return out;
 }
 
 LocalModel evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,

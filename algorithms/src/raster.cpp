@@ -305,10 +305,11 @@ struct Context {
 };
 
 // The local model at world point P with unit normal N: the light and view vectors are taken
-// at P (SPEC conventions), and each shadow-casting light's map is probed at P.
+// at P (SPEC conventions), and each shadow-casting light's map is probed at P. Recorded, it
+// keeps every term; untraced, it computes the same two results by the same steps.
 template <class Sink>
-[[gnu::flatten]] const LocalModel& light_point(Context& ctx, Sink& sink, const Material& material, glm::vec3 P,
-                       glm::vec3 N, std::uint32_t* record) {
+[[gnu::flatten]] SurfaceLight light_point(Context& ctx, Sink& sink, const Material& material,
+                                          glm::vec3 P, glm::vec3 N, std::uint32_t* record) {
     const Scene& scene = ctx.scene;
     auto& samples = ctx.samples;
     auto& probes = ctx.probes;
@@ -328,10 +329,13 @@ template <class Sink>
         }
     }
     const glm::vec3 V = ctx.frame.orthographic ? -ctx.frame.forward : glm::normalize(ctx.frame.eye - P);
-    LocalModel& m = ctx.model;
-    evaluate_local_model(material, N, V, {samples.data(), n}, glm::vec3(0.0f), m);
     ++ctx.stats.lighting_evaluations;
-    if constexpr (Sink::enabled) {
+    const std::span<const LightSample> lights{samples.data(), n};
+    if constexpr (!Sink::enabled) {
+        return evaluate_surface_light(material, N, V, lights);
+    } else {
+        LocalModel& m = ctx.model;
+        evaluate_local_model(material, N, V, lights, glm::vec3(0.0f), m);
         if (record) {
             Trace& tr = sink.trace;
             *record = std::uint32_t(tr.lightings.size());
@@ -356,8 +360,8 @@ template <class Sink>
                                           probes[i].depth, probes[i].occluder});
             }
         }
+        return {m.L_surface, m.K_t};
     }
-    return m;
 }
 
 // [SECTION] triangles ------------------------------------------------------------------------
@@ -576,7 +580,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         const float len = glm::length(N_p);
                         N_p = len > 0.0f ? N_p / len : face_N;  // cancelling normals: the face's
                         const glm::vec3 P_p = interpolate_span(P_a, P_b, w);
-                        const LocalModel& m = light_point(ctx, sink, *oc.material, P_p, N_p,
+                        const SurfaceLight m = light_point(ctx, sink, *oc.material, P_p, N_p,
                                                          record_pixel ? &lighting : nullptr);
                         I_p = m.L_surface;
                         K_t = m.K_t;
@@ -678,7 +682,7 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         v.key = i;
         std::uint32_t lighting = kNone;
         if (oc.mode == ShadingMode::Gouraud) {
-            const LocalModel& m = light_point(ctx, sink, *oc.material, v.P, v.N,
+            const SurfaceLight m = light_point(ctx, sink, *oc.material, v.P, v.N,
                                              oc.traced ? &lighting : nullptr);
             v.I = m.L_surface;
             v.K_t = m.K_t;
@@ -749,7 +753,7 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
             const glm::vec3 centroid = (mesh.positions[tri[0]] + mesh.positions[tri[1]] +
                                         mesh.positions[tri[2]]) / 3.0f;
             const bool traced = Sink::enabled && oc.traced;
-            const LocalModel& m = light_point(ctx, sink, *oc.material, centroid, face_N,
+            const SurfaceLight m = light_point(ctx, sink, *oc.material, centroid, face_N,
                                              traced ? &flat_lighting : nullptr);
             I_flat = m.L_surface;
             for (std::uint32_t k : tri) work[k].K_t = m.K_t;  // flat transparency: the face's

@@ -115,6 +115,21 @@ void light_terms(const Material& material, float cos_theta, float cos_alpha, glm
 // The ambient, transparency and total of a LocalModel whose lights are filled in.
 void finish_local_model(const Material& material, LocalModel& model);
 
+// L_c: the slide's fraction of the direct light at the point, or a given constant.
+inline glm::vec3 ambient_term(const Material& m, glm::vec3 L_d, glm::vec3 L_r) {
+    return m.ambient == AmbientMode::Fraction ? m.ambient_fraction * (L_d + L_r) : m.ambient_constant;
+}
+
+// The surface's own brightness L_p' = L_d + L_r + L_c and K_t (0 when opaque), by the same
+// steps in the same order as evaluate_local_model, keeping none of the terms: the path of
+// the untraced rasterizer, which needs only these two values per pixel.
+struct SurfaceLight {
+    glm::vec3 L_surface{0.0f};
+    float K_t = 0.0f;
+};
+SurfaceLight evaluate_surface_light(const Material& material, glm::vec3 N, glm::vec3 V,
+                                    std::span<const LightSample> lights);
+
 // The classroom calculator and the explorer: one light given by its angles instead of
 // vectors. θ: between N and L; α: between V and R; β: between V and N (degrees). The three
 // are independent inputs, as the formulas use them: cos α is cos(α) as given, not R·V.
