@@ -216,11 +216,23 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel, const
         if (tri.lighting != kNone) append(out, derive_lighting(t, tri.lighting, material_of_object(t, tri.object), o), "  ");
         out.push_back("");
     } else {
-        out.push_back("vertices (1, 2, 3 as on this scanline):");
-        for (std::uint32_t v : sl.role) {
+        // Above the middle vertex, 1 is the top vertex; below it, the bottom one.
+        const char* place_upper[3] = {"top", "middle", "bottom"};
+        const char* place_lower[3] = {"bottom", "middle", "top"};
+        out.push_back(std::string("the vertices, numbered as on this scanline (") +
+                      (sl.half == 0 ? "upper" : "lower") + " half):");
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = sl.role[k];
+            const std::string role = std::to_string(k + 1);
+            out.push_back("  vertex " + role + " = " + vertex_name(t, v) + " (" +
+                          (sl.half == 0 ? place_upper[k] : place_lower[k]) + ")");
             DerivationOptions vo = o;
             vo.local_model = o.local_model && mode == ShadingMode::Gouraud;
-            append(out, derive_vertex(t, v, vo), "  ");
+            append(out, derive_vertex(t, v, vo), "    ");
+            if (mode == ShadingMode::Gouraud)
+                out.push_back("    I_" + role + " = " + format_rgb(t.vertices[v].I, p));
+            else
+                out.push_back("    N_" + role + " = " + vec3_text(t.vertices[v].N, p));
         }
         out.push_back("");
     }

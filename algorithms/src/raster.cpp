@@ -418,7 +418,9 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
     std::uint32_t record = kNone;
     if constexpr (Sink::enabled) {
         if (oc.traced && sink.options.level >= TraceLevel::Triangles &&
-            sink.wants_triangle(oc.object, tri) && !sink.full()) {
+            sink.wants_triangle(oc.object, tri) && !sink.full() &&
+            sink.wants_box(std::min({wv[0]->x, wv[1]->x, wv[2]->x}), std::min({wv[0]->y, wv[1]->y, wv[2]->y}),
+                           std::max({wv[0]->x, wv[1]->x, wv[2]->x}), std::max({wv[0]->y, wv[1]->y, wv[2]->y}))) {
             Trace& tr = sink.trace;
             record = std::uint32_t(tr.triangles.size());
             TriangleRecord r;
@@ -767,7 +769,8 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         if (!f0 && !f1 && !f2) {
             ++ctx.stats.triangles_skipped;
             if constexpr (Sink::enabled) {
-                if (oc.traced && sink.options.level >= TraceLevel::Triangles && sink.wants_triangle(object_index, t)) {
+                if (oc.traced && sink.options.level >= TraceLevel::Triangles &&
+                    sink.wants_triangle(object_index, t) && !sink.full()) {
                     TriangleRecord r;
                     r.object = object_index;
                     r.triangle = t;

@@ -205,6 +205,11 @@ bool TraceRecorder::wants_object(std::uint32_t object) const {
 bool TraceRecorder::wants_triangle(std::uint32_t object, std::uint32_t triangle) const {
     return wants_object(object) && (options.triangle == kNone || options.triangle == triangle);
 }
+bool TraceRecorder::wants_box(float x0, float y0, float x1, float y1) const {
+    // Pixel centres c + 0.5 in [x0, x1] touch the columns floor(x0 − 0.5) .. floor(x1 − 0.5).
+    return x1 + 0.5f >= float(options.region_x0) && x0 - 0.5f < float(options.region_x1) &&
+           y1 + 0.5f >= float(options.region_y0) && y0 - 0.5f < float(options.region_y1);
+}
 bool TraceRecorder::wants_scanline(int y) const {
     return options.level >= TraceLevel::Scanlines && y >= options.region_y0 && y < options.region_y1;
 }

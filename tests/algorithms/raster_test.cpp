@@ -72,7 +72,7 @@ double edge_fn(glm::vec2 a, glm::vec2 b, glm::vec2 p) {
 
 }  // namespace
 
-TEST_CASE("The fill rule takes pixel centres in [lo, hi)", "[raster]") {
+TEST_CASE("The fill rule takes the pixel centres from lo up to, not including, hi", "[raster]") {
     // Centres 0.5, 1.5, 2.5, …: [0.5, 3.5) holds 0.5, 1.5, 2.5 → pixels 0..2 (end 3)
     CHECK(pixel_centres_in(0.5f, 3.5f, 10).first == 0);
     CHECK(pixel_centres_in(0.5f, 3.5f, 10).end == 3);

@@ -19,6 +19,7 @@ namespace {
 struct RenderArgs {
     std::string scene, out, trace, shading, size, level = "pixels", region;
     std::int64_t object = -1, triangle = -1;
+    double max_mb = 2048;
     bool no_shadows = false;
 };
 
@@ -43,6 +44,7 @@ void run_render(const RenderArgs& a) {
         if (!a.region.empty()) parse_region(a.region, "--region", to);
         if (a.object >= 0) to.object = std::uint32_t(a.object);
         if (a.triangle >= 0) to.triangle = std::uint32_t(a.triangle);
+        to.max_bytes = std::uint64_t(a.max_mb * 1e6);
         TraceRecorder recorder(trace, to);
         stats = render(scene, options, image, recorder);
     }
@@ -64,7 +66,7 @@ void run_render(const RenderArgs& a) {
         std::printf("%s: %zu pixel, %zu scanline, %zu triangle records, %s%s\n", a.trace.c_str(),
                     trace.pixels.size(), trace.scanlines.size(), trace.triangles.size(),
                     format_bytes(trace.byte_size()).c_str(),
-                    trace.header.truncated ? " (TRUNCATED at the size limit: trace a --region)" : "");
+                    trace.header.truncated ? " (TRUNCATED at --trace-max-mb: trace a --region or raise the limit)" : "");
     }
 }
 
@@ -82,6 +84,8 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--region", args->region, "Trace only pixels in x0,y0,x1,y1");
     cmd->add_option("--object", args->object, "Trace only this object (index)");
     cmd->add_option("--triangle", args->triangle, "Trace only this mesh triangle (index)");
+    cmd->add_option("--trace-max-mb", args->max_mb, "Stop recording beyond this many MB (default 2048)")
+        ->check(CLI::Range(1.0, 1e6));
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
     cmd->callback([args] { run_render(*args); });
 }

@@ -250,7 +250,8 @@ inline constexpr bool kPlainRecord =
     std::is_trivially_copyable_v<T> && std::is_standard_layout_v<T> && sizeof(T) % 4 == 0;
 
 // --- seeking (trace.cpp) ---
-// The scanline of triangle record t at pixel row y, or nullopt. O(1).
+// The scanline of triangle record t at pixel row y, or nullopt: a binary search within the
+// triangle's scanlines (O(log rows)).
 std::optional<std::uint32_t> seek_scanline(const Trace& trace, std::uint32_t t, int y);
 // Every pixel record at (x, y), in drawing order. O(log n) with the index.
 struct PixelIndex {
@@ -281,6 +282,8 @@ public:
 
     bool wants_object(std::uint32_t object) const;
     bool wants_triangle(std::uint32_t object, std::uint32_t triangle) const;
+    // Does a triangle with this screen bounding box reach the traced region at all?
+    bool wants_box(float x0, float y0, float x1, float y1) const;
     bool wants_scanline(int y) const;
     bool wants_pixel(int x, int y) const;
     bool full() const;  // max_bytes reached: recording stopped

@@ -70,13 +70,14 @@ public:
 
 class Reader {
 public:
-    Reader(const std::uint8_t* d, std::size_t n, const std::string& l) : data(d), size(n), label(l) {}
+    Reader(const std::uint8_t* d, std::size_t n, std::size_t whole, const std::string& l)
+        : data(d), size(n), file_size(whole), label(l) {}
 
     void bytes(void* out, std::size_t n, const char* what) {
         if (n > size - pos)
             throw InputError(ErrorCode::Truncated, label,
                              std::string("ends inside ") + what + " (at byte " + std::to_string(pos) +
-                                 " of " + std::to_string(size) + ", needs " + std::to_string(n) + " more)");
+                                 " of " + std::to_string(file_size) + ", needs " + std::to_string(n) + " more)");
         std::memcpy(out, data + pos, n);
         pos += n;
     }
@@ -110,7 +111,8 @@ public:
     }
 
     const std::uint8_t* data;
-    std::size_t size;
+    std::size_t size;       // bytes this reader may read (the file less its checksum)
+    std::size_t file_size;  // the whole file, for messages
     std::size_t pos = 0;
     const std::string& label;
 };
@@ -133,7 +135,7 @@ void write_trace(const std::filesystem::path& file, const Trace& trace) {
 }
 
 Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string& label) {
-    Reader r(data, size, label);
+    Reader r(data, size, size, label);
     char magic[8];
     r.bytes(magic, sizeof magic, "the file signature");
     if (std::memcmp(magic, kMagic, sizeof magic) != 0)
@@ -157,7 +159,7 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
                          std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
     Trace t;
     std::vector<TraceHeader> header;
-    Reader body(data, size - 8, label);
+    Reader body(data, size - 8, size, label);
     body.pos = r.pos;
     body.section(tag("HEAD"), "header", header);
     if (header.size() != 1) throw InputError(ErrorCode::Corrupt, label, "expected one header record");
