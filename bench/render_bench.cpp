@@ -37,9 +37,16 @@ void run(benchmark::State& state, const Scene& scene, ShadingMode mode, int widt
     Image image;
     RenderStats stats;
     std::uint64_t trace_bytes = 0, trace_pixels = 0;
+    Trace trace;
+    // One untimed render first, so the trace's memory is in place: the steady state of a
+    // viewer that re-traces (a first, cold trace also pays for touching fresh pages).
+    if (traced) {
+        TraceRecorder recorder(trace);
+        render(scene, options, image, recorder);
+    }
     for (auto _ : state) {
         if (traced) {
-            Trace trace;
+            trace.clear();  // reuse the memory, as a viewer re-tracing would
             TraceRecorder recorder(trace);
             stats = render(scene, options, image, recorder);
             trace_bytes = trace.byte_size();

@@ -862,6 +862,10 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
         h.object_filter = sink.options.object;
         h.triangle_filter = sink.options.triangle;
         for (const Material& m : scene.materials) sink.trace.materials.push_back(to_record(m));
+        // A full pixel-level trace holds about one pixel record per image pixel: reserving
+        // that much up front saves the copies (and first touches) of growing by doubling.
+        if (sink.options.level == TraceLevel::Pixels && sink.trace.pixels.capacity() == 0)
+            sink.trace.pixels.reserve(std::size_t(width) * std::size_t(height));
     }
     // Opaque objects first, then transparent ones over them.
     std::vector<std::uint32_t> order;

@@ -65,6 +65,21 @@ std::uint64_t Trace::byte_size() const {
            bytes(scanlines) + bytes(pixels) + bytes(composites);
 }
 
+void Trace::clear() {
+    header = TraceHeader{};
+    materials.clear();
+    objects.clear();
+    normals.clear();
+    contributions.clear();
+    vertices.clear();
+    lightings.clear();
+    light_terms.clear();
+    triangles.clear();
+    scanlines.clear();
+    pixels.clear();
+    composites.clear();
+}
+
 std::optional<std::uint32_t> seek_scanline(const Trace& trace, std::uint32_t t, int y) {
     if (t >= trace.triangles.size()) return std::nullopt;
     const TriangleRecord& r = trace.triangles[t];

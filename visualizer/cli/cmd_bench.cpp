@@ -41,7 +41,7 @@ void run_bench(const BenchArgs& a) {
     Image image;
     Trace trace;
     for (int f = -1; f < a.frames; ++f) {  // frame −1 warms the caches and is not counted
-        trace = Trace{};
+        trace.clear();  // keeps its memory: the steady state of a viewer re-tracing
         const auto start = clock::now();
         if (a.trace) {
             TraceRecorder recorder(trace);

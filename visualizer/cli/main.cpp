@@ -3,12 +3,19 @@
 #include <cstdio>
 #include <exception>
 
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "shadelab/error.h"
 
 int main(int argc, char** argv) {
+    // Keep freed memory for reuse instead of handing it back to the system: every frame
+    // allocates its shadow maps and trace buffers anew, and touching fresh pages costs far
+    // more than the rendering on some machines (docs/performance.md). glibc only.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     CLI::App app{"ShadeLab: the lecture \"4. Shading\", step by step"};
     app.require_subcommand(1);
     shadelab::cli::add_app_command(app);

@@ -241,6 +241,7 @@ struct Trace {
     std::vector<CompositeRecord> composites;
 
     std::uint64_t byte_size() const;  // the records' total size
+    void clear();                     // empties every vector, keeping its memory for reuse
 };
 
 // Every record is plain data of 4-byte fields (no padding: trace.cpp checks each size), so the
