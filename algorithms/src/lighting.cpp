@@ -135,10 +135,11 @@ SurfaceLight evaluate_surface_light(const Material& material, glm::vec3 N, glm::
     for (const LightSample& s : lights) {
         const float cos_theta = glm::dot(N, s.L);
         const float cos_alpha = glm::dot(reflect_about_normal(N, s.L), V);
-        LightTerms t;
-        light_terms(material, cos_theta, cos_alpha, s.L_p, s.in_shadow, t);
-        L_d += t.L_d;
-        L_r += t.L_r;
+        if (s.in_shadow) continue;  // adds 0 to both sums, as light_terms' zeros would
+        // The steps of light_terms, without keeping its record.
+        L_d += lambert_diffuse(material.K_d, s.L_p, cos_theta);
+        const float cos_n_alpha = cos_theta > 0.0f ? specular_power(cos_alpha, material.n) : 0.0f;
+        L_r += specular_coefficient(material, cos_theta) * s.L_p * cos_n_alpha;
     }
     SurfaceLight out;
     out.L_surface = L_d + L_r + ambient_term(material, L_d, L_r);

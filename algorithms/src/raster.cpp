@@ -302,6 +302,9 @@ struct Context {
     std::array<LightSample, kMaxLights> samples{};
     std::array<ShadowProbe, kMaxLights> probes{};
     LocalModel model;
+    // Does lighting depend on the surface point P (a point light, a shadow map, a
+    // perspective view vector)? If not, untraced Phong shading need not interpolate it.
+    bool needs_surface_point = true;
 };
 
 // The local model at world point P with unit normal N: the light and view vectors are taken
@@ -512,8 +515,10 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
             if constexpr (Mode == ShadingMode::Phong) {
                 I_a = interpolate_edge(v1.N, v2.N, wa);
                 I_b = interpolate_edge(v1.N, v3.N, wb);
-                P_a = interpolate_edge(v1.P, v2.P, wa);
-                P_b = interpolate_edge(v1.P, v3.P, wb);
+                if (Sink::enabled || ctx.needs_surface_point) {
+                    P_a = interpolate_edge(v1.P, v2.P, wa);
+                    P_b = interpolate_edge(v1.P, v3.P, wb);
+                }
             }
             if constexpr (Transparent && Mode != ShadingMode::Phong) {
                 K_t_a = interpolate_edge(v1.K_t, v2.K_t, wa);
@@ -581,7 +586,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         glm::vec3 N_p = interpolate_span(I_a, I_b, w);
                         const float len = glm::length(N_p);
                         N_p = len > 0.0f ? N_p / len : face_N;  // cancelling normals: the face's
-                        const glm::vec3 P_p = interpolate_span(P_a, P_b, w);
+                        glm::vec3 P_p{0.0f};
+                        if (Sink::enabled || ctx.needs_surface_point) P_p = interpolate_span(P_a, P_b, w);
                         const SurfaceLight m = light_point(ctx, sink, *oc.material, P_p, N_p,
                                                          record_pixel ? &lighting : nullptr);
                         I_p = m.L_surface;
@@ -847,6 +853,10 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
         if (scene.lights[i].type == LightType::Directional)
             ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
+    ctx.needs_surface_point = !ctx.frame.orthographic;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        if (scene.lights[i].type == LightType::Point || ctx.shadow_maps[i].active)
+            ctx.needs_surface_point = true;
     if constexpr (Sink::enabled) {
         TraceHeader& h = sink.trace.header;
         h.width = std::uint32_t(width);

@@ -31,10 +31,7 @@ double median(std::vector<double> v) {
 
 void run_bench(const BenchArgs& a) {
     const Scene scene = load_scene(a.scene);
-    RenderOptions options;
-    if (!a.shading.empty()) options.shading = parse_shading(a.shading, "--shading");
-    if (!a.size.empty()) parse_size(a.size, "--size", options.width, options.height);
-    options.shadows = !a.no_shadows;
+    RenderOptions options = make_render_options(a.shading, a.size, a.no_shadows);
     using clock = std::chrono::steady_clock;
     std::vector<double> ms;
     RenderStats stats;

@@ -25,10 +25,7 @@ struct RenderArgs {
 
 void run_render(const RenderArgs& a) {
     const Scene scene = load_scene(a.scene);
-    RenderOptions options;
-    if (!a.shading.empty()) options.shading = parse_shading(a.shading, "--shading");
-    if (!a.size.empty()) parse_size(a.size, "--size", options.width, options.height);
-    options.shadows = !a.no_shadows;
+    RenderOptions options = make_render_options(a.shading, a.size, a.no_shadows);
     Progress progress("render");
     options.progress = [&](float f) { progress.update(f); };
 

@@ -48,6 +48,14 @@ void parse_xy(const std::string& text, const std::string& option, int& x, int& y
     y = v[1];
 }
 
+RenderOptions make_render_options(const std::string& shading, const std::string& size, bool no_shadows) {
+    RenderOptions options;
+    if (!shading.empty()) options.shading = parse_shading(shading, "--shading");
+    if (!size.empty()) parse_size(size, "--size", options.width, options.height);
+    options.shadows = !no_shadows;
+    return options;
+}
+
 void parse_region(const std::string& text, const std::string& option, TraceOptions& trace) {
     int v[4];
     if (!read_ints(text, ',', v, 4) || v[0] < 0 || v[1] < 0 || v[2] <= v[0] || v[3] <= v[1])
