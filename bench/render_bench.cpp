@@ -1,7 +1,8 @@
 // shadelab_bench: the renderer's speed, untraced and fully traced, on the scenes the issue
 // names, and the cost of seeking in a trace. Google Benchmark reports the times; counters
 // give triangles and pixels per second and trace bytes per pixel. Run:
-//     build/default/bench/shadelab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
+//     build/default/bench/shadelab_bench --benchmark_repetitions=5
+//     --benchmark_report_aggregates_only
 #include <random>
 #include <string>
 
@@ -56,8 +57,10 @@ void run(benchmark::State& state, const Scene& scene, ShadingMode mode, int widt
         }
         benchmark::DoNotOptimize(image.color.data());
     }
-    state.counters["triangles/s"] = benchmark::Counter(double(stats.triangles_in), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["pixels/s"] = benchmark::Counter(double(stats.pixels_tested), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["triangles/s"] = benchmark::Counter(
+        double(stats.triangles_in), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["pixels/s"] = benchmark::Counter(double(stats.pixels_tested),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
     state.counters["lightings"] = double(stats.lighting_evaluations);
     if (traced && trace_pixels) {
         state.counters["trace_MB"] = double(trace_bytes) / 1e6;
@@ -65,7 +68,9 @@ void run(benchmark::State& state, const Scene& scene, ShadingMode mode, int widt
     }
 }
 
-const char* mode_name(ShadingMode m) { return m == ShadingMode::Flat ? "flat" : m == ShadingMode::Gouraud ? "gouraud" : "phong"; }
+const char* mode_name(ShadingMode m) {
+    return m == ShadingMode::Flat ? "flat" : m == ShadingMode::Gouraud ? "gouraud" : "phong";
+}
 
 void register_all() {
     static const Scene spheres = scene_file("four_spheres.json");
@@ -83,10 +88,15 @@ void register_all() {
     for (const Case& c : cases) {
         for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
             for (bool traced : {false, true}) {
-                const std::string name = std::string(c.name) + "/" + mode_name(m) + (traced ? "/traced" : "/untraced");
-                benchmark::RegisterBenchmark(name.c_str(), [c, m, traced](benchmark::State& st) {
-                    run(st, *c.scene, m, c.w, c.h, traced);
-                })->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+                const std::string name =
+                    std::string(c.name) + "/" + mode_name(m) + (traced ? "/traced" : "/untraced");
+                benchmark::RegisterBenchmark(name.c_str(),
+                                             [c, m, traced](benchmark::State& st) {
+                                                 run(st, *c.scene, m, c.w, c.h, traced);
+                                             })
+                    ->Unit(benchmark::kMillisecond)
+                    ->MeasureProcessCPUTime()
+                    ->UseRealTime();
             }
         }
     }

@@ -10,23 +10,33 @@ namespace shadelab {
 
 const char* formula_text(Formula f) {
     switch (f) {
-        case Formula::NormalAverage: return "N_v = (Σ_{i=1..m} N_i) / m";
-        case Formula::LocalModel: return "L = L_d + L_r + L_c + L_t";
-        case Formula::EdgeA: return "I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)";
-        case Formula::EdgeB: return "I_b = I_1 (y_p − y_3)/(y_1 − y_3) + I_3 (y_1 − y_p)/(y_1 − y_3)";
-        case Formula::Span: return "I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)";
-        case Formula::NormalSpan: return "N_p = N_a (x_b − x_p)/(x_b − x_a) + N_b (x_p − x_a)/(x_b − x_a)";
-        case Formula::Composite: return "L_t = K_t · L_b + (1 − K_t) · L_p'";
+        case Formula::NormalAverage:
+            return "N_v = (Σ_{i=1..m} N_i) / m";
+        case Formula::LocalModel:
+            return "L = L_d + L_r + L_c + L_t";
+        case Formula::EdgeA:
+            return "I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)";
+        case Formula::EdgeB:
+            return "I_b = I_1 (y_p − y_3)/(y_1 − y_3) + I_3 (y_1 − y_p)/(y_1 − y_3)";
+        case Formula::Span:
+            return "I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)";
+        case Formula::NormalSpan:
+            return "N_p = N_a (x_b − x_p)/(x_b − x_a) + N_b (x_p − x_a)/(x_b − x_a)";
+        case Formula::Composite:
+            return "L_t = K_t · L_b + (1 − K_t) · L_p'";
     }
     return "?";
 }
 
 namespace {
 
-std::string num(float v, int precision) { return format_number(v, precision); }
+std::string num(float v, int precision) {
+    return format_number(v, precision);
+}
 
 std::string vec3_text(glm::vec3 v, int precision) {
-    return "(" + num(v.x, precision) + ", " + num(v.y, precision) + ", " + num(v.z, precision) + ")";
+    return "(" + num(v.x, precision) + ", " + num(v.y, precision) + ", " + num(v.z, precision) +
+           ")";
 }
 
 // "v12" for a mesh vertex, "clip vertex (v3→v7, t = 0.25)" for a near-plane vertex.
@@ -40,10 +50,14 @@ std::string vertex_name(const Trace& t, std::uint32_t v) {
 
 const char* shadow_text(ShadowResult s) {
     switch (s) {
-        case ShadowResult::NotTested: return "not tested (no shadows, or the light is behind)";
-        case ShadowResult::Lit: return "lit (the shadow map sees this point)";
-        case ShadowResult::Blocked: return "IN SHADOW (an occluder is nearer the light)";
-        case ShadowResult::OutsideMap: return "outside the shadow map: treated as lit";
+        case ShadowResult::NotTested:
+            return "not tested (no shadows, or the light is behind)";
+        case ShadowResult::Lit:
+            return "lit (the shadow map sees this point)";
+        case ShadowResult::Blocked:
+            return "IN SHADOW (an occluder is nearer the light)";
+        case ShadowResult::OutsideMap:
+            return "outside the shadow map: treated as lit";
     }
     return "?";
 }
@@ -55,7 +69,8 @@ std::uint32_t material_of_object(const Trace& t, std::uint32_t object) {
     return 0;
 }
 
-void append(std::vector<std::string>& out, const std::vector<std::string>& more, const std::string& indent) {
+void append(std::vector<std::string>& out, const std::vector<std::string>& more,
+            const std::string& indent) {
     for (const std::string& s : more) out.push_back(indent + s);
 }
 
@@ -67,8 +82,8 @@ std::string format_rgb(glm::vec3 v, int precision) {
     return "(" + r + ", " + g + ", " + b + ")";
 }
 
-std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting, std::uint32_t material,
-                                         const DerivationOptions& o) {
+std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
+                                         std::uint32_t material, const DerivationOptions& o) {
     std::vector<std::string> out;
     const LightingRecord& r = t.lightings[lighting];
     out.push_back("at P = " + vec3_text(r.P, o.precision) + ", N = " + vec3_text(r.N, o.precision) +
@@ -93,8 +108,10 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
         lt.in_shadow = ShadowResult(l.shadow) == ShadowResult::Blocked;
         std::string line = "light " + std::to_string(i) + ": L = " + vec3_text(l.L, o.precision) +
                            ", shadow: " + shadow_text(ShadowResult(l.shadow));
-        if (ShadowResult(l.shadow) == ShadowResult::Blocked || ShadowResult(l.shadow) == ShadowResult::Lit)
-            line += " [depth " + num(l.shadow_depth, 4) + " vs map " + num(l.occluder_depth, 4) + "]";
+        if (ShadowResult(l.shadow) == ShadowResult::Blocked ||
+            ShadowResult(l.shadow) == ShadowResult::Lit)
+            line +=
+                " [depth " + num(l.shadow_depth, 4) + " vs map " + num(l.occluder_depth, 4) + "]";
         out.push_back(line);
     }
     m.L_d = r.L_d;
@@ -104,25 +121,29 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
     m.cos_beta = r.cos_beta;
     m.K_t = r.K_t;
     m.L = r.L;
-    const Material mat = material < t.materials.size() ? from_record(t.materials[material]) : Material{};
+    const Material mat =
+        material < t.materials.size() ? from_record(t.materials[material]) : Material{};
     if (mat.transparent) m.L = r.L_surface;  // compositing happens per pixel (see below)
     Material shown = mat;
     shown.transparent = false;  // the pixel's composite is derived separately
     if (o.local_model) {
         FormulaOptions fo;
         fo.precision = o.precision;
-        for (const FormulaLine& line : format_local_model(shown, m, fo)) out.push_back(to_text(line));
+        for (const FormulaLine& line : format_local_model(shown, m, fo))
+            out.push_back(to_text(line));
     } else {
         out.push_back("L = " + format_rgb(r.L_surface, o.precision));
     }
     return out;
 }
 
-std::vector<std::string> derive_vertex(const Trace& t, std::uint32_t v, const DerivationOptions& o) {
+std::vector<std::string> derive_vertex(const Trace& t, std::uint32_t v,
+                                       const DerivationOptions& o) {
     std::vector<std::string> out;
     const VertexRecord& r = t.vertices[v];
-    out.push_back(vertex_name(t, v) + ": P = " + vec3_text(r.P, o.precision) + ", screen (x, y) = (" +
-                  num(r.x, 2) + ", " + num(r.y, 2) + "), z = " + num(r.z, 4));
+    out.push_back(vertex_name(t, v) + ": P = " + vec3_text(r.P, o.precision) +
+                  ", screen (x, y) = (" + num(r.x, 2) + ", " + num(r.y, 2) +
+                  "), z = " + num(r.z, 4));
     if (r.vertex != kNone) {
         for (const NormalRecord& n : t.normals) {
             if (n.object != r.object || n.vertex != r.vertex) continue;
@@ -156,7 +177,8 @@ std::vector<std::string> derive_vertex(const Trace& t, std::uint32_t v, const De
     return out;
 }
 
-std::vector<std::string> derive_scanline(const Trace& t, std::uint32_t s, const DerivationOptions& o) {
+std::vector<std::string> derive_scanline(const Trace& t, std::uint32_t s,
+                                         const DerivationOptions& o) {
     std::vector<std::string> out;
     const ScanlineRecord& sl = t.scanlines[s];
     const TriangleRecord& tri = t.triangles[sl.triangle];
@@ -165,16 +187,21 @@ std::vector<std::string> derive_scanline(const Trace& t, std::uint32_t s, const 
     const int p = o.precision;
     out.push_back("scanline y_p = " + num(sl.y_p, 1) + " (row " + std::to_string(sl.y) + ", " +
                   (sl.half == 0 ? "upper" : "lower") + " half: 1 = " + vertex_name(t, sl.role[0]) +
-                  ", 2 = " + vertex_name(t, sl.role[1]) + ", 3 = " + vertex_name(t, sl.role[2]) + ")");
-    out.push_back("  y_1 = " + num(sl.y_1, 3) + ", y_2 = " + num(sl.y_2, 3) + ", y_3 = " + num(sl.y_3, 3));
-    auto edge = [&](const char* lhs, const char* two, float y_2, float w_1, float w_2, const std::string& v_1,
-                    const std::string& v_2, const std::string& result) {
-        out.push_back(std::string("  ") + lhs + " = " + lhs[0] + "_1 (y_p − y_" + two + ")/(y_1 − y_" + two +
-                      ") + " + lhs[0] + "_" + two + " (y_1 − y_p)/(y_1 − y_" + two + ")");
-        out.push_back("      = " + v_1 + " · (" + num(sl.y_p, 1) + " − " + num(y_2, 3) + ")/(" + num(sl.y_1, 3) +
-                      " − " + num(y_2, 3) + ") + " + v_2 + " · (" + num(sl.y_1, 3) + " − " + num(sl.y_p, 1) +
-                      ")/(" + num(sl.y_1, 3) + " − " + num(y_2, 3) + ")");
-        out.push_back("      = " + v_1 + " · " + num(w_1, 4) + " + " + v_2 + " · " + num(w_2, 4) + " = " + result);
+                  ", 2 = " + vertex_name(t, sl.role[1]) + ", 3 = " + vertex_name(t, sl.role[2]) +
+                  ")");
+    out.push_back("  y_1 = " + num(sl.y_1, 3) + ", y_2 = " + num(sl.y_2, 3) +
+                  ", y_3 = " + num(sl.y_3, 3));
+    auto edge = [&](const char* lhs, const char* two, float y_2, float w_1, float w_2,
+                    const std::string& v_1, const std::string& v_2, const std::string& result) {
+        out.push_back(std::string("  ") + lhs + " = " + lhs[0] + "_1 (y_p − y_" + two +
+                      ")/(y_1 − y_" + two + ") + " + lhs[0] + "_" + two + " (y_1 − y_p)/(y_1 − y_" +
+                      two + ")");
+        out.push_back("      = " + v_1 + " · (" + num(sl.y_p, 1) + " − " + num(y_2, 3) + ")/(" +
+                      num(sl.y_1, 3) + " − " + num(y_2, 3) + ") + " + v_2 + " · (" +
+                      num(sl.y_1, 3) + " − " + num(sl.y_p, 1) + ")/(" + num(sl.y_1, 3) + " − " +
+                      num(y_2, 3) + ")");
+        out.push_back("      = " + v_1 + " · " + num(w_1, 4) + " + " + v_2 + " · " + num(w_2, 4) +
+                      " = " + result);
     };
     const VertexRecord& v1 = t.vertices[sl.role[0]];
     const VertexRecord& v2 = t.vertices[sl.role[1]];
@@ -184,16 +211,21 @@ std::vector<std::string> derive_scanline(const Trace& t, std::uint32_t s, const 
     if (flat) {
         out.push_back("  flat shading: I_a = I_b = the face's I = " + format_rgb(sl.I_a, p));
     } else if (phong) {
-        edge("N_a", "2", sl.y_2, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p), vec3_text(sl.I_a, p));
-        edge("N_b", "3", sl.y_3, sl.w_b1, sl.w_b3, vec3_text(v1.N, p), vec3_text(v3.N, p), vec3_text(sl.I_b, p));
+        edge("N_a", "2", sl.y_2, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p),
+             vec3_text(sl.I_a, p));
+        edge("N_b", "3", sl.y_3, sl.w_b1, sl.w_b3, vec3_text(v1.N, p), vec3_text(v3.N, p),
+             vec3_text(sl.I_b, p));
     } else {
-        edge("I_a", "2", sl.y_2, sl.w_a1, sl.w_a2, format_rgb(v1.I, p), format_rgb(v2.I, p), format_rgb(sl.I_a, p));
-        edge("I_b", "3", sl.y_3, sl.w_b1, sl.w_b3, format_rgb(v1.I, p), format_rgb(v3.I, p), format_rgb(sl.I_b, p));
+        edge("I_a", "2", sl.y_2, sl.w_a1, sl.w_a2, format_rgb(v1.I, p), format_rgb(v2.I, p),
+             format_rgb(sl.I_a, p));
+        edge("I_b", "3", sl.y_3, sl.w_b1, sl.w_b3, format_rgb(v1.I, p), format_rgb(v3.I, p),
+             format_rgb(sl.I_b, p));
     }
     return out;
 }
 
-std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel, const DerivationOptions& o) {
+std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
+                                      const DerivationOptions& o) {
     std::vector<std::string> out;
     const PixelRecord& px = t.pixels[pixel];
     const ScanlineRecord& sl = t.scanlines[px.scanline];
@@ -204,16 +236,20 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel, const
     // A pixel that fails the depth test is never interpolated or lit: its record holds the
     // scanline's I_a (N_a for Phong) as a placeholder, which must not be shown as a result.
     const bool shaded = (px.flags & PixelDepthPass) != 0;
-    const char* const kNotShaded = "  (not evaluated: the depth test below failed, so I_p was never computed)";
-    out.push_back("pixel (" + std::to_string(px.x) + ", " + std::to_string(sl.y) + "): centre (x_p, y_p) = (" +
-                  num(x_p, 1) + ", " + num(sl.y_p, 1) + ")");
-    out.push_back("object " + std::to_string(tri.object) + ", triangle " + std::to_string(tri.triangle) +
+    const char* const kNotShaded =
+        "  (not evaluated: the depth test below failed, so I_p was never computed)";
+    out.push_back("pixel (" + std::to_string(px.x) + ", " + std::to_string(sl.y) +
+                  "): centre (x_p, y_p) = (" + num(x_p, 1) + ", " + num(sl.y_p, 1) + ")");
+    out.push_back("object " + std::to_string(tri.object) + ", triangle " +
+                  std::to_string(tri.triangle) +
                   (tri.clip_part ? " (second part after near clipping)" : "") + ", " +
                   std::string(to_string(mode)) + " shading");
     out.push_back("");
     if (mode == ShadingMode::Flat) {
         out.push_back("the face is lit once, at its centroid, with its unit normal:");
-        if (tri.lighting != kNone) append(out, derive_lighting(t, tri.lighting, material_of_object(t, tri.object), o), "  ");
+        if (tri.lighting != kNone)
+            append(out, derive_lighting(t, tri.lighting, material_of_object(t, tri.object), o),
+                   "  ");
         out.push_back("");
     } else {
         // Above the middle vertex, 1 is the top vertex; below it, the bottom one.
@@ -238,42 +274,49 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel, const
     }
     append(out, derive_scanline(t, px.scanline, o), "");
     const SpanWeights w = span_weights(sl.x_a, sl.x_b, x_p);
-    const std::string xs = "(" + num(sl.x_b, 3) + " − " + num(x_p, 1) + ")/(" + num(sl.x_b, 3) + " − " +
-                           num(sl.x_a, 3) + ")";
-    const std::string xs2 = "(" + num(x_p, 1) + " − " + num(sl.x_a, 3) + ")/(" + num(sl.x_b, 3) + " − " +
-                            num(sl.x_a, 3) + ")";
+    const std::string xs = "(" + num(sl.x_b, 3) + " − " + num(x_p, 1) + ")/(" + num(sl.x_b, 3) +
+                           " − " + num(sl.x_a, 3) + ")";
+    const std::string xs2 = "(" + num(x_p, 1) + " − " + num(sl.x_a, 3) + ")/(" + num(sl.x_b, 3) +
+                            " − " + num(sl.x_a, 3) + ")";
     if (mode == ShadingMode::Phong) {
         out.push_back(std::string("  ") + formula_text(Formula::NormalSpan));
-        out.push_back("      = " + vec3_text(sl.I_a, p) + " · " + xs + " + " + vec3_text(sl.I_b, p) + " · " + xs2);
-        out.push_back("      = " + vec3_text(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " + vec3_text(sl.I_b, p) +
-                      " · " + num(w.w_b, 4));
+        out.push_back("      = " + vec3_text(sl.I_a, p) + " · " + xs + " + " +
+                      vec3_text(sl.I_b, p) + " · " + xs2);
+        out.push_back("      = " + vec3_text(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " +
+                      vec3_text(sl.I_b, p) + " · " + num(w.w_b, 4));
         if (px.lighting != kNone) {
             out.push_back("  N_p / |N_p| and the local model at the pixel:");
-            append(out, derive_lighting(t, px.lighting, material_of_object(t, tri.object), o), "    ");
+            append(out, derive_lighting(t, px.lighting, material_of_object(t, tri.object), o),
+                   "    ");
         }
-        if (shaded) out.push_back("  I_p = " + format_rgb(px.I_p, p));
-        else out.push_back(kNotShaded);
+        if (shaded)
+            out.push_back("  I_p = " + format_rgb(px.I_p, p));
+        else
+            out.push_back(kNotShaded);
     } else if (mode == ShadingMode::Flat) {
         out.push_back("  I_p = I_a = I_b = " + format_rgb(px.I_p, p));
     } else {
         out.push_back(std::string("  ") + formula_text(Formula::Span));
-        out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + xs + " + " + format_rgb(sl.I_b, p) + " · " + xs2);
-        out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " + format_rgb(sl.I_b, p) +
-                      " · " + num(w.w_b, 4) + (shaded ? " = " + format_rgb(px.I_p, p) : std::string()));
+        out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + xs + " + " +
+                      format_rgb(sl.I_b, p) + " · " + xs2);
+        out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " +
+                      format_rgb(sl.I_b, p) + " · " + num(w.w_b, 4) +
+                      (shaded ? " = " + format_rgb(px.I_p, p) : std::string()));
         if (!shaded) out.push_back(kNotShaded);
     }
     out.push_back("");
     const float z_a = sl.z_a, z_b = sl.z_b;
-    out.push_back("depth: z_p = " + num(z_a, 5) + " · " + num(w.w_a, 4) + " + " + num(z_b, 5) + " · " +
-                  num(w.w_b, 4) + " = " + num(px.z_p, 5) + " → " +
-                  ((px.flags & PixelDepthPass) ? "nearer than what was there: written"
+    out.push_back("depth: z_p = " + num(z_a, 5) + " · " + num(w.w_a, 4) + " + " + num(z_b, 5) +
+                  " · " + num(w.w_b, 4) + " = " + num(px.z_p, 5) + " → " +
+                  ((px.flags & PixelDepthPass)   ? "nearer than what was there: written"
                    : (px.flags & PixelBeyondFar) ? "beyond the far plane: not written"
                                                  : "hidden behind a nearer surface: not written"));
     if (px.composite != kNone) {
         const CompositeRecord& c = t.composites[px.composite];
         out.push_back(std::string("transparent: ") + formula_text(Formula::Composite));
-        out.push_back("      = " + num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " + num(c.K_t, p) +
-                      ") · " + format_rgb(px.I_p, p) + " = " + format_rgb(c.L_t, p));
+        out.push_back("      = " + num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " +
+                      num(c.K_t, p) + ") · " + format_rgb(px.I_p, p) + " = " +
+                      format_rgb(c.L_t, p));
     }
     return out;
 }

@@ -32,8 +32,8 @@ std::string fixed(double v, int precision) {
 
 // θ from cos θ, for the "cos 30.0°" substitution.
 std::string angle_of(float cos_value) {
-    const double deg = std::acos(std::clamp(static_cast<double>(cos_value), -1.0, 1.0)) * 180.0 /
-                       std::numbers::pi;
+    const double deg =
+        std::acos(std::clamp(static_cast<double>(cos_value), -1.0, 1.0)) * 180.0 / std::numbers::pi;
     return "cos " + fixed(deg, 1) + "\u00b0";
 }
 
@@ -82,23 +82,37 @@ void mark(FormulaLine& l, FormulaCase special, std::string en, std::string ja) {
 
 std::string_view to_string(FormulaTerm t) {
     switch (t) {
-        case FormulaTerm::CosTheta: return "cos \u03b8";
-        case FormulaTerm::CosAlpha: return "cos \u03b1";
-        case FormulaTerm::CosNAlpha: return "cos^n \u03b1";
-        case FormulaTerm::K_r: return "K_r";
-        case FormulaTerm::L_d: return "L_d";
-        case FormulaTerm::L_r: return "L_r";
-        case FormulaTerm::L_c: return "L_c";
-        case FormulaTerm::CosBeta: return "cos \u03b2";
-        case FormulaTerm::K_t: return "K_t";
-        case FormulaTerm::L_p_prime: return "L_p'";
-        case FormulaTerm::L_t: return "L_t";
-        case FormulaTerm::L: return "L";
+        case FormulaTerm::CosTheta:
+            return "cos \u03b8";
+        case FormulaTerm::CosAlpha:
+            return "cos \u03b1";
+        case FormulaTerm::CosNAlpha:
+            return "cos^n \u03b1";
+        case FormulaTerm::K_r:
+            return "K_r";
+        case FormulaTerm::L_d:
+            return "L_d";
+        case FormulaTerm::L_r:
+            return "L_r";
+        case FormulaTerm::L_c:
+            return "L_c";
+        case FormulaTerm::CosBeta:
+            return "cos \u03b2";
+        case FormulaTerm::K_t:
+            return "K_t";
+        case FormulaTerm::L_p_prime:
+            return "L_p'";
+        case FormulaTerm::L_t:
+            return "L_t";
+        case FormulaTerm::L:
+            return "L";
     }
     return "?";
 }
 
-std::string format_number(float v, int precision) { return fixed(v, precision); }
+std::string format_number(float v, int precision) {
+    return fixed(v, precision);
+}
 
 std::string format_exponent(float v) {
     std::string s = fixed(v, 3);
@@ -123,16 +137,16 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
         const int li = several ? static_cast<int>(i) : -1;
 
         // cos θ = N·L; negative when the surface faces away from the light.
-        FormulaLine ct = line(FormulaTerm::CosTheta, li, "N\u00b7L", angle_of(t.cos_theta),
-                              t.cos_theta);
+        FormulaLine ct =
+            line(FormulaTerm::CosTheta, li, "N\u00b7L", angle_of(t.cos_theta), t.cos_theta);
         if (t.cos_theta < 0.0f)
             mark(ct, FormulaCase::FacesAway, "faces away from the light",
                  "\u9762\u304c\u5149\u6e90\u3068\u53cd\u5bfe\u5411\u304d");  // 面が光源と反対向き
         out.push_back(ct);
 
         // cos α = R·V.
-        out.push_back(line(FormulaTerm::CosAlpha, li, "R\u00b7V", angle_of(t.cos_alpha),
-                           t.cos_alpha));
+        out.push_back(
+            line(FormulaTerm::CosAlpha, li, "R\u00b7V", angle_of(t.cos_alpha), t.cos_alpha));
 
         // cos^n α as used, with the cases where it is forced to 0 (or is 1 for n = 0).
         FormulaLine cn = line(FormulaTerm::CosNAlpha, li, "",
@@ -165,19 +179,18 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
                 return l;
             }
             const float ct01 = std::clamp(t.cos_theta, 0.0f, 1.0f);  // as schlick_K_r uses it
-            return line(FormulaTerm::K_r, li,
-                        "K_r0 + (1 \u2212 K_r0)(1 \u2212 cos \u03b8)^5 (Schlick)",
-                        num(m.K_r[c]) + " + (1 \u2212 " + num(m.K_r[c]) + ")(1 \u2212 " +
-                            num(ct01) + ")^5",
-                        t.K_r[c]);
+            return line(
+                FormulaTerm::K_r, li, "K_r0 + (1 \u2212 K_r0)(1 \u2212 cos \u03b8)^5 (Schlick)",
+                num(m.K_r[c]) + " + (1 \u2212 " + num(m.K_r[c]) + ")(1 \u2212 " + num(ct01) + ")^5",
+                t.K_r[c]);
         });
 
         // L_d = K_d · L_p · cos θ (Lambert).
         push_channels(out, options, [&](int c) {
-            FormulaLine l = line(FormulaTerm::L_d, li, "K_d \u00b7 L_p \u00b7 cos \u03b8",
-                                 num(m.K_d[c]) + " \u00b7 " + num(t.L_p[c]) + " \u00b7 " +
-                                     num(t.cos_theta),
-                                 t.L_d[c]);
+            FormulaLine l =
+                line(FormulaTerm::L_d, li, "K_d \u00b7 L_p \u00b7 cos \u03b8",
+                     num(m.K_d[c]) + " \u00b7 " + num(t.L_p[c]) + " \u00b7 " + num(t.cos_theta),
+                     t.L_d[c]);
             if (t.in_shadow) {
                 l.substituted.clear();
                 mark(l, FormulaCase::InShadow, "in shadow: 0", "\u5f71\u306e\u4e2d: 0");
@@ -227,9 +240,10 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
                 std::string sub;
                 for (std::size_t i = 0; i < count; ++i)
                     sub += (i ? " + " : "") + num((model.lights[i].*member)[c]);
-                FormulaLine l = line(term, -1, "\u03a3 " + std::string(to_string(term)),
-                                     sub, total[c]);
-                if (count == 0) mark(l, FormulaCase::Normal, "no lights", "\u5149\u6e90\u306a\u3057");
+                FormulaLine l =
+                    line(term, -1, "\u03a3 " + std::string(to_string(term)), sub, total[c]);
+                if (count == 0)
+                    mark(l, FormulaCase::Normal, "no lights", "\u5149\u6e90\u306a\u3057");
                 return l;
             });
         };
@@ -261,18 +275,16 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
 
     // --- Transparency: K_t, L_p', L_t --------------------------------------------------------
     if (m.transparent) {
-        out.push_back(line(FormulaTerm::CosBeta, -1, "|N\u00b7V|", angle_of(model.cos_beta),
-                           model.cos_beta));
+        out.push_back(
+            line(FormulaTerm::CosBeta, -1, "|N\u00b7V|", angle_of(model.cos_beta), model.cos_beta));
         out.push_back(line(FormulaTerm::K_t, -1,
                            "K_0 \u2212 (K_0 \u2212 K_1)(1 \u2212 cos \u03b2)^p",
                            num(m.K_0) + " \u2212 (" + num(m.K_0) + " \u2212 " + num(m.K_1) +
-                               ")(1 \u2212 " + num(model.cos_beta) + ")^" +
-                               format_exponent(m.p),
+                               ")(1 \u2212 " + num(model.cos_beta) + ")^" + format_exponent(m.p),
                            model.K_t));
         push_channels(out, options, [&](int c) {
             return line(FormulaTerm::L_p_prime, -1, "L_d + L_r + L_c",
-                        num(model.L_d[c]) + " + " + num(model.L_r[c]) + " + " +
-                            num(model.L_c[c]),
+                        num(model.L_d[c]) + " + " + num(model.L_r[c]) + " + " + num(model.L_c[c]),
                         model.L_surface[c]);
         });
         push_channels(out, options, [&](int c) {
@@ -290,13 +302,11 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
 
     // --- The total ------------------------------------------------------------------------
     push_channels(out, options, [&](int c) {
-        FormulaLine l =
-            m.transparent
-                ? line(FormulaTerm::L, -1, "L_t", "", model.L[c])
-                : line(FormulaTerm::L, -1, "L_d + L_r + L_c + L_t",
-                       num(model.L_d[c]) + " + " + num(model.L_r[c]) + " + " +
-                           num(model.L_c[c]) + " + " + num(model.L_t[c]),
-                       model.L[c]);
+        FormulaLine l = m.transparent ? line(FormulaTerm::L, -1, "L_t", "", model.L[c])
+                                      : line(FormulaTerm::L, -1, "L_d + L_r + L_c + L_t",
+                                             num(model.L_d[c]) + " + " + num(model.L_r[c]) + " + " +
+                                                 num(model.L_c[c]) + " + " + num(model.L_t[c]),
+                                             model.L[c]);
         if (m.transparent) {
             l.note = "L_t already holds (1 \u2212 K_t) \u00b7 L_p'";
             l.note_ja = "L_t \u304c (1 \u2212 K_t) \u00b7 L_p' \u3092\u542b\u3080";  // を含む

@@ -13,7 +13,9 @@ namespace shadelab {
 
 namespace {
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 std::string format_vec(glm::vec3 v) {
     std::ostringstream s;
@@ -26,9 +28,9 @@ std::string format_vec(glm::vec3 v) {
 void validate_mesh(const Mesh& mesh, const std::string& place) {
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         if (!finite(mesh.positions[i]))
-            throw InputError(ErrorCode::BadGeometry, place,
-                             "vertex " + std::to_string(i) + " is not finite: " +
-                                 format_vec(mesh.positions[i]));
+            throw InputError(
+                ErrorCode::BadGeometry, place,
+                "vertex " + std::to_string(i) + " is not finite: " + format_vec(mesh.positions[i]));
     }
     if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
         throw InputError(ErrorCode::BadGeometry, place,
@@ -37,9 +39,9 @@ void validate_mesh(const Mesh& mesh, const std::string& place) {
                              " vertices; expected one normal per vertex");
     for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
         if (!finite(mesh.normals[i]))
-            throw InputError(ErrorCode::BadGeometry, place,
-                             "normal " + std::to_string(i) + " is not finite: " +
-                                 format_vec(mesh.normals[i]));
+            throw InputError(
+                ErrorCode::BadGeometry, place,
+                "normal " + std::to_string(i) + " is not finite: " + format_vec(mesh.normals[i]));
         if (glm::length(mesh.normals[i]) == 0.0f)
             throw InputError(ErrorCode::BadGeometry, place,
                              "normal " + std::to_string(i) + " has zero length");
@@ -68,9 +70,9 @@ Mesh make_uv_sphere(glm::vec3 centre, float radius, int stacks, int slices) {
         const float phi = pi * float(i) / float(stacks);  // polar angle from +y
         for (int j = 0; j < slices; ++j) {
             const float lambda = 2.0f * pi * float(j) / float(slices);
-            mesh.positions.push_back(centre + radius * glm::vec3(std::sin(phi) * std::cos(lambda),
-                                                                 std::cos(phi),
-                                                                 -std::sin(phi) * std::sin(lambda)));
+            mesh.positions.push_back(
+                centre + radius * glm::vec3(std::sin(phi) * std::cos(lambda), std::cos(phi),
+                                            -std::sin(phi) * std::sin(lambda)));
         }
     }
     const auto south = std::uint32_t(mesh.positions.size());
@@ -122,7 +124,8 @@ Mesh make_cube(glm::vec3 centre, float edge) {
     Mesh mesh;
     // Corner k has x = bit 0, y = bit 1, z = bit 2 (0 -> -h, 1 -> +h).
     for (int k = 0; k < 8; ++k)
-        mesh.positions.push_back(centre + glm::vec3(k & 1 ? h : -h, k & 2 ? h : -h, k & 4 ? h : -h));
+        mesh.positions.push_back(centre +
+                                 glm::vec3(k & 1 ? h : -h, k & 2 ? h : -h, k & 4 ? h : -h));
     // Each face as a CCW quad seen from outside, split along its first diagonal.
     const int faces[6][4] = {
         {0, 4, 6, 2},  // -x

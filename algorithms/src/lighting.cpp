@@ -20,7 +20,9 @@ std::string_view to_string(AmbientMode m) {
 }
 
 // R = 2(N·L)N − L: L mirrored about N.
-glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L) { return 2.0f * glm::dot(N, L) * N - L; }
+glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L) {
+    return 2.0f * glm::dot(N, L) * N - L;
+}
 
 // L_d = K_d · L_p · cos θ; a surface facing away (cos θ < 0) gets nothing.
 glm::vec3 lambert_diffuse(glm::vec3 K_d, glm::vec3 L_p, float cos_theta) {
@@ -79,8 +81,8 @@ void light_terms(const Material& material, float cos_theta, float cos_alpha, glm
     t.L_r = t.K_r * L_p * t.cos_n_alpha;
 }
 
-LightTerms light_terms(const Material& material, float cos_theta, float cos_alpha,
-                       glm::vec3 L_p, bool in_shadow) {
+LightTerms light_terms(const Material& material, float cos_theta, float cos_alpha, glm::vec3 L_p,
+                       bool in_shadow) {
     LightTerms t;
     light_terms(material, cos_theta, cos_alpha, L_p, in_shadow, t);
     return t;

@@ -10,19 +10,26 @@ namespace shadelab {
 
 std::string_view to_string(NormalWeighting w) {
     switch (w) {
-        case NormalWeighting::Mean: return "mean";
-        case NormalWeighting::Area: return "area";
-        case NormalWeighting::Angle: return "angle";
+        case NormalWeighting::Mean:
+            return "mean";
+        case NormalWeighting::Area:
+            return "area";
+        case NormalWeighting::Angle:
+            return "angle";
     }
     return "?";
 }
 
 std::string_view to_string(NormalOutcome o) {
     switch (o) {
-        case NormalOutcome::Averaged: return "averaged";
-        case NormalOutcome::SumIsZero: return "sum-is-zero";
-        case NormalOutcome::NoFaces: return "no-faces";
-        case NormalOutcome::Explicit: return "explicit";
+        case NormalOutcome::Averaged:
+            return "averaged";
+        case NormalOutcome::SumIsZero:
+            return "sum-is-zero";
+        case NormalOutcome::NoFaces:
+            return "no-faces";
+        case NormalOutcome::Explicit:
+            return "explicit";
     }
     return "?";
 }

@@ -50,7 +50,9 @@ namespace {
 constexpr int kMaxImageSide = 16384;
 constexpr float kMaxScreenCoordinate = 1e7f;  // beyond this, float pixels lose precision
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // The camera as matrices: world → clip → screen (pixels, y down, origin top-left).
 struct Frame {
@@ -67,7 +69,8 @@ Frame make_frame(const Camera& c, int width, int height) {
         throw InputError(ErrorCode::OutOfRange, "camera",
                          "eye and target must be finite and distinct");
     if (glm::length(glm::cross(dir, c.up)) <= 1e-6f * glm::length(dir) * glm::length(c.up))
-        throw InputError(ErrorCode::OutOfRange, "camera/up", "must not be parallel to the view direction");
+        throw InputError(ErrorCode::OutOfRange, "camera/up",
+                         "must not be parallel to the view direction");
     if (!(c.near > 0.0f) || !(c.far > c.near) || !std::isfinite(c.far))
         throw InputError(ErrorCode::OutOfRange, "camera", "expected 0 < near < far");
     Frame f;
@@ -85,7 +88,8 @@ Frame make_frame(const Camera& c, int width, int height) {
         proj = glm::ortho(-h * aspect, h * aspect, -h, h, c.near, c.far);
     } else {
         if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
-            throw InputError(ErrorCode::OutOfRange, "camera/fov_y_degrees", "expected 0 < fov < 180");
+            throw InputError(ErrorCode::OutOfRange, "camera/fov_y_degrees",
+                             "expected 0 < fov < 180");
         proj = glm::perspective(glm::radians(c.fov_y_degrees), aspect, c.near, c.far);
     }
     f.view_proj = proj * glm::lookAt(c.eye, c.target, c.up);
@@ -132,10 +136,10 @@ struct ShadowFace {
 
 struct ShadowMap {
     bool active = false;
-    bool cube = false;         // point light: faces +x −x +y −y +z −z; else faces[0] only
+    bool cube = false;  // point light: faces +x −x +y −y +z −z; else faces[0] only
     bool orthographic = false;
     int size = 0;
-    float radius = 1.0f;       // the scene's bounding radius (scales the directional bias)
+    float radius = 1.0f;  // the scene's bounding radius (scales the directional bias)
     glm::vec3 position{0.0f};
     std::array<ShadowFace, 6> faces;
 };
@@ -147,14 +151,13 @@ void draw_shadow_triangle(ShadowFace& face, int size, bool orthographic, glm::ve
     std::array<glm::vec3, 3> v = {a, b, c};
     if (!orthographic)
         for (glm::vec3& p : v) p.z = 1.0f / p.z;
-    std::sort(v.begin(), v.end(), [](glm::vec3 p, glm::vec3 q) {
-        return p.y < q.y || (p.y == q.y && p.x < q.x);
-    });
+    std::sort(v.begin(), v.end(),
+              [](glm::vec3 p, glm::vec3 q) { return p.y < q.y || (p.y == q.y && p.x < q.x); });
     const glm::vec3 T = v[0], M = v[1], B = v[2];
     for (int half = 0; half < 2; ++half) {
         const glm::vec3 one = half == 0 ? T : B, two = M, three = half == 0 ? B : T;
-        const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, size)
-                                          : pixel_centres_in(M.y, B.y, size);
+        const PixelRange rows =
+            half == 0 ? pixel_centres_in(T.y, M.y, size) : pixel_centres_in(M.y, B.y, size);
         for (int y = rows.first; y < rows.end; ++y) {
             const float y_p = float(y) + 0.5f;
             const EdgeWeights wa = edge_weights(one.y, two.y, y_p);
@@ -167,7 +170,8 @@ void draw_shadow_triangle(ShadowFace& face, int size, bool orthographic, glm::ve
             float* row = face.depth.data() + std::size_t(y) * std::size_t(size);
             const float inv_dx = span_inverse(x_a, x_b);
             for (int x = cols.first; x < cols.end; ++x) {
-                const float q = interpolate_span(q_a, q_b, span_weights(x_a, x_b, inv_dx, float(x) + 0.5f));
+                const float q =
+                    interpolate_span(q_a, q_b, span_weights(x_a, x_b, inv_dx, float(x) + 0.5f));
                 row[x] = std::min(row[x], orthographic ? q : 1.0f / q);
             }
         }
@@ -175,7 +179,8 @@ void draw_shadow_triangle(ShadowFace& face, int size, bool orthographic, glm::ve
 }
 
 void draw_shadow_face(const Scene& scene, ShadowFace& face, int size, bool orthographic) {
-    face.depth.assign(std::size_t(size) * std::size_t(size), std::numeric_limits<float>::infinity());
+    face.depth.assign(std::size_t(size) * std::size_t(size),
+                      std::numeric_limits<float>::infinity());
     const float s = float(size);
     std::vector<glm::vec3> projected;
     std::vector<char> ok;
@@ -231,7 +236,9 @@ std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions&
             const glm::vec3 up = std::abs(d.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
             ShadowFace& face = map.faces[0];
             face.view = glm::lookAt(eye, centre, up);
-            face.view_proj = glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f) * face.view;
+            face.view_proj =
+                glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f) *
+                face.view;
             map.orthographic = true;
             draw_shadow_face(scene, face, size, true);
             continue;
@@ -244,8 +251,10 @@ std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions&
         const float far = glm::length(centre - light.position) + radius * 1.01f;
         const float near = std::max(far * 1e-4f, 1e-4f);
         const glm::mat4 proj = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
-        const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-        const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+        const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                   {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+        const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                  {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
         for (int f = 0; f < 6; ++f) {
             ShadowFace& face = map.faces[std::size_t(f)];
             face.view = glm::lookAt(light.position, light.position + axes[f], ups[f]);
@@ -268,7 +277,9 @@ ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
     if (map.cube) {  // the face of the cube whose axis is the major axis of P − lamp
         const glm::vec3 d = P - map.position;
         const glm::vec3 a = glm::abs(d);
-        f = a.x >= a.y && a.x >= a.z ? (d.x >= 0 ? 0 : 1) : a.y >= a.z ? (d.y >= 0 ? 2 : 3) : (d.z >= 0 ? 4 : 5);
+        f = a.x >= a.y && a.x >= a.z ? (d.x >= 0 ? 0 : 1)
+            : a.y >= a.z             ? (d.y >= 0 ? 2 : 3)
+                                     : (d.z >= 0 ? 4 : 5);
     }
     const ShadowFace& face = map.faces[f];
     const glm::vec4 c = face.view_proj * glm::vec4(P, 1.0f);
@@ -278,12 +289,14 @@ ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
     const float s = float(map.size);
     const float u = (c.x / c.w + 1.0f) * 0.5f * s;
     const float v = (1.0f - c.y / c.w) * 0.5f * s;
-    if (!(u >= 0.0f && v >= 0.0f && u <= s && v <= s)) return {ShadowResult::OutsideMap, probe.depth, 0.0f};
+    if (!(u >= 0.0f && v >= 0.0f && u <= s && v <= s))
+        return {ShadowResult::OutsideMap, probe.depth, 0.0f};
     const auto ui = std::min(std::size_t(u), std::size_t(map.size - 1));
     const auto vi = std::min(std::size_t(v), std::size_t(map.size - 1));
     probe.occluder = face.depth[vi * std::size_t(map.size) + ui];
     const float margin = bias * (map.orthographic ? map.radius : probe.depth);
-    probe.result = probe.depth - margin > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
+    probe.result =
+        probe.depth - margin > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
     return probe;
 }
 
@@ -331,7 +344,8 @@ template <class Sink>
             s.in_shadow = probes[i].result == ShadowResult::Blocked;
         }
     }
-    const glm::vec3 V = ctx.frame.orthographic ? -ctx.frame.forward : glm::normalize(ctx.frame.eye - P);
+    const glm::vec3 V =
+        ctx.frame.orthographic ? -ctx.frame.forward : glm::normalize(ctx.frame.eye - P);
     ++ctx.stats.lighting_evaluations;
     const std::span<const LightSample> lights{samples.data(), n};
     if constexpr (!Sink::enabled) {
@@ -422,8 +436,10 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
     if constexpr (Sink::enabled) {
         if (oc.traced && sink.options.level >= TraceLevel::Triangles &&
             sink.wants_triangle(oc.object, tri) && !sink.full() &&
-            sink.wants_box(std::min({wv[0]->x, wv[1]->x, wv[2]->x}), std::min({wv[0]->y, wv[1]->y, wv[2]->y}),
-                           std::max({wv[0]->x, wv[1]->x, wv[2]->x}), std::max({wv[0]->y, wv[1]->y, wv[2]->y}))) {
+            sink.wants_box(std::min({wv[0]->x, wv[1]->x, wv[2]->x}),
+                           std::min({wv[0]->y, wv[1]->y, wv[2]->y}),
+                           std::max({wv[0]->x, wv[1]->x, wv[2]->x}),
+                           std::max({wv[0]->y, wv[1]->y, wv[2]->y}))) {
             Trace& tr = sink.trace;
             record = std::uint32_t(tr.triangles.size());
             TriangleRecord r;
@@ -431,7 +447,8 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
             r.triangle = tri;
             r.clip_part = clip_part;
             r.shading = std::uint32_t(oc.mode);
-            r.outcome = std::uint32_t(area2 == 0.0f ? TriangleOutcome::ZeroArea : TriangleOutcome::Drawn);
+            r.outcome =
+                std::uint32_t(area2 == 0.0f ? TriangleOutcome::ZeroArea : TriangleOutcome::Drawn);
             for (int k = 0; k < 3; ++k) r.v[k] = wv[k]->record;
             r.lighting = flat_lighting;
             r.I_flat = I_flat;
@@ -447,16 +464,22 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
     ++ctx.stats.triangles_drawn;
     switch (oc.mode) {
         case ShadingMode::Flat:
-            oc.transparent ? scan_triangle<ShadingMode::Flat, true>(ctx, sink, oc, wv, face_N, I_flat, record)
-                           : scan_triangle<ShadingMode::Flat, false>(ctx, sink, oc, wv, face_N, I_flat, record);
+            oc.transparent
+                ? scan_triangle<ShadingMode::Flat, true>(ctx, sink, oc, wv, face_N, I_flat, record)
+                : scan_triangle<ShadingMode::Flat, false>(ctx, sink, oc, wv, face_N, I_flat,
+                                                          record);
             break;
         case ShadingMode::Gouraud:
-            oc.transparent ? scan_triangle<ShadingMode::Gouraud, true>(ctx, sink, oc, wv, face_N, I_flat, record)
-                           : scan_triangle<ShadingMode::Gouraud, false>(ctx, sink, oc, wv, face_N, I_flat, record);
+            oc.transparent ? scan_triangle<ShadingMode::Gouraud, true>(ctx, sink, oc, wv, face_N,
+                                                                       I_flat, record)
+                           : scan_triangle<ShadingMode::Gouraud, false>(ctx, sink, oc, wv, face_N,
+                                                                        I_flat, record);
             break;
         case ShadingMode::Phong:
-            oc.transparent ? scan_triangle<ShadingMode::Phong, true>(ctx, sink, oc, wv, face_N, I_flat, record)
-                           : scan_triangle<ShadingMode::Phong, false>(ctx, sink, oc, wv, face_N, I_flat, record);
+            oc.transparent
+                ? scan_triangle<ShadingMode::Phong, true>(ctx, sink, oc, wv, face_N, I_flat, record)
+                : scan_triangle<ShadingMode::Phong, false>(ctx, sink, oc, wv, face_N, I_flat,
+                                                           record);
             break;
     }
 }
@@ -495,7 +518,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
         const WorkVertex& v1 = half == 0 ? T : B;
         const WorkVertex& v2 = M;
         const WorkVertex& v3 = half == 0 ? B : T;
-        const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, H) : pixel_centres_in(M.y, B.y, H);
+        const PixelRange rows =
+            half == 0 ? pixel_centres_in(T.y, M.y, H) : pixel_centres_in(M.y, B.y, H);
         for (int y = rows.first; y < rows.end; ++y) {
             const float y_p = float(y) + 0.5f;
             // The scanline crosses edge 1–2 at a and edge 1–3 at b.
@@ -578,7 +602,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                 glm::vec3 I_p = I_a;
                 std::uint32_t lighting = kNone, composite = kNone;
                 [[maybe_unused]] bool record_pixel = false;
-                if constexpr (Sink::enabled) record_pixel = scan_record != kNone && sink.wants_pixel(x, y);
+                if constexpr (Sink::enabled)
+                    record_pixel = scan_record != kNone && sink.wants_pixel(x, y);
                 if (pass) {
                     float K_t = 0.0f;
                     if constexpr (Mode == ShadingMode::Phong) {
@@ -587,16 +612,18 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         const float len = glm::length(N_p);
                         N_p = len > 0.0f ? N_p / len : face_N;  // cancelling normals: the face's
                         glm::vec3 P_p{0.0f};
-                        if (Sink::enabled || ctx.needs_surface_point) P_p = interpolate_span(P_a, P_b, w);
+                        if (Sink::enabled || ctx.needs_surface_point)
+                            P_p = interpolate_span(P_a, P_b, w);
                         const SurfaceLight m = light_point(ctx, sink, *oc.material, P_p, N_p,
-                                                         record_pixel ? &lighting : nullptr);
+                                                           record_pixel ? &lighting : nullptr);
                         I_p = m.L_surface;
                         K_t = m.K_t;
                     } else if constexpr (Mode == ShadingMode::Gouraud) {
                         I_p = interpolate_span(I_a, I_b, w);
                     }
                     if constexpr (Transparent) {
-                        if constexpr (Mode != ShadingMode::Phong) K_t = interpolate_span(K_t_a, K_t_b, w);
+                        if constexpr (Mode != ShadingMode::Phong)
+                            K_t = interpolate_span(K_t_a, K_t_b, w);
                         // L_t = K_t · L_b + (1 − K_t) · L_p': over what is already drawn.
                         const glm::vec3 L_b = color_row[x];
                         color_row[x] = K_t * L_b + (1.0f - K_t) * I_p;
@@ -619,8 +646,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                 if constexpr (Sink::enabled) {
                     if (record_pixel) {
                         Trace& tr = sink.trace;
-                        tr.pixels.push_back(
-                            {scan_record, std::uint16_t(x), flags, 0, z_p, I_p, lighting, composite});
+                        tr.pixels.push_back({scan_record, std::uint16_t(x), flags, 0, z_p, I_p,
+                                             lighting, composite});
                         ++tr.scanlines[scan_record].pixel_count;
                     }
                 }
@@ -690,8 +717,8 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         v.key = i;
         std::uint32_t lighting = kNone;
         if (oc.mode == ShadingMode::Gouraud) {
-            const SurfaceLight m = light_point(ctx, sink, *oc.material, v.P, v.N,
-                                             oc.traced ? &lighting : nullptr);
+            const SurfaceLight m =
+                light_point(ctx, sink, *oc.material, v.P, v.N, oc.traced ? &lighting : nullptr);
             v.I = m.L_surface;
             v.K_t = m.K_t;
         }
@@ -721,8 +748,9 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
             throw InputError(ErrorCode::BadGeometry,
                              "objects/" + std::to_string(object_index) + " (" + object.name + ")",
                              (clip ? "a near-clipped vertex of triangle " : "vertex ") +
-                                 std::to_string(index) + " projects to (" + std::to_string(v.x) + ", " +
-                                 std::to_string(v.y) + "), beyond ±1e7 pixels; scale the scene down");
+                                 std::to_string(index) + " projects to (" + std::to_string(v.x) +
+                                 ", " + std::to_string(v.y) +
+                                 "), beyond ±1e7 pixels; scale the scene down");
         if constexpr (Sink::enabled) {
             if (v.record != kNone) {
                 VertexRecord& r = sink.trace.vertices[v.record];
@@ -758,15 +786,16 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         glm::vec3 I_flat{0.0f};
         std::uint32_t flat_lighting = kNone;
         if (oc.mode == ShadingMode::Flat) {
-            const glm::vec3 centroid = (mesh.positions[tri[0]] + mesh.positions[tri[1]] +
-                                        mesh.positions[tri[2]]) / 3.0f;
+            const glm::vec3 centroid =
+                (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0f;
             const bool traced = Sink::enabled && oc.traced;
             const SurfaceLight m = light_point(ctx, sink, *oc.material, centroid, face_N,
-                                             traced ? &flat_lighting : nullptr);
+                                               traced ? &flat_lighting : nullptr);
             I_flat = m.L_surface;
             for (std::uint32_t k : tri) work[k].K_t = m.K_t;  // flat transparency: the face's
         }
-        const bool f0 = in_front(work[tri[0]]), f1 = in_front(work[tri[1]]), f2 = in_front(work[tri[2]]);
+        const bool f0 = in_front(work[tri[0]]), f1 = in_front(work[tri[1]]),
+                   f2 = in_front(work[tri[2]]);
         if (f0 && f1 && f2) {
             const WorkVertex* wv[3] = {&work[tri[0]], &work[tri[1]], &work[tri[2]]};
             draw_screen_triangle(ctx, sink, oc, t, 0, wv, face_N, I_flat, flat_lighting);
@@ -839,7 +868,8 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
 // [SECTION] entry points ---------------------------------------------------------------------
 
 template <class Sink>
-RenderStats render_with(const Scene& scene, const RenderOptions& options, Image& image, Sink& sink) {
+RenderStats render_with(const Scene& scene, const RenderOptions& options, Image& image,
+                        Sink& sink) {
     const int width = options.width > 0 ? options.width : scene.width;
     const int height = options.height > 0 ? options.height : scene.height;
     check_scene(scene, width, height);
@@ -848,8 +878,16 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     image.color.assign(std::size_t(width) * std::size_t(height), scene.background);
     image.depth.assign(image.color.size(), std::numeric_limits<float>::infinity());
 
-    Context ctx{scene, options, make_frame(scene.camera, width, height),
-                make_shadow_maps(scene, options), image, {}, {}, {}, {}, {}};
+    Context ctx{scene,
+                options,
+                make_frame(scene.camera, width, height),
+                make_shadow_maps(scene, options),
+                image,
+                {},
+                {},
+                {},
+                {},
+                {}};
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
         if (scene.lights[i].type == LightType::Directional)
             ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
@@ -881,7 +919,8 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     std::vector<std::uint32_t> order;
     for (int pass = 0; pass < 2; ++pass) {
         for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
-            if (scene.materials[scene.objects[i].material].transparent == (pass == 1)) order.push_back(i);
+            if (scene.materials[scene.objects[i].material].transparent == (pass == 1))
+                order.push_back(i);
         }
     }
     for (std::size_t k = 0; k < order.size(); ++k) {

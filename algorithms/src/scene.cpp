@@ -5,19 +5,26 @@ namespace shadelab {
 
 std::string_view to_string(ShadingMode m) {
     switch (m) {
-        case ShadingMode::Flat: return "flat";
-        case ShadingMode::Gouraud: return "gouraud";
-        case ShadingMode::Phong: return "phong";
+        case ShadingMode::Flat:
+            return "flat";
+        case ShadingMode::Gouraud:
+            return "gouraud";
+        case ShadingMode::Phong:
+            return "phong";
     }
     return "?";
 }
 
 std::string_view to_string(ObjectKind k) {
     switch (k) {
-        case ObjectKind::Sphere: return "sphere";
-        case ObjectKind::Plane: return "plane";
-        case ObjectKind::ObjFile: return "obj";
-        case ObjectKind::Triangles: return "triangles";
+        case ObjectKind::Sphere:
+            return "sphere";
+        case ObjectKind::Plane:
+            return "plane";
+        case ObjectKind::ObjFile:
+            return "obj";
+        case ObjectKind::Triangles:
+            return "triangles";
     }
     return "?";
 }

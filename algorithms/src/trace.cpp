@@ -24,8 +24,17 @@ static_assert(kPlainRecord<TraceHeader> && sizeof(TraceHeader) == 60);
 static_assert(kPlainRecord<MaterialRecord> && sizeof(MaterialRecord) == 68);
 
 MaterialRecord to_record(const Material& m) {
-    return {m.K_d, m.K_r, std::uint32_t(m.specular), m.n, std::uint32_t(m.ambient),
-            m.ambient_fraction, m.ambient_constant, m.transparent ? 1u : 0u, m.K_0, m.K_1, m.p};
+    return {m.K_d,
+            m.K_r,
+            std::uint32_t(m.specular),
+            m.n,
+            std::uint32_t(m.ambient),
+            m.ambient_fraction,
+            m.ambient_constant,
+            m.transparent ? 1u : 0u,
+            m.K_0,
+            m.K_1,
+            m.p};
 }
 
 Material from_record(const MaterialRecord& r) {
@@ -46,10 +55,14 @@ Material from_record(const MaterialRecord& r) {
 
 std::string_view to_string(TraceLevel l) {
     switch (l) {
-        case TraceLevel::Objects: return "object";
-        case TraceLevel::Triangles: return "triangle";
-        case TraceLevel::Scanlines: return "scanline";
-        case TraceLevel::Pixels: return "pixel";
+        case TraceLevel::Objects:
+            return "object";
+        case TraceLevel::Triangles:
+            return "triangle";
+        case TraceLevel::Scanlines:
+            return "scanline";
+        case TraceLevel::Pixels:
+            return "pixel";
     }
     return "?";
 }
@@ -60,9 +73,9 @@ static std::uint64_t bytes(const std::vector<T>& v) {
 }
 
 std::uint64_t Trace::byte_size() const {
-    return sizeof(TraceHeader) + bytes(materials) + bytes(objects) + bytes(normals) + bytes(contributions) +
-           bytes(vertices) + bytes(lightings) + bytes(light_terms) + bytes(triangles) +
-           bytes(scanlines) + bytes(pixels) + bytes(composites);
+    return sizeof(TraceHeader) + bytes(materials) + bytes(objects) + bytes(normals) +
+           bytes(contributions) + bytes(vertices) + bytes(lightings) + bytes(light_terms) +
+           bytes(triangles) + bytes(scanlines) + bytes(pixels) + bytes(composites);
 }
 
 void Trace::clear() {
@@ -124,7 +137,9 @@ void expect(bool ok, const std::string& place, const std::string& what) {
     if (!ok) throw InputError(ErrorCode::Corrupt, place, what);
 }
 
-bool in_range_or_none(std::uint32_t i, std::size_t n) { return i == kNone || i < n; }
+bool in_range_or_none(std::uint32_t i, std::size_t n) {
+    return i == kNone || i < n;
+}
 
 bool range_ok(std::uint64_t first, std::uint64_t count, std::size_t n) {
     return first <= n && count <= n - first;
@@ -135,13 +150,16 @@ bool range_ok(std::uint64_t first, std::uint64_t count, std::size_t n) {
 void validate_trace(const Trace& t, const std::string& place) {
     expect(t.header.width > 0 && t.header.height > 0 && t.header.width <= 65535 &&
                t.header.height <= 65535,
-           place, "image size " + std::to_string(t.header.width) + "x" +
-                      std::to_string(t.header.height) + " is not 1..65535 per side");
+           place,
+           "image size " + std::to_string(t.header.width) + "x" + std::to_string(t.header.height) +
+               " is not 1..65535 per side");
     for (std::size_t i = 0; i < t.objects.size(); ++i) {
         const ObjectRecord& o = t.objects[i];
         const std::string at = place + ": objects[" + std::to_string(i) + "]";
-        expect(range_ok(o.first_normal, o.normal_count, t.normals.size()), at, "normal range out of bounds");
-        expect(range_ok(o.first_vertex, o.vertex_count, t.vertices.size()), at, "vertex range out of bounds");
+        expect(range_ok(o.first_normal, o.normal_count, t.normals.size()), at,
+               "normal range out of bounds");
+        expect(range_ok(o.first_vertex, o.vertex_count, t.vertices.size()), at,
+               "vertex range out of bounds");
         expect(range_ok(o.first_triangle, o.triangle_count, t.triangles.size()), at,
                "triangle range out of bounds");
         expect(o.shading <= 2, at, "shading mode " + std::to_string(o.shading) + " is unknown");
@@ -150,7 +168,8 @@ void validate_trace(const Trace& t, const std::string& place) {
     for (std::size_t i = 0; i < t.materials.size(); ++i) {
         const MaterialRecord& m = t.materials[i];
         expect(m.specular <= 1 && m.ambient <= 1 && m.transparent <= 1,
-               place + ": materials[" + std::to_string(i) + "]", "unknown specular or ambient mode");
+               place + ": materials[" + std::to_string(i) + "]",
+               "unknown specular or ambient mode");
     }
     for (std::size_t i = 0; i < t.normals.size(); ++i)
         expect(range_ok(t.normals[i].first_contribution, t.normals[i].m, t.contributions.size()),
@@ -158,20 +177,23 @@ void validate_trace(const Trace& t, const std::string& place) {
     for (std::size_t i = 0; i < t.vertices.size(); ++i) {
         const VertexRecord& v = t.vertices[i];
         const std::string at = place + ": vertices[" + std::to_string(i) + "]";
-        expect(in_range_or_none(v.lighting, t.lightings.size()), at, "lighting index out of bounds");
+        expect(in_range_or_none(v.lighting, t.lightings.size()), at,
+               "lighting index out of bounds");
         expect(in_range_or_none(v.clip_from, t.vertices.size()) &&
                    in_range_or_none(v.clip_to, t.vertices.size()),
                at, "clip edge out of bounds");
     }
     for (std::size_t i = 0; i < t.lightings.size(); ++i)
-        expect(range_ok(t.lightings[i].first_light, t.lightings[i].light_count, t.light_terms.size()),
-               place + ": lightings[" + std::to_string(i) + "]", "light range out of bounds");
+        expect(
+            range_ok(t.lightings[i].first_light, t.lightings[i].light_count, t.light_terms.size()),
+            place + ": lightings[" + std::to_string(i) + "]", "light range out of bounds");
     for (std::size_t i = 0; i < t.triangles.size(); ++i) {
         const TriangleRecord& r = t.triangles[i];
         const std::string at = place + ": triangles[" + std::to_string(i) + "]";
         for (std::uint32_t v : {r.v[0], r.v[1], r.v[2], r.top, r.mid, r.bottom})
             expect(in_range_or_none(v, t.vertices.size()), at, "vertex index out of bounds");
-        expect(in_range_or_none(r.lighting, t.lightings.size()), at, "lighting index out of bounds");
+        expect(in_range_or_none(r.lighting, t.lightings.size()), at,
+               "lighting index out of bounds");
         expect(range_ok(r.first_scanline, r.scanline_count, t.scanlines.size()), at,
                "scanline range out of bounds");
         expect(r.outcome <= 3 && r.shading <= 2, at, "unknown outcome or shading mode");
@@ -180,8 +202,10 @@ void validate_trace(const Trace& t, const std::string& place) {
         const ScanlineRecord& s = t.scanlines[i];
         const std::string at = place + ": scanlines[" + std::to_string(i) + "]";
         expect(s.triangle < t.triangles.size(), at, "triangle index out of bounds");
-        for (std::uint32_t v : s.role) expect(in_range_or_none(v, t.vertices.size()), at, "role vertex out of bounds");
-        expect(range_ok(s.first_pixel, s.pixel_count, t.pixels.size()), at, "pixel range out of bounds");
+        for (std::uint32_t v : s.role)
+            expect(in_range_or_none(v, t.vertices.size()), at, "role vertex out of bounds");
+        expect(range_ok(s.first_pixel, s.pixel_count, t.pixels.size()), at,
+               "pixel range out of bounds");
         expect(s.y >= 0 && std::uint32_t(s.y) < t.header.height, at, "row outside the image");
     }
     for (std::size_t i = 0; i < t.pixels.size(); ++i) {
@@ -189,8 +213,10 @@ void validate_trace(const Trace& t, const std::string& place) {
         const std::string at = place + ": pixels[" + std::to_string(i) + "]";
         expect(p.scanline < t.scanlines.size(), at, "scanline index out of bounds");
         expect(p.x < t.header.width, at, "column outside the image");
-        expect(in_range_or_none(p.lighting, t.lightings.size()), at, "lighting index out of bounds");
-        expect(in_range_or_none(p.composite, t.composites.size()), at, "composite index out of bounds");
+        expect(in_range_or_none(p.lighting, t.lightings.size()), at,
+               "lighting index out of bounds");
+        expect(in_range_or_none(p.composite, t.composites.size()), at,
+               "composite index out of bounds");
     }
 }
 
@@ -206,9 +232,10 @@ std::string to_string(const ScanlineRecord& s) {
 
 std::string to_string(const PixelRecord& p) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "pixel{scanline %u x %u flags %u z_p %.5f I_p (%.4f, %.4f, %.4f)}",
-                  p.scanline, unsigned(p.x), unsigned(p.flags), double(p.z_p), double(p.I_p.r),
-                  double(p.I_p.g), double(p.I_p.b));
+    std::snprintf(buf, sizeof buf,
+                  "pixel{scanline %u x %u flags %u z_p %.5f I_p (%.4f, %.4f, %.4f)}", p.scanline,
+                  unsigned(p.x), unsigned(p.flags), double(p.z_p), double(p.I_p.r), double(p.I_p.g),
+                  double(p.I_p.b));
     return buf;
 }
 
@@ -226,12 +253,15 @@ bool TraceRecorder::wants_box(float x0, float y0, float x1, float y1) const {
            y1 + 0.5f >= float(options.region_y0) && y0 - 0.5f < float(options.region_y1);
 }
 bool TraceRecorder::wants_scanline(int y) const {
-    return options.level >= TraceLevel::Scanlines && y >= options.region_y0 && y < options.region_y1;
+    return options.level >= TraceLevel::Scanlines && y >= options.region_y0 &&
+           y < options.region_y1;
 }
 bool TraceRecorder::wants_pixel(int x, int y) const {
     return options.level >= TraceLevel::Pixels && x >= options.region_x0 && x < options.region_x1 &&
            y >= options.region_y0 && y < options.region_y1;
 }
-bool TraceRecorder::full() const { return trace.byte_size() >= options.max_bytes; }
+bool TraceRecorder::full() const {
+    return trace.byte_size() >= options.max_bytes;
+}
 
 }  // namespace shadelab

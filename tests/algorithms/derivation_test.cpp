@@ -81,8 +81,12 @@ std::uint32_t pixel_at(const Trace& t, int x, int y) {
     return hits[0];
 }
 
-std::string n3(float v) { return format_number(v, 3); }
-std::string n4(float v) { return format_number(v, 4); }
+std::string n3(float v) {
+    return format_number(v, 3);
+}
+std::string n4(float v) {
+    return format_number(v, 4);
+}
 
 // Float arithmetic on these small numbers (|v| < 16, a few operations) is within a few ulp
 // of 16, about 1e-5: that is the tolerance against the exact fractions worked out by hand.
@@ -123,12 +127,14 @@ TEST_CASE("derive_pixel shows the lecture's I_a, I_b and I_p with the recorded n
         CHECK_THAT(sl.w_a2, WithinAbs(5.0 / 12, kTol));
         CHECK_THAT(sl.I_a.r, WithinAbs(5.0 / 6, kTol));
         CHECK(n3(sl.I_a.r) == "0.833");
-        CHECK_THAT(text, Contains("I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)"));
-        CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · (4.5 − " + n3(sl.y_2) + ")/(" + n3(sl.y_1) +
-                                  " − " + n3(sl.y_2) + ") + " + n3(v2.I.r) + " · (" + n3(sl.y_1) +
-                                  " − 4.5)/(" + n3(sl.y_1) + " − " + n3(sl.y_2) + ")"));
-        CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · " + n4(sl.w_a1) + " + " + n3(v2.I.r) + " · " +
-                                  n4(sl.w_a2) + " = " + n3(sl.I_a.r)));
+        CHECK_THAT(text,
+                   Contains("I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)"));
+        CHECK_THAT(text,
+                   Contains("= " + n3(v1.I.r) + " · (4.5 − " + n3(sl.y_2) + ")/(" + n3(sl.y_1) +
+                            " − " + n3(sl.y_2) + ") + " + n3(v2.I.r) + " · (" + n3(sl.y_1) +
+                            " − 4.5)/(" + n3(sl.y_1) + " − " + n3(sl.y_2) + ")"));
+        CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · " + n4(sl.w_a1) + " + " + n3(v2.I.r) +
+                                  " · " + n4(sl.w_a2) + " = " + n3(sl.I_a.r)));
         CHECK_THAT(text, Contains("= 1.000 · 0.5833 + 0.600 · 0.4167 = 0.833"));
     }
     SECTION("I_b on edge 1–3") {
@@ -136,16 +142,18 @@ TEST_CASE("derive_pixel shows the lecture's I_a, I_b and I_p with the recorded n
         // I_b  = 1.0 · 19/24 + 0.8 · 5/24 = (19 + 4)/24 = 23/24 = 0.95833
         CHECK_THAT(sl.I_b.r, WithinAbs(23.0 / 24, kTol));
         CHECK(n3(sl.I_b.r) == "0.958");
-        CHECK_THAT(text, Contains("I_b = I_1 (y_p − y_3)/(y_1 − y_3) + I_3 (y_1 − y_p)/(y_1 − y_3)"));
-        CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · " + n4(sl.w_b1) + " + " + n3(v3.I.r) + " · " +
-                                  n4(sl.w_b3) + " = " + n3(sl.I_b.r)));
+        CHECK_THAT(text,
+                   Contains("I_b = I_1 (y_p − y_3)/(y_1 − y_3) + I_3 (y_1 − y_p)/(y_1 − y_3)"));
+        CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · " + n4(sl.w_b1) + " + " + n3(v3.I.r) +
+                                  " · " + n4(sl.w_b3) + " = " + n3(sl.I_b.r)));
     }
     SECTION("x_a and x_b, the crossings") {
         // x_a = 4 · 7/12 + 14 · 5/12 = (28 + 70)/12 = 98/12 = 8.16667
         // x_b = 4 · 19/24 + 2 · 5/24 = (76 + 10)/24 = 43/12 = 3.58333
         CHECK_THAT(sl.x_a, WithinAbs(98.0 / 12, kTol));
         CHECK_THAT(sl.x_b, WithinAbs(43.0 / 12, kTol));
-        CHECK_THAT(text, Contains("x_a = x_1 (y_p − y_2)/(y_1 − y_2) + x_2 (y_1 − y_p)/(y_1 − y_2)"));
+        CHECK_THAT(text,
+                   Contains("x_a = x_1 (y_p − y_2)/(y_1 − y_2) + x_2 (y_1 − y_p)/(y_1 − y_2)"));
         CHECK_THAT(text, Contains(" = " + n3(sl.x_a)));
         CHECK_THAT(text, Contains(" = " + n3(sl.x_b)));
     }
@@ -155,14 +163,16 @@ TEST_CASE("derive_pixel shows the lecture's I_a, I_b and I_p with the recorded n
         // I_p = 5/6 · 23/55 + 23/24 · 32/55 = (460 + 736)/1320 = 299/330 = 0.90606
         CHECK_THAT(px.I_p.r, WithinAbs(299.0 / 330, kTol));
         CHECK(n3(px.I_p.r) == "0.906");
-        CHECK_THAT(text, Contains("I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)"));
+        CHECK_THAT(text,
+                   Contains("I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)"));
         const SpanWeights w = span_weights(sl.x_a, sl.x_b, 5.5f);
         CHECK_THAT(w.w_a, WithinAbs(23.0 / 55, kTol));
-        CHECK_THAT(text, Contains("= " + n3(sl.I_a.r) + " · (" + n3(sl.x_b) + " − 5.5)/(" + n3(sl.x_b) +
-                                  " − " + n3(sl.x_a) + ") + " + n3(sl.I_b.r) + " · (5.5 − " +
-                                  n3(sl.x_a) + ")/(" + n3(sl.x_b) + " − " + n3(sl.x_a) + ")"));
-        CHECK_THAT(text, Contains("= " + n3(sl.I_a.r) + " · " + n4(w.w_a) + " + " + n3(sl.I_b.r) + " · " +
-                                  n4(w.w_b) + " = " + n3(px.I_p.r)));
+        CHECK_THAT(text,
+                   Contains("= " + n3(sl.I_a.r) + " · (" + n3(sl.x_b) + " − 5.5)/(" + n3(sl.x_b) +
+                            " − " + n3(sl.x_a) + ") + " + n3(sl.I_b.r) + " · (5.5 − " + n3(sl.x_a) +
+                            ")/(" + n3(sl.x_b) + " − " + n3(sl.x_a) + ")"));
+        CHECK_THAT(text, Contains("= " + n3(sl.I_a.r) + " · " + n4(w.w_a) + " + " + n3(sl.I_b.r) +
+                                  " · " + n4(w.w_b) + " = " + n3(px.I_p.r)));
         CHECK_THAT(text, Contains("= 0.833 · 0.4182 + 0.958 · 0.5818 = 0.906"));
     }
     SECTION("the vertices' lighting") {
@@ -193,7 +203,8 @@ TEST_CASE("Below the middle vertex, vertex 1 is the bottom one", "[derivation]")
     CHECK(n3(sl.I_a.r) == "0.683");
 }
 
-TEST_CASE("A pixel hidden by the depth test is not shown as interpolated", "[derivation][edge-cases]") {
+TEST_CASE("A pixel hidden by the depth test is not shown as interpolated",
+          "[derivation][edge-cases]") {
     // A second, larger triangle 1 unit behind the first (z = −1), drawn after it: at pixel
     // (5, 4) its record fails the depth test, so its I_p was never computed (the record
     // holds the scanline's I_a as a placeholder) and the derivation must not claim
@@ -214,13 +225,15 @@ TEST_CASE("A pixel hidden by the depth test is not shown as interpolated", "[der
     INFO(text);
     const ScanlineRecord& sl = t.scanlines[back.scanline];
     const SpanWeights w = span_weights(sl.x_a, sl.x_b, 5.5f);
-    const std::string weighted = "= " + n3(sl.I_a.r) + " · " + n4(w.w_a) + " + " + n3(sl.I_b.r) + " · " + n4(w.w_b);
-    CHECK_THAT(text, Contains(weighted + "\n"));           // the terms, but no "= I_p"
+    const std::string weighted =
+        "= " + n3(sl.I_a.r) + " · " + n4(w.w_a) + " + " + n3(sl.I_b.r) + " · " + n4(w.w_b);
+    CHECK_THAT(text, Contains(weighted + "\n"));  // the terms, but no "= I_p"
     CHECK_THAT(text, !Contains(weighted + " = "));
     CHECK_THAT(text, Contains("not evaluated: the depth test below failed"));
     CHECK_THAT(text, Contains("hidden behind a nearer surface: not written"));
     // The front record still shows its result.
-    CHECK_THAT(joined(derive_pixel(t, hits[0])), Contains("= 0.833 · 0.4182 + 0.958 · 0.5818 = 0.906"));
+    CHECK_THAT(joined(derive_pixel(t, hits[0])),
+               Contains("= 0.833 · 0.4182 + 0.958 · 0.5818 = 0.906"));
 }
 
 TEST_CASE("formula_text gives each step's formula in the lecture's notation", "[derivation]") {

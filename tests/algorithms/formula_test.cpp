@@ -14,8 +14,7 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-const FormulaLine& find(const std::vector<FormulaLine>& lines, FormulaTerm term,
-                        char channel = 0) {
+const FormulaLine& find(const std::vector<FormulaLine>& lines, FormulaTerm term, char channel = 0) {
     auto it = std::find_if(lines.begin(), lines.end(), [&](const FormulaLine& l) {
         return l.term == term && l.channel == channel;
     });
@@ -112,8 +111,7 @@ TEST_CASE("A surface facing away gets no direct light and, by the fraction rule,
     const FormulaLine& L_d = find(lines, FormulaTerm::L_d);
     CHECK(L_d.special == FormulaCase::FacesAway);
     CHECK(L_d.value == 0.0f);
-    CHECK(to_text(L_d) ==
-          "L_d = K_d · L_p · cos θ = 0.000 (faces away: cos θ = −0.500 < 0 → 0)");
+    CHECK(to_text(L_d) == "L_d = K_d · L_p · cos θ = 0.000 (faces away: cos θ = −0.500 < 0 → 0)");
 
     // No specular when cos θ <= 0, even though cos α = cos 0° = 1.
     const FormulaLine& L_r = find(lines, FormulaTerm::L_r);
@@ -218,10 +216,13 @@ TEST_CASE("Several lights get per-light lines and a sum", "[formula]") {
                                             LightSample{{0, 0, 1}, {1, 1, 1}, false}};
     const auto lines = format_local_model(m, evaluate_local_model(m, {0, 0, 1}, {0, 0, 1}, lights));
     CHECK(count(lines, FormulaTerm::L_d) == 3);  // light 1, light 2, Σ
-    const FormulaLine& sum = lines[static_cast<std::size_t>(
-        std::find_if(lines.begin(), lines.end(),
-                     [](const FormulaLine& l) { return l.term == FormulaTerm::L_d && l.light < 0; }) -
-        lines.begin())];
+    const FormulaLine& sum =
+        lines[static_cast<std::size_t>(std::find_if(lines.begin(), lines.end(),
+                                                    [](const FormulaLine& l) {
+                                                        return l.term == FormulaTerm::L_d &&
+                                                               l.light < 0;
+                                                    }) -
+                                       lines.begin())];
     CHECK(to_text(sum) == "L_d = Σ L_d = 0.800 + 0.800 = 1.600");
     CHECK_THAT(to_text(lines.front()), Contains("light 1: "));
 }

@@ -19,13 +19,15 @@ TEST_CASE("A UV sphere has 2 + (S − 1)·s vertices and 2·s·(S − 1) outward
     const Mesh m = make_uv_sphere(centre, 2.0f, 8, 12);
     CHECK(m.positions.size() == 86);
     CHECK(m.triangles.size() == 168);
-    for (const glm::vec3& p : m.positions) CHECK_THAT(glm::length(p - centre), WithinAbs(2.0, 1e-5));
+    for (const glm::vec3& p : m.positions)
+        CHECK_THAT(glm::length(p - centre), WithinAbs(2.0, 1e-5));
     for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
         const auto f = face_normal(m, t);
         REQUIRE(f.unit);
         const glm::vec3 centroid =
             (m.positions[m.triangles[t][0]] + m.positions[m.triangles[t][1]] +
-             m.positions[m.triangles[t][2]]) / 3.0f;
+             m.positions[m.triangles[t][2]]) /
+            3.0f;
         INFO("triangle " << t);
         CHECK(glm::dot(*f.unit, centroid - centre) > 0.0f);  // faces outwards
     }
@@ -52,9 +54,10 @@ TEST_CASE("A cube has 12 outward triangles of area edge²/2", "[geometry]") {
     REQUIRE(m.triangles.size() == 12);
     for (std::uint32_t t = 0; t < 12; ++t) {
         const auto f = face_normal(m, t);
-        const glm::vec3 centroid = (m.positions[m.triangles[t][0]] +
-                                    m.positions[m.triangles[t][1]] + m.positions[m.triangles[t][2]]) /
-                                   3.0f;
+        const glm::vec3 centroid =
+            (m.positions[m.triangles[t][0]] + m.positions[m.triangles[t][1]] +
+             m.positions[m.triangles[t][2]]) /
+            3.0f;
         CHECK_THAT(f.area, WithinAbs(2.0, 1e-6));
         CHECK(glm::dot(*f.unit, centroid) > 0.0f);
     }

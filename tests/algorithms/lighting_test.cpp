@@ -139,8 +139,7 @@ TEST_CASE("A transparent surface is K_t · L_b + (1 − K_t) · L_p'", "[lightin
     }
 }
 
-TEST_CASE("The vector form computes cos θ = N·L, R = 2(N·L)N − L and cos α = R·V",
-          "[lighting]") {
+TEST_CASE("The vector form computes cos θ = N·L, R = 2(N·L)N − L and cos α = R·V", "[lighting]") {
     // N = +z, L = (1, 0, 1)/√2, V = +z:
     //   cos θ = 1/√2 = 0.707107; R = 2 · 0.707107 · (0,0,1) − (0.707107, 0, 0.707107)
     //         = (−0.707107, 0, 0.707107); cos α = R·V = 0.707107

@@ -69,7 +69,8 @@ TEST_CASE("A sphere's pole averages its ring of faces to the axis", "[normals]")
     CHECK(pole.m == 6);
     CHECK(pole.outcome == NormalOutcome::Averaged);
     // Independent: the first face's normal from its three corners.
-    const glm::vec3 N_1 = *face_normal(sphere, avg.contributions[pole.first_contribution].face).unit;
+    const glm::vec3 N_1 =
+        *face_normal(sphere, avg.contributions[pole.first_contribution].face).unit;
     check_vec(pole.N_v, {0.0f, N_1.y, 0.0f});
     check_vec(pole.unit, {0.0f, 1.0f, 0.0f});
     // The ring faces tilt away from the axis, so |N_v| < 1 although each N_i is unit.

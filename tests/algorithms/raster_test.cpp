@@ -148,8 +148,9 @@ TEST_CASE("Gouraud I_p equals the barycentric value at the pixel centre", "[rast
 TEST_CASE("Every scanline record satisfies the lecture's three formulas with its own numbers",
           "[raster][exact]") {
     Scene s = ortho_scene(64, 64);
-    s.objects = {triangles_object({world(s, 8.3f, 3.1f), world(s, 60.2f, 30.7f), world(s, 20.9f, 61.4f)},
-                                  {{0, 1, 2}}, {{0, 0, 1}, {0.6f, 0, 0.8f}, {0, 0.6f, 0.8f}})};
+    s.objects = {
+        triangles_object({world(s, 8.3f, 3.1f), world(s, 60.2f, 30.7f), world(s, 20.9f, 61.4f)},
+                         {{0, 1, 2}}, {{0, 0, 1}, {0.6f, 0, 0.8f}, {0, 0.6f, 0.8f}})};
     Trace trace;
     TraceRecorder rec(trace);
     Image img;
@@ -198,7 +199,8 @@ TEST_CASE("A tessellated screen-filling grid covers every pixel exactly once",
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> j(-1.5f, 1.5f);
     for (int i = 1; i < 11; ++i)
-        for (int k = 1; k < 11; ++k) grid.mesh.positions[i * 12 + k] += glm::vec3(j(rng), j(rng), 0);
+        for (int k = 1; k < 11; ++k)
+            grid.mesh.positions[i * 12 + k] += glm::vec3(j(rng), j(rng), 0);
     s.objects = {grid};
     Trace trace;
     TraceRecorder rec(trace);
@@ -223,7 +225,8 @@ TEST_CASE("Fans and strips are watertight: no cracks, no double hits", "[raster]
             p.push_back(world(s, 40.0f + 33.0f * std::cos(a), 40.0f + 33.0f * std::sin(a)));
         }
         // The rim runs clockwise on screen = counter-clockwise in world (y up).
-        for (int i = 0; i < n; ++i) tris.push_back({0, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % n)});
+        for (int i = 0; i < n; ++i)
+            tris.push_back({0, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % n)});
         s.objects = {triangles_object(p, tris)};
     }
     SECTION("a strip of needle triangles") {
@@ -262,9 +265,11 @@ TEST_CASE("Fans and strips are watertight: no cracks, no double hits", "[raster]
                     const glm::vec3 w = m.positions[t[k]];
                     v[k] = {w.x + 40.0f, 40.0f - w.y};
                 }
-                const double e0 = edge_fn(v[0], v[1], q), e1 = edge_fn(v[1], v[2], q), e2 = edge_fn(v[2], v[0], q);
+                const double e0 = edge_fn(v[0], v[1], q), e1 = edge_fn(v[1], v[2], q),
+                             e2 = edge_fn(v[2], v[0], q);
                 const double margin = 1e-3;
-                if ((e0 > margin && e1 > margin && e2 > margin) || (e0 < -margin && e1 < -margin && e2 < -margin))
+                if ((e0 > margin && e1 > margin && e2 > margin) ||
+                    (e0 < -margin && e1 < -margin && e2 < -margin))
                     inside = true;
             }
             if (inside) {
@@ -281,7 +286,8 @@ TEST_CASE("Degenerate and awkward triangles take defined paths", "[raster][edge-
     TraceRecorder rec(trace);
     Image img;
     SECTION("a zero-area triangle is skipped and says why") {
-        s.objects = {triangles_object({world(s, 2, 2), world(s, 10, 10), world(s, 20, 20)}, {{0, 1, 2}})};
+        s.objects = {
+            triangles_object({world(s, 2, 2), world(s, 10, 10), world(s, 20, 20)}, {{0, 1, 2}})};
         const RenderStats st = render(s, {}, img, rec);
         REQUIRE(trace.triangles.size() == 1);
         CHECK(trace.triangles[0].outcome == std::uint32_t(TriangleOutcome::ZeroArea));
@@ -305,19 +311,21 @@ TEST_CASE("Degenerate and awkward triangles take defined paths", "[raster][edge-
         // its top edge (y = 4.5) and left edge (x = 4.5) are inside, the hypotenuse centres
         // x + y = 17 are not (it is a right edge). Rows 4..11; row y has x from 4 to 12 − y
         // exclusive... count: Σ_{y=4}^{11} (12 − y) − 4 ... = 8 + 7 + … + 1 = 36 pixels.
-        s.objects = {triangles_object({world(s, 4.5f, 4.5f), world(s, 4.5f, 12.5f), world(s, 12.5f, 4.5f)},
-                                      {{0, 1, 2}})};
+        s.objects = {triangles_object(
+            {world(s, 4.5f, 4.5f), world(s, 4.5f, 12.5f), world(s, 12.5f, 4.5f)}, {{0, 1, 2}})};
         render(s, {}, img, rec);
         CHECK(trace.pixels.size() == 36);
     }
     SECTION("a needle thinner than a pixel draws only the centres it covers") {
-        s.objects = {triangles_object({world(s, 10.4f, 1), world(s, 10.6f, 1), world(s, 10.55f, 30)}, {{0, 2, 1}})};
+        s.objects = {triangles_object(
+            {world(s, 10.4f, 1), world(s, 10.6f, 1), world(s, 10.55f, 30)}, {{0, 2, 1}})};
         render(s, {}, img, rec);
         for (const PixelRecord& p : trace.pixels) CHECK(p.x == 10);
         CHECK(trace.pixels.size() > 5);
     }
     SECTION("a triangle far off screen draws nothing") {
-        s.objects = {triangles_object({world(s, 5000, 5000), world(s, 6000, 5000), world(s, 5000, 6000)}, {{0, 1, 2}})};
+        s.objects = {triangles_object(
+            {world(s, 5000, 5000), world(s, 6000, 5000), world(s, 5000, 6000)}, {{0, 1, 2}})};
         const RenderStats st = render(s, {}, img, rec);
         CHECK(trace.pixels.empty());
         CHECK(st.pixels_tested == 0);
@@ -385,8 +393,10 @@ TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][tr
         render(s, o, traced, rec);
         INFO("mode " << to_string(mode));
         REQUIRE(plain.color.size() == traced.color.size());
-        CHECK(std::memcmp(plain.color.data(), traced.color.data(), plain.color.size() * sizeof(glm::vec3)) == 0);
-        CHECK(std::memcmp(plain.depth.data(), traced.depth.data(), plain.depth.size() * sizeof(float)) == 0);
+        CHECK(std::memcmp(plain.color.data(), traced.color.data(),
+                          plain.color.size() * sizeof(glm::vec3)) == 0);
+        CHECK(std::memcmp(plain.depth.data(), traced.depth.data(),
+                          plain.depth.size() * sizeof(float)) == 0);
         CHECK_NOTHROW(validate_trace(trace, "trace"));
     }
 }
@@ -442,7 +452,8 @@ TEST_CASE("A transparent pane composites K_t · L_b + (1 − K_t) · I_p", "[ras
     glass.K_0 = 0.9f;
     glass.K_1 = 0.2f;
     s.materials.push_back(glass);
-    Object pane = triangles_object({world(s, 0, 0, 1), world(s, 0, 32, 1), world(s, 32, 0, 1)}, {{0, 1, 2}});
+    Object pane =
+        triangles_object({world(s, 0, 0, 1), world(s, 0, 32, 1), world(s, 32, 0, 1)}, {{0, 1, 2}});
     pane.material = 1;
     s.objects = {pane};
     Trace trace;
@@ -488,7 +499,8 @@ TEST_CASE("Flat shading lights each face once; Phong lights every pixel", "[rast
 
 TEST_CASE("Seeking finds a scanline of a triangle and every record of a pixel", "[raster][trace]") {
     Scene s = ortho_scene(40, 40);
-    s.objects = {triangles_object({world(s, 2, 2), world(s, 3, 38), world(s, 38, 20)}, {{0, 1, 2}})};
+    s.objects = {
+        triangles_object({world(s, 2, 2), world(s, 3, 38), world(s, 38, 20)}, {{0, 1, 2}})};
     Trace trace;
     TraceRecorder rec(trace);
     Image img;

@@ -80,10 +80,10 @@ TEST_CASE("cos^n α is plotted over 0°–90° with the lighting module's specul
           "[app][explorer]") {
     const auto ys = cos_n_curve(10.0f, 91);
     REQUIRE(ys.size() == 91);
-    CHECK(ys.front() == 1.0f);                       // cos^10 0° = 1
-    CHECK_THAT(ys.back(), WithinAbs(0.0, 1e-6));     // cos 90° ≈ −4e-8 → 0
+    CHECK(ys.front() == 1.0f);                               // cos^10 0° = 1
+    CHECK_THAT(ys.back(), WithinAbs(0.0, 1e-6));             // cos 90° ≈ −4e-8 → 0
     CHECK_THAT(ys[60], WithinAbs(std::pow(0.5, 10), 1e-6));  // cos^10 60° = 1/1024
-    CHECK(cos_n_curve(0.0f, 5)[2] == 1.0f);          // n = 0: cos^0 α = 1 for α < 90°
+    CHECK(cos_n_curve(0.0f, 5)[2] == 1.0f);                  // n = 0: cos^0 α = 1 for α < 90°
     CHECK(cos_n_curve(10.0f, 1).empty());
 }
 
@@ -93,9 +93,9 @@ TEST_CASE("The diagram puts L and R mirrored about N and V at α from R", "[app]
     s.alpha_deg = 30.0f;
     const DiagramVectors v = diagram_vectors(s);
     CHECK(v.N == glm::vec2(0.0f, 1.0f));
-    CHECK_THAT(v.L.x, WithinAbs(-0.5, 1e-6));   // sin 30° on the left
-    CHECK_THAT(v.R.x, WithinAbs(0.5, 1e-6));    // mirrored
-    CHECK_THAT(v.V.x, WithinAbs(0.0, 1e-6));    // θ − α = 0: V along N
+    CHECK_THAT(v.L.x, WithinAbs(-0.5, 1e-6));  // sin 30° on the left
+    CHECK_THAT(v.R.x, WithinAbs(0.5, 1e-6));   // mirrored
+    CHECK_THAT(v.V.x, WithinAbs(0.0, 1e-6));   // θ − α = 0: V along N
     CHECK_THAT(v.V.y, WithinAbs(1.0, 1e-6));
 }
 

@@ -35,11 +35,13 @@ TEST_CASE("Every formula term and every shortcut has a description", "[app][labe
         const Text d = term_description(static_cast<FormulaTerm>(t));
         CHECK_FALSE(label(d, Language::English).empty());
     }
-    for (const ShortcutInfo& k : kShortcuts) CHECK_FALSE(label(k.description, Language::Japanese).empty());
+    for (const ShortcutInfo& k : kShortcuts)
+        CHECK_FALSE(label(k.description, Language::Japanese).empty());
 }
 
 TEST_CASE("Japanese with English states a shared symbol once", "[app][labels]") {
-    CHECK(label(Text::DiffuseK, Language::JapaneseEnglish) == "K_d 拡散反射係数 (diffuse coefficient)");
+    CHECK(label(Text::DiffuseK, Language::JapaneseEnglish) ==
+          "K_d 拡散反射係数 (diffuse coefficient)");
     CHECK(label(Text::Theta, Language::JapaneseEnglish) ==
           "θ: 法線 N と光源方向 L (normal N to light L)");
     CHECK(label(Text::K0, Language::JapaneseEnglish) == "K_0 (β = 0 での K_t) (K_t at β = 0)");

@@ -14,8 +14,8 @@ using namespace shadelab::app;
 
 TEST_CASE("A PNG written bottom-up reads back top-down", "[app][screenshot]") {
     // 2×2: bottom row red, top row blue (as glReadPixels gives them).
-    const std::vector<std::uint8_t> rgba = {255, 0, 0, 255, 255, 0, 0, 255,
-                                            0, 0, 255, 255, 0, 0, 255, 255};
+    const std::vector<std::uint8_t> rgba = {255, 0, 0,   255, 255, 0, 0,   255,
+                                            0,   0, 255, 255, 0,   0, 255, 255};
     const std::string path =
         (std::filesystem::temp_directory_path() / "shadelab_screenshot_test.png").string();
     REQUIRE(write_png_bottom_up(path, 2, 2, rgba));
@@ -30,8 +30,7 @@ TEST_CASE("A PNG written bottom-up reads back top-down", "[app][screenshot]") {
 
 TEST_CASE("shadelab app --screenshot renders the explorer under Xvfb", "[app][e2e]") {
     const std::string exe = std::string(SHADELAB_BINARY_DIR) + "/visualizer/cli/shadelab";
-    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0 ||
-        !std::filesystem::exists(exe)) {
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0 || !std::filesystem::exists(exe)) {
         WARN("skipped: needs xvfb-run and " << exe);
         return;
     }

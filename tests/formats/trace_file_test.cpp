@@ -35,7 +35,8 @@ const std::filesystem::path kOut = std::filesystem::path(SHADELAB_BINARY_DIR) / 
 // The shipped single-triangle scene (48 × 36, Gouraud), rendered with every level traced.
 const Trace& single_triangle_trace() {
     static const Trace trace = [] {
-        const shadelab::Scene scene = shadelab::load_scene(kRoot / "lessons/scenes/single_triangle.json");
+        const shadelab::Scene scene =
+            shadelab::load_scene(kRoot / "lessons/scenes/single_triangle.json");
         Trace t;
         shadelab::TraceRecorder recorder(t);
         shadelab::Image image;
@@ -102,7 +103,8 @@ std::size_t section_offset(const std::vector<std::uint8_t>& b, const char (&name
     std::size_t at = 16;
     while (at + 16 <= b.size() - 8) {
         if (get<std::uint32_t>(b, at) == want) return at;
-        at += 16 + std::size_t(get<std::uint32_t>(b, at + 4)) * std::size_t(get<std::uint64_t>(b, at + 8));
+        at += 16 + std::size_t(get<std::uint32_t>(b, at + 4)) *
+                       std::size_t(get<std::uint64_t>(b, at + 8));
     }
     FAIL("no section " << name);
     return 0;
@@ -171,8 +173,8 @@ TEST_CASE("The file is magic, version, 12 sections of the documented sizes and a
     const auto& b = good_bytes();
     const Trace& t = single_triangle_trace();
     CHECK(std::memcmp(b.data(), "SLTRACE\0", 8) == 0);
-    CHECK(get<std::uint32_t>(b, 8) == 1);   // version
-    CHECK(get<std::uint32_t>(b, 12) == 12); // HEAD + 11 record sections
+    CHECK(get<std::uint32_t>(b, 8) == 1);    // version
+    CHECK(get<std::uint32_t>(b, 12) == 12);  // HEAD + 11 record sections
     // HEAD is the first section: one 60-byte header record.
     CHECK(section_offset(b, "HEAD") == 16);
     CHECK(get<std::uint32_t>(b, 20) == 60);
@@ -343,7 +345,8 @@ TEST_CASE("A missing trace file is MissingFile, naming it", "[formats][trace][er
 
 // --- JSON export -------------------------------------------------------------------------
 
-TEST_CASE("The JSON export holds the recorded numbers under trace.h's names", "[formats][trace][json]") {
+TEST_CASE("The JSON export holds the recorded numbers under trace.h's names",
+          "[formats][trace][json]") {
     const Trace& t = single_triangle_trace();
     std::ostringstream out;
     shadelab::formats::export_trace_json(t, out);
@@ -383,7 +386,8 @@ TEST_CASE("The JSON export holds the recorded numbers under trace.h's names", "[
     CHECK(doc["triangles"][0]["outcome"] == "drawn");
 }
 
-TEST_CASE("The JSON export refuses more pixel records than its limit", "[formats][trace][json][errors]") {
+TEST_CASE("The JSON export refuses more pixel records than its limit",
+          "[formats][trace][json][errors]") {
     const Trace& t = single_triangle_trace();
     std::ostringstream out;
     CHECK_NOTHROW(shadelab::formats::export_trace_json(t, out, t.pixels.size()));

@@ -50,11 +50,12 @@ void run_bench(const BenchArgs& a) {
         if (f >= 0) ms.push_back(t);
     }
     const double med = median(ms);
-    std::printf("%s: %dx%d, %s shading, %s, %d frames\n", a.scene.c_str(), image.width, image.height,
+    std::printf("%s: %dx%d, %s shading, %s, %d frames\n", a.scene.c_str(), image.width,
+                image.height,
                 std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
                 a.trace ? "fully traced" : "untraced", a.frames);
-    std::printf("  ms per frame: median %.3f  min %.3f  max %.3f\n", med, *std::min_element(ms.begin(), ms.end()),
-                *std::max_element(ms.begin(), ms.end()));
+    std::printf("  ms per frame: median %.3f  min %.3f  max %.3f\n", med,
+                *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()));
     std::printf("  %llu triangles in, %llu drawn; %llu pixels written; %llu lighting evaluations\n",
                 static_cast<unsigned long long>(stats.triangles_in),
                 static_cast<unsigned long long>(stats.triangles_drawn),
@@ -64,12 +65,14 @@ void run_bench(const BenchArgs& a) {
                 double(stats.triangles_in) / med / 1e3, double(stats.pixels_tested) / med / 1e3);
     if (a.trace && !trace.pixels.empty()) {
         std::printf("  trace %s: %.1f bytes per pixel record (%zu pixel records, %zu scanlines)\n",
-                    format_bytes(trace.byte_size()).c_str(), double(trace.byte_size()) / double(trace.pixels.size()),
-                    trace.pixels.size(), trace.scanlines.size());
+                    format_bytes(trace.byte_size()).c_str(),
+                    double(trace.byte_size()) / double(trace.pixels.size()), trace.pixels.size(),
+                    trace.scanlines.size());
         // Seeking: build the pixel index once, then random pixels and random scanlines.
         const auto t0 = clock::now();
         const PixelIndex index = make_pixel_index(trace);
-        const double index_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+        const double index_ms =
+            std::chrono::duration<double, std::milli>(clock::now() - t0).count();
         std::mt19937 rng(1);
         std::vector<double> seek_us;
         std::size_t found = 0;
@@ -82,8 +85,10 @@ void run_bench(const BenchArgs& a) {
             found += sl ? 1 : 0;
             seek_us.push_back(std::chrono::duration<double, std::micro>(clock::now() - s0).count());
         }
-        std::printf("  seek: pixel index built in %.2f ms; pixel + scanline seek median %.3f us (%zu hits)\n",
-                    index_ms, median(seek_us), found);
+        std::printf(
+            "  seek: pixel index built in %.2f ms; pixel + scanline seek median %.3f us (%zu "
+            "hits)\n",
+            index_ms, median(seek_us), found);
     }
 }
 
@@ -95,7 +100,8 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("scene", args->scene, "Scene file (JSON)")->required();
     cmd->add_option("--shading", args->shading, "flat | gouraud | phong (default: the scene's)");
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (default: the scene's)");
-    cmd->add_option("--frames", args->frames, "Frames to time (default 20)")->check(CLI::Range(1, 100000));
+    cmd->add_option("--frames", args->frames, "Frames to time (default 20)")
+        ->check(CLI::Range(1, 100000));
     cmd->add_flag("--trace", args->trace, "Record a full trace every frame");
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
     cmd->callback([args] { run_bench(*args); });

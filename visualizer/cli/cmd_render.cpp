@@ -45,25 +45,30 @@ void run_render(const RenderArgs& a) {
         TraceRecorder recorder(trace, to);
         stats = render(scene, options, image, recorder);
     }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     formats::write_png(a.out, image);
     std::printf("%s: %dx%d, %s shading, %.1f ms\n", a.out.c_str(), image.width, image.height,
-                std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(), ms);
-    std::printf("  triangles %llu drawn, %llu skipped, %llu clipped; %llu scanlines; pixels %llu tested, "
-                "%llu written; %llu lighting evaluations\n",
-                static_cast<unsigned long long>(stats.triangles_drawn),
-                static_cast<unsigned long long>(stats.triangles_skipped),
-                static_cast<unsigned long long>(stats.clipped),
-                static_cast<unsigned long long>(stats.scanlines),
-                static_cast<unsigned long long>(stats.pixels_tested),
-                static_cast<unsigned long long>(stats.pixels_written),
-                static_cast<unsigned long long>(stats.lighting_evaluations));
+                std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
+                ms);
+    std::printf(
+        "  triangles %llu drawn, %llu skipped, %llu clipped; %llu scanlines; pixels %llu tested, "
+        "%llu written; %llu lighting evaluations\n",
+        static_cast<unsigned long long>(stats.triangles_drawn),
+        static_cast<unsigned long long>(stats.triangles_skipped),
+        static_cast<unsigned long long>(stats.clipped),
+        static_cast<unsigned long long>(stats.scanlines),
+        static_cast<unsigned long long>(stats.pixels_tested),
+        static_cast<unsigned long long>(stats.pixels_written),
+        static_cast<unsigned long long>(stats.lighting_evaluations));
     if (!a.trace.empty()) {
         formats::write_trace(a.trace, trace);
         std::printf("%s: %zu pixel, %zu scanline, %zu triangle records, %s%s\n", a.trace.c_str(),
                     trace.pixels.size(), trace.scanlines.size(), trace.triangles.size(),
                     format_bytes(trace.byte_size()).c_str(),
-                    trace.header.truncated ? " (TRUNCATED at --trace-max-mb: trace a --region or raise the limit)" : "");
+                    trace.header.truncated
+                        ? " (TRUNCATED at --trace-max-mb: trace a --region or raise the limit)"
+                        : "");
     }
 }
 
@@ -71,17 +76,20 @@ void run_render(const RenderArgs& a) {
 
 void add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
-    CLI::App* cmd = app.add_subcommand("render", "Render a scene to a PNG image, optionally with its trace");
+    CLI::App* cmd =
+        app.add_subcommand("render", "Render a scene to a PNG image, optionally with its trace");
     cmd->add_option("scene", args->scene, "Scene file (JSON)")->required();
     cmd->add_option("--out,-o", args->out, "Output PNG file")->required();
     cmd->add_option("--shading", args->shading, "flat | gouraud | phong (default: the scene's)");
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (default: the scene's)");
     cmd->add_option("--trace", args->trace, "Record the trace into this file (.sltrace)");
-    cmd->add_option("--trace-level", args->level, "objects | triangles | scanlines | pixels (default)");
+    cmd->add_option("--trace-level", args->level,
+                    "objects | triangles | scanlines | pixels (default)");
     cmd->add_option("--region", args->region, "Trace only pixels in x0,y0,x1,y1");
     cmd->add_option("--object", args->object, "Trace only this object (index)");
     cmd->add_option("--triangle", args->triangle, "Trace only this mesh triangle (index)");
-    cmd->add_option("--trace-max-mb", args->max_mb, "Stop recording beyond this many MB (default 2048)")
+    cmd->add_option("--trace-max-mb", args->max_mb,
+                    "Stop recording beyond this many MB (default 2048)")
         ->check(CLI::Range(1.0, 1e6));
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
     cmd->callback([args] { run_render(*args); });

@@ -172,12 +172,11 @@ void run_shade(const Options& o, const std::vector<bool>& transparency_given) {
         o.lang == "ja" ? FormulaLanguage::Japanese : FormulaLanguage::English;
     std::printf("Local model (SPEC §4.3), one light%s: %s\n", o.in_shadow ? ", in shadow" : "",
                 where.c_str());
-    std::printf("Material: K_d %s, K_r %s (%s), n = %s, ambient %s, %s\n",
-                o.K_d.c_str(), o.K_r.c_str(), o.schlick ? "Schlick K_r(θ), K_r0" : "constant",
+    std::printf("Material: K_d %s, K_r %s (%s), n = %s, ambient %s, %s\n", o.K_d.c_str(),
+                o.K_r.c_str(), o.schlick ? "Schlick K_r(θ), K_r0" : "constant",
                 format_exponent(m.n).c_str(), o.ambient.c_str(),
-                m.transparent ? ("transparent (K_0 = " + format_number(m.K_0) +
-                                 ", K_1 = " + format_number(m.K_1) + ", p = " +
-                                 format_exponent(m.p) + ")")
+                m.transparent ? ("transparent (K_0 = " + format_number(m.K_0) + ", K_1 = " +
+                                 format_number(m.K_1) + ", p = " + format_exponent(m.p) + ")")
                                     .c_str()
                               : "opaque");
     FormulaOptions fo;
@@ -198,10 +197,11 @@ void add_shade_command(CLI::App& app) {
                       ->capture_default_str();
     auto* alpha = sub->add_option("--alpha", o->alpha, "α: reflection R to view V, degrees")
                       ->capture_default_str();
-    auto* beta = sub->add_option("--beta", o->beta, "β: view V to normal N, degrees")
-                     ->capture_default_str();
-    auto* normal = sub->add_option("--normal", o->normal, "N as X,Y,Z (normalised); "
-                                                          "instead of the angles");
+    auto* beta =
+        sub->add_option("--beta", o->beta, "β: view V to normal N, degrees")->capture_default_str();
+    auto* normal = sub->add_option("--normal", o->normal,
+                                   "N as X,Y,Z (normalised); "
+                                   "instead of the angles");
     auto* light = sub->add_option("--light", o->light, "L (towards the light) as X,Y,Z");
     auto* view = sub->add_option("--view", o->view, "V (towards the viewer) as X,Y,Z");
     normal->needs(light, view)->excludes(theta, alpha, beta);
@@ -211,8 +211,7 @@ void add_shade_command(CLI::App& app) {
     sub->add_option("--Kr", o->K_r, "K_r in [0, 1] (K_r0 at θ = 0 with --schlick)")
         ->capture_default_str();
     sub->add_flag("--schlick", o->schlick, "K_r(θ) = K_r0 + (1 − K_r0)(1 − cos θ)^5");
-    sub->add_option("--n", o->n, "specular exponent n >= 0 (lecture: 0–10)")
-        ->capture_default_str();
+    sub->add_option("--n", o->n, "specular exponent n >= 0 (lecture: 0–10)")->capture_default_str();
     sub->add_option("--ambient", o->ambient,
                     "fraction:F (L_c = F·(L_d + L_r)) or constant:C (C one number or r,g,b)")
         ->capture_default_str();

@@ -53,8 +53,10 @@ void run_show(const TraceArgs& a) {
                 }
         }
         if (!a.all && hits.size() > 1)
-            std::printf("(%zu triangles touch this pixel; showing the one that set its colour; --all shows every one)\n\n",
-                        hits.size());
+            std::printf(
+                "(%zu triangles touch this pixel; showing the one that set its colour; --all shows "
+                "every one)\n\n",
+                hits.size());
         for (std::size_t i = 0; i < shown.size(); ++i) {
             if (i) std::printf("\n----\n\n");
             print_lines(derive_pixel(trace, shown[i], o));
@@ -67,18 +69,21 @@ void run_show(const TraceArgs& a) {
         const auto s = seek_scanline(trace, std::uint32_t(t), y);
         if (!s)
             throw InputError(ErrorCode::BadArgument, "--scanline",
-                             "triangle record " + std::to_string(t) + " has no scanline at row " + std::to_string(y));
+                             "triangle record " + std::to_string(t) + " has no scanline at row " +
+                                 std::to_string(y));
         print_lines(derive_scanline(trace, *s, o));
         return;
     }
     if (a.vertex >= 0) {
         if (std::uint64_t(a.vertex) >= trace.vertices.size())
-            throw InputError(ErrorCode::BadArgument, "--vertex",
-                             "the trace holds " + std::to_string(trace.vertices.size()) + " vertex records");
+            throw InputError(
+                ErrorCode::BadArgument, "--vertex",
+                "the trace holds " + std::to_string(trace.vertices.size()) + " vertex records");
         print_lines(derive_vertex(trace, std::uint32_t(a.vertex), o));
         return;
     }
-    throw InputError(ErrorCode::BadArgument, "trace show", "give --pixel X,Y, --scanline T,Y or --vertex N");
+    throw InputError(ErrorCode::BadArgument, "trace show",
+                     "give --pixel X,Y, --scanline T,Y or --vertex N");
 }
 
 void run_stats(const TraceArgs& a) {
@@ -86,9 +91,11 @@ void run_stats(const TraceArgs& a) {
     const TraceHeader& h = t.header;
     std::printf("%s: %ux%u, %s shading, %u lights, level %s%s\n", a.file.c_str(), h.width, h.height,
                 std::string(to_string(ShadingMode(h.shading))).c_str(), h.light_count,
-                std::string(to_string(TraceLevel(h.level))).c_str(), h.truncated ? " (TRUNCATED)" : "");
+                std::string(to_string(TraceLevel(h.level))).c_str(),
+                h.truncated ? " (TRUNCATED)" : "");
     auto row = [](const char* name, std::size_t n, std::size_t size) {
-        std::printf("  %-14s %10zu records  %10s\n", name, n, format_bytes(std::uint64_t(n) * size).c_str());
+        std::printf("  %-14s %10zu records  %10s\n", name, n,
+                    format_bytes(std::uint64_t(n) * size).c_str());
     };
     row("objects", t.objects.size(), sizeof(ObjectRecord));
     row("normals", t.normals.size(), sizeof(NormalRecord));
@@ -103,19 +110,24 @@ void run_stats(const TraceArgs& a) {
     std::size_t outcome[4] = {}, written = 0, hidden = 0, shadowed = 0;
     for (const TriangleRecord& r : t.triangles) ++outcome[std::min<std::uint32_t>(r.outcome, 3)];
     for (const PixelRecord& p : t.pixels) (p.flags & PixelDepthPass ? written : hidden)++;
-    for (const LightTermRecord& l : t.light_terms) shadowed += ShadowResult(l.shadow) == ShadowResult::Blocked;
-    std::printf("  triangles: %zu drawn, %zu zero-area, %zu behind the camera\n", outcome[0], outcome[1], outcome[2]);
+    for (const LightTermRecord& l : t.light_terms)
+        shadowed += ShadowResult(l.shadow) == ShadowResult::Blocked;
+    std::printf("  triangles: %zu drawn, %zu zero-area, %zu behind the camera\n", outcome[0],
+                outcome[1], outcome[2]);
     std::printf("  pixels: %zu written, %zu hidden by the depth test\n", written, hidden);
-    std::printf("  lighting evaluations: %zu (%zu light terms in shadow)\n", t.lightings.size(), shadowed);
+    std::printf("  lighting evaluations: %zu (%zu light terms in shadow)\n", t.lightings.size(),
+                shadowed);
     std::printf("  total %s", format_bytes(t.byte_size()).c_str());
     if (!t.pixels.empty())
-        std::printf(", %.1f bytes per pixel record", double(t.byte_size()) / double(t.pixels.size()));
+        std::printf(", %.1f bytes per pixel record",
+                    double(t.byte_size()) / double(t.pixels.size()));
     std::printf("\n");
 }
 
 void run_export(const TraceArgs& a) {
     if (a.format != "json")
-        throw InputError(ErrorCode::BadArgument, "--format", "only json is supported, got '" + a.format + "'");
+        throw InputError(ErrorCode::BadArgument, "--format",
+                         "only json is supported, got '" + a.format + "'");
     const Trace t = formats::read_trace(a.file);
     if (a.out.empty()) {
         formats::export_trace_json(t, std::cout);
@@ -133,7 +145,8 @@ void add_trace_command(CLI::App& app) {
     trace->require_subcommand(1);
 
     auto show = std::make_shared<TraceArgs>();
-    CLI::App* s = trace->add_subcommand("show", "Print the derivation of a pixel, scanline or vertex");
+    CLI::App* s =
+        trace->add_subcommand("show", "Print the derivation of a pixel, scanline or vertex");
     s->add_option("file", show->file, "Trace file")->required();
     s->add_option("--pixel", show->pixel, "X,Y: the full derivation of that pixel");
     s->add_option("--scanline", show->scanline, "T,Y: scanline at row Y of triangle record T");

@@ -5,11 +5,11 @@
 
 namespace shadelab::cli {
 
-void add_scene_command(CLI::App& app);  // cmd_scene.cpp: scene check
-void add_shade_command(CLI::App& app);  // cmd_shade.cpp: the local-model calculator
-void add_app_command(CLI::App& app);    // cmd_app.cpp: open the visualizer
-void add_render_command(CLI::App& app); // cmd_render.cpp: render a scene to PNG (+ trace)
-void add_trace_command(CLI::App& app);  // cmd_trace.cpp: trace show / stats / export
-void add_bench_command(CLI::App& app);  // cmd_bench.cpp: time the renderer
+void add_scene_command(CLI::App& app);   // cmd_scene.cpp: scene check
+void add_shade_command(CLI::App& app);   // cmd_shade.cpp: the local-model calculator
+void add_app_command(CLI::App& app);     // cmd_app.cpp: open the visualizer
+void add_render_command(CLI::App& app);  // cmd_render.cpp: render a scene to PNG (+ trace)
+void add_trace_command(CLI::App& app);   // cmd_trace.cpp: trace show / stats / export
+void add_bench_command(CLI::App& app);   // cmd_bench.cpp: time the renderer
 
 }  // namespace shadelab::cli

@@ -43,12 +43,14 @@ void parse_size(const std::string& text, const std::string& option, int& width, 
 void parse_xy(const std::string& text, const std::string& option, int& x, int& y) {
     int v[2];
     if (!read_ints(text, ',', v, 2) || v[0] < 0 || v[1] < 0)
-        throw InputError(ErrorCode::BadArgument, option, "expected X,Y (two pixel indices >= 0), got '" + text + "'");
+        throw InputError(ErrorCode::BadArgument, option,
+                         "expected X,Y (two pixel indices >= 0), got '" + text + "'");
     x = v[0];
     y = v[1];
 }
 
-RenderOptions make_render_options(const std::string& shading, const std::string& size, bool no_shadows) {
+RenderOptions make_render_options(const std::string& shading, const std::string& size,
+                                  bool no_shadows) {
     RenderOptions options;
     if (!shading.empty()) options.shading = parse_shading(shading, "--shading");
     if (!size.empty()) parse_size(size, "--size", options.width, options.height);
@@ -92,17 +94,22 @@ void Progress::update(float fraction) {
     last_percent_ = percent;
     drawn_ = true;
     const int filled = percent / 5;
-    std::fprintf(stderr, "\r%s  [%s%s] %3d%%", label_.c_str(), std::string(std::size_t(filled), '#').c_str(),
+    std::fprintf(stderr, "\r%s  [%s%s] %3d%%", label_.c_str(),
+                 std::string(std::size_t(filled), '#').c_str(),
                  std::string(std::size_t(20 - filled), '.').c_str(), percent);
     std::fflush(stderr);
 }
 
 std::string format_bytes(std::uint64_t bytes) {
     char buf[32];
-    if (bytes < 10'000) std::snprintf(buf, sizeof buf, "%llu B", static_cast<unsigned long long>(bytes));
-    else if (bytes < 10'000'000) std::snprintf(buf, sizeof buf, "%.1f kB", double(bytes) / 1e3);
-    else if (bytes < 10'000'000'000ull) std::snprintf(buf, sizeof buf, "%.1f MB", double(bytes) / 1e6);
-    else std::snprintf(buf, sizeof buf, "%.2f GB", double(bytes) / 1e9);
+    if (bytes < 10'000)
+        std::snprintf(buf, sizeof buf, "%llu B", static_cast<unsigned long long>(bytes));
+    else if (bytes < 10'000'000)
+        std::snprintf(buf, sizeof buf, "%.1f kB", double(bytes) / 1e3);
+    else if (bytes < 10'000'000'000ull)
+        std::snprintf(buf, sizeof buf, "%.1f MB", double(bytes) / 1e6);
+    else
+        std::snprintf(buf, sizeof buf, "%.2f GB", double(bytes) / 1e9);
     return buf;
 }
 

@@ -20,7 +20,8 @@ void parse_size(const std::string& text, const std::string& option, int& width, 
 void parse_xy(const std::string& text, const std::string& option, int& x, int& y);
 // The render options the render and bench commands share: --shading, --size, --no-shadows
 // (an empty text keeps the scene's own value).
-RenderOptions make_render_options(const std::string& shading, const std::string& size, bool no_shadows);
+RenderOptions make_render_options(const std::string& shading, const std::string& size,
+                                  bool no_shadows);
 // "x0,y0,x1,y1": a pixel region [x0, x1) × [y0, y1).
 void parse_region(const std::string& text, const std::string& option, TraceOptions& trace);
 // "objects" | "triangles" | "scanlines" | "pixels".

@@ -27,8 +27,8 @@ enum class Formula {
 const char* formula_text(Formula f);
 
 struct DerivationOptions {
-    int precision = 3;          // decimals
-    bool local_model = true;    // include every term of the local model at each lighting
+    int precision = 3;        // decimals
+    bool local_model = true;  // include every term of the local model at each lighting
 };
 
 // The whole derivation of one pixel record: its triangle and vertices, the normal
@@ -44,7 +44,8 @@ std::vector<std::string> derive_vertex(const Trace& trace, std::uint32_t vertex,
                                        const DerivationOptions& options = {});
 // The local model of a LightingRecord, line by line (uses formula.h).
 std::vector<std::string> derive_lighting(const Trace& trace, std::uint32_t lighting,
-                                         std::uint32_t material, const DerivationOptions& options = {});
+                                         std::uint32_t material,
+                                         const DerivationOptions& options = {});
 
 // "(0.613, 0.402, 0.100)", or "0.613" when the three channels agree.
 std::string format_rgb(glm::vec3 v, int precision = 3);

@@ -9,19 +9,19 @@
 namespace shadelab {
 
 enum class ErrorCode {
-    MissingFile,       // a file named by the user or a scene does not exist / cannot be read
-    ParseError,        // the text is not valid JSON / OBJ / trace syntax
-    UnknownKey,        // a JSON object holds a key the format does not define
-    MissingKey,        // a required key is absent
-    WrongType,         // a value has the wrong JSON type
-    OutOfRange,        // a number outside its allowed range, or NaN / inf
-    BadReference,      // an index or name that refers to nothing (material, vertex)
-    UnsupportedVersion,// a file's format version is newer (or older) than this build reads
-    BadGeometry,       // degenerate or non-finite geometry that cannot be used at all
-    LimitExceeded,     // a size limit (vertices, pixels, trace bytes) was hit
-    Truncated,         // a binary file ends early
-    Corrupt,           // a binary file's contents contradict themselves
-    BadArgument,       // a command-line or API argument is invalid
+    MissingFile,         // a file named by the user or a scene does not exist / cannot be read
+    ParseError,          // the text is not valid JSON / OBJ / trace syntax
+    UnknownKey,          // a JSON object holds a key the format does not define
+    MissingKey,          // a required key is absent
+    WrongType,           // a value has the wrong JSON type
+    OutOfRange,          // a number outside its allowed range, or NaN / inf
+    BadReference,        // an index or name that refers to nothing (material, vertex)
+    UnsupportedVersion,  // a file's format version is newer (or older) than this build reads
+    BadGeometry,         // degenerate or non-finite geometry that cannot be used at all
+    LimitExceeded,       // a size limit (vertices, pixels, trace bytes) was hit
+    Truncated,           // a binary file ends early
+    Corrupt,             // a binary file's contents contradict themselves
+    BadArgument,         // a command-line or API argument is invalid
 };
 
 // Short, stable name of a code ("out-of-range"), for messages and tests.

@@ -33,15 +33,15 @@ std::string_view to_string(FormulaTerm t);  // "L_d", "cos^n α", "L_p'", ...
 // The special case a line took, so UIs can highlight it and tests can ask for it.
 enum class FormulaCase {
     Normal,
-    FacesAway,        // cos θ < 0: L_d = 0
-    InShadow,         // shadowed: L_d = L_r = 0
-    NoSpecularBack,   // cos θ <= 0: no specular at all
-    CosAlphaNegative, // cos α <= 0: cos^n α = 0
-    NZero,            // n = 0: cos^0 α = 1, a highlight with no falloff
-    NoDirectAmbient,  // fraction rule with L_d + L_r = 0: zero ambient (SPEC §4.3 note)
-    Constant,         // a given constant (ambient, K_r)
-    Opaque,           // L_t = 0 for an opaque material
-    Clamped,          // the total exceeds 1 and is clamped at output
+    FacesAway,         // cos θ < 0: L_d = 0
+    InShadow,          // shadowed: L_d = L_r = 0
+    NoSpecularBack,    // cos θ <= 0: no specular at all
+    CosAlphaNegative,  // cos α <= 0: cos^n α = 0
+    NZero,             // n = 0: cos^0 α = 1, a highlight with no falloff
+    NoDirectAmbient,   // fraction rule with L_d + L_r = 0: zero ambient (SPEC §4.3 note)
+    Constant,          // a given constant (ambient, K_r)
+    Opaque,            // L_t = 0 for an opaque material
+    Clamped,           // the total exceeds 1 and is clamped at output
 };
 
 enum class FormulaLanguage { English, Japanese };
@@ -56,8 +56,8 @@ struct FormulaLine {
     std::string substituted;  // "0.800 · 1.000 · 0.866"; empty when the value says it all
     float value = 0.0f;       // the value computed by lighting.cpp (never recomputed here)
     FormulaCase special = FormulaCase::Normal;
-    std::string note;         // English note for the special case, else empty
-    std::string note_ja;      // the same note in Japanese
+    std::string note;     // English note for the special case, else empty
+    std::string note_ja;  // the same note in Japanese
 };
 
 struct FormulaOptions {

@@ -37,12 +37,12 @@ struct Material {
     glm::vec3 K_r{0.5f, 0.5f, 0.5f};  // Constant: K_r. Schlick: K_r at θ = 0. [0, 1]
     float n = 10.0f;                  // specular exponent, >= 0 ("0–10, larger is sharper")
     AmbientMode ambient = AmbientMode::Fraction;
-    float ambient_fraction = 0.1f;    // the slide's 1/10
+    float ambient_fraction = 0.1f;                    // the slide's 1/10
     glm::vec3 ambient_constant{0.05f, 0.05f, 0.05f};  // L_c in Constant mode
-    bool transparent = false;         // when false, L_t = 0 and K_t is not used
-    float K_0 = 0.9f;                 // K_t at β = 0 (background weight head-on), [0, 1]
-    float K_1 = 0.2f;                 // K_t at β = 90°, [0, 1]
-    float p = 2.0f;                   // transparency-strength constant, >= 0
+    bool transparent = false;                         // when false, L_t = 0 and K_t is not used
+    float K_0 = 0.9f;  // K_t at β = 0 (background weight head-on), [0, 1]
+    float K_1 = 0.2f;  // K_t at β = 90°, [0, 1]
+    float p = 2.0f;    // transparency-strength constant, >= 0
 };
 
 // One light as seen from the shaded point.
@@ -56,14 +56,14 @@ struct LightSample {
 struct LightTerms {
     glm::vec3 L{0.0f};
     glm::vec3 L_p{0.0f};
-    glm::vec3 R{0.0f};           // perfect reflection direction R = 2(N·L)N − L
-    float cos_theta = 0.0f;      // N·L (may be negative: faces away)
-    float cos_alpha = 0.0f;      // R·V (may be negative)
-    float cos_n_alpha = 0.0f;    // cos^n α as used (0 when cos α <= 0 or cos θ <= 0)
-    glm::vec3 K_r{0.0f};         // the specular coefficient used (constant or Schlick)
-    glm::vec3 L_d{0.0f};         // K_d · L_p · max(cos θ, 0)
-    glm::vec3 L_r{0.0f};         // K_r · L_p · cos^n α
-    bool in_shadow = false;      // then L_d = L_r = 0 whatever the angles
+    glm::vec3 R{0.0f};         // perfect reflection direction R = 2(N·L)N − L
+    float cos_theta = 0.0f;    // N·L (may be negative: faces away)
+    float cos_alpha = 0.0f;    // R·V (may be negative)
+    float cos_n_alpha = 0.0f;  // cos^n α as used (0 when cos α <= 0 or cos θ <= 0)
+    glm::vec3 K_r{0.0f};       // the specular coefficient used (constant or Schlick)
+    glm::vec3 L_d{0.0f};       // K_d · L_p · max(cos θ, 0)
+    glm::vec3 L_r{0.0f};       // K_r · L_p · cos^n α
+    bool in_shadow = false;    // then L_d = L_r = 0 whatever the angles
 };
 
 inline constexpr std::size_t kMaxLights = 8;
@@ -74,24 +74,24 @@ struct LocalModel {
     glm::vec3 V{0.0f};
     std::array<LightTerms, kMaxLights> lights{};
     std::size_t light_count = 0;
-    glm::vec3 L_d{0.0f};       // Σ over lights
-    glm::vec3 L_r{0.0f};       // Σ over lights
-    glm::vec3 L_c{0.0f};       // ambient
-    float cos_beta = 1.0f;     // |N·V|, the angle of incidence of the view ray
-    float K_t = 0.0f;          // background weight (0 for an opaque material)
-    glm::vec3 L_surface{0.0f}; // L_p' = L_d + L_r + L_c, the surface's own brightness
-    glm::vec3 L_b{0.0f};       // brightness of what lies behind (transparent only)
-    glm::vec3 L_t{0.0f};       // K_t · L_b + (1 − K_t) · L_p' (transparent only, else 0)
-    glm::vec3 L{0.0f};         // total: L_surface when opaque, L_t when transparent
+    glm::vec3 L_d{0.0f};        // Σ over lights
+    glm::vec3 L_r{0.0f};        // Σ over lights
+    glm::vec3 L_c{0.0f};        // ambient
+    float cos_beta = 1.0f;      // |N·V|, the angle of incidence of the view ray
+    float K_t = 0.0f;           // background weight (0 for an opaque material)
+    glm::vec3 L_surface{0.0f};  // L_p' = L_d + L_r + L_c, the surface's own brightness
+    glm::vec3 L_b{0.0f};        // brightness of what lies behind (transparent only)
+    glm::vec3 L_t{0.0f};        // K_t · L_b + (1 − K_t) · L_p' (transparent only, else 0)
+    glm::vec3 L{0.0f};          // total: L_surface when opaque, L_t when transparent
 };
 
 // --- The single steps, as plain functions (the self-check exercises replace these) -------
-glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L);                    // 2(N·L)N − L
-glm::vec3 lambert_diffuse(glm::vec3 K_d, glm::vec3 L_p, float cos_theta);    // L_d
+glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L);                  // 2(N·L)N − L
+glm::vec3 lambert_diffuse(glm::vec3 K_d, glm::vec3 L_p, float cos_theta);  // L_d
 float specular_power(float cos_alpha, float n);  // cos^n α, 0 if cos α <= 0 (whole n: by squaring)
-glm::vec3 schlick_K_r(glm::vec3 K_r0, float cos_theta);                      // Schlick's K_r(θ)
-glm::vec3 specular_coefficient(const Material& m, float cos_theta);         // constant or Schlick
-float transmission_K_t(float K_0, float K_1, float p, float cos_beta);       // K_t
+glm::vec3 schlick_K_r(glm::vec3 K_r0, float cos_theta);                 // Schlick's K_r(θ)
+glm::vec3 specular_coefficient(const Material& m, float cos_theta);     // constant or Schlick
+float transmission_K_t(float K_0, float K_1, float p, float cos_beta);  // K_t
 
 // Evaluates the local model at a point with unit normal N and unit view vector V
 // (towards the viewer). Precondition: lights.size() <= kMaxLights and finite inputs (the
@@ -107,8 +107,8 @@ void evaluate_local_model(const Material& material, glm::vec3 N, glm::vec3 V,
                           std::span<const LightSample> lights, glm::vec3 L_b, LocalModel& out);
 
 // One light's terms from its cosines: the arithmetic shared by both entry points.
-LightTerms light_terms(const Material& material, float cos_theta, float cos_alpha,
-                       glm::vec3 L_p, bool in_shadow);
+LightTerms light_terms(const Material& material, float cos_theta, float cos_alpha, glm::vec3 L_p,
+                       bool in_shadow);
 void light_terms(const Material& material, float cos_theta, float cos_alpha, glm::vec3 L_p,
                  bool in_shadow, LightTerms& out);  // the same, written in place
 
@@ -117,7 +117,8 @@ void finish_local_model(const Material& material, LocalModel& model);
 
 // L_c: the slide's fraction of the direct light at the point, or a given constant.
 inline glm::vec3 ambient_term(const Material& m, glm::vec3 L_d, glm::vec3 L_r) {
-    return m.ambient == AmbientMode::Fraction ? m.ambient_fraction * (L_d + L_r) : m.ambient_constant;
+    return m.ambient == AmbientMode::Fraction ? m.ambient_fraction * (L_d + L_r)
+                                              : m.ambient_constant;
 }
 
 // The surface's own brightness L_p' = L_d + L_r + L_c and K_t (0 when opaque), by the same
@@ -136,7 +137,6 @@ SurfaceLight evaluate_surface_light(const Material& material, glm::vec3 N, glm::
 // The result's N = +z, L at θ in the xz-plane, R its mirror image, V at β opposite L.
 // Throws InputError(OutOfRange) for a non-finite angle.
 LocalModel local_model_from_angles(const Material& material, float theta_deg, float alpha_deg,
-                                   float beta_deg, glm::vec3 L_p,
-                                   glm::vec3 L_b = glm::vec3(0.0f));
+                                   float beta_deg, glm::vec3 L_p, glm::vec3 L_b = glm::vec3(0.0f));
 
 }  // namespace shadelab

@@ -29,10 +29,10 @@ struct NormalContribution {
 
 // What happened at one vertex. How the unit normal was chosen:
 enum class NormalOutcome {
-    Averaged,     // |sum| > 0: unit = N_v / |N_v|
-    SumIsZero,    // the N_i cancel (e.g. two opposite faces): unit = N_i of the first face
-    NoFaces,      // the vertex is in no non-degenerate face: unit = (0, 0, 1), unused
-    Explicit,     // the mesh gave this vertex's normal: unit = normalize(given)
+    Averaged,   // |sum| > 0: unit = N_v / |N_v|
+    SumIsZero,  // the N_i cancel (e.g. two opposite faces): unit = N_i of the first face
+    NoFaces,    // the vertex is in no non-degenerate face: unit = (0, 0, 1), unused
+    Explicit,   // the mesh gave this vertex's normal: unit = normalize(given)
 };
 std::string_view to_string(NormalOutcome o);
 
@@ -49,9 +49,9 @@ struct VertexNormalRecord {
 
 struct NormalAveraging {
     NormalWeighting weighting = NormalWeighting::Mean;
-    std::vector<VertexNormalRecord> vertices;        // one per mesh vertex, in index order
-    std::vector<NormalContribution> contributions;   // grouped by vertex
-    std::vector<std::uint32_t> degenerate_faces;     // zero-area faces, left out of every sum
+    std::vector<VertexNormalRecord> vertices;       // one per mesh vertex, in index order
+    std::vector<NormalContribution> contributions;  // grouped by vertex
+    std::vector<std::uint32_t> degenerate_faces;    // zero-area faces, left out of every sum
 };
 
 // Averages the face normals at every vertex. Explicit mesh normals, when present, are

@@ -38,7 +38,9 @@ inline T interpolate_edge(T v_1, T v_2, EdgeWeights w) {
 struct SpanWeights {
     float w_a, w_b;
 };
-inline float span_inverse(float x_a, float x_b) { return 1.0f / (x_b - x_a); }
+inline float span_inverse(float x_a, float x_b) {
+    return 1.0f / (x_b - x_a);
+}
 inline SpanWeights span_weights(float x_a, float x_b, float inv_dx, float x_p) {
     return {(x_b - x_p) * inv_dx, (x_p - x_a) * inv_dx};
 }
@@ -61,14 +63,14 @@ PixelRange pixel_centres_in(float lo, float hi, int limit);
 // --- Rendering ------------------------------------------------------------------------------
 
 struct RenderOptions {
-    int width = 0, height = 0;              // 0: the scene's image size
-    std::optional<ShadingMode> shading;     // overrides the scene's and objects' modes
-    bool shadows = true;                    // false: ignore every light's shadows flag
-    int shadow_map_size = 1024;             // texels per side of a directional light's map;
-                                            // a point light's six cube faces get half each
-    float shadow_bias = 0.01f;              // self-shadowing margin: a fraction of the depth
-                                            // (point lights) or of the scene radius (directional)
-    std::function<void(float)> progress;    // called with 0..1 as objects are drawn
+    int width = 0, height = 0;            // 0: the scene's image size
+    std::optional<ShadingMode> shading;   // overrides the scene's and objects' modes
+    bool shadows = true;                  // false: ignore every light's shadows flag
+    int shadow_map_size = 1024;           // texels per side of a directional light's map;
+                                          // a point light's six cube faces get half each
+    float shadow_bias = 0.01f;            // self-shadowing margin: a fraction of the depth
+                                          // (point lights) or of the scene radius (directional)
+    std::function<void(float)> progress;  // called with 0..1 as objects are drawn
 };
 
 struct Image {
@@ -80,7 +82,7 @@ struct Image {
 // Counts of the work done, for `shadelab bench` and the lessons ("Phong lights every pixel").
 struct RenderStats {
     std::uint64_t triangles_in = 0, triangles_drawn = 0, triangles_skipped = 0;
-    std::uint64_t clipped = 0;           // triangles cut by the near plane
+    std::uint64_t clipped = 0;  // triangles cut by the near plane
     std::uint64_t scanlines = 0;
     std::uint64_t pixels_tested = 0, pixels_written = 0;
     std::uint64_t lighting_evaluations = 0;

@@ -26,9 +26,9 @@ struct Camera {
     glm::vec3 eye{0.0f, 2.0f, 8.0f};
     glm::vec3 target{0.0f, 0.0f, 0.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
-    float fov_y_degrees = 45.0f;   // perspective: vertical field of view
-    float ortho_height = 2.0f;     // orthographic: world-space height of the view
-    float near = 0.1f;             // near and far clipping distances along the view axis
+    float fov_y_degrees = 45.0f;  // perspective: vertical field of view
+    float ortho_height = 2.0f;    // orthographic: world-space height of the view
+    float near = 0.1f;            // near and far clipping distances along the view axis
     float far = 100.0f;
 };
 
@@ -37,10 +37,10 @@ enum class LightType { Point, Directional };
 struct Light {
     std::string name = "light";
     LightType type = LightType::Point;
-    glm::vec3 position{4.0f, 6.0f, 4.0f};     // point lights
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};   // directional: the direction the light travels
-    glm::vec3 L_p{1.0f, 1.0f, 1.0f};          // intensity per channel
-    bool shadows = true;                      // does this light cast shadows
+    glm::vec3 position{4.0f, 6.0f, 4.0f};    // point lights
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: the direction the light travels
+    glm::vec3 L_p{1.0f, 1.0f, 1.0f};         // intensity per channel
+    bool shadows = true;                     // does this light cast shadows
 };
 
 enum class ObjectKind { Sphere, Plane, ObjFile, Triangles };
@@ -49,17 +49,17 @@ std::string_view to_string(ObjectKind k);
 struct Object {
     std::string name;
     ObjectKind kind = ObjectKind::Triangles;
-    Mesh mesh;                               // world-space triangles
-    std::uint32_t material = 0;              // index into Scene::materials
-    std::optional<ShadingMode> shading;      // overrides Scene::shading when set
-    std::string source;                      // OBJ path, for summaries; else empty
+    Mesh mesh;                           // world-space triangles
+    std::uint32_t material = 0;          // index into Scene::materials
+    std::optional<ShadingMode> shading;  // overrides Scene::shading when set
+    std::string source;                  // OBJ path, for summaries; else empty
 };
 
 struct Scene {
     std::string name;
-    int width = 640;                          // image size in pixels
+    int width = 640;  // image size in pixels
     int height = 480;
-    glm::vec3 background{0.0f, 0.0f, 0.0f};   // linear RGB behind everything
+    glm::vec3 background{0.0f, 0.0f, 0.0f};  // linear RGB behind everything
     Camera camera;
     ShadingMode shading = ShadingMode::Gouraud;
     NormalWeighting normal_weighting = NormalWeighting::Mean;

@@ -28,28 +28,28 @@ inline constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max()
 
 // One object of the scene as drawn.
 struct ObjectRecord {
-    std::uint32_t object = 0;           // index in Scene::objects
-    std::uint32_t shading = 0;          // ShadingMode
-    std::uint32_t material = 0;         // index in Scene::materials
-    std::uint32_t first_normal = 0;     // range in Trace::normals (one per mesh vertex)
+    std::uint32_t object = 0;        // index in Scene::objects
+    std::uint32_t shading = 0;       // ShadingMode
+    std::uint32_t material = 0;      // index in Scene::materials
+    std::uint32_t first_normal = 0;  // range in Trace::normals (one per mesh vertex)
     std::uint32_t normal_count = 0;
-    std::uint32_t first_vertex = 0;     // range in Trace::vertices
+    std::uint32_t first_vertex = 0;  // range in Trace::vertices
     std::uint32_t vertex_count = 0;
-    std::uint32_t first_triangle = 0;   // range in Trace::triangles
+    std::uint32_t first_triangle = 0;  // range in Trace::triangles
     std::uint32_t triangle_count = 0;
 };
 
 // One vertex-normal averaging, N_v = Σ N_i / m (SPEC §4.4.2 step 1).
 struct NormalRecord {
     std::uint32_t object = 0;
-    std::uint32_t vertex = 0;               // mesh vertex index
-    std::uint32_t first_contribution = 0;   // range in Trace::contributions (m entries)
+    std::uint32_t vertex = 0;              // mesh vertex index
+    std::uint32_t first_contribution = 0;  // range in Trace::contributions (m entries)
     std::uint32_t m = 0;
-    glm::vec3 sum{0.0f};                    // Σ w_i N_i
-    float weight_sum = 0.0f;                // Σ w_i (= m for the plain mean)
-    glm::vec3 N_v{0.0f};                    // sum / weight_sum
-    glm::vec3 unit{0.0f};                   // the unit normal used
-    std::uint32_t outcome = 0;              // NormalOutcome
+    glm::vec3 sum{0.0f};        // Σ w_i N_i
+    float weight_sum = 0.0f;    // Σ w_i (= m for the plain mean)
+    glm::vec3 N_v{0.0f};        // sum / weight_sum
+    glm::vec3 unit{0.0f};       // the unit normal used
+    std::uint32_t outcome = 0;  // NormalOutcome
 };
 
 // A vertex as the rasterizer uses it: world position, unit normal, screen position, and its
@@ -57,21 +57,21 @@ struct NormalRecord {
 // near plane; they have vertex = kNone and name the edge (clip_from → clip_to, at clip_t).
 struct VertexRecord {
     std::uint32_t object = 0;
-    std::uint32_t vertex = kNone;       // mesh vertex index, or kNone for a clip vertex
-    glm::vec3 P{0.0f};                  // world position
-    glm::vec3 N{0.0f};                  // unit normal (averaged or explicit)
-    float x = 0.0f, y = 0.0f, z = 0.0f; // screen position (pixels, y down) and depth (NDC z)
-    glm::vec3 I{0.0f};                  // intensity (Gouraud: the local model; else unused)
-    float K_t = 0.0f;                   // background weight for transparent materials
-    std::uint32_t lighting = kNone;     // index in Trace::lightings (Gouraud), else kNone
-    std::uint32_t clip_from = kNone;    // clip vertices: the edge's vertex records
+    std::uint32_t vertex = kNone;        // mesh vertex index, or kNone for a clip vertex
+    glm::vec3 P{0.0f};                   // world position
+    glm::vec3 N{0.0f};                   // unit normal (averaged or explicit)
+    float x = 0.0f, y = 0.0f, z = 0.0f;  // screen position (pixels, y down) and depth (NDC z)
+    glm::vec3 I{0.0f};                   // intensity (Gouraud: the local model; else unused)
+    float K_t = 0.0f;                    // background weight for transparent materials
+    std::uint32_t lighting = kNone;      // index in Trace::lightings (Gouraud), else kNone
+    std::uint32_t clip_from = kNone;     // clip vertices: the edge's vertex records
     std::uint32_t clip_to = kNone;
-    float clip_t = 0.0f;                // P = P_from + t (P_to − P_from)
+    float clip_t = 0.0f;  // P = P_from + t (P_to − P_from)
 };
 
 // One evaluation of the local model (a vertex in Gouraud, a face in flat, a pixel in Phong).
 struct LightingRecord {
-    glm::vec3 P{0.0f};              // where the light and view vectors are taken
+    glm::vec3 P{0.0f};  // where the light and view vectors are taken
     glm::vec3 N{0.0f};
     glm::vec3 V{0.0f};
     std::uint32_t first_light = 0;  // range in Trace::light_terms, one per scene light
@@ -79,10 +79,10 @@ struct LightingRecord {
     glm::vec3 L_d{0.0f};
     glm::vec3 L_r{0.0f};
     glm::vec3 L_c{0.0f};
-    glm::vec3 L_surface{0.0f};      // L_p' = L_d + L_r + L_c
+    glm::vec3 L_surface{0.0f};  // L_p' = L_d + L_r + L_c
     float cos_beta = 0.0f;
     float K_t = 0.0f;
-    glm::vec3 L{0.0f};              // the result (before any compositing over L_b)
+    glm::vec3 L{0.0f};  // the result (before any compositing over L_b)
 };
 
 // One light's part of a LightingRecord, with its shadow test.
@@ -96,9 +96,9 @@ struct LightTermRecord {
     glm::vec3 L_p{0.0f};
     glm::vec3 L_d{0.0f};
     glm::vec3 L_r{0.0f};
-    std::uint32_t shadow = 0;       // ShadowResult
-    float shadow_depth = 0.0f;      // the point's depth in the light's shadow map
-    float occluder_depth = 0.0f;    // the nearest depth stored there
+    std::uint32_t shadow = 0;     // ShadowResult
+    float shadow_depth = 0.0f;    // the point's depth in the light's shadow map
+    float occluder_depth = 0.0f;  // the nearest depth stored there
 };
 
 enum class ShadowResult : std::uint32_t {
@@ -121,18 +121,18 @@ enum class TriangleOutcome : std::uint32_t {
 // vertex 1 is the one the two crossed edges share, as in the lecture's figure.
 struct TriangleRecord {
     std::uint32_t object = 0;
-    std::uint32_t triangle = 0;        // mesh triangle index
-    std::uint32_t clip_part = 0;       // 0, or 1 for the second triangle a near clip made
-    std::uint32_t outcome = 0;         // TriangleOutcome
-    std::uint32_t shading = 0;         // ShadingMode
-    std::uint32_t v[3] = {kNone, kNone, kNone};            // vertex records, mesh order
+    std::uint32_t triangle = 0;                  // mesh triangle index
+    std::uint32_t clip_part = 0;                 // 0, or 1 for the second triangle a near clip made
+    std::uint32_t outcome = 0;                   // TriangleOutcome
+    std::uint32_t shading = 0;                   // ShadingMode
+    std::uint32_t v[3] = {kNone, kNone, kNone};  // vertex records, mesh order
     std::uint32_t top = kNone, mid = kNone, bottom = kNone;  // the same, sorted by y
-    std::uint32_t lighting = kNone;    // flat: the face's LightingRecord
-    glm::vec3 I_flat{0.0f};            // flat: the face's intensity
+    std::uint32_t lighting = kNone;                          // flat: the face's LightingRecord
+    glm::vec3 I_flat{0.0f};                                  // flat: the face's intensity
     std::uint32_t first_scanline = 0;  // range in Trace::scanlines, in increasing y
     std::uint32_t scanline_count = 0;
-    std::int32_t first_y = 0;          // pixel row of the first scanline
-    std::uint32_t transparent = 0;     // 1 if composited over what lies behind
+    std::int32_t first_y = 0;       // pixel row of the first scanline
+    std::uint32_t transparent = 0;  // 1 if composited over what lies behind
 };
 
 // One scanline y_p through one triangle half, with the terms of the lecture's formulas:
@@ -140,10 +140,10 @@ struct TriangleRecord {
 //   x_b = x_1 (y_p − y_3)/(y_1 − y_3) + x_3 (y_1 − y_p)/(y_1 − y_3)        (edge 1–3)
 //   I_a, I_b the same with I in place of x (Gouraud), N_a, N_b (Phong), z_a, z_b (depth).
 struct ScanlineRecord {
-    std::uint32_t triangle = 0;   // index in Trace::triangles
-    std::uint32_t half = 0;       // 0 upper, 1 lower
+    std::uint32_t triangle = 0;                     // index in Trace::triangles
+    std::uint32_t half = 0;                         // 0 upper, 1 lower
     std::uint32_t role[3] = {kNone, kNone, kNone};  // vertex records playing 1, 2, 3
-    std::int32_t y = 0;           // pixel row; y_p = y + 0.5
+    std::int32_t y = 0;                             // pixel row; y_p = y + 0.5
     float y_p = 0.0f;
     float y_1 = 0.0f, y_2 = 0.0f, y_3 = 0.0f;
     float w_a1 = 0.0f, w_a2 = 0.0f;  // (y_p − y_2)/(y_1 − y_2), (y_1 − y_p)/(y_1 − y_2)
@@ -152,9 +152,9 @@ struct ScanlineRecord {
     float z_a = 0.0f, z_b = 0.0f;
     glm::vec3 I_a{0.0f}, I_b{0.0f};  // Gouraud (flat: the face's I); Phong: N_a, N_b
     float K_t_a = 0.0f, K_t_b = 0.0f;
-    std::uint32_t first_pixel = 0;   // range in Trace::pixels, in increasing x
+    std::uint32_t first_pixel = 0;  // range in Trace::pixels, in increasing x
     std::uint32_t pixel_count = 0;
-    std::int32_t first_x = 0;        // pixel column of the first pixel
+    std::int32_t first_x = 0;  // pixel column of the first pixel
 };
 
 enum PixelFlags : std::uint8_t {
@@ -168,12 +168,12 @@ enum PixelFlags : std::uint8_t {
 //   N_p the same with N, then normalised and lit (Phong: see `lighting`).
 // 32 bytes: the trace's largest level stays small.
 struct PixelRecord {
-    std::uint32_t scanline = 0;   // index in Trace::scanlines
+    std::uint32_t scanline = 0;  // index in Trace::scanlines
     std::uint16_t x = 0;
-    std::uint8_t flags = 0;       // PixelFlags
+    std::uint8_t flags = 0;  // PixelFlags
     std::uint8_t reserved = 0;
-    float z_p = 0.0f;             // interpolated depth (NDC z)
-    glm::vec3 I_p{0.0f};          // the interpolated (Gouraud) or lit (Phong) intensity
+    float z_p = 0.0f;                 // interpolated depth (NDC z)
+    glm::vec3 I_p{0.0f};              // the interpolated (Gouraud) or lit (Phong) intensity
     std::uint32_t lighting = kNone;   // Phong: its LightingRecord
     std::uint32_t composite = kNone;  // transparent: its CompositeRecord
 };
@@ -189,9 +189,9 @@ struct CompositeRecord {
 struct MaterialRecord {
     glm::vec3 K_d{0.0f};
     glm::vec3 K_r{0.0f};
-    std::uint32_t specular = 0;        // SpecularModel
+    std::uint32_t specular = 0;  // SpecularModel
     float n = 0.0f;
-    std::uint32_t ambient = 0;         // AmbientMode
+    std::uint32_t ambient = 0;  // AmbientMode
     float ambient_fraction = 0.0f;
     glm::vec3 ambient_constant{0.0f};
     std::uint32_t transparent = 0;
@@ -207,23 +207,23 @@ std::string_view to_string(TraceLevel l);
 
 // What to record. The defaults record everything.
 struct TraceOptions {
-    TraceLevel level = TraceLevel::Pixels;       // the finest level recorded
-    int region_x0 = 0, region_y0 = 0;           // pixel region [x0, x1) × [y0, y1) of
+    TraceLevel level = TraceLevel::Pixels;         // the finest level recorded
+    int region_x0 = 0, region_y0 = 0;              // pixel region [x0, x1) × [y0, y1) of
     int region_x1 = 1 << 30, region_y1 = 1 << 30;  // scanlines and pixels recorded
-    std::uint32_t object = kNone;               // only this object (kNone: all)
-    std::uint32_t triangle = kNone;             // only this mesh triangle (kNone: all)
-    std::uint64_t max_bytes = 2ull << 30;       // stop recording (and say so) beyond this
+    std::uint32_t object = kNone;                  // only this object (kNone: all)
+    std::uint32_t triangle = kNone;                // only this mesh triangle (kNone: all)
+    std::uint64_t max_bytes = 2ull << 30;          // stop recording (and say so) beyond this
 };
 
 struct TraceHeader {
     std::uint32_t width = 0, height = 0;
-    std::uint32_t shading = 0;        // the scene's ShadingMode (objects may override)
+    std::uint32_t shading = 0;  // the scene's ShadingMode (objects may override)
     std::uint32_t light_count = 0;
     glm::vec3 eye{0.0f};
-    std::uint32_t level = 3;          // TraceLevel recorded
+    std::uint32_t level = 3;  // TraceLevel recorded
     std::int32_t region[4] = {0, 0, 0, 0};
     std::uint32_t object_filter = kNone, triangle_filter = kNone;
-    std::uint32_t truncated = 0;      // 1 if max_bytes stopped the recording
+    std::uint32_t truncated = 0;  // 1 if max_bytes stopped the recording
 };
 
 struct Trace {
@@ -248,7 +248,7 @@ struct Trace {
 // binary file is the memory image.
 template <class T>
 inline constexpr bool kPlainRecord =
-    std::is_trivially_copyable_v<T> && std::is_standard_layout_v<T> && sizeof(T) % 4 == 0;
+    std::is_trivially_copyable_v<T>&& std::is_standard_layout_v<T> && sizeof(T) % 4 == 0;
 
 // --- seeking (trace.cpp) ---
 // The scanline of triangle record t at pixel row y, or nullopt: a binary search within the

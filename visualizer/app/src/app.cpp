@@ -32,12 +32,24 @@ void set_font_scale(AppState& s, float scale) {
 
 void apply_shortcut(AppState& s, Shortcut k) {
     switch (k) {
-        case Shortcut::Language: s.view.language = next_language(s.view.language); break;
-        case Shortcut::Larger: set_font_scale(s, s.view.font_scale + kFontScaleStep); break;
-        case Shortcut::Smaller: set_font_scale(s, s.view.font_scale - kFontScaleStep); break;
-        case Shortcut::ResetSize: set_font_scale(s, kDefaultFontScale); break;
-        case Shortcut::Help: s.view.show_shortcuts = !s.view.show_shortcuts; break;
-        case Shortcut::Quit: s.quit = true; break;
+        case Shortcut::Language:
+            s.view.language = next_language(s.view.language);
+            break;
+        case Shortcut::Larger:
+            set_font_scale(s, s.view.font_scale + kFontScaleStep);
+            break;
+        case Shortcut::Smaller:
+            set_font_scale(s, s.view.font_scale - kFontScaleStep);
+            break;
+        case Shortcut::ResetSize:
+            set_font_scale(s, kDefaultFontScale);
+            break;
+        case Shortcut::Help:
+            s.view.show_shortcuts = !s.view.show_shortcuts;
+            break;
+        case Shortcut::Quit:
+            s.quit = true;
+            break;
     }
 }
 
@@ -175,17 +187,24 @@ void build_fonts(AppState& s, const Fonts& f, const ImGuiStyle& base_style) {
 std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
     if (k.mod & (KMOD_CTRL | KMOD_ALT | KMOD_GUI)) return std::nullopt;
     switch (k.sym) {
-        case SDLK_l: return Shortcut::Language;
+        case SDLK_l:
+            return Shortcut::Language;
         case SDLK_PLUS:
         case SDLK_EQUALS:
-        case SDLK_KP_PLUS: return Shortcut::Larger;
+        case SDLK_KP_PLUS:
+            return Shortcut::Larger;
         case SDLK_MINUS:
-        case SDLK_KP_MINUS: return Shortcut::Smaller;
+        case SDLK_KP_MINUS:
+            return Shortcut::Smaller;
         case SDLK_0:
-        case SDLK_KP_0: return Shortcut::ResetSize;
-        case SDLK_F1: return Shortcut::Help;
-        case SDLK_ESCAPE: return Shortcut::Quit;
-        default: return std::nullopt;
+        case SDLK_KP_0:
+            return Shortcut::ResetSize;
+        case SDLK_F1:
+            return Shortcut::Help;
+        case SDLK_ESCAPE:
+            return Shortcut::Quit;
+        default:
+            return std::nullopt;
     }
 }
 

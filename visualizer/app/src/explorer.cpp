@@ -53,7 +53,9 @@ std::vector<float> cos_n_curve(float n, int samples) {
     return out;
 }
 
-glm::vec3 display_colour(glm::vec3 L) { return glm::clamp(L, glm::vec3(0.0f), glm::vec3(1.0f)); }
+glm::vec3 display_colour(glm::vec3 L) {
+    return glm::clamp(L, glm::vec3(0.0f), glm::vec3(1.0f));
+}
 
 DiagramVectors diagram_vectors(const ExplorerState& s) {
     const float to_rad = std::numbers::pi_v<float> / 180.0f;

@@ -21,7 +21,9 @@ const ImVec4 kNoteColour{1.00f, 0.82f, 0.35f, 1.0f};
 const ImVec4 kDim{0.70f, 0.70f, 0.70f, 1.0f};
 const ImU32 kAxis = IM_COL32(160, 160, 160, 255);
 
-ImVec4 to_imvec(glm::vec3 c) { return {c.x, c.y, c.z, 1.0f}; }
+ImVec4 to_imvec(glm::vec3 c) {
+    return {c.x, c.y, c.z, 1.0f};
+}
 
 void heading(const std::string& text, const std::string& aside = "") {
     ImGui::TextColored(kHeading, "%s", text.c_str());
@@ -186,20 +188,25 @@ void draw_controls(AppState& s, Language lang) {
 // --- [SECTION] terms -----------------------------------------------------------------------
 void draw_terms(const AppState& s, Language lang, const std::vector<FormulaLine>& lines) {
     heading(label(Text::Terms, lang));
-    const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                                  ImGuiTableFlags_SizingStretchProp;
+    const ImGuiTableFlags flags =
+        ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
     if (!ImGui::BeginTable("terms", 4, flags)) return;
-    const float value_w =
-        std::max(ImGui::CalcTextSize("= \u22120.000").x, ImGui::CalcTextSize(label(Text::ColValue, lang).c_str()).x);
+    const float value_w = std::max(ImGui::CalcTextSize("= \u22120.000").x,
+                                   ImGui::CalcTextSize(label(Text::ColValue, lang).c_str()).x);
     const Language desc_lang = lang == Language::English ? Language::English : Language::Japanese;
     float term_w = ImGui::CalcTextSize(label(Text::ColTerm, lang).c_str()).x;
     for (const FormulaLine& l : lines)
-        term_w = std::max(term_w, ImGui::CalcTextSize(label(term_description(l.term), desc_lang).c_str()).x);
+        term_w = std::max(
+            term_w, ImGui::CalcTextSize(label(term_description(l.term), desc_lang).c_str()).x);
     term_w = std::min(term_w, ImGui::GetContentRegionAvail().x * 0.18f);
-    ImGui::TableSetupColumn(label(Text::ColTerm, lang).c_str(), ImGuiTableColumnFlags_WidthFixed, term_w);
-    ImGui::TableSetupColumn(label(Text::ColFormula, lang).c_str(), ImGuiTableColumnFlags_WidthStretch, 1.3f);
-    ImGui::TableSetupColumn(label(Text::ColNumbers, lang).c_str(), ImGuiTableColumnFlags_WidthStretch, 1.9f);
-    ImGui::TableSetupColumn(label(Text::ColValue, lang).c_str(), ImGuiTableColumnFlags_WidthFixed, value_w);
+    ImGui::TableSetupColumn(label(Text::ColTerm, lang).c_str(), ImGuiTableColumnFlags_WidthFixed,
+                            term_w);
+    ImGui::TableSetupColumn(label(Text::ColFormula, lang).c_str(),
+                            ImGuiTableColumnFlags_WidthStretch, 1.3f);
+    ImGui::TableSetupColumn(label(Text::ColNumbers, lang).c_str(),
+                            ImGuiTableColumnFlags_WidthStretch, 1.9f);
+    ImGui::TableSetupColumn(label(Text::ColValue, lang).c_str(), ImGuiTableColumnFlags_WidthFixed,
+                            value_w);
     ImGui::TableHeadersRow();
     const FormulaLanguage flang = formula_language(lang);
     for (const FormulaLine& l : lines) {
@@ -222,9 +229,8 @@ void draw_terms(const AppState& s, Language lang, const std::vector<FormulaLine>
         ImGui::TextWrapped("%s", l.symbolic.empty() ? "" : ("= " + l.symbolic).c_str());
         ImGui::TableSetColumnIndex(2);
         if (!l.substituted.empty()) ImGui::TextWrapped("= %s", l.substituted.c_str());
-        const std::string& note = flang == FormulaLanguage::Japanese && !l.note_ja.empty()
-                                      ? l.note_ja
-                                      : l.note;
+        const std::string& note =
+            flang == FormulaLanguage::Japanese && !l.note_ja.empty() ? l.note_ja : l.note;
         if (!note.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, kNoteColour);
             ImGui::TextWrapped("(%s)", note.c_str());
@@ -246,8 +252,7 @@ void draw_terms(const AppState& s, Language lang, const std::vector<FormulaLine>
 void draw_swatches(const AppState& s, Language lang, const LocalModel& m, ImVec2 size) {
     ImGui::BeginChild("swatches", size, true);
     wrapped_heading(label(Text::Result, lang));
-    const float big = std::min(size.x - 2.0f * ImGui::GetStyle().WindowPadding.x,
-                               size.y * 0.45f);
+    const float big = std::min(size.x - 2.0f * ImGui::GetStyle().WindowPadding.x, size.y * 0.45f);
     const glm::vec3 c = display_colour(m.L);
     ImGui::ColorButton("##L", to_imvec(c), ImGuiColorEditFlags_NoTooltip, ImVec2(big, big));
     // One number when the channels agree, else one line per channel (r, g, b).
@@ -262,15 +267,15 @@ void draw_swatches(const AppState& s, Language lang, const LocalModel& m, ImVec2
         const char* name;
         glm::vec3 value;
     };
-    const Item items[] = {{"L_d", m.L_d}, {"L_r", m.L_r}, {"L_c", m.L_c},
-                          {"L_b", m.L_b}, {"L_t", m.L_t}};
+    const Item items[] = {
+        {"L_d", m.L_d}, {"L_r", m.L_r}, {"L_c", m.L_c}, {"L_b", m.L_b}, {"L_t", m.L_t}};
     const float small = ImGui::GetFrameHeight();
     const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
     bool first = true;
     for (const Item& it : items) {
         if (!s.explorer.transparent && (it.name[2] == 'b' || it.name[2] == 't')) continue;
-        const float item_w = small + ImGui::GetStyle().ItemInnerSpacing.x +
-                             ImGui::CalcTextSize(it.name).x;
+        const float item_w =
+            small + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(it.name).x;
         if (!first) {
             ImGui::SameLine();
             if (ImGui::GetCursorScreenPos().x + item_w > right) ImGui::NewLine();
@@ -332,7 +337,8 @@ void draw_cos_n_plot(const AppState& s, Language lang, ImVec2 size) {
                 IM_COL32(140, 140, 190, 255), "n = 1");
     // The current α, marked on the curve.
     if (e.alpha_deg <= 90.0f) {
-        const float y = specular_power(std::cos(e.alpha_deg * std::numbers::pi_v<float> / 180.0f), e.n);
+        const float y =
+            specular_power(std::cos(e.alpha_deg * std::numbers::pi_v<float> / 180.0f), e.n);
         const ImVec2 top = to_screen(e.alpha_deg, 1.0f), bottom = to_screen(e.alpha_deg, 0.0f);
         dl->AddLine(top, bottom, IM_COL32(120, 220, 120, 200), 1.5f);
         const ImVec2 pt = to_screen(e.alpha_deg, y);
@@ -361,7 +367,8 @@ void draw_vector_diagram(const AppState& s, Language lang, ImVec2 size) {
         return;
     }
     // The surface, then the vectors from the point O.
-    dl->AddLine(ImVec2(O.x - avail.x * 0.45f, O.y), ImVec2(O.x + avail.x * 0.45f, O.y), kAxis, 2.0f);
+    dl->AddLine(ImVec2(O.x - avail.x * 0.45f, O.y), ImVec2(O.x + avail.x * 0.45f, O.y), kAxis,
+                2.0f);
     const DiagramVectors v = diagram_vectors(e);
     auto tip = [&](glm::vec2 d) { return ImVec2(O.x + d.x * len, O.y - d.y * len); };
     struct Arrow {
@@ -417,8 +424,10 @@ void draw_local_model_explorer(AppState& s) {
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("results", ImVec2(0.0f, 0.0f), false);
-    const float figures_h = std::max(ImGui::GetContentRegionAvail().y * 0.31f, 9.0f * ImGui::GetFontSize());
-    ImGui::BeginChild("terms_area", ImVec2(0.0f, ImGui::GetContentRegionAvail().y - figures_h), true);
+    const float figures_h =
+        std::max(ImGui::GetContentRegionAvail().y * 0.31f, 9.0f * ImGui::GetFontSize());
+    ImGui::BeginChild("terms_area", ImVec2(0.0f, ImGui::GetContentRegionAvail().y - figures_h),
+                      true);
     draw_terms(s, lang, lines);
     // The notes of SPEC §4.3, where they apply.
     if (ambient_note_applies(s.explorer, model)) {

@@ -49,6 +49,8 @@ FontFace find_japanese_font() {
     return f;
 }
 
-FontFace find_symbol_font() { return match("DejaVu Sans", false); }
+FontFace find_symbol_font() {
+    return match("DejaVu Sans", false);
+}
 
 }  // namespace shadelab::app

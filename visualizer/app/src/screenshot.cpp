@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include <stb_image_write.h>
 #include <stb_image.h>
+#include <stb_image_write.h>
 
 namespace shadelab::app {
 

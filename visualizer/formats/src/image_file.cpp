@@ -9,7 +9,8 @@ namespace shadelab::formats {
 
 void write_png(const std::filesystem::path& file, const Image& image) {
     const std::vector<std::uint8_t> rgb = to_rgb8(image);
-    if (!stbi_write_png(file.string().c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
+    if (!stbi_write_png(file.string().c_str(), image.width, image.height, 3, rgb.data(),
+                        image.width * 3))
         throw InputError(ErrorCode::MissingFile, file.string(), "cannot be written");
 }
 

@@ -57,7 +57,9 @@ public:
         buffer.insert(buffer.end(), b, b + n);
     }
     template <class T>
-    void value(const T& v) { bytes(&v, sizeof v); }
+    void value(const T& v) {
+        bytes(&v, sizeof v);
+    }
     template <class T>
     void section(std::uint32_t t, const T* records, std::uint64_t count) {
         value(t);
@@ -76,8 +78,9 @@ public:
     void bytes(void* out, std::size_t n, const char* what) {
         if (n > size - pos)
             throw InputError(ErrorCode::Truncated, label,
-                             std::string("ends inside ") + what + " (at byte " + std::to_string(pos) +
-                                 " of " + std::to_string(file_size) + ", needs " + std::to_string(n) + " more)");
+                             std::string("ends inside ") + what + " (at byte " +
+                                 std::to_string(pos) + " of " + std::to_string(file_size) +
+                                 ", needs " + std::to_string(n) + " more)");
         std::memcpy(out, data + pos, n);
         pos += n;
     }
@@ -144,32 +147,38 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
     const auto version = r.value<std::uint32_t>("the version");
     if (version > kTraceFormatVersion)
         throw InputError(ErrorCode::UnsupportedVersion, label,
-                         "version " + std::to_string(version) + " is newer than this build reads (up to " +
+                         "version " + std::to_string(version) +
+                             " is newer than this build reads (up to " +
                              std::to_string(kTraceFormatVersion) + ")");
-    if (version == 0) throw InputError(ErrorCode::UnsupportedVersion, label, "version 0 does not exist");
+    if (version == 0)
+        throw InputError(ErrorCode::UnsupportedVersion, label, "version 0 does not exist");
     // The checksum covers everything before it: test it before trusting any count.
-    if (size < 8 + r.pos)
-        throw InputError(ErrorCode::Truncated, label, "ends before its checksum");
+    if (size < 8 + r.pos) throw InputError(ErrorCode::Truncated, label, "ends before its checksum");
     std::uint64_t stored;
     std::memcpy(&stored, data + size - 8, 8);
     const std::uint64_t computed = fnv1a(data, size - 8);
     const auto sections = r.value<std::uint32_t>("the section count");
     if (sections != kSectionCount)
-        throw InputError(ErrorCode::Corrupt, label,
-                         std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
+        throw InputError(
+            ErrorCode::Corrupt, label,
+            std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
     Trace t;
     std::vector<TraceHeader> header;
     Reader body(data, size - 8, size, label);
     body.pos = r.pos;
     body.section(tag("HEAD"), "header", header);
-    if (header.size() != 1) throw InputError(ErrorCode::Corrupt, label, "expected one header record");
+    if (header.size() != 1)
+        throw InputError(ErrorCode::Corrupt, label, "expected one header record");
     t.header = header[0];
-    for_each_section(t, [&](std::uint32_t tg, const char* name, auto& v) { body.section(tg, name, v); });
+    for_each_section(
+        t, [&](std::uint32_t tg, const char* name, auto& v) { body.section(tg, name, v); });
     if (body.pos != size - 8)
-        throw InputError(ErrorCode::Corrupt, label,
-                         std::to_string(size - 8 - body.pos) + " unexpected bytes after the last section");
+        throw InputError(
+            ErrorCode::Corrupt, label,
+            std::to_string(size - 8 - body.pos) + " unexpected bytes after the last section");
     if (stored != computed)
-        throw InputError(ErrorCode::Corrupt, label, "checksum mismatch: the file was changed or damaged");
+        throw InputError(ErrorCode::Corrupt, label,
+                         "checksum mismatch: the file was changed or damaged");
     validate_trace(t, label);
     return t;
 }

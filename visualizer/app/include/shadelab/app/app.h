@@ -26,9 +26,9 @@ struct ViewState {
 struct AppState {
     ExplorerState explorer;
     ViewState view;
-    bool japanese_font = true;   // false: no font with Japanese glyphs was found: English only
-    std::string font_message;    // why the fonts are not the preferred ones, else empty
-    bool fonts_dirty = false;    // font_scale changed: rebuild the atlas before the next frame
+    bool japanese_font = true;  // false: no font with Japanese glyphs was found: English only
+    std::string font_message;   // why the fonts are not the preferred ones, else empty
+    bool fonts_dirty = false;   // font_scale changed: rebuild the atlas before the next frame
     bool quit = false;
 };
 
@@ -48,7 +48,7 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::Quit, "Esc", Text::KeyQuit},
 };
 void apply_shortcut(AppState& s, Shortcut k);
-void set_font_scale(AppState& s, float scale);  // clamps, marks the fonts dirty on change
+void set_font_scale(AppState& s, float scale);   // clamps, marks the fonts dirty on change
 Language effective_language(const AppState& s);  // English when no Japanese font was found
 
 // --- Panels: free functions over AppState, called in order by the frame function --------

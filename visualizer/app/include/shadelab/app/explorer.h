@@ -14,26 +14,26 @@ namespace shadelab::app {
 
 // The explorer's inputs. Defaults: the lecture's material (lighting.h) and a light at 30°.
 struct ExplorerState {
-    float theta_deg = 45.0f;  // θ: N to L, degrees, slider 0–180 (> 90: faces away)
-    float alpha_deg = 20.0f;  // α: R to V, degrees, slider 0–180
-    float beta_deg = 30.0f;   // β: V to N, degrees, slider 0–90
-    float L_p = 1.0f;         // white light of this intensity in every channel, 0–2
+    float theta_deg = 45.0f;          // θ: N to L, degrees, slider 0–180 (> 90: faces away)
+    float alpha_deg = 20.0f;          // α: R to V, degrees, slider 0–180
+    float beta_deg = 30.0f;           // β: V to N, degrees, slider 0–90
+    float L_p = 1.0f;                 // white light of this intensity in every channel, 0–2
     glm::vec3 K_d{0.8f, 0.8f, 0.8f};  // diffuse coefficient, [0, 1] per channel
     bool schlick = false;             // K_r constant, or Schlick's K_r(θ) with K_r0 = K_r
     float K_r = 0.5f;                 // [0, 1], the same in every channel (a white highlight)
     float n = 10.0f;                  // specular exponent, slider 0–100
     AmbientMode ambient = AmbientMode::Fraction;
-    float ambient_fraction = 0.1f;    // the slide's 1/10
-    float ambient_constant = 0.05f;   // L_c in every channel
+    float ambient_fraction = 0.1f;   // the slide's 1/10
+    float ambient_constant = 0.05f;  // L_c in every channel
     bool transparent = false;
-    float K_0 = 0.9f;                 // K_t at β = 0
-    float K_1 = 0.2f;                 // K_t at β = 90°
-    float p = 2.0f;                   // transparency strength, 0–10
+    float K_0 = 0.9f;                    // K_t at β = 0
+    float K_1 = 0.2f;                    // K_t at β = 90°
+    float p = 2.0f;                      // transparency strength, 0–10
     glm::vec3 L_b{0.15f, 0.35f, 0.85f};  // the (blue) object behind
 };
 
-inline constexpr float kExplorerMaxN = 100.0f;      // the n slider's range: 0–100
-inline constexpr float kLectureMaxN = 10.0f;        // the lecture's range 0–10, marked
+inline constexpr float kExplorerMaxN = 100.0f;  // the n slider's range: 0–100
+inline constexpr float kLectureMaxN = 10.0f;    // the lecture's range 0–10, marked
 
 Material explorer_material(const ExplorerState& s);
 LocalModel explorer_model(const ExplorerState& s);  // via local_model_from_angles

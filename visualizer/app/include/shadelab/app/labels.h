@@ -12,89 +12,89 @@ namespace shadelab::app {
 
 // JapaneseEnglish shows "日本語 (English)"; the default, readable by both audiences.
 enum class Language { JapaneseEnglish, Japanese, English };
-std::string_view to_string(Language l);     // "ja+en", "ja", "en"
-Language next_language(Language l);         // the L key: ja+en → ja → en → ja+en
+std::string_view to_string(Language l);  // "ja+en", "ja", "en"
+Language next_language(Language l);      // the L key: ja+en → ja → en → ja+en
 FormulaLanguage formula_language(Language l);
 
 // X(id, Japanese, English)
-#define SHADELAB_APP_TEXTS(X)                                                                    \
-    X(Title, "局所照明モデル エクスプローラ", "Local-model explorer")                           \
-    X(Angles, "角度", "Angles")                                                                  \
-    X(Theta, "θ: 法線 N と光源方向 L", "θ: normal N to light L")                               \
-    X(Alpha, "α: 正反射方向 R と視線 V", "α: reflection R to view V")                          \
-    X(Beta, "β: 視線 V と法線 N", "β: view V to normal N")                                     \
-    X(AnglesIndependent, "3 つの角度は独立した入力（式のとおり）",                               \
-      "the three angles are independent inputs, as in the formulas")                            \
-    X(Light, "光源", "Light")                                                                    \
-    X(LightIntensity, "L_p 光源の強さ", "L_p light intensity")                                   \
-    X(Material, "材質", "Material")                                                              \
-    X(DiffuseK, "K_d 拡散反射係数", "K_d diffuse coefficient")                                   \
-    X(Specular, "鏡面反射", "Specular reflection")                                               \
-    X(KrConstant, "K_r 定数", "K_r constant")                                                    \
-    X(KrSchlick, "K_r(θ) シュリック近似", "K_r(θ) Schlick")                                       \
-    X(KrValue, "K_r 鏡面反射係数", "K_r specular coefficient")                                   \
-    X(Kr0Value, "K_r0 (θ = 0 での K_r)", "K_r0 (K_r at θ = 0)")                                   \
-    X(InUse, "使用中", "in use")                                                                 \
-    X(Exponent, "n 鏡面反射指数", "n specular exponent")                                         \
-    X(LectureRange, "講義の範囲 0–10", "lecture's range 0–10") \
-    X(Ambient, "環境光", "Ambient light")                                                        \
-    X(AmbientFraction, "割合 f·(L_d + L_r)", "fraction")                           \
-    X(AmbientConstant, "定数 L_c", "constant")                                               \
-    X(FractionValue, "f 割合（スライド: 1/10）", "f fraction (slide: 1/10)")                      \
-    X(ConstantValue, "L_c 定数", "L_c constant")                                                 \
-    X(AmbientNote,                                                                               \
-      "割合による環境光は、直接光が当たらない所で 0 になる。スライドが環境光の役目とする"        \
-      "「直接光を受けない面もわずかに明るく見える」所こそ 0。定数の環境光と比べてみよう。",    \
-      "The fraction rule gives zero ambient where there is no direct light: exactly where the "  \
-      "slide says ambient matters (\"faces that receive no direct light still look slightly "  \
-      "bright\"). Compare with a constant ambient.")                                            \
-    X(Transparency, "透過", "Transparency")                                                      \
-    X(Transparent, "透明にする", "transparent")                                                  \
-    X(K0, "K_0 (β = 0 での K_t)", "K_0 (K_t at β = 0)")                                          \
-    X(K1, "K_1 (β = 90° での K_t)", "K_1 (K_t at β = 90°)")                                      \
-    X(TransparencyP, "p 透明感の強さ", "p transparency strength")                                \
-    X(Background, "L_b 背後の物体の明るさ", "L_b brightness behind")                             \
-    X(TransparencyNote,                                                                          \
-      "注意: スライドは K_t を「1 = 不透明」とするが、式のとおりなら K_t = 1 は背景だけを表す。"  \
-      "ShadeLab は式に従う（K_t は背景の重み、K_0 > K_1）。",                                   \
-      "Note: the slide labels K_t \"1 = opaque\", but with the formula as written K_t = 1 "      \
-      "shows only the background. ShadeLab follows the formula (K_t weights the background, "  \
-      "K_0 > K_1).")                                                                             \
-    X(Terms, "各項の計算（数値を代入）", "Every term, with the numbers substituted")             \
-    X(ColTerm, "項", "term")                                                                     \
-    X(ColFormula, "式", "formula")                                                               \
-    X(ColNumbers, "代入", "numbers")                                                             \
-    X(ColValue, "値", "value")                                                                   \
-    X(Result, "結果の色", "Result colour")                                                       \
-    X(Plot, "cos^n α のグラフ", "plot of cos^n α")                                               \
-    X(Diagram, "ベクトル N, L, R, V", "Vectors N, L, R, V")                                      \
-    X(MenuView, "表示", "View")                                                                  \
-    X(MenuLanguage, "言語", "Language")                                                          \
-    X(MenuFontScale, "文字の大きさ", "Font scale")                                               \
-    X(MenuHelp, "ヘルプ", "Help")                                                                \
-    X(MenuShortcuts, "キーボード ショートカット", "Keyboard shortcuts")                          \
-    X(MenuQuit, "終了", "Quit")                                                                  \
-    X(KeyLanguage, "言語を切り替え (日本語+English → 日本語 → English)",                         \
-      "switch language (ja+en → ja → en)")                                                      \
-    X(KeyLarger, "文字を大きく", "larger text")                                                  \
-    X(KeySmaller, "文字を小さく", "smaller text")                                                \
-    X(KeyReset, "文字の大きさを戻す", "reset text size")                                         \
-    X(KeyHelp, "ショートカットの一覧", "list the shortcuts")                                     \
-    X(KeyQuit, "終了", "quit")                                                                   \
-    X(TermCosTheta, "法線と光源方向", "normal and light")                                        \
-    X(TermCosAlpha, "正反射方向と視線", "reflection and view")                                   \
-    X(TermCosNAlpha, "ハイライトの鋭さ", "highlight falloff")                                    \
-    X(TermKr, "鏡面反射係数", "specular coefficient")                                            \
-    X(TermDiffuse, "拡散反射 (ランバート)", "diffuse (Lambert)")                                 \
-    X(TermSpecular, "鏡面反射 (フォン)", "specular (Phong)")                                     \
-    X(TermAmbient, "環境光", "ambient")                                                          \
-    X(TermCosBeta, "視線と法線", "view and normal")                                              \
-    X(TermKt, "背景の重み", "background weight")                                                 \
-    X(TermSurface, "面自身の明るさ", "the surface's own light")                                  \
-    X(TermTransmitted, "透過光", "transmitted")                                                  \
-    X(TermTotal, "合計 (各チャンネル)", "total (per channel)")                                   \
-    X(FontMissing, "日本語のフォントが見つからないため英語のみ表示（fonts-ipaexfont-gothic）",      \
-      "No font with Japanese glyphs was found (install fonts-ipaexfont-gothic); " \
+#define SHADELAB_APP_TEXTS(X)                                                                                                      \
+    X(Title, "局所照明モデル エクスプローラ", "Local-model explorer")                                                              \
+    X(Angles, "角度", "Angles")                                                                                                    \
+    X(Theta, "θ: 法線 N と光源方向 L", "θ: normal N to light L")                                                                   \
+    X(Alpha, "α: 正反射方向 R と視線 V", "α: reflection R to view V")                                                              \
+    X(Beta, "β: 視線 V と法線 N", "β: view V to normal N")                                                                         \
+    X(AnglesIndependent, "3 つの角度は独立した入力（式のとおり）",                                                                 \
+      "the three angles are independent inputs, as in the formulas")                                                               \
+    X(Light, "光源", "Light")                                                                                                      \
+    X(LightIntensity, "L_p 光源の強さ", "L_p light intensity")                                                                     \
+    X(Material, "材質", "Material")                                                                                                \
+    X(DiffuseK, "K_d 拡散反射係数", "K_d diffuse coefficient")                                                                     \
+    X(Specular, "鏡面反射", "Specular reflection")                                                                                 \
+    X(KrConstant, "K_r 定数", "K_r constant")                                                                                      \
+    X(KrSchlick, "K_r(θ) シュリック近似", "K_r(θ) Schlick")                                                                        \
+    X(KrValue, "K_r 鏡面反射係数", "K_r specular coefficient")                                                                     \
+    X(Kr0Value, "K_r0 (θ = 0 での K_r)", "K_r0 (K_r at θ = 0)")                                                                    \
+    X(InUse, "使用中", "in use")                                                                                                   \
+    X(Exponent, "n 鏡面反射指数", "n specular exponent")                                                                           \
+    X(LectureRange, "講義の範囲 0–10", "lecture's range 0–10")                                                                     \
+    X(Ambient, "環境光", "Ambient light")                                                                                          \
+    X(AmbientFraction, "割合 f·(L_d + L_r)", "fraction")                                                                           \
+    X(AmbientConstant, "定数 L_c", "constant")                                                                                     \
+    X(FractionValue, "f 割合（スライド: 1/10）", "f fraction (slide: 1/10)")                                                       \
+    X(ConstantValue, "L_c 定数", "L_c constant")                                                                                   \
+    X(AmbientNote,                                                                                                                 \
+      "割合による環境光は、直接光が当たらない所で 0 になる。スライドが環境光の役目とする"   \
+      "「直接光を受けない面もわずかに明るく見える」所こそ 0。定数の環境光と比べてみよう。",                                        \
+      "The fraction rule gives zero ambient where there is no direct light: exactly where the "                                    \
+      "slide says ambient matters (\"faces that receive no direct light still look slightly "                                      \
+      "bright\"). Compare with a constant ambient.")                                                                               \
+    X(Transparency, "透過", "Transparency")                                                                                        \
+    X(Transparent, "透明にする", "transparent")                                                                                    \
+    X(K0, "K_0 (β = 0 での K_t)", "K_0 (K_t at β = 0)")                                                                            \
+    X(K1, "K_1 (β = 90° での K_t)", "K_1 (K_t at β = 90°)")                                                                        \
+    X(TransparencyP, "p 透明感の強さ", "p transparency strength")                                                                  \
+    X(Background, "L_b 背後の物体の明るさ", "L_b brightness behind")                                                               \
+    X(TransparencyNote,                                                                                                            \
+      "注意: スライドは K_t を「1 = 不透明」とするが、式のとおりなら K_t = 1 は背景だけを表す。" \
+      "ShadeLab は式に従う（K_t は背景の重み、K_0 > K_1）。",                                                                      \
+      "Note: the slide labels K_t \"1 = opaque\", but with the formula as written K_t = 1 "                                        \
+      "shows only the background. ShadeLab follows the formula (K_t weights the background, "                                      \
+      "K_0 > K_1).")                                                                                                               \
+    X(Terms, "各項の計算（数値を代入）", "Every term, with the numbers substituted")                                               \
+    X(ColTerm, "項", "term")                                                                                                       \
+    X(ColFormula, "式", "formula")                                                                                                 \
+    X(ColNumbers, "代入", "numbers")                                                                                               \
+    X(ColValue, "値", "value")                                                                                                     \
+    X(Result, "結果の色", "Result colour")                                                                                         \
+    X(Plot, "cos^n α のグラフ", "plot of cos^n α")                                                                                 \
+    X(Diagram, "ベクトル N, L, R, V", "Vectors N, L, R, V")                                                                        \
+    X(MenuView, "表示", "View")                                                                                                    \
+    X(MenuLanguage, "言語", "Language")                                                                                            \
+    X(MenuFontScale, "文字の大きさ", "Font scale")                                                                                 \
+    X(MenuHelp, "ヘルプ", "Help")                                                                                                  \
+    X(MenuShortcuts, "キーボード ショートカット", "Keyboard shortcuts")                                                            \
+    X(MenuQuit, "終了", "Quit")                                                                                                    \
+    X(KeyLanguage, "言語を切り替え (日本語+English → 日本語 → English)",                                                           \
+      "switch language (ja+en → ja → en)")                                                                                         \
+    X(KeyLarger, "文字を大きく", "larger text")                                                                                    \
+    X(KeySmaller, "文字を小さく", "smaller text")                                                                                  \
+    X(KeyReset, "文字の大きさを戻す", "reset text size")                                                                           \
+    X(KeyHelp, "ショートカットの一覧", "list the shortcuts")                                                                       \
+    X(KeyQuit, "終了", "quit")                                                                                                     \
+    X(TermCosTheta, "法線と光源方向", "normal and light")                                                                          \
+    X(TermCosAlpha, "正反射方向と視線", "reflection and view")                                                                     \
+    X(TermCosNAlpha, "ハイライトの鋭さ", "highlight falloff")                                                                      \
+    X(TermKr, "鏡面反射係数", "specular coefficient")                                                                              \
+    X(TermDiffuse, "拡散反射 (ランバート)", "diffuse (Lambert)")                                                                   \
+    X(TermSpecular, "鏡面反射 (フォン)", "specular (Phong)")                                                                       \
+    X(TermAmbient, "環境光", "ambient")                                                                                            \
+    X(TermCosBeta, "視線と法線", "view and normal")                                                                                \
+    X(TermKt, "背景の重み", "background weight")                                                                                   \
+    X(TermSurface, "面自身の明るさ", "the surface's own light")                                                                    \
+    X(TermTransmitted, "透過光", "transmitted")                                                                                    \
+    X(TermTotal, "合計 (各チャンネル)", "total (per channel)")                                                                     \
+    X(FontMissing, "日本語のフォントが見つからないため英語のみ表示（fonts-ipaexfont-gothic）",                                     \
+      "No font with Japanese glyphs was found (install fonts-ipaexfont-gothic); "                                                  \
       "showing English only.")
 
 enum class Text {
