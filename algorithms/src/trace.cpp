@@ -56,13 +56,13 @@ Material from_record(const MaterialRecord& r) {
 std::string_view to_string(TraceLevel l) {
     switch (l) {
         case TraceLevel::Objects:
-            return "object";
+            return "objects";
         case TraceLevel::Triangles:
-            return "triangle";
+            return "triangles";
         case TraceLevel::Scanlines:
-            return "scanline";
+            return "scanlines";
         case TraceLevel::Pixels:
-            return "pixel";
+            return "pixels";
     }
     return "?";
 }

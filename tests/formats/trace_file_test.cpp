@@ -357,7 +357,7 @@ TEST_CASE("The JSON export holds the recorded numbers under trace.h's names",
     CHECK(doc["header"]["width"] == 48);  // single_triangle.json: "image": 48 × 36
     CHECK(doc["header"]["height"] == 36);
     CHECK(doc["header"]["shading"] == "gouraud");
-    CHECK(doc["header"]["level"] == "pixel");
+    CHECK(doc["header"]["level"] == "pixels");
     CHECK(doc["header"]["object_filter"].is_null());  // kNone is written as null
     REQUIRE(doc["pixels"].size() == t.pixels.size());
     REQUIRE(doc["scanlines"].size() == t.scanlines.size());
