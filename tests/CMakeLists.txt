@@ -15,3 +15,16 @@ shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohma
 if(SHADELAB_BUILD_APP)
     shadelab_add_tests(tests_app app shadelab::app)
 endif()
+
+# End to end through the command line: render a traced triangle, then derive one pixel.
+add_test(NAME "shadelab render --trace, then trace show --pixel derives I_p"
+         COMMAND sh -c "$<TARGET_FILE:shadelab> render lessons/scenes/single_triangle.json --out \"$1/cli_tri.png\" --trace \"$1/cli_tri.sltrace\" && $<TARGET_FILE:shadelab> trace show \"$1/cli_tri.sltrace\" --pixel 20,14"
+                 sh ${PROJECT_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("shadelab render --trace, then trace show --pixel derives I_p" PROPERTIES
+    PASS_REGULAR_EXPRESSION "I_p = I_a \\(x_b − x_p\\)/\\(x_b − x_a\\) \\+ I_b \\(x_p − x_a\\)/\\(x_b − x_a\\)")
+add_test(NAME "shadelab scene check rejects a broken scene naming the place"
+         COMMAND sh -c "out=$($<TARGET_FILE:shadelab> scene check tests/formats/data/negative_radius.json 2>&1); code=$?; echo \"$out\"; [ $code -eq 1 ] && echo \"$out\" | grep -q 'negative_radius.json: /objects/[0-9]*/radius: .*expected a number > 0' && echo CHECK-PASSED"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("shadelab scene check rejects a broken scene naming the place" PROPERTIES
+    PASS_REGULAR_EXPRESSION "CHECK-PASSED")

@@ -47,7 +47,7 @@ namespace {
 
 // [SECTION] set-up ---------------------------------------------------------------------------
 
-constexpr int kMaxImageSide = 16384;
+constexpr int kMaxImageSide = 8192;  // as the scene format (1 GB of colour and depth at most)
 constexpr float kMaxScreenCoordinate = 1e7f;  // beyond this, float pixels lose precision
 
 bool finite(glm::vec3 v) {

@@ -33,9 +33,9 @@ static bool read_ints(const std::string& text, char sep, int* out, int count) {
 
 void parse_size(const std::string& text, const std::string& option, int& width, int& height) {
     int v[2];
-    if (!read_ints(text, 'x', v, 2) || v[0] < 1 || v[1] < 1 || v[0] > 16384 || v[1] > 16384)
+    if (!read_ints(text, 'x', v, 2) || v[0] < 1 || v[1] < 1 || v[0] > 8192 || v[1] > 8192)
         throw InputError(ErrorCode::BadArgument, option,
-                         "expected WIDTHxHEIGHT with 1..16384 pixels per side, got '" + text + "'");
+                         "expected WIDTHxHEIGHT with 1..8192 pixels per side, got '" + text + "'");
     width = v[0];
     height = v[1];
 }

@@ -14,7 +14,7 @@ namespace shadelab::cli {
 
 // "flat" | "gouraud" | "phong"; throws InputError(BadArgument) naming `option`.
 ShadingMode parse_shading(const std::string& text, const std::string& option);
-// "640x480"; each side 1..16384.
+// "640x480"; each side 1..8192 (the scene format's limit).
 void parse_size(const std::string& text, const std::string& option, int& width, int& height);
 // "X,Y" (two integers).
 void parse_xy(const std::string& text, const std::string& option, int& x, int& y);
