@@ -550,6 +550,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
             }
             const PixelRange cols = pixel_centres_in(std::min(x_a, x_b), std::max(x_a, x_b), W);
             ++ctx.stats.scanlines;
+            ctx.stats.pixels_tested += std::uint64_t(cols.end - cols.first);
 
             [[maybe_unused]] std::uint32_t scan_record = kNone;
             if constexpr (Sink::enabled) {
@@ -595,7 +596,6 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                 const float x_p = float(x) + 0.5f;
                 const SpanWeights w = span_weights(x_a, x_b, inv_dx, x_p);
                 const float z_p = interpolate_span(z_a, z_b, w);
-                ++ctx.stats.pixels_tested;
                 std::uint8_t flags = 0;
                 const bool beyond_far = z_p > 1.0f;
                 const bool pass = !beyond_far && z_p < depth_row[x];
@@ -610,7 +610,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         // N_p interpolated like I_p, renormalised, and lit at the pixel.
                         glm::vec3 N_p = interpolate_span(I_a, I_b, w);
                         const float len = glm::length(N_p);
-                        N_p = len > 0.0f ? N_p / len : face_N;  // cancelling normals: the face's
+                        N_p = len > 0.0f ? N_p * (1.0f / len) : face_N;  // cancelling: the face's
                         glm::vec3 P_p{0.0f};
                         if (Sink::enabled || ctx.needs_surface_point)
                             P_p = interpolate_span(P_a, P_b, w);

@@ -115,7 +115,8 @@ TEST_CASE("Area weighting weighs each N_i by its face's area", "[normals]") {
     mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, 0}, {0, 0, 2}};
     mesh.triangles = {{0, 1, 2}, {0, 3, 4}};
     check_vec(average_vertex_normals(mesh).vertices[0].N_v, {0.5f, 0.0f, 0.5f});
-    const auto& r = average_vertex_normals(mesh, NormalWeighting::Area).vertices[0];
+    const NormalAveraging area = average_vertex_normals(mesh, NormalWeighting::Area);
+    const VertexNormalRecord& r = area.vertices[0];
     CHECK_THAT(r.weight_sum, WithinAbs(2.5, kTol));
     check_vec(r.N_v, {0.8f, 0.0f, 0.2f});
     check_vec(r.unit, {0.970143f, 0.0f, 0.242536f});

@@ -81,6 +81,7 @@ public:
                              std::string("ends inside ") + what + " (at byte " +
                                  std::to_string(pos) + " of " + std::to_string(file_size) +
                                  ", needs " + std::to_string(n) + " more)");
+        if (n == 0) return;  // an empty section's data() may be null: memcpy must not see it
         std::memcpy(out, data + pos, n);
         pos += n;
     }
