@@ -17,6 +17,8 @@ target_link_libraries(shadelab_algorithms PUBLIC glm::glm PRIVATE shadelab_warni
 # across the two files (link-time optimisation) in optimised builds.
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     set_property(TARGET shadelab_algorithms PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+    # -O3 lets the vectoriser use SIMD lanes for the batched Phong lighting (raster.cpp).
+    set_source_files_properties(src/raster.cpp PROPERTIES COMPILE_OPTIONS -O3)
 endif()
 # No fused multiply-add: a shared edge must give the same bits from both triangles.
 target_compile_options(shadelab_algorithms PUBLIC -ffp-contract=off)

@@ -302,6 +302,15 @@ ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
 
 // [SECTION] lighting -------------------------------------------------------------------------
 
+// Pixels of untraced Phong spans waiting to be lit together (see phong_span_untraced).
+constexpr int kLanes = 8;
+struct PhongBatch {
+    int count = 0;
+    std::size_t pixel[kLanes];  // index into Image::color
+    float Nx[kLanes], Ny[kLanes], Nz[kLanes];
+    float Px[kLanes], Py[kLanes], Pz[kLanes];
+};
+
 struct Context {
     const Scene& scene;
     const RenderOptions& options;
@@ -318,6 +327,7 @@ struct Context {
     // Does lighting depend on the surface point P (a point light, a shadow map, a
     // perspective view vector)? If not, untraced Phong shading need not interpolate it.
     bool needs_surface_point = true;
+    PhongBatch phong;  // filled across spans and triangles of one object, lit when full
 };
 
 // The local model at world point P with unit normal N: the light and view vectors are taken
@@ -484,6 +494,131 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
     }
 }
 
+// [SECTION] untraced Phong spans
+// The untraced Phong pixel loop, lighting the pixels that pass the depth test eight at a
+// time with one array per component, so the compiler can use SIMD lanes. Every lane runs
+// the operations of evaluate_surface_light (lighting.cpp) in the same order — dot products
+// as glm sums them, std::max, cos^n α by squaring — so each pixel gets the same bits as the
+// traced path; the test "Traced and untraced renders write bit-identical images" holds
+// the two to that.
+
+void light_phong_batch(Context& ctx, const Material& m) {
+    PhongBatch& b = ctx.phong;
+    const int n = b.count;
+    for (int k = n; k < kLanes; ++k) {  // idle lanes repeat lane 0 (never written back)
+        b.Nx[k] = b.Nx[0], b.Ny[k] = b.Ny[0], b.Nz[k] = b.Nz[0];
+        b.Px[k] = b.Px[0], b.Py[k] = b.Py[0], b.Pz[k] = b.Pz[0];
+    }
+    // V: towards the viewer, at each pixel's surface point (orthographic: one direction).
+    float Vx[kLanes], Vy[kLanes], Vz[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+        glm::vec3 V = -ctx.frame.forward;
+        if (!ctx.frame.orthographic)
+            V = glm::normalize(ctx.frame.eye - glm::vec3(b.Px[k], b.Py[k], b.Pz[k]));
+        Vx[k] = V.x, Vy[k] = V.y, Vz[k] = V.z;
+    }
+    float Ld[3][kLanes] = {}, Lr[3][kLanes] = {};
+    const bool whole_n = m.n >= 0.0f && m.n <= 128.0f && m.n == std::floor(m.n);
+    for (std::size_t i = 0; i < ctx.scene.lights.size(); ++i) {
+        const Light& light = ctx.scene.lights[i];
+        const glm::vec3 L_p = light.L_p;
+        float Lx[kLanes], Ly[kLanes], Lz[kLanes];
+        bool shadow[kLanes] = {};
+        for (int k = 0; k < kLanes; ++k) {
+            glm::vec3 L = ctx.directional_L[i];
+            if (light.type != LightType::Directional)
+                L = glm::normalize(light.position - glm::vec3(b.Px[k], b.Py[k], b.Pz[k]));
+            Lx[k] = L.x, Ly[k] = L.y, Lz[k] = L.z;
+        }
+        if (ctx.shadow_maps[i].active) {
+            for (int k = 0; k < n; ++k) {
+                const glm::vec3 N(b.Nx[k], b.Ny[k], b.Nz[k]), L(Lx[k], Ly[k], Lz[k]);
+                if (glm::dot(N, L) > 0.0f)
+                    shadow[k] = probe_shadow(ctx.shadow_maps[i], {b.Px[k], b.Py[k], b.Pz[k]},
+                                             ctx.options.shadow_bias)
+                                    .result == ShadowResult::Blocked;
+            }
+        }
+        float cos_theta[kLanes], cos_alpha[kLanes], power[kLanes];
+        for (int k = 0; k < kLanes; ++k) {
+            // cos θ = N·L, R = 2(N·L)N − L, cos α = R·V.
+            cos_theta[k] = b.Nx[k] * Lx[k] + b.Ny[k] * Ly[k] + b.Nz[k] * Lz[k];
+            const float twice = 2.0f * cos_theta[k];
+            const float Rx = twice * b.Nx[k] - Lx[k], Ry = twice * b.Ny[k] - Ly[k],
+                        Rz = twice * b.Nz[k] - Lz[k];
+            cos_alpha[k] = Rx * Vx[k] + Ry * Vy[k] + Rz * Vz[k];
+        }
+        // cos^n α (0 when cos α <= 0), as specular_power computes it.
+        if (whole_n) {
+            float base[kLanes];
+            for (int k = 0; k < kLanes; ++k) power[k] = 1.0f, base[k] = cos_alpha[k];
+            for (auto e = unsigned(m.n); e; e >>= 1) {
+                if (e & 1u)
+                    for (int k = 0; k < kLanes; ++k) power[k] *= base[k];
+                for (int k = 0; k < kLanes; ++k) base[k] *= base[k];
+            }
+        } else {
+            for (int k = 0; k < kLanes; ++k) power[k] = std::pow(cos_alpha[k], m.n);
+        }
+        for (int k = 0; k < kLanes; ++k) {
+            const float spec = cos_alpha[k] > 0.0f ? power[k] : 0.0f;
+            const float cos_n_alpha = cos_theta[k] > 0.0f ? spec : 0.0f;
+            const float lambert = std::max(cos_theta[k], 0.0f);
+            float schlick = 0.0f;
+            if (m.specular == SpecularModel::Schlick) {
+                const float c = 1.0f - glm::clamp(cos_theta[k], 0.0f, 1.0f);
+                schlick = c * c * c * c * c;
+            }
+            for (int c = 0; c < 3; ++c) {
+                const float K_r = m.specular == SpecularModel::Schlick
+                                      ? m.K_r[c] + (1.0f - m.K_r[c]) * schlick
+                                      : m.K_r[c];
+                const float d = m.K_d[c] * L_p[c] * lambert;
+                const float r = K_r * L_p[c] * cos_n_alpha;
+                Ld[c][k] += shadow[k] ? 0.0f : d;
+                Lr[c][k] += shadow[k] ? 0.0f : r;
+            }
+        }
+    }
+    // L_c and L_p' = L_d + L_r + L_c, written back for the lanes in use.
+    for (int k = 0; k < n; ++k) {
+        const glm::vec3 L_d(Ld[0][k], Ld[1][k], Ld[2][k]), L_r(Lr[0][k], Lr[1][k], Lr[2][k]);
+        ctx.image.color[b.pixel[k]] = L_d + L_r + ambient_term(m, L_d, L_r);
+    }
+    ctx.stats.lighting_evaluations += std::uint64_t(n);
+    ctx.stats.pixels_written += std::uint64_t(n);
+    b.count = 0;
+}
+
+// One span of an opaque Phong triangle, untraced: the depth test and N_p (and P_p) per
+// pixel as in scan_triangle; the visible pixels join the batch, which is lit whenever it is
+// full and at the end of the object. Lanes are written back in the order they joined, so a
+// nearer surface joining later still writes last: the image is as if lit one by one.
+void phong_span_untraced(Context& ctx, const Material& m, int y, PixelRange cols, float x_a,
+                         float x_b, float z_a, float z_b, glm::vec3 N_a, glm::vec3 N_b,
+                         glm::vec3 P_a, glm::vec3 P_b, glm::vec3 face_N) {
+    PhongBatch& b = ctx.phong;
+    const std::size_t row = std::size_t(y) * std::size_t(ctx.frame.width);
+    float* depth_row = ctx.image.depth.data() + row;
+    const float inv_dx = span_inverse(x_a, x_b);
+    for (int x = cols.first; x < cols.end; ++x) {
+        const SpanWeights w = span_weights(x_a, x_b, inv_dx, float(x) + 0.5f);
+        const float z_p = interpolate_span(z_a, z_b, w);
+        if (!(!(z_p > 1.0f) && z_p < depth_row[x])) continue;
+        depth_row[x] = z_p;
+        glm::vec3 N_p = interpolate_span(N_a, N_b, w);
+        const float len = glm::length(N_p);
+        N_p = len > 0.0f ? N_p * (1.0f / len) : face_N;
+        glm::vec3 P_p{0.0f};
+        if (ctx.needs_surface_point) P_p = interpolate_span(P_a, P_b, w);
+        const int k = b.count++;
+        b.pixel[k] = row + std::size_t(x);
+        b.Nx[k] = N_p.x, b.Ny[k] = N_p.y, b.Nz[k] = N_p.z;
+        b.Px[k] = P_p.x, b.Py[k] = P_p.y, b.Pz[k] = P_p.z;
+        if (b.count == kLanes) light_phong_batch(ctx, m);
+    }
+}
+
 // [SECTION] scanlines ------------------------------------------------------------------------
 
 // Scans one triangle whose vertices have screen positions, SPEC §4.4.2 step 3. Split at the
@@ -591,6 +726,11 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
 
             glm::vec3* color_row = img.color.data() + std::size_t(y) * std::size_t(W);
             float* depth_row = img.depth.data() + std::size_t(y) * std::size_t(W);
+            if constexpr (Mode == ShadingMode::Phong && !Transparent && !Sink::enabled) {
+                phong_span_untraced(ctx, *oc.material, y, cols, x_a, x_b, z_a, z_b, I_a, I_b, P_a,
+                                    P_b, face_N);
+                continue;
+            }
             const float inv_dx = span_inverse(x_a, x_b);
             for (int x = cols.first; x < cols.end; ++x) {
                 const float x_p = float(x) + 0.5f;
@@ -855,6 +995,7 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
             draw_screen_triangle(ctx, sink, oc, t, 1, second, face_N, I_flat, flat_lighting);
         }
     }
+    if (ctx.phong.count) light_phong_batch(ctx, *oc.material);  // the object's last pixels
     if constexpr (Sink::enabled) {
         if (oc.traced) {
             Trace& tr = sink.trace;
@@ -887,6 +1028,8 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
                 {},
                 {},
                 {},
+                {},
+                true,
                 {}};
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
         if (scene.lights[i].type == LightType::Directional)

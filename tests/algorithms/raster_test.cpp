@@ -382,7 +382,28 @@ TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][tr
     Object pane;
     pane.mesh = make_quad({glm::vec3(-2, -1, 2), {2, -1, 2}, {2, 2, 2}, {-2, 2, 2}});
     pane.material = 1;
-    s.objects = {floor, ball, pane};
+    // A second, directional light and a Schlick material with a fractional n and constant
+    // ambient: every branch of the local model takes part.
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = {-1, -2, -0.5f};
+    sun.L_p = {0.3f, 0.3f, 0.5f};
+    s.lights.push_back(sun);
+    Material metal;
+    metal.specular = SpecularModel::Schlick;
+    metal.K_r = {0.9f, 0.6f, 0.2f};
+    metal.n = 7.5f;
+    metal.ambient = AmbientMode::Constant;
+    s.materials.push_back(metal);
+    Object bead;
+    bead.mesh = make_uv_sphere({1.6f, -0.4f, 0.8f}, 0.6f, 8, 12);
+    bead.material = 2;
+    s.objects = {floor, ball, pane, bead};
+    SECTION("perspective") {}
+    SECTION("orthographic") {
+        s.camera.projection = Projection::Orthographic;
+        s.camera.ortho_height = 6;
+    }
     for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
         RenderOptions o;
         o.shading = mode;
