@@ -303,7 +303,7 @@ ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
 // [SECTION] lighting -------------------------------------------------------------------------
 
 // Pixels of untraced Phong spans waiting to be lit together (see phong_span_untraced).
-constexpr int kLanes = 8;
+constexpr int kLanes = 32;
 struct PhongBatch {
     int count = 0;
     std::size_t pixel[kLanes];  // index into Image::color
