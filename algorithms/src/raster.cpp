@@ -495,7 +495,7 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
 }
 
 // [SECTION] untraced Phong spans
-// The untraced Phong pixel loop, lighting the pixels that pass the depth test eight at a
+// The untraced Phong pixel loop, lighting the pixels that pass the depth test kLanes (32) at a
 // time with one array per component, so the compiler can use SIMD lanes. Every lane runs
 // the operations of evaluate_surface_light (lighting.cpp) in the same order — dot products
 // as glm sums them, std::max, cos^n α by squaring — so each pixel gets the same bits as the
