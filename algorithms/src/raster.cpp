@@ -364,9 +364,10 @@ template <class Sink>
         LocalModel& m = ctx.model;
         evaluate_local_model(material, N, V, lights, glm::vec3(0.0f), m);
         if (record) {
+            // Filled in place: a traced Phong frame writes one of these per lit pixel.
             Trace& tr = sink.trace;
             *record = std::uint32_t(tr.lightings.size());
-            LightingRecord r;
+            LightingRecord& r = tr.lightings.emplace_back();
             r.P = P;
             r.N = N;
             r.V = V;
@@ -379,12 +380,21 @@ template <class Sink>
             r.cos_beta = m.cos_beta;
             r.K_t = m.K_t;
             r.L = m.L_surface;
-            tr.lightings.push_back(r);
             for (std::size_t i = 0; i < n; ++i) {
                 const LightTerms& t = m.lights[i];
-                tr.light_terms.push_back({t.L, t.R, t.cos_theta, t.cos_alpha, t.cos_n_alpha, t.K_r,
-                                          t.L_p, t.L_d, t.L_r, std::uint32_t(probes[i].result),
-                                          probes[i].depth, probes[i].occluder});
+                LightTermRecord& l = tr.light_terms.emplace_back();
+                l.L = t.L;
+                l.R = t.R;
+                l.cos_theta = t.cos_theta;
+                l.cos_alpha = t.cos_alpha;
+                l.cos_n_alpha = t.cos_n_alpha;
+                l.K_r = t.K_r;
+                l.L_p = t.L_p;
+                l.L_d = t.L_d;
+                l.L_r = t.L_r;
+                l.shadow = std::uint32_t(probes[i].result);
+                l.shadow_depth = probes[i].depth;
+                l.occluder_depth = probes[i].occluder;
             }
         }
         return {m.L_surface, m.K_t};

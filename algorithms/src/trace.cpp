@@ -256,10 +256,6 @@ bool TraceRecorder::wants_scanline(int y) const {
     return options.level >= TraceLevel::Scanlines && y >= options.region_y0 &&
            y < options.region_y1;
 }
-bool TraceRecorder::wants_pixel(int x, int y) const {
-    return options.level >= TraceLevel::Pixels && x >= options.region_x0 && x < options.region_x1 &&
-           y >= options.region_y0 && y < options.region_y1;
-}
 bool TraceRecorder::full() const {
     return trace.byte_size() >= options.max_bytes;
 }

@@ -286,7 +286,10 @@ public:
     // Does a triangle with this screen bounding box reach the traced region at all?
     bool wants_box(float x0, float y0, float x1, float y1) const;
     bool wants_scanline(int y) const;
-    bool wants_pixel(int x, int y) const;
+    bool wants_pixel(int x, int y) const {  // asked for every pixel: inline
+        return options.level >= TraceLevel::Pixels && x >= options.region_x0 &&
+               x < options.region_x1 && y >= options.region_y0 && y < options.region_y1;
+    }
     bool full() const;  // max_bytes reached: recording stopped
 
     Trace& trace;
