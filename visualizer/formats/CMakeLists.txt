@@ -5,6 +5,7 @@ add_library(shadelab_formats
     src/trace_file.cpp
     src/trace_json.cpp
     src/image_file.cpp
+    src/read_file.cpp
 )
 add_library(shadelab::formats ALIAS shadelab_formats)
 target_include_directories(shadelab_formats PUBLIC include)

@@ -10,7 +10,6 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -18,6 +17,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include "read_file.h"
 #include "shadelab/error.h"
 
 namespace shadelab::formats {
@@ -120,24 +120,6 @@ LineMap scan_lines(const std::string& text, const std::string& file) {
     return map;
 }
 
-std::string read_whole_file(const std::filesystem::path& file, const std::string& label) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw InputError(ErrorCode::MissingFile, label,
-                         "cannot open the OBJ file, expected an existing file");
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (!ec && size > kMaxObjFileBytes)
-        throw InputError(ErrorCode::LimitExceeded, label,
-                         "OBJ file of " + std::to_string(size) + " bytes, expected at most " +
-                             std::to_string(kMaxObjFileBytes) +
-                             " (kMaxObjFileBytes in obj_file.cpp)");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the OBJ file");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 // tinyobjloader reports "... line N.)" for the syntax errors it detects.
 std::string place_from_tinyobj(const std::string& err, const std::string& file) {
     const std::size_t at = err.rfind("line ");
@@ -150,7 +132,8 @@ std::string place_from_tinyobj(const std::string& err, const std::string& file) 
 
 Mesh load_obj(const std::filesystem::path& file) {
     const std::string label = file.string();
-    const std::string text = read_whole_file(file, label);
+    const std::string text =
+        read_whole_file(file, label, "OBJ", kMaxObjFileBytes, "kMaxObjFileBytes in obj_file.cpp");
 
     // 1. Our light pass: line numbers, coordinates, face arity.
     const LineMap lines = scan_lines(text, label);

@@ -13,7 +13,6 @@
 #include <cctype>
 #include <cfloat>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -24,6 +23,7 @@
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
+#include "read_file.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/obj_file.h"
 
@@ -845,21 +845,9 @@ Scene parse_scene(std::string_view json_text, const std::string& file_label,
 
 Scene load_scene(const std::filesystem::path& file) {
     const std::string label = file.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw InputError(ErrorCode::MissingFile, label,
-                         "cannot open the scene file, expected an existing file");
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (!ec && size > kMaxSceneFileBytes)
-        throw InputError(ErrorCode::LimitExceeded, label,
-                         "scene file of " + std::to_string(size) + " bytes, expected at most " +
-                             std::to_string(kMaxSceneFileBytes) +
-                             " (kMaxSceneFileBytes in shadelab/formats/scene_file.h)");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_scene(text.str(), label, file.parent_path());
+    const std::string text = read_whole_file(file, label, "scene", kMaxSceneFileBytes,
+                                             "kMaxSceneFileBytes in shadelab/formats/scene_file.h");
+    return parse_scene(text, label, file.parent_path());
 }
 
 }  // namespace shadelab::formats
