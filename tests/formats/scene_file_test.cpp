@@ -444,6 +444,70 @@ TEST_CASE("Numbers beyond a double are a range error with line and column", "[fo
     CHECK(e.place() == "t.json:2:13");
 }
 
+TEST_CASE("A key given twice in one object names its line and column and the object",
+          "[formats][errors]") {
+    // nlohmann alone would keep the last value silently. The place is the second occurrence.
+    SECTION("at the top level: \"lights\" on lines 2 and 4") {
+        const InputError e = parse_error(
+            "{\"format\": \"shadelab-scene\", \"version\": 1,\n"
+            " \"lights\": [],\n"
+            " \"objects\": [{\"type\": \"sphere\", \"radius\": 1}],\n"
+            " \"lights\": []}");
+        CHECK(e.code() == ErrorCode::ParseError);
+        CHECK(e.place() == "t.json:4:2");
+        CHECK(e.message() == "duplicate key \"lights\" at the top level (first at line 2)");
+    }
+    SECTION("in the second object: \"material\" on lines 5 and 6, after other arrays") {
+        const InputError e = parse_error(
+            "{\"format\": \"shadelab-scene\", \"version\": 1, \"lights\": [],\n"
+            " \"materials\": [{\"name\": \"red\"}, {\"name\": \"blue\"}],\n"
+            " \"objects\": [{\"type\": \"sphere\", \"radius\": 1},\n"
+            "             {\"type\": \"sphere\", \"radius\": 2,\n"
+            "              \"material\": \"red\",\n"
+            "              \"material\": \"blue\"}]}");
+        CHECK(e.code() == ErrorCode::ParseError);
+        CHECK(e.place() == "t.json:6:15");
+        CHECK(e.message() == "duplicate key \"material\" in /objects/1 (first at line 5)");
+    }
+    SECTION("nested in a material's transparency: \"p\" twice on one line") {
+        // Column 126: 56 characters of scene_text's opening, then 69 of the materials entry.
+        const InputError e = parse_error(scene_text(
+            kOneSphere,
+            R"("materials": [{"name": "glass", "transparency": {"p": 2, "K_0": 0.8, "p": 3}}],)"));
+        CHECK(e.code() == ErrorCode::ParseError);
+        CHECK(e.place() == "t.json:1:126");
+        CHECK(e.message() == "duplicate key \"p\" in /materials/0/transparency (first at line 1)");
+    }
+    SECTION("a key written with an escape is the same key") {
+        const InputError e = parse_error(
+            scene_text("[{\"type\": \"sphere\", \"radius\": 1,\n \"r\\u0061dius\": 2}]"));
+        CHECK(e.code() == ErrorCode::ParseError);
+        CHECK(e.place() == "t.json:2:2");
+        CHECK(e.message() == "duplicate key \"radius\" in /objects/0 (first at line 1)");
+    }
+    SECTION("a syntax error anywhere in the file comes first") {
+        // The stray `2` on line 2, column 15, not the second "format" on line 1.
+        const InputError e = parse_error(
+            "{\"format\": \"shadelab-scene\", \"format\": \"shadelab-scene\",\n \"version\": 1 2}");
+        CHECK(e.code() == ErrorCode::ParseError);
+        CHECK(e.place() == "t.json:2:15");
+        CHECK_THAT(e.message(), StartsWith("JSON syntax error"));
+    }
+}
+
+TEST_CASE("The same key in sibling objects, or at different depths, is not a duplicate",
+          "[formats][errors]") {
+    const Scene s = parse(scene_text(
+        R"([{"name": "a", "type": "sphere", "radius": 1, "material": "m"},
+            {"name": "b", "type": "sphere", "radius": 2, "material": "n"}])",
+        R"("name": "siblings", "materials": [{"name": "m", "transparency": {"p": 2}},
+                                             {"name": "n", "transparency": {"p": 3}}],)"));
+    REQUIRE(s.objects.size() == 2);
+    CHECK(s.objects[1].name == "b");
+    CHECK(s.objects[1].material == 1);
+    CHECK(s.name == "siblings");
+}
+
 TEST_CASE("The documentation's complete example loads with every field read", "[formats][fields]") {
     const Scene s = shadelab::formats::load_scene(kData / "every_field.json");
     CHECK(s.shading == shadelab::ShadingMode::Phong);

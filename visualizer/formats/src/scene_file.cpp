@@ -6,7 +6,8 @@
 //   [SECTION] Typed readers            numbers, integers, vectors, colours, strings, enums
 //   [SECTION] Materials, lights, camera
 //   [SECTION] Objects                  sphere, plane, obj, triangles
-//   [SECTION] The document             parse, syntax errors with line:column, top level
+//   [SECTION] The document             parse, syntax errors and duplicate keys with
+//                                      line:column, top level
 #include "shadelab/formats/scene_file.h"
 
 #include <algorithm>
@@ -698,9 +699,110 @@ std::size_t token_start(std::string_view text, std::size_t offset) {
     return offset;
 }
 
+// nlohmann keeps the last of two equal keys in one object, silently; a scene file that says
+// "material" twice is a mistake to show, not a choice to make for the reader. The parser's
+// callback sees each key (unescaped) in document order; a stack of open objects and arrays
+// gives the JSON pointer of the object being read.
+class DuplicateKeyFinder {
+public:
+    struct Duplicate {
+        std::string key;
+        std::string pointer;     // of the object holding the key twice
+        std::size_t first = 0;   // ordinals of the two occurrences among all the keys of the
+        std::size_t second = 0;  // document, in order: key_offset() finds them in the text
+    };
+
+    void see(json::parse_event_t event, const json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start:
+                open_.push_back(Open{false, {}, {}, 0});
+                break;
+            case json::parse_event_t::array_start:
+                open_.push_back(Open{true, {}, {}, 0});
+                break;
+            case json::parse_event_t::key: {
+                Open& object = open_.back();
+                object.key = parsed.get<std::string>();
+                const auto [it, inserted] = object.seen.emplace(object.key, keys_);
+                if (!inserted && !found_)
+                    found_ = Duplicate{object.key, pointer(), it->second, keys_};
+                ++keys_;
+                break;
+            }
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                open_.pop_back();
+                element_done();
+                break;
+            case json::parse_event_t::value:
+                element_done();
+                break;
+        }
+    }
+
+    const std::optional<Duplicate>& found() const { return found_; }
+
+private:
+    struct Open {
+        bool is_array;
+        std::map<std::string, std::size_t> seen;  // objects: each key's ordinal
+        std::string key;                          // objects: the member being read
+        std::size_t index;                        // arrays: the element being read
+    };
+
+    // A value, object or array is complete: an array moves on to its next element.
+    void element_done() {
+        if (!open_.empty() && open_.back().is_array) ++open_.back().index;
+    }
+
+    // The pointer of the innermost open object: each enclosing level's current member.
+    std::string pointer() const {
+        std::string out;
+        for (std::size_t i = 0; i + 1 < open_.size(); ++i)
+            out = open_[i].is_array ? child_pointer(out, open_[i].index)
+                                    : child_pointer(out, open_[i].key);
+        return out;
+    }
+
+    std::vector<Open> open_;
+    std::size_t keys_ = 0;
+    std::optional<Duplicate> found_;
+};
+
+// Byte offset of the opening quote of the `ordinal`-th key (0-based) in valid JSON text: a
+// key is a string followed by ':'.
+std::size_t key_offset(std::string_view text, std::size_t ordinal) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '"') continue;
+        const std::size_t start = i;
+        for (++i; i < text.size() && text[i] != '"'; ++i)
+            if (text[i] == '\\') ++i;
+        std::size_t next = i + 1;
+        while (next < text.size() && std::isspace(static_cast<unsigned char>(text[next]))) ++next;
+        if (next < text.size() && text[next] == ':' && ordinal-- == 0) return start;
+    }
+    return text.size();
+}
+
 json parse_json(std::string_view text, const std::string& file) {
     try {
-        return json::parse(text.begin(), text.end());
+        DuplicateKeyFinder finder;
+        json document = json::parse(text.begin(), text.end(),
+                                    [&finder](int, json::parse_event_t event, json& parsed) {
+                                        finder.see(event, parsed);
+                                        return true;
+                                    });
+        // Reported after the parse, so that a syntax error anywhere comes first.
+        if (const auto& d = finder.found()) {
+            const std::size_t first = key_offset(text, d->first);
+            const auto first_line = 1 + std::count(text.begin(), text.begin() + first, '\n');
+            throw InputError(ErrorCode::ParseError,
+                             file + ":" + line_column(text, key_offset(text, d->second)),
+                             "duplicate key \"" + d->key + "\" " +
+                                 (d->pointer.empty() ? "at the top level" : "in " + d->pointer) +
+                                 " (first at line " + std::to_string(first_line) + ")");
+        }
+        return document;
     } catch (const json::parse_error& e) {
         // e.byte is the 1-based index of the last character read: the offending one.
         const std::size_t offset = token_start(text, e.byte > 0 ? e.byte - 1 : 0);
