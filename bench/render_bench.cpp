@@ -100,8 +100,8 @@ void register_all() {
             }
         }
     }
-    // Seeking in a full Gouraud trace of the head: a random pixel (through the pixel index)
-    // and the scanline of its triangle at that row.
+    // Seeking in a full Gouraud trace of the head: a random step k of the pixel level, then
+    // every record at its pixel (through the pixel index) and its triangle's scanline there.
     benchmark::RegisterBenchmark("seek/african_head/gouraud", [](benchmark::State& st) {
         Trace trace;
         TraceRecorder recorder(trace);
@@ -112,10 +112,10 @@ void register_all() {
         const PixelIndex index = make_pixel_index(trace);
         std::mt19937 rng(1);
         for (auto _ : st) {
-            const PixelRecord& p = trace.pixels[rng() % trace.pixels.size()];
-            const ScanlineRecord& s = trace.scanlines[p.scanline];
-            benchmark::DoNotOptimize(seek_pixel(trace, index, p.x, s.y));
-            benchmark::DoNotOptimize(seek_scanline(trace, s.triangle, s.y));
+            const PixelPlace at = locate_pixel(trace, std::uint32_t(rng() % trace.pixels.size()));
+            const ScanlineRecord& s = trace.scanlines[at.scanline];
+            benchmark::DoNotOptimize(seek_pixel(trace, index, at.x, at.y));
+            benchmark::DoNotOptimize(seek_scanline(trace, s.triangle, at.y));
         }
     })->Unit(benchmark::kMicrosecond);
 }

@@ -1,6 +1,7 @@
 // Derivations of trace steps, in the lecture's notation, from the recorded numbers only.
 #include "shadelab/derivation.h"
 
+#include <array>
 #include <cstdio>
 
 #include "shadelab/formula.h"
@@ -92,13 +93,13 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
     LocalModel m;
     m.N = r.N;
     m.V = r.V;
-    m.light_count = r.light_count;
-    for (std::uint32_t i = 0; i < r.light_count && i < kMaxLights; ++i) {
-        const LightTermRecord& l = t.light_terms[r.first_light + i];
+    m.light_count = t.header.light_count;
+    for (std::uint32_t i = 0; i < t.header.light_count && i < kMaxLights; ++i) {
+        const LightTermRecord& l = t.light_terms[first_light_term(t, lighting) + i];
         LightTerms& lt = m.lights[i];
         lt.L = l.L;
         lt.R = l.R;
-        lt.L_p = l.L_p;
+        lt.L_p = t.lights[i].L_p;
         lt.cos_theta = l.cos_theta;
         lt.cos_alpha = l.cos_alpha;
         lt.cos_n_alpha = l.cos_n_alpha;
@@ -120,10 +121,9 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
     m.L_surface = r.L_surface;
     m.cos_beta = r.cos_beta;
     m.K_t = r.K_t;
-    m.L = r.L;
+    m.L = r.L_surface;  // compositing happens per pixel (see derive_pixel)
     const Material mat =
         material < t.materials.size() ? from_record(t.materials[material]) : Material{};
-    if (mat.transparent) m.L = r.L_surface;  // compositing happens per pixel (see below)
     Material shown = mat;
     shown.transparent = false;  // the pixel's composite is derived separately
     if (o.local_model) {
@@ -185,40 +185,40 @@ std::vector<std::string> derive_scanline(const Trace& t, std::uint32_t s,
     const bool phong = ShadingMode(tri.shading) == ShadingMode::Phong;
     const bool flat = ShadingMode(tri.shading) == ShadingMode::Flat;
     const int p = o.precision;
-    out.push_back("scanline y_p = " + num(sl.y_p, 1) + " (row " + std::to_string(sl.y) + ", " +
-                  (sl.half == 0 ? "upper" : "lower") + " half: 1 = " + vertex_name(t, sl.role[0]) +
-                  ", 2 = " + vertex_name(t, sl.role[1]) + ", 3 = " + vertex_name(t, sl.role[2]) +
-                  ")");
-    out.push_back("  y_1 = " + num(sl.y_1, 3) + ", y_2 = " + num(sl.y_2, 3) +
-                  ", y_3 = " + num(sl.y_3, 3));
+    const std::array<std::uint32_t, 3> role = scanline_roles(t, sl);
+    const VertexRecord& v1 = t.vertices[role[0]];
+    const VertexRecord& v2 = t.vertices[role[1]];
+    const VertexRecord& v3 = t.vertices[role[2]];
+    const float y_p = shadelab::y_p(sl), y_1 = v1.y;
+    out.push_back("scanline y_p = " + num(y_p, 1) + " (row " + std::to_string(sl.y) + ", " +
+                  (sl.half == 0 ? "upper" : "lower") + " half: 1 = " + vertex_name(t, role[0]) +
+                  ", 2 = " + vertex_name(t, role[1]) + ", 3 = " + vertex_name(t, role[2]) + ")");
+    out.push_back("  y_1 = " + num(v1.y, 3) + ", y_2 = " + num(v2.y, 3) +
+                  ", y_3 = " + num(v3.y, 3));
     auto edge = [&](const char* lhs, const char* two, float y_2, float w_1, float w_2,
                     const std::string& v_1, const std::string& v_2, const std::string& result) {
         out.push_back(std::string("  ") + lhs + " = " + lhs[0] + "_1 (y_p − y_" + two +
                       ")/(y_1 − y_" + two + ") + " + lhs[0] + "_" + two + " (y_1 − y_p)/(y_1 − y_" +
                       two + ")");
-        out.push_back("      = " + v_1 + " · (" + num(sl.y_p, 1) + " − " + num(y_2, 3) + ")/(" +
-                      num(sl.y_1, 3) + " − " + num(y_2, 3) + ") + " + v_2 + " · (" +
-                      num(sl.y_1, 3) + " − " + num(sl.y_p, 1) + ")/(" + num(sl.y_1, 3) + " − " +
-                      num(y_2, 3) + ")");
+        out.push_back("      = " + v_1 + " · (" + num(y_p, 1) + " − " + num(y_2, 3) + ")/(" +
+                      num(y_1, 3) + " − " + num(y_2, 3) + ") + " + v_2 + " · (" + num(y_1, 3) +
+                      " − " + num(y_p, 1) + ")/(" + num(y_1, 3) + " − " + num(y_2, 3) + ")");
         out.push_back("      = " + v_1 + " · " + num(w_1, 4) + " + " + v_2 + " · " + num(w_2, 4) +
                       " = " + result);
     };
-    const VertexRecord& v1 = t.vertices[sl.role[0]];
-    const VertexRecord& v2 = t.vertices[sl.role[1]];
-    const VertexRecord& v3 = t.vertices[sl.role[2]];
-    edge("x_a", "2", sl.y_2, sl.w_a1, sl.w_a2, num(v1.x, 3), num(v2.x, 3), num(sl.x_a, 3));
-    edge("x_b", "3", sl.y_3, sl.w_b1, sl.w_b3, num(v1.x, 3), num(v3.x, 3), num(sl.x_b, 3));
+    edge("x_a", "2", v2.y, sl.w_a1, sl.w_a2, num(v1.x, 3), num(v2.x, 3), num(sl.x_a, 3));
+    edge("x_b", "3", v3.y, sl.w_b1, sl.w_b3, num(v1.x, 3), num(v3.x, 3), num(sl.x_b, 3));
     if (flat) {
         out.push_back("  flat shading: I_a = I_b = the face's I = " + format_rgb(sl.I_a, p));
     } else if (phong) {
-        edge("N_a", "2", sl.y_2, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p),
+        edge("N_a", "2", v2.y, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p),
              vec3_text(sl.I_a, p));
-        edge("N_b", "3", sl.y_3, sl.w_b1, sl.w_b3, vec3_text(v1.N, p), vec3_text(v3.N, p),
+        edge("N_b", "3", v3.y, sl.w_b1, sl.w_b3, vec3_text(v1.N, p), vec3_text(v3.N, p),
              vec3_text(sl.I_b, p));
     } else {
-        edge("I_a", "2", sl.y_2, sl.w_a1, sl.w_a2, format_rgb(v1.I, p), format_rgb(v2.I, p),
+        edge("I_a", "2", v2.y, sl.w_a1, sl.w_a2, format_rgb(v1.I, p), format_rgb(v2.I, p),
              format_rgb(sl.I_a, p));
-        edge("I_b", "3", sl.y_3, sl.w_b1, sl.w_b3, format_rgb(v1.I, p), format_rgb(v3.I, p),
+        edge("I_b", "3", v3.y, sl.w_b1, sl.w_b3, format_rgb(v1.I, p), format_rgb(v3.I, p),
              format_rgb(sl.I_b, p));
     }
     return out;
@@ -228,18 +228,19 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
                                       const DerivationOptions& o) {
     std::vector<std::string> out;
     const PixelRecord& px = t.pixels[pixel];
-    const ScanlineRecord& sl = t.scanlines[px.scanline];
+    const PixelPlace at = locate_pixel(t, pixel);
+    const ScanlineRecord& sl = t.scanlines[at.scanline];
     const TriangleRecord& tri = t.triangles[sl.triangle];
     const ShadingMode mode = ShadingMode(tri.shading);
     const int p = o.precision;
-    const float x_p = float(px.x) + 0.5f;
+    const float x_p = float(at.x) + 0.5f;
     // A pixel that fails the depth test is never interpolated or lit: its record holds the
     // scanline's I_a (N_a for Phong) as a placeholder, which must not be shown as a result.
     const bool shaded = (px.flags & PixelDepthPass) != 0;
     const char* const kNotShaded =
         "  (not evaluated: the depth test below failed, so I_p was never computed)";
-    out.push_back("pixel (" + std::to_string(px.x) + ", " + std::to_string(sl.y) +
-                  "): centre (x_p, y_p) = (" + num(x_p, 1) + ", " + num(sl.y_p, 1) + ")");
+    out.push_back("pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
+                  "): centre (x_p, y_p) = (" + num(x_p, 1) + ", " + num(y_p(sl), 1) + ")");
     out.push_back("object " + std::to_string(tri.object) + ", triangle " +
                   std::to_string(tri.triangle) +
                   (tri.clip_part ? " (second part after near clipping)" : "") + ", " +
@@ -257,8 +258,9 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
         const char* place_lower[3] = {"bottom", "middle", "top"};
         out.push_back(std::string("the vertices, numbered as on this scanline (") +
                       (sl.half == 0 ? "upper" : "lower") + " half):");
+        const std::array<std::uint32_t, 3> roles = scanline_roles(t, sl);
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t v = sl.role[k];
+            const std::uint32_t v = roles[k];
             const std::string role = std::to_string(k + 1);
             out.push_back("  vertex " + role + " = " + vertex_name(t, v) + " (" +
                           (sl.half == 0 ? place_upper[k] : place_lower[k]) + ")");
@@ -272,7 +274,7 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
         }
         out.push_back("");
     }
-    append(out, derive_scanline(t, px.scanline, o), "");
+    append(out, derive_scanline(t, at.scanline, o), "");
     const SpanWeights w = span_weights(sl.x_a, sl.x_b, x_p);
     const std::string xs = "(" + num(sl.x_b, 3) + " − " + num(x_p, 1) + ")/(" + num(sl.x_b, 3) +
                            " − " + num(sl.x_a, 3) + ")";
@@ -284,9 +286,9 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
                       vec3_text(sl.I_b, p) + " · " + xs2);
         out.push_back("      = " + vec3_text(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " +
                       vec3_text(sl.I_b, p) + " · " + num(w.w_b, 4));
-        if (px.lighting != kNone) {
+        if (at.lighting != kNone) {
             out.push_back("  N_p / |N_p| and the local model at the pixel:");
-            append(out, derive_lighting(t, px.lighting, material_of_object(t, tri.object), o),
+            append(out, derive_lighting(t, at.lighting, material_of_object(t, tri.object), o),
                    "    ");
         }
         if (shaded)
@@ -311,8 +313,8 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
                   ((px.flags & PixelDepthPass)   ? "nearer than what was there: written"
                    : (px.flags & PixelBeyondFar) ? "beyond the far plane: not written"
                                                  : "hidden behind a nearer surface: not written"));
-    if (px.composite != kNone) {
-        const CompositeRecord& c = t.composites[px.composite];
+    if (at.composite != kNone) {
+        const CompositeRecord& c = t.composites[at.composite];
         out.push_back(std::string("transparent: ") + formula_text(Formula::Composite));
         out.push_back("      = " + num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " +
                       num(c.K_t, p) + ") · " + format_rgb(px.I_p, p) + " = " +

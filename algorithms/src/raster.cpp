@@ -371,15 +371,12 @@ template <class Sink>
             r.P = P;
             r.N = N;
             r.V = V;
-            r.first_light = std::uint32_t(tr.light_terms.size());
-            r.light_count = std::uint32_t(n);
             r.L_d = m.L_d;
             r.L_r = m.L_r;
             r.L_c = m.L_c;
             r.L_surface = m.L_surface;
             r.cos_beta = m.cos_beta;
             r.K_t = m.K_t;
-            r.L = m.L_surface;
             for (std::size_t i = 0; i < n; ++i) {
                 const LightTerms& t = m.lights[i];
                 LightTermRecord& l = tr.light_terms.emplace_back();
@@ -389,7 +386,6 @@ template <class Sink>
                 l.cos_alpha = t.cos_alpha;
                 l.cos_n_alpha = t.cos_n_alpha;
                 l.K_r = t.K_r;
-                l.L_p = t.L_p;
                 l.L_d = t.L_d;
                 l.L_r = t.L_r;
                 l.shadow = std::uint32_t(probes[i].result);
@@ -704,15 +700,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                     scan_record = std::uint32_t(tr.scanlines.size());
                     ScanlineRecord r;
                     r.triangle = triangle_record;
-                    r.half = std::uint32_t(half);
-                    r.role[0] = v1.record;
-                    r.role[1] = v2.record;
-                    r.role[2] = v3.record;
-                    r.y = y;
-                    r.y_p = y_p;
-                    r.y_1 = v1.y;
-                    r.y_2 = v2.y;
-                    r.y_3 = v3.y;
+                    r.y = std::uint16_t(y);
+                    r.half = std::uint16_t(half);
                     r.w_a1 = wa.w_1;
                     r.w_a2 = wa.w_2;
                     r.w_b1 = wb.w_1;
@@ -726,7 +715,9 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                     r.K_t_a = K_t_a;
                     r.K_t_b = K_t_b;
                     r.first_pixel = std::uint32_t(tr.pixels.size());
-                    r.first_x = cols.first;
+                    r.first_x = std::uint16_t(std::max(cols.first, 0));
+                    if constexpr (Mode == ShadingMode::Phong)
+                        r.first_lighting = std::uint32_t(tr.lightings.size());
                     TriangleRecord& t = tr.triangles[triangle_record];
                     if (t.scanline_count == 0) t.first_y = y;
                     ++t.scanline_count;
@@ -746,11 +737,11 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                 const float x_p = float(x) + 0.5f;
                 const SpanWeights w = span_weights(x_a, x_b, inv_dx, x_p);
                 const float z_p = interpolate_span(z_a, z_b, w);
-                std::uint8_t flags = 0;
+                std::uint32_t flags = 0;
                 const bool beyond_far = z_p > 1.0f;
                 const bool pass = !beyond_far && z_p < depth_row[x];
                 glm::vec3 I_p = I_a;
-                std::uint32_t lighting = kNone, composite = kNone;
+                std::uint32_t lighting = kNone;
                 [[maybe_unused]] bool record_pixel = false;
                 if constexpr (Sink::enabled)
                     record_pixel = scan_record != kNone && sink.wants_pixel(x, y);
@@ -768,6 +759,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                                                            record_pixel ? &lighting : nullptr);
                         I_p = m.L_surface;
                         K_t = m.K_t;
+                        if (lighting != kNone) flags |= PixelLit;
                     } else if constexpr (Mode == ShadingMode::Gouraud) {
                         I_p = interpolate_span(I_a, I_b, w);
                     }
@@ -779,10 +771,10 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         color_row[x] = K_t * L_b + (1.0f - K_t) * I_p;
                         flags |= PixelTransparent;
                         if constexpr (Sink::enabled) {
-                            if (record_pixel) {
-                                composite = std::uint32_t(sink.trace.composites.size());
-                                sink.trace.composites.push_back({L_b, K_t, color_row[x]});
-                            }
+                            if (record_pixel)  // its pixel record comes next
+                                sink.trace.composites.push_back(
+                                    {std::uint32_t(sink.trace.pixels.size()), L_b, K_t,
+                                     color_row[x]});
                         }
                     } else {
                         color_row[x] = I_p;
@@ -796,9 +788,10 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                 if constexpr (Sink::enabled) {
                     if (record_pixel) {
                         Trace& tr = sink.trace;
-                        tr.pixels.push_back({scan_record, std::uint16_t(x), flags, 0, z_p, I_p,
-                                             lighting, composite});
-                        ++tr.scanlines[scan_record].pixel_count;
+                        ScanlineRecord& sl = tr.scanlines[scan_record];
+                        if (sl.pixel_count == 0) sl.first_x = std::uint16_t(x);  // region's edge
+                        ++sl.pixel_count;
+                        tr.pixels.push_back({flags, z_p, I_p});
                     }
                 }
             }
@@ -1063,6 +1056,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
         h.object_filter = sink.options.object;
         h.triangle_filter = sink.options.triangle;
         for (const Material& m : scene.materials) sink.trace.materials.push_back(to_record(m));
+        for (const Light& l : scene.lights) sink.trace.lights.push_back(to_record(l));
         // A full pixel-level trace holds about one pixel record per image pixel: reserving
         // that much up front saves the copies (and first touches) of growing by doubling.
         if (sink.options.level == TraceLevel::Pixels && sink.trace.pixels.capacity() == 0)

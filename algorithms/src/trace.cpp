@@ -14,12 +14,13 @@ static_assert(kPlainRecord<ObjectRecord> && sizeof(ObjectRecord) == 36);
 static_assert(kPlainRecord<NormalRecord> && sizeof(NormalRecord) == 60);
 static_assert(kPlainRecord<NormalContribution> && sizeof(NormalContribution) == 20);
 static_assert(kPlainRecord<VertexRecord> && sizeof(VertexRecord) == 76);
-static_assert(kPlainRecord<LightingRecord> && sizeof(LightingRecord) == 112);
-static_assert(kPlainRecord<LightTermRecord> && sizeof(LightTermRecord) == 96);
+static_assert(kPlainRecord<LightingRecord> && sizeof(LightingRecord) == 92);
+static_assert(kPlainRecord<LightTermRecord> && sizeof(LightTermRecord) == 84);
+static_assert(kPlainRecord<LightRecord> && sizeof(LightRecord) == 44);
 static_assert(kPlainRecord<TriangleRecord> && sizeof(TriangleRecord) == 76);
-static_assert(kPlainRecord<ScanlineRecord> && sizeof(ScanlineRecord) == 116);
-static_assert(kPlainRecord<PixelRecord> && sizeof(PixelRecord) == 32);
-static_assert(kPlainRecord<CompositeRecord> && sizeof(CompositeRecord) == 28);
+static_assert(kPlainRecord<ScanlineRecord> && sizeof(ScanlineRecord) == 84);
+static_assert(kPlainRecord<PixelRecord> && sizeof(PixelRecord) == 20);
+static_assert(kPlainRecord<CompositeRecord> && sizeof(CompositeRecord) == 32);
 static_assert(kPlainRecord<TraceHeader> && sizeof(TraceHeader) == 60);
 static_assert(kPlainRecord<MaterialRecord> && sizeof(MaterialRecord) == 68);
 
@@ -53,6 +54,10 @@ Material from_record(const MaterialRecord& r) {
     return m;
 }
 
+LightRecord to_record(const Light& l) {
+    return {std::uint32_t(l.type), l.position, l.direction, l.L_p, l.shadows ? 1u : 0u};
+}
+
 std::string_view to_string(TraceLevel l) {
     switch (l) {
         case TraceLevel::Objects:
@@ -73,7 +78,7 @@ static std::uint64_t bytes(const std::vector<T>& v) {
 }
 
 std::uint64_t Trace::byte_size() const {
-    return sizeof(TraceHeader) + bytes(materials) + bytes(objects) + bytes(normals) +
+    return sizeof(TraceHeader) + bytes(materials) + bytes(lights) + bytes(objects) + bytes(normals) +
            bytes(contributions) + bytes(vertices) + bytes(lightings) + bytes(light_terms) +
            bytes(triangles) + bytes(scanlines) + bytes(pixels) + bytes(composites);
 }
@@ -81,6 +86,7 @@ std::uint64_t Trace::byte_size() const {
 void Trace::clear() {
     header = TraceHeader{};
     materials.clear();
+    lights.clear();
     objects.clear();
     normals.clear();
     contributions.clear();
@@ -106,14 +112,48 @@ std::optional<std::uint32_t> seek_scanline(const Trace& trace, std::uint32_t t, 
     return std::uint32_t(it - trace.scanlines.begin());
 }
 
+std::array<std::uint32_t, 3> scanline_roles(const Trace& trace, const ScanlineRecord& s) {
+    const TriangleRecord& t = trace.triangles[s.triangle];
+    return s.half == 0 ? std::array{t.top, t.mid, t.bottom} : std::array{t.bottom, t.mid, t.top};
+}
+
+PixelPlace locate_pixel(const Trace& trace, std::uint32_t pixel) {
+    PixelPlace at;
+    // Scanlines own consecutive runs of pixels in order: the last one starting at or before
+    // `pixel` owns it (empty scanlines before it start at the same index and are skipped).
+    const auto it = std::upper_bound(
+        trace.scanlines.begin(), trace.scanlines.end(), pixel,
+        [](std::uint32_t i, const ScanlineRecord& s) { return i < s.first_pixel; });
+    if (it == trace.scanlines.begin() || pixel >= trace.pixels.size()) return at;
+    const ScanlineRecord& s = *(it - 1);
+    at.scanline = std::uint32_t(it - 1 - trace.scanlines.begin());
+    at.x = int(s.first_x) + int(pixel - s.first_pixel);
+    at.y = int(s.y);
+    const std::uint32_t flags = trace.pixels[pixel].flags;
+    if ((flags & PixelLit) && s.first_lighting != kNone) {
+        std::uint32_t k = s.first_lighting;
+        for (std::uint32_t i = s.first_pixel; i < pixel; ++i)
+            k += (trace.pixels[i].flags & PixelLit) ? 1u : 0u;
+        at.lighting = k;
+    }
+    if (flags & PixelTransparent) {
+        const auto c = std::lower_bound(
+            trace.composites.begin(), trace.composites.end(), pixel,
+            [](const CompositeRecord& r, std::uint32_t i) { return r.pixel < i; });
+        if (c != trace.composites.end() && c->pixel == pixel)
+            at.composite = std::uint32_t(c - trace.composites.begin());
+    }
+    return at;
+}
+
 PixelIndex make_pixel_index(const Trace& trace) {
     PixelIndex index;
     index.keys.reserve(trace.pixels.size());
     const std::uint64_t width = trace.header.width;
-    for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
-        const PixelRecord& p = trace.pixels[i];
-        const std::uint64_t y = std::uint64_t(trace.scanlines[p.scanline].y);
-        index.keys.push_back(((y * width + p.x) << 32) | i);
+    for (const ScanlineRecord& s : trace.scanlines) {
+        const std::uint64_t row = std::uint64_t(s.y) * width + s.first_x;
+        for (std::uint32_t k = 0; k < s.pixel_count; ++k)
+            index.keys.push_back(((row + k) << 32) | (s.first_pixel + k));
     }
     std::sort(index.keys.begin(), index.keys.end());
     return index;
@@ -174,6 +214,12 @@ void validate_trace(const Trace& t, const std::string& place) {
     for (std::size_t i = 0; i < t.normals.size(); ++i)
         expect(range_ok(t.normals[i].first_contribution, t.normals[i].m, t.contributions.size()),
                place + ": normals[" + std::to_string(i) + "]", "contribution range out of bounds");
+    expect(t.lights.size() == t.header.light_count, place,
+           std::to_string(t.lights.size()) + " light records for " +
+               std::to_string(t.header.light_count) + " lights");
+    for (std::size_t i = 0; i < t.lights.size(); ++i)
+        expect(t.lights[i].type <= 1 && t.lights[i].shadows <= 1,
+               place + ": lights[" + std::to_string(i) + "]", "unknown light type");
     for (std::size_t i = 0; i < t.vertices.size(); ++i) {
         const VertexRecord& v = t.vertices[i];
         const std::string at = place + ": vertices[" + std::to_string(i) + "]";
@@ -183,10 +229,11 @@ void validate_trace(const Trace& t, const std::string& place) {
                    in_range_or_none(v.clip_to, t.vertices.size()),
                at, "clip edge out of bounds");
     }
-    for (std::size_t i = 0; i < t.lightings.size(); ++i)
-        expect(
-            range_ok(t.lightings[i].first_light, t.lightings[i].light_count, t.light_terms.size()),
-            place + ": lightings[" + std::to_string(i) + "]", "light range out of bounds");
+    expect(std::uint64_t(t.lightings.size()) * t.header.light_count == t.light_terms.size(),
+           place + ": light_terms",
+           std::to_string(t.light_terms.size()) + " records, expected " +
+               std::to_string(t.header.light_count) + " for each of " +
+               std::to_string(t.lightings.size()) + " lightings");
     for (std::size_t i = 0; i < t.triangles.size(); ++i) {
         const TriangleRecord& r = t.triangles[i];
         const std::string at = place + ": triangles[" + std::to_string(i) + "]";
@@ -198,44 +245,72 @@ void validate_trace(const Trace& t, const std::string& place) {
                "scanline range out of bounds");
         expect(r.outcome <= 3 && r.shading <= 2, at, "unknown outcome or shading mode");
     }
+    // Scanlines own consecutive runs of pixels; every pixel belongs to one (locate_pixel).
+    std::uint64_t next_pixel = 0, transparent = 0;
     for (std::size_t i = 0; i < t.scanlines.size(); ++i) {
         const ScanlineRecord& s = t.scanlines[i];
         const std::string at = place + ": scanlines[" + std::to_string(i) + "]";
         expect(s.triangle < t.triangles.size(), at, "triangle index out of bounds");
-        for (std::uint32_t v : s.role)
-            expect(in_range_or_none(v, t.vertices.size()), at, "role vertex out of bounds");
+        const TriangleRecord& tri = t.triangles[s.triangle];
+        expect(tri.top != kNone && tri.mid != kNone && tri.bottom != kNone, at,
+               "its triangle has no sorted vertices");
+        expect(s.half <= 1, at, "half " + std::to_string(s.half) + " is not 0 or 1");
+        expect(s.first_pixel == next_pixel, at,
+               "pixels start at " + std::to_string(s.first_pixel) + ", expected " +
+                   std::to_string(next_pixel) + " (right after the previous scanline's)");
         expect(range_ok(s.first_pixel, s.pixel_count, t.pixels.size()), at,
                "pixel range out of bounds");
-        expect(s.y >= 0 && std::uint32_t(s.y) < t.header.height, at, "row outside the image");
+        expect(s.y < t.header.height, at, "row outside the image");
+        expect(std::uint32_t(s.first_x) + s.pixel_count <= t.header.width, at,
+               "pixels run past the image's right edge");
+        next_pixel += s.pixel_count;
+        std::uint64_t lit = 0;
+        for (std::uint32_t k = s.first_pixel; k < s.first_pixel + s.pixel_count; ++k) {
+            const std::uint32_t f = t.pixels[k].flags;
+            expect((f & ~std::uint32_t(PixelKnownFlags)) == 0,
+                   place + ": pixels[" + std::to_string(k) + "]",
+                   "unknown flags " + std::to_string(f));
+            lit += (f & PixelLit) ? 1 : 0;
+            transparent += (f & PixelTransparent) ? 1 : 0;
+        }
+        if (s.first_lighting == kNone)
+            expect(lit == 0, at, "lit pixels but no first_lighting");
+        else
+            expect(range_ok(s.first_lighting, lit, t.lightings.size()), at,
+                   "lighting range out of bounds");
     }
-    for (std::size_t i = 0; i < t.pixels.size(); ++i) {
-        const PixelRecord& p = t.pixels[i];
-        const std::string at = place + ": pixels[" + std::to_string(i) + "]";
-        expect(p.scanline < t.scanlines.size(), at, "scanline index out of bounds");
-        expect(p.x < t.header.width, at, "column outside the image");
-        expect(in_range_or_none(p.lighting, t.lightings.size()), at,
-               "lighting index out of bounds");
-        expect(in_range_or_none(p.composite, t.composites.size()), at,
-               "composite index out of bounds");
+    expect(next_pixel == t.pixels.size(), place + ": pixels",
+           std::to_string(t.pixels.size() - next_pixel) + " records belong to no scanline");
+    expect(transparent == t.composites.size(), place + ": composites",
+           std::to_string(t.composites.size()) + " records for " + std::to_string(transparent) +
+               " transparent pixels");
+    for (std::size_t i = 0; i < t.composites.size(); ++i) {
+        const CompositeRecord& c = t.composites[i];
+        const std::string at = place + ": composites[" + std::to_string(i) + "]";
+        expect(c.pixel < t.pixels.size() && (t.pixels[c.pixel].flags & PixelTransparent), at,
+               "pixel " + std::to_string(c.pixel) + " is not a transparent pixel");
+        expect(i == 0 || t.composites[i - 1].pixel < c.pixel, at, "out of pixel order");
     }
 }
 
 std::string to_string(const ScanlineRecord& s) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "scanline{tri %u half %u y_p %.3f y_1 %.3f y_2 %.3f y_3 %.3f x_a %.4f x_b %.4f "
-                  "I_a %.4f I_b %.4f pixels %u}",
-                  s.triangle, s.half, double(s.y_p), double(s.y_1), double(s.y_2), double(s.y_3),
-                  double(s.x_a), double(s.x_b), double(s.I_a.r), double(s.I_b.r), s.pixel_count);
+                  "scanline{tri %u half %u y_p %.3f x_a %.4f x_b %.4f I_a %.4f I_b %.4f "
+                  "pixels %u}",
+                  s.triangle, unsigned(s.half), double(y_p(s)), double(s.x_a), double(s.x_b),
+                  double(s.I_a.r), double(s.I_b.r), unsigned(s.pixel_count));
     return buf;
 }
 
-std::string to_string(const PixelRecord& p) {
-    char buf[160];
+std::string to_string(const Trace& trace, std::uint32_t pixel) {
+    const PixelRecord& p = trace.pixels[pixel];
+    const PixelPlace at = locate_pixel(trace, pixel);
+    char buf[192];
     std::snprintf(buf, sizeof buf,
-                  "pixel{scanline %u x %u flags %u z_p %.5f I_p (%.4f, %.4f, %.4f)}", p.scanline,
-                  unsigned(p.x), unsigned(p.flags), double(p.z_p), double(p.I_p.r), double(p.I_p.g),
-                  double(p.I_p.b));
+                  "pixel{scanline %u (%d, %d) flags %u z_p %.5f I_p (%.4f, %.4f, %.4f)}",
+                  at.scanline, at.x, at.y, p.flags, double(p.z_p), double(p.I_p.r),
+                  double(p.I_p.g), double(p.I_p.b));
     return buf;
 }
 

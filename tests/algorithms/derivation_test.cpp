@@ -103,7 +103,7 @@ TEST_CASE("derive_pixel shows the lecture's I_a, I_b and I_p with the recorded n
     // 1 = top T (v0), 2 = middle M (v2), 3 = bottom B (v1).
     const std::uint32_t p = pixel_at(t, 5, 4);
     const PixelRecord& px = t.pixels[p];
-    const ScanlineRecord& sl = t.scanlines[px.scanline];
+    const ScanlineRecord& sl = t.scanlines[locate_pixel(t, p).scanline];
     const std::string text = joined(derive_pixel(t, p));
     INFO(text);
 
@@ -112,9 +112,13 @@ TEST_CASE("derive_pixel shows the lecture's I_a, I_b and I_p with the recorded n
     CHECK_THAT(text, Contains("y_1 = 2.000, y_2 = 8.000, y_3 = 14.000"));
 
     // The recorded vertex intensities are the hand-chosen ones.
-    const VertexRecord& v1 = t.vertices[sl.role[0]];
-    const VertexRecord& v2 = t.vertices[sl.role[1]];
-    const VertexRecord& v3 = t.vertices[sl.role[2]];
+    const std::array<std::uint32_t, 3> role = scanline_roles(t, sl);
+    const VertexRecord& v1 = t.vertices[role[0]];
+    const VertexRecord& v2 = t.vertices[role[1]];
+    const VertexRecord& v3 = t.vertices[role[2]];
+    CHECK(v1.y == 2.0f);
+    CHECK(v2.y == 8.0f);
+    CHECK(v3.y == 14.0f);
     CHECK_THAT(v1.I.r, WithinAbs(1.0, kTol));
     CHECK_THAT(v2.I.r, WithinAbs(0.6, kTol));
     CHECK_THAT(v3.I.r, WithinAbs(0.8, kTol));
@@ -130,9 +134,9 @@ TEST_CASE("derive_pixel shows the lecture's I_a, I_b and I_p with the recorded n
         CHECK_THAT(text,
                    Contains("I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)"));
         CHECK_THAT(text,
-                   Contains("= " + n3(v1.I.r) + " · (4.5 − " + n3(sl.y_2) + ")/(" + n3(sl.y_1) +
-                            " − " + n3(sl.y_2) + ") + " + n3(v2.I.r) + " · (" + n3(sl.y_1) +
-                            " − 4.5)/(" + n3(sl.y_1) + " − " + n3(sl.y_2) + ")"));
+                   Contains("= " + n3(v1.I.r) + " · (4.5 − " + n3(v2.y) + ")/(" + n3(v1.y) +
+                            " − " + n3(v2.y) + ") + " + n3(v2.I.r) + " · (" + n3(v1.y) +
+                            " − 4.5)/(" + n3(v1.y) + " − " + n3(v2.y) + ")"));
         CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · " + n4(sl.w_a1) + " + " + n3(v2.I.r) +
                                   " · " + n4(sl.w_a2) + " = " + n3(sl.I_a.r)));
         CHECK_THAT(text, Contains("= 1.000 · 0.5833 + 0.600 · 0.4167 = 0.833"));
@@ -223,7 +227,7 @@ TEST_CASE("A pixel hidden by the depth test is not shown as interpolated",
 
     const std::string text = joined(derive_pixel(t, hits[1]));
     INFO(text);
-    const ScanlineRecord& sl = t.scanlines[back.scanline];
+    const ScanlineRecord& sl = t.scanlines[locate_pixel(t, hits[1]).scanline];
     const SpanWeights w = span_weights(sl.x_a, sl.x_b, 5.5f);
     const std::string weighted =
         "= " + n3(sl.I_a.r) + " · " + n4(w.w_a) + " + " + n3(sl.I_b.r) + " · " + n4(w.w_b);

@@ -62,7 +62,10 @@ glm::vec3 world(const Scene& s, float x, float y, float z = 0.0f) {
 // Number of pixel records per pixel (every hit, written or not).
 std::map<std::pair<int, int>, int> hits(const Trace& t) {
     std::map<std::pair<int, int>, int> h;
-    for (const PixelRecord& p : t.pixels) ++h[{int(p.x), t.scanlines[p.scanline].y}];
+    for (std::uint32_t i = 0; i < t.pixels.size(); ++i) {
+        const PixelPlace at = locate_pixel(t, i);
+        ++h[{at.x, at.y}];
+    }
     return h;
 }
 
@@ -121,21 +124,23 @@ TEST_CASE("Gouraud I_p equals the barycentric value at the pixel centre", "[rast
         TraceRecorder rec(trace);
         Image img;
         render(s, {}, img, rec);
-        for (const PixelRecord& px : trace.pixels) {
-            const ScanlineRecord& sl = trace.scanlines[px.scanline];
+        for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
+            const PixelRecord& px = trace.pixels[i];
+            const PixelPlace at = locate_pixel(trace, i);
+            const ScanlineRecord& sl = trace.scanlines[at.scanline];
             const TriangleRecord& tr = trace.triangles[sl.triangle];
             const VertexRecord* v[3] = {&trace.vertices[tr.v[0]], &trace.vertices[tr.v[1]],
                                         &trace.vertices[tr.v[2]]};
             // Barycentric coordinates of (x_p, y_p) in double precision.
             const glm::dvec2 a(v[0]->x, v[0]->y), b(v[1]->x, v[1]->y), c(v[2]->x, v[2]->y);
-            const glm::dvec2 q(px.x + 0.5, sl.y_p);
+            const glm::dvec2 q(at.x + 0.5, at.y + 0.5);
             const double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
             const double l1 = ((b.x - q.x) * (c.y - q.y) - (c.x - q.x) * (b.y - q.y)) / area;
             const double l2 = ((c.x - q.x) * (a.y - q.y) - (a.x - q.x) * (c.y - q.y)) / area;
             const double l3 = 1.0 - l1 - l2;
             for (int ch = 0; ch < 3; ++ch) {
                 const double want = l1 * v[0]->I[ch] + l2 * v[1]->I[ch] + l3 * v[2]->I[ch];
-                INFO("trial " << trial << " " << to_string(px) << " " << to_string(sl));
+                INFO("trial " << trial << " " << to_string(trace, i) << " " << to_string(sl));
                 // 1e-5: single-precision interpolation of values <= ~1 over < 200 pixels.
                 REQUIRE_THAT(px.I_p[ch], WithinAbs(want, 1e-5));
             }
@@ -158,28 +163,32 @@ TEST_CASE("Every scanline record satisfies the lecture's three formulas with its
     REQUIRE(trace.scanlines.size() > 50);
     for (const ScanlineRecord& sl : trace.scanlines) {
         INFO(to_string(sl));
-        const VertexRecord& v1 = trace.vertices[sl.role[0]];
-        const VertexRecord& v2 = trace.vertices[sl.role[1]];
-        const VertexRecord& v3 = trace.vertices[sl.role[2]];
-        CHECK(sl.y_1 == v1.y);
-        CHECK(sl.y_p == float(sl.y) + 0.5f);
+        // Vertex 1 is shared by both crossed edges: the top vertex above the middle one.
+        const TriangleRecord& t = trace.triangles[sl.triangle];
+        const VertexRecord& v1 = trace.vertices[sl.half == 0 ? t.top : t.bottom];
+        const VertexRecord& v2 = trace.vertices[t.mid];
+        const VertexRecord& v3 = trace.vertices[sl.half == 0 ? t.bottom : t.top];
+        const double y_p = sl.y + 0.5, y_1 = v1.y, y_2 = v2.y, y_3 = v3.y;
+        // The half is the one whose rows hold y_p: upper y_top <= y_p < y_mid.
+        CHECK((sl.half == 0 ? (y_1 <= y_p && y_p < y_2) : (y_2 <= y_p && y_p < y_1)));
+        // The recorded terms are the lecture's weights:
+        const double wa1 = (y_p - y_2) / (y_1 - y_2);
+        const double wa2 = (y_1 - y_p) / (y_1 - y_2);
+        const double wb1 = (y_p - y_3) / (y_1 - y_3);
+        const double wb3 = (y_1 - y_p) / (y_1 - y_3);
+        CHECK_THAT(sl.w_a1, WithinAbs(wa1, 1e-6));
+        CHECK_THAT(sl.w_a2, WithinAbs(wa2, 1e-6));
+        CHECK_THAT(sl.w_b1, WithinAbs(wb1, 1e-6));
+        CHECK_THAT(sl.w_b3, WithinAbs(wb3, 1e-6));
         // I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)
-        const double wa1 = (double(sl.y_p) - sl.y_2) / (double(sl.y_1) - sl.y_2);
-        const double wa2 = (double(sl.y_1) - sl.y_p) / (double(sl.y_1) - sl.y_2);
-        const double wb1 = (double(sl.y_p) - sl.y_3) / (double(sl.y_1) - sl.y_3);
-        const double wb3 = (double(sl.y_1) - sl.y_p) / (double(sl.y_1) - sl.y_3);
         CHECK_THAT(sl.I_a.r, WithinAbs(v1.I.r * wa1 + v2.I.r * wa2, 1e-6));
         CHECK_THAT(sl.I_b.r, WithinAbs(v1.I.r * wb1 + v3.I.r * wb3, 1e-6));
         CHECK_THAT(sl.x_a, WithinAbs(v1.x * wa1 + v2.x * wa2, 1e-4));
         CHECK_THAT(sl.x_b, WithinAbs(v1.x * wb1 + v3.x * wb3, 1e-4));
-        // Vertex 1 is shared by both crossed edges: the top vertex above the middle one.
-        const TriangleRecord& t = trace.triangles[sl.triangle];
-        CHECK(sl.role[0] == (sl.half == 0 ? t.top : t.bottom));
-        CHECK(sl.role[1] == t.mid);
         // I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)
         for (std::uint32_t i = sl.first_pixel; i < sl.first_pixel + sl.pixel_count; ++i) {
             const PixelRecord& p = trace.pixels[i];
-            const double x_p = p.x + 0.5;
+            const double x_p = sl.first_x + (i - sl.first_pixel) + 0.5;
             const double want = sl.I_a.g * (sl.x_b - x_p) / (double(sl.x_b) - sl.x_a) +
                                 sl.I_b.g * (x_p - sl.x_a) / (double(sl.x_b) - sl.x_a);
             CHECK_THAT(p.I_p.g, WithinAbs(want, 1e-6));
@@ -320,7 +329,8 @@ TEST_CASE("Degenerate and awkward triangles take defined paths", "[raster][edge-
         s.objects = {triangles_object(
             {world(s, 10.4f, 1), world(s, 10.6f, 1), world(s, 10.55f, 30)}, {{0, 2, 1}})};
         render(s, {}, img, rec);
-        for (const PixelRecord& p : trace.pixels) CHECK(p.x == 10);
+        for (std::uint32_t i = 0; i < trace.pixels.size(); ++i)
+            CHECK(locate_pixel(trace, i).x == 10);
         CHECK(trace.pixels.size() > 5);
     }
     SECTION("a triangle far off screen draws nothing") {
@@ -451,9 +461,9 @@ TEST_CASE("A point under a sphere is in its shadow, and the trace says which lig
     auto shadow_at = [&](int x, int y) {
         const auto hits_xy = seek_pixel(trace, index, x, y);
         REQUIRE(hits_xy.size() == 1);
-        const PixelRecord& p = trace.pixels[hits_xy[0]];
-        REQUIRE(p.lighting != kNone);
-        return ShadowResult(trace.light_terms[trace.lightings[p.lighting].first_light].shadow);
+        const PixelPlace at = locate_pixel(trace, hits_xy[0]);
+        REQUIRE(at.lighting != kNone);
+        return ShadowResult(trace.light_terms[first_light_term(trace, at.lighting)].shadow);
     };
     // Screen centre (32, 32) is world (0, ·, 0): right below the sphere. The image corner
     // (2, 2) is world (−3.75, ·, −3.75): in the open.
@@ -482,16 +492,19 @@ TEST_CASE("A transparent pane composites K_t · L_b + (1 − K_t) · I_p", "[ras
     Image img;
     render(s, {}, img, rec);
     REQUIRE(!trace.pixels.empty());
-    for (const PixelRecord& p : trace.pixels) {
-        REQUIRE(p.composite != kNone);
-        const CompositeRecord& c = trace.composites[p.composite];
+    REQUIRE(trace.composites.size() == trace.pixels.size());
+    for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
+        const PixelRecord& p = trace.pixels[i];
+        const PixelPlace at = locate_pixel(trace, i);
+        REQUIRE(at.composite == i);  // every pixel of the pane is composited, in order
+        const CompositeRecord& c = trace.composites[at.composite];
+        CHECK(c.pixel == i);
         CHECK(c.L_b == glm::vec3(0, 0, 1));  // the background behind the pane
         // The view is head-on (β = 0): K_t = K_0 = 0.9
         CHECK_THAT(c.K_t, WithinAbs(0.9, 1e-6));
         for (int ch = 0; ch < 3; ++ch)
             CHECK_THAT(c.L_t[ch], WithinAbs(0.9 * c.L_b[ch] + 0.1 * p.I_p[ch], 1e-6));
-        const int y = trace.scanlines[p.scanline].y;
-        CHECK(img.color[std::size_t(y) * 32 + p.x] == c.L_t);
+        CHECK(img.color[std::size_t(at.y) * 32 + std::size_t(at.x)] == c.L_t);
     }
 }
 
@@ -507,9 +520,10 @@ TEST_CASE("Flat shading lights each face once; Phong lights every pixel", "[rast
     TraceRecorder rec(flat);
     const RenderStats f = render(s, o, img, rec);
     CHECK(f.lighting_evaluations == ball.mesh.triangles.size());  // 2·8·5 = 80 faces
-    for (const PixelRecord& p : flat.pixels) {
-        const TriangleRecord& t = flat.triangles[flat.scanlines[p.scanline].triangle];
-        CHECK(p.I_p == t.I_flat);
+    for (std::uint32_t i = 0; i < flat.pixels.size(); ++i) {
+        const TriangleRecord& t = flat.triangles[flat.scanlines[locate_pixel(flat, i).scanline].triangle];
+        CHECK(flat.pixels[i].I_p == t.I_flat);
+        CHECK((flat.pixels[i].flags & PixelLit) == 0);  // lit per face, not per pixel
     }
     o.shading = ShadingMode::Gouraud;
     CHECK(render(s, o, img).lighting_evaluations == ball.mesh.positions.size());  // 2 + 5·8 = 42
@@ -533,8 +547,10 @@ TEST_CASE("Seeking finds a scanline of a triangle and every record of a pixel", 
     const PixelIndex index = make_pixel_index(trace);
     const auto px = seek_pixel(trace, index, 10, 20);
     REQUIRE(px.size() == 1);
-    CHECK(trace.pixels[px[0]].x == 10);
-    CHECK(trace.scanlines[trace.pixels[px[0]].scanline].y == 20);
+    const PixelPlace at = locate_pixel(trace, px[0]);
+    CHECK(at.x == 10);
+    CHECK(at.y == 20);
+    CHECK(trace.scanlines[at.scanline].y == 20);
     CHECK(seek_pixel(trace, index, 39, 0).empty());
 }
 
@@ -552,5 +568,14 @@ TEST_CASE("Selective tracing records only the region asked for", "[raster][trace
     render(s, {}, img, rec);
     CHECK(trace.scanlines.size() == 2);  // rows 6 and 7
     CHECK(trace.pixels.size() == 10);    // x = 5..9 on each, all inside the triangle
-    for (const PixelRecord& p : trace.pixels) CHECK((p.x >= 5 && p.x < 10));
+    // A scanline's pixels start at the region's edge, not at the span's.
+    for (const ScanlineRecord& sl : trace.scanlines) {
+        CHECK(sl.first_x == 5);
+        CHECK(sl.pixel_count == 5);
+    }
+    for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
+        const PixelPlace at = locate_pixel(trace, i);
+        CHECK((at.x >= 5 && at.x < 10));
+        CHECK(at.y == 6 + int(i / 5));
+    }
 }

@@ -155,6 +155,7 @@ TEST_CASE("A trace written and read back has byte-identical records", "[formats]
 
     CHECK(std::memcmp(&r.header, &t.header, sizeof t.header) == 0);
     require_same_records(r.materials, t.materials, "materials");
+    require_same_records(r.lights, t.lights, "lights");
     require_same_records(r.objects, t.objects, "objects");
     require_same_records(r.normals, t.normals, "normals");
     require_same_records(r.contributions, t.contributions, "contributions");
@@ -168,24 +169,31 @@ TEST_CASE("A trace written and read back has byte-identical records", "[formats]
     CHECK(r.byte_size() == t.byte_size());
 }
 
-TEST_CASE("The file is magic, version, 12 sections of the documented sizes and a checksum",
+TEST_CASE("The file is magic, version, 13 sections of the documented sizes and a checksum",
           "[formats][trace]") {
     const auto& b = good_bytes();
     const Trace& t = single_triangle_trace();
     CHECK(std::memcmp(b.data(), "SLTRACE\0", 8) == 0);
-    CHECK(get<std::uint32_t>(b, 8) == 1);    // version
-    CHECK(get<std::uint32_t>(b, 12) == 12);  // HEAD + 11 record sections
+    CHECK(get<std::uint32_t>(b, 8) == 2);    // version
+    CHECK(get<std::uint32_t>(b, 12) == 13);  // HEAD + 12 record sections
     // HEAD is the first section: one 60-byte header record.
     CHECK(section_offset(b, "HEAD") == 16);
     CHECK(get<std::uint32_t>(b, 20) == 60);
     CHECK(get<std::uint64_t>(b, 24) == 1);
-    // PIXL: 32-byte records, as many as the trace holds.
+    // PIXL: 20-byte records, as many as the trace holds; SCAN: 84-byte records.
     const std::size_t pixl = section_offset(b, "PIXL");
-    CHECK(get<std::uint32_t>(b, pixl + 4) == 32);
+    CHECK(get<std::uint32_t>(b, pixl + 4) == 20);
     CHECK(get<std::uint64_t>(b, pixl + 8) == t.pixels.size());
-    // Size: 16 file-header bytes, 16 per section header (12 sections), the records, and the
+    const std::size_t scan = section_offset(b, "SCAN");
+    CHECK(get<std::uint32_t>(b, scan + 4) == 84);
+    CHECK(get<std::uint64_t>(b, scan + 8) == t.scanlines.size());
+    // LGHT: the scene's one light, 44 bytes.
+    const std::size_t lght = section_offset(b, "LGHT");
+    CHECK(get<std::uint32_t>(b, lght + 4) == 44);
+    CHECK(get<std::uint64_t>(b, lght + 8) == 1);
+    // Size: 16 file-header bytes, 16 per section header (13 sections), the records, and the
     // 8-byte checksum. byte_size() counts the header record and every record vector.
-    CHECK(b.size() == 16 + 12 * 16 + t.byte_size() + 8);
+    CHECK(b.size() == 16 + 13 * 16 + t.byte_size() + 8);
     CHECK(get<std::uint64_t>(b, b.size() - 8) == fnv1a_64(b.data(), b.size() - 8));
 }
 
@@ -220,7 +228,7 @@ TEST_CASE("A truncated trace is Truncated, naming the file and where it ends",
     }
     SECTION("inside the pixel records") {
         // Three whole pixel records and 5 bytes of the fourth, then nothing.
-        const std::size_t cut = section_offset(g, "PIXL") + 16 + 3 * 32 + 5;
+        const std::size_t cut = section_offset(g, "PIXL") + 16 + 3 * 20 + 5;
         const InputError e = read_error("cut_pixels.sltrace", first_bytes(cut));
         CHECK(e.code() == ErrorCode::Truncated);
         CHECK_THAT(e.what(), Contains("cut_pixels.sltrace"));
@@ -238,10 +246,10 @@ TEST_CASE("A truncated trace is Truncated, naming the file and where it ends",
 
 TEST_CASE("A changed byte fails the checksum", "[formats][trace][errors]") {
     std::vector<std::uint8_t> b = good_bytes();
-    // Byte 8 of pixel record 0 is the first byte of its z_p (after scanline u32, x u16,
-    // flags u8, reserved u8); the structure stays valid.
-    static_assert(offsetof(shadelab::PixelRecord, z_p) == 8);
-    const std::size_t at = section_offset(b, "PIXL") + 16 + 8;
+    // Byte 4 of pixel record 0 is the first byte of its z_p (after the u32 flags); the
+    // structure stays valid.
+    static_assert(offsetof(shadelab::PixelRecord, z_p) == 4);
+    const std::size_t at = section_offset(b, "PIXL") + 16 + 4;
     b[at] ^= 0x40;
     const InputError e = read_error("flipped.sltrace", b);
     CHECK(e.code() == ErrorCode::Corrupt);
@@ -252,12 +260,19 @@ TEST_CASE("A changed byte fails the checksum", "[formats][trace][errors]") {
 TEST_CASE("A newer version, another file, a changed record size or extra bytes are named",
           "[formats][trace][errors]") {
     std::vector<std::uint8_t> b = good_bytes();
-    SECTION("version 2") {
-        put<std::uint32_t>(b, 8, 2);
-        const InputError e = read_error("v2.sltrace", b);
+    SECTION("version 3") {
+        put<std::uint32_t>(b, 8, 3);
+        const InputError e = read_error("v3.sltrace", b);
         CHECK(e.code() == ErrorCode::UnsupportedVersion);
-        CHECK_THAT(e.place(), Contains("v2.sltrace"));
-        CHECK(e.message() == "version 2 is newer than this build reads (up to 1)");
+        CHECK_THAT(e.place(), Contains("v3.sltrace"));
+        CHECK(e.message() == "version 3 is newer than this build reads (up to 2)");
+    }
+    SECTION("version 1, the layout before the compact records") {
+        put<std::uint32_t>(b, 8, 1);
+        const InputError e = read_error("v1.sltrace", b);
+        CHECK(e.code() == ErrorCode::UnsupportedVersion);
+        CHECK(e.message() == "version 1 is older than this build reads (2): render the scene "
+                             "again to make a new trace");
     }
     SECTION("version 0") {
         put<std::uint32_t>(b, 8, 0);
@@ -272,10 +287,10 @@ TEST_CASE("A newer version, another file, a changed record size or extra bytes a
         CHECK_THAT(e.message(), StartsWith("not a ShadeLab trace"));
     }
     SECTION("a record size changed") {
-        put<std::uint32_t>(b, section_offset(b, "PIXL") + 4, 36);
+        put<std::uint32_t>(b, section_offset(b, "PIXL") + 4, 32);
         const InputError e = read_error("record_size.sltrace", b);
         CHECK(e.code() == ErrorCode::Corrupt);
-        CHECK_THAT(e.message(), Contains("section 'pixels'") && Contains("36 bytes, expected 32"));
+        CHECK_THAT(e.message(), Contains("section 'pixels'") && Contains("32 bytes, expected 20"));
     }
     SECTION("a section tag changed") {
         std::memcpy(b.data() + section_offset(b, "SCAN"), "SCAM", 4);
@@ -284,10 +299,10 @@ TEST_CASE("A newer version, another file, a changed record size or extra bytes a
         CHECK_THAT(e.message(), Contains("expected section 'scanlines'"));
     }
     SECTION("a section count changed") {
-        put<std::uint32_t>(b, 12, 11);
+        put<std::uint32_t>(b, 12, 12);
         const InputError e = read_error("sections.sltrace", b);
         CHECK(e.code() == ErrorCode::Corrupt);
-        CHECK_THAT(e.message(), Contains("11 sections, expected 12"));
+        CHECK_THAT(e.message(), Contains("12 sections, expected 13"));
     }
     SECTION("bytes appended") {
         // The reader takes the new last 8 bytes as the checksum; the old one is left over.
@@ -303,29 +318,64 @@ TEST_CASE("A valid checksum over a bad cross-reference is Corrupt, naming the re
     std::vector<std::uint8_t> b = good_bytes();
     const Trace& t = single_triangle_trace();
     REQUIRE(t.pixels.size() > 3);
-    SECTION("a pixel's scanline index") {
-        // PixelRecord's first field (offset 0) is its u32 scanline index.
-        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 32, 0x7fffff00u);
-        fix_checksum(b);
-        const InputError e = read_error("bad_scanline.sltrace", b);
-        CHECK(e.code() == ErrorCode::Corrupt);
-        CHECK_THAT(e.place(), Contains("bad_scanline.sltrace") && Contains("pixels[3]"));
-        CHECK_THAT(e.message(), Contains("scanline index out of bounds"));
-    }
+    // Where a ScanlineRecord's fields sit (docs/trace-format.md): u32 triangle, u16 y, u16
+    // half, then w_a1, w_a2, w_b1, w_b3, x_a, x_b, z_a, z_b, I_a[3], I_b[3], K_t_a, K_t_b.
+    static_assert(offsetof(shadelab::ScanlineRecord, half) == 6);
+    static_assert(offsetof(shadelab::ScanlineRecord, first_pixel) == 18 * 4);
+    static_assert(offsetof(shadelab::ScanlineRecord, first_x) == 19 * 4);
+    const std::size_t scan0 = section_offset(b, "SCAN") + 16;
     SECTION("a scanline's pixel range") {
-        // ScanlineRecord: first_pixel follows 26 four-byte fields (triangle, half, role[3], y,
-        // y_p, y_1..y_3, w_a1, w_a2, w_b1, w_b3, x_a, x_b, z_a, z_b, I_a[3], I_b[3], K_t_a, K_t_b).
-        static_assert(offsetof(shadelab::ScanlineRecord, first_pixel) == 26 * 4);
-        put<std::uint32_t>(b, section_offset(b, "SCAN") + 16 + 26 * 4, 0x7fffff00u);
+        put<std::uint32_t>(b, scan0 + 18 * 4, 0x7fffff00u);
         fix_checksum(b);
         const InputError e = read_error("bad_range.sltrace", b);
         CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.place(), Contains("bad_range.sltrace") && Contains("scanlines[0]"));
+        CHECK_THAT(e.message(), Contains("pixels start at 2147483392, expected 0"));
+    }
+    SECTION("pixels past the image's right edge") {
+        REQUIRE(t.scanlines[0].pixel_count > 0);
+        put<std::uint16_t>(b, scan0 + 19 * 4, 48);  // first_x 48 of a 48-wide image
+        fix_checksum(b);
+        const InputError e = read_error("bad_first_x.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
         CHECK_THAT(e.place(), Contains("scanlines[0]"));
-        CHECK_THAT(e.message(), Contains("pixel range"));
+        CHECK_THAT(e.message(), Contains("past the image's right edge"));
+    }
+    SECTION("a half that is neither upper nor lower") {
+        put<std::uint16_t>(b, scan0 + 6, 2);
+        fix_checksum(b);
+        const InputError e = read_error("bad_half.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.message(), Contains("half 2 is not 0 or 1"));
+    }
+    SECTION("a pixel's unknown flag") {
+        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 20, 0x100u);
+        fix_checksum(b);
+        const InputError e = read_error("bad_flags.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.place(), Contains("pixels[3]"));
+        CHECK_THAT(e.message(), Contains("unknown flags 256"));
+    }
+    SECTION("a lit pixel in a Gouraud scanline, which owns no lighting records") {
+        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 20,
+                           shadelab::PixelDepthPass | shadelab::PixelLit);
+        fix_checksum(b);
+        const InputError e = read_error("bad_lit.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.message(), Contains("lit pixels but no first_lighting"));
+    }
+    SECTION("a transparent pixel without its composite") {
+        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 20,
+                           shadelab::PixelDepthPass | shadelab::PixelTransparent);
+        fix_checksum(b);
+        const InputError e = read_error("bad_composite.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.place(), Contains("composites"));
+        CHECK_THAT(e.message(), Contains("0 records for 1 transparent pixels"));
     }
     SECTION("the same bytes without the fix are a checksum mismatch") {
-        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 32, 0x7fffff00u);
-        const InputError e = read_error("bad_scanline_unsummed.sltrace", b);
+        put<std::uint32_t>(b, scan0 + 18 * 4, 0x7fffff00u);
+        const InputError e = read_error("bad_range_unsummed.sltrace", b);
         CHECK(e.code() == ErrorCode::Corrupt);
         CHECK_THAT(e.message(), Contains("checksum mismatch"));
     }
@@ -353,7 +403,7 @@ TEST_CASE("The JSON export holds the recorded numbers under trace.h's names",
     const nlohmann::json doc = nlohmann::json::parse(out.str());
 
     CHECK(doc["format"] == "shadelab-trace");
-    CHECK(doc["version"] == 1);
+    CHECK(doc["version"] == 2);
     CHECK(doc["header"]["width"] == 48);  // single_triangle.json: "image": 48 × 36
     CHECK(doc["header"]["height"] == 36);
     CHECK(doc["header"]["shading"] == "gouraud");
@@ -368,19 +418,25 @@ TEST_CASE("The JSON export holds the recorded numbers under trace.h's names",
     CHECK(jp["I_p"][0].get<float>() == p.I_p.r);
     CHECK(jp["I_p"][1].get<float>() == p.I_p.g);
     CHECK(jp["I_p"][2].get<float>() == p.I_p.b);
-    CHECK(jp["x"] == p.x);
-    CHECK(jp["x_p"].get<float>() == float(p.x) + 0.5f);
-    CHECK(jp["scanline"] == p.scanline);
+    // What the binary records imply is spelled out: pixel 0 is the first of scanline 0.
+    CHECK(jp["scanline"] == 0);
+    CHECK(jp["x"] == t.scanlines[0].first_x);
+    CHECK(jp["y"] == t.scanlines[0].y);
+    CHECK(jp["x_p"].get<float>() == float(t.scanlines[0].first_x) + 0.5f);
     CHECK(jp["lighting"].is_null());  // Gouraud pixels are not lit themselves
+    CHECK(doc["lights"].size() == 1);
+    CHECK(doc["lights"][0]["L_p"][0].get<float>() == t.lights[0].L_p.r);
 
     const shadelab::ScanlineRecord& s = t.scanlines[0];
     const nlohmann::json& js = doc["scanlines"][0];
     CHECK(js["x_a"].get<float>() == s.x_a);
     CHECK(js["x_b"].get<float>() == s.x_b);
     CHECK(js["I_a"][0].get<float>() == s.I_a.r);
-    CHECK(js["y_p"].get<float>() == s.y_p);
+    CHECK(js["y_p"].get<float>() == float(s.y) + 0.5f);
     CHECK(js["half"] == (s.half == 0 ? "upper" : "lower"));
-    CHECK(js["role"][0] == s.role[0]);
+    const shadelab::TriangleRecord& tri = t.triangles[s.triangle];
+    CHECK(js["role"][0] == (s.half == 0 ? tri.top : tri.bottom));
+    CHECK(js["role"][1] == tri.mid);
 
     CHECK(doc["vertices"][1]["I"][0].get<float>() == t.vertices[1].I.r);
     CHECK(doc["triangles"][0]["outcome"] == "drawn");

@@ -76,17 +76,19 @@ void run_bench(const BenchArgs& a) {
         std::mt19937 rng(1);
         std::vector<double> seek_us;
         std::size_t found = 0;
+        // A random step k of the pixel level: where it is (locate_pixel), every record at
+        // that pixel (through the index) and the scanline of its triangle at that row.
         for (int i = 0; i < 2000; ++i) {
-            const auto& p = trace.pixels[rng() % trace.pixels.size()];
-            const int y = trace.scanlines[p.scanline].y;
+            const auto k = std::uint32_t(rng() % trace.pixels.size());
             const auto s0 = clock::now();
-            found += seek_pixel(trace, index, p.x, y).size();
-            const auto sl = seek_scanline(trace, trace.scanlines[p.scanline].triangle, y);
+            const PixelPlace at = locate_pixel(trace, k);
+            found += seek_pixel(trace, index, at.x, at.y).size();
+            const auto sl = seek_scanline(trace, trace.scanlines[at.scanline].triangle, at.y);
             found += sl ? 1 : 0;
             seek_us.push_back(std::chrono::duration<double, std::micro>(clock::now() - s0).count());
         }
         std::printf(
-            "  seek: pixel index built in %.2f ms; pixel + scanline seek median %.3f us (%zu "
+            "  seek: pixel index built in %.2f ms; step k → pixel + scanline seek median %.3f us (%zu "
             "hits)\n",
             index_ms, median(seek_us), found);
     }

@@ -7,6 +7,7 @@
 // Index of this file: [SECTION] records  [SECTION] the trace  [SECTION] recording sinks
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -70,22 +71,22 @@ struct VertexRecord {
 };
 
 // One evaluation of the local model (a vertex in Gouraud, a face in flat, a pixel in Phong).
+// Its lights' terms are Trace::light_terms[k · light_count + i] for light i: every lighting
+// evaluates every scene light, so the range is implied by the record's index k.
 struct LightingRecord {
     glm::vec3 P{0.0f};  // where the light and view vectors are taken
     glm::vec3 N{0.0f};
     glm::vec3 V{0.0f};
-    std::uint32_t first_light = 0;  // range in Trace::light_terms, one per scene light
-    std::uint32_t light_count = 0;
     glm::vec3 L_d{0.0f};
     glm::vec3 L_r{0.0f};
     glm::vec3 L_c{0.0f};
-    glm::vec3 L_surface{0.0f};  // L_p' = L_d + L_r + L_c
+    glm::vec3 L_surface{0.0f};  // L_p' = L_d + L_r + L_c (before any compositing over L_b)
     float cos_beta = 0.0f;
     float K_t = 0.0f;
-    glm::vec3 L{0.0f};  // the result (before any compositing over L_b)
 };
 
-// One light's part of a LightingRecord, with its shadow test.
+// One light's part of a LightingRecord, with its shadow test. The light's intensity L_p is in
+// Trace::lights (it is the same at every point).
 struct LightTermRecord {
     glm::vec3 L{0.0f};
     glm::vec3 R{0.0f};
@@ -93,13 +94,22 @@ struct LightTermRecord {
     float cos_alpha = 0.0f;
     float cos_n_alpha = 0.0f;
     glm::vec3 K_r{0.0f};
-    glm::vec3 L_p{0.0f};
     glm::vec3 L_d{0.0f};
     glm::vec3 L_r{0.0f};
     std::uint32_t shadow = 0;     // ShadowResult
     float shadow_depth = 0.0f;    // the point's depth in the light's shadow map
     float occluder_depth = 0.0f;  // the nearest depth stored there
 };
+
+// A light of the scene as the render used it.
+struct LightRecord {
+    std::uint32_t type = 0;       // LightType
+    glm::vec3 position{0.0f};     // point lights
+    glm::vec3 direction{0.0f};    // directional: the direction the light travels
+    glm::vec3 L_p{0.0f};          // intensity per channel
+    std::uint32_t shadows = 0;    // 1 if it casts shadows
+};
+LightRecord to_record(const Light& l);
 
 enum class ShadowResult : std::uint32_t {
     NotTested,   // the light casts no shadows (or faces away: cos θ <= 0)
@@ -135,51 +145,54 @@ struct TriangleRecord {
     std::uint32_t transparent = 0;  // 1 if composited over what lies behind
 };
 
-// One scanline y_p through one triangle half, with the terms of the lecture's formulas:
+// One scanline y_p = y + 0.5 through one triangle half, with the terms of the lecture's
+// formulas:
 //   x_a = x_1 (y_p − y_2)/(y_1 − y_2) + x_2 (y_1 − y_p)/(y_1 − y_2)        (edge 1–2)
 //   x_b = x_1 (y_p − y_3)/(y_1 − y_3) + x_3 (y_1 − y_p)/(y_1 − y_3)        (edge 1–3)
 //   I_a, I_b the same with I in place of x (Gouraud), N_a, N_b (Phong), z_a, z_b (depth).
+// The vertices playing 1, 2, 3 follow from the triangle and the half (scanline_roles), their
+// y from the vertex records. Its pixels are the next `pixel_count` records, in increasing x
+// from first_x; in Phong, the lit ones own the next LightingRecords from first_lighting on.
+// 84 bytes: with the 20-byte pixels a whole Gouraud trace stays near 30 bytes per pixel.
 struct ScanlineRecord {
-    std::uint32_t triangle = 0;                     // index in Trace::triangles
-    std::uint32_t half = 0;                         // 0 upper, 1 lower
-    std::uint32_t role[3] = {kNone, kNone, kNone};  // vertex records playing 1, 2, 3
-    std::int32_t y = 0;                             // pixel row; y_p = y + 0.5
-    float y_p = 0.0f;
-    float y_1 = 0.0f, y_2 = 0.0f, y_3 = 0.0f;
+    std::uint32_t triangle = 0;  // index in Trace::triangles
+    std::uint16_t y = 0;         // pixel row (images are at most 8192 pixels a side)
+    std::uint16_t half = 0;      // 0 upper, 1 lower
     float w_a1 = 0.0f, w_a2 = 0.0f;  // (y_p − y_2)/(y_1 − y_2), (y_1 − y_p)/(y_1 − y_2)
     float w_b1 = 0.0f, w_b3 = 0.0f;  // (y_p − y_3)/(y_1 − y_3), (y_1 − y_p)/(y_1 − y_3)
     float x_a = 0.0f, x_b = 0.0f;
     float z_a = 0.0f, z_b = 0.0f;
     glm::vec3 I_a{0.0f}, I_b{0.0f};  // Gouraud (flat: the face's I); Phong: N_a, N_b
     float K_t_a = 0.0f, K_t_b = 0.0f;
-    std::uint32_t first_pixel = 0;  // range in Trace::pixels, in increasing x
-    std::uint32_t pixel_count = 0;
-    std::int32_t first_x = 0;  // pixel column of the first pixel
+    std::uint32_t first_pixel = 0;      // range in Trace::pixels: right after the previous
+    std::uint16_t first_x = 0;          // scanline's, so a pixel's scanline is a binary search
+    std::uint16_t pixel_count = 0;      // pixel column of the first recorded pixel, and count
+    std::uint32_t first_lighting = kNone;  // Phong: the first lit pixel's LightingRecord
 };
 
-enum PixelFlags : std::uint8_t {
+enum PixelFlags : std::uint32_t {
     PixelDepthPass = 1 << 0,    // nearer than what was there: written
-    PixelTransparent = 1 << 1,  // composited: L = K_t L_b + (1 − K_t) I_p
+    PixelTransparent = 1 << 1,  // composited: L = K_t L_b + (1 − K_t) I_p (a CompositeRecord)
     PixelBeyondFar = 1 << 2,    // depth beyond the far plane: not written
+    PixelLit = 1 << 3,          // Phong: lit here (the scanline's next LightingRecord)
+    PixelKnownFlags = (1 << 4) - 1,
 };
 
 // One pixel of a scanline span: x_p = x + 0.5, and
 //   I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)     (Gouraud, flat)
-//   N_p the same with N, then normalised and lit (Phong: see `lighting`).
-// 32 bytes: the trace's largest level stays small.
+//   N_p the same with N, then normalised and lit (Phong: see PixelLit).
+// 20 bytes: its scanline, column, lighting and composite are implied by the records' order
+// (locate_pixel), so the trace's largest level holds only what differs per pixel.
 struct PixelRecord {
-    std::uint32_t scanline = 0;  // index in Trace::scanlines
-    std::uint16_t x = 0;
-    std::uint8_t flags = 0;  // PixelFlags
-    std::uint8_t reserved = 0;
-    float z_p = 0.0f;                 // interpolated depth (NDC z)
-    glm::vec3 I_p{0.0f};              // the interpolated (Gouraud) or lit (Phong) intensity
-    std::uint32_t lighting = kNone;   // Phong: its LightingRecord
-    std::uint32_t composite = kNone;  // transparent: its CompositeRecord
+    std::uint32_t flags = 0;  // PixelFlags
+    float z_p = 0.0f;         // interpolated depth (NDC z)
+    glm::vec3 I_p{0.0f};      // the interpolated (Gouraud) or lit (Phong) intensity
 };
 
-// The composite of a transparent pixel: L_t = K_t · L_b + (1 − K_t) · I_p.
+// The composite of a transparent pixel: L_t = K_t · L_b + (1 − K_t) · I_p. In increasing
+// `pixel` order (a binary search finds a pixel's).
 struct CompositeRecord {
+    std::uint32_t pixel = 0;  // its PixelRecord
     glm::vec3 L_b{0.0f};
     float K_t = 0.0f;
     glm::vec3 L_t{0.0f};
@@ -229,6 +242,7 @@ struct TraceHeader {
 struct Trace {
     TraceHeader header;
     std::vector<MaterialRecord> materials;  // Scene::materials, in order
+    std::vector<LightRecord> lights;        // Scene::lights, in order
     std::vector<ObjectRecord> objects;
     std::vector<NormalRecord> normals;
     std::vector<NormalContribution> contributions;
@@ -244,11 +258,32 @@ struct Trace {
     void clear();                     // empties every vector, keeping its memory for reuse
 };
 
-// Every record is plain data of 4-byte fields (no padding: trace.cpp checks each size), so the
-// binary file is the memory image.
+// Every record is plain data of 4-byte fields or pairs of 2-byte ones (no padding: trace.cpp
+// checks each size), so the binary file is the memory image.
 template <class T>
 inline constexpr bool kPlainRecord =
     std::is_trivially_copyable_v<T>&& std::is_standard_layout_v<T> && sizeof(T) % 4 == 0;
+
+// --- what the records' order implies (trace.cpp) ---
+inline float y_p(const ScanlineRecord& s) {
+    return float(s.y) + 0.5f;
+}
+// The vertex records playing 1, 2, 3 on this scanline: upper half 1 = top, 2 = middle,
+// 3 = bottom; lower half 1 = bottom, 2 = middle, 3 = top.
+std::array<std::uint32_t, 3> scanline_roles(const Trace& trace, const ScanlineRecord& s);
+// Where pixel record i sits and what belongs to it. O(log scanlines) plus, for a Phong pixel,
+// a count along its own span; never a replay.
+struct PixelPlace {
+    std::uint32_t scanline = kNone;
+    int x = 0, y = 0;
+    std::uint32_t lighting = kNone;   // PixelLit: its LightingRecord
+    std::uint32_t composite = kNone;  // PixelTransparent: its CompositeRecord
+};
+PixelPlace locate_pixel(const Trace& trace, std::uint32_t pixel);
+// The light terms of lighting record k: light_terms[first_light_term(k) + i], i < light_count.
+inline std::size_t first_light_term(const Trace& trace, std::uint32_t lighting) {
+    return std::size_t(lighting) * trace.header.light_count;
+}
 
 // --- seeking (trace.cpp) ---
 // The scanline of triangle record t at pixel row y, or nullopt: a binary search within the
@@ -266,7 +301,7 @@ void validate_trace(const Trace& trace, const std::string& place);
 
 // One-line summaries for test failures and the CLI.
 std::string to_string(const ScanlineRecord& s);
-std::string to_string(const PixelRecord& p);
+std::string to_string(const Trace& trace, std::uint32_t pixel);
 
 // [SECTION] recording sinks ------------------------------------------------------------------
 // The rasterizer takes its sink as a template parameter. NoTrace compiles to nothing;

@@ -2,7 +2,8 @@
 //   "SLTRACE\0"  u32 version  u32 section count
 //   per section: u32 tag  u32 record size  u64 record count  then the records as in memory
 //   u64 FNV-1a checksum of every byte before it
-// Sections come in a fixed order (HEAD MATL OBJS NORM CONT VERT LITE LTRM TRIS SCAN PIXL COMP).
+// Sections come in a fixed order (HEAD MATL LGHT OBJS NORM CONT VERT LITE LTRM TRIS SCAN PIXL
+// COMP).
 #include "shadelab/formats/trace_file.h"
 
 #include <array>
@@ -37,6 +38,7 @@ std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
 template <class TraceT, class F>
 void for_each_section(TraceT& t, F&& f) {
     f(tag("MATL"), "materials", t.materials);
+    f(tag("LGHT"), "lights", t.lights);
     f(tag("OBJS"), "objects", t.objects);
     f(tag("NORM"), "normals", t.normals);
     f(tag("CONT"), "contributions", t.contributions);
@@ -48,7 +50,7 @@ void for_each_section(TraceT& t, F&& f) {
     f(tag("PIXL"), "pixels", t.pixels);
     f(tag("COMP"), "composites", t.composites);
 }
-constexpr std::uint32_t kSectionCount = 12;  // HEAD + the eleven above
+constexpr std::uint32_t kSectionCount = 13;  // HEAD + the twelve above
 
 class Writer {
 public:
@@ -151,8 +153,12 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
                          "version " + std::to_string(version) +
                              " is newer than this build reads (up to " +
                              std::to_string(kTraceFormatVersion) + ")");
-    if (version == 0)
-        throw InputError(ErrorCode::UnsupportedVersion, label, "version 0 does not exist");
+    if (version < kTraceFormatVersion)
+        throw InputError(ErrorCode::UnsupportedVersion, label,
+                         "version " + std::to_string(version) +
+                             " is older than this build reads (" +
+                             std::to_string(kTraceFormatVersion) +
+                             "): render the scene again to make a new trace");
     // The checksum covers everything before it: test it before trusting any count.
     if (size < 8 + r.pos) throw InputError(ErrorCode::Truncated, label, "ends before its checksum");
     std::uint64_t stored;

@@ -1,4 +1,5 @@
 // The JSON export of a trace: every record with the field names of trace.h.
+#include <array>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -74,15 +75,12 @@ static void to_json(json& j, const LightingRecord& r) {
     j = {{"P", vec(r.P)},
          {"N", vec(r.N)},
          {"V", vec(r.V)},
-         {"first_light", r.first_light},
-         {"light_count", r.light_count},
          {"L_d", vec(r.L_d)},
          {"L_r", vec(r.L_r)},
          {"L_c", vec(r.L_c)},
          {"L_surface", vec(r.L_surface)},
          {"cos_beta", r.cos_beta},
-         {"K_t", r.K_t},
-         {"L", vec(r.L)}};
+         {"K_t", r.K_t}};
 }
 static const char* shadow_name(std::uint32_t s) {
     switch (ShadowResult(s)) {
@@ -104,7 +102,6 @@ static void to_json(json& j, const LightTermRecord& r) {
          {"cos_alpha", r.cos_alpha},
          {"cos_n_alpha", r.cos_n_alpha},
          {"K_r", vec(r.K_r)},
-         {"L_p", vec(r.L_p)},
          {"L_d", vec(r.L_d)},
          {"L_r", vec(r.L_r)},
          {"shadow", shadow_name(r.shadow)},
@@ -141,15 +138,22 @@ static void to_json(json& j, const TriangleRecord& r) {
          {"first_y", r.first_y},
          {"transparent", r.transparent != 0}};
 }
-static void to_json(json& j, const ScanlineRecord& r) {
-    j = {{"triangle", r.triangle},
+static void to_json(json& j, const LightRecord& r) {
+    j = {{"type", LightType(r.type) == LightType::Directional ? "directional" : "point"},
+         {"position", vec(r.position)},
+         {"direction", vec(r.direction)},
+         {"L_p", vec(r.L_p)},
+         {"shadows", r.shadows != 0}};
+}
+// The binary records leave out what their order implies; the export spells it out
+// (marked "implied" in docs/trace-format.md): roles and y_p here, a pixel's place below.
+static json scanline_json(const Trace& t, const ScanlineRecord& r) {
+    const std::array<std::uint32_t, 3> role = scanline_roles(t, r);
+    return {{"triangle", r.triangle},
          {"half", r.half == 0 ? "upper" : "lower"},
-         {"role", {index(r.role[0]), index(r.role[1]), index(r.role[2])}},
+         {"role", {index(role[0]), index(role[1]), index(role[2])}},
          {"y", r.y},
-         {"y_p", r.y_p},
-         {"y_1", r.y_1},
-         {"y_2", r.y_2},
-         {"y_3", r.y_3},
+         {"y_p", y_p(r)},
          {"w_a1", r.w_a1},
          {"w_a2", r.w_a2},
          {"w_b1", r.w_b1},
@@ -163,23 +167,28 @@ static void to_json(json& j, const ScanlineRecord& r) {
          {"K_t_a", r.K_t_a},
          {"K_t_b", r.K_t_b},
          {"first_pixel", r.first_pixel},
+         {"first_x", r.first_x},
          {"pixel_count", r.pixel_count},
-         {"first_x", r.first_x}};
+         {"first_lighting", index(r.first_lighting)}};
 }
-static void to_json(json& j, const PixelRecord& r) {
-    j = {{"scanline", r.scanline},
-         {"x", r.x},
-         {"x_p", float(r.x) + 0.5f},
-         {"depth_pass", (r.flags & PixelDepthPass) != 0},
-         {"transparent", (r.flags & PixelTransparent) != 0},
-         {"beyond_far", (r.flags & PixelBeyondFar) != 0},
-         {"z_p", r.z_p},
-         {"I_p", vec(r.I_p)},
-         {"lighting", index(r.lighting)},
-         {"composite", index(r.composite)}};
+static json pixel_json(const Trace& t, std::uint32_t i) {
+    const PixelRecord& r = t.pixels[i];
+    const PixelPlace at = locate_pixel(t, i);
+    return {{"scanline", index(at.scanline)},
+            {"x", at.x},
+            {"y", at.y},
+            {"x_p", float(at.x) + 0.5f},
+            {"depth_pass", (r.flags & PixelDepthPass) != 0},
+            {"transparent", (r.flags & PixelTransparent) != 0},
+            {"beyond_far", (r.flags & PixelBeyondFar) != 0},
+            {"lit", (r.flags & PixelLit) != 0},
+            {"z_p", r.z_p},
+            {"I_p", vec(r.I_p)},
+            {"lighting", index(at.lighting)},
+            {"composite", index(at.composite)}};
 }
 static void to_json(json& j, const CompositeRecord& r) {
-    j = {{"L_b", vec(r.L_b)}, {"K_t", r.K_t}, {"L_t", vec(r.L_t)}};
+    j = {{"pixel", r.pixel}, {"L_b", vec(r.L_b)}, {"K_t", r.K_t}, {"L_t", vec(r.L_t)}};
 }
 
 template <class T>
@@ -215,6 +224,7 @@ void formats::export_trace_json(const Trace& t, std::ostream& out, std::uint64_t
           {"triangle_filter", index(h.triangle_filter)},
           {"truncated", h.truncated != 0}}},
         {"materials", records(t.materials)},
+        {"lights", records(t.lights)},
         {"objects", records(t.objects)},
         {"normals", records(t.normals)},
         {"contributions", records(t.contributions)},
@@ -222,10 +232,12 @@ void formats::export_trace_json(const Trace& t, std::ostream& out, std::uint64_t
         {"lightings", records(t.lightings)},
         {"light_terms", records(t.light_terms)},
         {"triangles", records(t.triangles)},
-        {"scanlines", records(t.scanlines)},
-        {"pixels", records(t.pixels)},
+        {"scanlines", json::array()},
+        {"pixels", json::array()},
         {"composites", records(t.composites)},
     };
+    for (const ScanlineRecord& r : t.scanlines) doc["scanlines"].push_back(scanline_json(t, r));
+    for (std::uint32_t i = 0; i < t.pixels.size(); ++i) doc["pixels"].push_back(pixel_json(t, i));
     out << doc.dump(1) << '\n';
 }
 

@@ -10,7 +10,7 @@
 
 namespace shadelab::formats {
 
-inline constexpr std::uint32_t kTraceFormatVersion = 1;  // the newest version this build reads
+inline constexpr std::uint32_t kTraceFormatVersion = 2;  // the version this build reads and writes
 
 // Writes `trace` to `file` (binary). Throws InputError(MissingFile) if it cannot be written.
 void write_trace(const std::filesystem::path& file, const Trace& trace);
