@@ -302,11 +302,13 @@ ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
 
 // [SECTION] lighting -------------------------------------------------------------------------
 
-// Pixels of untraced Phong spans waiting to be lit together (see phong_span_untraced).
+// Pixels of opaque Phong spans waiting to be lit together (see phong_span).
 constexpr int kLanes = 32;
 struct PhongBatch {
     int count = 0;
+    int recorded = 0;           // traced: lanes whose lighting is recorded
     std::size_t pixel[kLanes];  // index into Image::color
+    std::uint32_t record[kLanes];  // traced: the lane's PixelRecord, or kNone
     float Nx[kLanes], Ny[kLanes], Nz[kLanes];
     float Px[kLanes], Py[kLanes], Pz[kLanes];
 };
@@ -500,15 +502,29 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
     }
 }
 
-// [SECTION] untraced Phong spans
-// The untraced Phong pixel loop, lighting the pixels that pass the depth test kLanes (32) at a
+// [SECTION] Phong spans
+// The opaque Phong pixel loop, lighting the pixels that pass the depth test kLanes (32) at a
 // time with one array per component, so the compiler can use SIMD lanes. Every lane runs
-// the operations of evaluate_surface_light (lighting.cpp) in the same order — dot products
+// the operations of evaluate_local_model (lighting.cpp) in the same order — dot products
 // as glm sums them, std::max, cos^n α by squaring — so each pixel gets the same bits as the
-// traced path; the test "Traced and untraced renders write bit-identical images" holds
-// the two to that.
+// plain function would give it; the test "Phong lanes record what evaluate_local_model
+// computes" holds the two to that, term by term. Traced, each recorded lane's terms go
+// straight into its LightingRecord and LightTermRecords.
 
-void light_phong_batch(Context& ctx, const Material& m) {
+// Per lane and light, the steps of light_terms: cos^n α as used (0 when cos α <= 0 or the
+// light is behind), and K_r of channel c. Shared by the lighting loop and the trace's.
+inline float lane_cos_n_alpha(float cos_theta, float cos_alpha, float power) {
+    const float spec = cos_alpha > 0.0f ? power : 0.0f;
+    return cos_theta > 0.0f ? spec : 0.0f;
+}
+inline float lane_K_r(const Material& m, int c, float cos_theta) {
+    if (m.specular != SpecularModel::Schlick) return m.K_r[c];
+    const float s = 1.0f - glm::clamp(cos_theta, 0.0f, 1.0f);
+    return m.K_r[c] + (1.0f - m.K_r[c]) * (s * s * s * s * s);
+}
+
+template <class Sink>
+void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
     PhongBatch& b = ctx.phong;
     const int n = b.count;
     for (int k = n; k < kLanes; ++k) {  // idle lanes repeat lane 0 (never written back)
@@ -523,86 +539,121 @@ void light_phong_batch(Context& ctx, const Material& m) {
             V = glm::normalize(ctx.frame.eye - glm::vec3(b.Px[k], b.Py[k], b.Pz[k]));
         Vx[k] = V.x, Vy[k] = V.y, Vz[k] = V.z;
     }
+    // Per light and lane: L, the shadow test, cos θ, cos α and the power of cos α.
+    const std::size_t light_count = ctx.scene.lights.size();
+    struct Lanes {
+        float Lx[kLanes], Ly[kLanes], Lz[kLanes];
+        bool shadow[kLanes];
+        ShadowProbe probe[kLanes];  // read by the trace only
+        float cos_theta[kLanes], cos_alpha[kLanes], power[kLanes];
+    };
+    std::array<Lanes, kMaxLights> lanes;
     float Ld[3][kLanes] = {}, Lr[3][kLanes] = {};
     const bool whole_n = m.n >= 0.0f && m.n <= 128.0f && m.n == std::floor(m.n);
-    for (std::size_t i = 0; i < ctx.scene.lights.size(); ++i) {
+    for (std::size_t i = 0; i < light_count; ++i) {
         const Light& light = ctx.scene.lights[i];
         const glm::vec3 L_p = light.L_p;
-        float Lx[kLanes], Ly[kLanes], Lz[kLanes];
-        bool shadow[kLanes] = {};
+        Lanes& l = lanes[i];
         for (int k = 0; k < kLanes; ++k) {
             glm::vec3 L = ctx.directional_L[i];
             if (light.type != LightType::Directional)
                 L = glm::normalize(light.position - glm::vec3(b.Px[k], b.Py[k], b.Pz[k]));
-            Lx[k] = L.x, Ly[k] = L.y, Lz[k] = L.z;
+            l.Lx[k] = L.x, l.Ly[k] = L.y, l.Lz[k] = L.z;
+            l.shadow[k] = false;
+            if constexpr (Sink::enabled) l.probe[k] = ShadowProbe{};
         }
         if (ctx.shadow_maps[i].active) {
             for (int k = 0; k < n; ++k) {
-                const glm::vec3 N(b.Nx[k], b.Ny[k], b.Nz[k]), L(Lx[k], Ly[k], Lz[k]);
-                if (glm::dot(N, L) > 0.0f)
-                    shadow[k] = probe_shadow(ctx.shadow_maps[i], {b.Px[k], b.Py[k], b.Pz[k]},
-                                             ctx.options.shadow_bias)
-                                    .result == ShadowResult::Blocked;
+                const glm::vec3 N(b.Nx[k], b.Ny[k], b.Nz[k]), L(l.Lx[k], l.Ly[k], l.Lz[k]);
+                if (glm::dot(N, L) > 0.0f) {
+                    const ShadowProbe p = probe_shadow(
+                        ctx.shadow_maps[i], {b.Px[k], b.Py[k], b.Pz[k]}, ctx.options.shadow_bias);
+                    l.shadow[k] = p.result == ShadowResult::Blocked;
+                    if constexpr (Sink::enabled) l.probe[k] = p;
+                }
             }
         }
-        float cos_theta[kLanes], cos_alpha[kLanes], power[kLanes];
         for (int k = 0; k < kLanes; ++k) {
             // cos θ = N·L, R = 2(N·L)N − L, cos α = R·V.
-            cos_theta[k] = b.Nx[k] * Lx[k] + b.Ny[k] * Ly[k] + b.Nz[k] * Lz[k];
-            const float twice = 2.0f * cos_theta[k];
-            const float Rx = twice * b.Nx[k] - Lx[k], Ry = twice * b.Ny[k] - Ly[k],
-                        Rz = twice * b.Nz[k] - Lz[k];
-            cos_alpha[k] = Rx * Vx[k] + Ry * Vy[k] + Rz * Vz[k];
+            l.cos_theta[k] = b.Nx[k] * l.Lx[k] + b.Ny[k] * l.Ly[k] + b.Nz[k] * l.Lz[k];
+            const float twice = 2.0f * l.cos_theta[k];
+            const float Rx = twice * b.Nx[k] - l.Lx[k], Ry = twice * b.Ny[k] - l.Ly[k],
+                        Rz = twice * b.Nz[k] - l.Lz[k];
+            l.cos_alpha[k] = Rx * Vx[k] + Ry * Vy[k] + Rz * Vz[k];
         }
         // cos^n α (0 when cos α <= 0), as specular_power computes it.
         if (whole_n) {
             float base[kLanes];
-            for (int k = 0; k < kLanes; ++k) power[k] = 1.0f, base[k] = cos_alpha[k];
+            for (int k = 0; k < kLanes; ++k) l.power[k] = 1.0f, base[k] = l.cos_alpha[k];
             for (auto e = unsigned(m.n); e; e >>= 1) {
                 if (e & 1u)
-                    for (int k = 0; k < kLanes; ++k) power[k] *= base[k];
+                    for (int k = 0; k < kLanes; ++k) l.power[k] *= base[k];
                 for (int k = 0; k < kLanes; ++k) base[k] *= base[k];
             }
         } else {
-            for (int k = 0; k < kLanes; ++k) power[k] = std::pow(cos_alpha[k], m.n);
+            for (int k = 0; k < kLanes; ++k) l.power[k] = std::pow(l.cos_alpha[k], m.n);
         }
         for (int k = 0; k < kLanes; ++k) {
-            const float spec = cos_alpha[k] > 0.0f ? power[k] : 0.0f;
-            const float cos_n_alpha = cos_theta[k] > 0.0f ? spec : 0.0f;
-            const float lambert = std::max(cos_theta[k], 0.0f);
-            float schlick = 0.0f;
-            if (m.specular == SpecularModel::Schlick) {
-                const float c = 1.0f - glm::clamp(cos_theta[k], 0.0f, 1.0f);
-                schlick = c * c * c * c * c;
-            }
+            const float cos_n_alpha =
+                lane_cos_n_alpha(l.cos_theta[k], l.cos_alpha[k], l.power[k]);
+            const float lambert = std::max(l.cos_theta[k], 0.0f);
             for (int c = 0; c < 3; ++c) {
-                const float K_r = m.specular == SpecularModel::Schlick
-                                      ? m.K_r[c] + (1.0f - m.K_r[c]) * schlick
-                                      : m.K_r[c];
                 const float d = m.K_d[c] * L_p[c] * lambert;
-                const float r = K_r * L_p[c] * cos_n_alpha;
-                Ld[c][k] += shadow[k] ? 0.0f : d;
-                Lr[c][k] += shadow[k] ? 0.0f : r;
+                const float r = lane_K_r(m, c, l.cos_theta[k]) * L_p[c] * cos_n_alpha;
+                Ld[c][k] += l.shadow[k] ? 0.0f : d;
+                Lr[c][k] += l.shadow[k] ? 0.0f : r;
             }
         }
     }
     // L_c and L_p' = L_d + L_r + L_c, written back for the lanes in use.
     for (int k = 0; k < n; ++k) {
         const glm::vec3 L_d(Ld[0][k], Ld[1][k], Ld[2][k]), L_r(Lr[0][k], Lr[1][k], Lr[2][k]);
-        ctx.image.color[b.pixel[k]] = L_d + L_r + ambient_term(m, L_d, L_r);
+        const glm::vec3 L_c = ambient_term(m, L_d, L_r);
+        const glm::vec3 L_surface = L_d + L_r + L_c;
+        ctx.image.color[b.pixel[k]] = L_surface;
+        if constexpr (Sink::enabled) {
+            if (b.record[k] == kNone) continue;
+            // The recorded lanes' records, appended in lane order: the lighting, then the
+            // steps of light_terms for each light once more, kept term by term (the loops
+            // above stay free of stores the lanes do not need).
+            Trace& tr = sink.trace;
+            const glm::vec3 N(b.Nx[k], b.Ny[k], b.Nz[k]), V(Vx[k], Vy[k], Vz[k]);
+            tr.lightings.push_back({{b.Px[k], b.Py[k], b.Pz[k]}, N, V, L_d, L_r, L_c, L_surface,
+                                    std::min(std::abs(glm::dot(N, V)), 1.0f), 0.0f});
+            for (std::size_t i = 0; i < light_count; ++i) {
+                const Lanes& l = lanes[i];
+                const glm::vec3 L(l.Lx[k], l.Ly[k], l.Lz[k]), L_p = ctx.scene.lights[i].L_p;
+                const float cos_theta = l.cos_theta[k];
+                const glm::vec3 K_r(lane_K_r(m, 0, cos_theta), lane_K_r(m, 1, cos_theta),
+                                    lane_K_r(m, 2, cos_theta));
+                // A shadowed light adds nothing: cos^n α, L_d and L_r are 0, as in light_terms.
+                const bool lit = !l.shadow[k];
+                const float cos_n_alpha =
+                    lit ? lane_cos_n_alpha(cos_theta, l.cos_alpha[k], l.power[k]) : 0.0f;
+                tr.light_terms.push_back(
+                    {L, 2.0f * cos_theta * N - L, cos_theta, l.cos_alpha[k], cos_n_alpha, K_r,
+                     lit ? m.K_d * L_p * std::max(cos_theta, 0.0f) : glm::vec3(0.0f),
+                     lit ? K_r * L_p * cos_n_alpha : glm::vec3(0.0f),
+                     std::uint32_t(l.probe[k].result), l.probe[k].depth, l.probe[k].occluder});
+            }
+            tr.pixels[b.record[k]].I_p = L_surface;
+        }
     }
     ctx.stats.lighting_evaluations += std::uint64_t(n);
     ctx.stats.pixels_written += std::uint64_t(n);
     b.count = 0;
+    b.recorded = 0;
 }
 
-// One span of an opaque Phong triangle, untraced: the depth test and N_p (and P_p) per
-// pixel as in scan_triangle; the visible pixels join the batch, which is lit whenever it is
-// full and at the end of the object. Lanes are written back in the order they joined, so a
-// nearer surface joining later still writes last: the image is as if lit one by one.
-void phong_span_untraced(Context& ctx, const Material& m, int y, PixelRange cols, float x_a,
-                         float x_b, float z_a, float z_b, glm::vec3 N_a, glm::vec3 N_b,
-                         glm::vec3 P_a, glm::vec3 P_b, glm::vec3 face_N) {
+// One span of an opaque Phong triangle: the depth test and N_p (and P_p) per pixel as in
+// scan_triangle; the visible pixels join the batch, which is lit whenever it is full and at
+// the end of the object. Lanes are written back in the order they joined, so a nearer
+// surface joining later still writes last: the image is as if lit one by one. Traced, every
+// pixel of the span in the region gets its record now and its I_p when its batch is lit.
+template <class Sink>
+void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange cols, float x_a,
+                float x_b, float z_a, float z_b, glm::vec3 N_a, glm::vec3 N_b, glm::vec3 P_a,
+                glm::vec3 P_b, glm::vec3 face_N, [[maybe_unused]] std::uint32_t scan_record) {
     PhongBatch& b = ctx.phong;
     const std::size_t row = std::size_t(y) * std::size_t(ctx.frame.width);
     float* depth_row = ctx.image.depth.data() + row;
@@ -610,18 +661,37 @@ void phong_span_untraced(Context& ctx, const Material& m, int y, PixelRange cols
     for (int x = cols.first; x < cols.end; ++x) {
         const SpanWeights w = span_weights(x_a, x_b, inv_dx, float(x) + 0.5f);
         const float z_p = interpolate_span(z_a, z_b, w);
-        if (!(!(z_p > 1.0f) && z_p < depth_row[x])) continue;
+        const bool beyond_far = z_p > 1.0f;
+        const bool pass = !beyond_far && z_p < depth_row[x];
+        [[maybe_unused]] std::uint32_t record = kNone;
+        if constexpr (Sink::enabled) {
+            if (scan_record != kNone && sink.wants_pixel(x, y)) {
+                Trace& tr = sink.trace;
+                ScanlineRecord& sl = tr.scanlines[scan_record];
+                if (sl.pixel_count == 0) sl.first_x = std::uint16_t(x);  // region's edge
+                ++sl.pixel_count;
+                record = std::uint32_t(tr.pixels.size());
+                // A hidden pixel keeps N_a as its placeholder I_p; a lit one gets L_p'.
+                const std::uint32_t flags = pass          ? PixelDepthPass | PixelLit
+                                            : beyond_far ? PixelBeyondFar
+                                                         : 0u;
+                tr.pixels.push_back({flags, z_p, N_a});
+            }
+        }
+        if (!pass) continue;
         depth_row[x] = z_p;
         glm::vec3 N_p = interpolate_span(N_a, N_b, w);
         const float len = glm::length(N_p);
-        N_p = len > 0.0f ? N_p * (1.0f / len) : face_N;
+        N_p = len > 0.0f ? N_p * (1.0f / len) : face_N;  // cancelling: the face's
         glm::vec3 P_p{0.0f};
-        if (ctx.needs_surface_point) P_p = interpolate_span(P_a, P_b, w);
+        if (Sink::enabled || ctx.needs_surface_point) P_p = interpolate_span(P_a, P_b, w);
         const int k = b.count++;
         b.pixel[k] = row + std::size_t(x);
+        b.record[k] = record;
+        if constexpr (Sink::enabled) b.recorded += record != kNone ? 1 : 0;
         b.Nx[k] = N_p.x, b.Ny[k] = N_p.y, b.Nz[k] = N_p.z;
         b.Px[k] = P_p.x, b.Py[k] = P_p.y, b.Pz[k] = P_p.z;
-        if (b.count == kLanes) light_phong_batch(ctx, m);
+        if (b.count == kLanes) light_phong_batch(ctx, sink, m);
     }
 }
 
@@ -716,8 +786,9 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                     r.K_t_b = K_t_b;
                     r.first_pixel = std::uint32_t(tr.pixels.size());
                     r.first_x = std::uint16_t(std::max(cols.first, 0));
-                    if constexpr (Mode == ShadingMode::Phong)
-                        r.first_lighting = std::uint32_t(tr.lightings.size());
+                    if constexpr (Mode == ShadingMode::Phong)  // after the pending lanes'
+                        r.first_lighting =
+                            std::uint32_t(tr.lightings.size()) + std::uint32_t(ctx.phong.recorded);
                     TriangleRecord& t = tr.triangles[triangle_record];
                     if (t.scanline_count == 0) t.first_y = y;
                     ++t.scanline_count;
@@ -727,9 +798,9 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
 
             glm::vec3* color_row = img.color.data() + std::size_t(y) * std::size_t(W);
             float* depth_row = img.depth.data() + std::size_t(y) * std::size_t(W);
-            if constexpr (Mode == ShadingMode::Phong && !Transparent && !Sink::enabled) {
-                phong_span_untraced(ctx, *oc.material, y, cols, x_a, x_b, z_a, z_b, I_a, I_b, P_a,
-                                    P_b, face_N);
+            if constexpr (Mode == ShadingMode::Phong && !Transparent) {
+                phong_span(ctx, sink, *oc.material, y, cols, x_a, x_b, z_a, z_b, I_a, I_b, P_a,
+                           P_b, face_N, scan_record);
                 continue;
             }
             const float inv_dx = span_inverse(x_a, x_b);
@@ -998,7 +1069,7 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
             draw_screen_triangle(ctx, sink, oc, t, 1, second, face_N, I_flat, flat_lighting);
         }
     }
-    if (ctx.phong.count) light_phong_batch(ctx, *oc.material);  // the object's last pixels
+    if (ctx.phong.count) light_phong_batch(ctx, sink, *oc.material);  // the object's last pixels
     if constexpr (Sink::enabled) {
         if (oc.traced) {
             Trace& tr = sink.trace;

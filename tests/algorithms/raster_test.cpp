@@ -375,7 +375,12 @@ TEST_CASE("A triangle partly behind the camera is clipped at the near plane",
     for (const auto& [xy, count] : hits(trace)) REQUIRE(count == 1);
 }
 
-TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][trace]") {
+namespace {
+
+// A perspective scene where every branch of the local model takes part: a point light with
+// shadows and a directional one, a Schlick material with a fractional n and constant
+// ambient, glass over a floor, two spheres.
+Scene every_branch_scene() {
     Scene s = ortho_scene(120, 90);
     s.camera.projection = Projection::Perspective;
     s.camera.eye = {0, 3, 8};
@@ -392,8 +397,6 @@ TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][tr
     Object pane;
     pane.mesh = make_quad({glm::vec3(-2, -1, 2), {2, -1, 2}, {2, 2, 2}, {-2, 2, 2}});
     pane.material = 1;
-    // A second, directional light and a Schlick material with a fractional n and constant
-    // ambient: every branch of the local model takes part.
     Light sun;
     sun.type = LightType::Directional;
     sun.direction = {-1, -2, -0.5f};
@@ -409,6 +412,13 @@ TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][tr
     bead.mesh = make_uv_sphere({1.6f, -0.4f, 0.8f}, 0.6f, 8, 12);
     bead.material = 2;
     s.objects = {floor, ball, pane, bead};
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][trace]") {
+    Scene s = every_branch_scene();
     SECTION("perspective") {}
     SECTION("orthographic") {
         s.camera.projection = Projection::Orthographic;
@@ -430,6 +440,73 @@ TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][tr
                           plain.depth.size() * sizeof(float)) == 0);
         CHECK_NOTHROW(validate_trace(trace, "trace"));
     }
+}
+
+TEST_CASE("Phong lanes record what evaluate_local_model computes, term by term",
+          "[raster][trace][exact]") {
+    // Opaque Phong pixels are lit 32 at a time (traced or not). Every lighting they record
+    // must be, bit for bit, what the plain function gives for the same N, V, L and shadow.
+    Scene s = every_branch_scene();
+    SECTION("perspective") {}
+    SECTION("orthographic") {
+        s.camera.projection = Projection::Orthographic;
+        s.camera.ortho_height = 6;
+    }
+    RenderOptions o;
+    o.shading = ShadingMode::Phong;
+    Image img;
+    Trace trace;
+    TraceRecorder rec(trace);
+    render(s, o, img, rec);
+    const std::size_t n = s.lights.size();
+    REQUIRE(trace.header.light_count == n);
+    std::size_t checked = 0, shadowed = 0, schlick = 0;
+    for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
+        if (!(trace.pixels[i].flags & PixelLit)) continue;
+        const PixelPlace at = locate_pixel(trace, i);
+        REQUIRE(at.lighting != kNone);
+        const LightingRecord& r = trace.lightings[at.lighting];
+        const TriangleRecord& tri = trace.triangles[trace.scanlines[at.scanline].triangle];
+        const Material& m = s.materials[s.objects[tri.object].material];
+        std::vector<LightSample> samples(n);
+        for (std::size_t l = 0; l < n; ++l) {
+            const LightTermRecord& t = trace.light_terms[first_light_term(trace, at.lighting) + l];
+            samples[l].L = t.L;
+            samples[l].L_p = s.lights[l].L_p;
+            samples[l].in_shadow = ShadowResult(t.shadow) == ShadowResult::Blocked;
+            shadowed += samples[l].in_shadow ? 1 : 0;
+        }
+        // The point light's L is taken at the recorded surface point.
+        CHECK(samples[0].L == glm::normalize(s.lights[0].position - r.P));
+        const LocalModel want = evaluate_local_model(m, r.N, r.V, samples);
+        INFO(to_string(trace, i));
+        for (std::size_t l = 0; l < n; ++l) {
+            const LightTermRecord& t = trace.light_terms[first_light_term(trace, at.lighting) + l];
+            const LightTerms& w = want.lights[l];
+            REQUIRE(t.R == w.R);
+            REQUIRE(t.cos_theta == w.cos_theta);
+            REQUIRE(t.cos_alpha == w.cos_alpha);
+            REQUIRE(t.cos_n_alpha == w.cos_n_alpha);
+            REQUIRE(t.K_r == w.K_r);
+            REQUIRE(t.L_d == w.L_d);
+            REQUIRE(t.L_r == w.L_r);
+        }
+        REQUIRE(r.L_d == want.L_d);
+        REQUIRE(r.L_r == want.L_r);
+        REQUIRE(r.L_c == want.L_c);
+        REQUIRE(r.L_surface == want.L_surface);
+        REQUIRE(r.cos_beta == want.cos_beta);
+        REQUIRE(r.K_t == want.K_t);
+        // The pixel's I_p is the lit L_p', and the image holds it where nothing nearer
+        // came later.
+        REQUIRE(trace.pixels[i].I_p == r.L_surface);
+        schlick += m.specular == SpecularModel::Schlick ? 1 : 0;
+        ++checked;
+    }
+    // Every branch was exercised: many pixels, some in shadow, some Schlick.
+    CHECK(checked > 3000);
+    CHECK(shadowed > 100);
+    CHECK(schlick > 100);
 }
 
 TEST_CASE("A point under a sphere is in its shadow, and the trace says which light",

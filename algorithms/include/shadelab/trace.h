@@ -73,32 +73,34 @@ struct VertexRecord {
 // One evaluation of the local model (a vertex in Gouraud, a face in flat, a pixel in Phong).
 // Its lights' terms are Trace::light_terms[k · light_count + i] for light i: every lighting
 // evaluates every scene light, so the range is implied by the record's index k.
+// LightingRecord and LightTermRecord have no member initialisers, so that a traced Phong batch
+// can append them zeroed by one resize (a memset) and fill them lane by lane.
 struct LightingRecord {
-    glm::vec3 P{0.0f};  // where the light and view vectors are taken
-    glm::vec3 N{0.0f};
-    glm::vec3 V{0.0f};
-    glm::vec3 L_d{0.0f};
-    glm::vec3 L_r{0.0f};
-    glm::vec3 L_c{0.0f};
-    glm::vec3 L_surface{0.0f};  // L_p' = L_d + L_r + L_c (before any compositing over L_b)
-    float cos_beta = 0.0f;
-    float K_t = 0.0f;
+    glm::vec3 P;  // where the light and view vectors are taken
+    glm::vec3 N;
+    glm::vec3 V;
+    glm::vec3 L_d;
+    glm::vec3 L_r;
+    glm::vec3 L_c;
+    glm::vec3 L_surface;  // L_p' = L_d + L_r + L_c (before any compositing over L_b)
+    float cos_beta;
+    float K_t;
 };
 
 // One light's part of a LightingRecord, with its shadow test. The light's intensity L_p is in
 // Trace::lights (it is the same at every point).
 struct LightTermRecord {
-    glm::vec3 L{0.0f};
-    glm::vec3 R{0.0f};
-    float cos_theta = 0.0f;
-    float cos_alpha = 0.0f;
-    float cos_n_alpha = 0.0f;
-    glm::vec3 K_r{0.0f};
-    glm::vec3 L_d{0.0f};
-    glm::vec3 L_r{0.0f};
-    std::uint32_t shadow = 0;     // ShadowResult
-    float shadow_depth = 0.0f;    // the point's depth in the light's shadow map
-    float occluder_depth = 0.0f;  // the nearest depth stored there
+    glm::vec3 L;
+    glm::vec3 R;
+    float cos_theta;
+    float cos_alpha;
+    float cos_n_alpha;
+    glm::vec3 K_r;
+    glm::vec3 L_d;
+    glm::vec3 L_r;
+    std::uint32_t shadow;     // ShadowResult
+    float shadow_depth;    // the point's depth in the light's shadow map
+    float occluder_depth;  // the nearest depth stored there
 };
 
 // A light of the scene as the render used it.
