@@ -517,10 +517,13 @@ inline float lane_cos_n_alpha(float cos_theta, float cos_alpha, float power) {
     const float spec = cos_alpha > 0.0f ? power : 0.0f;
     return cos_theta > 0.0f ? spec : 0.0f;
 }
-inline float lane_K_r(const Material& m, int c, float cos_theta) {
-    if (m.specular != SpecularModel::Schlick) return m.K_r[c];
+// Schlick's (1 − cos θ)^5, then K_r of channel c (constant, or Schlick's K_r(θ)).
+inline float lane_schlick(float cos_theta) {
     const float s = 1.0f - glm::clamp(cos_theta, 0.0f, 1.0f);
-    return m.K_r[c] + (1.0f - m.K_r[c]) * (s * s * s * s * s);
+    return s * s * s * s * s;
+}
+inline float lane_K_r(const Material& m, bool schlick, int c, float c5) {
+    return schlick ? m.K_r[c] + (1.0f - m.K_r[c]) * c5 : m.K_r[c];
 }
 
 template <class Sink>
@@ -541,15 +544,17 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
     }
     // Per light and lane: L, the shadow test, cos θ, cos α and the power of cos α.
     const std::size_t light_count = ctx.scene.lights.size();
-    struct Lanes {
+    struct Lanes {  // no initialisers: filled lane by lane, for the lights there are
         float Lx[kLanes], Ly[kLanes], Lz[kLanes];
         bool shadow[kLanes];
-        ShadowProbe probe[kLanes];  // read by the trace only
+        ShadowResult result[kLanes];  // the shadow test as the trace records it
+        float depth[kLanes], occluder[kLanes];
         float cos_theta[kLanes], cos_alpha[kLanes], power[kLanes];
     };
     std::array<Lanes, kMaxLights> lanes;
     float Ld[3][kLanes] = {}, Lr[3][kLanes] = {};
     const bool whole_n = m.n >= 0.0f && m.n <= 128.0f && m.n == std::floor(m.n);
+    const bool schlick = m.specular == SpecularModel::Schlick;
     for (std::size_t i = 0; i < light_count; ++i) {
         const Light& light = ctx.scene.lights[i];
         const glm::vec3 L_p = light.L_p;
@@ -560,7 +565,10 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
                 L = glm::normalize(light.position - glm::vec3(b.Px[k], b.Py[k], b.Pz[k]));
             l.Lx[k] = L.x, l.Ly[k] = L.y, l.Lz[k] = L.z;
             l.shadow[k] = false;
-            if constexpr (Sink::enabled) l.probe[k] = ShadowProbe{};
+            if constexpr (Sink::enabled) {
+                l.result[k] = ShadowResult::NotTested;
+                l.depth[k] = l.occluder[k] = 0.0f;
+            }
         }
         if (ctx.shadow_maps[i].active) {
             for (int k = 0; k < n; ++k) {
@@ -569,7 +577,8 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
                     const ShadowProbe p = probe_shadow(
                         ctx.shadow_maps[i], {b.Px[k], b.Py[k], b.Pz[k]}, ctx.options.shadow_bias);
                     l.shadow[k] = p.result == ShadowResult::Blocked;
-                    if constexpr (Sink::enabled) l.probe[k] = p;
+                    if constexpr (Sink::enabled)
+                        l.result[k] = p.result, l.depth[k] = p.depth, l.occluder[k] = p.occluder;
                 }
             }
         }
@@ -597,9 +606,10 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
             const float cos_n_alpha =
                 lane_cos_n_alpha(l.cos_theta[k], l.cos_alpha[k], l.power[k]);
             const float lambert = std::max(l.cos_theta[k], 0.0f);
+            const float c5 = schlick ? lane_schlick(l.cos_theta[k]) : 0.0f;
             for (int c = 0; c < 3; ++c) {
                 const float d = m.K_d[c] * L_p[c] * lambert;
-                const float r = lane_K_r(m, c, l.cos_theta[k]) * L_p[c] * cos_n_alpha;
+                const float r = lane_K_r(m, schlick, c, c5) * L_p[c] * cos_n_alpha;
                 Ld[c][k] += l.shadow[k] ? 0.0f : d;
                 Lr[c][k] += l.shadow[k] ? 0.0f : r;
             }
@@ -624,8 +634,9 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
                 const Lanes& l = lanes[i];
                 const glm::vec3 L(l.Lx[k], l.Ly[k], l.Lz[k]), L_p = ctx.scene.lights[i].L_p;
                 const float cos_theta = l.cos_theta[k];
-                const glm::vec3 K_r(lane_K_r(m, 0, cos_theta), lane_K_r(m, 1, cos_theta),
-                                    lane_K_r(m, 2, cos_theta));
+                const float c5 = schlick ? lane_schlick(cos_theta) : 0.0f;
+                const glm::vec3 K_r(lane_K_r(m, schlick, 0, c5), lane_K_r(m, schlick, 1, c5),
+                                    lane_K_r(m, schlick, 2, c5));
                 // A shadowed light adds nothing: cos^n α, L_d and L_r are 0, as in light_terms.
                 const bool lit = !l.shadow[k];
                 const float cos_n_alpha =
@@ -634,7 +645,7 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
                     {L, 2.0f * cos_theta * N - L, cos_theta, l.cos_alpha[k], cos_n_alpha, K_r,
                      lit ? m.K_d * L_p * std::max(cos_theta, 0.0f) : glm::vec3(0.0f),
                      lit ? K_r * L_p * cos_n_alpha : glm::vec3(0.0f),
-                     std::uint32_t(l.probe[k].result), l.probe[k].depth, l.probe[k].occluder});
+                     std::uint32_t(l.result[k]), l.depth[k], l.occluder[k]});
             }
             tr.pixels[b.record[k]].I_p = L_surface;
         }
