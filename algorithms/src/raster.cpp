@@ -615,6 +615,18 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
             }
         }
     }
+    // Traced: the recorded lanes' records, appended in lane order. Grown once and filled
+    // field by field in place (a record built aside and copied in stalls on every copy).
+    [[maybe_unused]] LightingRecord* lighting = nullptr;
+    [[maybe_unused]] LightTermRecord* term = nullptr;
+    if constexpr (Sink::enabled) {
+        Trace& tr = sink.trace;
+        const std::size_t first = tr.lightings.size();
+        tr.lightings.resize(first + std::size_t(b.recorded));
+        tr.light_terms.resize((first + std::size_t(b.recorded)) * light_count);
+        lighting = tr.lightings.data() + first;
+        term = tr.light_terms.data() + first * light_count;
+    }
     // L_c and L_p' = L_d + L_r + L_c, written back for the lanes in use.
     for (int k = 0; k < n; ++k) {
         const glm::vec3 L_d(Ld[0][k], Ld[1][k], Ld[2][k]), L_r(Lr[0][k], Lr[1][k], Lr[2][k]);
@@ -623,29 +635,39 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         ctx.image.color[b.pixel[k]] = L_surface;
         if constexpr (Sink::enabled) {
             if (b.record[k] == kNone) continue;
-            // The recorded lanes' records, appended in lane order: the lighting, then the
-            // steps of light_terms for each light once more, kept term by term (the loops
-            // above stay free of stores the lanes do not need).
+            // The lighting, then the steps of light_terms for each light once more, kept
+            // term by term (the loops above stay free of stores the lanes do not need).
             Trace& tr = sink.trace;
             const glm::vec3 N(b.Nx[k], b.Ny[k], b.Nz[k]), V(Vx[k], Vy[k], Vz[k]);
-            tr.lightings.push_back({{b.Px[k], b.Py[k], b.Pz[k]}, N, V, L_d, L_r, L_c, L_surface,
-                                    std::min(std::abs(glm::dot(N, V)), 1.0f), 0.0f});
+            LightingRecord& r = *lighting++;
+            r.P = {b.Px[k], b.Py[k], b.Pz[k]};
+            r.N = N;
+            r.V = V;
+            r.L_d = L_d;
+            r.L_r = L_r;
+            r.L_c = L_c;
+            r.L_surface = L_surface;
+            r.cos_beta = std::min(std::abs(glm::dot(N, V)), 1.0f);
+            r.K_t = 0.0f;
             for (std::size_t i = 0; i < light_count; ++i) {
                 const Lanes& l = lanes[i];
                 const glm::vec3 L(l.Lx[k], l.Ly[k], l.Lz[k]), L_p = ctx.scene.lights[i].L_p;
                 const float cos_theta = l.cos_theta[k];
                 const float c5 = schlick ? lane_schlick(cos_theta) : 0.0f;
-                const glm::vec3 K_r(lane_K_r(m, schlick, 0, c5), lane_K_r(m, schlick, 1, c5),
-                                    lane_K_r(m, schlick, 2, c5));
+                LightTermRecord& t = *term++;
+                t.L = L;
+                t.R = 2.0f * cos_theta * N - L;
+                t.cos_theta = cos_theta;
+                t.cos_alpha = l.cos_alpha[k];
+                for (int c = 0; c < 3; ++c) t.K_r[c] = lane_K_r(m, schlick, c, c5);
                 // A shadowed light adds nothing: cos^n α, L_d and L_r are 0, as in light_terms.
                 const bool lit = !l.shadow[k];
-                const float cos_n_alpha =
-                    lit ? lane_cos_n_alpha(cos_theta, l.cos_alpha[k], l.power[k]) : 0.0f;
-                tr.light_terms.push_back(
-                    {L, 2.0f * cos_theta * N - L, cos_theta, l.cos_alpha[k], cos_n_alpha, K_r,
-                     lit ? m.K_d * L_p * std::max(cos_theta, 0.0f) : glm::vec3(0.0f),
-                     lit ? K_r * L_p * cos_n_alpha : glm::vec3(0.0f),
-                     std::uint32_t(l.result[k]), l.depth[k], l.occluder[k]});
+                t.cos_n_alpha = lit ? lane_cos_n_alpha(cos_theta, l.cos_alpha[k], l.power[k]) : 0.0f;
+                t.L_d = lit ? m.K_d * L_p * std::max(cos_theta, 0.0f) : glm::vec3(0.0f);
+                t.L_r = lit ? t.K_r * L_p * t.cos_n_alpha : glm::vec3(0.0f);
+                t.shadow = std::uint32_t(l.result[k]);
+                t.shadow_depth = l.depth[k];
+                t.occluder_depth = l.occluder[k];
             }
             tr.pixels[b.record[k]].I_p = L_surface;
         }
