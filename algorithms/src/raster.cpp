@@ -708,7 +708,10 @@ void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange c
                 const std::uint32_t flags = pass          ? PixelDepthPass | PixelLit
                                             : beyond_far ? PixelBeyondFar
                                                          : 0u;
-                tr.pixels.push_back({flags, z_p, N_a});
+                PixelRecord& p = tr.pixels.emplace_back();  // in place, see scan_triangle
+                p.flags = flags;
+                p.z_p = z_p;
+                p.I_p = N_a;
             }
         }
         if (!pass) continue;
@@ -801,7 +804,12 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                 if (tracing && sink.wants_scanline(y) && !sink.full()) {
                     Trace& tr = sink.trace;
                     scan_record = std::uint32_t(tr.scanlines.size());
-                    ScanlineRecord r;
+                    TriangleRecord& t = tr.triangles[triangle_record];
+                    if (t.scanline_count == 0) t.first_y = y;
+                    ++t.scanline_count;
+                    // Records are filled in place: one built aside and copied in costs a
+                    // store-forwarding stall per copy, which at a record per pixel adds up.
+                    ScanlineRecord& r = tr.scanlines.emplace_back();
                     r.triangle = triangle_record;
                     r.y = std::uint16_t(y);
                     r.half = std::uint16_t(half);
@@ -822,10 +830,6 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                     if constexpr (Mode == ShadingMode::Phong)  // after the pending lanes'
                         r.first_lighting =
                             std::uint32_t(tr.lightings.size()) + std::uint32_t(ctx.phong.recorded);
-                    TriangleRecord& t = tr.triangles[triangle_record];
-                    if (t.scanline_count == 0) t.first_y = y;
-                    ++t.scanline_count;
-                    tr.scanlines.push_back(r);
                 }
             }
 
@@ -895,7 +899,10 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         ScanlineRecord& sl = tr.scanlines[scan_record];
                         if (sl.pixel_count == 0) sl.first_x = std::uint16_t(x);  // region's edge
                         ++sl.pixel_count;
-                        tr.pixels.push_back({flags, z_p, I_p});
+                        PixelRecord& p = tr.pixels.emplace_back();
+                        p.flags = flags;
+                        p.z_p = z_p;
+                        p.I_p = I_p;
                     }
                 }
             }
