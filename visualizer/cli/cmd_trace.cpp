@@ -97,6 +97,8 @@ void run_stats(const TraceArgs& a) {
         std::printf("  %-14s %10zu records  %10s\n", name, n,
                     format_bytes(std::uint64_t(n) * size).c_str());
     };
+    row("materials", t.materials.size(), sizeof(MaterialRecord));
+    row("lights", t.lights.size(), sizeof(LightRecord));
     row("objects", t.objects.size(), sizeof(ObjectRecord));
     row("normals", t.normals.size(), sizeof(NormalRecord));
     row("contributions", t.contributions.size(), sizeof(NormalContribution));
@@ -112,8 +114,8 @@ void run_stats(const TraceArgs& a) {
     for (const PixelRecord& p : t.pixels) (p.flags & PixelDepthPass ? written : hidden)++;
     for (const LightTermRecord& l : t.light_terms)
         shadowed += ShadowResult(l.shadow) == ShadowResult::Blocked;
-    std::printf("  triangles: %zu drawn, %zu zero-area, %zu behind the camera\n", outcome[0],
-                outcome[1], outcome[2]);
+    std::printf("  triangles: %zu drawn, %zu zero-area, %zu behind the camera, %zu off screen\n",
+                outcome[0], outcome[1], outcome[2], outcome[3]);
     std::printf("  pixels: %zu written, %zu hidden by the depth test\n", written, hidden);
     std::printf("  lighting evaluations: %zu (%zu light terms in shadow)\n", t.lightings.size(),
                 shadowed);
