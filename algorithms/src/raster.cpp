@@ -602,14 +602,22 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         } else {
             for (int k = 0; k < kLanes; ++k) l.power[k] = std::pow(l.cos_alpha[k], m.n);
         }
+        // Per lane the factors of L_d and L_r, then per channel the sums: loops over the
+        // lanes alone, so each is one run of SIMD operations.
+        float lambert[kLanes], cos_n[kLanes], c5[kLanes];
         for (int k = 0; k < kLanes; ++k) {
-            const float cos_n_alpha =
-                lane_cos_n_alpha(l.cos_theta[k], l.cos_alpha[k], l.power[k]);
-            const float lambert = std::max(l.cos_theta[k], 0.0f);
-            const float c5 = schlick ? lane_schlick(l.cos_theta[k]) : 0.0f;
-            for (int c = 0; c < 3; ++c) {
-                const float d = m.K_d[c] * L_p[c] * lambert;
-                const float r = lane_K_r(m, schlick, c, c5) * L_p[c] * cos_n_alpha;
+            cos_n[k] = lane_cos_n_alpha(l.cos_theta[k], l.cos_alpha[k], l.power[k]);
+            lambert[k] = std::max(l.cos_theta[k], 0.0f);
+            c5[k] = schlick ? lane_schlick(l.cos_theta[k]) : 0.0f;
+        }
+        const float K_d_L_p[3] = {m.K_d.x * L_p.x, m.K_d.y * L_p.y, m.K_d.z * L_p.z};
+        const float K_r0[3] = {m.K_r.x, m.K_r.y, m.K_r.z}, L_pc[3] = {L_p.x, L_p.y, L_p.z};
+        for (int c = 0; c < 3; ++c) {
+            for (int k = 0; k < kLanes; ++k) {
+                // (K_d · L_p) · cos θ and (K_r · L_p) · cos^n α, grouped as glm does.
+                const float d = K_d_L_p[c] * lambert[k];
+                const float K_r = schlick ? K_r0[c] + (1.0f - K_r0[c]) * c5[k] : K_r0[c];
+                const float r = K_r * L_pc[c] * cos_n[k];
                 Ld[c][k] += l.shadow[k] ? 0.0f : d;
                 Lr[c][k] += l.shadow[k] ? 0.0f : r;
             }
