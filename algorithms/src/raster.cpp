@@ -438,15 +438,22 @@ struct ObjectContext {
     bool traced = false;  // the sink wants this object
 };
 
+// Flat shading's one lighting of a face: I = L_p' and K_t at its centroid, and its record.
+struct FlatFace {
+    glm::vec3 I{0.0f};
+    float K_t = 0.0f;
+    std::uint32_t lighting = kNone;
+};
+
 template <ShadingMode Mode, bool Transparent, class Sink>
 void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const WorkVertex* wv[3],
-                   glm::vec3 face_N, glm::vec3 I_flat, std::uint32_t triangle_record);
+                   glm::vec3 face_N, const FlatFace& flat, std::uint32_t triangle_record);
 
 // Sets up one screen triangle: sorts its vertices, skips it when it has no area, and scans.
 template <class Sink>
 void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std::uint32_t tri,
                           std::uint32_t clip_part, const WorkVertex* wv[3], glm::vec3 face_N,
-                          glm::vec3 I_flat, std::uint32_t flat_lighting) {
+                          const FlatFace& flat) {
     // Twice the signed screen area; zero means every pixel centre misses it.
     const float area2 = (wv[1]->x - wv[0]->x) * (wv[2]->y - wv[0]->y) -
                         (wv[2]->x - wv[0]->x) * (wv[1]->y - wv[0]->y);
@@ -468,8 +475,8 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
             r.outcome =
                 std::uint32_t(area2 == 0.0f ? TriangleOutcome::ZeroArea : TriangleOutcome::Drawn);
             for (int k = 0; k < 3; ++k) r.v[k] = wv[k]->record;
-            r.lighting = flat_lighting;
-            r.I_flat = I_flat;
+            r.lighting = flat.lighting;
+            r.I_flat = flat.I;
             r.transparent = oc.transparent;
             r.first_scanline = std::uint32_t(tr.scanlines.size());
             tr.triangles.push_back(r);
@@ -483,20 +490,20 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
     switch (oc.mode) {
         case ShadingMode::Flat:
             oc.transparent
-                ? scan_triangle<ShadingMode::Flat, true>(ctx, sink, oc, wv, face_N, I_flat, record)
-                : scan_triangle<ShadingMode::Flat, false>(ctx, sink, oc, wv, face_N, I_flat,
+                ? scan_triangle<ShadingMode::Flat, true>(ctx, sink, oc, wv, face_N, flat, record)
+                : scan_triangle<ShadingMode::Flat, false>(ctx, sink, oc, wv, face_N, flat,
                                                           record);
             break;
         case ShadingMode::Gouraud:
             oc.transparent ? scan_triangle<ShadingMode::Gouraud, true>(ctx, sink, oc, wv, face_N,
-                                                                       I_flat, record)
+                                                                       flat, record)
                            : scan_triangle<ShadingMode::Gouraud, false>(ctx, sink, oc, wv, face_N,
-                                                                        I_flat, record);
+                                                                        flat, record);
             break;
         case ShadingMode::Phong:
             oc.transparent
-                ? scan_triangle<ShadingMode::Phong, true>(ctx, sink, oc, wv, face_N, I_flat, record)
-                : scan_triangle<ShadingMode::Phong, false>(ctx, sink, oc, wv, face_N, I_flat,
+                ? scan_triangle<ShadingMode::Phong, true>(ctx, sink, oc, wv, face_N, flat, record)
+                : scan_triangle<ShadingMode::Phong, false>(ctx, sink, oc, wv, face_N, flat,
                                                            record);
             break;
     }
@@ -745,7 +752,7 @@ void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange c
 // middle vertex: above it the crossed edges share the top vertex, below it the bottom one.
 template <ShadingMode Mode, bool Transparent, class Sink>
 void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const WorkVertex* wv[3],
-                   glm::vec3 face_N, glm::vec3 I_flat, std::uint32_t triangle_record) {
+                   glm::vec3 face_N, const FlatFace& flat, std::uint32_t triangle_record) {
     // Sort by screen y (ties by x, so the order is deterministic): top, middle, bottom.
     std::array<const WorkVertex*, 3> s = {wv[0], wv[1], wv[2]};
     std::sort(s.begin(), s.end(), [](const WorkVertex* a, const WorkVertex* b) {
@@ -785,8 +792,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
             const float z_a = interpolate_edge(v1.z, v2.z, wa);
             const float z_b = interpolate_edge(v1.z, v3.z, wb);
             // I_a, I_b (Gouraud); N_a, N_b and the surface points P_a, P_b (Phong).
-            glm::vec3 I_a = I_flat, I_b = I_flat, P_a{0.0f}, P_b{0.0f};
-            float K_t_a = 0.0f, K_t_b = 0.0f;
+            glm::vec3 I_a = flat.I, I_b = flat.I, P_a{0.0f}, P_b{0.0f};
+            float K_t_a = flat.K_t, K_t_b = flat.K_t;  // flat: the face's, as its I
             if constexpr (Mode == ShadingMode::Gouraud) {
                 I_a = interpolate_edge(v1.I, v2.I, wa);
                 I_b = interpolate_edge(v1.I, v3.I, wb);
@@ -799,7 +806,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                     P_b = interpolate_edge(v1.P, v3.P, wb);
                 }
             }
-            if constexpr (Transparent && Mode != ShadingMode::Phong) {
+            if constexpr (Transparent && Mode == ShadingMode::Gouraud) {
                 K_t_a = interpolate_edge(v1.K_t, v2.K_t, wa);
                 K_t_b = interpolate_edge(v1.K_t, v3.K_t, wb);
             }
@@ -880,8 +887,9 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                         I_p = interpolate_span(I_a, I_b, w);
                     }
                     if constexpr (Transparent) {
-                        if constexpr (Mode != ShadingMode::Phong)
+                        if constexpr (Mode == ShadingMode::Gouraud)
                             K_t = interpolate_span(K_t_a, K_t_b, w);
+                        if constexpr (Mode == ShadingMode::Flat) K_t = K_t_a;  // the face's
                         // L_t = K_t · L_b + (1 − K_t) · L_p': over what is already drawn.
                         const glm::vec3 L_b = color_row[x];
                         color_row[x] = K_t * L_b + (1.0f - K_t) * I_p;
@@ -1045,22 +1053,21 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         const FaceNormal face = face_normal(mesh, t);
         const glm::vec3 face_N = face.unit ? *face.unit : glm::vec3(0.0f, 0.0f, 1.0f);
         // Flat: one lighting for the whole face, at its centroid, with its unit normal.
-        glm::vec3 I_flat{0.0f};
-        std::uint32_t flat_lighting = kNone;
+        FlatFace flat;
         if (oc.mode == ShadingMode::Flat) {
             const glm::vec3 centroid =
                 (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0f;
             const bool traced = Sink::enabled && oc.traced;
             const SurfaceLight m = light_point(ctx, sink, *oc.material, centroid, face_N,
-                                               traced ? &flat_lighting : nullptr);
-            I_flat = m.L_surface;
-            for (std::uint32_t k : tri) work[k].K_t = m.K_t;  // flat transparency: the face's
+                                               traced ? &flat.lighting : nullptr);
+            flat.I = m.L_surface;
+            flat.K_t = m.K_t;
         }
         const bool f0 = in_front(work[tri[0]]), f1 = in_front(work[tri[1]]),
                    f2 = in_front(work[tri[2]]);
         if (f0 && f1 && f2) {
             const WorkVertex* wv[3] = {&work[tri[0]], &work[tri[1]], &work[tri[2]]};
-            draw_screen_triangle(ctx, sink, oc, t, 0, wv, face_N, I_flat, flat_lighting);
+            draw_screen_triangle(ctx, sink, oc, t, 0, wv, face_N, flat);
             continue;
         }
         if (!f0 && !f1 && !f2) {
@@ -1111,10 +1118,10 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
             }
         }
         const WorkVertex* first[3] = {&poly[0], &poly[1], &poly[2]};
-        draw_screen_triangle(ctx, sink, oc, t, 0, first, face_N, I_flat, flat_lighting);
+        draw_screen_triangle(ctx, sink, oc, t, 0, first, face_N, flat);
         if (count == 4) {
             const WorkVertex* second[3] = {&poly[0], &poly[2], &poly[3]};
-            draw_screen_triangle(ctx, sink, oc, t, 1, second, face_N, I_flat, flat_lighting);
+            draw_screen_triangle(ctx, sink, oc, t, 1, second, face_N, flat);
         }
     }
     if (ctx.phong.count) light_phong_batch(ctx, sink, *oc.material);  // the object's last pixels

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <set>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -583,6 +584,47 @@ TEST_CASE("A transparent pane composites K_t · L_b + (1 − K_t) · I_p", "[ras
             CHECK_THAT(c.L_t[ch], WithinAbs(0.9 * c.L_b[ch] + 0.1 * p.I_p[ch], 1e-6));
         CHECK(img.color[std::size_t(at.y) * 32 + std::size_t(at.x)] == c.L_t);
     }
+}
+
+TEST_CASE("Flat transparency blends with the face's own K_t, unchanged across the face",
+          "[raster][transparency]") {
+    // A glass sphere over a blue background, flat shaded: each face is lit once, at its
+    // centroid, and that lighting's K_t is the weight of L_b at every pixel of the face.
+    Scene s = ortho_scene(48, 48);
+    s.background = {0.0f, 0.0f, 1.0f};
+    Material glass;
+    glass.transparent = true;
+    glass.K_0 = 0.9f;
+    glass.K_1 = 0.2f;
+    glass.p = 2.0f;
+    s.materials = {glass};
+    Object ball;
+    ball.mesh = make_uv_sphere({0, 0, 0}, 20, 6, 8);
+    s.objects = {ball};
+    RenderOptions o;
+    o.shading = ShadingMode::Flat;
+    Image img;
+    Trace trace;
+    TraceRecorder rec(trace);
+    render(s, o, img, rec);
+    REQUIRE(!trace.composites.empty());
+    std::set<float> weights;
+    for (const CompositeRecord& c : trace.composites) {
+        const PixelPlace at = locate_pixel(trace, c.pixel);
+        const ScanlineRecord& sl = trace.scanlines[at.scanline];
+        const TriangleRecord& tri = trace.triangles[sl.triangle];
+        REQUIRE(tri.lighting != kNone);
+        const float K_t = trace.lightings[tri.lighting].K_t;
+        CHECK(sl.K_t_a == K_t);
+        CHECK(sl.K_t_b == K_t);
+        CHECK(c.K_t == K_t);  // bit for bit, not an interpolation of equal values
+        weights.insert(K_t);
+    }
+    // K_t = K_0 − (K_0 − K_1)(1 − cos β)^p differs from face to face (the view is head-on
+    // only at the middle), and stays between K_1 and K_0.
+    CHECK(weights.size() > 10);
+    CHECK(*weights.begin() >= 0.2f);
+    CHECK(*weights.rbegin() <= 0.9f);
 }
 
 TEST_CASE("Flat shading lights each face once; Phong lights every pixel", "[raster]") {
