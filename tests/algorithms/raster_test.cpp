@@ -698,3 +698,58 @@ TEST_CASE("Selective tracing records only the region asked for", "[raster][trace
         CHECK(at.y == 6 + int(i / 5));
     }
 }
+
+TEST_CASE("A trace cut short by max_bytes, or limited to a region, stays consistent",
+          "[raster][trace]") {
+    // Every mode, including the Phong lanes whose lightings are recorded when a batch is
+    // lit: the records that are there must validate, and the image must not change.
+    const Scene s = every_branch_scene();
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        INFO("mode " << to_string(mode));
+        RenderOptions o;
+        o.shading = mode;
+        Image plain;
+        render(s, o, plain);
+        SECTION(std::string("max_bytes ") + std::string(to_string(mode))) {
+            Trace trace;
+            TraceOptions to;
+            to.max_bytes = 60000;
+            TraceRecorder rec(trace, to);
+            Image img;
+            render(s, o, img, rec);
+            CHECK(trace.header.truncated == 1);
+            CHECK(trace.byte_size() >= to.max_bytes);
+            // It stops within a scanline (and, for Phong, its pending batch) of the limit.
+            CHECK(trace.byte_size() < to.max_bytes + 120 * (84 + 20 + 92 + 2 * 84));
+            CHECK_NOTHROW(validate_trace(trace, "truncated"));
+            CHECK(std::memcmp(plain.color.data(), img.color.data(),
+                              plain.color.size() * sizeof(glm::vec3)) == 0);
+        }
+        SECTION(std::string("region ") + std::string(to_string(mode))) {
+            Trace trace;
+            TraceOptions to;
+            to.region_x0 = 40;
+            to.region_y0 = 30;
+            to.region_x1 = 70;
+            to.region_y1 = 50;
+            TraceRecorder rec(trace, to);
+            Image img;
+            render(s, o, img, rec);
+            CHECK_NOTHROW(validate_trace(trace, "region"));
+            REQUIRE(!trace.pixels.empty());
+            std::size_t lit = 0;
+            for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
+                const PixelPlace at = locate_pixel(trace, i);
+                CHECK((at.x >= 40 && at.x < 70 && at.y >= 30 && at.y < 50));
+                lit += (trace.pixels[i].flags & PixelLit) ? 1 : 0;
+            }
+            // Phong records the lighting of exactly the lit pixels it keeps.
+            if (mode == ShadingMode::Phong) {
+                CHECK(lit > 100);
+                CHECK(trace.lightings.size() == lit);  // no vertex or face lightings in Phong
+            }
+            CHECK(std::memcmp(plain.color.data(), img.color.data(),
+                              plain.color.size() * sizeof(glm::vec3)) == 0);
+        }
+    }
+}
