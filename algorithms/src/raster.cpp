@@ -3,7 +3,7 @@
 // algorithm; with TraceRecorder the same arithmetic runs and its values are stored.
 //
 // Index: [SECTION] set-up  [SECTION] shadow maps  [SECTION] lighting  [SECTION] triangles
-//        [SECTION] scanlines  [SECTION] objects  [SECTION] entry points
+//        [SECTION] Phong spans  [SECTION] scanlines  [SECTION] objects  [SECTION] entry points
 #include "shadelab/raster.h"
 
 #include <algorithm>
@@ -306,8 +306,8 @@ ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
 constexpr int kLanes = 32;
 struct PhongBatch {
     int count = 0;
-    int recorded = 0;           // traced: lanes whose lighting is recorded
-    std::size_t pixel[kLanes];  // index into Image::color
+    int recorded = 0;              // traced: lanes whose lighting is recorded
+    std::size_t pixel[kLanes];     // index into Image::color
     std::uint32_t record[kLanes];  // traced: the lane's PixelRecord, or kNone
     float Nx[kLanes], Ny[kLanes], Nz[kLanes];
     float Px[kLanes], Py[kLanes], Pz[kLanes];
@@ -328,6 +328,7 @@ struct Context {
     LocalModel model;
     // Does lighting depend on the surface point P (a point light, a shadow map, a
     // perspective view vector)? If not, untraced Phong shading need not interpolate it.
+    // (Traced, P is recorded, so it is always interpolated.)
     bool needs_surface_point = true;
     PhongBatch phong;  // filled across spans and triangles of one object, lit when full
 };
@@ -491,25 +492,23 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
         case ShadingMode::Flat:
             oc.transparent
                 ? scan_triangle<ShadingMode::Flat, true>(ctx, sink, oc, wv, face_N, flat, record)
-                : scan_triangle<ShadingMode::Flat, false>(ctx, sink, oc, wv, face_N, flat,
-                                                          record);
+                : scan_triangle<ShadingMode::Flat, false>(ctx, sink, oc, wv, face_N, flat, record);
             break;
         case ShadingMode::Gouraud:
-            oc.transparent ? scan_triangle<ShadingMode::Gouraud, true>(ctx, sink, oc, wv, face_N,
-                                                                       flat, record)
-                           : scan_triangle<ShadingMode::Gouraud, false>(ctx, sink, oc, wv, face_N,
-                                                                        flat, record);
+            oc.transparent
+                ? scan_triangle<ShadingMode::Gouraud, true>(ctx, sink, oc, wv, face_N, flat, record)
+                : scan_triangle<ShadingMode::Gouraud, false>(ctx, sink, oc, wv, face_N, flat,
+                                                             record);
             break;
         case ShadingMode::Phong:
             oc.transparent
                 ? scan_triangle<ShadingMode::Phong, true>(ctx, sink, oc, wv, face_N, flat, record)
-                : scan_triangle<ShadingMode::Phong, false>(ctx, sink, oc, wv, face_N, flat,
-                                                           record);
+                : scan_triangle<ShadingMode::Phong, false>(ctx, sink, oc, wv, face_N, flat, record);
             break;
     }
 }
 
-// [SECTION] Phong spans
+// [SECTION] Phong spans ----------------------------------------------------------------------
 // The opaque Phong pixel loop, lighting the pixels that pass the depth test kLanes (32) at a
 // time with one array per component, so the compiler can use SIMD lanes. Every lane runs
 // the operations of evaluate_local_model (lighting.cpp) in the same order — dot products
@@ -677,7 +676,8 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
                 for (int c = 0; c < 3; ++c) t.K_r[c] = lane_K_r(m, schlick, c, c5);
                 // A shadowed light adds nothing: cos^n α, L_d and L_r are 0, as in light_terms.
                 const bool lit = !l.shadow[k];
-                t.cos_n_alpha = lit ? lane_cos_n_alpha(cos_theta, l.cos_alpha[k], l.power[k]) : 0.0f;
+                t.cos_n_alpha =
+                    lit ? lane_cos_n_alpha(cos_theta, l.cos_alpha[k], l.power[k]) : 0.0f;
                 t.L_d = lit ? m.K_d * L_p * std::max(cos_theta, 0.0f) : glm::vec3(0.0f);
                 t.L_r = lit ? t.K_r * L_p * t.cos_n_alpha : glm::vec3(0.0f);
                 t.shadow = std::uint32_t(l.result[k]);
@@ -720,7 +720,7 @@ void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange c
                 ++sl.pixel_count;
                 record = std::uint32_t(tr.pixels.size());
                 // A hidden pixel keeps N_a as its placeholder I_p; a lit one gets L_p'.
-                const std::uint32_t flags = pass          ? PixelDepthPass | PixelLit
+                const std::uint32_t flags = pass         ? PixelDepthPass | PixelLit
                                             : beyond_far ? PixelBeyondFar
                                                          : 0u;
                 PixelRecord& p = tr.pixels.emplace_back();  // in place, see scan_triangle
@@ -851,8 +851,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
             glm::vec3* color_row = img.color.data() + std::size_t(y) * std::size_t(W);
             float* depth_row = img.depth.data() + std::size_t(y) * std::size_t(W);
             if constexpr (Mode == ShadingMode::Phong && !Transparent) {
-                phong_span(ctx, sink, *oc.material, y, cols, x_a, x_b, z_a, z_b, I_a, I_b, P_a,
-                           P_b, face_N, scan_record);
+                phong_span(ctx, sink, *oc.material, y, cols, x_a, x_b, z_a, z_b, I_a, I_b, P_a, P_b,
+                           face_N, scan_record);
                 continue;
             }
             const float inv_dx = span_inverse(x_a, x_b);

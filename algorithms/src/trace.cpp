@@ -78,9 +78,10 @@ static std::uint64_t bytes(const std::vector<T>& v) {
 }
 
 std::uint64_t Trace::byte_size() const {
-    return sizeof(TraceHeader) + bytes(materials) + bytes(lights) + bytes(objects) + bytes(normals) +
-           bytes(contributions) + bytes(vertices) + bytes(lightings) + bytes(light_terms) +
-           bytes(triangles) + bytes(scanlines) + bytes(pixels) + bytes(composites);
+    return sizeof(TraceHeader) + bytes(materials) + bytes(lights) + bytes(objects) +
+           bytes(normals) + bytes(contributions) + bytes(vertices) + bytes(lightings) +
+           bytes(light_terms) + bytes(triangles) + bytes(scanlines) + bytes(pixels) +
+           bytes(composites);
 }
 
 void Trace::clear() {
@@ -137,9 +138,9 @@ PixelPlace locate_pixel(const Trace& trace, std::uint32_t pixel) {
         at.lighting = k;
     }
     if (flags & PixelTransparent) {
-        const auto c = std::lower_bound(
-            trace.composites.begin(), trace.composites.end(), pixel,
-            [](const CompositeRecord& r, std::uint32_t i) { return r.pixel < i; });
+        const auto c =
+            std::lower_bound(trace.composites.begin(), trace.composites.end(), pixel,
+                             [](const CompositeRecord& r, std::uint32_t i) { return r.pixel < i; });
         if (c != trace.composites.end() && c->pixel == pixel)
             at.composite = std::uint32_t(c - trace.composites.begin());
     }
@@ -309,8 +310,8 @@ std::string to_string(const Trace& trace, std::uint32_t pixel) {
     char buf[192];
     std::snprintf(buf, sizeof buf,
                   "pixel{scanline %u (%d, %d) flags %u z_p %.5f I_p (%.4f, %.4f, %.4f)}",
-                  at.scanline, at.x, at.y, p.flags, double(p.z_p), double(p.I_p.r),
-                  double(p.I_p.g), double(p.I_p.b));
+                  at.scanline, at.x, at.y, p.flags, double(p.z_p), double(p.I_p.r), double(p.I_p.g),
+                  double(p.I_p.b));
     return buf;
 }
 

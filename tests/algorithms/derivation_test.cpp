@@ -133,10 +133,9 @@ TEST_CASE("derive_pixel shows the lecture's I_a, I_b and I_p with the recorded n
         CHECK(n3(sl.I_a.r) == "0.833");
         CHECK_THAT(text,
                    Contains("I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)"));
-        CHECK_THAT(text,
-                   Contains("= " + n3(v1.I.r) + " · (4.5 − " + n3(v2.y) + ")/(" + n3(v1.y) +
-                            " − " + n3(v2.y) + ") + " + n3(v2.I.r) + " · (" + n3(v1.y) +
-                            " − 4.5)/(" + n3(v1.y) + " − " + n3(v2.y) + ")"));
+        CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · (4.5 − " + n3(v2.y) + ")/(" + n3(v1.y) +
+                                  " − " + n3(v2.y) + ") + " + n3(v2.I.r) + " · (" + n3(v1.y) +
+                                  " − 4.5)/(" + n3(v1.y) + " − " + n3(v2.y) + ")"));
         CHECK_THAT(text, Contains("= " + n3(v1.I.r) + " · " + n4(sl.w_a1) + " + " + n3(v2.I.r) +
                                   " · " + n4(sl.w_a2) + " = " + n3(sl.I_a.r)));
         CHECK_THAT(text, Contains("= 1.000 · 0.5833 + 0.600 · 0.4167 = 0.833"));

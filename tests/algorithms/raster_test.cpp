@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <set>
 #include <random>
+#include <set>
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -640,7 +640,8 @@ TEST_CASE("Flat shading lights each face once; Phong lights every pixel", "[rast
     const RenderStats f = render(s, o, img, rec);
     CHECK(f.lighting_evaluations == ball.mesh.triangles.size());  // 2·8·5 = 80 faces
     for (std::uint32_t i = 0; i < flat.pixels.size(); ++i) {
-        const TriangleRecord& t = flat.triangles[flat.scanlines[locate_pixel(flat, i).scanline].triangle];
+        const TriangleRecord& t =
+            flat.triangles[flat.scanlines[locate_pixel(flat, i).scanline].triangle];
         CHECK(flat.pixels[i].I_p == t.I_flat);
         CHECK((flat.pixels[i].flags & PixelLit) == 0);  // lit per face, not per pixel
     }

@@ -271,8 +271,9 @@ TEST_CASE("A newer version, another file, a changed record size or extra bytes a
         put<std::uint32_t>(b, 8, 1);
         const InputError e = read_error("v1.sltrace", b);
         CHECK(e.code() == ErrorCode::UnsupportedVersion);
-        CHECK(e.message() == "version 1 is older than this build reads (2): render the scene "
-                             "again to make a new trace");
+        CHECK(e.message() ==
+              "version 1 is older than this build reads (2): render the scene "
+              "again to make a new trace");
     }
     SECTION("version 0") {
         put<std::uint32_t>(b, 8, 0);

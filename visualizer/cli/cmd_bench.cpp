@@ -88,7 +88,8 @@ void run_bench(const BenchArgs& a) {
             seek_us.push_back(std::chrono::duration<double, std::micro>(clock::now() - s0).count());
         }
         std::printf(
-            "  seek: pixel index built in %.2f ms; step k → pixel + scanline seek median %.3f us (%zu "
+            "  seek: pixel index built in %.2f ms; step k → pixel + scanline seek median %.3f us "
+            "(%zu "
             "hits)\n",
             index_ms, median(seek_us), found);
     }

@@ -89,9 +89,10 @@ void run_show(const TraceArgs& a) {
 void run_stats(const TraceArgs& a) {
     const Trace t = formats::read_trace(a.file);
     const TraceHeader& h = t.header;
-    std::printf("%s: %ux%u, %s shading, %u light%s, recorded down to %s%s\n", a.file.c_str(), h.width,
-                h.height, std::string(to_string(ShadingMode(h.shading))).c_str(), h.light_count,
-                h.light_count == 1 ? "" : "s", std::string(to_string(TraceLevel(h.level))).c_str(),
+    std::printf("%s: %ux%u, %s shading, %u light%s, recorded down to %s%s\n", a.file.c_str(),
+                h.width, h.height, std::string(to_string(ShadingMode(h.shading))).c_str(),
+                h.light_count, h.light_count == 1 ? "" : "s",
+                std::string(to_string(TraceLevel(h.level))).c_str(),
                 h.truncated ? " (TRUNCATED)" : "");
     auto row = [](const char* name, std::size_t n, std::size_t size) {
         std::printf("  %-14s %10zu records  %10s\n", name, n,

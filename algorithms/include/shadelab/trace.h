@@ -98,18 +98,18 @@ struct LightTermRecord {
     glm::vec3 K_r;
     glm::vec3 L_d;
     glm::vec3 L_r;
-    std::uint32_t shadow;     // ShadowResult
+    std::uint32_t shadow;  // ShadowResult
     float shadow_depth;    // the point's depth in the light's shadow map
     float occluder_depth;  // the nearest depth stored there
 };
 
 // A light of the scene as the render used it.
 struct LightRecord {
-    std::uint32_t type = 0;       // LightType
-    glm::vec3 position{0.0f};     // point lights
-    glm::vec3 direction{0.0f};    // directional: the direction the light travels
-    glm::vec3 L_p{0.0f};          // intensity per channel
-    std::uint32_t shadows = 0;    // 1 if it casts shadows
+    std::uint32_t type = 0;     // LightType
+    glm::vec3 position{0.0f};   // point lights
+    glm::vec3 direction{0.0f};  // directional: the direction the light travels
+    glm::vec3 L_p{0.0f};        // intensity per channel
+    std::uint32_t shadows = 0;  // 1 if it casts shadows
 };
 LightRecord to_record(const Light& l);
 
@@ -157,18 +157,18 @@ struct TriangleRecord {
 // from first_x; in Phong, the lit ones own the next LightingRecords from first_lighting on.
 // 84 bytes: with the 20-byte pixels a whole Gouraud trace stays near 30 bytes per pixel.
 struct ScanlineRecord {
-    std::uint32_t triangle = 0;  // index in Trace::triangles
-    std::uint16_t y = 0;         // pixel row (images are at most 8192 pixels a side)
-    std::uint16_t half = 0;      // 0 upper, 1 lower
+    std::uint32_t triangle = 0;      // index in Trace::triangles
+    std::uint16_t y = 0;             // pixel row (images are at most 8192 pixels a side)
+    std::uint16_t half = 0;          // 0 upper, 1 lower
     float w_a1 = 0.0f, w_a2 = 0.0f;  // (y_p − y_2)/(y_1 − y_2), (y_1 − y_p)/(y_1 − y_2)
     float w_b1 = 0.0f, w_b3 = 0.0f;  // (y_p − y_3)/(y_1 − y_3), (y_1 − y_p)/(y_1 − y_3)
     float x_a = 0.0f, x_b = 0.0f;
     float z_a = 0.0f, z_b = 0.0f;
     glm::vec3 I_a{0.0f}, I_b{0.0f};  // Gouraud (flat: the face's I); Phong: N_a, N_b
     float K_t_a = 0.0f, K_t_b = 0.0f;
-    std::uint32_t first_pixel = 0;      // range in Trace::pixels: right after the previous
-    std::uint16_t first_x = 0;          // scanline's, so a pixel's scanline is a binary search
-    std::uint16_t pixel_count = 0;      // pixel column of the first recorded pixel, and count
+    std::uint32_t first_pixel = 0;  // its first pixel record: right after the previous scanline's
+    std::uint16_t first_x = 0;      // the pixel column of that record
+    std::uint16_t pixel_count = 0;  // its pixel records, one per column from first_x
     std::uint32_t first_lighting = kNone;  // Phong: the first lit pixel's LightingRecord
 };
 
