@@ -12,7 +12,7 @@ endif()
 # shadelab_gl_reference: Mesa's llvmpipe (or whatever OpenGL the context gets) drawing the same
 # view, so `shadelab bench` has a yardstick measured on the same machine at the same moment.
 # It needs SDL2 and OpenGL, which only the app's build finds.
-if(SHADELAB_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gl_reference.cpp)
+if(SHADELAB_BUILD_APP)
     add_executable(shadelab_gl_reference gl_reference.cpp)
     target_link_libraries(shadelab_gl_reference PRIVATE shadelab::algorithms shadelab::formats
                           CLI11::CLI11 PkgConfig::SDL2 OpenGL::GL shadelab_warnings)
