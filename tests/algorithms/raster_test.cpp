@@ -378,6 +378,12 @@ TEST_CASE("A triangle partly behind the camera is clipped at the near plane",
 
 namespace {
 
+// The two images hold the same colours, bit for bit.
+bool same_colours(const Image& a, const Image& b) {
+    return a.color.size() == b.color.size() &&
+           std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec3)) == 0;
+}
+
 // A perspective scene where every branch of the local model takes part: a point light with
 // shadows and a directional one, a Schlick material with a fractional n and constant
 // ambient, glass over a floor, two spheres.
@@ -435,8 +441,7 @@ TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][tr
         render(s, o, traced, rec);
         INFO("mode " << to_string(mode));
         REQUIRE(plain.color.size() == traced.color.size());
-        CHECK(std::memcmp(plain.color.data(), traced.color.data(),
-                          plain.color.size() * sizeof(glm::vec3)) == 0);
+        CHECK(same_colours(plain, traced));
         CHECK(std::memcmp(plain.depth.data(), traced.depth.data(),
                           plain.depth.size() * sizeof(float)) == 0);
         CHECK_NOTHROW(validate_trace(trace, "trace"));
@@ -723,8 +728,7 @@ TEST_CASE("A trace cut short by max_bytes, or limited to a region, stays consist
             // It stops within a scanline (and, for Phong, its pending batch) of the limit.
             CHECK(trace.byte_size() < to.max_bytes + 120 * (84 + 20 + 92 + 2 * 84));
             CHECK_NOTHROW(validate_trace(trace, "truncated"));
-            CHECK(std::memcmp(plain.color.data(), img.color.data(),
-                              plain.color.size() * sizeof(glm::vec3)) == 0);
+            CHECK(same_colours(plain, img));
         }
         SECTION(std::string("region ") + std::string(to_string(mode))) {
             Trace trace;
@@ -749,8 +753,7 @@ TEST_CASE("A trace cut short by max_bytes, or limited to a region, stays consist
                 CHECK(lit > 100);
                 CHECK(trace.lightings.size() == lit);  // no vertex or face lightings in Phong
             }
-            CHECK(std::memcmp(plain.color.data(), img.color.data(),
-                              plain.color.size() * sizeof(glm::vec3)) == 0);
+            CHECK(same_colours(plain, img));
         }
     }
 }
