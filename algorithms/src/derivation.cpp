@@ -167,8 +167,8 @@ std::vector<std::string> derive_vertex(const Trace& t, std::uint32_t v,
             break;
         }
     } else {
-        out.push_back("  made by clipping at the near plane: N = " + vec3_text(r.N, o.precision) +
-                      ", I = " + format_rgb(r.I, o.precision));
+        out.push_back("  made by clipping its edge (near plane or guard band): N = " +
+                      vec3_text(r.N, o.precision) + ", I = " + format_rgb(r.I, o.precision));
     }
     if (r.lighting != kNone) {
         out.push_back("  I = local model:");
@@ -241,10 +241,11 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
         "  (not evaluated: the depth test below failed, so I_p was never computed)";
     out.push_back("pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
                   "): centre (x_p, y_p) = (" + num(x_p, 1) + ", " + num(y_p(sl), 1) + ")");
-    out.push_back("object " + std::to_string(tri.object) + ", triangle " +
-                  std::to_string(tri.triangle) +
-                  (tri.clip_part ? " (second part after near clipping)" : "") + ", " +
-                  std::string(to_string(mode)) + " shading");
+    out.push_back(
+        "object " + std::to_string(tri.object) + ", triangle " + std::to_string(tri.triangle) +
+        (tri.clip_part ? " (part " + std::to_string(tri.clip_part + 1) + " of it after clipping)"
+                       : std::string()) +
+        ", " + std::string(to_string(mode)) + " shading");
     out.push_back("");
     if (mode == ShadingMode::Flat) {
         out.push_back("the face is lit once, at its centroid, with its unit normal:");

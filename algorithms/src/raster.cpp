@@ -48,7 +48,10 @@ namespace {
 // [SECTION] set-up ---------------------------------------------------------------------------
 
 constexpr int kMaxImageSide = 8192;  // as the scene format (1 GB of colour and depth at most)
-constexpr float kMaxScreenCoordinate = 1e7f;  // beyond this, float pixels lose precision
+// Triangles reaching further than this beyond the image's edges (in pixels) are clipped to
+// it first: float pixel coordinates stay exact enough, and nothing that could be visible is
+// cut away. Scenes that stay within it (almost all) are never clipped here.
+constexpr double kGuardBand = 16384.0;
 
 bool finite(glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -429,6 +432,64 @@ WorkVertex clip_edge(const WorkVertex& a0, const WorkVertex& b0, float& t_out) {
     v.key = kNone;
     t_out = swap ? 1.0f - t : t;
     return v;
+}
+
+// Guard-band clipping, in screen space: the polygon left after the near clip is cut by the
+// four lines x = −G, x = W + G, y = −G, y = H + G. A new vertex takes every attribute at the
+// screen-space parameter s of its edge, which is how the scanlines interpolate them anyway,
+// so the visible pixels keep the values the unclipped triangle would give. Coordinates are
+// computed in double from the clip coordinates; an edge is always cut from its canonical
+// first end (lower key, then lower x, y), so two triangles sharing it get the same bits.
+struct GuardVertex {
+    WorkVertex v;
+    double x = 0.0, y = 0.0;                 // screen position, pixels
+    std::uint32_t from = kNone, to = kNone;  // a new vertex: its edge's records, and s
+    float s = 0.0f;
+    bool made = false;
+};
+
+bool before(const GuardVertex& a, const GuardVertex& b) {
+    if (a.v.key != b.v.key) return a.v.key < b.v.key;
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+
+// Clips `in` (n vertices) to one guard line: keeps coordinate `axis` (0 x, 1 y) on the side
+// `sign` · (c − limit) <= 0. Returns the vertex count of `out`.
+int clip_to_line(const GuardVertex* in, int n, GuardVertex* out, int axis, double limit,
+                 double sign) {
+    int m = 0;
+    auto coord = [axis](const GuardVertex& g) { return axis == 0 ? g.x : g.y; };
+    auto inside = [&](const GuardVertex& g) { return sign * (coord(g) - limit) <= 0.0; };
+    for (int k = 0; k < n; ++k) {
+        const GuardVertex& a0 = in[k];
+        const GuardVertex& b0 = in[(k + 1) % n];
+        if (inside(a0)) out[m++] = a0;
+        if (inside(a0) == inside(b0)) continue;
+        const bool swap = before(b0, a0);
+        const GuardVertex& a = swap ? b0 : a0;
+        const GuardVertex& b = swap ? a0 : b0;
+        const double s = (limit - coord(a)) / (coord(b) - coord(a));
+        const float t = float(s);
+        GuardVertex g;
+        g.v = a.v;
+        g.v.P = a.v.P + t * (b.v.P - a.v.P);
+        g.v.N = a.v.N + t * (b.v.N - a.v.N);
+        g.v.I = a.v.I + t * (b.v.I - a.v.I);
+        g.v.K_t = a.v.K_t + t * (b.v.K_t - a.v.K_t);
+        g.v.z = a.v.z + t * (b.v.z - a.v.z);
+        g.v.key = kNone;
+        g.v.record = kNone;
+        g.x = axis == 0 ? limit : a.x + s * (b.x - a.x);
+        g.y = axis == 1 ? limit : a.y + s * (b.y - a.y);
+        g.v.x = float(g.x);
+        g.v.y = float(g.y);
+        g.from = a.v.record;
+        g.to = b.v.record;
+        g.s = t;
+        g.made = true;
+        out[m++] = g;
+    }
+    return m;
 }
 
 struct ObjectContext {
@@ -1013,14 +1074,13 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         v.x = (ndc.x + 1.0f) * 0.5f * W;
         v.y = (1.0f - ndc.y) * 0.5f * H;
         v.z = ndc.z;
-        if (!(std::abs(v.x) < kMaxScreenCoordinate && std::abs(v.y) < kMaxScreenCoordinate &&
-              std::isfinite(v.z)))
+        if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
             throw InputError(ErrorCode::BadGeometry,
                              "objects/" + std::to_string(object_index) + " (" + object.name + ")",
                              (clip ? "a near-clipped vertex of triangle " : "vertex ") +
                                  std::to_string(index) + " projects to (" + std::to_string(v.x) +
                                  ", " + std::to_string(v.y) +
-                                 "), beyond ±1e7 pixels; scale the scene down");
+                                 "), which is not a finite point; scale the scene down");
         if constexpr (Sink::enabled) {
             if (v.record != kNone) {
                 VertexRecord& r = sink.trace.vertices[v.record];
@@ -1031,6 +1091,10 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         }
     };
     auto in_front = [](const WorkVertex& v) { return v.clip.z + v.clip.w >= 0.0f; };
+    auto in_guard = [&](const WorkVertex& v) {
+        return v.x >= -kGuardBand && v.x <= W + kGuardBand && v.y >= -kGuardBand &&
+               v.y <= H + kGuardBand;
+    };
     for (std::uint32_t i = 0; i < work.size(); ++i) {
         if (in_front(work[i])) to_screen(work[i], i, false);
     }
@@ -1065,12 +1129,13 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
         }
         const bool f0 = in_front(work[tri[0]]), f1 = in_front(work[tri[1]]),
                    f2 = in_front(work[tri[2]]);
-        if (f0 && f1 && f2) {
+        if (f0 && f1 && f2 && in_guard(work[tri[0]]) && in_guard(work[tri[1]]) &&
+            in_guard(work[tri[2]])) {
             const WorkVertex* wv[3] = {&work[tri[0]], &work[tri[1]], &work[tri[2]]};
             draw_screen_triangle(ctx, sink, oc, t, 0, wv, face_N, flat);
             continue;
         }
-        if (!f0 && !f1 && !f2) {
+        auto skipped = [&](TriangleOutcome outcome) {
             ++ctx.stats.triangles_skipped;
             if constexpr (Sink::enabled) {
                 if (oc.traced && sink.options.level >= TraceLevel::Triangles &&
@@ -1078,23 +1143,26 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
                     TriangleRecord r;
                     r.object = object_index;
                     r.triangle = t;
-                    r.outcome = std::uint32_t(TriangleOutcome::BehindCamera);
+                    r.outcome = std::uint32_t(outcome);
                     r.shading = std::uint32_t(oc.mode);
                     for (int k = 0; k < 3; ++k) r.v[k] = work[tri[k]].record;
                     r.first_scanline = std::uint32_t(sink.trace.scanlines.size());
                     sink.trace.triangles.push_back(r);
                 }
             }
+        };
+        if (!f0 && !f1 && !f2) {
+            skipped(TriangleOutcome::BehindCamera);
             continue;
         }
-        // Clip against the near plane: keep the part in front (a triangle or a quad).
         ++ctx.stats.clipped;
-        std::array<WorkVertex, 4> poly;
+        // Clip against the near plane: keep the part in front (a triangle or a quad).
+        std::array<GuardVertex, 8> poly, next;
         int count = 0;
         for (int k = 0; k < 3; ++k) {
             const WorkVertex& a = work[tri[k]];
             const WorkVertex& b = work[tri[(k + 1) % 3]];
-            if (in_front(a)) poly[count++] = a;
+            if (in_front(a)) poly[count++].v = a;
             if (in_front(a) != in_front(b)) {
                 float t_clip = 0.0f;
                 WorkVertex c = clip_edge(a, b, t_clip);
@@ -1114,14 +1182,61 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
                     }
                 }
                 to_screen(c, t, true);
-                poly[count++] = c;
+                poly[count++].v = c;
             }
         }
-        const WorkVertex* first[3] = {&poly[0], &poly[1], &poly[2]};
-        draw_screen_triangle(ctx, sink, oc, t, 0, first, face_N, flat);
-        if (count == 4) {
-            const WorkVertex* second[3] = {&poly[0], &poly[2], &poly[3]};
-            draw_screen_triangle(ctx, sink, oc, t, 1, second, face_N, flat);
+        // Then against the guard band, in double screen coordinates from the clip ones.
+        bool guard = false;
+        for (int k = 0; k < count; ++k) {
+            const glm::vec4& c = poly[k].v.clip;
+            poly[k].x = (double(c.x) / double(c.w) + 1.0) * 0.5 * double(W);
+            poly[k].y = (1.0 - double(c.y) / double(c.w)) * 0.5 * double(H);
+            guard = guard || !in_guard(poly[k].v);
+        }
+        if (guard) {
+            const struct {
+                int axis;
+                double limit, sign;
+            } lines[4] = {{0, -kGuardBand, -1.0},
+                          {0, double(W) + kGuardBand, 1.0},
+                          {1, -kGuardBand, -1.0},
+                          {1, double(H) + kGuardBand, 1.0}};
+            for (const auto& line : lines) {
+                count =
+                    clip_to_line(poly.data(), count, next.data(), line.axis, line.limit, line.sign);
+                poly = next;
+                // Record the vertices this line made, before the next line may cut their edges.
+                for (int k = 0; k < count; ++k) {
+                    GuardVertex& g = poly[k];
+                    if (!g.made) continue;
+                    g.made = false;
+                    if constexpr (Sink::enabled) {
+                        if (!oc.traced) continue;
+                        g.v.record = std::uint32_t(sink.trace.vertices.size());
+                        VertexRecord& r = sink.trace.vertices.emplace_back();
+                        r.object = object_index;
+                        r.P = g.v.P;
+                        r.N = g.v.N;
+                        r.I = g.v.I;
+                        r.K_t = g.v.K_t;
+                        r.x = g.v.x;
+                        r.y = g.v.y;
+                        r.z = g.v.z;
+                        r.clip_from = g.from;
+                        r.clip_to = g.to;
+                        r.clip_t = g.s;
+                    }
+                }
+            }
+            if (count < 3) {
+                skipped(TriangleOutcome::OffScreen);
+                continue;
+            }
+        }
+        // The polygon as a fan from its first vertex: parts 0, 1, … of the triangle.
+        for (int k = 1; k + 1 < count; ++k) {
+            const WorkVertex* part[3] = {&poly[0].v, &poly[k].v, &poly[k + 1].v};
+            draw_screen_triangle(ctx, sink, oc, t, std::uint32_t(k - 1), part, face_N, flat);
         }
     }
     if (ctx.phong.count) light_phong_batch(ctx, sink, *oc.material);  // the object's last pixels

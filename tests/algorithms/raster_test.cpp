@@ -376,6 +376,96 @@ TEST_CASE("A triangle partly behind the camera is clipped at the near plane",
     for (const auto& [xy, count] : hits(trace)) REQUIRE(count == 1);
 }
 
+TEST_CASE("Triangles reaching far beyond the image are clipped to the guard band, exactly",
+          "[raster][edge-cases][clipping]") {
+    // Screen coordinates of 1e8 pixels: the rasterizer cuts such triangles 16384 pixels
+    // beyond the image's edges, in screen space, so what is visible is unchanged.
+    Scene s = ortho_scene(64, 48);
+    Image img;
+    Trace trace;
+    TraceRecorder rec(trace);
+    SECTION("a fan around an on-screen centre covers every pixel exactly once") {
+        // Twelve spokes to a circle of radius 1e8 px: every edge but the spokes' far ends is
+        // shared, and the far parts are cut by several guard lines.
+        std::vector<glm::vec3> p = {world(s, 32.3f, 23.7f)};
+        std::vector<Triangle> tris;
+        for (int i = 0; i < 12; ++i) {
+            const double a = 2.0 * 3.14159265358979 * (i + 0.37) / 12.0;
+            p.push_back(world(s, float(32.3 + 1e8 * std::cos(a)), float(23.7 + 1e8 * std::sin(a))));
+            tris.push_back({0, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % 12)});
+        }
+        s.objects = {triangles_object(p, tris)};
+        const RenderStats st = render(s, {}, img, rec);
+        CHECK(st.clipped == 12);
+        const auto h = hits(trace);
+        CHECK(h.size() == 64u * 48u);
+        for (const auto& [xy, count] : h) REQUIRE(count == 1);
+        CHECK_NOTHROW(validate_trace(trace, "fan"));
+        // Where two triangles cut their shared spoke, they make the same vertex, bit for bit
+        // (each cut is computed from the edge's canonical end).
+        std::map<std::pair<long, long>, std::vector<const VertexRecord*>> at;
+        for (const VertexRecord& r : trace.vertices)
+            if (r.vertex == kNone) at[{std::lround(r.x / 4), std::lround(r.y / 4)}].push_back(&r);
+        int shared = 0;
+        for (const auto& [place, rs] : at) {
+            for (const VertexRecord* r : rs) {
+                CHECK(r->x == rs[0]->x);
+                CHECK(r->y == rs[0]->y);
+                CHECK(r->P == rs[0]->P);
+            }
+            shared += rs.size() > 1 ? 1 : 0;
+        }
+        CHECK(shared >= 12);
+    }
+    SECTION("I_p is still the barycentric value of the original triangle") {
+        // One Gouraud triangle with screen corners far outside, lit differently at each
+        // corner (explicit normals), drawn over the whole image.
+        const glm::vec2 q[3] = {{-3.0e6f, -2.0e6f}, {5.0e6f, 40.0f}, {30.0f, 9.0e6f}};
+        s.objects = {triangles_object(
+            {world(s, q[0].x, q[0].y), world(s, q[1].x, q[1].y), world(s, q[2].x, q[2].y)},
+            {{0, 1, 2}}, {{0, 0, 1}, {0.6f, 0, 0.8f}, {0, 0.6f, 0.8f}})};
+        render(s, {}, img, rec);
+        REQUIRE(trace.pixels.size() == 64u * 48u);
+        CHECK_NOTHROW(validate_trace(trace, "big"));
+        // The mesh vertices' records keep their own screen positions and intensities.
+        const VertexRecord* v[3] = {&trace.vertices[0], &trace.vertices[1], &trace.vertices[2]};
+        const glm::dvec2 a(v[0]->x, v[0]->y), b(v[1]->x, v[1]->y), c(v[2]->x, v[2]->y);
+        const double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
+            const PixelPlace at = locate_pixel(trace, i);
+            const glm::dvec2 x(at.x + 0.5, at.y + 0.5);
+            const double l1 = ((b.x - x.x) * (c.y - x.y) - (c.x - x.x) * (b.y - x.y)) / area;
+            const double l2 = ((c.x - x.x) * (a.y - x.y) - (a.x - x.x) * (c.y - x.y)) / area;
+            const double want = l1 * v[0]->I.r + l2 * v[1]->I.r + (1.0 - l1 - l2) * v[2]->I.r;
+            REQUIRE_THAT(trace.pixels[i].I_p.r, WithinAbs(want, 1e-5));
+        }
+        // The guard vertices say where they lie: P = P_from + t (P_to − P_from).
+        int guard_vertices = 0;
+        for (const VertexRecord& r : trace.vertices) {
+            if (r.vertex != kNone) continue;
+            ++guard_vertices;
+            const VertexRecord& f = trace.vertices[r.clip_from];
+            const VertexRecord& t = trace.vertices[r.clip_to];
+            const glm::vec3 P = f.P + r.clip_t * (t.P - f.P);
+            CHECK_THAT(double(glm::length(P - r.P)), WithinAbs(0.0, 1e-6 * glm::length(f.P - t.P)));
+            const bool on_a_line =
+                std::abs(r.x + 16384.0f) < 1.0f || std::abs(r.x - (64 + 16384.0f)) < 1.0f ||
+                std::abs(r.y + 16384.0f) < 1.0f || std::abs(r.y - (48 + 16384.0f)) < 1.0f;
+            CHECK(on_a_line);
+        }
+        CHECK(guard_vertices >= 3);
+    }
+    SECTION("a triangle wholly beyond one guard line is off screen") {
+        s.objects = {triangles_object(
+            {world(s, 1e6f, 10), world(s, 2e6f, 10), world(s, 1.5e6f, 3e6f)}, {{0, 1, 2}})};
+        const RenderStats st = render(s, {}, img, rec);
+        CHECK(st.triangles_skipped == 1);
+        REQUIRE(trace.triangles.size() == 1);
+        CHECK(TriangleOutcome(trace.triangles[0].outcome) == TriangleOutcome::OffScreen);
+        CHECK(trace.pixels.empty());
+    }
+}
+
 namespace {
 
 // The two images hold the same colours, bit for bit.

@@ -54,8 +54,9 @@ struct NormalRecord {
 };
 
 // A vertex as the rasterizer uses it: world position, unit normal, screen position, and its
-// lighting (I_1, I_2, I_3 of the lecture for Gouraud). Clipping makes extra vertices on the
-// near plane; they have vertex = kNone and name the edge (clip_from → clip_to, at clip_t).
+// lighting (I_1, I_2, I_3 of the lecture for Gouraud). Clipping makes extra vertices, on the
+// near plane or the guard band; they have vertex = kNone and name the edge (clip_from →
+// clip_to, at clip_t: in space for the near plane, in screen space for the guard band).
 struct VertexRecord {
     std::uint32_t object = 0;
     std::uint32_t vertex = kNone;        // mesh vertex index, or kNone for a clip vertex
@@ -124,7 +125,7 @@ enum class TriangleOutcome : std::uint32_t {
     Drawn,
     ZeroArea,      // its screen-space area is 0: no pixel centre can be inside
     BehindCamera,  // wholly in front of the near plane's far side (behind the eye)
-    OffScreen,     // no scanline of it falls on the image
+    OffScreen,     // wholly beyond a guard line, far outside the image
 };
 
 // A (sub-)triangle set up for scanning. Its vertices sorted by screen y are top, middle,
@@ -134,7 +135,7 @@ enum class TriangleOutcome : std::uint32_t {
 struct TriangleRecord {
     std::uint32_t object = 0;
     std::uint32_t triangle = 0;                  // mesh triangle index
-    std::uint32_t clip_part = 0;                 // 0, or 1 for the second triangle a near clip made
+    std::uint32_t clip_part = 0;                 // k: the (k + 1)-th triangle of a clip's fan
     std::uint32_t outcome = 0;                   // TriangleOutcome
     std::uint32_t shading = 0;                   // ShadingMode
     std::uint32_t v[3] = {kNone, kNone, kNone};  // vertex records, mesh order
