@@ -40,7 +40,8 @@ std::string vec3_text(glm::vec3 v, int precision) {
            ")";
 }
 
-// "v12" for a mesh vertex, "clip vertex (v3→v7, t = 0.25)" for a near-plane vertex.
+// "v12" for a mesh vertex, "clip vertex (v3→v7, t = 0.25)" for one made by clipping (at
+// the near plane or the guard band; the ends may be clip vertices themselves).
 std::string vertex_name(const Trace& t, std::uint32_t v) {
     if (v == kNone) return "?";
     const VertexRecord& r = t.vertices[v];
@@ -107,7 +108,8 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
         lt.L_d = l.L_d;
         lt.L_r = l.L_r;
         lt.in_shadow = ShadowResult(l.shadow) == ShadowResult::Blocked;
-        std::string line = "light " + std::to_string(i) + ": L = " + vec3_text(l.L, o.precision) +
+        std::string line = "light " + std::to_string(i + 1) +
+                           ": L = " + vec3_text(l.L, o.precision) +
                            ", shadow: " + shadow_text(ShadowResult(l.shadow));
         if (ShadowResult(l.shadow) == ShadowResult::Blocked ||
             ShadowResult(l.shadow) == ShadowResult::Lit)

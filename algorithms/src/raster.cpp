@@ -459,12 +459,15 @@ int clip_to_line(const GuardVertex* in, int n, GuardVertex* out, int axis, doubl
                  double sign) {
     int m = 0;
     auto coord = [axis](const GuardVertex& g) { return axis == 0 ? g.x : g.y; };
-    auto inside = [&](const GuardVertex& g) { return sign * (coord(g) - limit) <= 0.0; };
+    auto side = [&](const GuardVertex& g) { return sign * (coord(g) - limit); };  // <= 0: in
     for (int k = 0; k < n; ++k) {
         const GuardVertex& a0 = in[k];
         const GuardVertex& b0 = in[(k + 1) % n];
-        if (inside(a0)) out[m++] = a0;
-        if (inside(a0) == inside(b0)) continue;
+        const double da = side(a0), db = side(b0);
+        if (da <= 0.0) out[m++] = a0;
+        // Cut only an edge whose ends lie strictly on opposite sides: an end on the line is
+        // kept as it is, and no second vertex is made in its place.
+        if (!((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))) continue;
         const bool swap = before(b0, a0);
         const GuardVertex& a = swap ? b0 : a0;
         const GuardVertex& b = swap ? a0 : b0;
@@ -589,8 +592,8 @@ inline float lane_schlick(float cos_theta) {
     const float s = 1.0f - glm::clamp(cos_theta, 0.0f, 1.0f);
     return s * s * s * s * s;
 }
-inline float lane_K_r(const Material& m, bool schlick, int c, float c5) {
-    return schlick ? m.K_r[c] + (1.0f - m.K_r[c]) * c5 : m.K_r[c];
+inline float lane_K_r(float K_r0, bool schlick, float c5) {
+    return schlick ? K_r0 + (1.0f - K_r0) * c5 : K_r0;
 }
 
 template <class Sink>
@@ -683,7 +686,7 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
             for (int k = 0; k < kLanes; ++k) {
                 // (K_d · L_p) · cos θ and (K_r · L_p) · cos^n α, grouped as glm does.
                 const float d = K_d_L_p[c] * lambert[k];
-                const float K_r = schlick ? K_r0[c] + (1.0f - K_r0[c]) * c5[k] : K_r0[c];
+                const float K_r = lane_K_r(K_r0[c], schlick, c5[k]);
                 const float r = K_r * L_pc[c] * cos_n[k];
                 Ld[c][k] += l.shadow[k] ? 0.0f : d;
                 Lr[c][k] += l.shadow[k] ? 0.0f : r;
@@ -734,7 +737,8 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
                 t.R = 2.0f * cos_theta * N - L;
                 t.cos_theta = cos_theta;
                 t.cos_alpha = l.cos_alpha[k];
-                for (int c = 0; c < 3; ++c) t.K_r[c] = lane_K_r(m, schlick, c, c5);
+                t.K_r = {lane_K_r(m.K_r.x, schlick, c5), lane_K_r(m.K_r.y, schlick, c5),
+                         lane_K_r(m.K_r.z, schlick, c5)};
                 // A shadowed light adds nothing: cos^n α, L_d and L_r are 0, as in light_terms.
                 const bool lit = !l.shadow[k];
                 t.cos_n_alpha =
@@ -1155,7 +1159,6 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
             skipped(TriangleOutcome::BehindCamera);
             continue;
         }
-        ++ctx.stats.clipped;
         // Clip against the near plane: keep the part in front (a triangle or a quad).
         std::array<GuardVertex, 8> poly, next;
         int count = 0;
@@ -1233,6 +1236,7 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
                 continue;
             }
         }
+        ++ctx.stats.clipped;
         // The polygon as a fan from its first vertex: parts 0, 1, … of the triangle.
         for (int k = 1; k + 1 < count; ++k) {
             const WorkVertex* part[3] = {&poly[0].v, &poly[k].v, &poly[k + 1].v};

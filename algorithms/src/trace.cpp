@@ -215,6 +215,9 @@ void validate_trace(const Trace& t, const std::string& place) {
     for (std::size_t i = 0; i < t.normals.size(); ++i)
         expect(range_ok(t.normals[i].first_contribution, t.normals[i].m, t.contributions.size()),
                place + ": normals[" + std::to_string(i) + "]", "contribution range out of bounds");
+    expect(t.header.light_count <= kMaxLights, place,
+           std::to_string(t.header.light_count) + " lights; at most " + std::to_string(kMaxLights) +
+               " are supported");
     expect(t.lights.size() == t.header.light_count, place,
            std::to_string(t.lights.size()) + " light records for " +
                std::to_string(t.header.light_count) + " lights");
@@ -229,6 +232,10 @@ void validate_trace(const Trace& t, const std::string& place) {
         expect(in_range_or_none(v.clip_from, t.vertices.size()) &&
                    in_range_or_none(v.clip_to, t.vertices.size()),
                at, "clip edge out of bounds");
+        // A clip vertex's edge ends are recorded before it, so following them always ends.
+        if (v.vertex == kNone)
+            expect(v.clip_from < i && v.clip_to < i, at,
+                   "a clip vertex whose edge ends are not earlier vertex records");
     }
     expect(std::uint64_t(t.lightings.size()) * t.header.light_count == t.light_terms.size(),
            place + ": light_terms",

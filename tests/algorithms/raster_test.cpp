@@ -1,6 +1,7 @@
 // The scanline rasterizer (SPEC §4.4): exactness against independent barycentric
 // re-computation, the lecture's formulas on every recorded scanline, watertight coverage,
 // edge cases, shadows, transparency, and traced == untraced.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -455,6 +456,20 @@ TEST_CASE("Triangles reaching far beyond the image are clipped to the guard band
         }
         CHECK(guard_vertices >= 3);
     }
+    SECTION("a vertex exactly on a guard line is kept, not doubled") {
+        // Screen x = 64 + 16384 is the right guard line; one corner lies on it, the next far
+        // beyond it. The edge between them is not cut (that would double the corner and
+        // leave a zero-area fan part); only the edge from beyond back to the screen is.
+        s.objects = {triangles_object(
+            {world(s, 16448.0f, 10), world(s, 3e6f, 20), world(s, 30, 40)}, {{0, 1, 2}})};
+        render(s, {}, img, rec);
+        CHECK_NOTHROW(validate_trace(trace, "on a line"));
+        for (const TriangleRecord& t : trace.triangles)
+            CHECK(TriangleOutcome(t.outcome) == TriangleOutcome::Drawn);
+        std::set<std::pair<float, float>> places;
+        for (const VertexRecord& r : trace.vertices) CHECK(places.insert({r.x, r.y}).second);
+        CHECK(trace.vertices.size() == 4);  // 3 mesh vertices and 1 cut
+    }
     SECTION("a triangle wholly beyond one guard line is off screen") {
         s.objects = {triangles_object(
             {world(s, 1e6f, 10), world(s, 2e6f, 10), world(s, 1.5e6f, 3e6f)}, {{0, 1, 2}})};
@@ -845,5 +860,52 @@ TEST_CASE("A trace cut short by max_bytes, or limited to a region, stays consist
             }
             CHECK(same_colours(plain, img));
         }
+    }
+}
+
+TEST_CASE("validate_trace rejects what would mislead or trap a reader of the implied links",
+          "[raster][trace][errors]") {
+    // A real Phong trace with glass (composites) and lit pixels, then one flaw at a time.
+    const Scene s = every_branch_scene();
+    RenderOptions o;
+    o.shading = ShadingMode::Phong;
+    Image img;
+    Trace good;
+    TraceRecorder rec(good);
+    render(s, o, img, rec);
+    REQUIRE_NOTHROW(validate_trace(good, "good"));
+    REQUIRE(good.composites.size() > 2);
+    auto message = [](const Trace& t) {
+        try {
+            validate_trace(t, "t");
+        } catch (const InputError& e) {
+            CHECK(e.code() == ErrorCode::Corrupt);
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    Trace t = good;
+    SECTION("composites out of pixel order") {
+        std::swap(t.composites[0], t.composites[1]);
+        CHECK_THAT(message(t), Contains("composites[1]") && Contains("out of pixel order"));
+    }
+    SECTION("a scanline's lit pixels running past the lightings") {
+        auto lit_scanline = std::find_if(t.scanlines.begin(), t.scanlines.end(), [&](auto& sl) {
+            return sl.first_lighting != kNone && sl.pixel_count > 1 &&
+                   (t.pixels[sl.first_pixel].flags & PixelLit) &&
+                   (t.pixels[sl.first_pixel + 1].flags & PixelLit);
+        });
+        REQUIRE(lit_scanline != t.scanlines.end());
+        lit_scanline->first_lighting = std::uint32_t(t.lightings.size() - 1);
+        CHECK_THAT(message(t), Contains("lighting range out of bounds"));
+    }
+    SECTION("a clip vertex naming itself as its edge's end") {
+        t.vertices[0].vertex = kNone;
+        t.vertices[0].clip_from = t.vertices[0].clip_to = 0;
+        CHECK_THAT(message(t), Contains("vertices[0]") && Contains("not earlier vertex records"));
+    }
+    SECTION("more lights than the local model takes") {
+        t.header.light_count = 9;
+        CHECK_THAT(message(t), Contains("9 lights; at most 8"));
     }
 }

@@ -1,5 +1,6 @@
 // The instrumented scanline rasterizer, SPEC §4.4: flat, Gouraud and Phong shading with a
-// depth buffer, near-plane clipping, shadow maps and transparency, recording into a sink.
+// depth buffer, clipping (near plane, guard band), shadow maps and transparency, recording
+// into a sink.
 // The per-step arithmetic is in plain functions (below) that the rasterizer calls, so an
 // exercise can put a student's version beside them and compare.
 #pragma once
@@ -82,14 +83,14 @@ struct Image {
 // Counts of the work done, for `shadelab bench` and the lessons ("Phong lights every pixel").
 struct RenderStats {
     std::uint64_t triangles_in = 0, triangles_drawn = 0, triangles_skipped = 0;
-    std::uint64_t clipped = 0;  // triangles cut by the near plane
+    std::uint64_t clipped = 0;  // triangles cut by the near plane or the guard band and drawn
     std::uint64_t scanlines = 0;
     std::uint64_t pixels_tested = 0, pixels_written = 0;
     std::uint64_t lighting_evaluations = 0;
 };
 
-// Draws the scene. Throws InputError for a scene that cannot be drawn (non-finite or huge
-// coordinates, bad camera, more than kMaxLights lights, image size out of range).
+// Draws the scene. Throws InputError for a scene that cannot be drawn (non-finite
+// coordinates or projections, bad camera, more than kMaxLights lights, image size out of range).
 // The traced and the untraced call write bit-identical images.
 RenderStats render(const Scene& scene, const RenderOptions& options, Image& image);
 RenderStats render(const Scene& scene, const RenderOptions& options, Image& image,
