@@ -97,17 +97,7 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
     m.light_count = t.header.light_count;
     for (std::uint32_t i = 0; i < t.header.light_count && i < kMaxLights; ++i) {
         const LightTermRecord& l = t.light_terms[first_light_term(t, lighting) + i];
-        LightTerms& lt = m.lights[i];
-        lt.L = l.L;
-        lt.R = l.R;
-        lt.L_p = t.lights[i].L_p;
-        lt.cos_theta = l.cos_theta;
-        lt.cos_alpha = l.cos_alpha;
-        lt.cos_n_alpha = l.cos_n_alpha;
-        lt.K_r = l.K_r;
-        lt.L_d = l.L_d;
-        lt.L_r = l.L_r;
-        lt.in_shadow = ShadowResult(l.shadow) == ShadowResult::Blocked;
+        m.lights[i] = from_record(l, t.lights[i].L_p);
         std::string line = "light " + std::to_string(i + 1) +
                            ": L = " + vec3_text(l.L, o.precision) +
                            ", shadow: " + shadow_text(ShadowResult(l.shadow));

@@ -370,34 +370,14 @@ template <class Sink>
         LocalModel& m = ctx.model;
         evaluate_local_model(material, N, V, lights, glm::vec3(0.0f), m);
         if (record) {
-            // Filled in place: a traced Phong frame writes one of these per lit pixel.
+            // Gouraud vertices, flat faces and transparent Phong pixels (opaque Phong pixels
+            // are recorded by their lanes, light_phong_batch). Filled in place.
             Trace& tr = sink.trace;
             *record = std::uint32_t(tr.lightings.size());
-            LightingRecord& r = tr.lightings.emplace_back();
-            r.P = P;
-            r.N = N;
-            r.V = V;
-            r.L_d = m.L_d;
-            r.L_r = m.L_r;
-            r.L_c = m.L_c;
-            r.L_surface = m.L_surface;
-            r.cos_beta = m.cos_beta;
-            r.K_t = m.K_t;
-            for (std::size_t i = 0; i < n; ++i) {
-                const LightTerms& t = m.lights[i];
-                LightTermRecord& l = tr.light_terms.emplace_back();
-                l.L = t.L;
-                l.R = t.R;
-                l.cos_theta = t.cos_theta;
-                l.cos_alpha = t.cos_alpha;
-                l.cos_n_alpha = t.cos_n_alpha;
-                l.K_r = t.K_r;
-                l.L_d = t.L_d;
-                l.L_r = t.L_r;
-                l.shadow = std::uint32_t(probes[i].result);
-                l.shadow_depth = probes[i].depth;
-                l.occluder_depth = probes[i].occluder;
-            }
+            fill_record(m, P, tr.lightings.emplace_back());
+            for (std::size_t i = 0; i < n; ++i)
+                fill_record(m.lights[i], probes[i].result, probes[i].depth, probes[i].occluder,
+                            tr.light_terms.emplace_back());
         }
         return {m.L_surface, m.K_t};
     }

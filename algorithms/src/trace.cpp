@@ -58,6 +58,48 @@ LightRecord to_record(const Light& l) {
     return {std::uint32_t(l.type), l.position, l.direction, l.L_p, l.shadows ? 1u : 0u};
 }
 
+void fill_record(const LocalModel& m, glm::vec3 P, LightingRecord& out) {
+    out.P = P;
+    out.N = m.N;
+    out.V = m.V;
+    out.L_d = m.L_d;
+    out.L_r = m.L_r;
+    out.L_c = m.L_c;
+    out.L_surface = m.L_surface;
+    out.cos_beta = m.cos_beta;
+    out.K_t = m.K_t;
+}
+
+void fill_record(const LightTerms& t, ShadowResult shadow, float shadow_depth, float occluder_depth,
+                 LightTermRecord& out) {
+    out.L = t.L;
+    out.R = t.R;
+    out.cos_theta = t.cos_theta;
+    out.cos_alpha = t.cos_alpha;
+    out.cos_n_alpha = t.cos_n_alpha;
+    out.K_r = t.K_r;
+    out.L_d = t.L_d;
+    out.L_r = t.L_r;
+    out.shadow = std::uint32_t(shadow);
+    out.shadow_depth = shadow_depth;
+    out.occluder_depth = occluder_depth;
+}
+
+LightTerms from_record(const LightTermRecord& r, glm::vec3 L_p) {
+    LightTerms t;
+    t.L = r.L;
+    t.R = r.R;
+    t.L_p = L_p;
+    t.cos_theta = r.cos_theta;
+    t.cos_alpha = r.cos_alpha;
+    t.cos_n_alpha = r.cos_n_alpha;
+    t.K_r = r.K_r;
+    t.L_d = r.L_d;
+    t.L_r = r.L_r;
+    t.in_shadow = ShadowResult(r.shadow) == ShadowResult::Blocked;
+    return t;
+}
+
 std::string_view to_string(TraceLevel l) {
     switch (l) {
         case TraceLevel::Objects:

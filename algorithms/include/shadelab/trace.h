@@ -121,6 +121,13 @@ enum class ShadowResult : std::uint32_t {
     OutsideMap,  // the point is outside the light's shadow map: treated as lit
 };
 
+// The local model's terms as records and back: the one mapping between lighting.h and the
+// trace. Filled in place (the records are appended zeroed and written field by field).
+void fill_record(const LocalModel& m, glm::vec3 P, LightingRecord& out);
+void fill_record(const LightTerms& t, ShadowResult shadow, float shadow_depth, float occluder_depth,
+                 LightTermRecord& out);
+LightTerms from_record(const LightTermRecord& r, glm::vec3 L_p);  // L_p: from the light table
+
 enum class TriangleOutcome : std::uint32_t {
     Drawn,
     ZeroArea,      // its screen-space area is 0: no pixel centre can be inside
