@@ -41,13 +41,16 @@ std::string vec3_text(glm::vec3 v, int precision) {
 }
 
 // "v12" for a mesh vertex, "clip vertex (v3→v7, t = 0.25)" for one made by clipping (at
-// the near plane or the guard band; the ends may be clip vertices themselves).
-std::string vertex_name(const Trace& t, std::uint32_t v) {
+// the near plane or the guard band; the ends may be clip vertices themselves). The nesting
+// is bounded (a real trace has at most 5 levels: the near plane and 4 guard lines, and
+// validate_trace refuses deeper chains); beyond the bound an end is written "…".
+std::string vertex_name(const Trace& t, std::uint32_t v, int depth = 0) {
     if (v == kNone) return "?";
     const VertexRecord& r = t.vertices[v];
     if (r.vertex != kNone) return "v" + std::to_string(r.vertex);
-    return "clip vertex (" + vertex_name(t, r.clip_from) + "→" + vertex_name(t, r.clip_to) +
-           ", t = " + num(r.clip_t, 3) + ")";
+    if (depth >= 8) return "clip vertex (…)";
+    return "clip vertex (" + vertex_name(t, r.clip_from, depth + 1) + "→" +
+           vertex_name(t, r.clip_to, depth + 1) + ", t = " + num(r.clip_t, 3) + ")";
 }
 
 const char* shadow_text(ShadowResult s) {
