@@ -1,5 +1,5 @@
-// shadelab_bench: the renderer's speed, untraced and fully traced, on the scenes the issue
-// names, and the cost of seeking in a trace. Google Benchmark reports the times; counters
+// shadelab_bench: the renderer's speed, untraced and fully traced, on the shipped lesson
+// scenes, and the cost of seeking in a trace. Google Benchmark reports the times; counters
 // give triangles and pixels per second and trace bytes per pixel. Run:
 //     build/default/bench/shadelab_bench --benchmark_repetitions=5
 //     --benchmark_report_aggregates_only

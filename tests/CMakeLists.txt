@@ -1,4 +1,4 @@
-# One test executable per module (STYLE.md §5); each links only its module and Catch2.
+# One test executable per module; each links only its module and Catch2.
 function(shadelab_add_tests name dir)
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
     add_executable(${name} main.cpp ${sources})

@@ -1,5 +1,5 @@
 // Derivations (derivation.h): a traced Gouraud triangle with hand-chosen intensities is
-// explained in the lecture's notation (SPEC §4.4.2 step 3), with the recorded numbers.
+// explained in the lecture's notation (docs/lecture.md §4.4.2 step 3), with the recorded numbers.
 #include <algorithm>
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// formula.h: the local model as text with the numbers substituted (SPEC §4.3).
+// formula.h: the local model as text with the numbers substituted (lecture §4.3).
 // Expected numbers are worked out by hand in the comments; values are compared within 1e-5
 // (single-precision cosines of 60° are 0.5 to about 3e-8), texts exactly (3 decimals).
 #include <catch2/catch.hpp>
@@ -118,7 +118,7 @@ TEST_CASE("A surface facing away gets no direct light and, by the fraction rule,
     CHECK(L_r.special == FormulaCase::NoSpecularBack);
     CHECK(L_r.value == 0.0f);
 
-    // L_c = 0.1 · (0 + 0) = 0: exactly where the slide says ambient matters (SPEC §4.3 note).
+    // L_c = 0.1 · (0 + 0) = 0: exactly where the slide says ambient matters (lecture §4.3.3).
     const FormulaLine& L_c = find(lines, FormulaTerm::L_c);
     CHECK(L_c.special == FormulaCase::NoDirectAmbient);
     CHECK(L_c.value == 0.0f);

@@ -1,4 +1,4 @@
-// The local model (SPEC §4.3) against values worked out by hand from the lecture's formulas.
+// The local model (lecture §4.3) against values worked out by hand from the lecture's formulas.
 #include <cmath>
 
 #include <catch2/catch.hpp>

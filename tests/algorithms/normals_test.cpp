@@ -1,4 +1,4 @@
-// Vertex-normal averaging, SPEC §4.4.2 step 1, on meshes whose averages are known by hand.
+// Vertex-normal averaging, lecture §4.4.2 step 1, on meshes whose averages are known by hand.
 #include <cmath>
 #include <numbers>
 

@@ -1,4 +1,4 @@
-// The scanline rasterizer (SPEC §4.4): exactness against independent barycentric
+// The scanline rasterizer (docs/lecture.md §4.4): exactness against independent barycentric
 // re-computation, the lecture's formulas on every recorded scanline, watertight coverage,
 // edge cases, shadows, transparency, and traced == untraced.
 #include <algorithm>

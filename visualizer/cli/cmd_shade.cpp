@@ -1,4 +1,4 @@
-// `shadelab shade`: the classroom calculator. Evaluates the local model (SPEC §4.3) for one
+// `shadelab shade`: the classroom calculator. Evaluates the local model (lecture §4.3) for one
 // light given by angles or vectors, and prints every term via formula.h.
 #include <cmath>
 #include <cstdio>
@@ -170,7 +170,7 @@ void run_shade(const Options& o, const std::vector<bool>& transparency_given) {
     // The report: inputs, then every term.
     const FormulaLanguage lang =
         o.lang == "ja" ? FormulaLanguage::Japanese : FormulaLanguage::English;
-    std::printf("Local model (SPEC §4.3), one light%s: %s\n", o.in_shadow ? ", in shadow" : "",
+    std::printf("Local model (lecture §4.3), one light%s: %s\n", o.in_shadow ? ", in shadow" : "",
                 where.c_str());
     std::printf("Material: K_d %s, K_r %s (%s), n = %s, ambient %s, %s\n", o.K_d.c_str(),
                 o.K_r.c_str(), o.schlick ? "Schlick K_r(θ), K_r0" : "constant",
@@ -191,7 +191,7 @@ void add_shade_command(CLI::App& app) {
     auto o = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand(
         "shade",
-        "The classroom calculator: every term of the local model (SPEC §4.3) with the numbers "
+        "The classroom calculator: every term of the local model (lecture §4.3) with the numbers "
         "substituted. Channels are r,g,b; one line when all three agree.");
     auto* theta = sub->add_option("--theta", o->theta, "θ: normal N to light L, degrees")
                       ->capture_default_str();

@@ -128,7 +128,7 @@ void draw_shortcuts_window(AppState& s) {
 namespace {
 
 // Greek, punctuation (– “ ”), super/subscripts, arrows and math operators (− ≤ Σ):
-// not in ImGui's Japanese range (PLATFORM.md: θ came out as "?").
+// not in ImGui's Japanese range (without them θ comes out as "?").
 const ImWchar kSymbolRanges[] = {
     0x0020, 0x00FF,  // Basic Latin + Latin-1 (· ° ×)
     0x0370, 0x03FF,  // Greek

@@ -1,4 +1,4 @@
-// The local-model explorer's logic (SPEC §4.3): state → Material → LocalModel → lines.
+// The local-model explorer's logic (lecture §4.3): state → Material → LocalModel → lines.
 #include "shadelab/app/explorer.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The local-model explorer panel (SPEC §4.3): lays out what explorer.h and formula.h compute.
+// The local-model explorer panel (lecture §4.3): lays out what explorer.h and formula.h compute.
 // Index: [SECTION] helpers · [SECTION] controls · [SECTION] terms · [SECTION] swatches
 //        · [SECTION] cos^n α plot · [SECTION] vector diagram · [SECTION] the panel
 #include <algorithm>
@@ -411,7 +411,7 @@ void draw_local_model_explorer(AppState& s) {
     ImGui::Begin("###local_model_explorer", nullptr, flags);
     ImGui::TextColored(kHeading, "%s", label(Text::Title, lang).c_str());
     ImGui::SameLine();
-    ImGui::TextColored(kDim, "  L = L_d + L_r + L_c + L_t   (SPEC §4.3)");
+    ImGui::TextColored(kDim, "  L = L_d + L_r + L_c + L_t   (lecture §4.3)");
     if (!s.font_message.empty()) ImGui::TextColored(kNoteColour, "%s", s.font_message.c_str());
 
     const LocalModel model = explorer_model(s.explorer);
@@ -429,7 +429,7 @@ void draw_local_model_explorer(AppState& s) {
     ImGui::BeginChild("terms_area", ImVec2(0.0f, ImGui::GetContentRegionAvail().y - figures_h),
                       true);
     draw_terms(s, lang, lines);
-    // The notes of SPEC §4.3, where they apply.
+    // The notes of lecture §4.3.3 and §4.3.4, where they apply.
     if (ambient_note_applies(s.explorer, model)) {
         ImGui::Spacing();
         wrapped_note(label(Text::AmbientNote, lang), kNoteColour);

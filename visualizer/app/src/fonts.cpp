@@ -1,4 +1,4 @@
-// Font discovery through fontconfig (no hard-coded paths; PLATFORM.md).
+// Font discovery through fontconfig (no hard-coded paths).
 #include "shadelab/app/fonts.h"
 
 #include <fontconfig/fontconfig.h>

@@ -1,4 +1,4 @@
-// The local-model explorer (SPEC §4.3): its state, and the plain functions that turn the
+// The local-model explorer (lecture §4.3): its state, and the plain functions that turn the
 // state into what the panel shows. Tests call these without a window.
 #pragma once
 
@@ -39,7 +39,7 @@ Material explorer_material(const ExplorerState& s);
 LocalModel explorer_model(const ExplorerState& s);  // via local_model_from_angles
 std::vector<FormulaLine> explorer_lines(const ExplorerState& s);
 
-// The SPEC §4.3 ambient note applies: fraction rule and no direct light in some channel.
+// The ambient note of lecture §4.3.3 applies: fraction rule and no direct light in some channel.
 bool ambient_note_applies(const ExplorerState& s, const LocalModel& m);
 
 // cos^n α sampled at `samples` evenly spaced α in [0°, 90°] (specular_power from lighting.h).

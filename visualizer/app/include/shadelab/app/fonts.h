@@ -1,5 +1,5 @@
 // Fonts through fontconfig: a face with Japanese glyphs (IPAexGothic preferred) and one for
-// Greek and mathematical symbols to fill gaps. See PLATFORM.md (θ came out as "?" without).
+// Greek and mathematical symbols to fill gaps. Without the second face θ comes out as "?".
 #pragma once
 
 #include <string>

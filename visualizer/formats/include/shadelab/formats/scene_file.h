@@ -33,7 +33,7 @@ Scene parse_scene(std::string_view json_text, const std::string& file_label,
 
 }  // namespace shadelab::formats
 
-// The brief names these in namespace shadelab; both spellings work.
+// Also reachable from namespace shadelab; both spellings work.
 namespace shadelab {
 using formats::load_scene;
 using formats::parse_scene;
