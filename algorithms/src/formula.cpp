@@ -139,7 +139,12 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
         // cos θ = N·L; negative when the surface faces away from the light.
         FormulaLine ct =
             line(FormulaTerm::CosTheta, li, "N\u00b7L", angle_of(t.cos_theta), t.cos_theta);
-        if (t.cos_theta < 0.0f)
+        // θ = 90° gives cos θ ≈ −4e-8 in float: grazing light, not a face turned away.
+        const bool grazing = std::abs(t.cos_theta) < 1e-6f;
+        if (grazing)
+            mark(ct, FormulaCase::Grazing, "grazing: cos \u03b8 = 0",
+                 "\u304b\u3059\u3081\u308b\u5149: cos \u03b8 = 0");  // かすめる光
+        else if (t.cos_theta < 0.0f)
             mark(ct, FormulaCase::FacesAway, "faces away from the light",
                  "\u9762\u304c\u5149\u6e90\u3068\u53cd\u5bfe\u5411\u304d");  // 面が光源と反対向き
         out.push_back(ct);
@@ -194,6 +199,9 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
             if (t.in_shadow) {
                 l.substituted.clear();
                 mark(l, FormulaCase::InShadow, "in shadow: 0", "\u5f71\u306e\u4e2d: 0");
+            } else if (grazing) {
+                mark(l, FormulaCase::Grazing, "grazing: cos \u03b8 = 0",
+                     "\u304b\u3059\u3081\u308b\u5149: cos \u03b8 = 0");
             } else if (t.cos_theta < 0.0f) {
                 l.substituted.clear();
                 mark(l, FormulaCase::FacesAway,

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "lang.h"
 #include "options.h"
 #include "shadelab/formats/scene_file.h"
 
@@ -21,6 +22,7 @@ struct BenchArgs {
     std::string scene, shading, size;
     int frames = 20;
     bool trace = false, no_shadows = false;
+    std::string lang;  // ja | en | ja+en; empty: the locale's (lang.h)
 };
 
 double median(std::vector<double> v) {
@@ -50,24 +52,37 @@ void run_bench(const BenchArgs& a) {
         if (f >= 0) ms.push_back(t);
     }
     const double med = median(ms);
-    std::printf("%s: %dx%d, %s shading, %s, %d frames\n", a.scene.c_str(), image.width,
-                image.height,
-                std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
-                a.trace ? "fully traced" : "untraced", a.frames);
-    std::printf("  ms per frame: median %.3f  min %.3f  max %.3f\n", med,
-                *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()));
-    std::printf("  %llu triangles in, %llu drawn; %llu pixels written; %llu lighting evaluations\n",
-                static_cast<unsigned long long>(stats.triangles_in),
-                static_cast<unsigned long long>(stats.triangles_drawn),
-                static_cast<unsigned long long>(stats.pixels_written),
-                static_cast<unsigned long long>(stats.lighting_evaluations));
-    std::printf("  %.2f M triangles/s, %.2f M pixels/s (median frame)\n",
+    // ja+en: the Japanese lines (the numbers and notation are the same in every language).
+    const bool en = parse_lang(a.lang) == Lang::English;
+    std::printf(
+        en ? "%s: %dx%d, %s shading, %s, %d frames\n"
+           : "%s: %dx%d, %s シェーディング, %s, %d フレーム\n",
+        a.scene.c_str(), image.width, image.height,
+        std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
+        a.trace ? (en ? "fully traced" : "すべてトレース") : (en ? "untraced" : "トレースなし"),
+        a.frames);
+    std::printf(en ? "  ms per frame: median %.3f  min %.3f  max %.3f\n"
+                   : "  1 フレームの時間 (ms): 中央値 %.3f  最小 %.3f  最大 %.3f\n",
+                med, *std::min_element(ms.begin(), ms.end()),
+                *std::max_element(ms.begin(), ms.end()));
+    std::printf(
+        en ? "  %llu triangles in, %llu drawn; %llu pixels written; %llu lighting evaluations\n"
+           : "  三角形: 入力 %llu, 描画 %llu; 画素: 書き込み %llu; 照明計算 %llu 回\n",
+        static_cast<unsigned long long>(stats.triangles_in),
+        static_cast<unsigned long long>(stats.triangles_drawn),
+        static_cast<unsigned long long>(stats.pixels_written),
+        static_cast<unsigned long long>(stats.lighting_evaluations));
+    std::printf(en ? "  %.2f M triangles/s, %.2f M pixels/s (median frame)\n"
+                   : "  毎秒 %.2f M 三角形, 毎秒 %.2f M 画素 (中央値のフレーム)\n",
                 double(stats.triangles_in) / med / 1e3, double(stats.pixels_tested) / med / 1e3);
     if (a.trace && !trace.pixels.empty()) {
-        std::printf("  trace %s: %.1f bytes per pixel record (%zu pixel records, %zu scanlines)\n",
-                    format_bytes(trace.byte_size()).c_str(),
-                    double(trace.byte_size()) / double(trace.pixels.size()), trace.pixels.size(),
-                    trace.scanlines.size());
+        std::printf(
+            en ? "  trace %s: %.1f bytes per pixel record (%zu pixel records, %zu scanlines)\n"
+               : "  トレース %s: 画素記録 1 件あたり %.1f バイト (画素記録 %zu 件, 走査線 %zu "
+                 "本)\n",
+            format_bytes(trace.byte_size()).c_str(),
+            double(trace.byte_size()) / double(trace.pixels.size()), trace.pixels.size(),
+            trace.scanlines.size());
         // Seeking: build the pixel index once, then random pixels and random scanlines.
         const auto t0 = clock::now();
         const PixelIndex index = make_pixel_index(trace);
@@ -88,9 +103,10 @@ void run_bench(const BenchArgs& a) {
             seek_us.push_back(std::chrono::duration<double, std::micro>(clock::now() - s0).count());
         }
         std::printf(
-            "  seek: pixel index built in %.2f ms; step k → pixel + scanline seek median %.3f us "
-            "(%zu "
-            "hits)\n",
+            en ? "  seek: pixel index built in %.2f ms; step k → pixel + scanline seek median "
+                 "%.3f us (%zu hits)\n"
+               : "  検索: 画素の索引の構築 %.2f ms; 手順 k → 画素 + 走査線の検索 中央値 %.3f us "
+                 "(%zu 件)\n",
             index_ms, median(seek_us), found);
     }
 }
@@ -107,6 +123,7 @@ void add_bench_command(CLI::App& app) {
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("--trace", args->trace, "Record a full trace every frame");
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
+    add_lang_option(cmd, args->lang);
     cmd->callback([args] { run_bench(*args); });
 }
 

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "lang.h"
 #include "options.h"
 #include "shadelab/formats/image_file.h"
 #include "shadelab/formats/scene_file.h"
@@ -21,6 +22,7 @@ struct RenderArgs {
     std::int64_t object = -1, triangle = -1;
     double max_mb = 2048;
     bool no_shadows = false;
+    std::string lang;  // ja | en | ja+en; empty: the locale's (lang.h)
 };
 
 void run_render(const RenderArgs& a) {
@@ -48,27 +50,37 @@ void run_render(const RenderArgs& a) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     formats::write_png(a.out, image);
-    std::printf("%s: %dx%d, %s shading, %.1f ms\n", a.out.c_str(), image.width, image.height,
+    const Lang lang = parse_lang(a.lang);
+    std::printf(lang == Lang::English ? "%s: %dx%d, %s shading, %.1f ms\n"
+                                      : "%s: %dx%d, %s シェーディング, %.1f ms\n",
+                a.out.c_str(), image.width, image.height,
                 std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
                 ms);
-    std::printf(
+    const char* counts_en =
         "  triangles %llu drawn, %llu skipped, %llu clipped; %llu scanlines; pixels %llu tested, "
-        "%llu written; %llu lighting evaluations\n",
-        static_cast<unsigned long long>(stats.triangles_drawn),
-        static_cast<unsigned long long>(stats.triangles_skipped),
-        static_cast<unsigned long long>(stats.clipped),
-        static_cast<unsigned long long>(stats.scanlines),
-        static_cast<unsigned long long>(stats.pixels_tested),
-        static_cast<unsigned long long>(stats.pixels_written),
-        static_cast<unsigned long long>(stats.lighting_evaluations));
+        "%llu written; %llu lighting evaluations\n";
+    const char* counts_ja =
+        "  三角形: 描画 %llu, 省略 %llu, クリップ %llu; 走査線 %llu; 画素: 判定 %llu, "
+        "書き込み %llu; 照明計算 %llu 回\n";
+    std::printf(lang == Lang::English ? counts_en : counts_ja,
+                static_cast<unsigned long long>(stats.triangles_drawn),
+                static_cast<unsigned long long>(stats.triangles_skipped),
+                static_cast<unsigned long long>(stats.clipped),
+                static_cast<unsigned long long>(stats.scanlines),
+                static_cast<unsigned long long>(stats.pixels_tested),
+                static_cast<unsigned long long>(stats.pixels_written),
+                static_cast<unsigned long long>(stats.lighting_evaluations));
     if (!a.trace.empty()) {
         formats::write_trace(a.trace, trace);
-        std::printf("%s: %zu pixel, %zu scanline, %zu triangle records, %s%s\n", a.trace.c_str(),
-                    trace.pixels.size(), trace.scanlines.size(), trace.triangles.size(),
-                    format_bytes(trace.byte_size()).c_str(),
-                    trace.header.truncated
+        std::printf(lang == Lang::English
+                        ? "%s: %zu pixel, %zu scanline, %zu triangle records, %s%s\n"
+                        : "%s: 記録 画素 %zu, 走査線 %zu, 三角形 %zu, %s%s\n",
+                    a.trace.c_str(), trace.pixels.size(), trace.scanlines.size(),
+                    trace.triangles.size(), format_bytes(trace.byte_size()).c_str(),
+                    !trace.header.truncated ? ""
+                    : lang == Lang::English
                         ? " (TRUNCATED at --trace-max-mb: trace a --region or raise the limit)"
-                        : "");
+                        : " (--trace-max-mb で打ち切り: --region で範囲を絞るか上限を上げる)");
     }
 }
 
@@ -92,6 +104,7 @@ void add_render_command(CLI::App& app) {
                     "Stop recording beyond this many MB (default 2048)")
         ->check(CLI::Range(1.0, 1e6));
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
+    add_lang_option(cmd, args->lang);
     cmd->callback([args] { run_render(*args); });
 }
 

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "lang.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/scene.h"
 
@@ -39,14 +40,14 @@ struct Table {
 
     void print() const {
         std::vector<std::size_t> width(header.size(), 0);
-        for (std::size_t c = 0; c < header.size(); ++c) width[c] = header[c].size();
+        for (std::size_t c = 0; c < header.size(); ++c) width[c] = display_width(header[c]);
         for (const auto& row : rows)
             for (std::size_t c = 0; c < row.size(); ++c)
-                width[c] = std::max(width[c], row[c].size());
+                width[c] = std::max(width[c], display_width(row[c]));
         auto line = [&](const std::vector<std::string>& cells) {
             std::string out = "  ";
             for (std::size_t c = 0; c < cells.size(); ++c) {
-                const std::string pad(width[c] - cells[c].size(), ' ');
+                const std::string pad(width[c] - display_width(cells[c]), ' ');
                 const bool last = c + 1 == cells.size();
                 out += right[c] ? pad + cells[c] : cells[c] + (last ? "" : pad);
                 if (!last) out += "  ";
@@ -62,41 +63,67 @@ std::string specular_text(const Material& m) {
     return std::string(to_string(m.specular)) + " " + vec(m.K_r);
 }
 
-std::string ambient_text(const Material& m) {
-    if (m.ambient == AmbientMode::Fraction) return "fraction " + num(m.ambient_fraction);
-    return "constant " + vec(m.ambient_constant);
+std::string ambient_text(const Material& m, Lang l) {
+    if (m.ambient == AmbientMode::Fraction)
+        return tr(l, "fraction", "割合") + " " + num(m.ambient_fraction);
+    return tr(l, "constant", "定数") + " " + vec(m.ambient_constant);
 }
 
-std::string transparency_text(const Material& m) {
-    if (!m.transparent) return "opaque";
+std::string transparency_text(const Material& m, Lang l) {
+    if (!m.transparent) return tr(l, "opaque", "不透明");
     return "K_0 " + num(m.K_0) + ", K_1 " + num(m.K_1) + ", p " + num(m.p);
 }
 
-void print_summary(const Scene& scene, const std::string& file) {
+// The summary's row labels, padded to one column (display width, for Japanese).
+std::string row_label(Lang l, const std::string& en, const std::string& ja) {
+    const std::string text = tr(l, en, ja);
+    const std::size_t w = display_width(text);
+    const std::size_t column = l == Lang::English ? 10 : l == Lang::Japanese ? 14 : 26;
+    return "  " + text + std::string(w < column ? column - w : 1, ' ') + " ";
+}
+
+void print_summary(const Scene& scene, const std::string& file, Lang l) {
     const Camera& c = scene.camera;
+    const bool en = l == Lang::English;
+    // Counts: "3 objects" in English, "物体 3" in Japanese.
+    auto counted = [&](std::size_t n, const std::string& noun, const std::string& ja,
+                       const std::string& plural = "") {
+        return en ? count(n, noun, plural) : ja + " " + std::to_string(n);
+    };
     std::printf("%s: ok\n\n", file.c_str());
-    std::printf("  scene      %s\n", scene.name.c_str());
-    std::printf("  image      %d x %d pixels, background %s\n", scene.width, scene.height,
+    std::printf("%s%s\n", row_label(l, "scene", "シーン").c_str(), scene.name.c_str());
+    std::printf(en ? "%s%d x %d pixels, background %s\n" : "%s%d x %d 画素, 背景 %s\n",
+                row_label(l, "image", "画像").c_str(), scene.width, scene.height,
                 vec(scene.background).c_str());
-    std::printf("  shading    %s, vertex normals: %s\n",
+    std::printf(en ? "%s%s, vertex normals: %s\n" : "%s%s, 頂点法線: %s\n",
+                row_label(l, "shading", "シェーディング").c_str(),
                 std::string(to_string(scene.shading)).c_str(),
                 std::string(to_string(scene.normal_weighting)).c_str());
+    const std::string camera = row_label(l, "camera", "カメラ");
     if (c.projection == Projection::Perspective)
-        std::printf("  camera     perspective, fov_y %s deg, near %s, far %s\n",
-                    num(c.fov_y_degrees).c_str(), num(c.near).c_str(), num(c.far).c_str());
+        std::printf(en ? "%sperspective, fov_y %s deg, near %s, far %s\n"
+                       : "%s透視投影, fov_y %s 度, near %s, far %s\n",
+                    camera.c_str(), num(c.fov_y_degrees).c_str(), num(c.near).c_str(),
+                    num(c.far).c_str());
     else
-        std::printf("  camera     orthographic, height %s, near %s, far %s\n",
-                    num(c.ortho_height).c_str(), num(c.near).c_str(), num(c.far).c_str());
-    std::printf("             eye %s, target %s, up %s\n", vec(c.eye).c_str(),
+        std::printf(en ? "%sorthographic, height %s, near %s, far %s\n"
+                       : "%s平行投影, 高さ %s, near %s, far %s\n",
+                    camera.c_str(), num(c.ortho_height).c_str(), num(c.near).c_str(),
+                    num(c.far).c_str());
+    std::printf(en ? "%seye %s, target %s, up %s\n" : "%s視点 eye %s, 注視点 target %s, 上 up %s\n",
+                std::string(display_width(camera), ' ').c_str(), vec(c.eye).c_str(),
                 vec(c.target).c_str(), vec(c.up).c_str());
-    std::printf("  totals     %s, %s, %s, %s, %s\n", count(scene.objects.size(), "object").c_str(),
-                count(triangle_count(scene), "triangle").c_str(),
-                count(vertex_count(scene), "vertex", "vertices").c_str(),
-                count(scene.lights.size(), "light").c_str(),
-                count(scene.materials.size(), "material").c_str());
+    std::printf("%s%s, %s, %s, %s, %s\n", row_label(l, "totals", "合計").c_str(),
+                counted(scene.objects.size(), "object", "物体").c_str(),
+                counted(triangle_count(scene), "triangle", "三角形").c_str(),
+                counted(vertex_count(scene), "vertex", "頂点", "vertices").c_str(),
+                counted(scene.lights.size(), "light", "光源").c_str(),
+                counted(scene.materials.size(), "material", "材質").c_str());
 
-    std::printf("\nobjects\n");
-    Table objects{{"#", "name", "type", "triangles", "vertices", "material", "shading", "normals"},
+    std::printf("\n%s\n", tr(l, "objects", "物体").c_str());
+    Table objects{{"#", tr(l, "name", "名前"), tr(l, "type", "種類"), tr(l, "triangles", "三角形"),
+                   tr(l, "vertices", "頂点"), tr(l, "material", "材質"),
+                   tr(l, "shading", "シェーディング"), tr(l, "normals", "法線")},
                   {true, false, false, true, true, false, false, false},
                   {}};
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -106,36 +133,44 @@ void print_summary(const Scene& scene, const std::string& file) {
         objects.rows.push_back(
             {std::to_string(i), o.name, type, std::to_string(o.mesh.triangles.size()),
              std::to_string(o.mesh.positions.size()), scene.materials[o.material].name,
-             std::string(to_string(shading_of(scene, o))) + (o.shading ? " (own)" : ""),
-             o.mesh.normals.empty() ? "averaged" : "explicit"});
+             std::string(to_string(shading_of(scene, o))) +
+                 (o.shading ? " (" + tr(l, "own", "個別") + ")" : ""),
+             o.mesh.normals.empty() ? tr(l, "averaged", "平均") : tr(l, "explicit", "指定")});
     }
     objects.print();
 
-    std::printf("\nlights\n");
+    std::printf("\n%s\n", tr(l, "lights", "光源").c_str());
     if (scene.lights.empty()) {
-        std::printf("  (none: only ambient light, and the fraction rule gives zero)\n");
+        std::printf("  (%s)\n", tr(l, "none: only ambient light, and the fraction rule gives zero",
+                                   "なし: 環境光だけで、割合による環境光は 0")
+                                    .c_str());
     } else {
-        Table lights{{"#", "name", "type", "position / direction", "L_p", "shadows"},
+        Table lights{{"#", tr(l, "name", "名前"), tr(l, "type", "種類"),
+                      tr(l, "position / direction", "位置 / 方向"), "L_p", tr(l, "shadows", "影")},
                      {true, false, false, false, false, false},
                      {}};
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-            const Light& l = scene.lights[i];
-            const bool point = l.type == LightType::Point;
-            lights.rows.push_back({std::to_string(i), l.name, point ? "point" : "directional",
-                                   point ? "at " + vec(l.position) : "towards " + vec(l.direction),
-                                   vec(l.L_p), l.shadows ? "yes" : "no"});
+            const Light& li = scene.lights[i];
+            const bool point = li.type == LightType::Point;
+            lights.rows.push_back(
+                {std::to_string(i), li.name,
+                 point ? tr(l, "point", "点光源") : tr(l, "directional", "平行光源"),
+                 point ? tr(l, "at ", "位置 ") + vec(li.position)
+                       : tr(l, "towards ", "方向 ") + vec(li.direction),
+                 vec(li.L_p), li.shadows ? tr(l, "yes", "あり") : tr(l, "no", "なし")});
         }
         lights.print();
     }
 
-    std::printf("\nmaterials\n");
-    Table materials{{"#", "name", "K_d", "K_r", "n", "ambient", "transparency"},
+    std::printf("\n%s\n", tr(l, "materials", "材質").c_str());
+    Table materials{{"#", tr(l, "name", "名前"), "K_d", "K_r", "n", tr(l, "ambient", "環境光"),
+                     tr(l, "transparency", "透過")},
                     {true, false, false, false, true, false, false},
                     {}};
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
         materials.rows.push_back({std::to_string(i), m.name, vec(m.K_d), specular_text(m), num(m.n),
-                                  ambient_text(m), transparency_text(m)});
+                                  ambient_text(m, l), transparency_text(m, l)});
     }
     materials.print();
 }
@@ -150,11 +185,13 @@ void add_scene_command(CLI::App& app) {
         "check", "Validate a scene file and print a summary of everything it defines");
     // The option's storage must outlive add_scene_command: CLI11 parses later.
     auto file = std::make_shared<std::string>();
+    auto lang = std::make_shared<std::string>();
     check->add_option("FILE", *file, "Scene file (.json)")->required();
-    check->callback([file] {
+    add_lang_option(check, *lang);
+    check->callback([file, lang] {
         // Errors are InputError; main.cpp prints them as "shadelab: FILE: place: problem".
         const Scene loaded = formats::load_scene(*file);
-        print_summary(loaded, *file);
+        print_summary(loaded, *file, parse_lang(*lang));
     });
 }
 

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "commands.h"
+#include "lang.h"
 #include "shadelab/error.h"
 #include "shadelab/formula.h"
 #include "shadelab/lighting.h"
@@ -87,7 +88,7 @@ struct Options {
     bool transparent = false;
     std::string K_0 = "0.9", K_1 = "0.2", p = "2", L_b = "0";
     bool in_shadow = false;
-    std::string lang = "en";
+    std::string lang;  // ja | en | ja+en; empty: the locale's (lang.h)
     int precision = 3;
 };
 
@@ -134,6 +135,8 @@ void run_shade(const Options& o, const std::vector<bool>& transparency_given) {
     const glm::vec3 L_p = parse_channels("--Lp", o.L_p);
     check_range("--Lp", L_p, 0.0f, kInf, "L_p >= 0");
 
+    const Lang lang = parse_lang(o.lang);
+
     // The point: from vectors (N, L, V) or from the three angles.
     LocalModel model;
     std::string where;
@@ -164,25 +167,30 @@ void run_shade(const Options& o, const std::vector<bool>& transparency_given) {
             finish_local_model(m, model);
         }
         where = "θ = " + format_number(theta, 1) + "°, α = " + format_number(alpha, 1) +
-                "°, β = " + format_number(beta, 1) + "° (independent inputs)";
+                "°, β = " + format_number(beta, 1) + "° (" +
+                tr(lang, "independent inputs", "独立した入力") + ")";
     }
 
-    // The report: inputs, then every term.
-    const FormulaLanguage lang =
-        o.lang == "ja" ? FormulaLanguage::Japanese : FormulaLanguage::English;
-    std::printf("Local model (lecture §4.3), one light%s: %s\n", o.in_shadow ? ", in shadow" : "",
-                where.c_str());
-    std::printf("Material: K_d %s, K_r %s (%s), n = %s, ambient %s, %s\n", o.K_d.c_str(),
-                o.K_r.c_str(), o.schlick ? "Schlick K_r(θ), K_r0" : "constant",
-                format_exponent(m.n).c_str(), o.ambient.c_str(),
-                m.transparent ? ("transparent (K_0 = " + format_number(m.K_0) + ", K_1 = " +
-                                 format_number(m.K_1) + ", p = " + format_exponent(m.p) + ")")
-                                    .c_str()
-                              : "opaque");
+    // The report: inputs, then every term, in the lecture's terms.
+    std::printf("%s (lecture §4.3), %s%s: %s\n", tr(lang, "Local model", "局所照明モデル").c_str(),
+                tr(lang, "one light", "光源 1 つ").c_str(),
+                o.in_shadow ? (", " + tr(lang, "in shadow", "影の中")).c_str() : "", where.c_str());
+    const std::string specular =
+        o.schlick ? tr(lang, "Schlick K_r(θ), K_r0", "シュリック近似 K_r(θ), K_r0")
+                  : tr(lang, "constant", "定数");
+    const std::string ambient = tr(lang, "ambient", "環境光") + " " + o.ambient;
+    const std::string transparency =
+        m.transparent
+            ? tr(lang, "transparent", "透明") + " (K_0 = " + format_number(m.K_0) +
+                  ", K_1 = " + format_number(m.K_1) + ", p = " + format_exponent(m.p) + ")"
+            : tr(lang, "opaque", "不透明");
+    std::printf("%s: K_d %s, K_r %s (%s), n = %s, %s, %s\n", tr(lang, "Material", "材質").c_str(),
+                o.K_d.c_str(), o.K_r.c_str(), specular.c_str(), format_exponent(m.n).c_str(),
+                ambient.c_str(), transparency.c_str());
     FormulaOptions fo;
     fo.precision = o.precision;
     for (const FormulaLine& l : format_local_model(m, model, fo))
-        std::printf("  %s\n", to_text(l, lang, o.precision).c_str());
+        std::printf("  %s\n", formula_text(l, lang, o.precision).c_str());
 }
 
 }  // namespace
@@ -225,9 +233,7 @@ void add_shade_command(CLI::App& app) {
     auto* Lb = sub->add_option("--Lb", o->L_b, "brightness behind L_b: one number or r,g,b")
                    ->capture_default_str();
     sub->add_flag("--in-shadow", o->in_shadow, "the point is in shadow: no L_d, no L_r");
-    sub->add_option("--lang", o->lang, "language of the notes: en or ja")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"en", "ja"}));
+    add_lang_option(sub, o->lang);
     sub->add_option("--precision", o->precision, "digits after the decimal point")
         ->capture_default_str()
         ->check(CLI::Range(0, 9));

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "lang.h"
 #include "options.h"
 #include "shadelab/derivation.h"
 #include "shadelab/error.h"
@@ -21,6 +22,7 @@ struct TraceArgs {
     std::int64_t vertex = -1;
     bool all = false;
     int precision = 3;
+    std::string lang;  // show: ja | en | ja+en; empty: the locale's (lang.h)
 };
 
 void print_lines(const std::vector<std::string>& lines) {
@@ -34,12 +36,23 @@ void run_show(const TraceArgs& a) {
     if (!a.pixel.empty()) {
         int x = 0, y = 0;
         parse_xy(a.pixel, "--pixel", x, y);
+        const Lang lang = parse_lang(a.lang);
+        const std::string at = "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
+        const std::string size =
+            std::to_string(trace.header.width) + "×" + std::to_string(trace.header.height);
+        if (std::uint32_t(x) >= trace.header.width || std::uint32_t(y) >= trace.header.height)
+            throw InputError(ErrorCode::BadArgument, "--pixel",
+                             tr(lang, "pixel " + at + " is outside the " + size + " image",
+                                "画素 " + at + " は " + size + " の画像の外にある"));
         const PixelIndex index = make_pixel_index(trace);
         const auto hits = seek_pixel(trace, index, x, y);
         if (hits.empty())
-            throw InputError(ErrorCode::BadArgument, "--pixel",
-                             "no pixel record at (" + std::to_string(x) + ", " + std::to_string(y) +
-                                 "): nothing drawn there, or outside the traced region");
+            throw InputError(
+                ErrorCode::BadArgument, "--pixel",
+                tr(lang,
+                   "no pixel record at " + at +
+                       ": nothing drawn there, or outside the traced region",
+                   "画素 " + at + " の記録なし: 何も描かれていないか、トレースした範囲の外"));
         // By default the record that decided the colour: the last one written.
         std::vector<std::uint32_t> shown;
         if (a.all) {
@@ -54,9 +67,14 @@ void run_show(const TraceArgs& a) {
         }
         if (!a.all && hits.size() > 1)
             std::printf(
-                "(%zu triangles touch this pixel; showing the one that set its colour; --all shows "
-                "every one)\n\n",
-                hits.size());
+                "(%s)\n\n",
+                tr(lang,
+                   std::to_string(hits.size()) +
+                       " triangles touch this pixel; showing the one that set its colour; --all "
+                       "shows every one",
+                   "この画素には " + std::to_string(hits.size()) +
+                       " 個の三角形が重なる; 色を決めた三角形を表示 (--all ですべて表示)")
+                    .c_str());
         for (std::size_t i = 0; i < shown.size(); ++i) {
             if (i) std::printf("\n----\n\n");
             print_lines(derive_pixel(trace, shown[i], o));
@@ -156,6 +174,7 @@ void add_trace_command(CLI::App& app) {
     s->add_option("--vertex", show->vertex, "N: vertex record N (normal averaging and lighting)");
     s->add_flag("--all", show->all, "With --pixel: every triangle that touched the pixel");
     s->add_option("--precision", show->precision, "Decimals (default 3)")->check(CLI::Range(1, 9));
+    add_lang_option(s, show->lang);
     s->callback([show] { run_show(*show); });
 
     auto stats = std::make_shared<TraceArgs>();

@@ -2,6 +2,10 @@
 // (shadelab::InputError) is printed as "shadelab: place: message" with exit status 1.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <malloc.h>
 
@@ -9,6 +13,32 @@
 
 #include "commands.h"
 #include "shadelab/error.h"
+
+namespace {
+
+// The lessons of this checkout from any directory: for render, bench and scene check, an
+// input path "lessons/…" that does not exist in the working directory is read from the
+// source tree's lessons/ (so `shadelab render lessons/scenes/four_spheres.json …` works
+// anywhere). Outputs (--out, -o, --trace) are never redirected.
+std::vector<std::string> with_lessons_found(int argc, char** argv) {
+    std::vector<std::string> args(argv, argv + argc);
+    if (argc < 2) return args;
+    const std::string_view command = args[1];
+    if (command != "render" && command != "bench" && command != "scene") return args;
+    namespace fs = std::filesystem;
+    const fs::path source = SHADELAB_SOURCE_DIR;
+    std::error_code ec;
+    for (std::size_t i = 2; i < args.size(); ++i) {
+        const std::string_view before = args[i - 1];
+        if (before == "--out" || before == "-o" || before == "--trace") continue;
+        if (args[i].rfind("lessons/", 0) != 0 || fs::exists(args[i], ec)) continue;
+        const fs::path found = source / args[i];
+        if (fs::is_regular_file(found, ec)) args[i] = found.string();
+    }
+    return args;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     // Keep freed memory for reuse instead of handing it back to the system: every frame
@@ -24,8 +54,11 @@ int main(int argc, char** argv) {
     shadelab::cli::add_render_command(app);
     shadelab::cli::add_trace_command(app);
     shadelab::cli::add_bench_command(app);
+    const std::vector<std::string> args = with_lessons_found(argc, argv);
+    std::vector<const char*> arg_pointers;
+    for (const std::string& a : args) arg_pointers.push_back(a.c_str());
     try {
-        app.parse(argc, argv);
+        app.parse(argc, arg_pointers.data());
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     } catch (const shadelab::InputError& e) {

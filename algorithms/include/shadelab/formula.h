@@ -42,6 +42,7 @@ enum class FormulaCase {
     Constant,          // a given constant (ambient, K_r)
     Opaque,            // L_t = 0 for an opaque material
     Clamped,           // the total exceeds 1 and is clamped at output
+    Grazing,           // |cos θ| < 1e-6 (θ = 90° up to float rounding): L_d = 0
 };
 
 enum class FormulaLanguage { English, Japanese };
