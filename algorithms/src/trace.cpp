@@ -266,6 +266,12 @@ void validate_trace(const Trace& t, const std::string& place) {
     for (std::size_t i = 0; i < t.lights.size(); ++i)
         expect(t.lights[i].type <= 1 && t.lights[i].shadows <= 1,
                place + ": lights[" + std::to_string(i) + "]", "unknown light type");
+    // A clip vertex's depth: 0 for a mesh vertex, else 1 + the deeper of its edge's ends. A
+    // triangle is cut by the near plane and then by at most 4 guard lines, each cutting edges
+    // of the previous polygon, so a real trace never goes beyond 5; deeper chains are crafted
+    // and would make every reader that follows them (vertex names) slow or deep.
+    constexpr std::uint8_t kMaxClipDepth = 8;
+    std::vector<std::uint8_t> clip_depth(t.vertices.size(), 0);
     for (std::size_t i = 0; i < t.vertices.size(); ++i) {
         const VertexRecord& v = t.vertices[i];
         const std::string at = place + ": vertices[" + std::to_string(i) + "]";
@@ -275,9 +281,15 @@ void validate_trace(const Trace& t, const std::string& place) {
                    in_range_or_none(v.clip_to, t.vertices.size()),
                at, "clip edge out of bounds");
         // A clip vertex's edge ends are recorded before it, so following them always ends.
-        if (v.vertex == kNone)
+        if (v.vertex == kNone) {
             expect(v.clip_from < i && v.clip_to < i, at,
                    "a clip vertex whose edge ends are not earlier vertex records");
+            clip_depth[i] =
+                std::uint8_t(1 + std::max(clip_depth[v.clip_from], clip_depth[v.clip_to]));
+            expect(clip_depth[i] <= kMaxClipDepth, at,
+                   "a clip vertex made by more than " + std::to_string(kMaxClipDepth) +
+                       " clips in a row (the near plane and 4 guard lines make at most 5)");
+        }
     }
     expect(std::uint64_t(t.lightings.size()) * t.header.light_count == t.light_terms.size(),
            place + ": light_terms",
