@@ -1,10 +1,12 @@
-// Vertex-normal averaging, SPEC §4.4.2 step 1: N_v = (Σ N_i) / m, with every contribution
-// recorded so the trace can show it.
+// Vertex-normal averaging, docs/lecture.md §4.4.2 step 1: N_v = (Σ N_i) / m, with every
+// contribution recorded so the trace can show it.
 #include "shadelab/normals.h"
 
 #include <cmath>
 
 #include <glm/geometric.hpp>
+
+#include "step_policy.h"
 
 namespace shadelab {
 
@@ -47,9 +49,9 @@ float corner_angle(const Mesh& mesh, const Triangle& t, int k) {
 // A sum this short relative to the number of unit vectors in it is "cancelled".
 constexpr float kZeroSumTolerance = 1e-6f;
 
-}  // namespace
-
-NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighting) {
+// The averaging, once, on a step policy (step_policy.h): the reference functions or a table's.
+template <class Steps>
+NormalAveraging average_with(const Steps& steps, const Mesh& mesh, NormalWeighting weighting) {
     NormalAveraging out;
     out.weighting = weighting;
     const std::size_t vertex_count = mesh.positions.size();
@@ -71,7 +73,9 @@ NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighti
     std::vector<FaceNormal> faces(mesh.triangles.size());
     std::vector<std::uint32_t> count(vertex_count, 0);
     for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-        faces[f] = face_normal(mesh, f);
+        const Triangle& t = mesh.triangles[f];
+        faces[f] =
+            steps.face_normal(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]);
         if (!faces[f].unit) {
             out.degenerate_faces.push_back(f);
             continue;
@@ -101,6 +105,7 @@ NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighti
     }
 
     // 3. N_v = Σ w_i N_i / Σ w_i (the plain mean when every w_i = 1), then the unit normal.
+    [[maybe_unused]] std::vector<glm::vec3> N_i;  // the table's input
     for (std::uint32_t v = 0; v < vertex_count; ++v) {
         VertexNormalRecord& r = out.vertices[v];
         r.m = count[v];
@@ -113,6 +118,14 @@ NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighti
             r.weight_sum += out.contributions[c].weight;
         }
         r.N_v = r.weight_sum > 0.0f ? r.sum / r.weight_sum : glm::vec3(0.0f);
+        if constexpr (Steps::kTable) {  // the table's N_v = Σ N_i / m (the plain mean only)
+            if (weighting == NormalWeighting::Mean) {
+                N_i.clear();
+                for (std::uint32_t c = r.first_contribution; c < r.first_contribution + r.m; ++c)
+                    N_i.push_back(out.contributions[c].N_i);
+                r.N_v = steps.vertex_normal(N_i);
+            }
+        }
         const float length = glm::length(r.N_v);
         if (length > kZeroSumTolerance) {
             r.unit = r.N_v / length;
@@ -124,6 +137,17 @@ NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighti
         }
     }
     return out;
+}
+
+}  // namespace
+
+NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighting) {
+    return average_with(detail::ReferenceSteps{}, mesh, weighting);
+}
+
+NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighting,
+                                       const StepFunctions& steps) {
+    return average_with(detail::TableSteps{&steps}, mesh, weighting);
 }
 
 }  // namespace shadelab

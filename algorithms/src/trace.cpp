@@ -378,6 +378,113 @@ std::string to_string(const Trace& trace, std::uint32_t pixel) {
 
 TraceRecorder::TraceRecorder(Trace& t, TraceOptions o) : trace(t), options(o) {}
 
+void TraceRecorder::begin_render(const Scene& scene, int width, int height, ShadingMode shading) {
+    TraceHeader& h = trace.header;
+    h.width = std::uint32_t(width);
+    h.height = std::uint32_t(height);
+    h.shading = std::uint32_t(shading);
+    h.light_count = std::uint32_t(scene.lights.size());
+    h.eye = scene.camera.eye;
+    h.level = std::uint32_t(options.level);
+    h.region[0] = options.region_x0;
+    h.region[1] = options.region_y0;
+    h.region[2] = options.region_x1;
+    h.region[3] = options.region_y1;
+    h.object_filter = options.object;
+    h.triangle_filter = options.triangle;
+    for (const Material& m : scene.materials) trace.materials.push_back(to_record(m));
+    for (const Light& l : scene.lights) trace.lights.push_back(to_record(l));
+    // A full pixel-level trace holds about one pixel record per image pixel: reserving that
+    // much up front saves the copies (and first touches) of growing by doubling.
+    if (options.level == TraceLevel::Pixels && trace.pixels.capacity() == 0)
+        trace.pixels.reserve(std::size_t(width) * std::size_t(height));
+}
+
+void TraceRecorder::end_render() {
+    trace.header.truncated = full() ? 1u : 0u;
+}
+
+bool TraceRecorder::begin_object(std::uint32_t object, ShadingMode mode, std::uint32_t material) {
+    object_record_ = kNone;
+    if (!wants_object(object) || full()) return false;
+    object_record_ = std::uint32_t(trace.objects.size());
+    ObjectRecord& r = trace.objects.emplace_back();
+    r.object = object;
+    r.shading = std::uint32_t(mode);
+    r.material = material;
+    r.first_normal = std::uint32_t(trace.normals.size());
+    r.first_vertex = std::uint32_t(trace.vertices.size());
+    r.first_triangle = std::uint32_t(trace.triangles.size());
+    return true;
+}
+
+void TraceRecorder::end_object() {
+    if (object_record_ == kNone) return;
+    ObjectRecord& r = trace.objects[object_record_];
+    r.vertex_count = std::uint32_t(trace.vertices.size()) - r.first_vertex;
+    r.triangle_count = std::uint32_t(trace.triangles.size()) - r.first_triangle;
+    object_record_ = kNone;
+}
+
+void TraceRecorder::normals(std::uint32_t object, const NormalAveraging& n) {
+    if (object_record_ == kNone) return;
+    const auto base = std::uint32_t(trace.contributions.size());
+    trace.contributions.insert(trace.contributions.end(), n.contributions.begin(),
+                               n.contributions.end());
+    for (const VertexNormalRecord& v : n.vertices) {
+        trace.normals.push_back({object, v.vertex, base + v.first_contribution, v.m, v.sum,
+                                 v.weight_sum, v.N_v, v.unit, std::uint32_t(v.outcome)});
+    }
+    trace.objects[object_record_].normal_count = std::uint32_t(n.vertices.size());
+}
+
+Slot<VertexRecord> TraceRecorder::vertex(std::uint32_t object) {
+    if (object_record_ == kNone) return {};
+    const auto index = std::uint32_t(trace.vertices.size());
+    VertexRecord& r = trace.vertices.emplace_back();
+    r.object = object;
+    return {&r, index};
+}
+
+LightingSlot TraceRecorder::lighting(std::size_t count) {
+    const std::size_t first = trace.lightings.size();
+    const std::size_t lights = trace.header.light_count;
+    trace.lightings.resize(first + count);
+    trace.light_terms.resize((first + count) * lights);
+    return {trace.lightings.data() + first, trace.light_terms.data() + first * lights,
+            std::uint32_t(first)};
+}
+
+Slot<TriangleRecord> TraceRecorder::triangle(std::uint32_t object, std::uint32_t tri) {
+    if (object_record_ == kNone || options.level < TraceLevel::Triangles ||
+        !wants_triangle(object, tri) || full())
+        return {};
+    const auto index = std::uint32_t(trace.triangles.size());
+    TriangleRecord& r = trace.triangles.emplace_back();
+    r.object = object;
+    r.triangle = tri;
+    r.first_scanline = std::uint32_t(trace.scanlines.size());
+    return {&r, index};
+}
+
+Slot<TriangleRecord> TraceRecorder::triangle(std::uint32_t object, std::uint32_t tri, float x0,
+                                             float y0, float x1, float y1) {
+    if (!wants_box(x0, y0, x1, y1)) return {};
+    return triangle(object, tri);
+}
+
+Slot<ScanlineRecord> TraceRecorder::scanline(Slot<TriangleRecord> t, int y) {
+    if (!t || options.level < TraceLevel::Scanlines || !wants_scanline(y) || full()) return {};
+    if (t->scanline_count == 0) t->first_y = y;
+    ++t->scanline_count;
+    const auto index = std::uint32_t(trace.scanlines.size());
+    ScanlineRecord& r = trace.scanlines.emplace_back();
+    r.triangle = t.index;
+    r.y = std::uint16_t(y);
+    r.first_pixel = std::uint32_t(trace.pixels.size());
+    return {&r, index};
+}
+
 bool TraceRecorder::wants_object(std::uint32_t object) const {
     return options.object == kNone || options.object == object;
 }

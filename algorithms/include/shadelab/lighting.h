@@ -8,7 +8,9 @@
 // the numbers that were used. All vectors are world-space; N, L, V are unit vectors.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -85,11 +87,75 @@ struct LocalModel {
     glm::vec3 L{0.0f};          // total: L_surface when opaque, L_t when transparent
 };
 
-// --- The single steps, as plain functions (the self-check exercises replace these) -------
-glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L);                  // 2(N·L)N − L
-glm::vec3 lambert_diffuse(glm::vec3 K_d, glm::vec3 L_p, float cos_theta);  // L_d
-float specular_power(float cos_alpha, float n);  // cos^n α, 0 if cos α <= 0 (whole n: by squaring)
-glm::vec3 schlick_K_r(glm::vec3 K_r0, float cos_theta);                 // Schlick's K_r(θ)
+// --- The single steps: one copy of each formula --------------------------------------------
+// The traced and the untraced rasterizer, the Phong lane kernel and the explorer all call
+// these; the templates take a float (one channel, one lane) or a glm::vec3 (three channels)
+// and do the same operations in the same order for both, so every path gets the same bits.
+
+// The largest exponent n that cos^n α takes by repeated squaring (a whole n within it);
+// beyond it, or for a fractional n, std::pow.
+inline constexpr float kWholeExponentMax = 128.0f;
+inline bool is_whole_exponent(float n) {
+    return n >= 0.0f && n <= kWholeExponentMax && n == std::floor(n);
+}
+
+// R = 2(N·L)N − L: L mirrored about N.
+glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L);
+
+// L_d = K_d · L_p · cos θ (Lambert); a surface facing away (cos θ < 0) gets nothing.
+template <class T>
+inline T lambert_diffuse(T K_d, T L_p, float cos_theta) {
+    return K_d * L_p * std::max(cos_theta, 0.0f);
+}
+
+// base^e by repeated squaring, for a float or a batch of lanes (anything with *=).
+template <class T>
+inline T whole_power(T base, unsigned e) {
+    T result(1.0f);
+    while (e) {
+        if (e & 1u) result *= base;
+        base *= base;
+        e >>= 1;
+    }
+    return result;
+}
+// cos^n α, and 0 when R points away from the viewer (cos α <= 0), for every n >= 0. A whole
+// n up to kWholeExponentMax (the usual case: the lecture's 0–10) by repeated squaring, which
+// is exact to a few ulps and several times faster than std::pow.
+inline float specular_power(float cos_alpha, float n) {
+    if (!(cos_alpha > 0.0f)) return 0.0f;
+    return is_whole_exponent(n) ? whole_power(cos_alpha, unsigned(n)) : std::pow(cos_alpha, n);
+}
+// cos^n α as the model uses it, from the power already taken: no highlight where R points
+// away (cos α <= 0) or on a face the light does not reach (cos θ <= 0).
+inline float specular_gate(float cos_theta, float cos_alpha, float power) {
+    const float spec = cos_alpha > 0.0f ? power : 0.0f;
+    return cos_theta > 0.0f ? spec : 0.0f;
+}
+
+// L_r = K_r · L_p · cos^n α (Phong).
+template <class T>
+inline T phong_specular(T K_r, T L_p, float cos_n_alpha) {
+    return K_r * L_p * cos_n_alpha;
+}
+
+// Schlick's approximation of the Fresnel factor: K_r(θ) = K_r0 + (1 − K_r0)(1 − cos θ)^5,
+// in two steps so a batch takes the fifth power once per lane for all three channels.
+inline float schlick_weight(float cos_theta) {  // (1 − cos θ)^5, cos θ clamped to [0, 1]
+    const float c = 1.0f - std::clamp(cos_theta, 0.0f, 1.0f);
+    return c * c * c * c * c;
+}
+template <class T>
+inline T schlick_mix(T K_r0, float weight) {  // K_r0 + (1 − K_r0) · weight
+    return K_r0 + (T(1.0f) - K_r0) * weight;
+}
+inline glm::vec3 schlick_K_r(glm::vec3 K_r0, float cos_theta) {
+    return schlick_mix(K_r0, schlick_weight(cos_theta));
+}
+
+// cos β = |N·V|, at most 1: the angle of incidence of the view ray.
+float cos_beta_of(glm::vec3 N, glm::vec3 V);
+
 glm::vec3 specular_coefficient(const Material& m, float cos_theta);     // constant or Schlick
 float transmission_K_t(float K_0, float K_1, float p, float cos_beta);  // K_t
 

@@ -1,4 +1,4 @@
-// Vertex-normal averaging for Gouraud and Phong shading, SPEC §4.4.2 step 1:
+// Vertex-normal averaging for Gouraud and Phong shading, docs/lecture.md §4.4.2 step 1:
 //     N_v = (Σ_{i=1..m} N_i) / m
 // over the m faces that share the vertex's index, with the record of every contribution.
 #pragma once
@@ -59,5 +59,9 @@ struct NormalAveraging {
 // Never produces NaN: the zero-sum and no-face cases take the documented fallbacks.
 NormalAveraging average_vertex_normals(const Mesh& mesh,
                                        NormalWeighting weighting = NormalWeighting::Mean);
+// The same with the face normals and (plain mean) N_v from a table of step functions.
+struct StepFunctions;
+NormalAveraging average_vertex_normals(const Mesh& mesh, NormalWeighting weighting,
+                                       const StepFunctions& steps);
 
 }  // namespace shadelab

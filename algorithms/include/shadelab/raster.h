@@ -1,8 +1,7 @@
-// The instrumented scanline rasterizer, SPEC §4.4: flat, Gouraud and Phong shading with a
-// depth buffer, clipping (near plane, guard band), shadow maps and transparency, recording
-// into a sink.
-// The per-step arithmetic is in plain functions (below) that the rasterizer calls, so an
-// exercise can put a student's version beside them and compare.
+// The instrumented scanline rasterizer, docs/lecture.md §4.4: flat, Gouraud and Phong shading
+// with a depth buffer, clipping (near plane, guard band), shadow maps and transparency,
+// recording every step into a trace. The per-step formulas are in steps.h; another table of
+// them can be given in the options. Its rooms: docs/architecture.md.
 #pragma once
 
 #include <cstdint>
@@ -13,46 +12,10 @@
 #include <glm/vec3.hpp>
 
 #include "shadelab/scene.h"
+#include "shadelab/steps.h"
 #include "shadelab/trace.h"
 
 namespace shadelab {
-
-// --- The lecture's per-step formulas (SPEC §4.4.2 step 3) ---------------------------------
-
-// The two weights of linear interpolation along edge 1–2 at scanline y_p:
-//   w_1 = (y_p − y_2)/(y_1 − y_2),  w_2 = (y_1 − y_p)/(y_1 − y_2).
-// Symmetric in the edge's ends (swapping 1 and 2 swaps w_1 and w_2 bit for bit), which is
-// what makes a shared edge cross every scanline at the same x from both triangles.
-struct EdgeWeights {
-    float w_1, w_2;
-};
-inline EdgeWeights edge_weights(float y_1, float y_2, float y_p) {
-    return {(y_p - y_2) / (y_1 - y_2), (y_1 - y_p) / (y_1 - y_2)};
-}
-// I_a = I_1 w_1 + I_2 w_2 (and x_a, z_a, N_a with the same weights).
-template <class T>
-inline T interpolate_edge(T v_1, T v_2, EdgeWeights w) {
-    return v_1 * w.w_1 + v_2 * w.w_2;
-}
-// The span weights at x_p: (x_b − x_p)/(x_b − x_a) for I_a and (x_p − x_a)/(x_b − x_a) for I_b.
-// The division by x_b − x_a is done once per scanline: `inv_dx` = 1/(x_b − x_a).
-struct SpanWeights {
-    float w_a, w_b;
-};
-inline float span_inverse(float x_a, float x_b) {
-    return 1.0f / (x_b - x_a);
-}
-inline SpanWeights span_weights(float x_a, float x_b, float inv_dx, float x_p) {
-    return {(x_b - x_p) * inv_dx, (x_p - x_a) * inv_dx};
-}
-inline SpanWeights span_weights(float x_a, float x_b, float x_p) {
-    return span_weights(x_a, x_b, span_inverse(x_a, x_b), x_p);
-}
-// I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a).
-template <class T>
-inline T interpolate_span(T I_a, T I_b, SpanWeights w) {
-    return I_a * w.w_a + I_b * w.w_b;
-}
 
 // The first and one-past-last pixel index whose centre c + 0.5 lies in [lo, hi): the
 // top-left fill rule at pixel centres (a centre on a top or left edge is inside).
@@ -63,6 +26,10 @@ PixelRange pixel_centres_in(float lo, float hi, int limit);
 
 // --- Rendering ------------------------------------------------------------------------------
 
+// A directional light's shadow map has this many texels per side at the most and least.
+inline constexpr int kMinShadowMapSize = 16;
+inline constexpr int kMaxShadowMapSize = 8192;
+
 struct RenderOptions {
     int width = 0, height = 0;            // 0: the scene's image size
     std::optional<ShadingMode> shading;   // overrides the scene's and objects' modes
@@ -72,6 +39,9 @@ struct RenderOptions {
     float shadow_bias = 0.01f;            // self-shadowing margin: a fraction of the depth
                                           // (point lights) or of the scene radius (directional)
     std::function<void(float)> progress;  // called with 0..1 as objects are drawn
+    // The per-step formulas; null: the reference ones, on the fast path. Given, the render
+    // takes the plain per-pixel path and calls the table at every step (steps.h).
+    const StepFunctions* steps = nullptr;
 };
 
 struct Image {

@@ -16,6 +16,10 @@
 
 namespace shadelab {
 
+// The largest image side, in pixels (the scene format, the command line and the rasterizer
+// all hold to it: 8192² pixels of colour and depth are 1 GB).
+inline constexpr int kMaxImageSide = 8192;
+
 enum class ShadingMode { Flat, Gouraud, Phong };
 std::string_view to_string(ShadingMode m);
 

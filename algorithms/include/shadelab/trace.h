@@ -1,4 +1,5 @@
-// The trace: every step of a render, as plain records in the lecture's notation (SPEC §4.4).
+// The trace: every step of a render, as plain records in the lecture's notation
+// (docs/lecture.md §4.4).
 // One flat vector per level; records refer to parents and children by index, so seeking to
 // step k, to pixel (x, y) or to scanline y of triangle t is index arithmetic or a binary
 // search, never a replay. Records are trivially copyable and padding-free: the binary trace
@@ -314,11 +315,48 @@ std::string to_string(const ScanlineRecord& s);
 std::string to_string(const Trace& trace, std::uint32_t pixel);
 
 // [SECTION] recording sinks ------------------------------------------------------------------
-// The rasterizer takes its sink as a template parameter. NoTrace compiles to nothing;
-// TraceRecorder filters by TraceOptions and appends records.
+// The rasterizer hands every step to its sink through the hooks below, in drawing order, and
+// never looks inside: each hook records the step or not (the sink's filters decide) and
+// returns where to write the rest of the record, or nothing. The sink is a template
+// parameter: NoTrace's hooks are empty inline functions that return nothing, so the
+// untraced render compiles to the bare loop; TraceRecorder filters by TraceOptions (level,
+// region, object, triangle, max bytes) and appends to a Trace. docs/architecture.md.
+
+// Where to write one record: its address and its index in the trace, or nothing.
+template <class T>
+struct Slot {
+    T* at = nullptr;
+    std::uint32_t index = kNone;
+    explicit operator bool() const { return at != nullptr; }
+    T* operator->() const { return at; }
+};
+// A lighting's record and its light_count light terms (or a batch of them, in order).
+struct LightingSlot {
+    LightingRecord* at = nullptr;
+    LightTermRecord* terms = nullptr;
+    std::uint32_t index = kNone;
+    explicit operator bool() const { return at != nullptr; }
+};
 
 struct NoTrace {
     static constexpr bool enabled = false;
+    void begin_render(const Scene&, int, int, ShadingMode) {}
+    void end_render() {}
+    bool begin_object(std::uint32_t, ShadingMode, std::uint32_t) { return false; }
+    void end_object() {}
+    void normals(std::uint32_t, const NormalAveraging&) {}
+    Slot<VertexRecord> vertex(std::uint32_t) { return {}; }
+    VertexRecord* vertex_at(std::uint32_t) { return nullptr; }
+    LightingSlot lighting(std::size_t = 1) { return {}; }
+    std::uint32_t lighting_count() const { return 0; }
+    Slot<TriangleRecord> triangle(std::uint32_t, std::uint32_t) { return {}; }
+    Slot<TriangleRecord> triangle(std::uint32_t, std::uint32_t, float, float, float, float) {
+        return {};
+    }
+    Slot<ScanlineRecord> scanline(Slot<TriangleRecord>, int) { return {}; }
+    Slot<PixelRecord> pixel(Slot<ScanlineRecord>, int, int) { return {}; }
+    PixelRecord* pixel_at(std::uint32_t) { return nullptr; }
+    void composite(std::uint32_t, glm::vec3, float, glm::vec3) {}
 };
 
 class TraceRecorder {
@@ -326,12 +364,46 @@ public:
     static constexpr bool enabled = true;
     explicit TraceRecorder(Trace& trace, TraceOptions options = {});
 
+    // --- hooks, in the order the rasterizer calls them ---
+    // The header, the materials and the lights; `shading` is the render's mode.
+    void begin_render(const Scene& scene, int width, int height, ShadingMode shading);
+    void end_render();  // notes whether max_bytes cut the recording
+    // Is this object recorded? Until end_object, vertices, normals and lightings follow it.
+    bool begin_object(std::uint32_t object, ShadingMode mode, std::uint32_t material);
+    void end_object();
+    void normals(std::uint32_t object, const NormalAveraging& averaging);
+    Slot<VertexRecord> vertex(std::uint32_t object);  // a mesh or clip vertex, default fields
+    VertexRecord* vertex_at(std::uint32_t index) { return &trace.vertices[index]; }
+    // `count` lightings and their light terms, appended zeroed (a Phong batch takes several).
+    LightingSlot lighting(std::size_t count = 1);
+    std::uint32_t lighting_count() const { return std::uint32_t(trace.lightings.size()); }
+    // A triangle skipped before it reached the screen, or one on screen with this box.
+    Slot<TriangleRecord> triangle(std::uint32_t object, std::uint32_t triangle);
+    Slot<TriangleRecord> triangle(std::uint32_t object, std::uint32_t triangle, float x0, float y0,
+                                  float x1, float y1);
+    // Row y of the triangle just recorded (nothing when the triangle was not).
+    Slot<ScanlineRecord> scanline(Slot<TriangleRecord> triangle, int y);
+    // Pixel (x, y) of the scanline just recorded: asked for every pixel, so inline.
+    Slot<PixelRecord> pixel(Slot<ScanlineRecord> scanline, int x, int y) {
+        if (!scanline || !wants_pixel(x, y)) return {};
+        if (scanline->pixel_count == 0) scanline->first_x = std::uint16_t(x);  // region's edge
+        ++scanline->pixel_count;
+        const auto index = std::uint32_t(trace.pixels.size());
+        return {&trace.pixels.emplace_back(), index};  // filled in place by the rasterizer
+    }
+    PixelRecord* pixel_at(std::uint32_t index) { return &trace.pixels[index]; }
+    // The composite of the pixel recorded next (composites come before their pixel record).
+    void composite(std::uint32_t pixel, glm::vec3 L_b, float K_t, glm::vec3 L_t) {
+        trace.composites.push_back({pixel, L_b, K_t, L_t});
+    }
+
+    // --- the filters ---
     bool wants_object(std::uint32_t object) const;
     bool wants_triangle(std::uint32_t object, std::uint32_t triangle) const;
     // Does a triangle with this screen bounding box reach the traced region at all?
     bool wants_box(float x0, float y0, float x1, float y1) const;
     bool wants_scanline(int y) const;
-    bool wants_pixel(int x, int y) const {  // asked for every pixel: inline
+    bool wants_pixel(int x, int y) const {
         return options.level >= TraceLevel::Pixels && x >= options.region_x0 &&
                x < options.region_x1 && y >= options.region_y0 && y < options.region_y1;
     }
@@ -339,6 +411,9 @@ public:
 
     Trace& trace;
     TraceOptions options;
+
+private:
+    std::uint32_t object_record_ = kNone;  // the object being drawn, when recorded
 };
 
 }  // namespace shadelab

@@ -1,0 +1,246 @@
+// The rasterizer's shared internals: what its rooms hand each other. Private to
+// algorithms/src/raster; the public interface is shadelab/raster.h.
+//
+//   frame.cpp         the camera as matrices, the scene's checks
+//   shadow_maps.cpp   depth maps drawn from each shadow-casting light, and the shadow test
+//   clipping.cpp      a triangle cut by the near plane and the guard band
+//   scanline.cpp      the teaching path: objects, triangles, scanlines, pixels (flat,
+//                     Gouraud, Phong), as the lecture's steps
+//   phong_lanes.cpp   opaque Phong pixels lit 32 at a time (SIMD lanes)
+//   ../raster.cpp     the entry points
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "../step_policy.h"
+#include "shadelab/raster.h"
+#include "shadelab/trace.h"
+
+namespace shadelab::detail {
+
+// Triangles reaching further than this beyond the image's edges (in pixels) are clipped to
+// it first: float pixel coordinates stay exact enough, and nothing that could be visible is
+// cut away. Scenes that stay within it (almost all) are never clipped here.
+inline constexpr double kGuardBand = 16384.0;
+// Opaque Phong pixels lit together, one array per component (phong_lanes.cpp).
+inline constexpr int kLanes = 32;
+
+inline bool finite(glm::vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// [SECTION] frame.cpp ------------------------------------------------------------------------
+
+// The camera as matrices: world → clip → screen (pixels, y down, origin top-left).
+struct Frame {
+    glm::mat4 view_proj{1.0f};
+    glm::vec3 eye{0.0f};
+    glm::vec3 forward{0.0f, 0.0f, -1.0f};
+    bool orthographic = false;
+    int width = 0, height = 0;
+};
+Frame make_frame(const Camera& camera, int width, int height);
+// Throws InputError for what the rasterizer cannot draw (image size, lights, meshes).
+void check_scene(const Scene& scene, int width, int height);
+
+// [SECTION] shadow_maps.cpp ------------------------------------------------------------------
+// Each shadow-casting light gets depth maps drawn from the light: one orthographic map over
+// the scene's bounding sphere for a directional light, a cube of six 90° maps for a point
+// light. A map stores the linear depth along its view axis, d = −(view · P).z, of the
+// nearest opaque surface per texel.
+
+struct ShadowFace {
+    glm::mat4 view{1.0f};
+    glm::mat4 view_proj{1.0f};
+    std::vector<float> depth;  // linear depth per texel, +inf where nothing
+};
+
+struct ShadowMap {
+    bool active = false;
+    bool cube = false;  // point light: faces +x −x +y −y +z −z; else faces[0] only
+    bool orthographic = false;
+    int size = 0;
+    float radius = 1.0f;  // the scene's bounding radius (scales the directional bias)
+    glm::vec3 position{0.0f};
+    std::array<ShadowFace, 6> faces;
+};
+std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions& options);
+
+struct ShadowProbe {
+    ShadowResult result = ShadowResult::NotTested;
+    float depth = 0.0f, occluder = 0.0f;  // linear depths from the light
+};
+
+// Is P hidden from the light? The bias keeps a surface from shadowing itself: relative to
+// the depth for a point light, to the scene's size for a directional one. Asked per pixel
+// in Phong shading: inline.
+inline ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
+    std::size_t f = 0;
+    if (map.cube) {  // the face of the cube whose axis is the major axis of P − lamp
+        const glm::vec3 d = P - map.position;
+        const glm::vec3 a = glm::abs(d);
+        f = a.x >= a.y && a.x >= a.z ? (d.x >= 0 ? 0 : 1)
+            : a.y >= a.z             ? (d.y >= 0 ? 2 : 3)
+                                     : (d.z >= 0 ? 4 : 5);
+    }
+    const ShadowFace& face = map.faces[f];
+    const glm::vec4 c = face.view_proj * glm::vec4(P, 1.0f);
+    ShadowProbe probe;
+    probe.depth = -(face.view * glm::vec4(P, 1.0f)).z;
+    if (!(c.w > 0.0f)) return {ShadowResult::OutsideMap, probe.depth, 0.0f};
+    const float s = float(map.size);
+    const float u = (c.x / c.w + 1.0f) * 0.5f * s;
+    const float v = (1.0f - c.y / c.w) * 0.5f * s;
+    if (!(u >= 0.0f && v >= 0.0f && u <= s && v <= s))
+        return {ShadowResult::OutsideMap, probe.depth, 0.0f};
+    const auto ui = std::min(std::size_t(u), std::size_t(map.size - 1));
+    const auto vi = std::min(std::size_t(v), std::size_t(map.size - 1));
+    probe.occluder = face.depth[vi * std::size_t(map.size) + ui];
+    const float margin = bias * (map.orthographic ? map.radius : probe.depth);
+    probe.result =
+        probe.depth - margin > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
+    return probe;
+}
+
+// [SECTION] clipping.cpp ---------------------------------------------------------------------
+
+// A vertex on its way to the screen, with everything that is interpolated across a triangle.
+struct WorkVertex {
+    glm::vec4 clip{0.0f};
+    glm::vec3 P{0.0f}, N{0.0f}, I{0.0f};
+    float K_t = 0.0f;
+    std::uint32_t record = kNone;  // its VertexRecord when traced
+    std::uint32_t key = 0;         // canonical order for clipping (mesh index, clip after)
+    float x = 0.0f, y = 0.0f, z = 0.0f;
+};
+
+inline bool in_front(const WorkVertex& v) {  // of the near plane (clip z >= −w)
+    return v.clip.z + v.clip.w >= 0.0f;
+}
+inline bool in_guard_band(const WorkVertex& v, float W, float H) {
+    return v.x >= -kGuardBand && v.x <= W + kGuardBand && v.y >= -kGuardBand &&
+           v.y <= H + kGuardBand;
+}
+
+// A callable passed by reference without allocating (clipping's callbacks).
+template <class Signature>
+class FunctionRef;
+template <class R, class... A>
+class FunctionRef<R(A...)> {
+public:
+    template <class F>
+    FunctionRef(F& f)  // NOLINT: implicit, like a reference
+        : object_(&f), call_([](void* o, A... a) -> R { return (*static_cast<F*>(o))(a...); }) {}
+    R operator()(A... a) const { return call_(object_, a...); }
+
+private:
+    void* object_;
+    R (*call_)(void*, A...);
+};
+
+// How a clip vertex came about, for its record: the edge's vertex records and the
+// parameter t along it (in space for the near plane, in screen space for the guard band).
+struct ClipOrigin {
+    std::uint32_t from = kNone, to = kNone;
+    float t = 0.0f;
+};
+
+// The part of a triangle in front of the near plane and inside the guard band, as a convex
+// polygon of up to 8 vertices (count < 3: nothing left). `project` puts a new near-plane
+// vertex on the screen; `made` is told of every new vertex as it is made (the trace records
+// it and names it in v.record), in an order that is the same for every triangle sharing
+// the edge.
+struct ClipPolygon {
+    std::array<WorkVertex, 8> v;
+    int count = 0;
+};
+ClipPolygon clip_triangle(const WorkVertex& a, const WorkVertex& b, const WorkVertex& c, float W,
+                          float H, FunctionRef<void(WorkVertex&)> project,
+                          FunctionRef<void(WorkVertex&, const ClipOrigin&)> made);
+
+// [SECTION] the render's state (scanline.cpp, phong_lanes.cpp) ------------------------------
+
+// Pixels of opaque Phong spans waiting to be lit together (phong_lanes.cpp).
+struct PhongBatch {
+    int count = 0;
+    int recorded = 0;              // traced: lanes whose lighting is recorded
+    std::size_t pixel[kLanes];     // index into Image::color
+    std::uint32_t record[kLanes];  // traced: the lane's PixelRecord, or kNone
+    float Nx[kLanes], Ny[kLanes], Nz[kLanes];
+    float Px[kLanes], Py[kLanes], Pz[kLanes];
+};
+
+struct Context {
+    const Scene& scene;
+    const RenderOptions& options;
+    Frame frame;
+    std::vector<ShadowMap> shadow_maps;
+    Image& image;
+    RenderStats stats;
+    TableSteps table;  // the steps given in the options (TableSteps paths only)
+    // Per light, the constant part of each lighting: L for a directional light.
+    std::array<glm::vec3, kMaxLights> directional_L{};
+    // Scratch reused by every lighting (no clearing of kMaxLights entries per pixel).
+    std::array<LightSample, kMaxLights> samples{};
+    std::array<ShadowProbe, kMaxLights> probes{};
+    LocalModel model;
+    // Does lighting depend on the surface point P (a point light, a shadow map, a
+    // perspective view vector)? If not, untraced Phong shading need not interpolate it.
+    // (Traced, P is recorded, so it is always interpolated.)
+    bool needs_surface_point = true;
+    PhongBatch phong;  // filled across spans and triangles of one object, lit when full
+};
+
+// The steps a render runs with: the reference policy, or the table the options gave.
+template <class Steps>
+inline Steps steps_of(const Context& ctx) {
+    if constexpr (Steps::kTable)
+        return ctx.table;
+    else
+        return Steps{};
+}
+
+// L, the shadow test and V at surface point P: the light samples of one lighting, filled
+// into ctx.samples (and, traced, ctx.probes). Returns V.
+template <bool Traced>
+inline glm::vec3 sample_lights(Context& ctx, glm::vec3 P, glm::vec3 N) {
+    const Scene& scene = ctx.scene;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        LightSample& s = ctx.samples[i];
+        s.L = light.type == LightType::Directional ? ctx.directional_L[i]
+                                                   : glm::normalize(light.position - P);
+        s.L_p = light.L_p;
+        s.in_shadow = false;
+        if constexpr (Traced) ctx.probes[i] = ShadowProbe{};  // only the trace reads it
+        // Only a point the light would reach needs the shadow test.
+        if (ctx.shadow_maps[i].active && glm::dot(N, s.L) > 0.0f) {
+            ctx.probes[i] = probe_shadow(ctx.shadow_maps[i], P, ctx.options.shadow_bias);
+            s.in_shadow = ctx.probes[i].result == ShadowResult::Blocked;
+        }
+    }
+    return ctx.frame.orthographic ? -ctx.frame.forward : glm::normalize(ctx.frame.eye - P);
+}
+
+// Draws one object of the scene (scanline.cpp), for each sink and step policy.
+template <class Sink, class Steps>
+void draw_object(Context& ctx, Sink& sink, std::uint32_t object);
+
+// Phong's opaque spans and their lighting in lanes (phong_lanes.cpp), reference steps only.
+template <class Sink>
+void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange cols, float x_a,
+                float x_b, float z_a, float z_b, glm::vec3 N_a, glm::vec3 N_b, glm::vec3 P_a,
+                glm::vec3 P_b, glm::vec3 face_N, Slot<ScanlineRecord> scanline);
+template <class Sink>
+void light_phong_batch(Context& ctx, Sink& sink, const Material& m);
+
+}  // namespace shadelab::detail
