@@ -14,18 +14,21 @@
 #include <cctype>
 #include <cfloat>
 #include <cmath>
-#include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
+#include "direction.h"
 #include "read_file.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/display_text.h"
 #include "shadelab/formats/obj_file.h"
 
 namespace shadelab::formats {
@@ -65,27 +68,73 @@ std::string child_pointer(const std::string& parent, std::size_t index) {
     return parent + "/" + std::to_string(index);
 }
 
-std::string clip(std::string s, std::size_t max = 48) {
-    if (s.size() > max) s = s.substr(0, max - 3) + "...";
-    return s;
+// A key or string from the document as a message shows it: quoted, control characters
+// escaped, cut to kShownTextChars with "…".
+std::string in_quotes(std::string_view text) {
+    return "\"" + display_text(text) + "\"";
+}
+
+// A compact JSON rendering of `v` that stops once `budget` bytes are written, so a huge
+// value costs no more than its first few elements (the nesting is already bounded by
+// check_nesting). Returns false when it stopped early.
+bool write_short(const json& v, std::string& out, std::size_t budget) {
+    switch (v.type()) {
+        case json::value_t::array:
+        case json::value_t::object: {
+            const bool object = v.is_object();
+            out += object ? '{' : '[';
+            bool first = true;
+            for (const auto& [key, e] : v.items()) {
+                if (out.size() > budget) return false;
+                if (!first) out += ',';
+                first = false;
+                if (object) out += in_quotes(key) + ':';
+                if (!write_short(e, out, budget)) return false;
+            }
+            out += object ? '}' : ']';
+            return true;
+        }
+        case json::value_t::string:
+            out += in_quotes(v.get_ref<const json::string_t&>());
+            return true;
+        default:
+            out += v.dump();
+            return true;
+    }
+}
+
+// A value as a message echoes it: at most kShownTextChars characters, "…" when cut.
+std::string shown(const json& v, bool* whole = nullptr) {
+    std::string out;
+    const bool complete = write_short(v, out, kShownTextChars);
+    std::string text = display_text(out, kShownTextChars);
+    const bool cut = !complete || text.size() != out.size();
+    if (!complete && text.size() == out.size()) text += "…";
+    if (whole) *whole = !cut;
+    return text;
 }
 
 // "a string \"640\"", "an array [1,2]", "null": the value and its JSON type, for
 // wrong-type messages.
 std::string describe_typed(const json& v) {
+    bool whole = false;
     switch (v.type()) {
         case json::value_t::null:
             return "null";
         case json::value_t::boolean:
             return v.get<bool>() ? "true" : "false";
         case json::value_t::string:
-            return "a string " + clip(v.dump());
-        case json::value_t::array:
-            return v.dump().size() <= 48 ? "an array " + v.dump()
-                                         : "an array of " + std::to_string(v.size()) + " elements";
-        case json::value_t::object:
-            return v.dump().size() <= 48 ? "an object " + v.dump()
-                                         : "an object with " + std::to_string(v.size()) + " keys";
+            return "a string " + in_quotes(v.get_ref<const json::string_t&>());
+        case json::value_t::array: {
+            const std::string text = shown(v, &whole);
+            return whole ? "an array " + text
+                         : "an array of " + std::to_string(v.size()) + " elements " + text;
+        }
+        case json::value_t::object: {
+            const std::string text = shown(v, &whole);
+            return whole ? "an object " + text
+                         : "an object with " + std::to_string(v.size()) + " keys " + text;
+        }
         default:
             return "a number " + v.dump();
     }
@@ -109,6 +158,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 // " (did you mean \"radius\"?)" when a candidate is close, else "".
 std::string suggestion(std::string_view got, const std::vector<std::string>& candidates) {
+    if (got.size() > 2 * kShownTextChars) return "";  // no key or name is that long by mistake
     std::string best;
     std::size_t best_distance = std::max<std::size_t>(2, got.size() / 3) + 1;
     for (const std::string& c : candidates) {
@@ -118,7 +168,7 @@ std::string suggestion(std::string_view got, const std::vector<std::string>& can
             best = c;
         }
     }
-    return best.empty() ? "" : " (did you mean \"" + best + "\"?)";
+    return best.empty() ? "" : " (did you mean " + in_quotes(best) + "?)";
 }
 
 std::string join(const std::vector<std::string>& items) {
@@ -153,8 +203,8 @@ public:
         if (!node.value.is_object()) ctx.wrong_type(node, "an object");
         for (const auto& [key, value] : node.value.items()) {
             if (std::find(keys_.begin(), keys_.end(), key) == keys_.end())
-                ctx.fail(ErrorCode::UnknownKey, child_pointer(node.pointer, key),
-                         "unknown key, expected one of " + join(keys_) + ", got \"" + key + "\"" +
+                ctx.fail(ErrorCode::UnknownKey, child_pointer(node.pointer, display_text(key)),
+                         "unknown key, expected one of " + join(keys_) + ", got " + in_quotes(key) +
                              suggestion(key, keys_));
         }
     }
@@ -226,6 +276,16 @@ float read_float(const Context& ctx, const Node& n, const Range& range = kAnyFin
     if (!range.contains(v))
         ctx.fail(ErrorCode::OutOfRange, n.pointer,
                  "out of range, expected " + range.words() + ", got " + n.value.dump());
+    // The check above is made in double; the value is used as a float, where 1e-50 is 0 and
+    // 1e-40 a denormal that turns into 0 or infinity in the first product (a radius of
+    // 1e-50 would pass "> 0" here and fail later, in the rasterizer, without the file's
+    // name).
+    if (v != 0.0 && std::fabs(v) < double(FLT_MIN))
+        ctx.fail(ErrorCode::OutOfRange, n.pointer,
+                 "too small for a 32-bit float (it would become " +
+                     std::string(float(v) == 0.0f ? "0" : "a denormal") + "), expected " +
+                     range.words() + " that is 0 or at least 1.2e-38 in size, got " +
+                     n.value.dump());
     return float(v);
 }
 
@@ -277,13 +337,16 @@ glm::vec3 read_vec3(const Context& ctx, const Node& n, const Range& range = kAny
     return v;
 }
 
-// A non-zero direction (light direction, plane normal, camera up).
+// A non-zero direction (light direction, plane normal, camera up, vertex normal). Only its
+// direction matters, so one whose length overflows a float ([0, 0, 3e38]) or whose squares
+// underflow ([1e-30, 0, 0]) is scaled by its largest component: the same direction, with a
+// length float arithmetic can take (scaled_direction).
 glm::vec3 read_direction(const Context& ctx, const Node& n) {
     const glm::vec3 v = read_vec3(ctx, n);
-    if (!(glm::length(v) > 0.0f) || !std::isfinite(glm::length(v)))
+    if (v == glm::vec3(0.0f))
         ctx.fail(ErrorCode::OutOfRange, n.pointer,
-                 "zero vector, expected a non-zero direction, got " + n.value.dump());
-    return v;
+                 "zero vector, expected a non-zero direction, got " + shown(n.value));
+    return scaled_direction(v);
 }
 
 // [r, g, b], or one number for grey (r = g = b).
@@ -308,7 +371,7 @@ Enum read_enum(const Context& ctx, const Node& n,
     std::vector<std::string> bare;
     for (const auto& entry : table) bare.push_back(entry.first);
     ctx.fail(ErrorCode::OutOfRange, n.pointer,
-             "unknown value, expected one of " + join(names) + ", got \"" + s + "\"" +
+             "unknown value, expected one of " + join(names) + ", got " + in_quotes(s) +
                  suggestion(s, bare));
 }
 
@@ -420,16 +483,39 @@ Camera read_camera(const Context& ctx, const Node& n) {
     if (auto v = o.get("near")) c.near = read_float(ctx, *v, kPositive);
     if (auto v = o.get("far")) c.far = read_float(ctx, *v, kPositive);
 
-    // The view frame must exist: eye != target, and up not along the view direction.
+    // The view frame must exist: eye != target, and up not along the view direction. The
+    // rasterizer works in float: |target - eye| must not overflow (an eye at 3.4e38 is not
+    // "up is parallel", it is too far).
     const glm::vec3 view = c.target - c.eye;
-    if (!(glm::length(view) > 0.0f))
+    if (c.target == c.eye)
         ctx.fail(ErrorCode::OutOfRange, child_pointer(n.pointer, "target"),
                  "target equals eye, expected a point different from the eye");
+    if (!std::isfinite(glm::length(view)) ||
+        !std::isfinite(1e-6f * glm::length(view) * glm::length(c.up)))
+        ctx.fail(ErrorCode::OutOfRange, child_pointer(n.pointer, "eye"),
+                 "too large: the distance from eye to target overflows a 32-bit float, expected "
+                 "eye and target closer together (each coordinate well below 1e38)");
+    if (!(glm::length(view) > 1e-18f))
+        ctx.fail(ErrorCode::OutOfRange, child_pointer(n.pointer, "target"),
+                 "too close to the eye for 32-bit float arithmetic, expected a distance of at "
+                 "least 1e-18");
     const float sine = glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up)));
     if (!(sine > 1e-4f))
         ctx.fail(ErrorCode::OutOfRange, child_pointer(n.pointer, "up"),
                  "up is parallel to the view direction, expected a vector not parallel to "
                  "target - eye");
+    // The projection divides by tan(fov / 2) and multiplies far by near: both must stay
+    // finite as floats, or the first render fails without naming the file.
+    if (auto v = o.get("fov_y_degrees");
+        v && !std::isfinite(1.0f / std::tan(glm::radians(c.fov_y_degrees) / 2.0f)))
+        ctx.fail(ErrorCode::OutOfRange, v->pointer,
+                 "too small: 1 / tan(fov / 2) overflows a 32-bit float, expected a number in (0, "
+                 "180) of at least 1e-36, got " +
+                     v->value.dump());
+    if (!std::isfinite(2.0f * c.far * c.near))
+        ctx.fail(ErrorCode::OutOfRange, child_pointer(n.pointer, "far"),
+                 "too large: 2 · far · near overflows a 32-bit float, expected far · near below "
+                 "1e38");
     if (!(c.far > c.near)) {
         std::ostringstream s;
         s << "out of range, expected a number > near (" << c.near << "), got " << c.far;
@@ -533,7 +619,7 @@ Mesh read_obj_object(const Context& ctx, const Node& n, std::string& source) {
     }
     // p' = scale * p + translate; normals transform with the inverse scale (scale > 0).
     for (glm::vec3& p : mesh.positions) p = scale * p + translate;
-    for (glm::vec3& normal : mesh.normals) normal = normal / scale;
+    for (glm::vec3& normal : mesh.normals) normal = scaled_direction(normal / scale);
     return mesh;
 }
 
@@ -586,31 +672,49 @@ Mesh read_triangles(const Context& ctx, const Node& n) {
     return mesh;
 }
 
+// The scene's materials and their names, looked up in constant time (a scene may hold many).
+struct MaterialTable {
+    const std::vector<Material>& list;
+    std::unordered_map<std::string, std::uint32_t> by_name;
+};
+
+// "the name of a material ("red", "green", … 20000 names) or an index in [0, 19999]": at
+// most 8 names are listed.
+std::string material_words(const std::vector<Material>& materials) {
+    constexpr std::size_t kListed = 8;
+    std::string names;
+    for (std::size_t i = 0; i < materials.size() && i < kListed; ++i)
+        names += (i ? ", " : "") + in_quotes(materials[i].name);
+    if (materials.size() > kListed) names += ", … " + std::to_string(materials.size()) + " names";
+    return "the name of a material (" + names + ") or an index in [0, " +
+           std::to_string(materials.size() - 1) + "]";
+}
+
 // "material": a name from /materials, or an index into it.
-std::uint32_t read_material_ref(const Context& ctx, const Node& n,
-                                const std::vector<Material>& materials) {
-    std::vector<std::string> names;
-    for (const Material& m : materials) names.push_back(m.name);
-    const std::string words = "the name of a material (" + join(names) + ") or an index in [0, " +
-                              std::to_string(materials.size() - 1) + "]";
+std::uint32_t read_material_ref(const Context& ctx, const Node& n, const MaterialTable& table) {
+    const std::vector<Material>& materials = table.list;
     if (n.value.is_string()) {
-        const std::string name = n.value.get<std::string>();
-        for (std::size_t i = 0; i < materials.size(); ++i)
-            if (materials[i].name == name) return std::uint32_t(i);
+        const std::string& name = n.value.get_ref<const json::string_t&>();
+        if (const auto it = table.by_name.find(name); it != table.by_name.end()) return it->second;
+        std::vector<std::string> names;
+        for (const Material& m : materials) names.push_back(m.name);
         ctx.fail(ErrorCode::BadReference, n.pointer,
-                 "bad reference, expected " + words + ", got \"" + name + "\"" +
-                     suggestion(name, names));
+                 "bad reference, expected " + material_words(materials) + ", got " +
+                     in_quotes(name) + suggestion(name, names));
     }
-    if (!n.value.is_number_integer()) ctx.wrong_type(n, words);
-    const auto index = n.value.get<std::int64_t>();
-    if (index < 0 || std::size_t(index) >= materials.size())
-        ctx.fail(ErrorCode::BadReference, n.pointer,
-                 "bad reference, expected " + words + ", got " + n.value.dump());
+    if (!n.value.is_number_integer()) ctx.wrong_type(n, material_words(materials));
+    const bool negative = n.value.is_number_integer() && !n.value.is_number_unsigned() &&
+                          n.value.get<std::int64_t>() < 0;
+    const auto index = negative ? 0 : n.value.get<std::uint64_t>();
+    if (negative || index >= materials.size())
+        ctx.fail(
+            ErrorCode::BadReference, n.pointer,
+            "bad reference, expected " + material_words(materials) + ", got " + n.value.dump());
     return std::uint32_t(index);
 }
 
 Object read_object(const Context& ctx, const Node& n, std::size_t index,
-                   const std::vector<Material>& materials) {
+                   const MaterialTable& materials) {
     if (!n.value.is_object()) ctx.wrong_type(n, "an object");
     Object object;
     object.name = "object" + std::to_string(index);
@@ -700,9 +804,11 @@ std::size_t token_start(std::string_view text, std::size_t offset) {
 }
 
 // nlohmann keeps the last of two equal keys in one object, silently; a scene file that says
-// "material" twice is a mistake to show, not a choice to make for the reader. The parser's
-// callback sees each key (unescaped) in document order; a stack of open objects and arrays
-// gives the JSON pointer of the object being read.
+// "material" twice is a mistake to show, not a choice to make for the reader. A second,
+// SAX pass over the (valid) text sees each key (unescaped) in document order; a stack of
+// open objects and arrays gives the JSON pointer of the object being read. (nlohmann's
+// callback parser would do it in one pass, but it rescans the enclosing array at the end
+// of every object: quadratic in the length of an array of objects.)
 class DuplicateKeyFinder {
 public:
     struct Duplicate {
@@ -712,32 +818,34 @@ public:
         std::size_t second = 0;  // document, in order: key_offset() finds them in the text
     };
 
-    void see(json::parse_event_t event, const json& parsed) {
-        switch (event) {
-            case json::parse_event_t::object_start:
-                open_.push_back(Open{false, {}, {}, 0});
-                break;
-            case json::parse_event_t::array_start:
-                open_.push_back(Open{true, {}, {}, 0});
-                break;
-            case json::parse_event_t::key: {
-                Open& object = open_.back();
-                object.key = parsed.get<std::string>();
-                const auto [it, inserted] = object.seen.emplace(object.key, keys_);
-                if (!inserted && !found_)
-                    found_ = Duplicate{object.key, pointer(), it->second, keys_};
-                ++keys_;
-                break;
-            }
-            case json::parse_event_t::object_end:
-            case json::parse_event_t::array_end:
-                open_.pop_back();
-                element_done();
-                break;
-            case json::parse_event_t::value:
-                element_done();
-                break;
-        }
+    // The SAX interface of nlohmann::json::sax_parse.
+    bool null() { return value(); }
+    bool boolean(bool) { return value(); }
+    bool number_integer(json::number_integer_t) { return value(); }
+    bool number_unsigned(json::number_unsigned_t) { return value(); }
+    bool number_float(json::number_float_t, const json::string_t&) { return value(); }
+    bool string(json::string_t&) { return value(); }
+    bool binary(json::binary_t&) { return value(); }
+    bool start_object(std::size_t) {
+        open_.push_back(Open{false, {}, {}, 0});
+        return true;
+    }
+    bool start_array(std::size_t) {
+        open_.push_back(Open{true, {}, {}, 0});
+        return true;
+    }
+    bool key(json::string_t& key) {
+        Open& object = open_.back();
+        object.key = key;
+        const auto [it, inserted] = object.seen.emplace(key, keys_);
+        if (!inserted && !found_) found_ = Duplicate{key, pointer(), it->second, keys_};
+        ++keys_;
+        return !found_;  // the first duplicate is the one reported: stop there
+    }
+    bool end_object() { return end(); }
+    bool end_array() { return end(); }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) {
+        return false;  // the text was parsed once already: it is valid JSON
     }
 
     const std::optional<Duplicate>& found() const { return found_; }
@@ -745,14 +853,19 @@ public:
 private:
     struct Open {
         bool is_array;
-        std::map<std::string, std::size_t> seen;  // objects: each key's ordinal
-        std::string key;                          // objects: the member being read
-        std::size_t index;                        // arrays: the element being read
+        std::unordered_map<std::string, std::size_t> seen;  // objects: each key's ordinal
+        std::string key;                                    // objects: the member being read
+        std::size_t index;                                  // arrays: the element being read
     };
 
-    // A value, object or array is complete: an array moves on to its next element.
-    void element_done() {
+    // A value is complete: an array moves on to its next element.
+    bool value() {
         if (!open_.empty() && open_.back().is_array) ++open_.back().index;
+        return true;
+    }
+    bool end() {
+        open_.pop_back();
+        return value();
     }
 
     // The pointer of the innermost open object: each enclosing level's current member.
@@ -760,7 +873,7 @@ private:
         std::string out;
         for (std::size_t i = 0; i + 1 < open_.size(); ++i)
             out = open_[i].is_array ? child_pointer(out, open_[i].index)
-                                    : child_pointer(out, open_[i].key);
+                                    : child_pointer(out, display_text(open_[i].key));
         return out;
     }
 
@@ -768,6 +881,33 @@ private:
     std::size_t keys_ = 0;
     std::optional<Duplicate> found_;
 };
+
+// nlohmann's parser is iterative, but dumping, copying and comparing a value recurse once
+// per level: a document nested 100 000 deep would overflow the stack in the first message
+// that describes it. So the nesting is bounded before anything else reads the text: a scan
+// of the brackets outside strings, linear and allocation-free.
+void check_nesting(std::string_view text, const std::string& file) {
+    std::size_t depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth)
+                throw InputError(ErrorCode::LimitExceeded, file + ":" + line_column(text, i),
+                                 "JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                                     " levels (kMaxJsonDepth in shadelab/formats/scene_file.h)");
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+}
 
 // Byte offset of the opening quote of the `ordinal`-th key (0-based) in valid JSON text: a
 // key is a string followed by ':'.
@@ -785,20 +925,18 @@ std::size_t key_offset(std::string_view text, std::size_t ordinal) {
 }
 
 json parse_json(std::string_view text, const std::string& file) {
+    check_nesting(text, file);
     try {
-        DuplicateKeyFinder finder;
-        json document = json::parse(text.begin(), text.end(),
-                                    [&finder](int, json::parse_event_t event, json& parsed) {
-                                        finder.see(event, parsed);
-                                        return true;
-                                    });
+        json document = json::parse(text.begin(), text.end());
         // Reported after the parse, so that a syntax error anywhere comes first.
+        DuplicateKeyFinder finder;
+        json::sax_parse(text.begin(), text.end(), &finder);
         if (const auto& d = finder.found()) {
             const std::size_t first = key_offset(text, d->first);
             const auto first_line = 1 + std::count(text.begin(), text.begin() + first, '\n');
             throw InputError(ErrorCode::ParseError,
                              file + ":" + line_column(text, key_offset(text, d->second)),
-                             "duplicate key \"" + d->key + "\" " +
+                             "duplicate key " + in_quotes(d->key) + " " +
                                  (d->pointer.empty() ? "at the top level" : "in " + d->pointer) +
                                  " (first at line " + std::to_string(first_line) + ")");
         }
@@ -839,17 +977,18 @@ void check_format(const Context& ctx, const Node& root) {
         ctx.fail(ErrorCode::MissingKey, "/format", "missing key, expected \"shadelab-scene\"");
     if (!format->is_string() || format->get<std::string>() != "shadelab-scene")
         ctx.fail(ErrorCode::UnsupportedVersion, "/format",
-                 "not a scene file, expected \"shadelab-scene\", got " + clip(format->dump()));
+                 "not a scene file, expected \"shadelab-scene\", got " + shown(*format));
     const auto version = root.value.find("version");
     if (version == root.value.end())
         ctx.fail(ErrorCode::MissingKey, "/version",
                  "missing key, expected " + std::to_string(kSceneFormatVersion));
     if (!version->is_number_integer()) ctx.wrong_type(Node{*version, "/version"}, "an integer");
-    const auto v = version->get<std::int64_t>();
-    if (v > kSceneFormatVersion)
+    // An unsigned number above INT64_MAX (2^64 - 1) is newer too, and printed as written.
+    if (version->is_number_unsigned() && version->get<std::uint64_t>() > kSceneFormatVersion)
         ctx.fail(ErrorCode::UnsupportedVersion, "/version",
-                 "version " + std::to_string(v) + " is newer than this build reads, expected " +
+                 "version " + version->dump() + " is newer than this build reads, expected " +
                      "at most " + std::to_string(kSceneFormatVersion));
+    const auto v = version->get<std::int64_t>();
     if (v < 1)
         ctx.fail(ErrorCode::UnsupportedVersion, "/version",
                  "unknown version, expected 1.." + std::to_string(kSceneFormatVersion) + ", got " +
@@ -898,20 +1037,25 @@ Scene parse_scene(std::string_view json_text, const std::string& file_label,
     if (auto v = top.get("camera")) scene.camera = read_camera(ctx, *v);
 
     // 2. Materials before objects, which refer to them. None given: one default material.
+    MaterialTable materials{scene.materials, {}};
     if (auto v = top.get("materials")) {
         require_array(ctx, *v, 0, "an array of materials");
         for (std::size_t i = 0; i < v->value.size(); ++i) {
             const Node m = element(*v, i);
             scene.materials.push_back(read_material(ctx, m, i));
-            for (std::size_t j = 0; j + 1 < scene.materials.size(); ++j)
-                if (scene.materials[j].name == scene.materials.back().name)
-                    ctx.fail(ErrorCode::BadReference, child_pointer(m.pointer, "name"),
-                             "duplicate material name, expected a name not used by " +
-                                 child_pointer(v->pointer, j) + ", got \"" +
-                                 scene.materials.back().name + "\"");
+            const auto [it, inserted] =
+                materials.by_name.emplace(scene.materials.back().name, std::uint32_t(i));
+            if (!inserted)
+                ctx.fail(ErrorCode::BadReference, child_pointer(m.pointer, "name"),
+                         "duplicate material name, expected a name not used by " +
+                             child_pointer(v->pointer, it->second) + ", got " +
+                             in_quotes(scene.materials.back().name));
         }
     }
-    if (scene.materials.empty()) scene.materials.push_back(Material{});
+    if (scene.materials.empty()) {
+        scene.materials.push_back(Material{});
+        materials.by_name.emplace(scene.materials.back().name, 0);
+    }
 
     // 3. Lights: required, so that a scene without light is a decision ([]), not an accident.
     const Node lights = top.require("lights", "an array of lights (may be empty: [])");
@@ -933,7 +1077,7 @@ Scene parse_scene(std::string_view json_text, const std::string& file_label,
     std::size_t triangles = 0;
     for (std::size_t i = 0; i < objects.value.size(); ++i) {
         const Node o = element(objects, i);
-        scene.objects.push_back(read_object(ctx, o, i, scene.materials));
+        scene.objects.push_back(read_object(ctx, o, i, materials));
         triangles += scene.objects.back().mesh.triangles.size();
         if (triangles > kMaxSceneTriangles)
             ctx.fail(ErrorCode::LimitExceeded, o.pointer,

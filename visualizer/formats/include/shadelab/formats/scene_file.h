@@ -18,6 +18,7 @@ inline constexpr int kMaxSphereStacks = 1024;                 // UV-sphere stack
 inline constexpr int kMaxPlaneDivisions = 512;                // plane subdivisions per side
 inline constexpr std::size_t kMaxSceneTriangles = 4'000'000;  // over all objects
 inline constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;  // 64 MiB of JSON
+inline constexpr std::size_t kMaxJsonDepth = 64;  // nested arrays and objects (a scene needs 5)
 
 // Reads and validates a scene file. Relative OBJ paths are resolved against the scene
 // file's directory. The file's path, as given, is the place in error messages.
