@@ -28,3 +28,14 @@ add_test(NAME "shadelab scene check rejects a broken scene naming the place"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties("shadelab scene check rejects a broken scene naming the place" PROPERTIES
     PASS_REGULAR_EXPRESSION "CHECK-PASSED")
+
+# The probing's command-line cases (crash and data-loss findings): tests/formats/cli_probe.sh
+# runs one case, checking the exit status and the output.
+foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-trace
+              export-to-itself full-disk refused-export-keeps-file outputs-replace-whole
+              image-format stats-directory index-options)
+    add_test(NAME "shadelab probe: ${probe}"
+             COMMAND sh tests/formats/cli_probe.sh $<TARGET_FILE:shadelab>
+                     ${PROJECT_BINARY_DIR}/test-output/cli-probe ${probe}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

@@ -1,7 +1,9 @@
 // `shadelab render SCENE --shading MODE --out image.png [--trace FILE] [--size WxH]`:
 // draws a scene with the instrumented rasterizer, optionally recording its trace.
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +11,7 @@
 #include "commands.h"
 #include "lang.h"
 #include "options.h"
+#include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/formats/trace_file.h"
@@ -25,8 +28,41 @@ struct RenderArgs {
     std::string lang;  // ja | en | ja+en; empty: the locale's (lang.h)
 };
 
+// The image is a PNG whatever it is called; a name that promises another format (".svg",
+// ".pdf", ".jpg") is refused rather than filled with PNG bytes. No extension is fine.
+void check_image_name(const std::string& out) {
+    std::string ext = std::filesystem::path(out).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (!ext.empty() && ext != ".png")
+        throw InputError(ErrorCode::BadArgument, "--out",
+                         "'" + out + "': cannot write " + ext +
+                             " images, expected a .png file name (PNG is the only image format "
+                             "written)");
+}
+
+// No output may replace an input or the other output: the scene and --out against --trace
+// (checked before loading), and the OBJ files the scene names (after).
+void check_outputs(const RenderArgs& a) {
+    refuse_same_file(a.out, "--out", a.scene, "the scene file");
+    refuse_same_file(a.trace, "--trace", a.scene, "the scene file");
+    refuse_same_file(a.trace, "--trace", a.out, "also the --out image");
+}
+void check_outputs(const RenderArgs& a, const Scene& scene) {
+    const std::filesystem::path base = std::filesystem::path(a.scene).parent_path();
+    for (const Object& o : scene.objects) {
+        if (o.source.empty()) continue;
+        std::filesystem::path obj(o.source);
+        if (obj.is_relative()) obj = base / obj;
+        refuse_same_file(a.out, "--out", obj.string(), "an OBJ file of the scene");
+        refuse_same_file(a.trace, "--trace", obj.string(), "an OBJ file of the scene");
+    }
+}
+
 void run_render(const RenderArgs& a) {
+    check_outputs(a);
+    check_image_name(a.out);
     const Scene scene = load_scene(a.scene);
+    check_outputs(a, scene);
     RenderOptions options = make_render_options(a.shading, a.size, a.no_shadows);
     Progress progress("render");
     options.progress = [&](float f) { progress.update(f); };
@@ -98,10 +134,13 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--trace-level", args->level,
                     "objects | triangles | scanlines | pixels (default)");
     cmd->add_option("--region", args->region, "Trace only pixels in x0,y0,x1,y1");
-    cmd->add_option("--object", args->object, "Trace only this object (index)");
-    cmd->add_option("--triangle", args->triangle, "Trace only this mesh triangle (index)");
+    cmd->add_option("--object", args->object, "Trace only this object (index)")
+        ->check(index_validator());
+    cmd->add_option("--triangle", args->triangle, "Trace only this mesh triangle (index)")
+        ->check(index_validator());
     cmd->add_option("--trace-max-mb", args->max_mb,
                     "Stop recording beyond this many MB (default 2048)")
+        ->check(finite_validator())
         ->check(CLI::Range(1.0, 1e6));
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
     add_lang_option(cmd, args->lang);

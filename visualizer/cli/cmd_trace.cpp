@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +12,7 @@
 #include "options.h"
 #include "shadelab/derivation.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/output_file.h"
 #include "shadelab/formats/trace_file.h"
 
 namespace shadelab::cli {
@@ -149,14 +151,20 @@ void run_export(const TraceArgs& a) {
     if (a.format != "json")
         throw InputError(ErrorCode::BadArgument, "--format",
                          "only json is supported, got '" + a.format + "'");
+    refuse_same_file(a.out, "--out", a.file, "the trace file");
     const Trace t = formats::read_trace(a.file);
     if (a.out.empty()) {
         formats::export_trace_json(t, std::cout);
+        std::cout.flush();
+        if (!std::cout)
+            throw InputError(ErrorCode::MissingFile, "standard output", "cannot be written");
         return;
     }
-    std::ofstream out(a.out);
-    if (!out) throw InputError(ErrorCode::MissingFile, a.out, "cannot be written");
-    formats::export_trace_json(t, out);
+    // The whole document first (the export may refuse a large trace), then the file through
+    // a temporary file and a rename: a refused or failed export leaves the old file whole.
+    std::ostringstream json;
+    formats::export_trace_json(t, json);
+    formats::write_output_file(a.out, json.view());
 }
 
 }  // namespace
@@ -171,7 +179,8 @@ void add_trace_command(CLI::App& app) {
     s->add_option("file", show->file, "Trace file")->required();
     s->add_option("--pixel", show->pixel, "X,Y: the full derivation of that pixel");
     s->add_option("--scanline", show->scanline, "T,Y: scanline at row Y of triangle record T");
-    s->add_option("--vertex", show->vertex, "N: vertex record N (normal averaging and lighting)");
+    s->add_option("--vertex", show->vertex, "N: vertex record N (normal averaging and lighting)")
+        ->check(index_validator());
     s->add_flag("--all", show->all, "With --pixel: every triangle that touched the pixel");
     s->add_option("--precision", show->precision, "Decimals (default 3)")->check(CLI::Range(1, 9));
     add_lang_option(s, show->lang);

@@ -1,7 +1,9 @@
 // Option parsing and progress output shared by the subcommands.
 #include "options.h"
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include <unistd.h>
@@ -76,6 +78,67 @@ TraceLevel parse_level(const std::string& text, const std::string& option) {
     if (text == "pixels") return TraceLevel::Pixels;
     throw InputError(ErrorCode::BadArgument, option,
                      "expected objects, triangles, scanlines or pixels, got '" + text + "'");
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) {
+        const bool same = std::filesystem::equivalent(a, b, ec);
+        if (!ec) return same;
+    }
+    const auto ca = std::filesystem::weakly_canonical(a, ec);
+    if (ec) return false;
+    const auto cb = std::filesystem::weakly_canonical(b, ec);
+    return !ec && ca == cb;
+}
+
+void refuse_same_file(const std::string& output, const std::string& output_option,
+                      const std::string& input, const std::string& input_what) {
+    // A device (--out /dev/null with --trace /dev/null) is not replaced by writing it.
+    std::error_code ec;
+    const auto status = std::filesystem::status(output, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+        !std::filesystem::is_directory(status))
+        return;
+    if (!output.empty() && !input.empty() && same_file(output, input))
+        throw InputError(ErrorCode::BadArgument, output_option,
+                         "'" + output + "' is " + input_what + " ('" + input +
+                             "'), expected another file name: the output would replace it");
+}
+
+CLI::Validator index_validator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::string expected =
+                "expected an index in [0, " + std::to_string(kNone - 1) + "], got '" + text + "'";
+            std::size_t used = 0;
+            long long v = 0;
+            try {
+                v = std::stoll(text, &used, 10);
+            } catch (const std::exception&) {
+                return expected;
+            }
+            if (used != text.size() || v < 0 || v >= static_cast<long long>(kNone)) return expected;
+            return {};
+        },
+        "INDEX");
+}
+
+CLI::Validator finite_validator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            std::size_t used = 0;
+            double v = 0;
+            try {
+                v = std::stod(text, &used);
+            } catch (const std::exception&) {
+                return "expected a finite number, got '" + text + "'";
+            }
+            if (used != text.size() || !std::isfinite(v))
+                return "expected a finite number, got '" + text + "'";
+            return {};
+        },
+        "FINITE");
 }
 
 Progress::Progress(std::string label)

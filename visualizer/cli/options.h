@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "shadelab/raster.h"
 #include "shadelab/scene.h"
 #include "shadelab/trace.h"
@@ -26,6 +28,21 @@ RenderOptions make_render_options(const std::string& shading, const std::string&
 void parse_region(const std::string& text, const std::string& option, TraceOptions& trace);
 // "objects" | "triangles" | "scanlines" | "pixels".
 TraceLevel parse_level(const std::string& text, const std::string& option);
+
+// Whether two paths name the same file: std::filesystem::equivalent when both exist, else
+// their weakly canonical forms compared (two outputs not written yet).
+bool same_file(const std::string& a, const std::string& b);
+// Throws InputError(BadArgument) naming `output_option` when `output` is the same file as
+// `input` (which `input_what` describes: "the scene file"), so that an output never
+// replaces an input.
+void refuse_same_file(const std::string& output, const std::string& output_option,
+                      const std::string& input, const std::string& input_what);
+// Validators for CLI11 options. An index (--object, --triangle, --vertex): an integer in
+// [0, 4294967294], since records hold 32-bit indices and 4294967295 is kNone; a negative
+// or larger value is an error, never wrapped or ignored.
+CLI::Validator index_validator();
+// A finite number (CLI::Range lets NaN through: every comparison with it is false).
+CLI::Validator finite_validator();
 
 // A one-line progress bar on stderr ("render  [#######.....]  62%"), drawn only when stderr
 // is a terminal and the work takes longer than half a second.

@@ -6,6 +6,7 @@ add_library(shadelab_formats
     src/trace_json.cpp
     src/image_file.cpp
     src/read_file.cpp
+    src/output_file.cpp
     src/display_text.cpp
 )
 add_library(shadelab::formats ALIAS shadelab_formats)

@@ -11,9 +11,11 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <string_view>
 #include <vector>
 
 #include "shadelab/error.h"
+#include "shadelab/formats/output_file.h"
 
 namespace shadelab::formats {
 
@@ -135,9 +137,9 @@ void write_trace(const std::filesystem::path& file, const Trace& trace) {
         w.section(t, v.data(), v.size());
     });
     w.value(fnv1a(w.buffer.data(), w.buffer.size()));
-    std::ofstream out(file, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(w.buffer.data()), std::streamsize(w.buffer.size()));
-    if (!out) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be written");
+    // Through a temporary file and a rename: a failed write never truncates an older trace.
+    write_output_file(
+        file, std::string_view(reinterpret_cast<const char*>(w.buffer.data()), w.buffer.size()));
 }
 
 Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string& label) {
@@ -191,9 +193,19 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
 }
 
 Trace read_trace(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+        throw InputError(ErrorCode::MissingFile, file.string(),
+                         "is a directory, expected a trace file (.sltrace)");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be opened");
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+    std::vector<std::uint8_t> bytes;
+    try {
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    } catch (const std::ios_base::failure&) {
+        throw InputError(ErrorCode::MissingFile, file.string(), "cannot be read");
+    }
+    if (in.bad()) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be read");
     return parse_trace(bytes.data(), bytes.size(), file.string());
 }
 

@@ -7,6 +7,7 @@
 
 namespace shadelab::formats {
 
+// Encodes in memory, then writes through a temporary file and a rename (output_file.h).
 // Throws InputError(MissingFile) naming the file if it cannot be written.
 void write_png(const std::filesystem::path& file, const Image& image);
 

@@ -12,7 +12,9 @@ namespace shadelab::formats {
 
 inline constexpr std::uint32_t kTraceFormatVersion = 2;  // the version this build reads and writes
 
-// Writes `trace` to `file` (binary). Throws InputError(MissingFile) if it cannot be written.
+// Writes `trace` to `file` (binary), through a temporary file and a rename (output_file.h):
+// a failed write leaves an existing file untouched. Throws InputError(MissingFile) if it
+// cannot be written.
 void write_trace(const std::filesystem::path& file, const Trace& trace);
 
 // Reads and validates a binary trace. A file that is not a trace, is truncated, holds a

@@ -1,0 +1,149 @@
+#!/bin/sh
+# Command-line cases of the probing (crash and data-loss findings), one per ctest entry:
+#     sh tests/formats/cli_probe.sh SHADELAB WORKDIR CASE
+# Run from the repository root. Each case checks the exit status AND the output, and exits
+# non-zero with "FAIL: ..." on the first mismatch.
+shadelab=$1
+work=$2/$3
+case=$3
+rm -rf "$work" && mkdir -p "$work" || exit 1
+scene=lessons/scenes/single_triangle.json
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+# run CMD...: runs it, keeping its output in $out and its status in $code.
+run() {
+    out=$("$@" 2>&1)
+    code=$?
+    printf '%s\n' "$out" | head -c 2000
+}
+expect_code() { [ "$code" -eq "$1" ] || fail "exit status $code, expected $1"; }
+expect_failure() { [ "$code" -ne 0 ] || fail "exit status 0, expected a failure"; }
+expect_text() { printf '%s' "$out" | grep -q -- "$1" || fail "the output does not say '$1'"; }
+
+# deep FILE PREFIX SUFFIX: a JSON text nested 100 000 deep between PREFIX and SUFFIX.
+deep() {
+    { printf '%s' "$2"
+      awk 'BEGIN { for (i = 0; i < 100000; i++) printf "["; for (i = 0; i < 100000; i++) printf "]" }'
+      printf '%s' "$3"; } > "$1"
+}
+head_json='{"format": "shadelab-scene", "version": 1, "lights": [], "objects": [{"type": "sphere", "radius": 1}]'
+
+case $case in
+deep-json)
+    deep "$work/deep.json" "" ""
+    run "$shadelab" scene check "$work/deep.json"
+    expect_code 1
+    expect_text "deep.json:1:65: JSON nested deeper than 64 levels"
+    for key in image name description; do
+        deep "$work/deep_$key.json" "$head_json, \"$key\": " "}"
+        run "$shadelab" scene check "$work/deep_$key.json"
+        expect_code 1
+        expect_text "deep_$key.json:1:[0-9]*: JSON nested deeper than 64 levels"
+    done ;;
+render-out-is-scene)
+    cp $scene "$work/s.json"
+    run "$shadelab" render "$work/s.json" --out "$work/s.json"
+    expect_code 1
+    expect_text "--out: .* is the scene file"
+    cmp -s $scene "$work/s.json" || fail "the scene was changed"
+    # The same file under another spelling.
+    run "$shadelab" render "$work/s.json" --out "$work/../$case/s.json"
+    expect_code 1
+    expect_text "is the scene file"
+    cmp -s $scene "$work/s.json" || fail "the scene was changed" ;;
+render-trace-is-scene)
+    cp $scene "$work/s.json"
+    run "$shadelab" render "$work/s.json" --out "$work/p.png" --trace "$work/s.json"
+    expect_code 1
+    expect_text "--trace: .* is the scene file"
+    cmp -s $scene "$work/s.json" || fail "the scene was changed"
+    [ ! -e "$work/p.png" ] || fail "an image was written although the command was refused" ;;
+render-out-is-trace)
+    run "$shadelab" render $scene --out "$work/p.png" --trace "$work/p.png"
+    expect_code 1
+    expect_text "--trace: .* is also the --out image" ;;
+export-to-itself)
+    run "$shadelab" render $scene --out "$work/p.png" --trace "$work/t.sltrace"
+    expect_code 0
+    cp "$work/t.sltrace" "$work/copy.sltrace"
+    run "$shadelab" trace export "$work/t.sltrace" -o "$work/t.sltrace"
+    expect_code 1
+    expect_text "--out: .* is the trace file"
+    cmp -s "$work/t.sltrace" "$work/copy.sltrace" || fail "the trace was changed"
+    run "$shadelab" trace stats "$work/t.sltrace"
+    expect_code 0 ;;
+full-disk)
+    printf 'old' > "$work/keep.png"
+    run "$shadelab" render $scene --out /dev/full
+    expect_code 1
+    expect_text "/dev/full: cannot be written: No space left on device"
+    run "$shadelab" render $scene --out "$work/p.png" --trace /dev/full
+    expect_code 1
+    expect_text "/dev/full: cannot be written"
+    run "$shadelab" render $scene --out "$work/p.png" --trace "$work/t.sltrace"
+    expect_code 0
+    run "$shadelab" trace export "$work/t.sltrace" -o /dev/full
+    expect_code 1
+    expect_text "/dev/full: cannot be written"
+    # A device that takes the bytes is written in place, not replaced.
+    run "$shadelab" render $scene --out /dev/null --trace /dev/null
+    expect_code 0
+    [ -c /dev/null ] || fail "/dev/null is no longer a device" ;;
+refused-export-keeps-file)
+    run "$shadelab" render $scene --size 1600x1200 --out "$work/big.png" --trace "$work/big.sltrace"
+    expect_code 0
+    printf 'the old export' > "$work/old.json"
+    run "$shadelab" trace export "$work/big.sltrace" -o "$work/old.json"
+    expect_code 1
+    expect_text "JSON export stops at 200000"
+    [ "$(cat "$work/old.json")" = "the old export" ] || fail "the old export was changed"
+    [ -z "$(ls -A "$work" | grep tmp)" ] || fail "a temporary file was left behind" ;;
+outputs-replace-whole)
+    # An existing output is replaced by a complete new file (through a rename).
+    printf 'old' > "$work/p.png"
+    ln -s p.png "$work/link.png"
+    run "$shadelab" render $scene --out "$work/link.png"
+    expect_code 0
+    [ -L "$work/link.png" ] || fail "the symbolic link was replaced"
+    head -c 8 "$work/p.png" | od -An -c | grep -q "P   N   G" || fail "p.png is not a PNG"
+    [ "$(ls -A "$work" | wc -l)" -eq 2 ] || fail "a temporary file was left behind" ;;
+image-format)
+    for name in x.svg x.pdf x.JPG; do
+        run "$shadelab" render $scene --out "$work/$name"
+        expect_code 1
+        expect_text "cannot write \.[a-zA-Z]* images, expected a \.png file name"
+        [ ! -e "$work/$name" ] || fail "$name was written"
+    done
+    run "$shadelab" render $scene --out "$work/x.PNG"
+    expect_code 0 ;;
+stats-directory)
+    run "$shadelab" trace stats "$work"
+    expect_code 1
+    expect_text "$work: is a directory, expected a trace file"
+    run "$shadelab" trace export "$work"
+    expect_code 1
+    expect_text "is a directory" ;;
+index-options)
+    trace="--out $work/p.png --trace $work/t.sltrace"
+    run "$shadelab" render $scene $trace --triangle 4294967296
+    expect_failure
+    expect_text "--triangle: expected an index in \[0, 4294967294\], got '4294967296'"
+    run "$shadelab" render $scene $trace --object -2
+    expect_failure
+    expect_text "--object: expected an index in \[0, 4294967294\], got '-2'"
+    run "$shadelab" render $scene $trace --triangle -1
+    expect_failure
+    expect_text "--triangle: expected an index"
+    run "$shadelab" render $scene $trace --trace-max-mb nan
+    expect_failure
+    expect_text "--trace-max-mb: expected a finite number, got 'nan'"
+    run "$shadelab" render $scene $trace --triangle 0
+    expect_code 0
+    run "$shadelab" trace show "$work/t.sltrace" --vertex -1
+    expect_failure
+    expect_text "--vertex: expected an index" ;;
+*)
+    fail "unknown case $case" ;;
+esac
+echo "PASS: $case"
