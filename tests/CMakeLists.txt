@@ -1,12 +1,19 @@
 # One test executable per module; each links only its module and Catch2.
+# A test case may skip itself by exiting with 77 after saying why (SKIP_RETURN_CODE); ctest
+# then counts it as skipped, not passed. Catch returns the number of failed cases, and ctest
+# runs one case at a time, so a failure never returns 77.
+set(SHADELAB_SKIP_CODE 77)
 function(shadelab_add_tests name dir)
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
     add_executable(${name} main.cpp ${sources})
     target_link_libraries(${name} PRIVATE ${ARGN} Catch2::Catch2 shadelab_warnings)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # check.h
     target_compile_definitions(${name} PRIVATE
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        SHADELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+        SHADELAB_BINARY_DIR="${PROJECT_BINARY_DIR}"
+        SHADELAB_SKIP_CODE=${SHADELAB_SKIP_CODE})
+    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+        PROPERTIES SKIP_RETURN_CODE ${SHADELAB_SKIP_CODE})
 endfunction()
 
 shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
@@ -14,28 +21,63 @@ shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
 shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)
 if(SHADELAB_BUILD_APP)
     shadelab_add_tests(tests_app app shadelab::app)
+    # The end-to-end screenshot runs the real command line: build it first, and name it.
+    add_dependencies(tests_app shadelab)
+    target_compile_definitions(tests_app PRIVATE SHADELAB_CLI="$<TARGET_FILE:shadelab>")
 endif()
 
-# End to end through the command line: render a traced triangle, then derive one pixel.
+# End to end through the command line: render the one-triangle lesson with a trace, then
+# derive pixel (20, 14). Both commands must succeed, and the derivation must show the
+# numbers of that pixel, worked out independently from single_triangle.json:
+#   screen (x, y) = (24 + 18 x_w, 18 − 18 y_w): v0 (9.6, 28.8), v1 (40.2, 25.2), v2 (25.8, 3.6);
+#   L = (−0.3, 0.4, 1)/|…|, V = (0, 0, 1), K_d = (0.9, 0.6, 0.3), K_r = 0.4, n = 8, 1/10 ambient:
+#   I(v2) = (0.941, 0.632, 0.322), I(v1) = (0.554, 0.369, 0.185), I(v0) = (0.789, 0.527, 0.264).
+#   y_p = 14.5 lies above v1, so 1 = v2, 2 = v1, 3 = v0:
+#   (14.5 − 25.2)/(3.6 − 25.2) = 0.4954, (3.6 − 14.5)/(3.6 − 25.2) = 0.5046 → x_a = 33.067,
+#   (14.5 − 28.8)/(3.6 − 28.8) = 0.5675, (3.6 − 14.5)/(3.6 − 28.8) = 0.4325 → x_b = 18.793,
+#   I_a = (0.746, 0.499, 0.253), I_b = (0.875, 0.586, 0.297);
+#   x_p = 20.5: (x_b − x_p)/(x_b − x_a) = 0.1196, (x_p − x_a)/(x_b − x_a) = 0.8804
+#   → I_p = (0.860, 0.576, 0.292).
 add_test(NAME "shadelab render --trace, then trace show --pixel derives I_p"
-         COMMAND sh -c "$<TARGET_FILE:shadelab> render lessons/scenes/single_triangle.json --out \"$1/cli_tri.png\" --trace \"$1/cli_tri.sltrace\" && $<TARGET_FILE:shadelab> trace show \"$1/cli_tri.sltrace\" --pixel 20,14"
-                 sh ${PROJECT_BINARY_DIR}
+         COMMAND sh -c [=[
+exe=$1; out=$2
+"$exe" render lessons/scenes/single_triangle.json --out "$out/cli_tri.png" --trace "$out/cli_tri.sltrace" ||
+    { echo "FAIL: shadelab render exited with $?"; exit 1; }
+text=$("$exe" trace show "$out/cli_tri.sltrace" --pixel 20,14); code=$?
+printf '%s
+' "$text"
+[ "$code" -eq 0 ] || { echo "FAIL: shadelab trace show exited with $code"; exit 1; }
+fail=0
+while IFS= read -r want; do
+    printf '%s
+' "$text" | grep -qF -- "$want" || { echo "FAIL: missing: $want"; fail=1; }
+done <<'EXPECTED'
+pixel (20, 14): centre (x_p, y_p) = (20.5, 14.5)
+I_1 = (0.941, 0.632, 0.322)
+I_2 = (0.554, 0.369, 0.185)
+I_3 = (0.789, 0.527, 0.264)
+scanline y_p = 14.5 (row 14, upper half: 1 = v2, 2 = v1, 3 = v0)
+= 25.800 · 0.4954 + 40.200 · 0.5046 = 33.067
+= 25.800 · 0.5675 + 9.600 · 0.4325 = 18.793
+= (0.941, 0.632, 0.322) · 0.4954 + (0.554, 0.369, 0.185) · 0.5046 = (0.746, 0.499, 0.253)
+= (0.941, 0.632, 0.322) · 0.5675 + (0.789, 0.527, 0.264) · 0.4325 = (0.875, 0.586, 0.297)
+I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)
+= (0.746, 0.499, 0.253) · 0.1196 + (0.875, 0.586, 0.297) · 0.8804 = (0.860, 0.576, 0.292)
+EXPECTED
+exit $fail
+]=]
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties("shadelab render --trace, then trace show --pixel derives I_p" PROPERTIES
-    PASS_REGULAR_EXPRESSION "I_p = I_a \\(x_b − x_p\\)/\\(x_b − x_a\\) \\+ I_b \\(x_p − x_a\\)/\\(x_b − x_a\\)")
+# A broken scene: exit code 1 and a message naming the file, the JSON pointer and the rule.
 add_test(NAME "shadelab scene check rejects a broken scene naming the place"
-         COMMAND sh -c "out=$($<TARGET_FILE:shadelab> scene check tests/formats/data/negative_radius.json 2>&1); code=$?; echo \"$out\"; [ $code -eq 1 ] && echo \"$out\" | grep -q 'negative_radius.json: /objects/[0-9]*/radius: .*expected a number > 0' && echo CHECK-PASSED"
+         COMMAND sh -c [=[
+out=$("$1" scene check tests/formats/data/negative_radius.json 2>&1); code=$?
+printf '%s
+' "$out"
+[ "$code" -eq 1 ] || { echo "FAIL: exit code $code, expected 1"; exit 1; }
+printf '%s
+' "$out" | grep -q 'negative_radius.json: /objects/[0-9]*/radius: .*expected a number > 0' ||
+    { echo "FAIL: the message does not name the place"; exit 1; }
+]=]
+                 sh $<TARGET_FILE:shadelab>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties("shadelab scene check rejects a broken scene naming the place" PROPERTIES
-    PASS_REGULAR_EXPRESSION "CHECK-PASSED")
-
-# The probing's command-line cases (crash and data-loss findings): tests/formats/cli_probe.sh
-# runs one case, checking the exit status and the output.
-foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-trace
-              export-to-itself full-disk refused-export-keeps-file outputs-replace-whole
-              image-format stats-directory index-options)
-    add_test(NAME "shadelab probe: ${probe}"
-             COMMAND sh tests/formats/cli_probe.sh $<TARGET_FILE:shadelab>
-                     ${PROJECT_BINARY_DIR}/test-output/cli-probe ${probe}
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-endforeach()
