@@ -1,7 +1,9 @@
 // Derivations (derivation.h): a traced Gouraud triangle with hand-chosen intensities is
 // explained in the lecture's notation (docs/lecture.md §4.4.2 step 3), with the recorded numbers.
 #include <algorithm>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -11,6 +13,8 @@
 #include "shadelab/formula.h"
 #include "shadelab/raster.h"
 #include "shadelab/trace.h"
+
+#include "check.h"
 
 using namespace shadelab;
 using Catch::Matchers::Contains;
@@ -239,15 +243,34 @@ TEST_CASE("A pixel hidden by the depth test is not shown as interpolated",
                Contains("= 0.833 · 0.4182 + 0.958 · 0.5818 = 0.906"));
 }
 
-TEST_CASE("formula_text gives each step's formula in the lecture's notation", "[derivation]") {
-    CHECK(std::string(formula_text(Formula::EdgeA)) ==
-          "I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)");
-    CHECK(std::string(formula_text(Formula::EdgeB)) ==
-          "I_b = I_1 (y_p − y_3)/(y_1 − y_3) + I_3 (y_1 − y_p)/(y_1 − y_3)");
-    CHECK(std::string(formula_text(Formula::Span)) ==
-          "I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)");
-    CHECK(std::string(formula_text(Formula::NormalAverage)) == "N_v = (Σ_{i=1..m} N_i) / m");
-    // format_rgb merges equal channels and keeps different ones.
+TEST_CASE("Each formula has its own text, and derivations quote that text", "[derivation]") {
+    // The formula panel, the figures and `shadelab trace show` all format from formula_text,
+    // so a Gouraud pixel's derivation must carry its three formulas word for word, and each
+    // text must define the symbol its step computes (a swapped case would print the wrong one).
+    const std::pair<Formula, std::string> defines[] = {
+        {Formula::NormalAverage, "N_v = "}, {Formula::LocalModel, "L = "},
+        {Formula::EdgeA, "I_a = "},         {Formula::EdgeB, "I_b = "},
+        {Formula::Span, "I_p = "},          {Formula::NormalSpan, "N_p = "},
+        {Formula::Composite, "L_t = "},
+    };
+    std::set<std::string> texts;
+    for (const auto& [f, symbol] : defines) {
+        const std::string text = formula_text(f);
+        INFO("formula " << int(f) << ": " << text);
+        CHECK(text.rfind(symbol, 0) == 0);
+        CHECK(texts.insert(text).second);
+    }
+    const Trace t = traced(gouraud_triangle_scene());
+    const std::vector<std::string> lines = derive_pixel(t, pixel_at(t, 5, 4));
+    INFO(joined(lines));
+    for (Formula f : {Formula::EdgeA, Formula::EdgeB, Formula::Span}) {
+        INFO("formula " << int(f));
+        CHECK(std::count(lines.begin(), lines.end(), "  " + std::string(formula_text(f))) == 1);
+    }
+}
+
+TEST_CASE("format_rgb merges equal channels and keeps different ones", "[derivation]") {
     CHECK(format_rgb({0.5f, 0.5f, 0.5f}) == "0.500");
     CHECK(format_rgb({0.5f, 0.25f, -1.0f}) == "(0.500, 0.250, −1.000)");
+    CHECK(format_rgb({0.5f, 0.5f, 0.25f}, 2) == "(0.50, 0.50, 0.25)");
 }

@@ -8,6 +8,8 @@
 
 #include "shadelab/formula.h"
 
+#include "check.h"
+
 using namespace shadelab;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;

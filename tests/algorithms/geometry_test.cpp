@@ -7,6 +7,8 @@
 #include "shadelab/error.h"
 #include "shadelab/geometry.h"
 
+#include "check.h"
+
 using namespace shadelab;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -53,7 +55,9 @@ TEST_CASE("A cube has 12 outward triangles of area edge²/2", "[geometry]") {
     const Mesh m = make_cube(glm::vec3(0.0f), 2.0f);
     REQUIRE(m.triangles.size() == 12);
     for (std::uint32_t t = 0; t < 12; ++t) {
+        INFO("triangle " << t);
         const auto f = face_normal(m, t);
+        REQUIRE(f.unit);
         const glm::vec3 centroid =
             (m.positions[m.triangles[t][0]] + m.positions[m.triangles[t][1]] +
              m.positions[m.triangles[t][2]]) /
@@ -68,6 +72,7 @@ TEST_CASE("The face normal follows the counter-clockwise winding", "[geometry]")
     const auto f = face_normal({0, 0, 0}, {2, 0, 0}, {0, 3, 0});
     CHECK(f.cross == glm::vec3(0, 0, 6));
     CHECK(f.area == 3.0f);
+    REQUIRE(f.unit);
     CHECK(*f.unit == glm::vec3(0, 0, 1));
     // Collinear points: zero area, no normal.
     CHECK_FALSE(face_normal({0, 0, 0}, {1, 1, 1}, {2, 2, 2}).unit);

@@ -7,6 +7,8 @@
 #include "shadelab/error.h"
 #include "shadelab/lighting.h"
 
+#include "check.h"
+
 using namespace shadelab;
 using Catch::Matchers::WithinAbs;
 
@@ -30,14 +32,27 @@ TEST_CASE("Lambert diffuse is K_d · L_p · cos θ", "[lighting]") {
     CHECK_THAT(m.L_d.g, WithinAbs(0.4, kTol));
 }
 
-TEST_CASE("A face turned away from the light (cos θ < 0) gets no diffuse and no specular",
-          "[lighting]") {
+TEST_CASE("A face turned away from the light (cos θ < 0) gets no direct light", "[lighting]") {
     // θ = 120°: cos θ = −0.5 < 0 → L_d = 0; and no highlight although α = 0 (cos α = 1).
-    const auto m = local_model_from_angles(grey(0.8f, 0.5f, 10.0f), 120, 0, 0, glm::vec3(1.0f));
+    Material mat = grey(0.8f, 0.5f, 10.0f);
+    auto m = local_model_from_angles(mat, 120, 0, 0, glm::vec3(1.0f));
     CHECK_THAT(m.lights[0].cos_theta, WithinAbs(-0.5, kTol));
-    CHECK(m.L_d.r == 0.0f);
-    CHECK(m.L_r.r == 0.0f);
+    SHADELAB_CHECK_EQ(m.L_d, glm::vec3(0.0f));
+    SHADELAB_CHECK_EQ(m.L_r, glm::vec3(0.0f));
     CHECK(m.lights[0].cos_n_alpha == 0.0f);
+    SECTION("so the fraction rule gives it no ambient either") {
+        // L_c = 0.1 · (0 + 0) = 0, L = 0: black, where the slide says ambient matters.
+        SHADELAB_CHECK_EQ(m.L_c, glm::vec3(0.0f));
+        SHADELAB_CHECK_EQ(m.L, glm::vec3(0.0f));
+    }
+    SECTION("while a constant ambient still lights it") {
+        // L_c = 0.05 given, L = 0 + 0 + 0.05 = 0.05
+        mat.ambient = AmbientMode::Constant;
+        mat.ambient_constant = glm::vec3(0.05f);
+        m = local_model_from_angles(mat, 120, 0, 0, glm::vec3(1.0f));
+        SHADELAB_CHECK_NEAR(m.L_c, glm::vec3(0.05f), kTol);
+        SHADELAB_CHECK_NEAR(m.L, glm::vec3(0.05f), kTol);
+    }
 }
 
 TEST_CASE("Phong specular is K_r · L_p · cos^n α", "[lighting]") {
@@ -95,12 +110,6 @@ TEST_CASE("Ambient is a tenth of the direct light, or a given constant", "[light
         CHECK_THAT(model.L_c.r, WithinAbs(0.05, kTol));
         CHECK_THAT(model.L.r, WithinAbs(0.575, kTol));
     }
-    SECTION("the fraction rule gives zero ambient where no direct light arrives") {
-        // θ = 100°: L_d = L_r = 0 → L_c = 0.1 · 0 = 0; a constant ambient would still show
-        const auto model = local_model_from_angles(m, 100, 0, 0, glm::vec3(1.0f));
-        CHECK(model.L_c.r == 0.0f);
-        CHECK(model.L.r == 0.0f);
-    }
 }
 
 TEST_CASE("K_t = K_0 − (K_0 − K_1)(1 − cos β)^p, literally", "[lighting][transparency]") {
@@ -130,11 +139,11 @@ TEST_CASE("A transparent surface is K_t · L_b + (1 − K_t) · L_p'", "[lightin
     CHECK_THAT(model.K_t, WithinAbs(0.725, kTol));
     CHECK_THAT(model.L_t.r, WithinAbs(0.967, kTol));
     CHECK_THAT(model.L_t.g, WithinAbs(0.242, kTol));
-    CHECK(model.L == model.L_t);
+    SHADELAB_CHECK_EQ(model.L, model.L_t);
     SECTION("an opaque material has no L_t and ignores L_b") {
         m.transparent = false;
         const auto opaque = local_model_from_angles(m, 0, 90, 60, glm::vec3(1.0f), {1, 0, 0});
-        CHECK(opaque.L_t == glm::vec3(0.0f));
+        SHADELAB_CHECK_EQ(opaque.L_t, glm::vec3(0.0f));
         CHECK_THAT(opaque.L.r, WithinAbs(0.88, kTol));
     }
 }
@@ -181,7 +190,7 @@ TEST_CASE("Several lights are summed; a shadowed light adds nothing", "[lighting
     lights[0].in_shadow = true;
     model = evaluate_local_model(m, N, V, lights);
     CHECK(model.lights[0].in_shadow);
-    CHECK(model.lights[0].L_d == glm::vec3(0.0f));
+    SHADELAB_CHECK_EQ(model.lights[0].L_d, glm::vec3(0.0f));
     CHECK_THAT(model.L.r, WithinAbs(0.22, kTol));
 }
 

@@ -8,18 +8,12 @@
 #include "shadelab/geometry.h"
 #include "shadelab/normals.h"
 
+#include "check.h"
+
 using namespace shadelab;
 using Catch::Matchers::WithinAbs;
 
 constexpr double kTol = 1e-6;  // unit vectors from exact axis-aligned inputs
-
-static void check_vec(glm::vec3 got, glm::vec3 want, double tol = kTol) {
-    INFO("got (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x << ", "
-                 << want.y << ", " << want.z << ")");
-    CHECK_THAT(got.x, WithinAbs(want.x, tol));
-    CHECK_THAT(got.y, WithinAbs(want.y, tol));
-    CHECK_THAT(got.z, WithinAbs(want.z, tol));
-}
 
 TEST_CASE("A cube corner averages the normals of the triangles that share it", "[normals]") {
     const Mesh cube = make_cube(glm::vec3(0.0f), 2.0f);
@@ -31,22 +25,22 @@ TEST_CASE("A cube corner averages the normals of the triangles that share it", "
         const auto& r = avg.vertices[7];
         CHECK(r.m == 6);
         CHECK(r.outcome == NormalOutcome::Averaged);
-        check_vec(r.sum, {2, 2, 2});
-        check_vec(r.N_v, {1.0f / 3, 1.0f / 3, 1.0f / 3});
-        check_vec(r.unit, glm::vec3(1.0f / std::sqrt(3.0f)));
+        SHADELAB_CHECK_NEAR(r.sum, glm::vec3(2, 2, 2), kTol);
+        SHADELAB_CHECK_NEAR(r.N_v, glm::vec3(1.0f / 3, 1.0f / 3, 1.0f / 3), kTol);
+        SHADELAB_CHECK_NEAR(r.unit, glm::vec3(1.0f / std::sqrt(3.0f)), kTol);
     }
     SECTION("corner (+,−,−) is in 2 triangles of +x but 1 of −y and 1 of −z") {
         // The plain mean counts triangles, not sides: m = 4, Σ = (2, −1, −1),
         // N_v = (0.5, −0.25, −0.25), unit = (2, −1, −1)/√6 = (0.816497, −0.408248, −0.408248)
         const auto& r = avg.vertices[1];
         CHECK(r.m == 4);
-        check_vec(r.sum, {2, -1, -1});
-        check_vec(r.N_v, {0.5f, -0.25f, -0.25f});
-        check_vec(r.unit, {0.816497f, -0.408248f, -0.408248f});
+        SHADELAB_CHECK_NEAR(r.sum, glm::vec3(2, -1, -1), kTol);
+        SHADELAB_CHECK_NEAR(r.N_v, glm::vec3(0.5f, -0.25f, -0.25f), kTol);
+        SHADELAB_CHECK_NEAR(r.unit, glm::vec3(0.816497f, -0.408248f, -0.408248f), kTol);
         // Each N_i is recorded with its face.
         for (std::uint32_t c = r.first_contribution; c < r.first_contribution + r.m; ++c) {
             const auto& n = avg.contributions[c];
-            check_vec(n.N_i, *face_normal(cube, n.face).unit);
+            SHADELAB_CHECK_NEAR(n.N_i, *face_normal(cube, n.face).unit, kTol);
         }
     }
     SECTION("angle weighting gives every side of the corner 90° in total") {
@@ -55,8 +49,8 @@ TEST_CASE("A cube corner averages the normals of the triangles that share it", "
         const auto& r = angle.vertices[1];
         const float half_pi = std::numbers::pi_v<float> / 2;
         CHECK_THAT(r.weight_sum, WithinAbs(3 * half_pi, 1e-5));
-        check_vec(r.sum, half_pi * glm::vec3(1, -1, -1), 1e-5);
-        check_vec(r.unit, glm::vec3(1, -1, -1) / std::sqrt(3.0f));
+        SHADELAB_CHECK_NEAR(r.sum, half_pi * glm::vec3(1, -1, -1), 1e-5);
+        SHADELAB_CHECK_NEAR(r.unit, glm::vec3(1, -1, -1) / std::sqrt(3.0f), kTol);
     }
 }
 
@@ -71,8 +65,8 @@ TEST_CASE("A sphere's pole averages its ring of faces to the axis", "[normals]")
     // Independent: the first face's normal from its three corners.
     const glm::vec3 N_1 =
         *face_normal(sphere, avg.contributions[pole.first_contribution].face).unit;
-    check_vec(pole.N_v, {0.0f, N_1.y, 0.0f});
-    check_vec(pole.unit, {0.0f, 1.0f, 0.0f});
+    SHADELAB_CHECK_NEAR(pole.N_v, glm::vec3(0.0f, N_1.y, 0.0f), kTol);
+    SHADELAB_CHECK_NEAR(pole.unit, glm::vec3(0.0f, 1.0f, 0.0f), kTol);
     // The ring faces tilt away from the axis, so |N_v| < 1 although each N_i is unit.
     CHECK(glm::length(pole.N_v) < 1.0f);
 }
@@ -88,8 +82,8 @@ TEST_CASE("Opposite normals that cancel take the first face's normal, never NaN"
     for (const auto& r : avg.vertices) {
         CHECK(r.m == 2);
         CHECK(r.outcome == NormalOutcome::SumIsZero);
-        check_vec(r.sum, {0, 0, 0});
-        check_vec(r.unit, {0, 0, 1});
+        SHADELAB_CHECK_NEAR(r.sum, glm::vec3(0, 0, 0), kTol);
+        SHADELAB_CHECK_NEAR(r.unit, glm::vec3(0, 0, 1), kTol);
         CHECK_FALSE(std::isnan(r.unit.x));
     }
 }
@@ -102,7 +96,7 @@ TEST_CASE("Zero-area faces are left out of every average and listed", "[normals]
     const auto avg = average_vertex_normals(mesh);
     REQUIRE(avg.degenerate_faces == std::vector<std::uint32_t>{1});
     CHECK(avg.vertices[0].m == 1);
-    check_vec(avg.vertices[0].unit, {0, 0, 1});
+    SHADELAB_CHECK_NEAR(avg.vertices[0].unit, glm::vec3(0, 0, 1), kTol);
     CHECK(avg.vertices[3].m == 0);
     CHECK(avg.vertices[3].outcome == NormalOutcome::NoFaces);
 }
@@ -114,12 +108,13 @@ TEST_CASE("Area weighting weighs each N_i by its face's area", "[normals]") {
     Mesh mesh;
     mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, 0}, {0, 0, 2}};
     mesh.triangles = {{0, 1, 2}, {0, 3, 4}};
-    check_vec(average_vertex_normals(mesh).vertices[0].N_v, {0.5f, 0.0f, 0.5f});
+    SHADELAB_CHECK_NEAR(average_vertex_normals(mesh).vertices[0].N_v, glm::vec3(0.5f, 0.0f, 0.5f),
+                        kTol);
     const NormalAveraging area = average_vertex_normals(mesh, NormalWeighting::Area);
     const VertexNormalRecord& r = area.vertices[0];
     CHECK_THAT(r.weight_sum, WithinAbs(2.5, kTol));
-    check_vec(r.N_v, {0.8f, 0.0f, 0.2f});
-    check_vec(r.unit, {0.970143f, 0.0f, 0.242536f});
+    SHADELAB_CHECK_NEAR(r.N_v, glm::vec3(0.8f, 0.0f, 0.2f), kTol);
+    SHADELAB_CHECK_NEAR(r.unit, glm::vec3(0.970143f, 0.0f, 0.242536f), kTol);
 }
 
 TEST_CASE("Explicit normals are used as given, normalised", "[normals]") {
@@ -130,6 +125,6 @@ TEST_CASE("Explicit normals are used as given, normalised", "[normals]") {
     const auto avg = average_vertex_normals(mesh);
     CHECK(avg.vertices[1].outcome == NormalOutcome::Explicit);
     CHECK(avg.contributions.empty());
-    check_vec(avg.vertices[0].unit, {0, 0, 1});
-    check_vec(avg.vertices[2].unit, {0, 0.6f, 0.8f});  // (0,3,4)/5
+    SHADELAB_CHECK_NEAR(avg.vertices[0].unit, glm::vec3(0, 0, 1), kTol);
+    SHADELAB_CHECK_NEAR(avg.vertices[2].unit, glm::vec3(0, 0.6f, 0.8f), kTol);  // (0,3,4)/5
 }

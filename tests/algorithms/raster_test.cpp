@@ -1,6 +1,7 @@
 // The scanline rasterizer (docs/lecture.md §4.4): exactness against independent barycentric
 // re-computation, the lecture's formulas on every recorded scanline, watertight coverage,
-// edge cases, shadows, transparency, and traced == untraced.
+// edge cases, shadows, transparency, and traced == untraced. The trace's own functions
+// (seeking, selective recording, validation) are tested in trace_test.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -16,50 +17,15 @@
 #include "shadelab/raster.h"
 #include "shadelab/trace.h"
 
+#include "check.h"
+#include "scenes.h"
+
 using namespace shadelab;
+using namespace shadelab::test;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-
-// An orthographic camera looking down −z whose view is exactly the W × H image: world
-// (x, y) maps to screen (x + W/2, H/2 − y).
-Scene ortho_scene(int W, int H) {
-    Scene s;
-    s.width = W;
-    s.height = H;
-    s.camera.projection = Projection::Orthographic;
-    s.camera.eye = {0, 0, 10};
-    s.camera.target = {0, 0, 0};
-    s.camera.ortho_height = float(H);
-    s.camera.near = 1;
-    s.camera.far = 20;
-    Light light;
-    light.type = LightType::Directional;
-    light.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
-    light.shadows = false;
-    s.lights = {light};
-    Material m;
-    m.K_d = {0.7f, 0.5f, 0.3f};
-    m.n = 5;
-    s.materials = {m};
-    return s;
-}
-
-Object triangles_object(std::vector<glm::vec3> positions, std::vector<Triangle> tris,
-                        std::vector<glm::vec3> normals = {}) {
-    Object o;
-    o.name = "test";
-    o.mesh.positions = std::move(positions);
-    o.mesh.triangles = std::move(tris);
-    o.mesh.normals = std::move(normals);
-    return o;
-}
-
-// Screen (pixel) position → world position for ortho_scene.
-glm::vec3 world(const Scene& s, float x, float y, float z = 0.0f) {
-    return {x - float(s.width) / 2, float(s.height) / 2 - y, z};
-}
 
 // Number of pixel records per pixel (every hit, written or not).
 std::map<std::pair<int, int>, int> hits(const Trace& t) {
@@ -200,8 +166,8 @@ TEST_CASE("Every scanline record satisfies the lecture's three formulas with its
 
 TEST_CASE("A tessellated screen-filling grid covers every pixel exactly once",
           "[raster][coverage]") {
-    // 97 × 61 pixels, a 13 × 9-cell... quad grid 11 × 11 with irrational-ish spacing so that
-    // many edges pass near pixel centres.
+    // 97 × 61 pixels, covered by one quad of 11 × 11 cells (12 × 12 vertices, 242
+    // triangles). Its cells are 97/11 × 61/11 px, so many edges pass near pixel centres.
     Scene s = ortho_scene(97, 61);
     const float hw = 97 / 2.0f, hh = 61 / 2.0f;
     Object grid;
@@ -319,9 +285,11 @@ TEST_CASE("Degenerate and awkward triangles take defined paths", "[raster][edge-
     }
     SECTION("vertices exactly on pixel centres follow the top-left rule") {
         // A right triangle with corners on centres (4.5, 4.5), (12.5, 4.5), (4.5, 12.5):
-        // its top edge (y = 4.5) and left edge (x = 4.5) are inside, the hypotenuse centres
-        // x + y = 17 are not (it is a right edge). Rows 4..11; row y has x from 4 to 12 − y
-        // exclusive... count: Σ_{y=4}^{11} (12 − y) − 4 ... = 8 + 7 + … + 1 = 36 pixels.
+        // its top edge (y = 4.5) and left edge (x = 4.5) are inside, the centres on the
+        // hypotenuse x + y = 17 are not (it is a right edge). Pixel (x, y) has its centre at
+        // (x + 0.5, y + 0.5), so it is drawn when x >= 4, y >= 4 and x + y + 1 < 17: row y
+        // (4 <= y <= 11) holds x = 4 … 15 − y, that is 12 − y pixels, and in all
+        // 8 + 7 + … + 1 = 36 pixels.
         s.objects = {triangles_object(
             {world(s, 4.5f, 4.5f), world(s, 4.5f, 12.5f), world(s, 12.5f, 4.5f)}, {{0, 1, 2}})};
         render(s, {}, img, rec);
@@ -481,54 +449,6 @@ TEST_CASE("Triangles reaching far beyond the image are clipped to the guard band
     }
 }
 
-namespace {
-
-// The two images hold the same colours, bit for bit.
-bool same_colours(const Image& a, const Image& b) {
-    return a.color.size() == b.color.size() &&
-           std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec3)) == 0;
-}
-
-// A perspective scene where every branch of the local model takes part: a point light with
-// shadows and a directional one, a Schlick material with a fractional n and constant
-// ambient, glass over a floor, two spheres.
-Scene every_branch_scene() {
-    Scene s = ortho_scene(120, 90);
-    s.camera.projection = Projection::Perspective;
-    s.camera.eye = {0, 3, 8};
-    s.camera.fov_y_degrees = 40;
-    s.lights[0] = Light{};  // a point light with shadows
-    s.lights[0].position = {3, 8, 4};
-    Material glass;
-    glass.transparent = true;
-    s.materials.push_back(glass);
-    Object floor;
-    floor.mesh = make_quad({glm::vec3(-4, -1, 4), {4, -1, 4}, {4, -1, -4}, {-4, -1, -4}}, 8);
-    Object ball;
-    ball.mesh = make_uv_sphere({0, 0, 0}, 1, 10, 16);
-    Object pane;
-    pane.mesh = make_quad({glm::vec3(-2, -1, 2), {2, -1, 2}, {2, 2, 2}, {-2, 2, 2}});
-    pane.material = 1;
-    Light sun;
-    sun.type = LightType::Directional;
-    sun.direction = {-1, -2, -0.5f};
-    sun.L_p = {0.3f, 0.3f, 0.5f};
-    s.lights.push_back(sun);
-    Material metal;
-    metal.specular = SpecularModel::Schlick;
-    metal.K_r = {0.9f, 0.6f, 0.2f};
-    metal.n = 7.5f;
-    metal.ambient = AmbientMode::Constant;
-    s.materials.push_back(metal);
-    Object bead;
-    bead.mesh = make_uv_sphere({1.6f, -0.4f, 0.8f}, 0.6f, 8, 12);
-    bead.material = 2;
-    s.objects = {floor, ball, pane, bead};
-    return s;
-}
-
-}  // namespace
-
 TEST_CASE("Traced and untraced renders write bit-identical images", "[raster][trace]") {
     Scene s = every_branch_scene();
     SECTION("perspective") {}
@@ -657,8 +577,8 @@ TEST_CASE("A point under a sphere is in its shadow, and the trace says which lig
     // (2, 2) is world (−3.75, ·, −3.75): in the open.
     CHECK(shadow_at(32, 32) == ShadowResult::Blocked);
     CHECK(shadow_at(2, 2) == ShadowResult::Lit);
-    // The floor under the sphere keeps only the ambient of nothing: the fraction rule gives 0
-    // (the image there shows the sphere, drawn later and nearer).
+    // The shadowed floor gets no direct light, so the fraction rule gives it no ambient
+    // either: I_p = 0 (the image there shows the sphere, drawn later and nearer).
     CHECK(trace.pixels[seek_pixel(trace, index, 32, 32)[0]].I_p == glm::vec3(0.0f));
     CHECK(trace.pixels[seek_pixel(trace, index, 2, 2)[0]].I_p.r > 0.1f);
 }
@@ -760,152 +680,4 @@ TEST_CASE("Flat shading lights each face once; Phong lights every pixel", "[rast
     o.shading = ShadingMode::Phong;
     const RenderStats ph = render(s, o, img);
     CHECK(ph.lighting_evaluations == ph.pixels_written);
-}
-
-TEST_CASE("Seeking finds a scanline of a triangle and every record of a pixel", "[raster][trace]") {
-    Scene s = ortho_scene(40, 40);
-    s.objects = {
-        triangles_object({world(s, 2, 2), world(s, 3, 38), world(s, 38, 20)}, {{0, 1, 2}})};
-    Trace trace;
-    TraceRecorder rec(trace);
-    Image img;
-    render(s, {}, img, rec);
-    const auto sl = seek_scanline(trace, 0, 20);
-    REQUIRE(sl);
-    CHECK(trace.scanlines[*sl].y == 20);
-    CHECK_FALSE(seek_scanline(trace, 0, 39));
-    const PixelIndex index = make_pixel_index(trace);
-    const auto px = seek_pixel(trace, index, 10, 20);
-    REQUIRE(px.size() == 1);
-    const PixelPlace at = locate_pixel(trace, px[0]);
-    CHECK(at.x == 10);
-    CHECK(at.y == 20);
-    CHECK(trace.scanlines[at.scanline].y == 20);
-    CHECK(seek_pixel(trace, index, 39, 0).empty());
-}
-
-TEST_CASE("Selective tracing records only the region asked for", "[raster][trace]") {
-    Scene s = ortho_scene(40, 40);
-    s.objects = {triangles_object({world(s, 0, 0), world(s, 0, 40), world(s, 40, 0)}, {{0, 1, 2}})};
-    Trace trace;
-    TraceOptions o;
-    o.region_x0 = 5;
-    o.region_y0 = 6;
-    o.region_x1 = 10;
-    o.region_y1 = 8;
-    TraceRecorder rec(trace, o);
-    Image img;
-    render(s, {}, img, rec);
-    CHECK(trace.scanlines.size() == 2);  // rows 6 and 7
-    CHECK(trace.pixels.size() == 10);    // x = 5..9 on each, all inside the triangle
-    // A scanline's pixels start at the region's edge, not at the span's.
-    for (const ScanlineRecord& sl : trace.scanlines) {
-        CHECK(sl.first_x == 5);
-        CHECK(sl.pixel_count == 5);
-    }
-    for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
-        const PixelPlace at = locate_pixel(trace, i);
-        CHECK((at.x >= 5 && at.x < 10));
-        CHECK(at.y == 6 + int(i / 5));
-    }
-}
-
-TEST_CASE("A trace cut short by max_bytes, or limited to a region, stays consistent",
-          "[raster][trace]") {
-    // Every mode, including the Phong lanes whose lightings are recorded when a batch is
-    // lit: the records that are there must validate, and the image must not change.
-    const Scene s = every_branch_scene();
-    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
-        INFO("mode " << to_string(mode));
-        RenderOptions o;
-        o.shading = mode;
-        Image plain;
-        render(s, o, plain);
-        SECTION(std::string("max_bytes ") + std::string(to_string(mode))) {
-            Trace trace;
-            TraceOptions to;
-            to.max_bytes = 60000;
-            TraceRecorder rec(trace, to);
-            Image img;
-            render(s, o, img, rec);
-            CHECK(trace.header.truncated == 1);
-            CHECK(trace.byte_size() >= to.max_bytes);
-            // It stops within a scanline (and, for Phong, its pending batch) of the limit.
-            CHECK(trace.byte_size() < to.max_bytes + 120 * (84 + 20 + 92 + 2 * 84));
-            CHECK_NOTHROW(validate_trace(trace, "truncated"));
-            CHECK(same_colours(plain, img));
-        }
-        SECTION(std::string("region ") + std::string(to_string(mode))) {
-            Trace trace;
-            TraceOptions to;
-            to.region_x0 = 40;
-            to.region_y0 = 30;
-            to.region_x1 = 70;
-            to.region_y1 = 50;
-            TraceRecorder rec(trace, to);
-            Image img;
-            render(s, o, img, rec);
-            CHECK_NOTHROW(validate_trace(trace, "region"));
-            REQUIRE(!trace.pixels.empty());
-            std::size_t lit = 0;
-            for (std::uint32_t i = 0; i < trace.pixels.size(); ++i) {
-                const PixelPlace at = locate_pixel(trace, i);
-                CHECK((at.x >= 40 && at.x < 70 && at.y >= 30 && at.y < 50));
-                lit += (trace.pixels[i].flags & PixelLit) ? 1 : 0;
-            }
-            // Phong records the lighting of exactly the lit pixels it keeps.
-            if (mode == ShadingMode::Phong) {
-                CHECK(lit > 100);
-                CHECK(trace.lightings.size() == lit);  // no vertex or face lightings in Phong
-            }
-            CHECK(same_colours(plain, img));
-        }
-    }
-}
-
-TEST_CASE("validate_trace rejects what would mislead or trap a reader of the implied links",
-          "[raster][trace][errors]") {
-    // A real Phong trace with glass (composites) and lit pixels, then one flaw at a time.
-    const Scene s = every_branch_scene();
-    RenderOptions o;
-    o.shading = ShadingMode::Phong;
-    Image img;
-    Trace good;
-    TraceRecorder rec(good);
-    render(s, o, img, rec);
-    REQUIRE_NOTHROW(validate_trace(good, "good"));
-    REQUIRE(good.composites.size() > 2);
-    auto message = [](const Trace& t) {
-        try {
-            validate_trace(t, "t");
-        } catch (const InputError& e) {
-            CHECK(e.code() == ErrorCode::Corrupt);
-            return std::string(e.what());
-        }
-        return std::string("accepted");
-    };
-    Trace t = good;
-    SECTION("composites out of pixel order") {
-        std::swap(t.composites[0], t.composites[1]);
-        CHECK_THAT(message(t), Contains("composites[1]") && Contains("out of pixel order"));
-    }
-    SECTION("a scanline's lit pixels running past the lightings") {
-        auto lit_scanline = std::find_if(t.scanlines.begin(), t.scanlines.end(), [&](auto& sl) {
-            return sl.first_lighting != kNone && sl.pixel_count > 1 &&
-                   (t.pixels[sl.first_pixel].flags & PixelLit) &&
-                   (t.pixels[sl.first_pixel + 1].flags & PixelLit);
-        });
-        REQUIRE(lit_scanline != t.scanlines.end());
-        lit_scanline->first_lighting = std::uint32_t(t.lightings.size() - 1);
-        CHECK_THAT(message(t), Contains("lighting range out of bounds"));
-    }
-    SECTION("a clip vertex naming itself as its edge's end") {
-        t.vertices[0].vertex = kNone;
-        t.vertices[0].clip_from = t.vertices[0].clip_to = 0;
-        CHECK_THAT(message(t), Contains("vertices[0]") && Contains("not earlier vertex records"));
-    }
-    SECTION("more lights than the local model takes") {
-        t.header.light_count = 9;
-        CHECK_THAT(message(t), Contains("9 lights; at most 8"));
-    }
 }
