@@ -81,3 +81,14 @@ printf '%s
 ]=]
                  sh $<TARGET_FILE:shadelab>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The probing's command-line cases (crash and data-loss findings): tests/formats/cli_probe.sh
+# runs one case, checking the exit status and the output.
+foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-trace
+              export-to-itself full-disk refused-export-keeps-file outputs-replace-whole
+              image-format stats-directory index-options scene-check-names)
+    add_test(NAME "shadelab probe: ${probe}"
+             COMMAND sh tests/formats/cli_probe.sh $<TARGET_FILE:shadelab>
+                     ${PROJECT_BINARY_DIR}/test-output/cli-probe ${probe}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

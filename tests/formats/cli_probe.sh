@@ -143,6 +143,20 @@ index-options)
     run "$shadelab" trace show "$work/t.sltrace" --vertex -1
     expect_failure
     expect_text "--vertex: expected an index" ;;
+scene-check-names)
+    # Names holding terminal escapes and new lines are printed escaped, long ones cut.
+    long=$(awk 'BEGIN { for (i = 0; i < 5000; i++) printf "n" }')
+    printf '{"format": "shadelab-scene", "version": 1, "name": "evil\\u001b[2J%s",
+      "lights": [{"name": "l\\n2"}], "materials": [{"name": "m\\u0007"}],
+      "objects": [{"type": "sphere", "radius": 1, "name": "o\\tx"}]}' "$long" > "$work/names.json"
+    run "$shadelab" scene check "$work/names.json" --lang en
+    expect_code 0
+    expect_text 'scene      evil\\u001b\[2Jn\{52\}…$'
+    expect_text '0  o\\tx  sphere'
+    expect_text '0  l\\n2  point'
+    expect_text 'm\\u0007'
+    printf '%s' "$out" | tr -d '\n' | grep -q "$(printf '\033')" && fail "an escape byte was printed"
+    [ "$(printf '%s' "$out" | wc -c)" -lt 3000 ] || fail "the long name was printed in full" ;;
 *)
     fail "unknown case $case" ;;
 esac

@@ -10,12 +10,19 @@
 
 #include "commands.h"
 #include "lang.h"
+#include "shadelab/formats/display_text.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/scene.h"
 
 namespace shadelab::cli {
 
 namespace {
+
+// A name from the file as the summary shows it: control characters escaped (a name must
+// not move the terminal's cursor or clear the screen), at most 60 characters.
+std::string shown(const std::string& name) {
+    return formats::display_text(name);
+}
 
 std::string num(float v) {
     char buffer[32];
@@ -90,8 +97,8 @@ void print_summary(const Scene& scene, const std::string& file, Lang l) {
                        const std::string& plural = "") {
         return en ? count(n, noun, plural) : ja + " " + std::to_string(n);
     };
-    std::printf("%s: ok\n\n", file.c_str());
-    std::printf("%s%s\n", row_label(l, "scene", "シーン").c_str(), scene.name.c_str());
+    std::printf("%s: ok\n\n", shown(file).c_str());
+    std::printf("%s%s\n", row_label(l, "scene", "シーン").c_str(), shown(scene.name).c_str());
     std::printf(en ? "%s%d x %d pixels, background %s\n" : "%s%d x %d 画素, 背景 %s\n",
                 row_label(l, "image", "画像").c_str(), scene.width, scene.height,
                 vec(scene.background).c_str());
@@ -129,10 +136,10 @@ void print_summary(const Scene& scene, const std::string& file, Lang l) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
         std::string type(to_string(o.kind));
-        if (!o.source.empty()) type += " " + o.source;
+        if (!o.source.empty()) type += " " + shown(o.source);
         objects.rows.push_back(
-            {std::to_string(i), o.name, type, std::to_string(o.mesh.triangles.size()),
-             std::to_string(o.mesh.positions.size()), scene.materials[o.material].name,
+            {std::to_string(i), shown(o.name), type, std::to_string(o.mesh.triangles.size()),
+             std::to_string(o.mesh.positions.size()), shown(scene.materials[o.material].name),
              std::string(to_string(shading_of(scene, o))) +
                  (o.shading ? " (" + tr(l, "own", "個別") + ")" : ""),
              o.mesh.normals.empty() ? tr(l, "averaged", "平均") : tr(l, "explicit", "指定")});
@@ -153,7 +160,7 @@ void print_summary(const Scene& scene, const std::string& file, Lang l) {
             const Light& li = scene.lights[i];
             const bool point = li.type == LightType::Point;
             lights.rows.push_back(
-                {std::to_string(i), li.name,
+                {std::to_string(i), shown(li.name),
                  point ? tr(l, "point", "点光源") : tr(l, "directional", "平行光源"),
                  point ? tr(l, "at ", "位置 ") + vec(li.position)
                        : tr(l, "towards ", "方向 ") + vec(li.direction),
@@ -169,8 +176,8 @@ void print_summary(const Scene& scene, const std::string& file, Lang l) {
                     {}};
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
-        materials.rows.push_back({std::to_string(i), m.name, vec(m.K_d), specular_text(m), num(m.n),
-                                  ambient_text(m, l), transparency_text(m, l)});
+        materials.rows.push_back({std::to_string(i), shown(m.name), vec(m.K_d), specular_text(m),
+                                  num(m.n), ambient_text(m, l), transparency_text(m, l)});
     }
     materials.print();
 }

@@ -127,7 +127,7 @@ void check_coordinates(std::string_view args, const char* what, const std::strin
                              std::string(what) +
                                  " coordinate is not finite as a float, "
                                  "expected |x| <= 3.4e38, got " +
-                                 in_quotes(word));
+                                 display_text(word));
     }
 }
 
