@@ -18,7 +18,9 @@ namespace shadelab::formats {
 //   from the faces (normals.h), as the lecture does.
 // - Errors name the file and the OBJ line: "models/x.obj:118: ...": a missing file
 //   (MissingFile), a coordinate that is not a number (ParseError) or not finite as a float
-//   (BadGeometry), a vertex index out of range (BadReference), no triangles (BadGeometry).
+//   (BadGeometry), a vertex, normal or texture index that is 0, out of range or (relative)
+//   before the first record (BadReference), a NUL byte (ParseError), no triangles
+//   (BadGeometry). A leading UTF-8 byte order mark is skipped.
 // Degenerate (zero-area) triangles are kept: the rasterizer handles them.
 Mesh load_obj(const std::filesystem::path& file);
 
