@@ -6,11 +6,11 @@
 //   SHADELAB_CHECK_NEAR(a, b, tol)   |a − b| <= tol, for numbers, or per component for vectors
 //   SHADELAB_REQUIRE_EQ / _NEAR      the same, stopping the test case
 //
-// A failure reads
-//   SHADELAB_CHECK_NEAR(r.unit, glm::vec3(0, 0, 1), 1e-6) failed:
-//     r.unit             = (0.707106769, 0, 0.707106769)
-//     glm::vec3(0, 0, 1) = (0, 0, 1)
-//     largest difference 0.707106769 > 1e-06
+// A failure of SHADELAB_CHECK_NEAR(m.L_c, glm::vec3(0.05f), kTol) reads
+//   (m.L_c) near (glm::vec3(0.05f)) within kTol failed:
+//     m.L_c = (0, 0, 0)
+//     glm::vec3(0.05f) = (0.0500000007, 0.0500000007, 0.0500000007)
+//     largest difference 0.0500000007 > 1e-05
 #pragma once
 
 #include <algorithm>

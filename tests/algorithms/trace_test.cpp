@@ -87,15 +87,15 @@ TEST_CASE("locate_pixel finds a pixel's scanline and column from the records' or
 }
 
 TEST_CASE("The one-line summaries show the record's numbers", "[trace]") {
-    // y = 10 → y_p = 10.5; the other fields as given, at the stated precisions.
+    // y = 10 → y_p = 10.5; the other fields as given, at the precisions of trace.cpp.
     ScanlineRecord sl;
     sl.triangle = 3;
     sl.half = 1;
     sl.y = 10;
     sl.x_a = 9.0f;
     sl.x_b = 3.5f;
-    sl.I_a = glm::vec3(0.68333f);
-    sl.I_b = glm::vec3(0.5f);
+    sl.I_a = {0.68333f, 0.1f, 0.2f};  // the summary shows the red channel
+    sl.I_b = {0.5f, 0.3f, 0.4f};
     sl.pixel_count = 6;
     CHECK(to_string(sl) ==
           "scanline{tri 3 half 1 y_p 10.500 x_a 9.0000 x_b 3.5000 I_a 0.6833 I_b 0.5000 "
