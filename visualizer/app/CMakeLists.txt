@@ -6,6 +6,7 @@ add_library(shadelab_app
     src/fonts.cpp
     src/labels.cpp
     src/screenshot.cpp
+    src/text_wrap.cpp
 )
 add_library(shadelab::app ALIAS shadelab_app)
 target_include_directories(shadelab_app PUBLIC include)

@@ -1,6 +1,8 @@
 // `shadelab app`: opens the visualizer; with --screenshot, renders a few frames, saves the
 // window as PNG and exits (how the UI is tested and documented under Xvfb).
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -15,18 +17,29 @@ namespace shadelab::cli {
 
 namespace {
 
+// How the hints name this tool so that they run as printed: what the ./shadelab launcher
+// says (`shadelab` when it is on the PATH, else its full path), else this executable's path.
+std::string command_name() {
+    if (const char* c = std::getenv("SHADELAB_COMMAND"); c && *c) return c;
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? "shadelab" : self.string();
+}
+
 // Printed when no window can be opened: how to run it anyway, and the tools that work
 // without a display.
 [[maybe_unused]] void print_no_display(const std::string& detail) {
+    const std::string me = command_name();
     std::fprintf(stderr,
                  "shadelab app: no display found (%s).\n"
                  "  To run the visualizer without a screen, use a virtual X server:\n"
-                 "    xvfb-run -a -s \"-screen 0 1600x1000x24\" shadelab app --screenshot out.png\n"
+                 "    xvfb-run -a -s \"-screen 0 1600x1000x24\" %s app --screenshot "
+                 "out/explorer.png\n"
                  "  The same work on the command line, no display needed:\n"
-                 "    shadelab shade --theta 45 --alpha 20   every term of the local model, "
+                 "    %s shade --theta 45 --alpha 20   every term of the local model, "
                  "with the numbers\n"
-                 "    shadelab scene check FILE              validate a scene file\n",
-                 detail.c_str());
+                 "    %s scene check lessons/scenes/four_spheres.json   validate a scene file\n",
+                 detail.c_str(), me.c_str(), me.c_str(), me.c_str());
 }
 
 }  // namespace
@@ -38,11 +51,15 @@ void add_app_command(CLI::App& app) {
         std::string lang = "ja+en";
         int width = 1600;
         int height = 1000;
+        float font_scale = 1.0f;
+        float theta = -1.0f;
+        bool figures = false;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand("app", "Open the visualizer (the local-model explorer)");
     sub->add_option("--screenshot", opt->screenshot,
-                    "Render --frames frames, save the window to this PNG file and exit");
+                    "Render --frames frames, save the window to this PNG file and exit "
+                    "(its directory is made when missing)");
     sub->add_option("--frames", opt->frames, "Frames rendered before the screenshot")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
@@ -56,6 +73,14 @@ void add_app_command(CLI::App& app) {
     sub->add_option("--height", opt->height, "Window height in pixels")
         ->capture_default_str()
         ->check(CLI::Range(240, 8192));
+    sub->add_option("--font-scale", opt->font_scale, "Text size, 0.6 to 2.5 (the + and − keys)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.6f, 2.5f));
+    sub->add_option("--theta", opt->theta, "The explorer's θ at start, degrees (0 to 180)")
+        ->check(CLI::Range(0.0f, 180.0f));
+    sub->add_flag("--show-figures", opt->figures,
+                  "Start scrolled to the figures when the results scroll as one page (large "
+                  "text, small window)");
     sub->callback([opt] {
 #if SHADELAB_HAVE_APP
         app::RunOptions o;
@@ -63,6 +88,9 @@ void add_app_command(CLI::App& app) {
         o.frames = opt->frames;
         o.width = opt->width;
         o.height = opt->height;
+        o.font_scale = opt->font_scale;
+        o.theta_deg = opt->theta;
+        o.scroll_to_figures = opt->figures;
         o.language = opt->lang == "ja"   ? app::Language::Japanese
                      : opt->lang == "en" ? app::Language::English
                                          : app::Language::JapaneseEnglish;

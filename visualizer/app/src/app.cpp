@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // the popup stack: which menus are open, closing them on Esc
 
 #include "shadelab/app/fonts.h"
 #include "shadelab/app/screenshot.h"
@@ -30,7 +32,33 @@ void set_font_scale(AppState& s, float scale) {
     s.fonts_dirty = true;
 }
 
-void apply_shortcut(AppState& s, Shortcut k) {
+EscapeAction escape_action(const AppState& s, bool popup_open) {
+    if (popup_open) return EscapeAction::ClosePopup;
+    if (s.view.show_shortcuts) return EscapeAction::CloseShortcuts;
+    if (s.view.full_screen) return EscapeAction::LeaveFullScreen;
+    return EscapeAction::Quit;
+}
+
+EscapeAction press_escape(AppState& s, bool popup_open) {
+    const EscapeAction a = escape_action(s, popup_open);
+    switch (a) {
+        case EscapeAction::ClosePopup:
+            s.close_popups = true;
+            break;
+        case EscapeAction::CloseShortcuts:
+            s.view.show_shortcuts = false;
+            break;
+        case EscapeAction::LeaveFullScreen:
+            s.view.full_screen = false;
+            break;
+        case EscapeAction::Quit:
+            s.quit = true;
+            break;
+    }
+    return a;
+}
+
+void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
     switch (k) {
         case Shortcut::Language:
             s.view.language = next_language(s.view.language);
@@ -46,6 +74,12 @@ void apply_shortcut(AppState& s, Shortcut k) {
             break;
         case Shortcut::Help:
             s.view.show_shortcuts = !s.view.show_shortcuts;
+            break;
+        case Shortcut::FullScreen:
+            s.view.full_screen = !s.view.full_screen;
+            break;
+        case Shortcut::Escape:
+            press_escape(s, popup_open);
             break;
         case Shortcut::Quit:
             s.quit = true;
@@ -79,13 +113,14 @@ void draw_main_menu(AppState& s) {
             apply_shortcut(s, Shortcut::Smaller);
         if (ImGui::MenuItem(label(Text::KeyReset, lang).c_str(), "0"))
             apply_shortcut(s, Shortcut::ResetSize);
+        if (ImGui::MenuItem(label(Text::KeyFullScreen, lang).c_str(), "F11", s.view.full_screen))
+            apply_shortcut(s, Shortcut::FullScreen);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu(widget_label(Text::MenuHelp, lang).c_str())) {
         if (ImGui::MenuItem(label(Text::MenuShortcuts, lang).c_str(), "F1", s.view.show_shortcuts))
             apply_shortcut(s, Shortcut::Help);
-        if (ImGui::MenuItem(label(Text::MenuQuit, lang).c_str(), "Esc"))
-            apply_shortcut(s, Shortcut::Quit);
+        if (ImGui::MenuItem(label(Text::MenuQuit, lang).c_str())) apply_shortcut(s, Shortcut::Quit);
         ImGui::EndMenu();
     }
     // Font size and language at a click, for a lecturer at the projector.
@@ -201,8 +236,10 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
             return Shortcut::ResetSize;
         case SDLK_F1:
             return Shortcut::Help;
+        case SDLK_F11:
+            return Shortcut::FullScreen;
         case SDLK_ESCAPE:
-            return Shortcut::Quit;
+            return Shortcut::Escape;
         default:
             return std::nullopt;
     }
@@ -253,6 +290,9 @@ RunResult run_app(const RunOptions& o) {
 
     AppState s;
     s.view.language = o.language;
+    set_font_scale(s, o.font_scale);
+    if (o.theta_deg >= 0.0f) s.explorer.theta_deg = std::min(o.theta_deg, 180.0f);
+    if (o.scroll_to_figures) s.view.scroll_to_figures = 3;  // the layout settles in 2 frames
     const Fonts fonts{find_japanese_font(), find_symbol_font()};
     build_fonts(s, fonts, base_style);
 
@@ -268,9 +308,15 @@ RunResult run_app(const RunOptions& o) {
                 ev.window.windowID == SDL_GetWindowID(window))
                 s.quit = true;
             if (ev.type == SDL_KEYDOWN && !io.WantTextInput && ev.key.repeat == 0)
-                if (auto k = shortcut_for(ev.key.keysym)) apply_shortcut(s, *k);
+                if (auto k = shortcut_for(ev.key.keysym))
+                    apply_shortcut(s, *k, ImGui::GetCurrentContext()->OpenPopupStack.Size > 0);
         }
         if (s.quit) break;
+        // Full screen as the view asks (F11, Esc).
+        const bool is_full = (SDL_GetWindowFlags(window) & SDL_WINDOW_FULLSCREEN_DESKTOP) ==
+                             SDL_WINDOW_FULLSCREEN_DESKTOP;
+        if (is_full != s.view.full_screen)
+            SDL_SetWindowFullscreen(window, s.view.full_screen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0);
         if (s.fonts_dirty) {
             build_fonts(s, fonts, base_style);
             ImGui_ImplOpenGL3_DestroyFontsTexture();
@@ -281,6 +327,10 @@ RunResult run_app(const RunOptions& o) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         ImGui::NewFrame();
+        if (s.close_popups) {  // Esc with a menu or popup open: close it, and only it
+            ImGui::ClosePopupToLevel(0, true);
+            s.close_popups = false;
+        }
         draw_main_menu(s);
         draw_local_model_explorer(s);
         draw_shortcuts_window(s);
@@ -299,6 +349,9 @@ RunResult run_app(const RunOptions& o) {
             std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
             glPixelStorei(GL_PACK_ALIGNMENT, 1);
             glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+            const std::filesystem::path dir = std::filesystem::path(o.screenshot).parent_path();
+            std::error_code ec;
+            if (!dir.empty()) std::filesystem::create_directories(dir, ec);
             if (!write_png_bottom_up(o.screenshot, w, h, rgba))
                 result = {RunStatus::Failed, o.screenshot + ": cannot write the PNG file"};
             s.quit = true;

@@ -61,8 +61,55 @@ DiagramVectors diagram_vectors(const ExplorerState& s) {
     const float to_rad = std::numbers::pi_v<float> / 180.0f;
     const float t = s.theta_deg * to_rad;
     const float v = (s.theta_deg - s.alpha_deg) * to_rad;  // V: α from R towards N
-    return {glm::vec2(0.0f, 1.0f), glm::vec2(-std::sin(t), std::cos(t)),
-            glm::vec2(std::sin(t), std::cos(t)), glm::vec2(std::sin(v), std::cos(v))};
+    DiagramVectors d{glm::vec2(0.0f, 1.0f), glm::vec2(-std::sin(t), std::cos(t)),
+                     glm::vec2(std::sin(t), std::cos(t)), glm::vec2(std::sin(v), std::cos(v))};
+    d.faces_away = std::cos(t) < -1e-6f;  // θ = 90° is grazing (cos θ ≈ −4e-8), not away
+    return d;
+}
+
+PlotMark plot_mark(const LocalModel& m) {
+    PlotMark p;
+    const LightTerms& t = m.lights[0];
+    p.value = t.cos_n_alpha;  // what the table prints for cos^n α
+    if (t.in_shadow) {
+        p.on_curve = false;
+        p.reason = FormulaCase::InShadow;
+    } else if (t.cos_theta <= 0.0f) {
+        p.on_curve = false;
+        p.reason = FormulaCase::NoSpecularBack;
+    }
+    return p;
+}
+
+ResultsLayout results_layout(float width, float height, float font_px, float swatch_w, float gap) {
+    ResultsLayout r;
+    const float fs = font_px;
+    r.compact = width < 28.0f * fs || height < 26.0f * fs;
+    const float min_w = kFigureMinWidth * fs;
+    const float row_h =
+        r.compact ? kFigureMinHeight * fs : std::max(height * 0.36f, kFigureMinHeight * fs);
+    swatch_w = std::min(swatch_w, width);
+    if (swatch_w + 2.0f * (min_w + gap) <= width) {
+        // One row: the swatch, then the plot (55 %) and the diagram share the rest.
+        const float rest = width - swatch_w - 2.0f * gap;
+        r.swatch = {0.0f, 0.0f, swatch_w, row_h};
+        r.plot = {swatch_w + gap, 0.0f, std::clamp(rest * 0.55f, min_w, rest - min_w), row_h};
+        r.diagram = {r.plot.x + r.plot.w + gap, 0.0f, width - (r.plot.x + r.plot.w + gap), row_h};
+        r.figures_h = row_h;
+    } else if (swatch_w + gap + min_w <= width) {
+        // Two rows: the swatch and the plot, then the diagram across the whole width.
+        r.swatch = {0.0f, 0.0f, swatch_w, row_h};
+        r.plot = {swatch_w + gap, 0.0f, width - swatch_w - gap, row_h};
+        r.diagram = {0.0f, row_h + gap, width, row_h};
+        r.figures_h = 2.0f * row_h + gap;
+    } else {
+        // One figure per row.
+        r.swatch = {0.0f, 0.0f, width, row_h};
+        r.plot = {0.0f, row_h + gap, width, row_h};
+        r.diagram = {0.0f, 2.0f * (row_h + gap), width, row_h};
+        r.figures_h = 3.0f * row_h + 2.0f * gap;
+    }
+    return r;
 }
 
 }  // namespace shadelab::app

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "shadelab/app/app.h"
+#include "shadelab/app/text_wrap.h"
 
 namespace shadelab::app {
 
@@ -25,35 +26,93 @@ ImVec4 to_imvec(glm::vec3 c) {
     return {c.x, c.y, c.z, 1.0f};
 }
 
+// Text in lines that fit the space left on the line's right (text_wrap.h: never inside a
+// number, between Japanese characters).
+void wrapped(const std::string& text, const ImVec4& colour) {
+    const float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
+    const MeasureText measure = [](std::string_view t) {
+        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+    };
+    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    for (const std::string& line : wrap_text(text, width, measure))
+        ImGui::TextUnformatted(line.c_str());
+    ImGui::PopStyleColor();
+}
+
+// A heading, with an aside on the same line when it fits, else wrapped below it.
 void heading(const std::string& text, const std::string& aside = "") {
-    ImGui::TextColored(kHeading, "%s", text.c_str());
+    wrapped(text, kHeading);
     if (!aside.empty()) {
-        ImGui::SameLine();
-        ImGui::TextColored(kNoteColour, "  %s", aside.c_str());
+        const float need = ImGui::CalcTextSize(aside.c_str()).x + ImGui::CalcTextSize("  ").x;
+        const float end = ImGui::GetItemRectMax().x;
+        const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+        if (end + ImGui::GetStyle().ItemSpacing.x + need <= right) {
+            ImGui::SameLine();
+            ImGui::TextColored(kNoteColour, "  %s", aside.c_str());
+        } else {
+            wrapped(aside, kNoteColour);
+        }
     }
     ImGui::Separator();
 }
 
+// SameLine() when an item `width` wide still fits on this line, else a new line.
+void same_line_if_fits(float width) {
+    ImGui::SameLine();
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetCursorScreenPos().x + width > right) ImGui::NewLine();
+}
+
+// The controls reflow: in a narrow column each label takes its own row above its widget,
+// so sliders and colour fields keep their full width.
+bool g_stacked = false;
+
 void wrapped_heading(const std::string& text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kHeading);
-    ImGui::TextWrapped("%s", text.c_str());
-    ImGui::PopStyleColor();
+    wrapped(text, kHeading);
 }
 
 void wrapped_note(const std::string& text, const ImVec4& colour) {
-    ImGui::PushStyleColor(ImGuiCol_Text, colour);
-    ImGui::TextWrapped("%s", text.c_str());
-    ImGui::PopStyleColor();
+    wrapped(text, colour);
+}
+
+// A figure's title: Japanese with English when that fits on one line, else Japanese alone
+// (the figures are small; the symbols in the title say the rest).
+std::string figure_title(Text t, Language lang, const std::string& tail = "") {
+    const std::string full = label(t, lang) + tail;
+    if (lang != Language::JapaneseEnglish ||
+        ImGui::CalcTextSize(full.c_str()).x <= ImGui::GetContentRegionAvail().x)
+        return full;
+    return label(t, Language::Japanese) + tail;
 }
 
 // One row of the controls table: the label on the left, the widget filling the right.
 void label_cell(const std::string& text) {
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextWrapped("%s", text.c_str());
-    ImGui::TableSetColumnIndex(1);
+    if (!g_stacked) ImGui::AlignTextToFramePadding();
+    wrapped(text, ImGui::GetStyleColorVec4(ImGuiCol_Text));
+    if (g_stacked) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+    } else {
+        ImGui::TableSetColumnIndex(1);
+    }
     ImGui::SetNextItemWidth(-1.0f);
+}
+
+// The width of a radio button or checkbox with this label.
+float toggle_width(const std::string& text) {
+    return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+           ImGui::CalcTextSize(text.c_str(), nullptr, true).x;
+}
+
+// A radio button's or checkbox's label (which cannot wrap): Japanese with English when it
+// fits the column, else Japanese alone.
+std::string toggle_label(Text t, Language lang) {
+    const std::string full = widget_label(t, lang);
+    if (lang != Language::JapaneseEnglish || toggle_width(full) <= ImGui::GetContentRegionAvail().x)
+        return full;
+    return widget_label(t, Language::Japanese);
 }
 
 bool slider(Text t, Language lang, float* v, float lo, float hi, const char* format) {
@@ -96,10 +155,12 @@ void angle_arc(ImDrawList* dl, ImVec2 centre, float radius, float from_rad, floa
 void draw_controls(AppState& s, Language lang) {
     ExplorerState& e = s.explorer;
     const ImGuiTableFlags table_flags = ImGuiTableFlags_SizingStretchProp;
+    // Side by side needs room for a label and a colour field of three numbers.
+    g_stacked = ImGui::GetContentRegionAvail().x < 24.0f * ImGui::GetFontSize();
     auto begin_table = [&](const char* id) {
-        if (!ImGui::BeginTable(id, 2, table_flags)) return false;
+        if (!ImGui::BeginTable(id, g_stacked ? 1 : 2, table_flags)) return false;
         ImGui::TableSetupColumn("label", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-        ImGui::TableSetupColumn("widget", ImGuiTableColumnFlags_WidthStretch, 0.85f);
+        if (!g_stacked) ImGui::TableSetupColumn("widget", ImGuiTableColumnFlags_WidthStretch, 1.0f);
         return true;
     };
 
@@ -132,9 +193,11 @@ void draw_controls(AppState& s, Language lang) {
                 label(e.schlick ? Text::KrSchlick : Text::KrConstant, short_lang));
     {
         int model = e.schlick ? 1 : 0;
-        ImGui::RadioButton(widget_label(Text::KrConstant, lang).c_str(), &model, 0);
-        ImGui::SameLine();
-        ImGui::RadioButton(widget_label(Text::KrSchlick, lang).c_str(), &model, 1);
+        const std::string constant = toggle_label(Text::KrConstant, lang);
+        const std::string schlick = toggle_label(Text::KrSchlick, lang);
+        ImGui::RadioButton(constant.c_str(), &model, 0);
+        same_line_if_fits(toggle_width(schlick));
+        ImGui::RadioButton(schlick.c_str(), &model, 1);
         e.schlick = model == 1;
     }
     if (begin_table("specular")) {
@@ -148,7 +211,7 @@ void draw_controls(AppState& s, Language lang) {
         ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(x0, hi.y - 4.0f), ImVec2(x10, hi.y),
                                                   IM_COL32(255, 200, 60, 255));
         ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(1);
+        ImGui::TableSetColumnIndex(g_stacked ? 0 : 1);
         wrapped_note(label(Text::LectureRange, short_lang), kNoteColour);
         ImGui::EndTable();
     }
@@ -157,9 +220,11 @@ void draw_controls(AppState& s, Language lang) {
     heading(label(Text::Ambient, lang));
     {
         int mode = e.ambient == AmbientMode::Fraction ? 0 : 1;
-        ImGui::RadioButton(widget_label(Text::AmbientFraction, lang).c_str(), &mode, 0);
-        ImGui::SameLine();
-        ImGui::RadioButton(widget_label(Text::AmbientConstant, lang).c_str(), &mode, 1);
+        const std::string fraction = toggle_label(Text::AmbientFraction, lang);
+        const std::string constant = toggle_label(Text::AmbientConstant, lang);
+        ImGui::RadioButton(fraction.c_str(), &mode, 0);
+        same_line_if_fits(toggle_width(constant));
+        ImGui::RadioButton(constant.c_str(), &mode, 1);
         e.ambient = mode == 0 ? AmbientMode::Fraction : AmbientMode::Constant;
     }
     if (begin_table("ambient")) {
@@ -172,7 +237,7 @@ void draw_controls(AppState& s, Language lang) {
 
     // Transparency: K_t = K_0 − (K_0 − K_1)(1 − cos β)^p, K_t the background's weight.
     heading(label(Text::Transparency, lang));
-    ImGui::Checkbox(widget_label(Text::Transparent, lang).c_str(), &e.transparent);
+    ImGui::Checkbox(toggle_label(Text::Transparent, lang).c_str(), &e.transparent);
     ImGui::BeginDisabled(!e.transparent);
     if (begin_table("transparency")) {
         slider(Text::K0, lang, &e.K_0, 0.0f, 1.0f, "%.3f");
@@ -186,63 +251,76 @@ void draw_controls(AppState& s, Language lang) {
 }
 
 // --- [SECTION] terms -----------------------------------------------------------------------
+// The terms table. Wide: term | formula | numbers | value. Narrow (a projector at
+// 1024 × 768, or large text): term | formula with the numbers below it | value. The value
+// column is as wide as the widest value, so a number is never cut or wrapped.
 void draw_terms(const AppState& s, Language lang, const std::vector<FormulaLine>& lines) {
     heading(label(Text::Terms, lang));
+    const float fs = ImGui::GetFontSize();
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const bool merged = avail < 48.0f * fs;
     const ImGuiTableFlags flags =
         ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
-    if (!ImGui::BeginTable("terms", 4, flags)) return;
-    const float value_w = std::max(ImGui::CalcTextSize("= \u22120.000").x,
-                                   ImGui::CalcTextSize(label(Text::ColValue, lang).c_str()).x);
+    if (!ImGui::BeginTable("terms", merged ? 3 : 4, flags)) return;
     const Language desc_lang = lang == Language::English ? Language::English : Language::Japanese;
-    float term_w = ImGui::CalcTextSize(label(Text::ColTerm, lang).c_str()).x;
-    for (const FormulaLine& l : lines)
-        term_w = std::max(
-            term_w, ImGui::CalcTextSize(label(term_description(l.term), desc_lang).c_str()).x);
-    term_w = std::min(term_w, ImGui::GetContentRegionAvail().x * 0.18f);
+    auto term_name = [](const FormulaLine& l) {
+        std::string name = l.name;
+        if (l.channel) name += std::string("  [") + l.channel + "]";
+        if (l.light >= 0) name += "  #" + std::to_string(l.light + 1);
+        return name;
+    };
+    float value_w = ImGui::CalcTextSize(label(Text::ColValue, lang).c_str()).x;
+    float name_w = ImGui::CalcTextSize(label(Text::ColTerm, lang).c_str()).x;
+    float desc_w = 0.0f;
+    for (const FormulaLine& l : lines) {
+        value_w = std::max(value_w, ImGui::CalcTextSize(("= " + format_number(l.value)).c_str()).x);
+        name_w = std::max(name_w, ImGui::CalcTextSize(term_name(l).c_str()).x);
+        desc_w = std::max(
+            desc_w, ImGui::CalcTextSize(label(term_description(l.term), desc_lang).c_str()).x);
+    }
+    // The term column: the names always fit; the descriptions wrap beyond a fifth.
+    const float term_w = std::max(name_w, std::min(desc_w, avail * 0.2f));
     ImGui::TableSetupColumn(label(Text::ColTerm, lang).c_str(), ImGuiTableColumnFlags_WidthFixed,
                             term_w);
-    ImGui::TableSetupColumn(label(Text::ColFormula, lang).c_str(),
-                            ImGuiTableColumnFlags_WidthStretch, 1.3f);
-    ImGui::TableSetupColumn(label(Text::ColNumbers, lang).c_str(),
-                            ImGuiTableColumnFlags_WidthStretch, 1.9f);
+    if (merged) {
+        const Language head_lang =
+            avail < 36.0f * fs && lang == Language::JapaneseEnglish ? Language::Japanese : lang;
+        ImGui::TableSetupColumn(
+            (label(Text::ColFormula, head_lang) + " / " + label(Text::ColNumbers, head_lang))
+                .c_str(),
+            ImGuiTableColumnFlags_WidthStretch, 1.0f);
+    } else {
+        ImGui::TableSetupColumn(label(Text::ColFormula, lang).c_str(),
+                                ImGuiTableColumnFlags_WidthStretch, 1.3f);
+        ImGui::TableSetupColumn(label(Text::ColNumbers, lang).c_str(),
+                                ImGuiTableColumnFlags_WidthStretch, 1.9f);
+    }
     ImGui::TableSetupColumn(label(Text::ColValue, lang).c_str(), ImGuiTableColumnFlags_WidthFixed,
                             value_w);
     ImGui::TableHeadersRow();
     const FormulaLanguage flang = formula_language(lang);
+    const ImVec4 text_colour = ImGui::GetStyleColorVec4(ImGuiCol_Text);
     for (const FormulaLine& l : lines) {
         ImGui::TableNextRow();
         // The term: "L_d" (with the channel), and what it means.
         ImGui::TableSetColumnIndex(0);
-        std::string name = l.name;
-        if (l.channel) name += std::string("  [") + l.channel + "]";
-        if (l.light >= 0) name += "  #" + std::to_string(l.light + 1);
         const bool special = l.special != FormulaCase::Normal && l.special != FormulaCase::Constant;
-        if (special)
-            ImGui::TextColored(kNoteColour, "%s", name.c_str());
-        else
-            ImGui::TextUnformatted(name.c_str());
-        ImGui::PushStyleColor(ImGuiCol_Text, kDim);
-        ImGui::TextWrapped("%s", label(term_description(l.term), desc_lang).c_str());
-        ImGui::PopStyleColor();
-        // The formula, symbolic, then with the numbers substituted.
+        ImGui::TextColored(special ? kNoteColour : text_colour, "%s", term_name(l).c_str());
+        wrapped(label(term_description(l.term), desc_lang), kDim);
+        // The formula, symbolic, then with the numbers substituted, then the note.
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextWrapped("%s", l.symbolic.empty() ? "" : ("= " + l.symbolic).c_str());
-        ImGui::TableSetColumnIndex(2);
-        if (!l.substituted.empty()) ImGui::TextWrapped("= %s", l.substituted.c_str());
+        if (!l.symbolic.empty()) wrapped("= " + l.symbolic, text_colour);
+        if (!merged) ImGui::TableSetColumnIndex(2);
+        if (!l.substituted.empty()) wrapped("= " + l.substituted, text_colour);
         const std::string& note =
             flang == FormulaLanguage::Japanese && !l.note_ja.empty() ? l.note_ja : l.note;
         if (!note.empty()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, kNoteColour);
-            ImGui::TextWrapped("(%s)", note.c_str());
-            ImGui::PopStyleColor();
-            if (lang == Language::JapaneseEnglish && !l.note_ja.empty() && note != l.note) {
-                ImGui::PushStyleColor(ImGuiCol_Text, kDim);
-                ImGui::TextWrapped("(%s)", l.note.c_str());
-                ImGui::PopStyleColor();
-            }
+            wrapped("(" + note + ")", kNoteColour);
+            if (lang == Language::JapaneseEnglish && !l.note_ja.empty() && note != l.note)
+                wrapped("(" + l.note + ")", kDim);
         }
-        ImGui::TableSetColumnIndex(3);
-        ImGui::Text("= %s", format_number(l.value).c_str());
+        ImGui::TableSetColumnIndex(merged ? 2 : 3);
+        ImGui::TextUnformatted(("= " + format_number(l.value)).c_str());
     }
     ImGui::EndTable();
     (void)s;
@@ -251,7 +329,7 @@ void draw_terms(const AppState& s, Language lang, const std::vector<FormulaLine>
 // --- [SECTION] swatches --------------------------------------------------------------------
 void draw_swatches(const AppState& s, Language lang, const LocalModel& m, ImVec2 size) {
     ImGui::BeginChild("swatches", size, true);
-    wrapped_heading(label(Text::Result, lang));
+    wrapped_heading(figure_title(Text::Result, lang));
     const float big = std::min(size.x - 2.0f * ImGui::GetStyle().WindowPadding.x, size.y * 0.45f);
     const glm::vec3 c = display_colour(m.L);
     ImGui::ColorButton("##L", to_imvec(c), ImGuiColorEditFlags_NoTooltip, ImVec2(big, big));
@@ -291,18 +369,39 @@ void draw_swatches(const AppState& s, Language lang, const LocalModel& m, ImVec2
 }
 
 // --- [SECTION] cos^n α plot ----------------------------------------------------------------
-void draw_cos_n_plot(const AppState& s, Language lang, ImVec2 size) {
+// The plot keeps its labels inside the child at every size: the margins are measured from
+// the label texts, and the mark's value is written on its own line above the axes instead of
+// next to the curve.
+void draw_cos_n_plot(const AppState& s, Language lang, const LocalModel& m, ImVec2 size) {
     const ExplorerState& e = s.explorer;
     ImGui::BeginChild("plot", size, true);
-    wrapped_heading(label(Text::Plot, lang) + "   n = " + format_exponent(e.n));
+    wrapped_heading(figure_title(Text::Plot, lang, "   n\u00a0=\u00a0" + format_exponent(e.n)));
+    const PlotMark mark = plot_mark(m);
+    const bool show_alpha = e.alpha_deg <= 90.0f;
+    if (show_alpha) {
+        // The value the terms table uses; where there is no specular it is 0, not the curve's.
+        const std::string text =
+            "α = " + format_number(e.alpha_deg, 1) + "°, cos^n α = " + format_number(mark.value);
+        wrapped(text, ImVec4(0.63f, 1.0f, 0.63f, 1.0f));
+        if (!mark.on_curve) {
+            const Language short_lang =
+                lang == Language::JapaneseEnglish ? Language::Japanese : lang;
+            wrapped_note(label(mark.reason == FormulaCase::InShadow ? Text::PlotInShadow
+                                                                    : Text::PlotNoSpecular,
+                               short_lang),
+                         kNoteColour);
+        }
+    }
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float fs = ImGui::GetFontSize();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    // The plot area, leaving room for the axis labels.
-    const ImVec2 a{p0.x + 1.6f * fs, p0.y + 0.3f * fs};
-    const ImVec2 b{p0.x + avail.x - 0.6f * fs, p0.y + avail.y - 1.4f * fs};
-    if (b.x - a.x < 20.0f || b.y - a.y < 20.0f) {
+    // The plot area: room on the left for "1"/"0", below for the degree labels, on the right
+    // for half of "90°".
+    const float half_90 = 0.5f * ImGui::CalcTextSize("90°").x;
+    const ImVec2 a{p0.x + ImGui::CalcTextSize("0").x + 0.5f * fs, p0.y + 0.5f * fs};
+    const ImVec2 b{p0.x + avail.x - half_90 - 0.2f * fs, p0.y + avail.y - 1.3f * fs};
+    if (b.x - a.x < 40.0f || b.y - a.y < 30.0f) {
         ImGui::EndChild();
         return;
     }
@@ -315,12 +414,12 @@ void draw_cos_n_plot(const AppState& s, Language lang, ImVec2 size) {
         const ImVec2 t = to_screen(static_cast<float>(deg), 0.0f);
         char buf[16];
         std::snprintf(buf, sizeof buf, "%d°", deg);
-        dl->AddLine(t, ImVec2(t.x, t.y + 4.0f), kAxis);
-        dl->AddText(ImVec2(t.x - 0.6f * fs, b.y + 0.15f * fs), kAxis, buf);
+        const float w = ImGui::CalcTextSize(buf).x;
+        dl->AddLine(t, ImVec2(t.x, t.y + 0.25f * fs), kAxis);
+        dl->AddText(ImVec2(t.x - 0.5f * w, b.y + 0.2f * fs), kAxis, buf);
     }
-    dl->AddText(ImVec2(p0.x, a.y), kAxis, "1");
-    dl->AddText(ImVec2(p0.x, b.y - fs), kAxis, "0");
-    dl->AddText(ImVec2(b.x - fs, b.y - 1.2f * fs), kAxis, "α");
+    dl->AddText(ImVec2(p0.x, a.y - 0.5f * fs), kAxis, "1");
+    dl->AddText(ImVec2(p0.x, b.y - 0.5f * fs), kAxis, "0");
     // The lecture's range as faint curves (n = 1 and n = 10), then the chosen n.
     auto curve = [&](float n, ImU32 colour, float thickness) {
         const int N = 91;
@@ -330,70 +429,97 @@ void draw_cos_n_plot(const AppState& s, Language lang, ImVec2 size) {
                         to_screen(static_cast<float>(i + 1), ys[static_cast<std::size_t>(i + 1)]),
                         colour, thickness);
     };
-    curve(1.0f, IM_COL32(120, 120, 160, 255), 1.0f);
-    curve(kLectureMaxN, IM_COL32(160, 130, 60, 255), 1.0f);
-    curve(e.n, IM_COL32(255, 170, 40, 255), 3.0f);
-    dl->AddText(to_screen(62.0f, std::cos(62.0f * std::numbers::pi_v<float> / 180.0f) + 0.02f),
-                IM_COL32(140, 140, 190, 255), "n = 1");
-    // The current α, marked on the curve.
-    if (e.alpha_deg <= 90.0f) {
-        const float y =
-            specular_power(std::cos(e.alpha_deg * std::numbers::pi_v<float> / 180.0f), e.n);
+    const float thick = std::max(1.0f, 0.1f * fs);
+    curve(1.0f, IM_COL32(120, 120, 160, 255), 0.5f * thick);
+    curve(kLectureMaxN, IM_COL32(160, 130, 60, 255), 0.5f * thick);
+    curve(e.n, IM_COL32(255, 170, 40, 255), thick);
+    // "n = 1" above its curve near the right, inside the axes.
+    const ImVec2 n1 = to_screen(55.0f, std::cos(55.0f * std::numbers::pi_v<float> / 180.0f));
+    dl->AddText(ImVec2(n1.x, n1.y - 1.1f * fs), IM_COL32(140, 140, 190, 255), "n = 1");
+    // The current α: a vertical line, and the mark at the value the table uses (on the curve,
+    // or at 0 with a ring when there is no specular).
+    if (show_alpha) {
         const ImVec2 top = to_screen(e.alpha_deg, 1.0f), bottom = to_screen(e.alpha_deg, 0.0f);
         dl->AddLine(top, bottom, IM_COL32(120, 220, 120, 200), 1.5f);
-        const ImVec2 pt = to_screen(e.alpha_deg, y);
-        dl->AddCircleFilled(pt, 0.3f * fs, IM_COL32(120, 240, 120, 255));
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "α = %.1f°, cos^n α = %.3f", e.alpha_deg, y);
-        const float tx = std::min(pt.x + 0.5f * fs, b.x - ImGui::CalcTextSize(buf).x);
-        dl->AddText(ImVec2(tx, std::max(a.y, pt.y - 1.3f * fs)), IM_COL32(160, 255, 160, 255), buf);
+        const ImVec2 pt = to_screen(e.alpha_deg, mark.value);
+        if (mark.on_curve)
+            dl->AddCircleFilled(pt, 0.3f * fs, IM_COL32(120, 240, 120, 255));
+        else
+            dl->AddCircle(pt, 0.35f * fs, IM_COL32(255, 210, 90, 255), 0, 2.0f);
     }
+    // The axis name inside the plot's lower right corner.
+    dl->AddText(ImVec2(b.x - 1.1f * fs, b.y - 1.2f * fs), kAxis, "α");
     ImGui::EndChild();
 }
 
 // --- [SECTION] vector diagram --------------------------------------------------------------
+// N up from the point O on the surface; L at θ from N (below the surface when θ > 90°: the
+// face is turned away from the light, and the diagram says so), R its mirror image, V at α
+// from R. Every label stays inside the child: the scale is set by the longest reach.
 void draw_vector_diagram(const AppState& s, Language lang, ImVec2 size) {
     const ExplorerState& e = s.explorer;
     ImGui::BeginChild("diagram", size, true);
-    wrapped_heading(label(Text::Diagram, lang));
+    wrapped_heading(figure_title(Text::Diagram, lang));
+    const DiagramVectors v = diagram_vectors(e);
+    const Language short_lang = lang == Language::JapaneseEnglish ? Language::Japanese : lang;
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float fs = ImGui::GetFontSize();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const ImVec2 O{p0.x + avail.x * 0.5f, p0.y + avail.y - 1.2f * fs};
-    const float len = std::min(avail.x * 0.40f, avail.y - 2.6f * fs);
+    // Room above the surface for the tips and labels; below it only when a vector goes there.
+    auto below = [](glm::vec2 d) { return std::max(0.0f, -d.y); };
+    const float down = std::max({below(v.L), below(v.R), below(v.V)});
+    const float margin = 1.4f * fs;     // a label beyond each tip
+    const float text_line = 1.2f * fs;  // the β line under the surface
+    const float usable_h = avail.y - 2.0f * margin - text_line;
+    const float len = std::min((avail.x - 2.0f * margin) * 0.5f, usable_h / (1.0f + down));
     if (len < 20.0f) {
         ImGui::EndChild();
         return;
     }
-    // The surface, then the vectors from the point O.
-    dl->AddLine(ImVec2(O.x - avail.x * 0.45f, O.y), ImVec2(O.x + avail.x * 0.45f, O.y), kAxis,
-                2.0f);
-    const DiagramVectors v = diagram_vectors(e);
+    const ImVec2 O{p0.x + avail.x * 0.5f, p0.y + margin + len};
+    // The surface: the solid side of the face below, drawn as a hatched band.
+    const float half = std::min(avail.x * 0.48f, len * 1.25f);
+    dl->AddLine(ImVec2(O.x - half, O.y), ImVec2(O.x + half, O.y), kAxis, 2.0f);
+    for (float x = O.x - half; x < O.x + half; x += 0.6f * fs)
+        dl->AddLine(ImVec2(x, O.y), ImVec2(x - 0.4f * fs, O.y + 0.4f * fs),
+                    IM_COL32(110, 110, 110, 255), 1.0f);
     auto tip = [&](glm::vec2 d) { return ImVec2(O.x + d.x * len, O.y - d.y * len); };
     struct Arrow {
         glm::vec2 d;
         const char* name;
         ImU32 colour;
     };
+    // Facing away: R (no specular) and V are drawn faint, L in the warning colour.
+    const ImU32 l_colour = v.faces_away ? IM_COL32(255, 140, 60, 255) : IM_COL32(255, 210, 60, 255);
+    const ImU32 r_colour = v.faces_away ? IM_COL32(90, 200, 255, 110) : IM_COL32(90, 200, 255, 255);
     const Arrow arrows[] = {{v.N, "N", IM_COL32(230, 230, 230, 255)},
-                            {v.L, "L", IM_COL32(255, 210, 60, 255)},
-                            {v.R, "R", IM_COL32(90, 200, 255, 255)},
+                            {v.L, "L", l_colour},
+                            {v.R, "R", r_colour},
                             {v.V, "V", IM_COL32(120, 240, 120, 255)}};
+    const float thickness = std::max(2.0f, 0.11f * fs);
     for (const Arrow& a : arrows) {
-        arrow(dl, O, tip(a.d), a.colour, 2.5f);
-        const ImVec2 t = tip(a.d * 1.08f);
-        dl->AddText(ImVec2(t.x - 0.3f * fs, t.y - 0.6f * fs), a.colour, a.name);
+        arrow(dl, O, tip(a.d), a.colour, thickness);
+        // L below the surface is labelled "L: faces away"; every label stays in the child.
+        const std::string name =
+            v.faces_away && a.name[0] == 'L'
+                ? std::string("L: ") + label(Text::DiagramFacesAway, short_lang)
+                : std::string(a.name);
+        const ImVec2 t = tip(a.d * (1.0f + 0.9f * fs / len));
+        const ImVec2 ts = ImGui::CalcTextSize(name.c_str());
+        const float x = std::clamp(t.x - 0.5f * ts.x, p0.x, p0.x + avail.x - ts.x);
+        const float y = std::clamp(t.y - 0.5f * ts.y, p0.y, p0.y + avail.y - ts.y);
+        dl->AddText(ImVec2(x, y), a.colour, name.c_str());
     }
     // θ between N and L, θ between N and R, α between R and V.
     const float to_rad = std::numbers::pi_v<float> / 180.0f;
     const float th = e.theta_deg * to_rad, al = e.alpha_deg * to_rad;
-    angle_arc(dl, O, len * 0.30f, -th, 0.0f, IM_COL32(255, 210, 60, 255), "θ");
-    angle_arc(dl, O, len * 0.30f, 0.0f, th, IM_COL32(90, 200, 255, 255), "θ");
+    angle_arc(dl, O, len * 0.30f, -th, 0.0f, l_colour, "θ");
+    angle_arc(dl, O, len * 0.30f, 0.0f, th, r_colour, "θ");
     angle_arc(dl, O, len * 0.55f, th - al, th, IM_COL32(120, 240, 120, 255), "α");
     char buf[64];
     std::snprintf(buf, sizeof buf, "β = %.1f°", e.beta_deg);
-    dl->AddText(ImVec2(p0.x, O.y + 0.1f * fs), IM_COL32(180, 180, 180, 255), buf);
+    dl->AddText(ImVec2(p0.x, p0.y + avail.y - text_line), IM_COL32(180, 180, 180, 255), buf);
     ImGui::EndChild();
 }
 
@@ -410,43 +536,74 @@ void draw_local_model_explorer(AppState& s) {
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("###local_model_explorer", nullptr, flags);
     ImGui::TextColored(kHeading, "%s", label(Text::Title, lang).c_str());
-    ImGui::SameLine();
-    ImGui::TextColored(kDim, "  L = L_d + L_r + L_c + L_t   (lecture §4.3)");
+    const char* model_line = "L = L_d + L_r + L_c + L_t   (lecture §4.3)";
+    same_line_if_fits(ImGui::CalcTextSize(model_line).x + ImGui::CalcTextSize("  ").x);
+    ImGui::TextColored(kDim, "  %s", model_line);
     if (!s.font_message.empty()) ImGui::TextColored(kNoteColour, "%s", s.font_message.c_str());
 
     const LocalModel model = explorer_model(s.explorer);
     const std::vector<FormulaLine> lines = format_local_model(explorer_material(s.explorer), model);
 
     // Left: the inputs. Right: the terms, then the swatch, the plot and the diagram.
-    const float left_w = std::max(vp->WorkSize.x * 0.40f, 300.0f);
+    const float fs = ImGui::GetFontSize();
+    const float left_w =
+        std::clamp(vp->WorkSize.x * 0.36f, std::min(16.0f * fs, vp->WorkSize.x * 0.45f),
+                   vp->WorkSize.x * 0.45f);
     ImGui::BeginChild("controls", ImVec2(left_w, 0.0f), true);
     draw_controls(s, lang);
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("results", ImVec2(0.0f, 0.0f), false);
-    const float figures_h =
-        std::max(ImGui::GetContentRegionAvail().y * 0.31f, 9.0f * ImGui::GetFontSize());
-    ImGui::BeginChild("terms_area", ImVec2(0.0f, ImGui::GetContentRegionAvail().y - figures_h),
-                      true);
-    draw_terms(s, lang, lines);
-    // The notes of lecture §4.3.3 and §4.3.4, where they apply.
-    if (ambient_note_applies(s.explorer, model)) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float swatch_w = ImGui::CalcTextSize("L [r] = \u22120.000").x +
+                           2.0f * style.WindowPadding.x + style.ScrollbarSize;
+    const ImVec2 area = ImGui::GetContentRegionAvail();
+    // A compact page has a scrollbar: its figures share the width left beside it.
+    ResultsLayout layout = results_layout(area.x, area.y, fs, swatch_w, style.ItemSpacing.x);
+    if (layout.compact)
+        layout =
+            results_layout(area.x - style.ScrollbarSize, area.y, fs, swatch_w, style.ItemSpacing.x);
+    auto notes = [&] {  // the notes of lecture §4.3.3 and §4.3.4, where they apply
+        if (ambient_note_applies(s.explorer, model)) {
+            ImGui::Spacing();
+            wrapped_note(label(Text::AmbientNote, lang), kNoteColour);
+        }
+        if (s.explorer.transparent) {
+            ImGui::Spacing();
+            wrapped_note(label(Text::TransparencyNote, lang), kDim);
+        }
+    };
+    if (layout.compact) {
+        // One page that scrolls: the table at its natural height, the figures below.
+        ImGui::BeginChild("terms_area", ImVec2(0.0f, 0.0f), false,
+                          ImGuiWindowFlags_AlwaysVerticalScrollbar);
+        draw_terms(s, lang, lines);
+        notes();
         ImGui::Spacing();
-        wrapped_note(label(Text::AmbientNote, lang), kNoteColour);
+    } else {
+        ImGui::BeginChild("terms_area",
+                          ImVec2(0.0f, area.y - layout.figures_h - style.ItemSpacing.y), true);
+        draw_terms(s, lang, lines);
+        notes();
+        ImGui::EndChild();
     }
-    if (s.explorer.transparent) {
-        ImGui::Spacing();
-        wrapped_note(label(Text::TransparencyNote, lang), kDim);
+    const ImVec2 origin = ImGui::GetCursorPos();
+    if (layout.compact && s.view.scroll_to_figures > 0) {
+        ImGui::SetScrollY(origin.y - style.ItemSpacing.y);
+        --s.view.scroll_to_figures;
     }
-    ImGui::EndChild();
-    const float w = ImGui::GetContentRegionAvail().x;
-    const float gap = ImGui::GetStyle().ItemSpacing.x;
-    const float h = ImGui::GetContentRegionAvail().y;
-    draw_swatches(s, lang, model, ImVec2(w * 0.20f, h));
-    ImGui::SameLine();
-    draw_cos_n_plot(s, lang, ImVec2(w * 0.43f - gap, h));
-    ImGui::SameLine();
-    draw_vector_diagram(s, lang, ImVec2(0.0f, h));
+    auto place = [&](const FigureRect& r) {
+        ImGui::SetCursorPos(ImVec2(origin.x + r.x, origin.y + r.y));
+        return ImVec2(r.w, r.h);
+    };
+    draw_swatches(s, lang, model, place(layout.swatch));
+    draw_cos_n_plot(s, lang, model, place(layout.plot));
+    draw_vector_diagram(s, lang, place(layout.diagram));
+    if (layout.compact) {
+        ImGui::SetCursorPos(ImVec2(origin.x, origin.y + layout.figures_h));
+        ImGui::Dummy(ImVec2(1.0f, style.ItemSpacing.y));
+        ImGui::EndChild();
+    }
     ImGui::EndChild();
     ImGui::End();
 }

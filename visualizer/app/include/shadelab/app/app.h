@@ -21,6 +21,8 @@ struct ViewState {
     Language language = Language::JapaneseEnglish;
     float font_scale = kDefaultFontScale;  // kMinFontScale–kMaxFontScale; rebuilds the font atlas
     bool show_shortcuts = false;           // the Help → Keyboard shortcuts window
+    bool full_screen = false;              // F11; the frame loop applies it to the window
+    int scroll_to_figures = 0;  // > 0: scroll a compact page to the figures (for so many frames)
 };
 
 struct AppState {
@@ -29,11 +31,13 @@ struct AppState {
     bool japanese_font = true;  // false: no font with Japanese glyphs was found: English only
     std::string font_message;   // why the fonts are not the preferred ones, else empty
     bool fonts_dirty = false;   // font_scale changed: rebuild the atlas before the next frame
+    bool close_popups = false;  // Esc: close the open menu or popup in the next frame
     bool quit = false;
 };
 
-// The keyboard shortcuts, independent of SDL so tests can press them.
-enum class Shortcut { Language, Larger, Smaller, ResetSize, Help, Quit };
+// The keyboard shortcuts, independent of SDL so tests can press them. Escape is the Esc key
+// (press_escape); Quit is the menu's Help → Quit.
+enum class Shortcut { Language, Larger, Smaller, ResetSize, Help, FullScreen, Escape, Quit };
 struct ShortcutInfo {
     Shortcut shortcut;
     const char* keys;  // "L", "+ / =", ...
@@ -45,11 +49,20 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::Smaller, "\u2212 / -", Text::KeySmaller},
     {Shortcut::ResetSize, "0", Text::KeyReset},
     {Shortcut::Help, "F1", Text::KeyHelp},
-    {Shortcut::Quit, "Esc", Text::KeyQuit},
+    {Shortcut::FullScreen, "F11", Text::KeyFullScreen},
+    {Shortcut::Escape, "Esc", Text::KeyEscape},
 };
-void apply_shortcut(AppState& s, Shortcut k);
-void set_font_scale(AppState& s, float scale);   // clamps, marks the fonts dirty on change
-Language effective_language(const AppState& s);  // English when no Japanese font was found
+// Escape with `popup_open` telling whether a menu or popup is open (ImGui's popup stack);
+// other shortcuts ignore it.
+void apply_shortcut(AppState& s, Shortcut k, bool popup_open = false);
+
+// Esc closes what is open, topmost first, and quits only when nothing is: an open menu or
+// popup, then the shortcuts window, then full screen.
+enum class EscapeAction { ClosePopup, CloseShortcuts, LeaveFullScreen, Quit };
+EscapeAction escape_action(const AppState& s, bool popup_open);
+EscapeAction press_escape(AppState& s, bool popup_open);  // does it; returns what it did
+void set_font_scale(AppState& s, float scale);            // clamps, marks the fonts dirty on change
+Language effective_language(const AppState& s);           // English when no Japanese font was found
 
 // --- Panels: free functions over AppState, called in order by the frame function --------
 void draw_main_menu(AppState& s);
@@ -63,6 +76,9 @@ struct RunOptions {
     Language language = Language::JapaneseEnglish;
     int width = 1600;
     int height = 1000;
+    float font_scale = kDefaultFontScale;  // kMinFontScale–kMaxFontScale
+    float theta_deg = -1.0f;               // >= 0: the explorer's θ at start (else its default)
+    bool scroll_to_figures = false;        // start with a compact page scrolled to its figures
 };
 enum class RunStatus { Ok, NoDisplay, Failed };
 struct RunResult {

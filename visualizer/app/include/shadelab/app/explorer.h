@@ -49,10 +49,39 @@ std::vector<float> cos_n_curve(float n, int samples);
 glm::vec3 display_colour(glm::vec3 L);
 
 // The vectors of the diagram, in its plane with N up: L at θ on the left, R its mirror image,
-// V at α from R towards N. Unit 2D vectors (x right, y up).
+// V at α from R towards N. Unit 2D vectors (x right, y up). For θ > 90° L (and R) point
+// below the surface: the face is turned away from the light and the diagram says so.
 struct DiagramVectors {
     glm::vec2 N, L, R, V;
+    bool faces_away = false;  // cos θ < 0 beyond float rounding (θ > 90°): L below the surface
 };
 DiagramVectors diagram_vectors(const ExplorerState& s);
+
+// The point the cos^n α plot marks: the value the terms table uses (the model's cos^n α,
+// 0 where there is no specular at all, e.g. cos θ <= 0), and whether that is the curve's
+// value at α (false: the mark sits at 0 below the curve, with the reason).
+struct PlotMark {
+    float value = 0.0f;
+    bool on_curve = true;
+    FormulaCase reason = FormulaCase::Normal;  // why not on the curve (NoSpecularBack, InShadow)
+};
+PlotMark plot_mark(const LocalModel& m);
+
+// Where the results go, from the size of the results area and the font size (pixels), so that
+// nothing is cut from 1024 × 768 up to 4K and at font scales 0.6–2.5. Roomy: the terms table
+// scrolls in its own area above a row of the three figures. Compact (narrow or short in font
+// units: a projector, large text): the results scroll as one page, the terms table at its
+// natural height and the figures below it, wrapped onto rows so each keeps a readable size.
+struct FigureRect {
+    float x = 0.0f, y = 0.0f, w = 0.0f, h = 0.0f;  // relative to the figures' top left corner
+};
+struct ResultsLayout {
+    bool compact = false;
+    float figures_h = 0.0f;  // the height of all figures (rows and gaps)
+    FigureRect swatch, plot, diagram;
+};
+inline constexpr float kFigureMinWidth = 10.0f;   // plot and diagram, in font sizes
+inline constexpr float kFigureMinHeight = 11.0f;  // in font sizes
+ResultsLayout results_layout(float width, float height, float font_px, float swatch_w, float gap);
 
 }  // namespace shadelab::app

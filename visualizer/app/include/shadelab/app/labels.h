@@ -68,6 +68,9 @@ FormulaLanguage formula_language(Language l);
     X(Result, "結果の色", "Result colour")                                                                                         \
     X(Plot, "cos^n α のグラフ", "plot of cos^n α")                                                                                 \
     X(Diagram, "ベクトル N, L, R, V", "Vectors N, L, R, V")                                                                        \
+    X(DiagramFacesAway, "裏向き", "faces away")                                                                                    \
+    X(PlotNoSpecular, "鏡面反射なし: 表の値 0", "no specular: the table's 0")                                                      \
+    X(PlotInShadow, "影の中: 表の値 0", "in shadow: the table's 0")                                                                \
     X(MenuView, "表示", "View")                                                                                                    \
     X(MenuLanguage, "言語", "Language")                                                                                            \
     X(MenuFontScale, "文字の大きさ", "Font scale")                                                                                 \
@@ -81,6 +84,9 @@ FormulaLanguage formula_language(Language l);
     X(KeyReset, "文字の大きさを戻す", "reset text size")                                                                           \
     X(KeyHelp, "ショートカットの一覧", "list the shortcuts")                                                                       \
     X(KeyQuit, "終了", "quit")                                                                                                     \
+    X(KeyFullScreen, "全画面表示の切り替え", "full screen on / off")                                                               \
+    X(KeyEscape, "開いているメニュー・ウィンドウ・全画面を閉じる（何も開いていなければ終了）",                                     \
+      "close the open menu, window or full screen (quit when nothing is open)")                                                    \
     X(TermCosTheta, "法線と光源方向", "normal and light")                                                                          \
     X(TermCosAlpha, "正反射方向と視線", "reflection and view")                                                                     \
     X(TermCosNAlpha, "ハイライトの鋭さ", "highlight falloff")                                                                      \

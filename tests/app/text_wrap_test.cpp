@@ -1,0 +1,62 @@
+// The explorer's line breaking: numbers stay whole, Japanese breaks between characters.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "shadelab/app/text_wrap.h"
+
+using namespace shadelab::app;
+
+namespace {
+// A terminal-like measure: one unit per character, two for a Japanese one (3-byte UTF-8
+// from U+3000 on), zero for a UTF-8 continuation byte.
+float columns(std::string_view s) {
+    float w = 0.0f;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if ((c & 0xC0) == 0x80) continue;
+        w += (c == 0xE3 || (c >= 0xE4 && c <= 0xE9) || c == 0xEF) ? 2.0f : 1.0f;
+    }
+    return w;
+}
+std::vector<std::string> wrap(std::string_view text, float width) {
+    return wrap_text(text, width, columns);
+}
+}  // namespace
+
+TEST_CASE("Numbers are never cut, operators stay with the number after them", "[app][wrap]") {
+    // ImGui's wrapping gives "= 0.800 · 1.000 · 0." / "884" here.
+    const auto lines = wrap("= 0.800 · 1.000 · 0.884", 19.0f);
+    REQUIRE(lines.size() == 2);
+    CHECK(lines[0] == "= 0.800 · 1.000");
+    CHECK(lines[1] == "· 0.884");
+    CHECK(wrap("= 0.800 · 1.000 · 0.884", 40.0f) ==
+          std::vector<std::string>{"= 0.800 · 1.000 · 0.884"});
+    CHECK(wrap("L = −0.500 < 0 → 0", 8.0f) == std::vector<std::string>{"L", "= −0.500", "< 0 → 0"});
+}
+
+TEST_CASE("Japanese breaks between characters, not before a closing mark", "[app][wrap]") {
+    // 3 つの角度は独立した入力（式のとおり）: ImGui breaks only after "3 ".
+    const auto lines = wrap("3 つの角度は独立した入力（式のとおり）", 16.0f);
+    REQUIRE(lines.size() == 3);
+    CHECK(lines[0] == "3 つの角度は独立");  // 1 + 1 + 7 × 2 = 16 columns
+    CHECK(lines[1] == "した入力（式のと");
+    CHECK(lines[2] == "おり）");
+    // "）" cannot start a line: "り）" moves down together (のとおり would fit 8 columns).
+    const auto l2 = wrap("のとおり）", 8.0f);
+    CHECK(l2 == std::vector<std::string>{"のとお", "り）"});  // not "のとおり" + "）"
+    for (const auto& l : wrap("面が光源と反対向き、鏡面反射なし。", 6.0f)) {
+        CHECK(l.rfind("、", 0) != 0);
+        CHECK(l.rfind("。", 0) != 0);
+        CHECK(columns(l) <= 8.0f);  // a kinsoku mark may make a line one character longer
+    }
+}
+
+TEST_CASE("A piece wider than the line is cut between characters; empty gives nothing",
+          "[app][wrap]") {
+    CHECK(wrap("0123456789", 4.0f) == std::vector<std::string>{"0123", "4567", "89"});
+    CHECK(wrap("", 10.0f).empty());
+    CHECK(wrap("   ", 10.0f).empty());
+    CHECK(wrap("a b", 100.0f) == std::vector<std::string>{"a b"});
+}
