@@ -15,6 +15,7 @@ add_library(shadelab_algorithms
     src/trace.cpp
     src/derivation.cpp
     src/formula.cpp
+    src/formula_table.cpp
 )
 add_library(shadelab::algorithms ALIAS shadelab_algorithms)
 target_include_directories(shadelab_algorithms PUBLIC include)

@@ -1,4 +1,5 @@
-// Derivations of trace steps, in the lecture's notation, from the recorded numbers only.
+// Derivations of trace steps as data (DerivationLine), in the lecture's notation, from the
+// recorded numbers only; the formulas come from the one table in formula.h.
 #include "shadelab/derivation.h"
 
 #include <array>
@@ -8,26 +9,6 @@
 #include "shadelab/raster.h"
 
 namespace shadelab {
-
-const char* formula_text(Formula f) {
-    switch (f) {
-        case Formula::NormalAverage:
-            return "N_v = (Σ_{i=1..m} N_i) / m";
-        case Formula::LocalModel:
-            return "L = L_d + L_r + L_c + L_t";
-        case Formula::EdgeA:
-            return "I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)";
-        case Formula::EdgeB:
-            return "I_b = I_1 (y_p − y_3)/(y_1 − y_3) + I_3 (y_1 − y_p)/(y_1 − y_3)";
-        case Formula::Span:
-            return "I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)";
-        case Formula::NormalSpan:
-            return "N_p = N_a (x_b − x_p)/(x_b − x_a) + N_b (x_p − x_a)/(x_b − x_a)";
-        case Formula::Composite:
-            return "L_t = K_t · L_b + (1 − K_t) · L_p'";
-    }
-    return "?";
-}
 
 namespace {
 
@@ -74,9 +55,48 @@ std::uint32_t material_of_object(const Trace& t, std::uint32_t object) {
     return 0;
 }
 
-void append(std::vector<std::string>& out, const std::vector<std::string>& more,
-            const std::string& indent) {
-    for (const std::string& s : more) out.push_back(indent + s);
+using Lines = std::vector<DerivationLine>;
+
+// A statement line: a heading, a fact or a note.
+DerivationLine statement(int depth, std::string text, RecordRef record = {}) {
+    DerivationLine l;
+    l.depth = depth;
+    l.text = std::move(text);
+    l.record = record;
+    return l;
+}
+// A formula on one line: "name = symbolic = value", its text as printed.
+DerivationLine one_line(int depth, Formula f, std::string name, std::string symbolic,
+                        std::string value, RecordRef record) {
+    DerivationLine l;
+    l.depth = depth;
+    l.formula = f;
+    l.name = std::move(name);
+    l.symbolic = std::move(symbolic);
+    l.value = std::move(value);
+    l.text = l.name + (l.symbolic.empty() ? "" : " = " + l.symbolic) + " = " + l.value;
+    l.record = record;
+    return l;
+}
+// A formula stacked over several lines: its symbolic form, then each substitution.
+DerivationLine stacked(int depth, Formula f, std::vector<std::string> steps, std::string value,
+                       RecordRef record) {
+    DerivationLine l;
+    l.depth = depth;
+    l.formula = f;
+    l.name = std::string(formula_name(f));
+    l.symbolic = std::string(formula_symbolic(f));
+    l.steps = std::move(steps);
+    l.value = std::move(value);
+    l.record = record;
+    return l;
+}
+
+void append(Lines& out, Lines more, int depth) {
+    for (DerivationLine& l : more) {
+        l.depth += depth;
+        out.push_back(std::move(l));
+    }
 }
 
 }  // namespace
@@ -87,19 +107,81 @@ std::string format_rgb(glm::vec3 v, int precision) {
     return "(" + r + ", " + g + ", " + b + ")";
 }
 
-std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
-                                         std::uint32_t material, const DerivationOptions& o) {
+std::vector<std::string> to_text(const std::vector<DerivationLine>& lines) {
     std::vector<std::string> out;
+    for (const DerivationLine& l : lines) {
+        const std::string indent(std::size_t(2 * l.depth), ' ');
+        if (!l.text.empty() || l.steps.empty()) {
+            out.push_back(indent + l.label + l.text);
+            continue;
+        }
+        out.push_back(indent + l.label + l.name + " = " + l.symbolic);
+        // Each substitution under the formula, its "=" indented past the name.
+        const std::string cont = indent + (l.depth == 0 ? "      = " : "    = ");
+        for (std::size_t i = 0; i < l.steps.size(); ++i) {
+            const bool last = i + 1 == l.steps.size();
+            out.push_back(cont + l.steps[i] + (last && !l.value.empty() ? " = " + l.value : ""));
+        }
+    }
+    return out;
+}
+
+namespace {
+
+// The formula of a local-model line (FormulaTerm) in the one table.
+std::optional<Formula> formula_of(const FormulaLine& l, const Material& m) {
+    switch (l.term) {
+        case FormulaTerm::CosTheta:
+            return Formula::CosTheta;
+        case FormulaTerm::CosAlpha:
+            return Formula::CosAlpha;
+        case FormulaTerm::CosNAlpha:
+            return Formula::CosNAlpha;
+        case FormulaTerm::K_r:
+            if (m.specular == SpecularModel::Schlick) return Formula::K_r_Schlick;
+            return std::nullopt;  // a given constant
+        case FormulaTerm::L_d:
+            return Formula::L_d;
+        case FormulaTerm::L_r:
+            return Formula::L_r;
+        case FormulaTerm::L_c:
+            if (m.ambient == AmbientMode::Constant) return std::nullopt;
+            return m.ambient_fraction == 0.1f ? Formula::L_c_Tenth : Formula::L_c_Fraction;
+        case FormulaTerm::CosBeta:
+            return Formula::CosBeta;
+        case FormulaTerm::K_t:
+            return Formula::K_t;
+        case FormulaTerm::L_p_prime:
+            return Formula::L_p_prime;
+        case FormulaTerm::L_t:
+            return Formula::L_t;
+        case FormulaTerm::L:
+            return Formula::L;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<DerivationLine> derive_lighting_lines(const Trace& t, std::uint32_t lighting,
+                                                  std::uint32_t material,
+                                                  const DerivationOptions& o) {
+    Lines out;
     const LightingRecord& r = t.lightings[lighting];
-    out.push_back("at P = " + vec3_text(r.P, o.precision) + ", N = " + vec3_text(r.N, o.precision) +
-                  ", V = " + vec3_text(r.V, o.precision));
+    const RecordRef here{RecordKind::Lightings, lighting};
+    out.push_back(statement(0,
+                            "at P = " + vec3_text(r.P, o.precision) +
+                                ", N = " + vec3_text(r.N, o.precision) +
+                                ", V = " + vec3_text(r.V, o.precision),
+                            here));
     // Rebuild the LocalModel from the recorded numbers and let formula.h lay it out.
     LocalModel m;
     m.N = r.N;
     m.V = r.V;
     m.light_count = t.header.light_count;
     for (std::uint32_t i = 0; i < t.header.light_count && i < kMaxLights; ++i) {
-        const LightTermRecord& l = t.light_terms[first_light_term(t, lighting) + i];
+        const auto term = std::uint32_t(first_light_term(t, lighting) + i);
+        const LightTermRecord& l = t.light_terms[term];
         m.lights[i] = from_record(l, t.lights[i].L_p);
         std::string line = "light " + std::to_string(i + 1) +
                            ": L = " + vec3_text(l.L, o.precision) +
@@ -108,7 +190,7 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
             ShadowResult(l.shadow) == ShadowResult::Lit)
             line +=
                 " [depth " + num(l.shadow_depth, 4) + " vs map " + num(l.occluder_depth, 4) + "]";
-        out.push_back(line);
+        out.push_back(statement(0, line, {RecordKind::LightTerms, term}));
     }
     m.L_d = r.L_d;
     m.L_r = r.L_r;
@@ -121,107 +203,133 @@ std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
         material < t.materials.size() ? from_record(t.materials[material]) : Material{};
     Material shown = mat;
     shown.transparent = false;  // the pixel's composite is derived separately
-    if (o.local_model) {
-        FormulaOptions fo;
-        fo.precision = o.precision;
-        for (const FormulaLine& line : format_local_model(shown, m, fo))
-            out.push_back(to_text(line));
-    } else {
-        out.push_back("L = " + format_rgb(r.L_surface, o.precision));
+    if (!o.local_model) {
+        out.push_back(one_line(0, Formula::L, "L", "", format_rgb(r.L_surface, o.precision), here));
+        return out;
+    }
+    FormulaOptions fo;
+    fo.precision = o.precision;
+    for (const FormulaLine& fl : format_local_model(shown, m, fo)) {
+        DerivationLine l;
+        l.formula = formula_of(fl, shown);
+        l.name = fl.name;
+        l.symbolic = fl.symbolic;
+        if (!fl.substituted.empty()) l.steps = {fl.substituted};
+        l.value = format_number(fl.value, o.precision);
+        l.text = to_text(fl);
+        l.record = here;
+        out.push_back(std::move(l));
     }
     return out;
 }
 
-std::vector<std::string> derive_vertex(const Trace& t, std::uint32_t v,
-                                       const DerivationOptions& o) {
-    std::vector<std::string> out;
+std::vector<DerivationLine> derive_vertex_lines(const Trace& t, std::uint32_t v,
+                                                const DerivationOptions& o) {
+    Lines out;
     const VertexRecord& r = t.vertices[v];
-    out.push_back(vertex_name(t, v) + ": P = " + vec3_text(r.P, o.precision) +
-                  ", screen (x, y) = (" + num(r.x, 2) + ", " + num(r.y, 2) +
-                  "), z = " + num(r.z, 4));
+    const int p = o.precision;
+    out.push_back(statement(0,
+                            vertex_name(t, v) + ": P = " + vec3_text(r.P, p) +
+                                ", screen (x, y) = (" + num(r.x, 2) + ", " + num(r.y, 2) +
+                                "), z = " + num(r.z, 4),
+                            {RecordKind::Vertices, v}));
     if (r.vertex != kNone) {
-        for (const NormalRecord& n : t.normals) {
+        for (std::uint32_t k = 0; k < t.normals.size(); ++k) {
+            const NormalRecord& n = t.normals[k];
             if (n.object != r.object || n.vertex != r.vertex) continue;
+            const RecordRef normal{RecordKind::Normals, k};
             if (NormalOutcome(n.outcome) == NormalOutcome::Explicit) {
-                out.push_back("  N = " + vec3_text(n.unit, o.precision) + " (given by the scene)");
+                out.push_back(
+                    statement(1, "N = " + vec3_text(n.unit, p) + " (given by the scene)", normal));
                 break;
             }
             std::string sum;
             for (std::uint32_t c = n.first_contribution; c < n.first_contribution + n.m; ++c) {
                 if (!sum.empty()) sum += " + ";
-                sum += vec3_text(t.contributions[c].N_i, o.precision);
+                sum += vec3_text(t.contributions[c].N_i, p);
             }
-            out.push_back(std::string("  ") + formula_text(Formula::NormalAverage));
-            out.push_back("      = (" + sum + ") / " + std::to_string(n.m) + " = " +
-                          vec3_text(n.N_v, o.precision));
+            out.push_back(stacked(1, Formula::NormalAverage,
+                                  {"(" + sum + ") / " + std::to_string(n.m)}, vec3_text(n.N_v, p),
+                                  normal));
             if (NormalOutcome(n.outcome) == NormalOutcome::SumIsZero)
-                out.push_back("  the N_i cancel (Σ N_i = 0): N = N_1 of the first face = " +
-                              vec3_text(n.unit, o.precision));
+                out.push_back(statement(1,
+                                        "the N_i cancel (Σ N_i = 0): N = N_1 of the first face = " +
+                                            vec3_text(n.unit, p),
+                                        normal));
             else
-                out.push_back("  N = N_v / |N_v| = " + vec3_text(n.unit, o.precision));
+                out.push_back(one_line(1, Formula::UnitNormal, "N",
+                                       std::string(formula_symbolic(Formula::UnitNormal)),
+                                       vec3_text(n.unit, p), normal));
             break;
         }
     } else {
-        out.push_back("  made by clipping its edge (near plane or guard band): N = " +
-                      vec3_text(r.N, o.precision) + ", I = " + format_rgb(r.I, o.precision));
+        out.push_back(statement(1,
+                                "made by clipping its edge (near plane or guard band): N = " +
+                                    vec3_text(r.N, p) + ", I = " + format_rgb(r.I, p),
+                                {RecordKind::Vertices, v}));
     }
     if (r.lighting != kNone) {
-        out.push_back("  I = local model:");
-        append(out, derive_lighting(t, r.lighting, material_of_object(t, r.object), o), "    ");
+        out.push_back(statement(1, "I = local model:", {RecordKind::Lightings, r.lighting}));
+        append(out, derive_lighting_lines(t, r.lighting, material_of_object(t, r.object), o), 2);
     }
     return out;
 }
 
-std::vector<std::string> derive_scanline(const Trace& t, std::uint32_t s,
-                                         const DerivationOptions& o) {
-    std::vector<std::string> out;
+std::vector<DerivationLine> derive_scanline_lines(const Trace& t, std::uint32_t s,
+                                                  const DerivationOptions& o) {
+    Lines out;
     const ScanlineRecord& sl = t.scanlines[s];
     const TriangleRecord& tri = t.triangles[sl.triangle];
     const bool phong = ShadingMode(tri.shading) == ShadingMode::Phong;
     const bool flat = ShadingMode(tri.shading) == ShadingMode::Flat;
     const int p = o.precision;
+    const RecordRef here{RecordKind::Scanlines, s};
     const std::array<std::uint32_t, 3> role = scanline_roles(t, sl);
     const VertexRecord& v1 = t.vertices[role[0]];
     const VertexRecord& v2 = t.vertices[role[1]];
     const VertexRecord& v3 = t.vertices[role[2]];
     const float y_p = shadelab::y_p(sl), y_1 = v1.y;
-    out.push_back("scanline y_p = " + num(y_p, 1) + " (row " + std::to_string(sl.y) + ", " +
-                  (sl.half == 0 ? "upper" : "lower") + " half: 1 = " + vertex_name(t, role[0]) +
-                  ", 2 = " + vertex_name(t, role[1]) + ", 3 = " + vertex_name(t, role[2]) + ")");
-    out.push_back("  y_1 = " + num(v1.y, 3) + ", y_2 = " + num(v2.y, 3) +
-                  ", y_3 = " + num(v3.y, 3));
-    auto edge = [&](const char* lhs, const char* two, float y_2, float w_1, float w_2,
-                    const std::string& v_1, const std::string& v_2, const std::string& result) {
-        out.push_back(std::string("  ") + lhs + " = " + lhs[0] + "_1 (y_p − y_" + two +
-                      ")/(y_1 − y_" + two + ") + " + lhs[0] + "_" + two + " (y_1 − y_p)/(y_1 − y_" +
-                      two + ")");
-        out.push_back("      = " + v_1 + " · (" + num(y_p, 1) + " − " + num(y_2, 3) + ")/(" +
-                      num(y_1, 3) + " − " + num(y_2, 3) + ") + " + v_2 + " · (" + num(y_1, 3) +
-                      " − " + num(y_p, 1) + ")/(" + num(y_1, 3) + " − " + num(y_2, 3) + ")");
-        out.push_back("      = " + v_1 + " · " + num(w_1, 4) + " + " + v_2 + " · " + num(w_2, 4) +
-                      " = " + result);
+    out.push_back(
+        statement(0,
+                  "scanline y_p = " + num(y_p, 1) + " (row " + std::to_string(sl.y) + ", " +
+                      (sl.half == 0 ? "upper" : "lower") + " half: 1 = " + vertex_name(t, role[0]) +
+                      ", 2 = " + vertex_name(t, role[1]) + ", 3 = " + vertex_name(t, role[2]) + ")",
+                  here));
+    out.push_back(statement(
+        1, "y_1 = " + num(v1.y, 3) + ", y_2 = " + num(v2.y, 3) + ", y_3 = " + num(v3.y, 3), here));
+    // Edge 1–k at y_p: the formula, its terms with y substituted, then the weights.
+    auto edge = [&](Formula f, float y_k, float w_1, float w_k, const std::string& at_1,
+                    const std::string& at_k, const std::string& result) {
+        out.push_back(
+            stacked(1, f,
+                    {at_1 + " · (" + num(y_p, 1) + " − " + num(y_k, 3) + ")/(" + num(y_1, 3) +
+                         " − " + num(y_k, 3) + ") + " + at_k + " · (" + num(y_1, 3) + " − " +
+                         num(y_p, 1) + ")/(" + num(y_1, 3) + " − " + num(y_k, 3) + ")",
+                     at_1 + " · " + num(w_1, 4) + " + " + at_k + " · " + num(w_k, 4)},
+                    result, here));
     };
-    edge("x_a", "2", v2.y, sl.w_a1, sl.w_a2, num(v1.x, 3), num(v2.x, 3), num(sl.x_a, 3));
-    edge("x_b", "3", v3.y, sl.w_b1, sl.w_b3, num(v1.x, 3), num(v3.x, 3), num(sl.x_b, 3));
+    edge(Formula::EdgeXa, v2.y, sl.w_a1, sl.w_a2, num(v1.x, 3), num(v2.x, 3), num(sl.x_a, 3));
+    edge(Formula::EdgeXb, v3.y, sl.w_b1, sl.w_b3, num(v1.x, 3), num(v3.x, 3), num(sl.x_b, 3));
     if (flat) {
-        out.push_back("  flat shading: I_a = I_b = the face's I = " + format_rgb(sl.I_a, p));
+        out.push_back(statement(
+            1, "flat shading: I_a = I_b = the face's I = " + format_rgb(sl.I_a, p), here));
     } else if (phong) {
-        edge("N_a", "2", v2.y, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p),
+        edge(Formula::EdgeNa, v2.y, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p),
              vec3_text(sl.I_a, p));
-        edge("N_b", "3", v3.y, sl.w_b1, sl.w_b3, vec3_text(v1.N, p), vec3_text(v3.N, p),
+        edge(Formula::EdgeNb, v3.y, sl.w_b1, sl.w_b3, vec3_text(v1.N, p), vec3_text(v3.N, p),
              vec3_text(sl.I_b, p));
     } else {
-        edge("I_a", "2", v2.y, sl.w_a1, sl.w_a2, format_rgb(v1.I, p), format_rgb(v2.I, p),
+        edge(Formula::EdgeA, v2.y, sl.w_a1, sl.w_a2, format_rgb(v1.I, p), format_rgb(v2.I, p),
              format_rgb(sl.I_a, p));
-        edge("I_b", "3", v3.y, sl.w_b1, sl.w_b3, format_rgb(v1.I, p), format_rgb(v3.I, p),
+        edge(Formula::EdgeB, v3.y, sl.w_b1, sl.w_b3, format_rgb(v1.I, p), format_rgb(v3.I, p),
              format_rgb(sl.I_b, p));
     }
     return out;
 }
 
-std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
-                                      const DerivationOptions& o) {
-    std::vector<std::string> out;
+std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pixel,
+                                               const DerivationOptions& o) {
+    Lines out;
     const PixelRecord& px = t.pixels[pixel];
     const PixelPlace at = locate_pixel(t, pixel);
     const ScanlineRecord& sl = t.scanlines[at.scanline];
@@ -229,94 +337,134 @@ std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
     const ShadingMode mode = ShadingMode(tri.shading);
     const int p = o.precision;
     const float x_p = float(at.x) + 0.5f;
-    // A pixel that fails the depth test is never interpolated or lit: its record holds the
-    // scanline's I_a (N_a for Phong) as a placeholder, which must not be shown as a result.
+    const RecordRef here{RecordKind::Pixels, pixel};
+    // A pixel that fails the depth test is not written: Gouraud still interpolates its I_p
+    // (recorded, so the derivation shows it), Phong does not light it (I_p = 0 recorded).
     const bool shaded = (px.flags & PixelDepthPass) != 0;
-    const char* const kNotShaded =
-        "  (not evaluated: the depth test below failed, so I_p was never computed)";
-    out.push_back("pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
-                  "): centre (x_p, y_p) = (" + num(x_p, 1) + ", " + num(y_p(sl), 1) + ")");
-    out.push_back(
+    out.push_back(statement(0,
+                            "pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
+                                "): centre (x_p, y_p) = (" + num(x_p, 1) + ", " + num(y_p(sl), 1) +
+                                ")",
+                            here));
+    out.push_back(statement(
+        0,
         "object " + std::to_string(tri.object) + ", triangle " + std::to_string(tri.triangle) +
-        (tri.clip_part ? " (part " + std::to_string(tri.clip_part + 1) + " of it after clipping)"
-                       : std::string()) +
-        ", " + std::string(to_string(mode)) + " shading");
-    out.push_back("");
+            (tri.clip_part
+                 ? " (part " + std::to_string(tri.clip_part + 1) + " of it after clipping)"
+                 : std::string()) +
+            ", " + std::string(to_string(mode)) + " shading",
+        {RecordKind::Triangles, sl.triangle}));
+    out.push_back(statement(0, ""));
     if (mode == ShadingMode::Flat) {
-        out.push_back("the face is lit once, at its centroid, with its unit normal:");
+        out.push_back(statement(0, "the face is lit once, at its centroid, with its unit normal:"));
         if (tri.lighting != kNone)
-            append(out, derive_lighting(t, tri.lighting, material_of_object(t, tri.object), o),
-                   "  ");
-        out.push_back("");
+            append(out,
+                   derive_lighting_lines(t, tri.lighting, material_of_object(t, tri.object), o), 1);
+        out.push_back(statement(0, ""));
     } else {
         // Above the middle vertex, 1 is the top vertex; below it, the bottom one.
         const char* place_upper[3] = {"top", "middle", "bottom"};
         const char* place_lower[3] = {"bottom", "middle", "top"};
-        out.push_back(std::string("the vertices, numbered as on this scanline (") +
-                      (sl.half == 0 ? "upper" : "lower") + " half):");
+        out.push_back(statement(0, std::string("the vertices, numbered as on this scanline (") +
+                                       (sl.half == 0 ? "upper" : "lower") + " half):"));
         const std::array<std::uint32_t, 3> roles = scanline_roles(t, sl);
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t v = roles[k];
+            const std::uint32_t v = roles[std::size_t(k)];
             const std::string role = std::to_string(k + 1);
-            out.push_back("  vertex " + role + " = " + vertex_name(t, v) + " (" +
-                          (sl.half == 0 ? place_upper[k] : place_lower[k]) + ")");
+            out.push_back(statement(1,
+                                    "vertex " + role + " = " + vertex_name(t, v) + " (" +
+                                        (sl.half == 0 ? place_upper[k] : place_lower[k]) + ")",
+                                    {RecordKind::Vertices, v}));
             DerivationOptions vo = o;
             vo.local_model = o.local_model && mode == ShadingMode::Gouraud;
-            append(out, derive_vertex(t, v, vo), "    ");
+            append(out, derive_vertex_lines(t, v, vo), 2);
             if (mode == ShadingMode::Gouraud)
-                out.push_back("    I_" + role + " = " + format_rgb(t.vertices[v].I, p));
+                out.push_back(statement(2, "I_" + role + " = " + format_rgb(t.vertices[v].I, p),
+                                        {RecordKind::Vertices, v}));
             else
-                out.push_back("    N_" + role + " = " + vec3_text(t.vertices[v].N, p));
+                out.push_back(statement(2, "N_" + role + " = " + vec3_text(t.vertices[v].N, p),
+                                        {RecordKind::Vertices, v}));
         }
-        out.push_back("");
+        out.push_back(statement(0, ""));
     }
-    append(out, derive_scanline(t, at.scanline, o), "");
+    append(out, derive_scanline_lines(t, at.scanline, o), 0);
     const SpanWeights w = span_weights(sl.x_a, sl.x_b, x_p);
     const std::string xs = "(" + num(sl.x_b, 3) + " − " + num(x_p, 1) + ")/(" + num(sl.x_b, 3) +
                            " − " + num(sl.x_a, 3) + ")";
     const std::string xs2 = "(" + num(x_p, 1) + " − " + num(sl.x_a, 3) + ")/(" + num(sl.x_b, 3) +
                             " − " + num(sl.x_a, 3) + ")";
     if (mode == ShadingMode::Phong) {
-        out.push_back(std::string("  ") + formula_text(Formula::NormalSpan));
-        out.push_back("      = " + vec3_text(sl.I_a, p) + " · " + xs + " + " +
-                      vec3_text(sl.I_b, p) + " · " + xs2);
-        out.push_back("      = " + vec3_text(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " +
-                      vec3_text(sl.I_b, p) + " · " + num(w.w_b, 4));
+        out.push_back(
+            stacked(1, Formula::NormalSpan,
+                    {vec3_text(sl.I_a, p) + " · " + xs + " + " + vec3_text(sl.I_b, p) + " · " + xs2,
+                     vec3_text(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " + vec3_text(sl.I_b, p) +
+                         " · " + num(w.w_b, 4)},
+                    "", here));
         if (at.lighting != kNone) {
-            out.push_back("  N_p / |N_p| and the local model at the pixel:");
-            append(out, derive_lighting(t, at.lighting, material_of_object(t, tri.object), o),
-                   "    ");
+            out.push_back(statement(1, "N_p / |N_p| and the local model at the pixel:",
+                                    {RecordKind::Lightings, at.lighting}));
+            append(out, derive_lighting_lines(t, at.lighting, material_of_object(t, tri.object), o),
+                   2);
         }
         if (shaded)
-            out.push_back("  I_p = " + format_rgb(px.I_p, p));
+            out.push_back(one_line(1, Formula::Span, "I_p", "", format_rgb(px.I_p, p), here));
         else
-            out.push_back(kNotShaded);
+            out.push_back(statement(
+                1, "(not lit: the depth test below failed, so the local model was not evaluated)",
+                here));
     } else if (mode == ShadingMode::Flat) {
-        out.push_back("  I_p = I_a = I_b = " + format_rgb(px.I_p, p));
+        out.push_back(one_line(1, Formula::Span, "I_p", "I_a = I_b", format_rgb(px.I_p, p), here));
     } else {
-        out.push_back(std::string("  ") + formula_text(Formula::Span));
-        out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + xs + " + " +
-                      format_rgb(sl.I_b, p) + " · " + xs2);
-        out.push_back("      = " + format_rgb(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " +
-                      format_rgb(sl.I_b, p) + " · " + num(w.w_b, 4) +
-                      (shaded ? " = " + format_rgb(px.I_p, p) : std::string()));
-        if (!shaded) out.push_back(kNotShaded);
+        out.push_back(stacked(
+            1, Formula::Span,
+            {format_rgb(sl.I_a, p) + " · " + xs + " + " + format_rgb(sl.I_b, p) + " · " + xs2,
+             format_rgb(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " + format_rgb(sl.I_b, p) + " · " +
+                 num(w.w_b, 4)},
+            format_rgb(px.I_p, p), here));
+        if (!shaded)
+            out.push_back(statement(
+                1, "(not written: the depth test below failed, a nearer surface keeps the pixel)",
+                here));
     }
-    out.push_back("");
-    const float z_a = sl.z_a, z_b = sl.z_b;
-    out.push_back("depth: z_p = " + num(z_a, 5) + " · " + num(w.w_a, 4) + " + " + num(z_b, 5) +
-                  " · " + num(w.w_b, 4) + " = " + num(px.z_p, 5) + " → " +
-                  ((px.flags & PixelDepthPass)   ? "nearer than what was there: written"
-                   : (px.flags & PixelBeyondFar) ? "beyond the far plane: not written"
-                                                 : "hidden behind a nearer surface: not written"));
+    out.push_back(statement(0, ""));
+    const std::string verdict = (px.flags & PixelDepthPass) ? "nearer than what was there: written"
+                                : (px.flags & PixelBeyondFar)
+                                    ? "beyond the far plane: not written"
+                                    : "hidden behind a nearer surface: not written";
+    DerivationLine depth = one_line(
+        0, Formula::Depth, "z_p",
+        num(sl.z_a, 5) + " · " + num(w.w_a, 4) + " + " + num(sl.z_b, 5) + " · " + num(w.w_b, 4),
+        num(px.z_p, 5), here);
+    depth.label = "depth: ";
+    depth.text += " → " + verdict;
+    out.push_back(depth);
     if (at.composite != kNone) {
         const CompositeRecord& c = t.composites[at.composite];
-        out.push_back(std::string("transparent: ") + formula_text(Formula::Composite));
-        out.push_back("      = " + num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " +
-                      num(c.K_t, p) + ") · " + format_rgb(px.I_p, p) + " = " +
-                      format_rgb(c.L_t, p));
+        DerivationLine l = stacked(0, Formula::Composite,
+                                   {num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " +
+                                    num(c.K_t, p) + ") · " + format_rgb(px.I_p, p)},
+                                   format_rgb(c.L_t, p), {RecordKind::Composites, at.composite});
+        l.label = "transparent: ";
+        out.push_back(l);
     }
     return out;
+}
+
+std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,
+                                      const DerivationOptions& o) {
+    return to_text(derive_pixel_lines(t, pixel, o));
+}
+std::vector<std::string> derive_scanline(const Trace& t, std::uint32_t s,
+                                         const DerivationOptions& o) {
+    return to_text(derive_scanline_lines(t, s, o));
+}
+std::vector<std::string> derive_vertex(const Trace& t, std::uint32_t v,
+                                       const DerivationOptions& o) {
+    return to_text(derive_vertex_lines(t, v, o));
+}
+std::vector<std::string> derive_lighting(const Trace& t, std::uint32_t lighting,
+                                         std::uint32_t material, const DerivationOptions& o) {
+    return to_text(derive_lighting_lines(t, lighting, material, o));
 }
 
 }  // namespace shadelab

@@ -210,12 +210,12 @@ TEST_CASE("Below the middle vertex, vertex 1 is the bottom one", "[derivation]")
     CHECK(n3(sl.I_a.r) == "0.683");
 }
 
-TEST_CASE("A pixel hidden by the depth test is not shown as interpolated",
+TEST_CASE("A pixel hidden by the depth test shows its interpolated I_p and that it was not written",
           "[derivation][edge-cases]") {
     // A second, larger triangle 1 unit behind the first (z = −1), drawn after it: at pixel
-    // (5, 4) its record fails the depth test, so its I_p was never computed (the record
-    // holds the scanline's I_a as a placeholder) and the derivation must not claim
-    // "… = I_p" for it.
+    // (5, 4) its record fails the depth test. Its record still holds a defined I_p (the
+    // lecture's interpolation at that pixel, never a number left over from another step),
+    // and the derivation says the pixel was not written.
     Scene scene = gouraud_triangle_scene();
     Object behind = scene.objects[0];
     behind.mesh.positions = {{-8, 8, -1}, {-8, -8, -1}, {8, 0, -1}};
@@ -230,17 +230,19 @@ TEST_CASE("A pixel hidden by the depth test is not shown as interpolated",
 
     const std::string text = joined(derive_pixel(t, hits[1]));
     INFO(text);
-    const ScanlineRecord& sl = t.scanlines[locate_pixel(t, hits[1]).scanline];
-    const SpanWeights w = span_weights(sl.x_a, sl.x_b, 5.5f);
-    const std::string weighted =
-        "= " + n3(sl.I_a.r) + " · " + n4(w.w_a) + " + " + n3(sl.I_b.r) + " · " + n4(w.w_b);
-    CHECK_THAT(text, Contains(weighted + "\n"));  // the terms, but no "= I_p"
-    CHECK_THAT(text, !Contains(weighted + " = "));
-    CHECK_THAT(text, Contains("not evaluated: the depth test below failed"));
+    // Row 4 of the back triangle, upper half: I_1 = 1.000 (v0), I_2 = 0.600, I_3 = 0.800;
+    // x_a = 9.000, x_b = 0.000, so at x_p = 5.5:
+    //   I_a = 1.000 · 0.4375 + 0.600 · 0.5625 = 0.775,  I_b = 1.000 · 0.7188 + 0.800 · 0.2812
+    //   = 0.944,  I_p = 0.775 · (0 − 5.5)/(0 − 9) + 0.944 · (5.5 − 9)/(0 − 9)
+    //   = 0.775 · 0.6111 + 0.944 · 0.3889 = 0.841.
+    CHECK_THAT(text, Contains("= 0.775 · 0.6111 + 0.944 · 0.3889 = 0.841"));
+    CHECK(n3(back.I_p.r) == "0.841");
+    CHECK_THAT(text, Contains("not written: the depth test below failed"));
     CHECK_THAT(text, Contains("hidden behind a nearer surface: not written"));
-    // The front record still shows its result.
-    CHECK_THAT(joined(derive_pixel(t, hits[0])),
-               Contains("= 0.833 · 0.4182 + 0.958 · 0.5818 = 0.906"));
+    // The front record shows its result, and says nothing of a failed test.
+    const std::string front_text = joined(derive_pixel(t, hits[0]));
+    CHECK_THAT(front_text, Contains("= 0.833 · 0.4182 + 0.958 · 0.5818 = 0.906"));
+    CHECK_THAT(front_text, !Contains("not written: the depth test"));
 }
 
 TEST_CASE("Each formula has its own text, and derivations quote that text", "[derivation]") {
@@ -266,6 +268,73 @@ TEST_CASE("Each formula has its own text, and derivations quote that text", "[de
     for (Formula f : {Formula::EdgeA, Formula::EdgeB, Formula::Span}) {
         INFO("formula " << int(f));
         CHECK(std::count(lines.begin(), lines.end(), "  " + std::string(formula_text(f))) == 1);
+    }
+}
+
+TEST_CASE("A derivation is data: each line names its formula, its value and its record",
+          "[derivation]") {
+    const Trace t = traced(gouraud_triangle_scene());
+    const std::uint32_t pixel = pixel_at(t, 5, 4);
+    const std::vector<DerivationLine> lines = derive_pixel_lines(t, pixel);
+    // The printed derivation is these lines, as trace show prints them.
+    CHECK(to_text(lines) == derive_pixel(t, pixel));
+    const PixelPlace at = locate_pixel(t, pixel);
+    const ScanlineRecord& sl = t.scanlines[at.scanline];
+    auto find = [&](Formula f) -> const DerivationLine* {
+        for (const DerivationLine& l : lines)
+            if (l.formula == f) return &l;
+        return nullptr;
+    };
+    const DerivationLine* I_a = find(Formula::EdgeA);
+    const DerivationLine* I_p = find(Formula::Span);
+    REQUIRE(I_a != nullptr);
+    REQUIRE(I_p != nullptr);
+    // I_a comes from the scanline record, I_p from the pixel record; their values are the
+    // recorded numbers as printed, their symbolic forms the table's.
+    CHECK(I_a->record.kind == RecordKind::Scanlines);
+    CHECK(I_a->record.index == at.scanline);
+    CHECK(I_a->name == "I_a");
+    CHECK(I_a->symbolic == formula_symbolic(Formula::EdgeA));
+    CHECK(I_a->value == format_rgb(sl.I_a));
+    REQUIRE(I_a->steps.size() == 2);
+    CHECK(I_p->record.kind == RecordKind::Pixels);
+    CHECK(I_p->record.index == pixel);
+    CHECK(I_p->value == format_rgb(t.pixels[pixel].I_p));
+    // The vertices' local-model lines name their lighting records.
+    std::size_t lambert = 0;
+    for (const DerivationLine& l : lines) {
+        if (l.formula != Formula::L_d) continue;
+        ++lambert;
+        CHECK(l.record.kind == RecordKind::Lightings);
+        CHECK(l.symbolic == formula_symbolic(Formula::L_d));
+    }
+    CHECK(lambert == 3);  // one per vertex, all three channels equal (K_d, L_p grey)
+}
+
+TEST_CASE("Hidden pixels hold defined values: Gouraud its I_p, Phong 0", "[derivation][trace]") {
+    Scene scene = gouraud_triangle_scene();
+    Object behind = scene.objects[0];
+    behind.mesh.positions = {{-8, 8, -1}, {-8, -8, -1}, {8, 0, -1}};
+    scene.objects.push_back(behind);
+    for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong}) {
+        INFO(to_string(mode));
+        scene.shading = mode;
+        const Trace t = traced(scene);
+        std::size_t hidden = 0;
+        for (std::uint32_t i = 0; i < t.pixels.size(); ++i) {
+            const PixelRecord& px = t.pixels[i];
+            if (px.flags & PixelDepthPass) continue;
+            ++hidden;
+            const PixelPlace at = locate_pixel(t, i);
+            const ScanlineRecord& sl = t.scanlines[at.scanline];
+            const SpanWeights w = span_weights(sl.x_a, sl.x_b, float(at.x) + 0.5f);
+            if (mode == ShadingMode::Gouraud)
+                CHECK(px.I_p == interpolate_span(sl.I_a, sl.I_b, w));
+            else
+                CHECK(px.I_p == glm::vec3(0.0f));
+            CHECK(at.lighting == kNone);
+        }
+        CHECK(hidden > 50);  // the front triangle hides part of the back one
     }
 }
 

@@ -66,7 +66,11 @@ struct Golden {
     std::uint64_t image, trace;
 };
 
-// Taken with the single-file rasterizer of trace format 2 (commit 4d2343d).
+// Taken with the single-file rasterizer of trace format 2 (commit 4d2343d); the split into
+// rooms left every digest as it was. The trace digests of the scenes with hidden pixels
+// (Gouraud and Phong of all but the single triangle) changed once since, on purpose: a
+// hidden pixel's record now holds a defined I_p (Gouraud: its interpolation; Phong: 0)
+// instead of the scanline's I_a or N_a. The image digests never changed.
 constexpr auto Flat = shadelab::ShadingMode::Flat;
 constexpr auto Gouraud = shadelab::ShadingMode::Gouraud;
 constexpr auto Phong = shadelab::ShadingMode::Phong;
@@ -75,14 +79,14 @@ const Golden kGolden[] = {
     {"single_triangle", Gouraud, 0x952e2ed037ac3438ull, 0x2b8ac51e0feb54acull},
     {"single_triangle", Phong, 0x26791e7e673ac935ull, 0x0d73d0d1c4978631ull},
     {"coarse_sphere", Flat, 0x9f2d6976e26cf934ull, 0x98754a9c1de4ce5cull},
-    {"coarse_sphere", Gouraud, 0x3062af6183b6f47aull, 0xe607cee5abdb9f09ull},
-    {"coarse_sphere", Phong, 0x252f10144cdee5ffull, 0xa23da736c6a2e72dull},
+    {"coarse_sphere", Gouraud, 0x3062af6183b6f47aull, 0xddab334bf8d21c6bull},
+    {"coarse_sphere", Phong, 0x252f10144cdee5ffull, 0xe4ebc792634ba162ull},
     {"four_spheres", Flat, 0x15f59015b4d4ab7cull, 0x9161cfdecbb79aa4ull},
-    {"four_spheres", Gouraud, 0xdfb6b45fc921db1dull, 0xf112a560c413ab62ull},
-    {"four_spheres", Phong, 0x8ce56786c454bd10ull, 0xa5c422a1daae1e27ull},
+    {"four_spheres", Gouraud, 0xdfb6b45fc921db1dull, 0x9662ee0123614d08ull},
+    {"four_spheres", Phong, 0x8ce56786c454bd10ull, 0x21d4c237ad701f2dull},
     {"african_head", Flat, 0x779869224f54da27ull, 0x37d0ab6867a575b4ull},
-    {"african_head", Gouraud, 0xe9109931ccd1d0d8ull, 0x4006056d19d4f25eull},
-    {"african_head", Phong, 0x1e9c1162bccaeccbull, 0x8d9364ee2a6febb8ull},
+    {"african_head", Gouraud, 0xe9109931ccd1d0d8ull, 0x19e25d52ac5e0b02ull},
+    {"african_head", Phong, 0x1e9c1162bccaeccbull, 0xb866d0480baa1588ull},
 };
 
 }  // namespace

@@ -13,6 +13,45 @@
 
 namespace shadelab {
 
+// The lecture's formulas: ONE table of their names and symbolic forms (formula_table.cpp).
+// The local model's lines below, the trace's derivations (derivation.h) and through them
+// `shadelab shade`, `trace show`, the player, the figures and the lessons print these, so no
+// formula is typed twice.
+enum class Formula {
+    // The local model, docs/lecture.md §4.3.
+    CosTheta,      // cos θ = N·L
+    Reflection,    // R = 2(N·L)N − L
+    CosAlpha,      // cos α = R·V
+    CosNAlpha,     // cos^n α
+    K_r_Schlick,   // K_r = K_r0 + (1 − K_r0)(1 − cos θ)^5
+    L_d,           // L_d = K_d · L_p · cos θ
+    L_r,           // L_r = K_r · L_p · cos^n α
+    L_c_Tenth,     // L_c = (1/10)(L_d + L_r)
+    L_c_Fraction,  // L_c = f · (L_d + L_r)
+    CosBeta,       // cos β = |N·V|
+    K_t,           // K_t = K_0 − (K_0 − K_1)(1 − cos β)^p
+    L_p_prime,     // L_p' = L_d + L_r + L_c
+    L_t,           // L_t = K_t · L_b + (1 − K_t) · L_p'
+    L,             // L = L_d + L_r + L_c + L_t
+    LocalModel,    // L = L_d + L_r + L_c + L_t (the model as a whole)
+    // Interpolated shading, §4.4.
+    NormalAverage,  // N_v = (Σ N_i) / m
+    UnitNormal,     // N = N_v / |N_v|
+    EdgeXa,         // x_a = x_1 (y_p − y_2)/(y_1 − y_2) + x_2 (y_1 − y_p)/(y_1 − y_2)
+    EdgeXb,         // x_b, the same on edge 1–3
+    EdgeA,          // I_a = I_1 (y_p − y_2)/(y_1 − y_2) + I_2 (y_1 − y_p)/(y_1 − y_2)
+    EdgeB,          // I_b = I_1 (y_p − y_3)/(y_1 − y_3) + I_3 (y_1 − y_p)/(y_1 − y_3)
+    EdgeNa,         // N_a, as I_a with N
+    EdgeNb,         // N_b
+    Span,           // I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)
+    NormalSpan,     // N_p, as I_p with N
+    Depth,          // z_p, as I_p with z
+    Composite,      // L_t = K_t · L_b + (1 − K_t) · L_p' (a transparent pixel)
+};
+std::string_view formula_name(Formula f);      // "I_a"
+std::string_view formula_symbolic(Formula f);  // "I_1 (y_p − y_2)/(y_1 − y_2) + …"
+std::string formula_text(Formula f);           // "I_a = I_1 (y_p − y_2)/(y_1 − y_2) + …"
+
 // Which quantity a line computes. The order is the order of the lines.
 enum class FormulaTerm {
     CosTheta,   // cos θ = N·L (per light)

@@ -190,10 +190,9 @@ void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange c
         const bool pass = !beyond_far && z_p < depth_row[x];
         [[maybe_unused]] std::uint32_t record = kNone;
         if (Slot<PixelRecord> p = sink.pixel(scanline, x, y)) {
-            // A hidden pixel keeps N_a as its placeholder I_p; a lit one gets L_p'.
+            // A lit pixel gets its L_p' when its batch is lit; a hidden one keeps I_p = 0.
             p->flags = pass ? PixelDepthPass | PixelLit : beyond_far ? PixelBeyondFar : 0u;
             p->z_p = z_p;
-            p->I_p = N_a;
             record = p.index;
         }
         if (!pass) continue;

@@ -134,8 +134,14 @@ void draw_span(Context& ctx, Sink& sink, const ObjectContext& oc, int y, PixelRa
             }
             flags |= PixelDepthPass;
             ++ctx.stats.pixels_written;
-        } else if (beyond_far) {
-            flags |= PixelBeyondFar;
+        } else {
+            if (beyond_far) flags |= PixelBeyondFar;
+            // A hidden pixel's record holds what the lecture's formula gives there (Gouraud:
+            // I_p interpolated; flat: the face's I), or 0 where nothing was computed (Phong
+            // lights only visible pixels): never a number left over from another step.
+            if constexpr (Sink::enabled && Mode == ShadingMode::Gouraud)
+                I_p = steps.span_I(a.I, b.I, w);
+            if constexpr (Mode == ShadingMode::Phong) I_p = glm::vec3(0.0f);
         }
         if (record) {
             record->flags = flags;
