@@ -92,3 +92,16 @@ foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-
                      ${PROJECT_BINARY_DIR}/test-output/cli-probe ${probe}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The command line in Japanese and English (--lang ja|en|ja+en, the locale by default), the
+# grazing case at θ = 90°, and trace show's message for a pixel outside the image.
+add_test(NAME "shadelab commands follow --lang and the locale; trace show names a pixel outside the image"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs/cli_language_test.sh
+                 $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
+# Every shadelab command of the sh code blocks in README.md and docs/*.md, run as printed
+# through ./shadelab in a temporary directory; none may write into the repository.
+add_test(NAME "every shadelab command in README.md and docs/*.md runs as printed"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.sh
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shadelab>)
+set_tests_properties("every shadelab command in README.md and docs/*.md runs as printed"
+                     PROPERTIES TIMEOUT 900)

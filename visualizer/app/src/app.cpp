@@ -93,7 +93,11 @@ Language effective_language(const AppState& s) {
 
 // --- [SECTION] menu and help ---------------------------------------------------------------
 void draw_main_menu(AppState& s) {
-    const Language lang = effective_language(s);
+    // The menu bar cannot wrap: in a narrow window (large text) its labels are Japanese alone.
+    Language lang = effective_language(s);
+    if (lang == Language::JapaneseEnglish &&
+        ImGui::GetMainViewport()->WorkSize.x < 48.0f * ImGui::GetFontSize())
+        lang = Language::Japanese;
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu(widget_label(Text::MenuView, lang).c_str())) {
         if (ImGui::BeginMenu(widget_label(Text::MenuLanguage, lang).c_str(), s.japanese_font)) {
@@ -125,7 +129,9 @@ void draw_main_menu(AppState& s) {
     }
     // Font size and language at a click, for a lecturer at the projector.
     ImGui::Separator();
-    ImGui::TextUnformatted(label(Text::MenuFontScale, lang).c_str());
+    // The buttons stay; their caption goes when the bar is short of room.
+    if (ImGui::GetMainViewport()->WorkSize.x >= 30.0f * ImGui::GetFontSize())
+        ImGui::TextUnformatted(label(Text::MenuFontScale, lang).c_str());
     if (ImGui::SmallButton(" \u2212 ")) apply_shortcut(s, Shortcut::Smaller);
     ImGui::Text("%.1f\u00d7", s.view.font_scale);
     if (ImGui::SmallButton(" + ")) apply_shortcut(s, Shortcut::Larger);

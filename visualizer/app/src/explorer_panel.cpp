@@ -535,32 +535,44 @@ void draw_local_model_explorer(AppState& s) {
                                    ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("###local_model_explorer", nullptr, flags);
-    ImGui::TextColored(kHeading, "%s", label(Text::Title, lang).c_str());
+    wrapped(label(Text::Title, lang), kHeading);
     const char* model_line = "L = L_d + L_r + L_c + L_t   (lecture §4.3)";
     same_line_if_fits(ImGui::CalcTextSize(model_line).x + ImGui::CalcTextSize("  ").x);
-    ImGui::TextColored(kDim, "  %s", model_line);
-    if (!s.font_message.empty()) ImGui::TextColored(kNoteColour, "%s", s.font_message.c_str());
+    wrapped(std::string("  ") + model_line, kDim);
+    if (!s.font_message.empty()) wrapped(s.font_message, kNoteColour);
 
     const LocalModel model = explorer_model(s.explorer);
     const std::vector<FormulaLine> lines = format_local_model(explorer_material(s.explorer), model);
+    const float fs = ImGui::GetFontSize();
+    const ImGuiStyle& style = ImGui::GetStyle();
+    // Too narrow for two columns (large text in a small window): one page that scrolls, the
+    // inputs above the results.
+    const bool one_column = vp->WorkSize.x < 32.0f * fs;
 
     // Left: the inputs. Right: the terms, then the swatch, the plot and the diagram.
-    const float fs = ImGui::GetFontSize();
-    const float left_w =
-        std::clamp(vp->WorkSize.x * 0.36f, std::min(16.0f * fs, vp->WorkSize.x * 0.45f),
-                   vp->WorkSize.x * 0.45f);
-    ImGui::BeginChild("controls", ImVec2(left_w, 0.0f), true);
-    draw_controls(s, lang);
-    ImGui::EndChild();
-    ImGui::SameLine();
-    ImGui::BeginChild("results", ImVec2(0.0f, 0.0f), false);
-    const ImGuiStyle& style = ImGui::GetStyle();
+    if (one_column) {
+        ImGui::BeginChild("page", ImVec2(0.0f, 0.0f), false,
+                          ImGuiWindowFlags_AlwaysVerticalScrollbar);
+        draw_controls(s, lang);
+        ImGui::Spacing();
+    } else {
+        const float left_w =
+            std::clamp(vp->WorkSize.x * 0.36f, std::min(16.0f * fs, vp->WorkSize.x * 0.45f),
+                       vp->WorkSize.x * 0.45f);
+        ImGui::BeginChild("controls", ImVec2(left_w, 0.0f), true);
+        draw_controls(s, lang);
+        ImGui::EndChild();
+        ImGui::SameLine();
+        ImGui::BeginChild("results", ImVec2(0.0f, 0.0f), false);
+    }
     const float swatch_w = ImGui::CalcTextSize("L [r] = \u22120.000").x +
                            2.0f * style.WindowPadding.x + style.ScrollbarSize;
     const ImVec2 area = ImGui::GetContentRegionAvail();
     // A compact page has a scrollbar: its figures share the width left beside it.
     ResultsLayout layout = results_layout(area.x, area.y, fs, swatch_w, style.ItemSpacing.x);
-    if (layout.compact)
+    if (one_column)
+        layout = results_layout(area.x, 0.0f, fs, swatch_w, style.ItemSpacing.x);  // compact
+    else if (layout.compact)
         layout =
             results_layout(area.x - style.ScrollbarSize, area.y, fs, swatch_w, style.ItemSpacing.x);
     auto notes = [&] {  // the notes of lecture §4.3.3 and §4.3.4, where they apply
@@ -573,7 +585,11 @@ void draw_local_model_explorer(AppState& s) {
             wrapped_note(label(Text::TransparencyNote, lang), kDim);
         }
     };
-    if (layout.compact) {
+    if (one_column) {
+        draw_terms(s, lang, lines);
+        notes();
+        ImGui::Spacing();
+    } else if (layout.compact) {
         // One page that scrolls: the table at its natural height, the figures below.
         ImGui::BeginChild("terms_area", ImVec2(0.0f, 0.0f), false,
                           ImGuiWindowFlags_AlwaysVerticalScrollbar);
@@ -602,9 +618,9 @@ void draw_local_model_explorer(AppState& s) {
     if (layout.compact) {
         ImGui::SetCursorPos(ImVec2(origin.x, origin.y + layout.figures_h));
         ImGui::Dummy(ImVec2(1.0f, style.ItemSpacing.y));
-        ImGui::EndChild();
+        if (!one_column) ImGui::EndChild();  // terms_area
     }
-    ImGui::EndChild();
+    ImGui::EndChild();  // results, or the one-column page
     ImGui::End();
 }
 

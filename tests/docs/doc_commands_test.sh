@@ -1,0 +1,128 @@
+#!/bin/sh
+# Every command shown in the sh code blocks of README.md and docs/*.md runs as printed:
+# through the ./shadelab launcher, in a temporary directory (one per block, so a block's
+# commands see each other's files), with exit status 0, and without writing anything into
+# the repository (git status --porcelain --ignored before and after).
+#   Only the shadelab commands run, and `mkdir` (the blocks make their out/ directory);
+#   other tools shown next to them (convert, a bench binary, cmake) are named and skipped.
+#   `shadelab app` without --screenshot needs a screen: skipped. With --screenshot it runs
+#   under xvfb-run when that exists.
+# Usage: doc_commands_test.sh SOURCE_DIR [SHADELAB_EXE]; SHADELAB_EXE defaults to the
+# launcher's own choice (build/default). Exits non-zero when a command fails.
+set -u
+src=$(cd "$1" && pwd)
+if [ $# -ge 2 ]; then
+    SHADELAB_EXE="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"
+    export SHADELAB_EXE
+fi
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# `shadelab` on the PATH is the launcher, as a user who linked it into ~/.local/bin has it.
+mkdir -p "$tmp/bin" "$tmp/cmds"
+ln -s "$src/shadelab" "$tmp/bin/shadelab"
+PATH="$tmp/bin:$PATH"
+export PATH
+unset LC_ALL LC_MESSAGES LANG  # the documented outputs are the English ones
+
+# One file per logical command: backslash continuations joined, a for/while/if block kept
+# whole; named Bblock_Ccommand.sh, its first line "# FILE:LINE".
+for md in "$src/README.md" "$src"/docs/*.md; do
+    awk -v out="$tmp/cmds" -v name="${md#"$src"/}" -v first="$(ls "$tmp/cmds" | wc -l)" '
+        BEGIN { block = first }
+        /^```sh[[:space:]]*$/ { inside = 1; block++; n = 0; next }
+        /^```/ { inside = 0; next }
+        !inside { next }
+        {
+            line = $0
+            if (pending == "") start = FNR
+            if (line ~ /\\$/) { pending = pending substr(line, 1, length(line) - 1) " "; next }
+            line = pending line
+            pending = ""
+            if (line ~ /^[[:space:]]*(#|$)/ && depth == 0) next
+            if (line ~ /^[[:space:]]*(for|while|until|if)[[:space:]]/) depth++
+            if (line ~ /^[[:space:]]*(done|fi)([[:space:];]|$)/) depth--
+            buffer = buffer line "\n"
+            if (buffer_start == "") buffer_start = start
+            if (depth > 0) next
+            file = sprintf("%s/B%03d_C%03d.sh", out, block, ++n)
+            printf "# %s:%d\n%s", name, buffer_start, buffer > file
+            close(file)
+            buffer = ""
+            buffer_start = ""
+        }' "$md"
+    # Keep the block numbers unique across files: awk starts from the count of files so far.
+done
+
+before=$(git -C "$src" status --porcelain --ignored)
+failures=0
+ran=0
+blocks=$(ls "$tmp/cmds" | sed 's/_C.*//' | sort -u)
+for b in $blocks; do
+    # Only blocks that show the shadelab command (not the set-up and build blocks).
+    grep -qE '(^|[[:space:];&|(])shadelab([[:space:]]|$)' "$tmp/cmds/$b"_C*.sh || continue
+    work="$tmp/work/$b"
+    mkdir -p "$work"
+    for f in "$tmp/cmds/$b"_C*.sh; do
+        where=$(head -n 1 "$f" | cut -c3-)
+        cmd=$(tail -n +2 "$f")
+        # The program of the command (after any VAR=value), to skip what is not installed.
+        prog=$(printf '%s\n' "$cmd" | head -n 1 | sed -E 's/^[[:space:]]*([A-Za-z_][A-Za-z_0-9]*=[^[:space:]]*[[:space:]]+)*//; s/[[:space:]].*//')
+        case "$prog" in
+            for | while | until | if) prog=sh ;;
+        esac
+        if ! printf '%s\n' "$cmd" | grep -qE '(^|[[:space:];&|(])shadelab([[:space:]]|$)'; then
+            case "$prog" in
+                mkdir) ;;
+                *)
+                    echo "not a shadelab command, not run: $where: $cmd"
+                    continue
+                    ;;
+            esac
+        fi
+        if printf '%s\n' "$cmd" | grep -qE 'shadelab +app( |$)'; then
+            if ! printf '%s\n' "$cmd" | grep -q -- '--screenshot'; then
+                echo "skipped (needs a screen): $where: $cmd"
+                continue
+            fi
+            if ! command -v xvfb-run > /dev/null 2>&1; then
+                echo "skipped (no xvfb-run): $where: $cmd"
+                continue
+            fi
+            case "$prog" in
+                xvfb-run) ;;
+                *) cmd="xvfb-run -a -s \"-screen 0 1600x1000x24\" $cmd" ;;
+            esac
+        fi
+        if ! (cd "$work" && command -v "$prog" > /dev/null 2>&1); then
+            echo "skipped ($prog not found): $where: $cmd"
+            continue
+        fi
+        ran=$((ran + 1))
+        if (cd "$work" && sh -c "set -e
+$cmd") > "$f.log" 2>&1; then
+            echo "ok: $where: $cmd"
+        else
+            echo "FAIL (exit $?): $where: $cmd"
+            sed 's/^/    /' "$f.log" | tail -n 20
+            failures=$((failures + 1))
+        fi
+    done
+done
+after=$(git -C "$src" status --porcelain --ignored)
+if [ "$before" != "$after" ]; then
+    echo "FAIL: the commands changed the repository (git status --porcelain --ignored):"
+    printf '%s\n' "$before" > "$tmp/before"
+    printf '%s\n' "$after" > "$tmp/after"
+    diff "$tmp/before" "$tmp/after" | sed 's/^/    /'
+    failures=$((failures + 1))
+fi
+if [ "$ran" -eq 0 ]; then
+    echo "FAIL: no shadelab command found in the documentation"
+    failures=$((failures + 1))
+fi
+if [ "$failures" -ne 0 ]; then
+    echo "$failures failure(s) among $ran commands"
+    exit 1
+fi
+echo "DOC-COMMANDS-PASSED ($ran commands)"
