@@ -1,4 +1,4 @@
-// The local model (SPEC §4.3) as lines of text with the numbers substituted.
+// The local model (docs/lecture.md §4.3) as lines of text with the numbers substituted.
 // Every value printed is a value lighting.cpp computed; only the substitutions (the
 // operands) are read back from the material and the model.
 #include "shadelab/formula.h"
@@ -58,6 +58,11 @@ void push_channels(std::vector<FormulaLine>& out, const FormulaOptions& options,
         lines[c].channel = kChannels[c];
         out.push_back(lines[c]);
     }
+}
+
+// A formula's symbolic form, from the one table (formula_table.cpp).
+std::string sym(Formula f) {
+    return std::string(formula_symbolic(f));
 }
 
 FormulaLine line(FormulaTerm term, int light, std::string symbolic, std::string substituted,
@@ -137,8 +142,8 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
         const int li = several ? static_cast<int>(i) : -1;
 
         // cos θ = N·L; negative when the surface faces away from the light.
-        FormulaLine ct =
-            line(FormulaTerm::CosTheta, li, "N\u00b7L", angle_of(t.cos_theta), t.cos_theta);
+        FormulaLine ct = line(FormulaTerm::CosTheta, li, sym(Formula::CosTheta),
+                              angle_of(t.cos_theta), t.cos_theta);
         // θ = 90° gives cos θ ≈ −4e-8 in float: grazing light, not a face turned away.
         const bool grazing = std::abs(t.cos_theta) < 1e-6f;
         if (grazing)
@@ -150,8 +155,8 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
         out.push_back(ct);
 
         // cos α = R·V.
-        out.push_back(
-            line(FormulaTerm::CosAlpha, li, "R\u00b7V", angle_of(t.cos_alpha), t.cos_alpha));
+        out.push_back(line(FormulaTerm::CosAlpha, li, sym(Formula::CosAlpha), angle_of(t.cos_alpha),
+                           t.cos_alpha));
 
         // cos^n α as used, with the cases where it is forced to 0 (or is 1 for n = 0).
         FormulaLine cn = line(FormulaTerm::CosNAlpha, li, "",
@@ -185,7 +190,7 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
             }
             const float ct01 = std::clamp(t.cos_theta, 0.0f, 1.0f);  // as schlick_K_r uses it
             return line(
-                FormulaTerm::K_r, li, "K_r0 + (1 \u2212 K_r0)(1 \u2212 cos \u03b8)^5 (Schlick)",
+                FormulaTerm::K_r, li, sym(Formula::K_r_Schlick),
                 num(m.K_r[c]) + " + (1 \u2212 " + num(m.K_r[c]) + ")(1 \u2212 " + num(ct01) + ")^5",
                 t.K_r[c]);
         });
@@ -193,7 +198,7 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
         // L_d = K_d · L_p · cos θ (Lambert).
         push_channels(out, options, [&](int c) {
             FormulaLine l =
-                line(FormulaTerm::L_d, li, "K_d \u00b7 L_p \u00b7 cos \u03b8",
+                line(FormulaTerm::L_d, li, sym(Formula::L_d),
                      num(m.K_d[c]) + " \u00b7 " + num(t.L_p[c]) + " \u00b7 " + num(t.cos_theta),
                      t.L_d[c]);
             if (t.in_shadow) {
@@ -214,7 +219,7 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
 
         // L_r = K_r · L_p · cos^n α (Phong).
         push_channels(out, options, [&](int c) {
-            FormulaLine l = line(FormulaTerm::L_r, li, "K_r \u00b7 L_p \u00b7 cos^n \u03b1",
+            FormulaLine l = line(FormulaTerm::L_r, li, sym(Formula::L_r),
                                  num(t.K_r[c]) + " \u00b7 " + num(t.L_p[c]) + " \u00b7 " +
                                      num(t.cos_alpha) + "^" + format_exponent(m.n),
                                  t.L_r[c]);
@@ -268,35 +273,35 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
         }
         const bool tenth = m.ambient_fraction == 0.1f;
         FormulaLine l =
-            line(FormulaTerm::L_c, -1, tenth ? "(1/10)(L_d + L_r)" : "f \u00b7 (L_d + L_r)",
+            line(FormulaTerm::L_c, -1, sym(tenth ? Formula::L_c_Tenth : Formula::L_c_Fraction),
                  num(m.ambient_fraction) + " \u00b7 (" + num(model.L_d[c]) + " + " +
                      num(model.L_r[c]) + ")",
                  model.L_c[c]);
         if (model.L_d[c] + model.L_r[c] == 0.0f)
-            mark(l, FormulaCase::NoDirectAmbient,
-                 "no direct light here, so the fraction rule gives no ambient (SPEC \u00a74.3)",
-                 "\u76f4\u63a5\u5149\u304c\u5f53\u305f\u3089\u306a\u3044\u305f\u3081\u3001"
-                 "\u5272\u5408\u306e\u74b0\u5883\u5149\u3082 0 \u306b\u306a\u308b");
+            mark(
+                l, FormulaCase::NoDirectAmbient,
+                "no direct light here, so the fraction rule gives no ambient (lecture \u00a74.3.3)",
+                "\u76f4\u63a5\u5149\u304c\u5f53\u305f\u3089\u306a\u3044\u305f\u3081\u3001"
+                "\u5272\u5408\u306e\u74b0\u5883\u5149\u3082 0 \u306b\u306a\u308b");
         // 直接光が当たらないため、割合の環境光も 0 になる
         return l;
     });
 
     // --- Transparency: K_t, L_p', L_t --------------------------------------------------------
     if (m.transparent) {
-        out.push_back(
-            line(FormulaTerm::CosBeta, -1, "|N\u00b7V|", angle_of(model.cos_beta), model.cos_beta));
-        out.push_back(line(FormulaTerm::K_t, -1,
-                           "K_0 \u2212 (K_0 \u2212 K_1)(1 \u2212 cos \u03b2)^p",
+        out.push_back(line(FormulaTerm::CosBeta, -1, sym(Formula::CosBeta),
+                           angle_of(model.cos_beta), model.cos_beta));
+        out.push_back(line(FormulaTerm::K_t, -1, sym(Formula::K_t),
                            num(m.K_0) + " \u2212 (" + num(m.K_0) + " \u2212 " + num(m.K_1) +
                                ")(1 \u2212 " + num(model.cos_beta) + ")^" + format_exponent(m.p),
                            model.K_t));
         push_channels(out, options, [&](int c) {
-            return line(FormulaTerm::L_p_prime, -1, "L_d + L_r + L_c",
+            return line(FormulaTerm::L_p_prime, -1, sym(Formula::L_p_prime),
                         num(model.L_d[c]) + " + " + num(model.L_r[c]) + " + " + num(model.L_c[c]),
                         model.L_surface[c]);
         });
         push_channels(out, options, [&](int c) {
-            return line(FormulaTerm::L_t, -1, "K_t \u00b7 L_b + (1 \u2212 K_t) \u00b7 L_p'",
+            return line(FormulaTerm::L_t, -1, sym(Formula::L_t),
                         num(model.K_t) + " \u00b7 " + num(model.L_b[c]) + " + (1 \u2212 " +
                             num(model.K_t) + ") \u00b7 " + num(model.L_surface[c]),
                         model.L_t[c]);
@@ -311,7 +316,7 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
     // --- The total ------------------------------------------------------------------------
     push_channels(out, options, [&](int c) {
         FormulaLine l = m.transparent ? line(FormulaTerm::L, -1, "L_t", "", model.L[c])
-                                      : line(FormulaTerm::L, -1, "L_d + L_r + L_c + L_t",
+                                      : line(FormulaTerm::L, -1, sym(Formula::L),
                                              num(model.L_d[c]) + " + " + num(model.L_r[c]) + " + " +
                                                  num(model.L_c[c]) + " + " + num(model.L_t[c]),
                                              model.L[c]);

@@ -1,4 +1,4 @@
-// Meshes, generators and face normals (SPEC §4.4).
+// Meshes, generators and face normals (docs/lecture.md §4.4).
 #include "shadelab/geometry.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The local illumination model, SPEC §4.3, per RGB channel, returning every term.
+// The local illumination model, docs/lecture.md §4.3, per RGB channel, returning every term.
 #include "shadelab/lighting.h"
 
 #include <algorithm>

@@ -505,3 +505,104 @@ bool TraceRecorder::full() const {
 }
 
 }  // namespace shadelab
+
+namespace shadelab {
+
+std::string to_string(const StepName& n) {
+    const std::string of_object = " of object " + std::to_string(n.object);
+    switch (n.kind) {
+        case StepName::Kind::WholeObject:
+            return "object " + std::to_string(n.object);
+        case StepName::Kind::MeshVertex:
+            return "vertex " + std::to_string(n.vertex) + of_object;
+        case StepName::Kind::MeshTriangle:
+            return "triangle " + std::to_string(n.triangle) + of_object;
+        case StepName::Kind::Scanline:
+            return "scanline y = " + std::to_string(n.y) + " of triangle " +
+                   std::to_string(n.triangle) + of_object;
+        case StepName::Kind::Pixel:
+            return "pixel (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
+    }
+    return "?";
+}
+
+namespace {
+
+[[noreturn]] void missing(const std::string& place, const StepName& n, const std::string& why) {
+    throw InputError(ErrorCode::BadReference, place, to_string(n) + " is not in the trace; " + why);
+}
+
+// "0..23", or "none" for an empty set.
+std::string span_text(bool any, std::uint32_t lo, std::uint32_t hi) {
+    return any ? std::to_string(lo) + ".." + std::to_string(hi) : std::string("none");
+}
+
+const ObjectRecord& find_object(const Trace& t, const StepName& n, const std::string& place) {
+    std::string objects;
+    for (const ObjectRecord& o : t.objects) {
+        if (o.object == n.object) return o;
+        objects += (objects.empty() ? "" : ", ") + std::to_string(o.object);
+    }
+    missing(place, n, "it holds objects " + (objects.empty() ? "none" : objects));
+}
+
+}  // namespace
+
+RecordRef find_step(const Trace& t, const StepName& n, const std::string& place) {
+    using Kind = StepName::Kind;
+    if (n.kind == Kind::Pixel) {
+        if (n.x < 0 || n.y < 0 || std::uint32_t(n.x) >= t.header.width ||
+            std::uint32_t(n.y) >= t.header.height)
+            missing(place, n,
+                    "it is outside the " + std::to_string(t.header.width) + "×" +
+                        std::to_string(t.header.height) + " image");
+        std::uint32_t last = kNone, decided = kNone;
+        for (std::uint32_t s = 0; s < t.scanlines.size(); ++s) {
+            const ScanlineRecord& sl = t.scanlines[s];
+            if (sl.y != n.y || n.x < sl.first_x || n.x >= sl.first_x + sl.pixel_count) continue;
+            last = sl.first_pixel + std::uint32_t(n.x - sl.first_x);
+            if (t.pixels[last].flags & PixelDepthPass) decided = last;
+        }
+        if (last == kNone) missing(place, n, "no triangle drew there (or it was not traced)");
+        return {RecordKind::Pixels, decided != kNone ? decided : last};
+    }
+    const ObjectRecord& o = find_object(t, n, place);
+    if (n.kind == Kind::WholeObject)
+        return {RecordKind::Objects, std::uint32_t(&o - t.objects.data())};
+    if (n.kind == Kind::MeshVertex) {
+        std::uint32_t lo = kNone, hi = 0;
+        for (std::uint32_t v = o.first_vertex; v < o.first_vertex + o.vertex_count; ++v) {
+            const VertexRecord& r = t.vertices[v];
+            if (r.vertex == kNone) continue;
+            if (r.vertex == n.vertex) return {RecordKind::Vertices, v};
+            lo = std::min(lo, r.vertex), hi = std::max(hi, r.vertex);
+        }
+        missing(place, n, "it holds vertices " + span_text(lo != kNone, lo, hi));
+    }
+    std::uint32_t lo = kNone, hi = 0, found = kNone;
+    for (std::uint32_t k = o.first_triangle; k < o.first_triangle + o.triangle_count; ++k) {
+        const TriangleRecord& r = t.triangles[k];
+        if (r.triangle == n.triangle && found == kNone) found = k;
+        lo = std::min(lo, r.triangle), hi = std::max(hi, r.triangle);
+    }
+    if (found == kNone) missing(place, n, "it holds triangles " + span_text(lo != kNone, lo, hi));
+    if (n.kind == Kind::MeshTriangle) return {RecordKind::Triangles, found};
+    // Scanline y of the triangle: in any of its parts (clipping may have cut it in several).
+    int first = 0, end = 0;
+    for (std::uint32_t k = found; k < o.first_triangle + o.triangle_count; ++k) {
+        const TriangleRecord& r = t.triangles[k];
+        if (r.triangle != n.triangle) continue;
+        if (const std::optional<std::uint32_t> s = seek_scanline(t, k, n.y))
+            return {RecordKind::Scanlines, *s};
+        if (r.scanline_count) {
+            first = first == end ? r.first_y : std::min(first, r.first_y);
+            end = std::max(end, r.first_y + int(r.scanline_count));
+        }
+    }
+    missing(place, n,
+            first == end ? std::string("the triangle has no scanlines there")
+                         : "the triangle's rows are " + std::to_string(first) + ".." +
+                               std::to_string(end - 1));
+}
+
+}  // namespace shadelab

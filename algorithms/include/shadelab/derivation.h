@@ -15,25 +15,6 @@
 
 namespace shadelab {
 
-// Where a line's numbers come from: one record of the trace, named by the vector that holds
-// it (RecordKind::Pixels, 12 is trace.pixels[12]).
-enum class RecordKind : std::uint8_t {
-    None,
-    Objects,
-    Normals,
-    Vertices,
-    Lightings,
-    LightTerms,
-    Triangles,
-    Scanlines,
-    Pixels,
-    Composites,
-};
-struct RecordRef {
-    RecordKind kind = RecordKind::None;
-    std::uint32_t index = kNone;
-};
-
 // One line of a derivation, as data: the formula it evaluates (from the one table in
 // formula.h), its symbolic form, the forms with the numbers substituted, the value, and the
 // record behind them. The player's formula panel, the figures and the lessons read these;

@@ -1,5 +1,5 @@
 // The one exception type for bad input from outside (files, flags, UI fields), with a named
-// error code so tests can ask *which* error happened. See STYLE.md §4.
+// error code so tests can ask *which* error happened.
 #pragma once
 
 #include <stdexcept>

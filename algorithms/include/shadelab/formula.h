@@ -1,4 +1,4 @@
-// The local model (SPEC §4.3) as text in the lecture's notation, with the numbers
+// The local model (docs/lecture.md §4.3) as text in the lecture's notation, with the numbers
 // substituted: the ONE place that turns a LocalModel into formulas. `shadelab shade`, the
 // explorer panel and the tests all read these lines, so they cannot disagree.
 //     L_d = K_d · L_p · cos θ = 0.800 · 1.000 · 0.866 = 0.693
@@ -77,7 +77,7 @@ enum class FormulaCase {
     NoSpecularBack,    // cos θ <= 0: no specular at all
     CosAlphaNegative,  // cos α <= 0: cos^n α = 0
     NZero,             // n = 0: cos^0 α = 1, a highlight with no falloff
-    NoDirectAmbient,   // fraction rule with L_d + L_r = 0: zero ambient (SPEC §4.3 note)
+    NoDirectAmbient,   // fraction rule with L_d + L_r = 0: zero ambient (lecture §4.3.3)
     Constant,          // a given constant (ambient, K_r)
     Opaque,            // L_t = 0 for an opaque material
     Clamped,           // the total exceeds 1 and is clamped at output

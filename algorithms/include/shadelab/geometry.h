@@ -1,4 +1,4 @@
-// Indexed triangle meshes, their generators and face normals (SPEC §4.4).
+// Indexed triangle meshes, their generators and face normals (docs/lecture.md §4.4).
 // Positions are world-space; triangles wind counter-clockwise seen from the front, so the
 // face normal is normalize((p1 - p0) x (p2 - p0)).
 #pragma once

@@ -1,4 +1,4 @@
-// The local illumination model (局所的照明モデル), SPEC §4.3, per RGB channel:
+// The local illumination model (局所的照明モデル), docs/lecture.md §4.3, per RGB channel:
 //     L = L_d + L_r + L_c + L_t
 //     L_d = K_d · L_p · cos θ                       Lambert, 0 when cos θ < 0
 //     L_r = K_r · L_p · cos^n α                     Phong, 0 when cos α < 0 or cos θ <= 0

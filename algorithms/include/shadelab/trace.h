@@ -41,7 +41,7 @@ struct ObjectRecord {
     std::uint32_t triangle_count = 0;
 };
 
-// One vertex-normal averaging, N_v = Σ N_i / m (SPEC §4.4.2 step 1).
+// One vertex-normal averaging, N_v = Σ N_i / m (docs/lecture.md §4.4.2 step 1).
 struct NormalRecord {
     std::uint32_t object = 0;
     std::uint32_t vertex = 0;              // mesh vertex index
@@ -306,6 +306,44 @@ struct PixelIndex {
 };
 PixelIndex make_pixel_index(const Trace& trace);
 std::vector<std::uint32_t> seek_pixel(const Trace& trace, const PixelIndex& index, int x, int y);
+
+// Where a line's numbers come from: one record of the trace, named by the vector that holds
+// it (RecordKind::Pixels, 12 is trace.pixels[12]).
+enum class RecordKind : std::uint8_t {
+    None,
+    Objects,
+    Normals,
+    Vertices,
+    Lightings,
+    LightTerms,
+    Triangles,
+    Scanlines,
+    Pixels,
+    Composites,
+};
+struct RecordRef {
+    RecordKind kind = RecordKind::None;
+    std::uint32_t index = kNone;
+};
+
+// --- steps named by meaning (trace.cpp) ---
+// A step of the render as a lesson, the player or a figure names it: "vertex 7 of object 1",
+// "scanline y = 12 of triangle 3", "pixel (25, 19)", "the triangles of object 2".
+struct StepName {
+    enum class Kind { WholeObject, MeshVertex, MeshTriangle, Scanline, Pixel };
+    Kind kind = Kind::Pixel;
+    std::uint32_t object = 0;    // all but Pixel: the scene's object
+    std::uint32_t vertex = 0;    // MeshVertex: the mesh vertex
+    std::uint32_t triangle = 0;  // MeshTriangle, Scanline: the mesh triangle
+    int x = 0, y = 0;            // Pixel: the pixel; Scanline: the row y
+};
+std::string to_string(const StepName& name);  // "scanline y = 12 of triangle 3 of object 1"
+// The record a name points at: the ObjectRecord, the VertexRecord, the TriangleRecord (the
+// first part, when clipping cut it), the ScanlineRecord, or the PixelRecord that decided
+// pixel (x, y): the last one in drawing order that passed its depth test (else the last).
+// Throws InputError(BadReference, place, …) saying what does not exist and what does:
+//   "triangle 40 of object 1 is not in the trace; it holds triangles 0..23"
+RecordRef find_step(const Trace& trace, const StepName& name, const std::string& place = "step");
 
 // Checks every cross-reference; throws InputError(Corrupt, place, ...) on the first bad one.
 void validate_trace(const Trace& trace, const std::string& place);
