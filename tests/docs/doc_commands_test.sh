@@ -2,7 +2,7 @@
 # Every command shown in the sh code blocks of README.md and docs/*.md runs as printed:
 # through the ./shadelab launcher, in a temporary directory (one per block, so a block's
 # commands see each other's files), with exit status 0, and without writing anything into
-# the repository (git status --porcelain --ignored before and after).
+# the repository (git status --porcelain --ignored before and after; see repo_state).
 #   Only the shadelab commands run, and `mkdir` (the blocks make their out/ directory);
 #   other tools shown next to them (convert, a bench binary, cmake) are named and skipped.
 #   `shadelab app` without --screenshot needs a screen: skipped. With --screenshot it runs
@@ -28,6 +28,7 @@ unset LC_ALL LC_MESSAGES LANG  # the documented outputs are the English ones
 # One file per logical command: backslash continuations joined, a for/while/if block kept
 # whole; named Bblock_Ccommand.sh, its first line "# FILE:LINE".
 for md in "$src/README.md" "$src"/docs/*.md; do
+    [ -f "$md" ] || continue
     awk -v out="$tmp/cmds" -v name="${md#"$src"/}" -v first="$(ls "$tmp/cmds" | wc -l)" '
         BEGIN { block = first }
         /^```sh[[:space:]]*$/ { inside = 1; block++; n = 0; next }
@@ -54,7 +55,14 @@ for md in "$src/README.md" "$src"/docs/*.md; do
     # Keep the block numbers unique across files: awk starts from the count of files so far.
 done
 
-before=$(git -C "$src" status --porcelain --ignored)
+# The repository's state: every ignored entry, and every changed or new file outside the
+# source code (edits made there while the test runs are not the commands' doing).
+repo_state() {
+    git -C "$src" status --porcelain --ignored |
+        grep -vE '^(\?\?| ?[MADRCU]) +(algorithms|visualizer|tests|bench|scripts|\.ci)/|^ ?[MADRCU] +(CMakeLists\.txt|CMakePresets\.json)$' ||
+        true
+}
+before=$(repo_state)
 failures=0
 ran=0
 blocks=$(ls "$tmp/cmds" | sed 's/_C.*//' | sort -u)
@@ -109,7 +117,7 @@ $cmd") > "$f.log" 2>&1; then
         fi
     done
 done
-after=$(git -C "$src" status --porcelain --ignored)
+after=$(repo_state)
 if [ "$before" != "$after" ]; then
     echo "FAIL: the commands changed the repository (git status --porcelain --ignored):"
     printf '%s\n' "$before" > "$tmp/before"
