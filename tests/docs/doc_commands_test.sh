@@ -26,11 +26,13 @@ export PATH
 unset LC_ALL LC_MESSAGES LANG  # the documented outputs are the English ones
 
 # One file per logical command: backslash continuations joined, a for/while/if block kept
-# whole; named Bblock_Ccommand.sh, its first line "# FILE:LINE".
+# whole; named FfileBblock_Ccommand.sh, its first line "# FILE:LINE".
+fileno=0
 for md in "$src/README.md" "$src"/docs/*.md; do
     [ -f "$md" ] || continue
-    awk -v out="$tmp/cmds" -v name="${md#"$src"/}" -v first="$(ls "$tmp/cmds" | wc -l)" '
-        BEGIN { block = first }
+    fileno=$((fileno + 1))
+    awk -v out="$tmp/cmds" -v name="${md#"$src"/}" -v fileno="$fileno" '
+        BEGIN { block = 0 }
         /^```sh[[:space:]]*$/ { inside = 1; block++; n = 0; next }
         /^```/ { inside = 0; next }
         !inside { next }
@@ -46,13 +48,12 @@ for md in "$src/README.md" "$src"/docs/*.md; do
             buffer = buffer line "\n"
             if (buffer_start == "") buffer_start = start
             if (depth > 0) next
-            file = sprintf("%s/B%03d_C%03d.sh", out, block, ++n)
+            file = sprintf("%s/F%02dB%03d_C%03d.sh", out, fileno, block, ++n)
             printf "# %s:%d\n%s", name, buffer_start, buffer > file
             close(file)
             buffer = ""
             buffer_start = ""
         }' "$md"
-    # Keep the block numbers unique across files: awk starts from the count of files so far.
 done
 
 # The repository's state: every ignored entry, and every changed or new file outside the
