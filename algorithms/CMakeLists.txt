@@ -25,9 +25,10 @@ target_link_libraries(shadelab_algorithms PUBLIC glm::glm PRIVATE shadelab_warni
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     set_property(TARGET shadelab_algorithms PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
     # -O3 lets the vectoriser use SIMD lanes for the batched Phong lighting (phong_lanes.cpp);
-    # the scanline loops get it too, as they had when they shared one file.
-    set_source_files_properties(src/raster/phong_lanes.cpp src/raster/scanline.cpp
-                                src/raster/shadow_maps.cpp PROPERTIES COMPILE_OPTIONS -O3)
+    # the rest of the rasterizer gets it too, as it had when it was one file.
+    set_source_files_properties(src/raster.cpp src/raster/frame.cpp src/raster/shadow_maps.cpp
+                                src/raster/clipping.cpp src/raster/scanline.cpp
+                                src/raster/phong_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)
 endif()
 # No fused multiply-add: a shared edge must give the same bits from both triangles.
 target_compile_options(shadelab_algorithms PUBLIC -ffp-contract=off)

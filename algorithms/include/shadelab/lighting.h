@@ -102,10 +102,18 @@ inline bool is_whole_exponent(float n) {
 // R = 2(N·L)N − L: L mirrored about N.
 glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L);
 
-// L_d = K_d · L_p · cos θ (Lambert); a surface facing away (cos θ < 0) gets nothing.
+// L_d = K_d · L_p · cos θ (Lambert); a surface facing away (cos θ < 0) gets nothing. In two
+// steps, so a batch clamps cos θ once per lane for all three channels.
+inline float lambert_cos(float cos_theta) {  // max(cos θ, 0)
+    return std::max(cos_theta, 0.0f);
+}
+template <class T>
+inline T lambert_term(T K_d, T L_p, float clamped_cos_theta) {  // K_d · L_p · max(cos θ, 0)
+    return K_d * L_p * clamped_cos_theta;
+}
 template <class T>
 inline T lambert_diffuse(T K_d, T L_p, float cos_theta) {
-    return K_d * L_p * std::max(cos_theta, 0.0f);
+    return lambert_term(K_d, L_p, lambert_cos(cos_theta));
 }
 
 // base^e by repeated squaring, for a float or a batch of lanes (anything with *=).

@@ -1,7 +1,7 @@
 // Phong shading's opaque pixels, lit kLanes (32) at a time with one array per component so
 // the compiler can use SIMD lanes (this file is built with -O3). Every lane runs the steps of
 // evaluate_local_model (lighting.cpp) in the same order, calling the same formulas
-// (lighting.h: lambert_diffuse, whole_power, specular_gate, phong_specular, schlick_*), so
+// (lighting.h: lambert_*, whole_power, specular_gate, phong_specular, schlick_*), so
 // each pixel gets the bits the plain function would give it; the test "Phong lanes record
 // what evaluate_local_model computes" holds the two to that, term by term. Traced, each
 // recorded lane's terms go straight into its LightingRecord and LightTermRecords.
@@ -19,8 +19,12 @@ namespace {
 // kLanes floats that multiply lane by lane: cos^n α by whole_power for all lanes at once.
 struct LaneFloats {
     float v[kLanes];
-    explicit LaneFloats(float x) { std::fill(v, v + kLanes, x); }
-    explicit LaneFloats(const float* x) { std::copy(x, x + kLanes, v); }
+    LaneFloats() = default;  // uninitialised, as the lanes' other arrays
+    explicit LaneFloats(float x) {
+        for (int k = 0; k < kLanes; ++k) v[k] = x;
+    }
+    float& operator[](int k) { return v[k]; }
+    float operator[](int k) const { return v[k]; }
     LaneFloats& operator*=(const LaneFloats& o) {
         for (int k = 0; k < kLanes; ++k) v[k] *= o.v[k];
         return *this;
@@ -52,7 +56,8 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         bool shadow[kLanes];
         ShadowResult result[kLanes];  // the shadow test as the trace records it
         float depth[kLanes], occluder[kLanes];
-        float cos_theta[kLanes], cos_alpha[kLanes], power[kLanes];
+        float cos_theta[kLanes];
+        LaneFloats cos_alpha, power;
     };
     std::array<Lanes, kMaxLights> lanes;
     float Ld[3][kLanes] = {}, Lr[3][kLanes] = {};
@@ -95,15 +100,15 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         }
         // The power of cos α (specular_gate zeroes it below where cos α <= 0).
         if (whole_n) {
-            const LaneFloats power = whole_power(LaneFloats(l.cos_alpha), unsigned(m.n));
-            std::copy(power.v, power.v + kLanes, l.power);
+            l.power = whole_power(l.cos_alpha, unsigned(m.n));
         } else {
             for (int k = 0; k < kLanes; ++k) l.power[k] = std::pow(l.cos_alpha[k], m.n);
         }
         // Per lane cos^n α as used and Schlick's weight, then per channel L_d and L_r:
         // loops over the lanes alone, so each is one run of SIMD operations.
-        float cos_n[kLanes], c5[kLanes];
+        float lambert[kLanes], cos_n[kLanes], c5[kLanes];
         for (int k = 0; k < kLanes; ++k) {
+            lambert[k] = lambert_cos(l.cos_theta[k]);
             cos_n[k] = specular_gate(l.cos_theta[k], l.cos_alpha[k], l.power[k]);
             c5[k] = schlick ? schlick_weight(l.cos_theta[k]) : 0.0f;
         }
@@ -111,7 +116,7 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         const float K_r0[3] = {m.K_r.x, m.K_r.y, m.K_r.z}, L_pc[3] = {L_p.x, L_p.y, L_p.z};
         for (int c = 0; c < 3; ++c) {
             for (int k = 0; k < kLanes; ++k) {
-                const float d = lambert_diffuse(K_d[c], L_pc[c], l.cos_theta[k]);
+                const float d = lambert_term(K_d[c], L_pc[c], lambert[k]);
                 const float K_r = schlick ? schlick_mix(K_r0[c], c5[k]) : K_r0[c];
                 const float r = phong_specular(K_r, L_pc[c], cos_n[k]);
                 Ld[c][k] += l.shadow[k] ? 0.0f : d;

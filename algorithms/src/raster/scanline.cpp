@@ -156,8 +156,9 @@ void draw_span(Context& ctx, Sink& sink, const ObjectContext& oc, int y, PixelRa
 // The scanline y_p crosses edge 1–2 at a (weights w = edge_weights(y_1, y_2, y_p)):
 //   x_a = x_1 w_1 + x_2 w_2,  I_a = I_1 w_1 + I_2 w_2  (and z_a; N_a, P_a in Phong).
 template <ShadingMode Mode, bool Transparent, class Sink, class Steps>
-Crossing cross_edge(const Context& ctx, const Steps& steps, const WorkVertex& v_1,
-                    const WorkVertex& v_2, EdgeWeights w, const FlatFace& flat) {
+[[gnu::always_inline]] inline Crossing cross_edge(const Context& ctx, const Steps& steps,
+                                                  const WorkVertex& v_1, const WorkVertex& v_2,
+                                                  EdgeWeights w, const FlatFace& flat) {
     Crossing c;
     c.x = steps.edge_x(v_1.x, v_2.x, w);
     c.z = interpolate_edge(v_1.z, v_2.z, w);
