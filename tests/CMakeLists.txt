@@ -105,3 +105,7 @@ add_test(NAME "every shadelab command in README.md and docs/*.md runs as printed
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shadelab>)
 set_tests_properties("every shadelab command in README.md and docs/*.md runs as printed"
                      PROPERTIES TIMEOUT 900)
+# The app tests that run ImGui frames headless (escape_imgui_test.cpp) include imgui.h.
+if(SHADELAB_BUILD_APP)
+    target_link_libraries(tests_app PRIVATE PkgConfig::IMGUI)
+endif()

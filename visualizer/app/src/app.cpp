@@ -58,6 +58,17 @@ EscapeAction press_escape(AppState& s, bool popup_open) {
     return a;
 }
 
+bool any_popup_open() {
+    return ImGui::GetCurrentContext() && ImGui::GetCurrentContext()->OpenPopupStack.Size > 0;
+}
+
+void apply_frame_requests(AppState& s) {
+    if (s.close_popups) {  // Esc with a menu or popup open: close it, and only it
+        ImGui::ClosePopupToLevel(0, true);
+        s.close_popups = false;
+    }
+}
+
 void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
     switch (k) {
         case Shortcut::Language:
@@ -314,8 +325,7 @@ RunResult run_app(const RunOptions& o) {
                 ev.window.windowID == SDL_GetWindowID(window))
                 s.quit = true;
             if (ev.type == SDL_KEYDOWN && !io.WantTextInput && ev.key.repeat == 0)
-                if (auto k = shortcut_for(ev.key.keysym))
-                    apply_shortcut(s, *k, ImGui::GetCurrentContext()->OpenPopupStack.Size > 0);
+                if (auto k = shortcut_for(ev.key.keysym)) apply_shortcut(s, *k, any_popup_open());
         }
         if (s.quit) break;
         // Full screen as the view asks (F11, Esc).
@@ -333,10 +343,7 @@ RunResult run_app(const RunOptions& o) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         ImGui::NewFrame();
-        if (s.close_popups) {  // Esc with a menu or popup open: close it, and only it
-            ImGui::ClosePopupToLevel(0, true);
-            s.close_popups = false;
-        }
+        apply_frame_requests(s);
         draw_main_menu(s);
         draw_local_model_explorer(s);
         draw_shortcuts_window(s);

@@ -61,8 +61,13 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open = false);
 enum class EscapeAction { ClosePopup, CloseShortcuts, LeaveFullScreen, Quit };
 EscapeAction escape_action(const AppState& s, bool popup_open);
 EscapeAction press_escape(AppState& s, bool popup_open);  // does it; returns what it did
-void set_font_scale(AppState& s, float scale);            // clamps, marks the fonts dirty on change
-Language effective_language(const AppState& s);           // English when no Japanese font was found
+// With an ImGui context: is a menu or popup open (the popup stack is not empty)?
+bool any_popup_open();
+// Call right after ImGui::NewFrame(): carries out what the keys asked between frames (Esc:
+// close the open menus and popups, and nothing else).
+void apply_frame_requests(AppState& s);
+void set_font_scale(AppState& s, float scale);   // clamps, marks the fonts dirty on change
+Language effective_language(const AppState& s);  // English when no Japanese font was found
 
 // --- Panels: free functions over AppState, called in order by the frame function --------
 void draw_main_menu(AppState& s);
