@@ -8,7 +8,8 @@ libglm-dev catch2 libbenchmark-dev libstb-dev
 nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
 libsdl2-dev libimgui-dev libgl-dev libfreetype-dev
 libcairo2-dev libpango1.0-dev fontconfig fonts-ipaexfont-gothic
-xvfb xauth"
+xvfb xauth
+clang-format"
 
 missing=""
 for p in $packages; do
