@@ -209,6 +209,14 @@ inline Steps steps_of(const Context& ctx) {
         return Steps{};
 }
 
+// L at surface point P with unit normal N for a point light at `position`: the unit vector
+// towards it. A light exactly at the point (a lamp on a vertex) has no direction: it is
+// taken as head-on, L = N, so that the point is lit fully and nothing becomes NaN.
+inline glm::vec3 towards_point_light(glm::vec3 position, glm::vec3 P, glm::vec3 N) {
+    const glm::vec3 d = position - P;
+    return glm::dot(d, d) > 0.0f ? glm::normalize(d) : N;
+}
+
 // L, the shadow test and V at surface point P: the light samples of one lighting, filled
 // into ctx.samples (and, traced, ctx.probes). Returns V.
 template <bool Traced>
@@ -218,7 +226,7 @@ inline glm::vec3 sample_lights(Context& ctx, glm::vec3 P, glm::vec3 N) {
         const Light& light = scene.lights[i];
         LightSample& s = ctx.samples[i];
         s.L = light.type == LightType::Directional ? ctx.directional_L[i]
-                                                   : glm::normalize(light.position - P);
+                                                   : towards_point_light(light.position, P, N);
         s.L_p = light.L_p;
         s.in_shadow = false;
         if constexpr (Traced) ctx.probes[i] = ShadowProbe{};  // only the trace reads it

@@ -70,7 +70,8 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         for (int k = 0; k < kLanes; ++k) {
             glm::vec3 L = ctx.directional_L[i];
             if (light.type != LightType::Directional)
-                L = glm::normalize(light.position - glm::vec3(b.Px[k], b.Py[k], b.Pz[k]));
+                L = towards_point_light(light.position, {b.Px[k], b.Py[k], b.Pz[k]},
+                                        {b.Nx[k], b.Ny[k], b.Nz[k]});
             l.Lx[k] = L.x, l.Ly[k] = L.y, l.Lz[k] = L.z;
             l.shadow[k] = false;
             if constexpr (Sink::enabled) {
