@@ -264,8 +264,13 @@ std::string place_from_tinyobj(const std::string& err, const std::string& file) 
 
 Mesh load_obj(const std::filesystem::path& file) {
     const std::string label = file.string();
-    std::string text =
+    const std::string text =
         read_whole_file(file, label, "OBJ", kMaxObjFileBytes, "kMaxObjFileBytes in obj_file.cpp");
+    return parse_obj(text, label);
+}
+
+Mesh parse_obj(std::string_view obj_text, const std::string& label) {
+    std::string text(obj_text);
     // A UTF-8 byte order mark (some Windows editors write one) is not part of the first line:
     // tinyobjloader would read "\xEF\xBB\xBFv 1 2 3" as an unknown record and lose the vertex.
     if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);

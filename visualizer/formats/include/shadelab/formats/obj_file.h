@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "shadelab/geometry.h"
 
@@ -24,8 +26,12 @@ namespace shadelab::formats {
 // Degenerate (zero-area) triangles are kept: the rasterizer handles them.
 Mesh load_obj(const std::filesystem::path& file);
 
+// The same from text already in memory; `label` names the text in messages ("LABEL:LINE: ...").
+Mesh parse_obj(std::string_view obj_text, const std::string& label);
+
 }  // namespace shadelab::formats
 
 namespace shadelab {
 using formats::load_obj;
+using formats::parse_obj;
 }  // namespace shadelab
