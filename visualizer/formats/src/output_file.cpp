@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <span>
 #include <string>
 
 #include <fcntl.h>
@@ -25,7 +26,7 @@ std::string reason(int error) {
 }
 
 // Writes all of `bytes` to `fd`; returns 0 or the errno of the failure.
-int write_all(int fd, std::string_view bytes) {
+int write_one(int fd, std::string_view bytes) {
     while (!bytes.empty()) {
         const ssize_t n = ::write(fd, bytes.data(), bytes.size());
         if (n < 0) {
@@ -37,9 +38,19 @@ int write_all(int fd, std::string_view bytes) {
     return 0;
 }
 
+int write_all(int fd, std::span<const std::string_view> pieces) {
+    for (std::string_view piece : pieces)
+        if (const int error = write_one(fd, piece)) return error;
+    return 0;
+}
+
 }  // namespace
 
 void write_output_file(const std::filesystem::path& file, std::string_view bytes) {
+    write_output_file(file, std::span<const std::string_view>(&bytes, 1));
+}
+
+void write_output_file(const std::filesystem::path& file, std::span<const std::string_view> bytes) {
     std::filesystem::path target = file;
     struct stat st {};
     const bool exists = ::stat(file.c_str(), &st) == 0;

@@ -9,6 +9,7 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <iterator>
 #include <string_view>
@@ -54,24 +55,32 @@ void for_each_section(TraceT& t, F&& f) {
 }
 constexpr std::uint32_t kSectionCount = 13;  // HEAD + the twelve above
 
+// The file as pieces to write in order: small header parts copied into `head` (kept in a
+// deque, so their addresses stay put), the records as views of the trace's own vectors.
+// The checksum runs over the pieces as they are added; nothing as large as a section is
+// ever copied, so writing a trace takes no memory beyond it.
 class Writer {
 public:
     void bytes(const void* p, std::size_t n) {
         const auto* b = static_cast<const std::uint8_t*>(p);
-        buffer.insert(buffer.end(), b, b + n);
+        for (std::size_t i = 0; i < n; ++i) hash = (hash ^ b[i]) * 1099511628211ull;
+        pieces.emplace_back(static_cast<const char*>(p), n);
     }
     template <class T>
     void value(const T& v) {
-        bytes(&v, sizeof v);
+        std::string& copy = head.emplace_back(reinterpret_cast<const char*>(&v), sizeof v);
+        bytes(copy.data(), copy.size());
     }
     template <class T>
     void section(std::uint32_t t, const T* records, std::uint64_t count) {
         value(t);
         value(std::uint32_t(sizeof(T)));
         value(count);
-        bytes(records, std::size_t(count) * sizeof(T));
+        if (count) bytes(records, std::size_t(count) * sizeof(T));
     }
-    std::vector<std::uint8_t> buffer;
+    std::uint64_t hash = 1469598103934665603ull;  // FNV-1a of everything so far
+    std::vector<std::string_view> pieces;
+    std::deque<std::string> head;
 };
 
 class Reader {
@@ -136,10 +145,10 @@ void write_trace(const std::filesystem::path& file, const Trace& trace) {
     for_each_section(trace, [&](std::uint32_t t, const char*, const auto& v) {
         w.section(t, v.data(), v.size());
     });
-    w.value(fnv1a(w.buffer.data(), w.buffer.size()));
+    const std::uint64_t checksum = w.hash;
+    w.value(checksum);
     // Through a temporary file and a rename: a failed write never truncates an older trace.
-    write_output_file(
-        file, std::string_view(reinterpret_cast<const char*>(w.buffer.data()), w.buffer.size()));
+    write_output_file(file, w.pieces);
 }
 
 Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string& label) {

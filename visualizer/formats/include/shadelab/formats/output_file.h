@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string_view>
 
 namespace shadelab::formats {
@@ -13,5 +14,8 @@ namespace shadelab::formats {
 // a symbolic link is followed and the file it names replaced. A directory is refused.
 // Throws InputError(MissingFile) naming the file and the system's reason.
 void write_output_file(const std::filesystem::path& file, std::string_view bytes);
+// The same for pieces written one after the other (a large file written from where its
+// parts are, without first copying them into one buffer).
+void write_output_file(const std::filesystem::path& file, std::span<const std::string_view> bytes);
 
 }  // namespace shadelab::formats
