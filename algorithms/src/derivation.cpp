@@ -34,16 +34,37 @@ std::string vertex_name(const Trace& t, std::uint32_t v, int depth = 0) {
            vertex_name(t, r.clip_to, depth + 1) + ", t = " + num(r.clip_t, 3) + ")";
 }
 
-const char* shadow_text(ShadowResult s) {
+// The words of a line in the derivation's language (the notation stays as it is).
+std::string say(const DerivationOptions& o, const std::string& en, const std::string& ja) {
+    return o.language == FormulaLanguage::English ? en : ja;
+}
+
+std::string shadow_text(ShadowResult s, const DerivationOptions& o) {
     switch (s) {
         case ShadowResult::NotTested:
-            return "not tested (no shadows, or the light is behind)";
+            return say(o, "not tested (no shadows, or the light is behind)",
+                       "判定なし（影なし、または光源が裏側）");
         case ShadowResult::Lit:
-            return "lit (the shadow map sees this point)";
+            return say(o, "lit (the shadow map sees this point)",
+                       "照らされている（シャドウマップから見える）");
         case ShadowResult::Blocked:
-            return "IN SHADOW (an occluder is nearer the light)";
+            return say(o, "IN SHADOW (an occluder is nearer the light)",
+                       "影の中（光源との間に遮るものがある）");
         case ShadowResult::OutsideMap:
-            return "outside the shadow map: treated as lit";
+            return say(o, "outside the shadow map: treated as lit",
+                       "シャドウマップの外: 照らされているとみなす");
+    }
+    return "?";
+}
+
+std::string shading_name(ShadingMode m, const DerivationOptions& o) {
+    switch (m) {
+        case ShadingMode::Flat:
+            return say(o, "flat shading", "フラット（コンスタント）シェーディング");
+        case ShadingMode::Gouraud:
+            return say(o, "gouraud shading", "グーローシェーディング");
+        case ShadingMode::Phong:
+            return say(o, "phong shading", "フォンシェーディング");
     }
     return "?";
 }
@@ -163,14 +184,15 @@ std::optional<Formula> formula_of(const FormulaLine& l, const Material& m) {
 
 }  // namespace
 
-std::vector<DerivationLine> derive_lighting_lines(const Trace& t, std::uint32_t lighting,
-                                                  std::uint32_t material,
-                                                  const DerivationOptions& o) {
+namespace {
+
+std::vector<DerivationLine> lighting_lines(const Trace& t, std::uint32_t lighting,
+                                           std::uint32_t material, const DerivationOptions& o) {
     Lines out;
     const LightingRecord& r = t.lightings[lighting];
     const RecordRef here{RecordKind::Lightings, lighting};
     out.push_back(statement(0,
-                            "at P = " + vec3_text(r.P, o.precision) +
+                            say(o, "at P = ", "点 P = ") + vec3_text(r.P, o.precision) +
                                 ", N = " + vec3_text(r.N, o.precision) +
                                 ", V = " + vec3_text(r.V, o.precision),
                             here));
@@ -183,13 +205,13 @@ std::vector<DerivationLine> derive_lighting_lines(const Trace& t, std::uint32_t 
         const auto term = std::uint32_t(first_light_term(t, lighting) + i);
         const LightTermRecord& l = t.light_terms[term];
         m.lights[i] = from_record(l, t.lights[i].L_p);
-        std::string line = "light " + std::to_string(i + 1) +
-                           ": L = " + vec3_text(l.L, o.precision) +
-                           ", shadow: " + shadow_text(ShadowResult(l.shadow));
+        std::string line = say(o, "light ", "光源 ") + std::to_string(i + 1) +
+                           ": L = " + vec3_text(l.L, o.precision) + say(o, ", shadow: ", ", 影: ") +
+                           shadow_text(ShadowResult(l.shadow), o);
         if (ShadowResult(l.shadow) == ShadowResult::Blocked ||
             ShadowResult(l.shadow) == ShadowResult::Lit)
-            line +=
-                " [depth " + num(l.shadow_depth, 4) + " vs map " + num(l.occluder_depth, 4) + "]";
+            line += say(o, " [depth ", " [深度 ") + num(l.shadow_depth, 4) +
+                    say(o, " vs map ", " 対 マップ ") + num(l.occluder_depth, 4) + "]";
         out.push_back(statement(0, line, {RecordKind::LightTerms, term}));
     }
     m.L_d = r.L_d;
@@ -216,22 +238,22 @@ std::vector<DerivationLine> derive_lighting_lines(const Trace& t, std::uint32_t 
         l.symbolic = fl.symbolic;
         if (!fl.substituted.empty()) l.steps = {fl.substituted};
         l.value = format_number(fl.value, o.precision);
-        l.text = to_text(fl);
+        l.text = to_text(fl, o.language);
         l.record = here;
         out.push_back(std::move(l));
     }
     return out;
 }
 
-std::vector<DerivationLine> derive_vertex_lines(const Trace& t, std::uint32_t v,
-                                                const DerivationOptions& o) {
+std::vector<DerivationLine> vertex_lines(const Trace& t, std::uint32_t v,
+                                         const DerivationOptions& o) {
     Lines out;
     const VertexRecord& r = t.vertices[v];
     const int p = o.precision;
     out.push_back(statement(0,
                             vertex_name(t, v) + ": P = " + vec3_text(r.P, p) +
-                                ", screen (x, y) = (" + num(r.x, 2) + ", " + num(r.y, 2) +
-                                "), z = " + num(r.z, 4),
+                                say(o, ", screen (x, y) = (", ", 画面 (x, y) = (") + num(r.x, 2) +
+                                ", " + num(r.y, 2) + "), z = " + num(r.z, 4),
                             {RecordKind::Vertices, v}));
     if (r.vertex != kNone) {
         for (std::uint32_t k = 0; k < t.normals.size(); ++k) {
@@ -239,8 +261,10 @@ std::vector<DerivationLine> derive_vertex_lines(const Trace& t, std::uint32_t v,
             if (n.object != r.object || n.vertex != r.vertex) continue;
             const RecordRef normal{RecordKind::Normals, k};
             if (NormalOutcome(n.outcome) == NormalOutcome::Explicit) {
-                out.push_back(
-                    statement(1, "N = " + vec3_text(n.unit, p) + " (given by the scene)", normal));
+                out.push_back(statement(1,
+                                        "N = " + vec3_text(n.unit, p) +
+                                            say(o, " (given by the scene)", "（シーンで指定）"),
+                                        normal));
                 break;
             }
             std::string sum;
@@ -252,10 +276,12 @@ std::vector<DerivationLine> derive_vertex_lines(const Trace& t, std::uint32_t v,
                                   {"(" + sum + ") / " + std::to_string(n.m)}, vec3_text(n.N_v, p),
                                   normal));
             if (NormalOutcome(n.outcome) == NormalOutcome::SumIsZero)
-                out.push_back(statement(1,
-                                        "the N_i cancel (Σ N_i = 0): N = N_1 of the first face = " +
-                                            vec3_text(n.unit, p),
-                                        normal));
+                out.push_back(
+                    statement(1,
+                              say(o, "the N_i cancel (Σ N_i = 0): N = N_1 of the first face = ",
+                                  "N_i が打ち消し合う (Σ N_i = 0): N = 最初の面の N_1 = ") +
+                                  vec3_text(n.unit, p),
+                              normal));
             else
                 out.push_back(one_line(1, Formula::UnitNormal, "N",
                                        std::string(formula_symbolic(Formula::UnitNormal)),
@@ -263,20 +289,23 @@ std::vector<DerivationLine> derive_vertex_lines(const Trace& t, std::uint32_t v,
             break;
         }
     } else {
-        out.push_back(statement(1,
-                                "made by clipping its edge (near plane or guard band): N = " +
-                                    vec3_text(r.N, p) + ", I = " + format_rgb(r.I, p),
-                                {RecordKind::Vertices, v}));
+        out.push_back(
+            statement(1,
+                      say(o, "made by clipping its edge (near plane or guard band): N = ",
+                          "辺のクリッピングで生成（前方クリップ面またはガードバンド）: N = ") +
+                          vec3_text(r.N, p) + ", I = " + format_rgb(r.I, p),
+                      {RecordKind::Vertices, v}));
     }
     if (r.lighting != kNone) {
-        out.push_back(statement(1, "I = local model:", {RecordKind::Lightings, r.lighting}));
-        append(out, derive_lighting_lines(t, r.lighting, material_of_object(t, r.object), o), 2);
+        out.push_back(statement(1, say(o, "I = local model:", "I = 局所照明モデル:"),
+                                {RecordKind::Lightings, r.lighting}));
+        append(out, lighting_lines(t, r.lighting, material_of_object(t, r.object), o), 2);
     }
     return out;
 }
 
-std::vector<DerivationLine> derive_scanline_lines(const Trace& t, std::uint32_t s,
-                                                  const DerivationOptions& o) {
+std::vector<DerivationLine> scanline_lines(const Trace& t, std::uint32_t s,
+                                           const DerivationOptions& o) {
     Lines out;
     const ScanlineRecord& sl = t.scanlines[s];
     const TriangleRecord& tri = t.triangles[sl.triangle];
@@ -289,12 +318,14 @@ std::vector<DerivationLine> derive_scanline_lines(const Trace& t, std::uint32_t 
     const VertexRecord& v2 = t.vertices[role[1]];
     const VertexRecord& v3 = t.vertices[role[2]];
     const float y_p = shadelab::y_p(sl), y_1 = v1.y;
-    out.push_back(
-        statement(0,
-                  "scanline y_p = " + num(y_p, 1) + " (row " + std::to_string(sl.y) + ", " +
-                      (sl.half == 0 ? "upper" : "lower") + " half: 1 = " + vertex_name(t, role[0]) +
-                      ", 2 = " + vertex_name(t, role[1]) + ", 3 = " + vertex_name(t, role[2]) + ")",
-                  here));
+    out.push_back(statement(
+        0,
+        say(o, "scanline y_p = ", "走査線 y_p = ") + num(y_p, 1) + say(o, " (row ", "（行 ") +
+            std::to_string(sl.y) + ", " +
+            (sl.half == 0 ? say(o, "upper half", "上半分") : say(o, "lower half", "下半分")) +
+            ": 1 = " + vertex_name(t, role[0]) + ", 2 = " + vertex_name(t, role[1]) +
+            ", 3 = " + vertex_name(t, role[2]) + ")",
+        here));
     out.push_back(statement(
         1, "y_1 = " + num(v1.y, 3) + ", y_2 = " + num(v2.y, 3) + ", y_3 = " + num(v3.y, 3), here));
     // Edge 1–k at y_p: the formula, its terms with y substituted, then the weights.
@@ -311,8 +342,11 @@ std::vector<DerivationLine> derive_scanline_lines(const Trace& t, std::uint32_t 
     edge(Formula::EdgeXa, v2.y, sl.w_a1, sl.w_a2, num(v1.x, 3), num(v2.x, 3), num(sl.x_a, 3));
     edge(Formula::EdgeXb, v3.y, sl.w_b1, sl.w_b3, num(v1.x, 3), num(v3.x, 3), num(sl.x_b, 3));
     if (flat) {
-        out.push_back(statement(
-            1, "flat shading: I_a = I_b = the face's I = " + format_rgb(sl.I_a, p), here));
+        out.push_back(statement(1,
+                                say(o, "flat shading: I_a = I_b = the face's I = ",
+                                    "フラットシェーディング: I_a = I_b = 面の I = ") +
+                                    format_rgb(sl.I_a, p),
+                                here));
     } else if (phong) {
         edge(Formula::EdgeNa, v2.y, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p),
              vec3_text(sl.I_a, p));
@@ -327,8 +361,8 @@ std::vector<DerivationLine> derive_scanline_lines(const Trace& t, std::uint32_t 
     return out;
 }
 
-std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pixel,
-                                               const DerivationOptions& o) {
+std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
+                                        const DerivationOptions& o) {
     Lines out;
     const PixelRecord& px = t.pixels[pixel];
     const PixelPlace at = locate_pixel(t, pixel);
@@ -342,42 +376,52 @@ std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pix
     // (recorded, so the derivation shows it), Phong does not light it (I_p = 0 recorded).
     const bool shaded = (px.flags & PixelDepthPass) != 0;
     out.push_back(statement(0,
-                            "pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
-                                "): centre (x_p, y_p) = (" + num(x_p, 1) + ", " + num(y_p(sl), 1) +
-                                ")",
+                            say(o, "pixel (", "画素 (") + std::to_string(at.x) + ", " +
+                                std::to_string(at.y) +
+                                say(o, "): centre (x_p, y_p) = (", "): 中心 (x_p, y_p) = (") +
+                                num(x_p, 1) + ", " + num(y_p(sl), 1) + ")",
                             here));
     out.push_back(statement(
         0,
-        "object " + std::to_string(tri.object) + ", triangle " + std::to_string(tri.triangle) +
+        say(o, "object ", "物体 ") + std::to_string(tri.object) +
+            say(o, ", triangle ", ", 三角形 ") + std::to_string(tri.triangle) +
             (tri.clip_part
-                 ? " (part " + std::to_string(tri.clip_part + 1) + " of it after clipping)"
+                 ? say(o, " (part " + std::to_string(tri.clip_part + 1) + " of it after clipping)",
+                       "（クリッピング後の第 " + std::to_string(tri.clip_part + 1) + " 部分）")
                  : std::string()) +
-            ", " + std::string(to_string(mode)) + " shading",
+            ", " + shading_name(mode, o),
         {RecordKind::Triangles, sl.triangle}));
     out.push_back(statement(0, ""));
     if (mode == ShadingMode::Flat) {
-        out.push_back(statement(0, "the face is lit once, at its centroid, with its unit normal:"));
+        out.push_back(
+            statement(0, say(o, "the face is lit once, at its centroid, with its unit normal:",
+                             "面は重心で一度だけ、単位法線で照明される:")));
         if (tri.lighting != kNone)
-            append(out,
-                   derive_lighting_lines(t, tri.lighting, material_of_object(t, tri.object), o), 1);
+            append(out, lighting_lines(t, tri.lighting, material_of_object(t, tri.object), o), 1);
         out.push_back(statement(0, ""));
     } else {
         // Above the middle vertex, 1 is the top vertex; below it, the bottom one.
-        const char* place_upper[3] = {"top", "middle", "bottom"};
-        const char* place_lower[3] = {"bottom", "middle", "top"};
-        out.push_back(statement(0, std::string("the vertices, numbered as on this scanline (") +
-                                       (sl.half == 0 ? "upper" : "lower") + " half):"));
+        const std::string top = say(o, "top", "上"), middle = say(o, "middle", "中"),
+                          bottom = say(o, "bottom", "下");
+        const std::string place_upper[3] = {top, middle, bottom};
+        const std::string place_lower[3] = {bottom, middle, top};
+        out.push_back(statement(
+            0, sl.half == 0 ? say(o, "the vertices, numbered as on this scanline (upper half):",
+                                  "頂点（この走査線での番号、上半分）:")
+                            : say(o, "the vertices, numbered as on this scanline (lower half):",
+                                  "頂点（この走査線での番号、下半分）:")));
         const std::array<std::uint32_t, 3> roles = scanline_roles(t, sl);
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t v = roles[std::size_t(k)];
             const std::string role = std::to_string(k + 1);
             out.push_back(statement(1,
-                                    "vertex " + role + " = " + vertex_name(t, v) + " (" +
-                                        (sl.half == 0 ? place_upper[k] : place_lower[k]) + ")",
+                                    say(o, "vertex ", "頂点 ") + role + " = " + vertex_name(t, v) +
+                                        " (" + (sl.half == 0 ? place_upper[k] : place_lower[k]) +
+                                        ")",
                                     {RecordKind::Vertices, v}));
             DerivationOptions vo = o;
             vo.local_model = o.local_model && mode == ShadingMode::Gouraud;
-            append(out, derive_vertex_lines(t, v, vo), 2);
+            append(out, vertex_lines(t, v, vo), 2);
             if (mode == ShadingMode::Gouraud)
                 out.push_back(statement(2, "I_" + role + " = " + format_rgb(t.vertices[v].I, p),
                                         {RecordKind::Vertices, v}));
@@ -387,7 +431,7 @@ std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pix
         }
         out.push_back(statement(0, ""));
     }
-    append(out, derive_scanline_lines(t, at.scanline, o), 0);
+    append(out, scanline_lines(t, at.scanline, o), 0);
     const SpanWeights w = span_weights(sl.x_a, sl.x_b, x_p);
     const std::string xs = "(" + num(sl.x_b, 3) + " − " + num(x_p, 1) + ")/(" + num(sl.x_b, 3) +
                            " − " + num(sl.x_a, 3) + ")";
@@ -401,16 +445,20 @@ std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pix
                          " · " + num(w.w_b, 4)},
                     "", here));
         if (at.lighting != kNone) {
-            out.push_back(statement(1, "N_p / |N_p| and the local model at the pixel:",
+            out.push_back(statement(1,
+                                    say(o, "N_p / |N_p| and the local model at the pixel:",
+                                        "N_p / |N_p| と画素での局所照明モデル:"),
                                     {RecordKind::Lightings, at.lighting}));
-            append(out, derive_lighting_lines(t, at.lighting, material_of_object(t, tri.object), o),
-                   2);
+            append(out, lighting_lines(t, at.lighting, material_of_object(t, tri.object), o), 2);
         }
         if (shaded)
             out.push_back(one_line(1, Formula::Span, "I_p", "", format_rgb(px.I_p, p), here));
         else
             out.push_back(statement(
-                1, "(not lit: the depth test below failed, so the local model was not evaluated)",
+                1,
+                say(o,
+                    "(not lit: the depth test below failed, so the local model was not evaluated)",
+                    "（照明なし: 下の深度テストで不合格のため、局所照明モデルは評価されない）"),
                 here));
     } else if (mode == ShadingMode::Flat) {
         out.push_back(one_line(1, Formula::Span, "I_p", "I_a = I_b", format_rgb(px.I_p, p), here));
@@ -423,19 +471,25 @@ std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pix
             format_rgb(px.I_p, p), here));
         if (!shaded)
             out.push_back(statement(
-                1, "(not written: the depth test below failed, a nearer surface keeps the pixel)",
+                1,
+                say(o,
+                    "(not written: the depth test below failed, a nearer surface keeps the pixel)",
+                    "（書き込みなし: 下の深度テストで不合格、より手前の面が画素を保つ）"),
                 here));
     }
     out.push_back(statement(0, ""));
-    const std::string verdict = (px.flags & PixelDepthPass) ? "nearer than what was there: written"
-                                : (px.flags & PixelBeyondFar)
-                                    ? "beyond the far plane: not written"
-                                    : "hidden behind a nearer surface: not written";
+    const std::string verdict =
+        (px.flags & PixelDepthPass)
+            ? say(o, "nearer than what was there: written", "既にあるものより手前: 書き込む")
+        : (px.flags & PixelBeyondFar)
+            ? say(o, "beyond the far plane: not written", "遠方クリップ面より奥: 書き込まない")
+            : say(o, "hidden behind a nearer surface: not written",
+                  "より手前の面に隠れる: 書き込まない");
     DerivationLine depth = one_line(
         0, Formula::Depth, "z_p",
         num(sl.z_a, 5) + " · " + num(w.w_a, 4) + " + " + num(sl.z_b, 5) + " · " + num(w.w_b, 4),
         num(px.z_p, 5), here);
-    depth.label = "depth: ";
+    depth.label = say(o, "depth: ", "深度: ");
     depth.text += " → " + verdict;
     out.push_back(depth);
     if (at.composite != kNone) {
@@ -444,10 +498,49 @@ std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pix
                                    {num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " +
                                     num(c.K_t, p) + ") · " + format_rgb(px.I_p, p)},
                                    format_rgb(c.L_t, p), {RecordKind::Composites, at.composite});
-        l.label = "transparent: ";
+        l.label = say(o, "transparent: ", "透過: ");
         out.push_back(l);
     }
     return out;
+}
+
+// ja+en: the Japanese lines, each statement followed by its English in parentheses (the two
+// derivations have the same lines in the same order; the formulas are the same in both).
+template <class Derive>
+Lines in_language(const DerivationOptions& o, Derive derive) {
+    Lines lines = derive(o);
+    if (o.language != FormulaLanguage::Japanese || !o.with_english) return lines;
+    DerivationOptions en = o;
+    en.language = FormulaLanguage::English;
+    const Lines english = derive(en);
+    for (std::size_t i = 0; i < lines.size() && i < english.size(); ++i) {
+        DerivationLine& l = lines[i];
+        const DerivationLine& e = english[i];
+        if (!l.formula && l.text != e.text) l.text += "  (" + e.text + ")";
+        if (l.label != e.label) l.label += "(" + e.label.substr(0, e.label.size() - 2) + "): ";
+    }
+    return lines;
+}
+
+}  // namespace
+
+std::vector<DerivationLine> derive_pixel_lines(const Trace& t, std::uint32_t pixel,
+                                               const DerivationOptions& o) {
+    return in_language(o, [&](const DerivationOptions& x) { return pixel_lines(t, pixel, x); });
+}
+std::vector<DerivationLine> derive_scanline_lines(const Trace& t, std::uint32_t s,
+                                                  const DerivationOptions& o) {
+    return in_language(o, [&](const DerivationOptions& x) { return scanline_lines(t, s, x); });
+}
+std::vector<DerivationLine> derive_vertex_lines(const Trace& t, std::uint32_t v,
+                                                const DerivationOptions& o) {
+    return in_language(o, [&](const DerivationOptions& x) { return vertex_lines(t, v, x); });
+}
+std::vector<DerivationLine> derive_lighting_lines(const Trace& t, std::uint32_t lighting,
+                                                  std::uint32_t material,
+                                                  const DerivationOptions& o) {
+    return in_language(
+        o, [&](const DerivationOptions& x) { return lighting_lines(t, lighting, material, x); });
 }
 
 std::vector<std::string> derive_pixel(const Trace& t, std::uint32_t pixel,

@@ -338,6 +338,35 @@ TEST_CASE("Hidden pixels hold defined values: Gouraud its I_p, Phong 0", "[deriv
     }
 }
 
+TEST_CASE("A derivation in Japanese has the same formulas and numbers, in Japanese words",
+          "[derivation][lang]") {
+    const Trace t = traced(gouraud_triangle_scene());
+    const std::uint32_t pixel = pixel_at(t, 5, 4);
+    DerivationOptions ja;
+    ja.language = FormulaLanguage::Japanese;
+    const std::vector<DerivationLine> en_lines = derive_pixel_lines(t, pixel);
+    const std::vector<DerivationLine> ja_lines = derive_pixel_lines(t, pixel, ja);
+    REQUIRE(en_lines.size() == ja_lines.size());
+    for (std::size_t i = 0; i < en_lines.size(); ++i) {
+        // Line by line the same formula, symbolic form, substitutions and value.
+        CHECK(en_lines[i].formula == ja_lines[i].formula);
+        CHECK(en_lines[i].symbolic == ja_lines[i].symbolic);
+        CHECK(en_lines[i].steps == ja_lines[i].steps);
+        CHECK(en_lines[i].value == ja_lines[i].value);
+    }
+    const std::string text = joined(to_text(ja_lines));
+    INFO(text);
+    CHECK_THAT(text, Contains("画素 (5, 4): 中心 (x_p, y_p) = (5.5, 4.5)"));
+    CHECK_THAT(text, Contains("走査線 y_p = 4.5（行 4, 上半分: 1 = v0"));
+    CHECK_THAT(text, Contains("グーローシェーディング"));
+    CHECK_THAT(text, Contains("深度: z_p = "));
+    CHECK_THAT(text, !Contains("scanline"));
+    ja.with_english = true;
+    CHECK_THAT(joined(derive_pixel(t, pixel, ja)),
+               Contains("走査線 y_p = 4.5（行 4, 上半分: 1 = v0, 2 = v2, 3 = v1)  (scanline y_p = "
+                        "4.5 (row 4, upper half: 1 = v0, 2 = v2, 3 = v1))"));
+}
+
 TEST_CASE("format_rgb merges equal channels and keeps different ones", "[derivation]") {
     CHECK(format_rgb({0.5f, 0.5f, 0.5f}) == "0.500");
     CHECK(format_rgb({0.5f, 0.25f, -1.0f}) == "(0.500, 0.250, −1.000)");

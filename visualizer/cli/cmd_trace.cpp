@@ -35,6 +35,9 @@ void run_show(const TraceArgs& a) {
     const Trace trace = formats::read_trace(a.file);
     DerivationOptions o;
     o.precision = a.precision;
+    const Lang words = parse_lang(a.lang);
+    o.language = words == Lang::English ? FormulaLanguage::English : FormulaLanguage::Japanese;
+    o.with_english = words == Lang::JapaneseEnglish;
     if (!a.pixel.empty()) {
         int x = 0, y = 0;
         parse_xy(a.pixel, "--pixel", x, y);
