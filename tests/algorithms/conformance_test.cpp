@@ -363,7 +363,7 @@ TEST_CASE("Conformance: a square on pixel centres split by either diagonal, shif
 
 TEST_CASE("Conformance: fans round a vertex on a pixel centre and 1/16 px or one ulp beside it",
           "[raster][conformance]") {
-    // Rim vertices on pixel centres of a lattice octagon-like polygon round (32.5, 32.5);
+    // A convex 16-gon with its vertices on pixel centres, round (32.5, 32.5), drawn as a fan;
     // the spokes from the centre pass through many pixel centres exactly. Their ties are
     // decided in float, but both triangles of a spoke compute its crossings with the same
     // bits, so each such centre must be hit exactly once. The outline uses the oracle with
@@ -519,8 +519,9 @@ struct RandomCase {
     bool from_trace = false;      // the footprint is these mesh vertices as recorded
     std::vector<std::uint32_t> outline;
     Polygon footprint;
-    double per_px = 2e-6;  // tolerance's growth with the coordinates (see tolerance())
-    double far = 0.0;      // huge fans: the rim's radius in pixels
+    double per_px = 2e-6;    // tolerance's growth with the coordinates (see tolerance())
+    double far = 0.0;        // huge fans: the rim's radius in pixels
+    bool straddles = false;  // perspective: vertices on both sides of the near plane
 };
 
 using Rng = std::mt19937_64;
@@ -708,11 +709,15 @@ RandomCase random_perspective(Rng& g) {
     cam.fov_y_degrees = float(uni(g, 40, 100));
     cam.near = float(log_uni(g, 0.05, 1.0));
     cam.far = 100;
-    const glm::dvec3 centre(uni(g, -2, 2), uni(g, -2, 2), uni(g, -6, 1));
+    const double radius = log_uni(g, 0.3, 8.0), aspect = log_uni(g, 1.0, 20.0);
+    // Anywhere from behind the eye to 6 in front, or (half the time) centred on the near
+    // plane, so that most such polygons cross it.
+    const double z =
+        uni_int(g, 0, 1) ? uni(g, -6, 1) : -double(cam.near) + uni(g, -0.5, 0.5) * radius;
+    const glm::dvec3 centre(uni(g, -2, 2), uni(g, -2, 2), z);
     glm::dvec3 nrm = glm::normalize(glm::dvec3(uni(g, -1, 1), uni(g, -1, 1), uni(g, -1, 1)));
     const glm::dvec3 e1 = glm::normalize(glm::cross(nrm, glm::dvec3(0.31, 0.77, -0.55)));
     const glm::dvec3 e2 = glm::cross(nrm, e1);
-    const double radius = log_uni(g, 0.3, 8.0), aspect = log_uni(g, 1.0, 20.0);
     const int n = uni_int(g, 3, 12);
     std::vector<double> angles;
     for (int i = 0; i < n; ++i) angles.push_back(uni(g, 0, 2 * kPi));
@@ -737,6 +742,9 @@ RandomCase random_perspective(Rng& g) {
         tris.push_back(flip ? Triangle{0, b, a} : Triangle{0, a, b});
     }
     c.scene.objects = {triangles_object(p, tris)};
+    int behind = 0;
+    for (const glm::vec3& q : p) behind += q.z > -cam.near ? 1 : 0;
+    c.straddles = behind > 0 && behind < int(p.size());
     // Three or more distinct angles make a proper polygon; the ellipse may still be seen
     // edge on, which the footprint then is too (zero area: nothing drawn but ties).
     c.footprint = perspective_footprint(rim, double(cam.near), double(cam.fov_y_degrees), 64);
@@ -783,7 +791,7 @@ RandomCase random_invalid(Rng& g) {
     const float bad[3] = {std::numeric_limits<float>::quiet_NaN(),
                           std::numeric_limits<float>::infinity(),
                           -std::numeric_limits<float>::infinity()};
-    const int form = uni_int(g, 0, 4);
+    const int form = uni_int(g, 0, 5);
     const std::size_t v = std::size_t(uni_int(g, 0, int(m.positions.size()) - 1));
     if (form == 0) m.positions[v][uni_int(g, 0, 2)] = bad[uni_int(g, 0, 2)];
     if (form == 1) m.triangles.back()[uni_int(g, 0, 2)] = std::uint32_t(m.positions.size());
@@ -793,6 +801,11 @@ RandomCase random_invalid(Rng& g) {
         m.normals[v] = glm::vec3(0.0f);
     }
     if (form == 4) c.scene.objects[0].material = 5;
+    if (form == 5) {  // finite, but x · cot(fov/2) = 3e38 · 2.7 overflows: projects to inf
+        c.scene.camera.projection = Projection::Perspective;
+        c.scene.camera.fov_y_degrees = 40;
+        m.positions[v] = {3.0e38f, 0.0f, 0.0f};
+    }
     c.reject = true;
     c.what = "invalid form " + std::to_string(form) + " (" + c.what + ")";
     return c;
@@ -845,7 +858,8 @@ std::uint64_t seed_of_run() {
 
 // Renders one random case (and, drawn, its other winding) and checks it. `coverage`: also
 // the footprint and the winding. Returns whether it was rendered; counts into `tally`.
-bool check_random_case(const RandomCase& c, bool coverage, Tally& tally, int& compared) {
+bool check_random_case(const RandomCase& c, bool coverage, Tally& tally, int& compared,
+                       int& clipped) {
     if (c.reject) {
         Image img;
         CHECK_THROWS_AS(render(c.scene, {}, img), InputError);
@@ -860,6 +874,7 @@ bool check_random_case(const RandomCase& c, bool coverage, Tally& tally, int& co
     }
     CHECK(first_non_finite(r) == "");
     CHECK_NOTHROW(validate_trace(r.trace, "random"));
+    clipped += r.stats.clipped > 0 ? 1 : 0;
     if (c.nothing) {
         CHECK(r.trace.pixels.empty());
         for (const TriangleRecord& t : r.trace.triangles)
@@ -900,7 +915,7 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
     WARN("random meshes: seed " << seed << " (set SHADELAB_SEED to change it)");
     constexpr int kMeshes = 2400;
     Tally tally;
-    int rendered = 0, rejected = 0, compared = 0, far = 0;
+    int rendered = 0, rejected = 0, compared = 0, far = 0, clipped = 0, straddling = 0;
     for (int i = 0; i < kMeshes; ++i) {
         Rng g(seed + 0x9E3779B97F4A7C15ull * std::uint64_t(i + 1));
         const RandomCase c = random_case(g, i);
@@ -909,17 +924,21 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
         // wrong (the guard band's cuts lose the near end; see the [!mayfail] cases below).
         const bool coverage = c.far < 1e12;
         far += coverage ? 0 : 1;
-        if (check_random_case(c, coverage, tally, compared))
+        straddling += c.straddles ? 1 : 0;
+        if (check_random_case(c, coverage, tally, compared, clipped))
             ++rendered;
         else
             ++rejected;
     }
     WARN("random meshes: " << kMeshes << " (" << rendered << " rendered in both windings, "
-                           << rejected << " refused, " << far
+                           << rejected << " refused, " << clipped
+                           << " cut by the near plane or the guard band, " << straddling
+                           << " across the near plane, " << far
                            << " reaching 1e30 px checked for NaN only), " << compared
                            << " compared with the oracle: " << tally.checked << " pixels checked, "
                            << tally.ambiguous << " ambiguous centres excluded");
     CHECK(compared > 1400);
+    CHECK(straddling > 200);
 }
 
 // --- bugs found, kept as cases
@@ -962,7 +981,9 @@ TEST_CASE("A fan with vertices 1e29 px away keeps its footprint (guard band prec
 }
 
 // The same property over random fans whose rims lie 1e7 to 1e30 px away (log-uniform), with
-// every check of the random meshes: fails with the guard band's precision above.
+// every check of the random meshes: fails with the guard band's precision above, in about
+// 5 % of the fans, the nearest failing rims lying 1e18 to 1e19 px away (seeds 20261216,
+// 31..38), where a double's rounding of the far end (2⁻⁵³ · 1e18 ≈ 100 px) exceeds a pixel.
 TEST_CASE("Random fans reaching 1e7 to 1e30 px keep exact-once coverage",
           "[raster][random][!mayfail]") {
     const std::uint64_t seed = seed_of_run();
