@@ -41,8 +41,9 @@ mkdir -p "$corpus" "$artifacts"
 seeds="tests/fuzz/corpus/$target"
 
 if [ "$target" = fuzz_trace ]; then
-    # Trace seeds are rendered now rather than committed: small images of the lessons at every
-    # trace level, so that each section holds a few records.
+    # Trace seeds are rendered now rather than committed: the one-triangle lesson at every
+    # trace level, and tests/fuzz/trace_seed.json (two lights, shadows, transparency, a coarse
+    # sphere), at 12x9 pixels, so that each section holds a few records.
     cmake --build "$build" -j2 --target shadelab
     cli="$build/visualizer/cli/shadelab"
     seeds="$build/seeds/fuzz_trace"
@@ -53,10 +54,8 @@ if [ "$target" = fuzz_trace ]; then
             "$cli" render lessons/scenes/single_triangle.json --size 12x9 --shading $shading \
                 --trace-level $level --out "$png" --trace "$seeds/triangle-$shading-$level.sltrace" >/dev/null
         done
-        "$cli" render lessons/scenes/coarse_sphere.json --size 8x8 --shading $shading \
-            --out "$png" --trace "$seeds/sphere-$shading.sltrace" >/dev/null
-        "$cli" render lessons/scenes/four_spheres.json --size 16x12 --shading $shading \
-            --region 4,4,9,8 --out "$png" --trace "$seeds/spheres-$shading-region.sltrace" >/dev/null
+        "$cli" render tests/fuzz/trace_seed.json --shading $shading --out "$png" \
+            --trace "$seeds/mixed-$shading.sltrace" >/dev/null
     done
 fi
 

@@ -54,7 +54,8 @@ void use(const shadelab::Trace& t) {
 
 void parse(const std::uint8_t* data, std::size_t size) {
     try {
-        const shadelab::Trace t = shadelab::parse_trace(data, size, shadelab::fuzz::kLabel);
+        const shadelab::Trace t =
+            shadelab::formats::parse_trace(data, size, shadelab::fuzz::kLabel);
         use(t);
     } catch (const shadelab::InputError& e) {
         shadelab::fuzz::check_error(e);
