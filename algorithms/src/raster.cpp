@@ -18,8 +18,9 @@ PixelRange pixel_centres_in(float lo, float hi, int limit) {
     // Centre c + 0.5 >= lo  <=>  c >= lo − 0.5; centre < hi  <=>  c < hi − 0.5.
     const float first = std::ceil(lo - 0.5f);
     const float end = std::ceil(hi - 0.5f);
-    const int f = first < 0.0f ? 0 : (first > float(limit) ? limit : int(first));
-    const int e = end < 0.0f ? 0 : (end > float(limit) ? limit : int(end));
+    // NaN (a step table's x_a may be one) gives an empty range, never an int of NaN.
+    const int f = !(first >= 0.0f) ? 0 : (first > float(limit) ? limit : int(first));
+    const int e = !(end >= 0.0f) ? 0 : (end > float(limit) ? limit : int(end));
     return {f, std::max(f, e)};
 }
 
@@ -27,7 +28,7 @@ std::vector<std::uint8_t> to_rgb8(const Image& image) {
     std::vector<std::uint8_t> out(image.color.size() * 3);
     for (std::size_t i = 0; i < image.color.size(); ++i) {
         for (int c = 0; c < 3; ++c) {
-            const float v = std::clamp(image.color[i][c], 0.0f, 1.0f);  // NaN never reaches here
+            const float v = std::clamp(image.color[i][c], 0.0f, 1.0f);  // NaN: only from a table
             out[3 * i + c] = std::uint8_t(std::lround(v * 255.0f));
         }
     }
@@ -48,13 +49,16 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     image.height = height;
     image.color.assign(std::size_t(width) * std::size_t(height), scene.background);
     image.depth.assign(image.color.size(), std::numeric_limits<float>::infinity());
+    // A step table's empty entries take the reference functions.
+    StepFunctions table = options.steps ? *options.steps : reference_steps();
+    complete_steps(table);
     Context ctx{scene,
                 options,
                 make_frame(scene.camera, width, height),
                 make_shadow_maps(scene, options),
                 image,
                 RenderStats{},
-                TableSteps{options.steps},
+                TableSteps{&table},
                 {},
                 {},
                 {},

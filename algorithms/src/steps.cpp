@@ -37,4 +37,29 @@ const StepFunctions& reference_steps() {
     return table;
 }
 
+// Every entry is one function pointer; a new entry needs its line below.
+static_assert(sizeof(StepFunctions) == 15 * sizeof(void (*)()), "complete_steps lists every entry");
+
+void complete_steps(StepFunctions& t) {
+    const StepFunctions& r = reference_steps();
+    auto fill = [](auto& entry, auto reference) {
+        if (!entry) entry = reference;
+    };
+    fill(t.face_normal, r.face_normal);
+    fill(t.vertex_normal, r.vertex_normal);
+    fill(t.diffuse, r.diffuse);
+    fill(t.reflect, r.reflect);
+    fill(t.cos_n_alpha, r.cos_n_alpha);
+    fill(t.specular, r.specular);
+    fill(t.ambient, r.ambient);
+    fill(t.transmission, r.transmission);
+    fill(t.composite, r.composite);
+    fill(t.edge_weights, r.edge_weights);
+    fill(t.edge_x, r.edge_x);
+    fill(t.edge_I, r.edge_I);
+    fill(t.span_weights, r.span_weights);
+    fill(t.span_I, r.span_I);
+    fill(t.phong_normal, r.phong_normal);
+}
+
 }  // namespace shadelab

@@ -501,7 +501,10 @@ bool TraceRecorder::wants_scanline(int y) const {
            y < options.region_y1;
 }
 bool TraceRecorder::full() const {
-    return trace.byte_size() >= options.max_bytes;
+    const std::uint64_t pending =
+        std::uint64_t(pending_lightings_) *
+        (sizeof(LightingRecord) + trace.header.light_count * sizeof(LightTermRecord));
+    return trace.byte_size() + pending >= options.max_bytes;
 }
 
 }  // namespace shadelab

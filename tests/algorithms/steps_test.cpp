@@ -39,9 +39,10 @@ struct Traced {
     RenderStats stats;
 };
 
-Traced render_traced(const Scene& scene, const RenderOptions& options) {
+Traced render_traced(const Scene& scene, const RenderOptions& options,
+                     const TraceOptions& trace_options = {}) {
     Traced out;
-    TraceRecorder recorder(out.trace);
+    TraceRecorder recorder(out.trace, trace_options);
     out.stats = render(scene, options, out.image, recorder);
     return out;
 }
@@ -92,7 +93,34 @@ TEST_CASE("The reference table on the plain path gives the fast path's image and
         CHECK(test::same_colours(b.image, fast_image));
         CHECK(same_trace(a.trace, b.trace));
         CHECK(a.trace.pixels.size() > 1000);  // the view is really drawn
+        // Cut by max_bytes, or a region and an object: the same records on both paths (the
+        // lanes count the lightings they owe, so the cut falls where the plain path's does).
+        TraceOptions cut_small, cut_large, window;
+        cut_small.max_bytes = 20000;
+        cut_large.max_bytes = 150000;
+        window.region_x0 = 30, window.region_y0 = 20, window.region_x1 = 70, window.region_y1 = 60;
+        window.object = 1;
+        for (const TraceOptions& t : {cut_small, cut_large, window}) {
+            INFO("max_bytes " << t.max_bytes << ", object " << t.object);
+            const Traced c = render_traced(scene, fast, t), d = render_traced(scene, plain, t);
+            CHECK(same_trace(c.trace, d.trace));
+            CHECK(c.trace.header.truncated == (t.max_bytes < 1000000 ? 1u : 0u));
+        }
     }
+}
+
+TEST_CASE("A table's empty entries take the reference functions", "[steps][raster]") {
+    const Scene scene = one_triangle(ShadingMode::Gouraud);
+    StepFunctions only_I_a{};  // every entry empty but one
+    only_I_a.edge_I = swapped_edge_I;
+    StepFunctions full = reference_steps();
+    full.edge_I = swapped_edge_I;
+    RenderOptions a, b;
+    a.steps = &only_I_a;
+    b.steps = &full;
+    const Traced x = render_traced(scene, a), y = render_traced(scene, b);
+    CHECK(same_trace(x.trace, y.trace));
+    CHECK(test::same_colours(x.image, y.image));
 }
 
 TEST_CASE(
@@ -157,6 +185,7 @@ TEST_CASE("An unclamped Lambert term changes only the lighting of the vertex tha
     const Traced got = render_traced(scene, wrong_options);
     REQUIRE(ref.trace.lightings.size() == 3);  // one per vertex
     const glm::vec3 K_d = scene.materials[0].K_d, L_p = scene.lights[0].L_p;
+    int facing_away = 0;
     for (std::uint32_t v = 0; v < 3; ++v) {
         const LightTermRecord& r = ref.trace.light_terms[v];
         const LightTermRecord& g = got.trace.light_terms[v];
@@ -170,8 +199,14 @@ TEST_CASE("An unclamped Lambert term changes only the lighting of the vertex tha
             CHECK(r.L_d == glm::vec3(0.0f));
             CHECK(g.L_d == K_d * L_p * r.cos_theta);
             CHECK(g.L_d.r < 0.0f);
+            ++facing_away;
+        }
+        if (r.cos_theta >= 0.0f) {  // the other vertices' lightings are the same, whole
+            CHECK(std::memcmp(&ref.trace.lightings[v], &got.trace.lightings[v],
+                              sizeof(LightingRecord)) == 0);
         }
     }
+    CHECK(facing_away == 1);
 }
 
 TEST_CASE("An unnormalised N_p reaches the Phong lighting of every lit pixel, not the lanes",

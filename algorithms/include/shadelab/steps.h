@@ -65,7 +65,11 @@ inline glm::vec3 composite_transparent(float K_t, glm::vec3 L_b, glm::vec3 L_p_p
 // N_v = (Σ N_i) / m, the lecture's plain mean of the unit face normals around a vertex.
 glm::vec3 mean_normal(std::span<const glm::vec3> N_i);
 
-// One function per step; every entry must be set (reference_steps() has them all).
+// One function per step. An entry left empty takes the reference function (complete_steps),
+// so a table can replace one step and keep the rest. `vertex_normal` is the lecture's plain
+// mean: it is called under NormalWeighting::Mean (the default); area and angle weighting keep
+// the reference averaging. A table's function may return anything, NaN included: the render
+// stays defined (NaN pixels, empty spans), and the trace records what came.
 struct StepFunctions {
     // §4.4.2 step 1: the face normal and the vertex normal.
     FaceNormal (*face_normal)(glm::vec3 p_1, glm::vec3 p_2, glm::vec3 p_3);
@@ -90,6 +94,8 @@ struct StepFunctions {
 
 // The reference functions, those the fast path inlines.
 const StepFunctions& reference_steps();
+// Fills every empty entry of `table` with the reference function.
+void complete_steps(StepFunctions& table);
 
 // The local model with every step taken from `steps` (the rasterizer's plain path).
 void evaluate_local_model(const StepFunctions& steps, const Material& material, glm::vec3 N,

@@ -386,6 +386,7 @@ struct NoTrace {
     Slot<VertexRecord> vertex(std::uint32_t) { return {}; }
     VertexRecord* vertex_at(std::uint32_t) { return nullptr; }
     LightingSlot lighting(std::size_t = 1) { return {}; }
+    void expect_lightings(std::int64_t) {}
     std::uint32_t lighting_count() const { return 0; }
     Slot<TriangleRecord> triangle(std::uint32_t, std::uint32_t) { return {}; }
     Slot<TriangleRecord> triangle(std::uint32_t, std::uint32_t, float, float, float, float) {
@@ -414,6 +415,9 @@ public:
     VertexRecord* vertex_at(std::uint32_t index) { return &trace.vertices[index]; }
     // `count` lightings and their light terms, appended zeroed (a Phong batch takes several).
     LightingSlot lighting(std::size_t count = 1);
+    // Lightings promised but not yet appended (Phong pixels waiting in the lanes): counted in
+    // full(), so max_bytes cuts the trace where the plain per-pixel path would.
+    void expect_lightings(std::int64_t count) { pending_lightings_ += count; }
     std::uint32_t lighting_count() const { return std::uint32_t(trace.lightings.size()); }
     // A triangle skipped before it reached the screen, or one on screen with this box.
     Slot<TriangleRecord> triangle(std::uint32_t object, std::uint32_t triangle);
@@ -430,7 +434,7 @@ public:
         return {&trace.pixels.emplace_back(), index};  // filled in place by the rasterizer
     }
     PixelRecord* pixel_at(std::uint32_t index) { return &trace.pixels[index]; }
-    // The composite of the pixel recorded next (composites come before their pixel record).
+    // The composite of pixel record `pixel`, the one just recorded.
     void composite(std::uint32_t pixel, glm::vec3 L_b, float K_t, glm::vec3 L_t) {
         trace.composites.push_back({pixel, L_b, K_t, L_t});
     }
@@ -452,6 +456,7 @@ public:
 
 private:
     std::uint32_t object_record_ = kNone;  // the object being drawn, when recorded
+    std::int64_t pending_lightings_ = 0;   // see expect_lightings
 };
 
 }  // namespace shadelab

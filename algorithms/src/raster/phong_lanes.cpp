@@ -126,6 +126,7 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         }
     }
     // Traced: the recorded lanes' records, appended in lane order, filled in place.
+    sink.expect_lightings(-std::int64_t(b.recorded));  // promised when the pixels joined
     [[maybe_unused]] LightingSlot slot = sink.lighting(std::size_t(b.recorded));
     // L_c and L_p' = L_d + L_r + L_c, written back for the lanes in use.
     for (int k = 0; k < n; ++k) {
@@ -209,7 +210,9 @@ void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange c
         const int k = b.count++;
         b.pixel[k] = row + std::size_t(x);
         b.record[k] = record;
-        if constexpr (Sink::enabled) b.recorded += record != kNone ? 1 : 0;
+        if constexpr (Sink::enabled) {
+            if (record != kNone) ++b.recorded, sink.expect_lightings(1);
+        }
         b.Nx[k] = N_p.x, b.Ny[k] = N_p.y, b.Nz[k] = N_p.z;
         b.Px[k] = P_p.x, b.Py[k] = P_p.y, b.Pz[k] = P_p.z;
         if (b.count == kLanes) light_phong_batch(ctx, sink, m);
