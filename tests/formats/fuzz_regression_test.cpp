@@ -51,6 +51,21 @@ InputError error_of(const std::string& name) {
     throw;  // unreachable: FAIL throws
 }
 
+const std::filesystem::path kOut = std::filesystem::path(SHADELAB_BINARY_DIR) / "test-output/fuzz";
+
+// Writes `trace` to test-output/fuzz/NAME and returns the error reading it back.
+InputError trace_error(const shadelab::Trace& trace, const std::string& name) {
+    std::filesystem::create_directories(kOut);
+    shadelab::formats::write_trace(kOut / name, trace);
+    try {
+        (void)shadelab::formats::read_trace(kOut / name);
+    } catch (const InputError& e) {
+        return e;
+    }
+    FAIL("expected an InputError from " << name);
+    throw;  // unreachable: FAIL throws
+}
+
 }  // namespace
 
 TEST_CASE("Every input kept from fuzzing loads or is an InputError naming its file",
@@ -105,16 +120,25 @@ TEST_CASE("The probes kept from fuzzing get their exact codes and messages", "[f
                   "scene_deep.json:1:74: JSON nested deeper than 64 "
                   "levels (kMaxJsonDepth in shadelab/formats/scene_file.h)");
     }
+    // Traces are binary (and *.sltrace is ignored by git): these two are written at test time
+    // with write_trace, so their checksum is valid and only validate_trace can refuse them.
     SECTION("trace: a valid checksum over a zero width still fails validation") {
-        const InputError e = error_of("trace_zero_width.sltrace");
+        shadelab::Trace t;
+        t.header.width = 0;
+        t.header.height = 9;
+        const InputError e = trace_error(t, "trace_zero_width.sltrace");
         CHECK(e.code() == ErrorCode::Corrupt);
-        CHECK(std::string(e.what()) ==
-              dir + "trace_zero_width.sltrace: image size 0x9 is not 1..65535 per side");
+        CHECK(std::string(e.what()) == (kOut / "trace_zero_width.sltrace").string() +
+                                           ": image size 0x9 is not 1..65535 per side");
     }
     SECTION("trace: 4294967295 lights in the header") {
-        const InputError e = error_of("trace_light_count.sltrace");
+        shadelab::Trace t;
+        t.header.width = 12;
+        t.header.height = 9;
+        t.header.light_count = 0xFFFFFFFFu;
+        const InputError e = trace_error(t, "trace_light_count.sltrace");
         CHECK(e.code() == ErrorCode::Corrupt);
-        CHECK(std::string(e.what()) ==
-              dir + "trace_light_count.sltrace: 4294967295 lights; at most 8 are supported");
+        CHECK(std::string(e.what()) == (kOut / "trace_light_count.sltrace").string() +
+                                           ": 4294967295 lights; at most 8 are supported");
     }
 }
