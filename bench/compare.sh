@@ -1,7 +1,7 @@
 #!/bin/sh
 # Side by side: `shadelab bench` of two builds on the same scene, in interleaved rounds
-# (A B A B …), so a drifting machine shifts both alike. Prints each round's median frame
-# times and their ratio B/A, then the median of each column.
+# (A B A B …), so a drifting machine shifts both alike. Prints, per case, the median over
+# the rounds of each build's median frame time and of the per-round ratio NEW/OLD.
 #   bench/compare.sh OLD_SHADELAB NEW_SHADELAB [ROUNDS] [SCENE]
 # Cases: the head in Gouraud and Phong shading, untraced and fully traced.
 set -eu
@@ -9,7 +9,12 @@ old=$1
 new=$2
 rounds=${3:-7}
 scene=${4:-"$(dirname "$0")/../lessons/scenes/african_head.json"}
-median_of() { "$@" | awk '/ms per frame/ { print $5 }'; }
+# The English report in every locale (older builds have no --lang).
+median_of() {
+    v=$(LC_ALL=C LANG=C "$@" | awk '/ms per frame/ { print $5 }')
+    [ -n "$v" ] || { echo "compare: no 'ms per frame' from: $*" >&2; exit 1; }
+    echo "$v"
+}
 for shading in gouraud phong; do
     for trace in "" --trace; do
         frames=50

@@ -452,7 +452,8 @@ std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
             append(out, lighting_lines(t, at.lighting, material_of_object(t, tri.object), o), 2);
         }
         if (shaded)
-            out.push_back(one_line(1, Formula::Span, "I_p", "", format_rgb(px.I_p, p), here));
+            // Phong's I_p is the surface's own light at the pixel, L_p' of the model above.
+            out.push_back(one_line(1, Formula::L_p_prime, "I_p", "", format_rgb(px.I_p, p), here));
         else
             out.push_back(statement(
                 1,
@@ -461,7 +462,7 @@ std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
                     "（照明なし: 下の深度テストで不合格のため、局所照明モデルは評価されない）"),
                 here));
     } else if (mode == ShadingMode::Flat) {
-        out.push_back(one_line(1, Formula::Span, "I_p", "I_a = I_b", format_rgb(px.I_p, p), here));
+        out.push_back(statement(1, "I_p = I_a = I_b = " + format_rgb(px.I_p, p), here));
     } else {
         out.push_back(stacked(
             1, Formula::Span,

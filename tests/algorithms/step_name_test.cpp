@@ -74,15 +74,32 @@ TEST_CASE("A step that is not in the trace is an error naming what is", "[trace]
                                      "triangles 0..1"));
     CHECK_THROWS_AS(find_step(t, bad), InputError);
     StepName object{Kind::WholeObject, 5};
-    CHECK_THROWS_WITH(find_step(t, object), Contains("it holds objects 0, 1"));
+    CHECK_THROWS_WITH(find_step(t, object), Contains("it holds objects 0..1"));
     StepName vertex{Kind::MeshVertex, 1, 9};
     CHECK_THROWS_WITH(find_step(t, vertex), Contains("it holds vertices 0..2"));
     StepName row{Kind::Scanline, 0, 0, 0};
     row.y = 33;  // the quad's rows are 6..29
-    CHECK_THROWS_WITH(find_step(t, row), Contains("the triangle's rows are 6..29"));
+    CHECK_THROWS_WITH(find_step(t, row), Contains("it holds the triangle's rows 6..29"));
     StepName outside{Kind::Pixel};
     outside.x = 60, outside.y = 3;
     CHECK_THROWS_WITH(find_step(t, outside), Contains("outside the 48×36 image"));
+    // A trace of a region: what it holds are runs, and the message says why.
+    {
+        Scene s = test::ortho_scene(48, 36);
+        const auto at = [&](float x, float y) { return test::world(s, x, y); };
+        s.objects = {test::triangles_object({at(2, 2), at(10, 2), at(6, 8), at(20, 2), at(28, 2),
+                                             at(24, 8), at(38, 2), at(46, 2), at(42, 8)},
+                                            {{0, 2, 1}, {3, 5, 4}, {6, 8, 7}})};
+        TraceOptions left_and_right;  // the middle triangle (x 20..28) is outside the region
+        left_and_right.region_x0 = 0, left_and_right.region_x1 = 12;
+        Trace u;
+        TraceRecorder r(u, left_and_right);
+        Image image;
+        render(s, RenderOptions{}, image, r);
+        StepName middle{Kind::MeshTriangle, 0, 0, 1};
+        CHECK_THROWS_WITH(find_step(u, middle),
+                          Contains("it holds triangles 0 (recorded in the region 0,0 to 12,"));
+    }
     StepName empty{Kind::Pixel};
     empty.x = 2, empty.y = 2;
     CHECK_THROWS_WITH(find_step(t, empty), Contains("no triangle drew there"));

@@ -155,10 +155,10 @@ struct ClipOrigin {
 };
 
 // The part of a triangle in front of the near plane and inside the guard band, as a convex
-// polygon of up to 8 vertices (count < 3: nothing left). `project` puts a new near-plane
-// vertex on the screen; `made` is told of every new vertex as it is made (the trace records
-// it and names it in v.record), in an order that is the same for every triangle sharing
-// the edge.
+// polygon of up to 8 vertices (count < 3: nothing left). `made` is told of every new vertex
+// as it is made (the trace records it and names it in v.record; a near-plane vertex's screen
+// position follows from `project`, which updates its record). Two triangles sharing an edge
+// get the same bits for its new vertex, as each cut starts from the edge's canonical end.
 struct ClipPolygon {
     std::array<WorkVertex, 8> v;
     int count = 0;
