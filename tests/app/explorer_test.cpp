@@ -1,4 +1,4 @@
-// The explorer's logic without a window: state → Material → LocalModel → lines (SPEC §4.3).
+// The explorer's logic without a window: state → Material → LocalModel → lines (lecture §4.3).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -100,7 +100,21 @@ TEST_CASE("The diagram puts L and R mirrored about N and V at α from R", "[app]
 }
 
 TEST_CASE("Swatch colours are clamped to [0, 1] only for display", "[app][explorer]") {
-    CHECK(display_colour({1.5f, -0.1f, 0.5f}) == glm::vec3(1.0f, 0.0f, 0.5f));
+    // A light of L_p = 2 head-on (θ = 0°): L_d = K_d · L_p · cos θ = 0.8 · 2 · 1 = 1.6, and
+    // with α = 90° (cos^n α = 0) and the tenth of ambient, L = 1.6 + 0 + 0.16 = 1.76 > 1.
+    ExplorerState s;
+    s.theta_deg = 0.0f;
+    s.alpha_deg = 90.0f;
+    s.L_p = 2.0f;
+    const LocalModel m = explorer_model(s);
+    CHECK_THAT(m.L.x, WithinAbs(1.76, 1e-5));  // the model keeps the unclamped value
+    // The table shows it and marks the clamp; only the swatch is clamped.
+    bool clamped_line = false;
+    for (const FormulaLine& l : explorer_lines(s))
+        if (l.term == FormulaTerm::L && l.special == FormulaCase::Clamped) clamped_line = true;
+    CHECK(clamped_line);
+    CHECK(display_colour(m.L) == glm::vec3(1.0f));
+    CHECK(display_colour({-0.25f, 0.5f, 3.0f}) == glm::vec3(0.0f, 0.5f, 1.0f));
 }
 
 TEST_CASE("Shortcuts switch language, scale the font and quit", "[app][shortcuts]") {
