@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -119,6 +121,30 @@ TEST_CASE("The probes kept from fuzzing get their exact codes and messages", "[f
               dir +
                   "scene_deep.json:1:74: JSON nested deeper than 64 "
                   "levels (kMaxJsonDepth in shadelab/formats/scene_file.h)");
+    }
+    SECTION("trace: 21 bytes (magic, version, section count, 5 more) end before the checksum") {
+        // Found by fuzz_trace: a file of 20..23 bytes passed the length check made before
+        // the section count, and the section walk started 4 bytes past the end of the bytes
+        // it may read (the file less its checksum): a heap read beyond the buffer.
+        const InputError e = error_of("trace_21_bytes.sltrace");
+        CHECK(e.code() == ErrorCode::Truncated);
+        CHECK(std::string(e.what()) == dir + "trace_21_bytes.sltrace: ends before its checksum");
+    }
+    SECTION("trace: every length of a 64-byte trace start is refused, never read past its end") {
+        std::vector<std::uint8_t> bytes(64, 0);
+        const std::uint8_t head[16] = {'S', 'L', 'T', 'R', 'A', 'C', 'E', 0,
+                                       2,   0,   0,   0,   13,  0,   0,   0};
+        std::copy(std::begin(head), std::end(head), bytes.begin());
+        for (std::size_t n = 0; n <= bytes.size(); ++n) {
+            INFO(n << " bytes");
+            try {
+                (void)shadelab::formats::parse_trace(bytes.data(), n, "cut");
+                FAIL("loaded");
+            } catch (const InputError& e) {
+                CHECK((e.code() == ErrorCode::Truncated || e.code() == ErrorCode::Corrupt));
+                CHECK_THAT(std::string(e.what()), StartsWith("cut: "));
+            }
+        }
     }
     // Traces are binary (and *.sltrace is ignored by git): these two are written at test time
     // with write_trace, so their checksum is valid and only validate_trace can refuse them.

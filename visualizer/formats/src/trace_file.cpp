@@ -89,7 +89,7 @@ public:
         : data(d), size(n), file_size(whole), label(l) {}
 
     void bytes(void* out, std::size_t n, const char* what) {
-        if (n > size - pos)
+        if (pos > size || n > size - pos)
             throw InputError(ErrorCode::Truncated, label,
                              std::string("ends inside ") + what + " (at byte " +
                                  std::to_string(pos) + " of " + std::to_string(file_size) +
@@ -170,8 +170,11 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
                              " is older than this build reads (" +
                              std::to_string(kTraceFormatVersion) +
                              "): render the scene again to make a new trace");
-    // The checksum covers everything before it: test it before trusting any count.
-    if (size < 8 + r.pos) throw InputError(ErrorCode::Truncated, label, "ends before its checksum");
+    // The checksum covers everything before it: test it before trusting any count. The file
+    // must hold the section count (4 bytes) and the checksum after the version: one of 20..23
+    // bytes used to start the section walk past the end of what it may read.
+    if (size < r.pos + 4 + 8)
+        throw InputError(ErrorCode::Truncated, label, "ends before its checksum");
     std::uint64_t stored;
     std::memcpy(&stored, data + size - 8, 8);
     const std::uint64_t computed = fnv1a(data, size - 8);
