@@ -113,6 +113,20 @@ run empty_en 1 trace show t.sltrace --pixel 0,0 --lang en
 has "no pixel record at (0, 0): nothing drawn there" empty_en.out "trace show --pixel 0,0"
 run inside 0 trace show t.sltrace --pixel 20,14 --lang ja
 has "I_p = I_a (x_b − x_p)/(x_b − x_a)" inside.out "trace show --pixel 20,14"
+has "走査線 y_p = 14.5" inside.out "trace show --pixel 20,14 --lang ja"
+has "深度: z_p = " inside.out "trace show --pixel 20,14 --lang ja"
+lacks "scanline" inside.out "trace show --pixel 20,14 --lang ja"
+run inside_both 0 trace show t.sltrace --pixel 20,14 --lang ja+en
+has "画素 (20, 14): 中心 (x_p, y_p) = (20.5, 14.5)  (pixel (20, 14): centre (x_p, y_p) = (20.5, 14.5))" \
+    inside_both.out "trace show --pixel 20,14 --lang ja+en"
+
+# --- trace stats --------------------------------------------------------------------------
+run stats_ja 0 trace stats t.sltrace --lang ja
+has "48x36, gouraud シェーディング, 光源 1 個, pixels まで記録" stats_ja.out "trace stats --lang ja"
+has "画素: 書き込み 355, 深度テストで隠れる 0" stats_ja.out "trace stats --lang ja"
+lacks "records" stats_ja.out "trace stats --lang ja"
+run stats_en 0 trace stats t.sltrace --lang en
+has "pixels: 355 written, 0 hidden by the depth test" stats_en.out "trace stats --lang en"
 
 # --- bench --------------------------------------------------------------------------------
 run bench_ja 0 bench "$src/lessons/scenes/single_triangle.json" --frames 2 --lang ja

@@ -112,42 +112,70 @@ void run_show(const TraceArgs& a) {
 void run_stats(const TraceArgs& a) {
     const Trace t = formats::read_trace(a.file);
     const TraceHeader& h = t.header;
-    std::printf("%s: %ux%u, %s shading, %u light%s, recorded down to %s%s\n", a.file.c_str(),
-                h.width, h.height, std::string(to_string(ShadingMode(h.shading))).c_str(),
-                h.light_count, h.light_count == 1 ? "" : "s",
-                std::string(to_string(TraceLevel(h.level))).c_str(),
-                h.truncated ? " (TRUNCATED)" : "");
-    auto row = [](const char* name, std::size_t n, std::size_t size) {
-        std::printf("  %-14s %10zu records  %10s\n", name, n,
-                    format_bytes(std::uint64_t(n) * size).c_str());
+    const Lang lang = parse_lang(a.lang);
+    const std::string mode(to_string(ShadingMode(h.shading)));
+    const std::string level(to_string(TraceLevel(h.level)));
+    const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);
+    const std::string lights = std::to_string(h.light_count);
+    std::printf(
+        "%s: %s\n", a.file.c_str(),
+        tr(lang,
+           size + ", " + mode + " shading, " + lights + " light" + (h.light_count == 1 ? "" : "s") +
+               ", recorded down to " + level + (h.truncated ? " (TRUNCATED)" : ""),
+           size + ", " + mode + " シェーディング, 光源 " + lights + " 個, " + level + " まで記録" +
+               (h.truncated ? "（上限で打ち切り）" : ""))
+            .c_str());
+    auto row = [&](const char* name, const char* name_ja, std::size_t n, std::size_t record) {
+        const std::string label = tr(lang, name, name_ja);
+        const std::size_t pad = label.size() - display_width(label);  // wide characters
+        std::printf("  %-*s %10zu %s  %10s\n", int(14 + pad), label.c_str(), n,
+                    tr(lang, "records", "件").c_str(),
+                    format_bytes(std::uint64_t(n) * record).c_str());
     };
-    row("materials", t.materials.size(), sizeof(MaterialRecord));
-    row("lights", t.lights.size(), sizeof(LightRecord));
-    row("objects", t.objects.size(), sizeof(ObjectRecord));
-    row("normals", t.normals.size(), sizeof(NormalRecord));
-    row("contributions", t.contributions.size(), sizeof(NormalContribution));
-    row("vertices", t.vertices.size(), sizeof(VertexRecord));
-    row("lightings", t.lightings.size(), sizeof(LightingRecord));
-    row("light terms", t.light_terms.size(), sizeof(LightTermRecord));
-    row("triangles", t.triangles.size(), sizeof(TriangleRecord));
-    row("scanlines", t.scanlines.size(), sizeof(ScanlineRecord));
-    row("pixels", t.pixels.size(), sizeof(PixelRecord));
-    row("composites", t.composites.size(), sizeof(CompositeRecord));
+    row("materials", "材質", t.materials.size(), sizeof(MaterialRecord));
+    row("lights", "光源", t.lights.size(), sizeof(LightRecord));
+    row("objects", "物体", t.objects.size(), sizeof(ObjectRecord));
+    row("normals", "頂点法線", t.normals.size(), sizeof(NormalRecord));
+    row("contributions", "面法線の寄与", t.contributions.size(), sizeof(NormalContribution));
+    row("vertices", "頂点", t.vertices.size(), sizeof(VertexRecord));
+    row("lightings", "照明計算", t.lightings.size(), sizeof(LightingRecord));
+    row("light terms", "光源ごとの項", t.light_terms.size(), sizeof(LightTermRecord));
+    row("triangles", "三角形", t.triangles.size(), sizeof(TriangleRecord));
+    row("scanlines", "走査線", t.scanlines.size(), sizeof(ScanlineRecord));
+    row("pixels", "画素", t.pixels.size(), sizeof(PixelRecord));
+    row("composites", "透過合成", t.composites.size(), sizeof(CompositeRecord));
     std::size_t outcome[4] = {}, written = 0, hidden = 0, shadowed = 0;
     for (const TriangleRecord& r : t.triangles) ++outcome[std::min<std::uint32_t>(r.outcome, 3)];
     for (const PixelRecord& p : t.pixels) (p.flags & PixelDepthPass ? written : hidden)++;
     for (const LightTermRecord& l : t.light_terms)
         shadowed += ShadowResult(l.shadow) == ShadowResult::Blocked;
-    std::printf("  triangles: %zu drawn, %zu zero-area, %zu behind the camera, %zu off screen\n",
-                outcome[0], outcome[1], outcome[2], outcome[3]);
-    std::printf("  pixels: %zu written, %zu hidden by the depth test\n", written, hidden);
-    std::printf("  lighting evaluations: %zu (%zu light terms in shadow)\n", t.lightings.size(),
-                shadowed);
-    std::printf("  total %s", format_bytes(t.byte_size()).c_str());
-    if (!t.pixels.empty())
-        std::printf(", %.1f bytes per pixel record",
-                    double(t.byte_size()) / double(t.pixels.size()));
-    std::printf("\n");
+    const auto n = [](std::size_t v) { return std::to_string(v); };
+    std::printf("  %s\n",
+                tr(lang,
+                   "triangles: " + n(outcome[0]) + " drawn, " + n(outcome[1]) + " zero-area, " +
+                       n(outcome[2]) + " behind the camera, " + n(outcome[3]) + " off screen",
+                   "三角形: 描画 " + n(outcome[0]) + ", 面積 0 " + n(outcome[1]) +
+                       ", カメラの後ろ " + n(outcome[2]) + ", 画面外 " + n(outcome[3]))
+                    .c_str());
+    std::printf(
+        "  %s\n",
+        tr(lang, "pixels: " + n(written) + " written, " + n(hidden) + " hidden by the depth test",
+           "画素: 書き込み " + n(written) + ", 深度テストで隠れる " + n(hidden))
+            .c_str());
+    std::printf("  %s\n", tr(lang,
+                             "lighting evaluations: " + n(t.lightings.size()) + " (" + n(shadowed) +
+                                 " light terms in shadow)",
+                             "照明計算: " + n(t.lightings.size()) + " 回（影の中の光源項 " +
+                                 n(shadowed) + "）")
+                              .c_str());
+    std::string total = tr(lang, "total ", "合計 ") + format_bytes(t.byte_size());
+    if (!t.pixels.empty()) {
+        char per[64];
+        std::snprintf(per, sizeof per, "%.1f", double(t.byte_size()) / double(t.pixels.size()));
+        total += tr(lang, std::string(", ") + per + " bytes per pixel record",
+                    std::string(", 画素記録あたり ") + per + " バイト");
+    }
+    std::printf("  %s\n", total.c_str());
 }
 
 void run_export(const TraceArgs& a) {
@@ -192,6 +220,7 @@ void add_trace_command(CLI::App& app) {
     auto stats = std::make_shared<TraceArgs>();
     CLI::App* st = trace->add_subcommand("stats", "Count the records of each level and their size");
     st->add_option("file", stats->file, "Trace file")->required();
+    add_lang_option(st, stats->lang);
     st->callback([stats] { run_stats(*stats); });
 
     auto exp = std::make_shared<TraceArgs>();
