@@ -59,13 +59,18 @@ if [ "$target" = fuzz_trace ]; then
     done
 fi
 
+# The trace seeds reach 30 KB: mutating inputs that long is slow (each is parsed twice and
+# derived); 8 KiB keeps the fuzzer in the small traces, where it runs ten times faster.
+max_len=""
+[ "$target" = fuzz_trace ] && max_len=-max_len=8192
+
 echo "fuzz: running $target for $seconds s; crashes, hangs and huge allocations go to $artifacts/"
 status=0
 ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0} \
 UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     "$build/tests/fuzz/$target" "$corpus" "$seeds" \
     -dict="tests/fuzz/$target.dict" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-    -malloc_limit_mb=2048 -artifact_prefix="$artifacts/" -print_final_stats=1 "$@" || status=$?
+    -malloc_limit_mb=2048 -artifact_prefix="$artifacts/" -print_final_stats=1 $max_len "$@" || status=$?
 if [ $status -ne 0 ]; then
     echo "fuzz: $target found a problem (exit $status); the input is in $artifacts/:" >&2
     ls -t "$artifacts" | head -5 >&2
