@@ -29,7 +29,7 @@ std::string vertex_name(const Trace& t, std::uint32_t v, int depth = 0) {
     if (v == kNone) return "?";
     const VertexRecord& r = t.vertices[v];
     if (r.vertex != kNone) return "v" + std::to_string(r.vertex);
-    if (depth >= 8) return "clip vertex (…)";
+    if (depth >= kMaxClipDepth) return "clip vertex (…)";
     return "clip vertex (" + vertex_name(t, r.clip_from, depth + 1) + "→" +
            vertex_name(t, r.clip_to, depth + 1) + ", t = " + num(r.clip_t, 3) + ")";
 }

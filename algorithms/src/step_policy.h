@@ -17,7 +17,6 @@ struct ReferenceSteps {
     static FaceNormal face_normal(glm::vec3 p_1, glm::vec3 p_2, glm::vec3 p_3) {
         return shadelab::face_normal(p_1, p_2, p_3);
     }
-    static glm::vec3 vertex_normal(std::span<const glm::vec3> N_i) { return mean_normal(N_i); }
     static glm::vec3 diffuse(glm::vec3 K_d, glm::vec3 L_p, float cos_theta) {
         return lambert_diffuse(K_d, L_p, cos_theta);
     }

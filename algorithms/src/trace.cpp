@@ -270,7 +270,6 @@ void validate_trace(const Trace& t, const std::string& place) {
     // triangle is cut by the near plane and then by at most 4 guard lines, each cutting edges
     // of the previous polygon, so a real trace never goes beyond 5; deeper chains are crafted
     // and would make every reader that follows them (vertex names) slow or deep.
-    constexpr std::uint8_t kMaxClipDepth = 8;
     std::vector<std::uint8_t> clip_depth(t.vertices.size(), 0);
     for (std::size_t i = 0; i < t.vertices.size(); ++i) {
         const VertexRecord& v = t.vertices[i];

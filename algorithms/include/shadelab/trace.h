@@ -345,6 +345,10 @@ std::string to_string(const StepName& name);  // "scanline y = 12 of triangle 3 
 //   "triangle 40 of object 1 is not in the trace; it holds triangles 0..23"
 RecordRef find_step(const Trace& trace, const StepName& name, const std::string& place = "step");
 
+// A clip vertex is made by at most the near plane and 4 guard lines in a row (5 levels);
+// validate_trace refuses chains deeper than this, and readers that follow them stop here.
+inline constexpr std::uint8_t kMaxClipDepth = 8;
+
 // Checks every cross-reference; throws InputError(Corrupt, place, ...) on the first bad one.
 void validate_trace(const Trace& trace, const std::string& place);
 

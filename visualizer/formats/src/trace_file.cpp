@@ -31,8 +31,9 @@ constexpr std::uint32_t tag(const char (&s)[5]) {
            std::uint32_t(s[3]) << 24;
 }
 
-std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
-    std::uint64_t h = 1469598103934665603ull;
+// FNV-1a over n bytes, continuing from h (the offset basis to start).
+std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n,
+                    std::uint64_t h = 1469598103934665603ull) {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
     return h;
 }
@@ -62,8 +63,7 @@ constexpr std::uint32_t kSectionCount = 13;  // HEAD + the twelve above
 class Writer {
 public:
     void bytes(const void* p, std::size_t n) {
-        const auto* b = static_cast<const std::uint8_t*>(p);
-        for (std::size_t i = 0; i < n; ++i) hash = (hash ^ b[i]) * 1099511628211ull;
+        hash = fnv1a(static_cast<const std::uint8_t*>(p), n, hash);
         pieces.emplace_back(static_cast<const char*>(p), n);
     }
     template <class T>
@@ -78,7 +78,7 @@ public:
         value(count);
         if (count) bytes(records, std::size_t(count) * sizeof(T));
     }
-    std::uint64_t hash = 1469598103934665603ull;  // FNV-1a of everything so far
+    std::uint64_t hash = fnv1a(nullptr, 0);  // FNV-1a of everything so far
     std::vector<std::string_view> pieces;
     std::deque<std::string> head;
 };
