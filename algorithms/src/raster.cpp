@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <thread>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -37,6 +40,16 @@ std::vector<std::uint8_t> to_rgb8(const Image& image) {
 
 namespace {
 
+// The threads an untraced render with the reference steps uses: RenderOptions::threads, 0
+// for one per core, never more than the image has bands of rows.
+int render_threads(const RenderOptions& options, int height) {
+    if (options.steps) return 1;  // a table's functions need not be safe to call at once
+    int n = options.threads;
+    if (n <= 0) n = int(std::max(1u, std::thread::hardware_concurrency()));
+    const int bands = (height + (1 << detail::kBandShift) - 1) >> detail::kBandShift;
+    return std::clamp(n, 1, std::min(bands, kMaxRenderThreads));
+}
+
 template <class Sink>
 RenderStats render_with(const Scene& scene, const RenderOptions& options, Image& image,
                         Sink& sink) {
@@ -52,26 +65,9 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     // A step table's empty entries take the reference functions.
     StepFunctions table = options.steps ? *options.steps : reference_steps();
     complete_steps(table);
-    Context ctx{scene,
-                options,
-                make_frame(scene.camera, width, height),
-                make_shadow_maps(scene, options),
-                image,
-                RenderStats{},
-                TableSteps{&table},
-                {},
-                {},
-                {},
-                LocalModel{},
-                true,
-                PhongBatch{}};
-    for (std::size_t i = 0; i < scene.lights.size(); ++i)
-        if (scene.lights[i].type == LightType::Directional)
-            ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
-    ctx.needs_surface_point = !ctx.frame.orthographic;
-    for (std::size_t i = 0; i < scene.lights.size(); ++i)
-        if (scene.lights[i].type == LightType::Point || ctx.shadow_maps[i].active)
-            ctx.needs_surface_point = true;
+    const Frame frame = make_frame(scene.camera, width, height);
+    const int threads = Sink::enabled ? 1 : render_threads(options, height);
+    const std::vector<ShadowMap> shadow_maps = make_shadow_maps(scene, options, frame, threads);
     sink.begin_render(scene, width, height, options.shading ? *options.shading : scene.shading);
 
     // 2. Opaque objects first, then transparent ones over them.
@@ -82,15 +78,79 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
                 order.push_back(i);
         }
     }
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        if (options.steps)
-            draw_object<Sink, TableSteps>(ctx, sink, order[k]);
-        else
-            draw_object<Sink, ReferenceSteps>(ctx, sink, order[k]);
-        if (options.progress) options.progress(float(k + 1) / float(order.size()));
+    // Each thread draws the whole scene into its own bands of rows (internal.h, Band); the
+    // calling thread is band 0 and reports the progress.
+    auto draw = [&]<class Out>(Out& out, int band) {
+        Context ctx{scene,
+                    options,
+                    frame,
+                    shadow_maps,
+                    image,
+                    RenderStats{},
+                    Band{band, threads},
+                    0,
+                    TableSteps{&table},
+                    {},
+                    {},
+                    {},
+                    LocalModel{},
+                    true,
+                    PhongBatch{}};
+        for (std::size_t i = 0; i < scene.lights.size(); ++i)
+            if (scene.lights[i].type == LightType::Directional)
+                ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
+        ctx.needs_surface_point = !ctx.frame.orthographic;
+        for (std::size_t i = 0; i < scene.lights.size(); ++i)
+            if (scene.lights[i].type == LightType::Point || ctx.shadow_maps[i].active)
+                ctx.needs_surface_point = true;
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            if (options.steps)
+                draw_object<Out, TableSteps>(ctx, out, order[k]);
+            else
+                draw_object<Out, ReferenceSteps>(ctx, out, order[k]);
+            if (band == 0 && options.progress) options.progress(float(k + 1) / float(order.size()));
+        }
+        RenderStats stats = ctx.stats;
+        stats.lighting_evaluations -= ctx.shared_lightings;  // added back once below
+        return std::pair{stats, ctx.shared_lightings};
+    };
+    RenderStats stats;
+    if (Sink::enabled || threads == 1) {
+        const auto [s, shared] = draw(sink, 0);
+        stats = s;
+        stats.lighting_evaluations += shared;
+    } else if constexpr (!Sink::enabled) {
+        // Every band draws the same objects and triangles and meets the same errors; band
+        // 0's is the one thrown, once all have stopped.
+        std::vector<std::pair<RenderStats, std::uint64_t>> results(static_cast<std::size_t>(threads));
+        std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
+        auto run = [&](int band) {
+            try {
+                NoTrace none;
+                results[std::size_t(band)] = draw(none, band);
+            } catch (...) {
+                errors[std::size_t(band)] = std::current_exception();
+            }
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
+        run(0);
+        for (std::thread& t : pool) t.join();
+        for (const std::exception_ptr& e : errors)
+            if (e) std::rethrow_exception(e);
+        // The geometry's counts are every band's (band 0's); the rows' are summed.
+        stats = results[0].first;
+        stats.scanlines = stats.pixels_tested = stats.pixels_written = 0;
+        stats.lighting_evaluations = results[0].second;
+        for (const auto& [s, shared] : results) {
+            stats.scanlines += s.scanlines;
+            stats.pixels_tested += s.pixels_tested;
+            stats.pixels_written += s.pixels_written;
+            stats.lighting_evaluations += s.lighting_evaluations;
+        }
     }
     sink.end_render();
-    return ctx.stats;
+    return stats;
 }
 
 }  // namespace

@@ -70,7 +70,10 @@ struct Golden {
 // rooms left every digest as it was. The trace digests of the scenes with hidden pixels
 // (Gouraud and Phong of all but the single triangle) changed once since, on purpose: a
 // hidden pixel's record now holds a defined I_p (Gouraud: its interpolation; Phong: 0)
-// instead of the scanline's I_a or N_a. The image digests never changed.
+// instead of the scanline's I_a or N_a. The image digests changed once, on purpose, for the
+// one scene that casts shadows (four_spheres): the shadow maps are fitted to the view and
+// the self-shadowing margin is a normal offset and a bias in texels instead of 1 % of the
+// depth, which clears the acne along the spheres' terminators (docs/rendering.md, Shadows).
 constexpr auto Flat = shadelab::ShadingMode::Flat;
 constexpr auto Gouraud = shadelab::ShadingMode::Gouraud;
 constexpr auto Phong = shadelab::ShadingMode::Phong;
@@ -81,9 +84,9 @@ const Golden kGolden[] = {
     {"coarse_sphere", Flat, 0x9f2d6976e26cf934ull, 0x98754a9c1de4ce5cull},
     {"coarse_sphere", Gouraud, 0x3062af6183b6f47aull, 0xddab334bf8d21c6bull},
     {"coarse_sphere", Phong, 0x252f10144cdee5ffull, 0xe4ebc792634ba162ull},
-    {"four_spheres", Flat, 0x15f59015b4d4ab7cull, 0x9161cfdecbb79aa4ull},
-    {"four_spheres", Gouraud, 0xdfb6b45fc921db1dull, 0x9662ee0123614d08ull},
-    {"four_spheres", Phong, 0x8ce56786c454bd10ull, 0x21d4c237ad701f2dull},
+    {"four_spheres", Flat, 0x7cfb6245adb7cdeaull, 0x43225c05299aec0cull},
+    {"four_spheres", Gouraud, 0x76b320f2c4c92210ull, 0x473ce8e4f49100dcull},
+    {"four_spheres", Phong, 0x96dbf6e49fbf0e78ull, 0x2cfd404b2df57a3dull},
     {"african_head", Flat, 0x779869224f54da27ull, 0x37d0ab6867a575b4ull},
     {"african_head", Gouraud, 0xe9109931ccd1d0d8ull, 0x19e25d52ac5e0b02ull},
     {"african_head", Phong, 0x1e9c1162bccaeccbull, 0xb866d0480baa1588ull},

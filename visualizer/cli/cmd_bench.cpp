@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -22,6 +23,7 @@ struct BenchArgs {
     std::string scene, shading, size;
     int frames = 20;
     bool trace = false, no_shadows = false;
+    int threads = 0;   // untraced renders: 0 is one per core
     std::string lang;  // ja | en | ja+en; empty: the locale's (lang.h)
 };
 
@@ -34,6 +36,7 @@ double median(std::vector<double> v) {
 void run_bench(const BenchArgs& a) {
     const Scene scene = load_scene(a.scene);
     RenderOptions options = make_render_options(a.shading, a.size, a.no_shadows);
+    options.threads = a.threads;
     using clock = std::chrono::steady_clock;
     std::vector<double> ms;
     RenderStats stats;
@@ -61,6 +64,11 @@ void run_bench(const BenchArgs& a) {
         std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
         a.trace ? (en ? "fully traced" : "すべてトレース") : (en ? "untraced" : "トレースなし"),
         a.frames);
+    if (!a.trace) {
+        const int used = a.threads > 0 ? std::min(a.threads, kMaxRenderThreads)
+                                       : int(std::max(1u, std::thread::hardware_concurrency()));
+        std::printf(en ? "  threads: %d\n" : "  スレッド: %d\n", used);
+    }
     std::printf(en ? "  ms per frame: median %.3f  min %.3f  max %.3f\n"
                    : "  1 フレームの時間 (ms): 中央値 %.3f  最小 %.3f  最大 %.3f\n",
                 med, *std::min_element(ms.begin(), ms.end()),
@@ -123,6 +131,10 @@ void add_bench_command(CLI::App& app) {
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("--trace", args->trace, "Record a full trace every frame");
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
+    cmd->add_option("--threads", args->threads,
+                    "Threads of an untraced render (default 0: one per core; the image is the "
+                    "same with any number, a traced render takes one)")
+        ->check(CLI::Range(0, kMaxRenderThreads));
     add_lang_option(cmd, args->lang);
     cmd->callback([args] { run_bench(*args); });
 }

@@ -25,6 +25,7 @@ struct RenderArgs {
     std::int64_t object = -1, triangle = -1;
     double max_mb = 2048;
     bool no_shadows = false;
+    int threads = 0;   // untraced renders: 0 is one per core
     std::string lang;  // ja | en | ja+en; empty: the locale's (lang.h)
 };
 
@@ -64,6 +65,7 @@ void run_render(const RenderArgs& a) {
     const Scene scene = load_scene(a.scene);
     check_outputs(a, scene);
     RenderOptions options = make_render_options(a.shading, a.size, a.no_shadows);
+    options.threads = a.threads;
     Progress progress("render");
     options.progress = [&](float f) { progress.update(f); };
 
@@ -143,6 +145,10 @@ void add_render_command(CLI::App& app) {
         ->check(finite_validator())
         ->check(CLI::Range(1.0, 1e6));
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
+    cmd->add_option("--threads", args->threads,
+                    "Threads of an untraced render (default 0: one per core; the image is the "
+                    "same with any number, a traced render takes one)")
+        ->check(CLI::Range(0, kMaxRenderThreads));
     add_lang_option(cmd, args->lang);
     cmd->callback([args] { run_render(*args); });
 }

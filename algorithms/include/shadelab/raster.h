@@ -26,18 +26,30 @@ PixelRange pixel_centres_in(float lo, float hi, int limit);
 
 // --- Rendering ------------------------------------------------------------------------------
 
+// The most threads a render takes, whatever RenderOptions::threads asks.
+inline constexpr int kMaxRenderThreads = 64;
+
 // A directional light's shadow map has this many texels per side at the most and least.
 inline constexpr int kMinShadowMapSize = 16;
 inline constexpr int kMaxShadowMapSize = 8192;
 
 struct RenderOptions {
-    int width = 0, height = 0;            // 0: the scene's image size
-    std::optional<ShadingMode> shading;   // overrides the scene's and objects' modes
-    bool shadows = true;                  // false: ignore every light's shadows flag
-    int shadow_map_size = 1024;           // texels per side of a directional light's map;
-                                          // a point light's six cube faces get half each
-    float shadow_bias = 0.01f;            // self-shadowing margin: a fraction of the depth
-                                          // (point lights) or of the scene radius (directional)
+    int width = 0, height = 0;           // 0: the scene's image size
+    std::optional<ShadingMode> shading;  // overrides the scene's and objects' modes
+    bool shadows = true;                 // false: ignore every light's shadows flag
+    // Shadow maps are fitted to what the view sees (docs/rendering.md, "Shadows"): a map's
+    // texels are sized so that one covers about one pixel of the image where the view looks,
+    // up to this many per side (a directional map, and each of a point light's cube faces).
+    int shadow_map_size = 1024;
+    // Self-shadowing margins, both in texels of the map at the point (so they follow the
+    // map's resolution): the depth compared is that of P moved along its normal N by
+    // shadow_normal_offset · texel · sin θ, less shadow_bias · texel.
+    float shadow_bias = 0.5f;
+    float shadow_normal_offset = 1.5f;
+    // Threads of an untraced render with the reference steps (0: one per core). Each draws
+    // its own bands of rows, the image is the same bits with any number; traced renders and
+    // renders with a step table take one.
+    int threads = 1;
     std::function<void(float)> progress;  // called with 0..1 as objects are drawn
     // The per-step formulas; null: the reference ones, on the fast path. Given, the render
     // takes the plain per-pixel path and calls the table at every step (steps.h).

@@ -101,7 +101,8 @@ struct LightTermRecord {
     glm::vec3 L_d;
     glm::vec3 L_r;
     std::uint32_t shadow;  // ShadowResult
-    float shadow_depth;    // the point's depth in the light's shadow map
+    float shadow_depth;    // the point's depth in the light's shadow map, as compared (moved
+                           // by the normal offset, less the bias: Blocked iff > occluder)
     float occluder_depth;  // the nearest depth stored there
 };
 

@@ -53,15 +53,18 @@ Frame make_frame(const Camera& camera, int width, int height);
 void check_scene(const Scene& scene, int width, int height);
 
 // [SECTION] shadow_maps.cpp ------------------------------------------------------------------
-// Each shadow-casting light gets depth maps drawn from the light: one orthographic map over
-// the scene's bounding sphere for a directional light, a cube of six 90° maps for a point
-// light. A map stores the linear depth along its view axis, d = −(view · P).z, of the
-// nearest opaque surface per texel.
+// Each shadow-casting light gets depth maps drawn from the light: one orthographic map for a
+// directional light, a cube of six 90° maps for a point light. A map stores the linear depth
+// along its view axis, d = −(view · P).z, of the nearest opaque surface per texel. Both are
+// fitted to what the view sees: a directional map covers, across the light, only the part of
+// the scene inside the view frustum (and in depth every caster); a map's resolution is such
+// that one texel covers about one image pixel there, up to RenderOptions::shadow_map_size; a
+// cube face that no visible point lies in is not drawn.
 
 struct ShadowFace {
     glm::mat4 view{1.0f};
     glm::mat4 view_proj{1.0f};
-    std::vector<float> depth;  // linear depth per texel, +inf where nothing
+    std::vector<float> depth;  // linear depth per texel, +inf where nothing; empty: not drawn
 };
 
 struct ShadowMap {
@@ -69,34 +72,55 @@ struct ShadowMap {
     bool cube = false;  // point light: faces +x −x +y −y +z −z; else faces[0] only
     bool orthographic = false;
     int size = 0;
-    float radius = 1.0f;  // the scene's bounding radius (scales the directional bias)
+    // The side of one texel in world units: at depth 1 for a cube face (it grows with the
+    // depth, 2 d / size), everywhere for an orthographic map (its width / size).
+    float texel = 0.0f;
+    float normal_offset = 0.0f, depth_bias = 0.0f;  // in texels (RenderOptions)
     glm::vec3 position{0.0f};
     std::array<ShadowFace, 6> faces;
 };
-std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions& options);
+// The faces are drawn by up to `threads` threads, one face each at a time.
+std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions& options,
+                                        const Frame& frame, int threads);
 
 struct ShadowProbe {
     ShadowResult result = ShadowResult::NotTested;
-    float depth = 0.0f, occluder = 0.0f;  // linear depths from the light
+    float depth = 0.0f, occluder = 0.0f;  // linear depths from the light, as compared
 };
 
-// Is P hidden from the light? The bias keeps a surface from shadowing itself: relative to
-// the depth for a point light, to the scene's size for a directional one. Asked per pixel
-// in Phong shading: inline.
-inline ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
-    std::size_t f = 0;
-    if (map.cube) {  // the face of the cube whose axis is the major axis of P − lamp
-        const glm::vec3 d = P - map.position;
-        const glm::vec3 a = glm::abs(d);
-        f = a.x >= a.y && a.x >= a.z ? (d.x >= 0 ? 0 : 1)
-            : a.y >= a.z             ? (d.y >= 0 ? 2 : 3)
-                                     : (d.z >= 0 ? 4 : 5);
+// The cube face whose axis is the major axis of d = P − lamp (+x −x +y −y +z −z).
+inline std::size_t cube_face(glm::vec3 d) {
+    const glm::vec3 a = glm::abs(d);
+    return a.x >= a.y && a.x >= a.z ? (d.x >= 0 ? 0 : 1)
+           : a.y >= a.z             ? (d.y >= 0 ? 2 : 3)
+                                    : (d.z >= 0 ? 4 : 5);
+}
+
+// Is P, with unit normal N facing the light at cos θ = N·L > 0, hidden from the light?
+// A map holds the depth at each texel's centre, and P's ray passes up to r = (√2/2) w from
+// it (w: the texel's side at P); on P's own surface, tilted by θ, the depth there is nearer
+// by up to r tan θ, so P would shadow itself (acne, worst at grazing light). The probe looks
+// up Q = P + δ N instead (normal offset): Q is nearer the light than P by δ cos θ and across
+// its ray by δ sin θ, so a plane point within r across Q's ray is nearer than Q only by
+// (r − δ sin θ) tan θ − δ cos θ, which is <= 0 for δ >= r sin θ. δ = k_n w sin θ with
+// k_n = 1.5 (against √2/2) leaves a margin for curved meshes and interpolated normals, and
+// stays bounded at grazing light where a slope-scaled depth bias (tan θ) would not. A constant
+// k_b w (k_b = 0.5) is taken off Q's depth for the rounding of the two rasterizations. Both
+// scale with w, so they follow the map's resolution; shadow edges move by about a texel
+// (peter-panning), tested. Asked per pixel in Phong shading: inline.
+inline ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, glm::vec3 N, float cos_theta) {
+    float w = map.texel;  // the texel's side at P
+    if (map.cube) {
+        const glm::vec3 a = glm::abs(P - map.position);
+        w *= std::max(a.x, std::max(a.y, a.z));
     }
-    const ShadowFace& face = map.faces[f];
-    const glm::vec4 c = face.view_proj * glm::vec4(P, 1.0f);
+    const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - cos_theta * cos_theta));
+    const glm::vec3 Q = P + (map.normal_offset * w * sin_theta) * N;
+    const ShadowFace& face = map.faces[map.cube ? cube_face(Q - map.position) : 0];
     ShadowProbe probe;
-    probe.depth = -(face.view * glm::vec4(P, 1.0f)).z;
-    if (!(c.w > 0.0f)) return {ShadowResult::OutsideMap, probe.depth, 0.0f};
+    probe.depth = -(face.view * glm::vec4(Q, 1.0f)).z - map.depth_bias * w;
+    const glm::vec4 c = face.view_proj * glm::vec4(Q, 1.0f);
+    if (!(c.w > 0.0f) || face.depth.empty()) return {ShadowResult::OutsideMap, probe.depth, 0.0f};
     const float s = float(map.size);
     const float u = (c.x / c.w + 1.0f) * 0.5f * s;
     const float v = (1.0f - c.y / c.w) * 0.5f * s;
@@ -105,9 +129,7 @@ inline ShadowProbe probe_shadow(const ShadowMap& map, glm::vec3 P, float bias) {
     const auto ui = std::min(std::size_t(u), std::size_t(map.size - 1));
     const auto vi = std::min(std::size_t(v), std::size_t(map.size - 1));
     probe.occluder = face.depth[vi * std::size_t(map.size) + ui];
-    const float margin = bias * (map.orthographic ? map.radius : probe.depth);
-    probe.result =
-        probe.depth - margin > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
+    probe.result = probe.depth > probe.occluder ? ShadowResult::Blocked : ShadowResult::Lit;
     return probe;
 }
 
@@ -179,13 +201,28 @@ struct PhongBatch {
     float Px[kLanes], Py[kLanes], Pz[kLanes];
 };
 
+// The rows one thread of an untraced render draws: bands of kBandRows rows dealt round
+// robin to `count` threads (this one is `index`), so that every thread gets a share of the
+// busy middle of the image. Each thread draws every object and triangle in the scene's order,
+// but only its own rows: each pixel sees the same writes in the same order as with one thread,
+// so the image is the same bits.
+inline constexpr int kBandShift = 3;  // bands of 8 rows
+struct Band {
+    int index = 0, count = 1;
+    bool owns(int y) const { return count == 1 || (y >> kBandShift) % count == index; }
+};
+
 struct Context {
     const Scene& scene;
     const RenderOptions& options;
     Frame frame;
-    std::vector<ShadowMap> shadow_maps;
+    const std::vector<ShadowMap>& shadow_maps;
     Image& image;
     RenderStats stats;
+    Band band;
+    // Lightings every band does alike (Gouraud's vertices, flat faces): counted once in the
+    // render's stats however many threads draw.
+    std::uint64_t shared_lightings = 0;
     TableSteps table;  // the steps given in the options (TableSteps paths only)
     // Per light, the constant part of each lighting: L for a directional light.
     std::array<glm::vec3, kMaxLights> directional_L{};
@@ -231,8 +268,9 @@ inline glm::vec3 sample_lights(Context& ctx, glm::vec3 P, glm::vec3 N) {
         s.in_shadow = false;
         if constexpr (Traced) ctx.probes[i] = ShadowProbe{};  // only the trace reads it
         // Only a point the light would reach needs the shadow test.
-        if (ctx.shadow_maps[i].active && glm::dot(N, s.L) > 0.0f) {
-            ctx.probes[i] = probe_shadow(ctx.shadow_maps[i], P, ctx.options.shadow_bias);
+        const float cos_theta = glm::dot(N, s.L);
+        if (ctx.shadow_maps[i].active && cos_theta > 0.0f) {
+            ctx.probes[i] = probe_shadow(ctx.shadow_maps[i], P, N, cos_theta);
             s.in_shadow = ctx.probes[i].result == ShadowResult::Blocked;
         }
     }

@@ -82,9 +82,10 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
         if (ctx.shadow_maps[i].active) {
             for (int k = 0; k < n; ++k) {
                 const glm::vec3 N(b.Nx[k], b.Ny[k], b.Nz[k]), L(l.Lx[k], l.Ly[k], l.Lz[k]);
-                if (glm::dot(N, L) > 0.0f) {
-                    const ShadowProbe p = probe_shadow(
-                        ctx.shadow_maps[i], {b.Px[k], b.Py[k], b.Pz[k]}, ctx.options.shadow_bias);
+                const float cos_theta = glm::dot(N, L);
+                if (cos_theta > 0.0f) {
+                    const ShadowProbe p =
+                        probe_shadow(ctx.shadow_maps[i], {b.Px[k], b.Py[k], b.Pz[k]}, N, cos_theta);
                     l.shadow[k] = p.result == ShadowResult::Blocked;
                     if constexpr (Sink::enabled)
                         l.result[k] = p.result, l.depth[k] = p.depth, l.occluder[k] = p.occluder;

@@ -196,6 +196,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
         const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, ctx.frame.height)
                                           : pixel_centres_in(M.y, B.y, ctx.frame.height);
         for (int y = rows.first; y < rows.end; ++y) {
+            if (!ctx.band.owns(y)) continue;  // another thread's row
             const float y_p = float(y) + 0.5f;
             // The scanline crosses edge 1–2 at a and edge 1–3 at b.
             const EdgeWeights w_a = steps.edge_weights(v_1.y, v_2.y, y_p);
@@ -328,6 +329,7 @@ void draw_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Obje
             ctx, sink, *oc.material, (p_1 + p_2 + p_3) / 3.0f, face_N, oc.traced, flat.lighting);
         flat.I = m.L_surface;
         flat.K_t = m.K_t;
+        ++ctx.shared_lightings;
     }
     const WorkVertex &a = work[tri[0]], &b = work[tri[1]], &c = work[tri[2]];
     const float W = float(ctx.frame.width), H = float(ctx.frame.height);
@@ -389,6 +391,7 @@ std::vector<WorkVertex> prepare_vertices(Context& ctx, Sink& sink, const ObjectC
                 light_point<Sink, Steps>(ctx, sink, *oc.material, v.P, v.N, oc.traced, lighting);
             v.I = m.L_surface;
             v.K_t = m.K_t;
+            ++ctx.shared_lightings;
         }
         if (Slot<VertexRecord> r = sink.vertex(oc.object)) {
             r->vertex = i;
