@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -920,10 +921,10 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
         Rng g(seed + 0x9E3779B97F4A7C15ull * std::uint64_t(i + 1));
         const RandomCase c = random_case(g, i);
         INFO("SHADELAB_SEED=" << seed << ", mesh " << i << ": " << c.what);
-        // Fans reaching 1e30 px are checked for crashes and NaN only here: their coverage is
-        // wrong (the guard band's cuts lose the near end; see the [!mayfail] cases below).
-        const bool coverage = c.far < 1e12;
-        far += coverage ? 0 : 1;
+        // Fans reaching 1e30 px get every check too, since the guard band cuts from the end
+        // nearer its line (see the cases below).
+        const bool coverage = true;
+        far += c.far < 1e12 ? 0 : 1;
         straddling += c.straddles ? 1 : 0;
         if (check_random_case(c, coverage, tally, compared, clipped))
             ++rendered;
@@ -933,28 +934,57 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
     WARN("random meshes: " << kMeshes << " (" << rendered << " rendered in both windings, "
                            << rejected << " refused, " << clipped
                            << " cut by the near plane or the guard band, " << straddling
-                           << " across the near plane, " << far
-                           << " reaching 1e30 px checked for NaN only), " << compared
-                           << " compared with the oracle: " << tally.checked << " pixels checked, "
-                           << tally.ambiguous << " ambiguous centres excluded");
+                           << " across the near plane, " << far << " reaching 1e12 to 1e30 px), "
+                           << compared << " compared with the oracle: " << tally.checked
+                           << " pixels checked, " << tally.ambiguous
+                           << " ambiguous centres excluded");
     CHECK(compared > 1400);
     CHECK(straddling > 200);
+}
+
+TEST_CASE("Random meshes render the same bits on one thread and on 2, 3 and 8",
+          "[raster][random][threads]") {
+    // 64 × 64 images are 8 bands of 8 rows: 3 threads take bands 0, 3, 6 / 1, 4, 7 / 2, 5.
+    const std::uint64_t seed = seed_of_run();
+    int drawn = 0;
+    for (int i = 0; i < 200; ++i) {
+        Rng g(seed + 0x2545F4914F6CDD1Dull * std::uint64_t(i + 1));
+        const RandomCase c = random_case(g, i);
+        if (c.reject) continue;
+        INFO("SHADELAB_SEED=" << seed << ", mesh " << i << ": " << c.what);
+        RenderOptions options;
+        Image one;
+        const RenderStats s1 = render(c.scene, options, one);
+        for (int threads : {2, 3, 8}) {
+            options.threads = threads;
+            Image many;
+            const RenderStats sn = render(c.scene, options, many);
+            CHECK(same_colours(one, many));
+            CHECK(std::memcmp(one.depth.data(), many.depth.data(),
+                              one.depth.size() * sizeof(float)) == 0);
+            CHECK(sn.pixels_written == s1.pixels_written);
+            CHECK(sn.lighting_evaluations == s1.lighting_evaluations);
+        }
+        drawn += s1.pixels_written > 0 ? 1 : 0;
+    }
+    CHECK(drawn > 100);
 }
 
 // --- bugs found, kept as cases
 // ---------------------------------------------------------------------
 
-// BUG (open, the rasterizer's): the guard band cuts an edge from its canonical first end (the
-// lower vertex index), in double: s = (limit − a)/(b − a), then a + s (b − a). When that end
-// lies ~1e29 px away and the other on screen, s rounds to 1 and a + s (b − a) loses the near
-// end's coordinates: the cut vertex lands far from the edge (here (16448, 0) for edge 0–2,
-// whose true crossing of x = 16448 is near y = 1.1e5, and (−16384, 0) for edge 1–2, truly
-// near y = 3.3e4). Both triangles on the edge get the same wrong vertex, but their clipped
-// polygons no longer tile: on screen, triangle 0 (0, 1, 2) covers the whole wedge below its
-// fake edges, overlapping triangle 1 (0, 2, 3), and pixels outside the fan are drawn.
-// Found by the random meshes (seed 20261216, mesh 994); the numbers are those floats exactly.
+// A bug found by the random meshes (seed 20261216, mesh 994), fixed: the guard band cut an
+// edge from its canonical first end (the lower vertex index), in double: s = (limit − a)/(b −
+// a), then a + s (b − a). When that end lay ~1e29 px away and the other on screen, s rounded
+// to 1 and a + s (b − a) lost the near end's coordinates: the cut vertex landed far from the
+// edge (here (16448, 0) for edge 0–2, whose true crossing of x = 16448 is near y = 1.1e5,
+// and (−16384, 0) for edge 1–2, truly near y = 3.3e4). Both triangles on the edge got the
+// same wrong vertex, but their clipped polygons no longer tiled: triangle 0 (0, 1, 2) covered
+// the whole wedge below its fake edges, overlapping triangle 1 (0, 2, 3). Now each edge is cut
+// from its end nearer the line, where s <= 1/2 keeps the precision. The numbers are those
+// floats exactly.
 TEST_CASE("A fan with vertices 1e29 px away keeps its footprint (guard band precision)",
-          "[raster][conformance][!mayfail]") {
+          "[raster][conformance]") {
     Scene s = ortho_scene(64, 64);
     // World coordinates; screen = (x + 32, 32 − y). Vertex 2 is on screen at
     // (43.591423, 45.66679); vertex 0 (the fan's centre) and the rim vertices 1 and 3 are
@@ -969,7 +999,7 @@ TEST_CASE("A fan with vertices 1e29 px away keeps its footprint (guard band prec
     // directions from 2 towards 3, (0.407, 0.913) (66° below the x axis, y down) to 2
     // towards 1, (−0.447, 0.894) (117°). Row 46 (y_p = 46.5, 0.833 below vertex 2) meets the
     // edge 2–3 at x = 43.5914 + 0.833 · 0.407/0.913 = 43.963: centre 43.5 is inside, 44.5
-    // (pixel (44, 46), at 42°) outside. The render hits it twice (triangles 0 and 1).
+    // (pixel (44, 46), at 42°) outside. Cut from the far ends, the render hit it twice.
     CHECK(r.hits[46 * 64 + 43] == 1);
     CHECK(r.hits[46 * 64 + 44] == 0);
     int doubled = 0;
@@ -981,11 +1011,10 @@ TEST_CASE("A fan with vertices 1e29 px away keeps its footprint (guard band prec
 }
 
 // The same property over random fans whose rims lie 1e7 to 1e30 px away (log-uniform), with
-// every check of the random meshes: fails with the guard band's precision above, in about
-// 5 % of the fans, the nearest failing rims lying 1e18 to 1e19 px away (seeds 20261216,
-// 31..38), where a double's rounding of the far end (2⁻⁵³ · 1e18 ≈ 100 px) exceeds a pixel.
-TEST_CASE("Random fans reaching 1e7 to 1e30 px keep exact-once coverage",
-          "[raster][random][!mayfail]") {
+// every check of the random meshes. Cut from the canonical end, about 5 % of them failed, the
+// nearest failing rims lying 1e18 to 1e19 px away (seeds 20261216, 31..38), where a double's
+// rounding of the far end (2⁻⁵³ · 1e18 ≈ 100 px) exceeds a pixel.
+TEST_CASE("Random fans reaching 1e7 to 1e30 px keep exact-once coverage", "[raster][random]") {
     const std::uint64_t seed = seed_of_run();
     constexpr int kMeshes = 300;
     int failed = 0;

@@ -1,7 +1,10 @@
 // Clipping: the part of a triangle in front of the near plane (cut in clip space) and inside
 // the guard band (cut in screen space), as a convex polygon the scanlines draw as a fan.
-// Every cut takes an edge from its canonical first end, so two triangles sharing the edge
-// get the same new vertex, bit for bit, and the mesh stays watertight.
+// Every cut takes an edge from an end both triangles on it agree on (the near plane: the
+// canonical first; a guard line: the nearer), so two triangles sharing the edge get the same
+// new vertex, bit for bit, and the mesh stays watertight.
+#include <cmath>
+
 #include "internal.h"
 
 namespace shadelab::detail {
@@ -31,8 +34,9 @@ WorkVertex clip_edge(const WorkVertex& a0, const WorkVertex& b0, float& t_out) {
 // four lines x = −G, x = W + G, y = −G, y = H + G. A new vertex takes every attribute at the
 // screen-space parameter s of its edge, which is how the scanlines interpolate them anyway,
 // so the visible pixels keep the values the unclipped triangle would give. Coordinates are
-// computed in double from the clip coordinates; an edge is always cut from its canonical
-// first end (lower key, then lower x, y), so two triangles sharing it get the same bits.
+// computed in double from the clip coordinates; an edge is always cut from its end nearer
+// the line (ties: the canonical first, lower key, then lower x, y), so two triangles sharing
+// it get the same bits.
 struct GuardVertex {
     WorkVertex v;
     double x = 0.0, y = 0.0;  // screen position, pixels
@@ -60,7 +64,12 @@ int clip_to_line(const GuardVertex* in, int n, GuardVertex* out, int axis, doubl
         // Cut only an edge whose ends lie strictly on opposite sides: an end on the line is
         // kept as it is, and no second vertex is made in its place.
         if (!((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))) continue;
-        const bool swap = before(b0, a0);
+        // Cut from the end nearer the line (ties: the canonical first): s = (limit − a)/(b − a)
+        // is then at most 1/2, and a + s (b − a) keeps the near end's precision; from the
+        // far end, 1e18 px away, s would round to 1 and the cut land ~100 px off the edge.
+        // Both triangles on the edge see the same two ends, so they choose alike.
+        const double na = std::fabs(da), nb = std::fabs(db);
+        const bool swap = nb < na || (nb == na && before(b0, a0));
         const GuardVertex& a = swap ? b0 : a0;
         const GuardVertex& b = swap ? a0 : b0;
         const double s = (limit - coord(a)) / (coord(b) - coord(a));

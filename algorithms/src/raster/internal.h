@@ -180,7 +180,8 @@ struct ClipOrigin {
 // polygon of up to 8 vertices (count < 3: nothing left). `made` is told of every new vertex
 // as it is made (the trace records it and names it in v.record; a near-plane vertex's screen
 // position follows from `project`, which updates its record). Two triangles sharing an edge
-// get the same bits for its new vertex, as each cut starts from the edge's canonical end.
+// get the same bits for its new vertex, as each cut starts from an end both agree on (the
+// near plane: the canonical first end; a guard line: the end nearer the line).
 struct ClipPolygon {
     std::array<WorkVertex, 8> v;
     int count = 0;
