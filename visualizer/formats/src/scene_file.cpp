@@ -536,7 +536,20 @@ std::vector<std::string> object_keys(std::initializer_list<std::string> specific
     return keys;
 }
 
-Mesh read_sphere(const Context& ctx, const Node& n) {
+// The scene's triangle limit, checked from a generated object's parameters before its mesh
+// is built (a 1024 × 1024 sphere is two million triangles: slow to make, slower under the
+// sanitizers), with the message the check after each object gives.
+void check_triangle_budget(const Context& ctx, const Node& n, std::size_t before,
+                           std::size_t count) {
+    if (before + count > kMaxSceneTriangles)
+        ctx.fail(ErrorCode::LimitExceeded, n.pointer,
+                 "limit exceeded, expected at most " + std::to_string(kMaxSceneTriangles) +
+                     " triangles in the scene (kMaxSceneTriangles in "
+                     "shadelab/formats/scene_file.h), got " +
+                     std::to_string(before + count) + " up to this object");
+}
+
+Mesh read_sphere(const Context& ctx, const Node& n, std::size_t before) {
     const ObjectView o(ctx, n, object_keys({"centre", "radius", "stacks", "slices"}));
     glm::vec3 centre(0.0f);
     if (auto v = o.get("centre")) centre = read_vec3(ctx, *v);
@@ -547,6 +560,8 @@ Mesh read_sphere(const Context& ctx, const Node& n) {
         stacks = read_int(ctx, *v, 2, kMaxSphereStacks, "kMaxSphereStacks");
     if (auto v = o.get("slices"))
         slices = read_int(ctx, *v, 3, kMaxSphereStacks, "kMaxSphereStacks");
+    // make_uv_sphere: a fan of `slices` at each pole and 2 · slices per band between.
+    check_triangle_budget(ctx, n, before, 2 * std::size_t(slices) * std::size_t(stacks - 1));
     return make_uv_sphere(centre, radius, stacks, slices);
 }
 
@@ -554,11 +569,13 @@ Mesh read_sphere(const Context& ctx, const Node& n) {
 // centre, a size [width, depth] and a normal. For the second, the edges run along
 //     t = normalize(h × normal),  b = normal × t,  h = −z (or +y when normal is near ±z)
 // so that t × b = normal: for the default normal +y, width runs along +x and depth along z.
-Mesh read_plane(const Context& ctx, const Node& n) {
+Mesh read_plane(const Context& ctx, const Node& n, std::size_t before) {
     const ObjectView o(ctx, n, object_keys({"corners", "centre", "size", "normal", "divisions"}));
     int divisions = 1;
     if (auto v = o.get("divisions"))
         divisions = read_int(ctx, *v, 1, kMaxPlaneDivisions, "kMaxPlaneDivisions");
+    // make_quad: two triangles per cell.
+    check_triangle_budget(ctx, n, before, 2 * std::size_t(divisions) * std::size_t(divisions));
     std::array<glm::vec3, 4> corners;
     if (auto c = o.get("corners")) {
         for (const char* key : {"centre", "size", "normal"})
@@ -713,8 +730,9 @@ std::uint32_t read_material_ref(const Context& ctx, const Node& n, const Materia
     return std::uint32_t(index);
 }
 
+// `before`: the triangles of the objects before this one.
 Object read_object(const Context& ctx, const Node& n, std::size_t index,
-                   const MaterialTable& materials) {
+                   const MaterialTable& materials, std::size_t before) {
     if (!n.value.is_object()) ctx.wrong_type(n, "an object");
     Object object;
     object.name = "object" + std::to_string(index);
@@ -730,10 +748,10 @@ Object read_object(const Context& ctx, const Node& n, std::size_t index,
                                          {"triangles", ObjectKind::Triangles}});
     switch (object.kind) {
         case ObjectKind::Sphere:
-            object.mesh = read_sphere(ctx, n);
+            object.mesh = read_sphere(ctx, n, before);
             break;
         case ObjectKind::Plane:
-            object.mesh = read_plane(ctx, n);
+            object.mesh = read_plane(ctx, n, before);
             break;
         case ObjectKind::ObjFile:
             object.mesh = read_obj_object(ctx, n, object.source);
@@ -1077,7 +1095,7 @@ Scene parse_scene(std::string_view json_text, const std::string& file_label,
     std::size_t triangles = 0;
     for (std::size_t i = 0; i < objects.value.size(); ++i) {
         const Node o = element(objects, i);
-        scene.objects.push_back(read_object(ctx, o, i, materials));
+        scene.objects.push_back(read_object(ctx, o, i, materials, triangles));
         triangles += scene.objects.back().mesh.triangles.size();
         if (triangles > kMaxSceneTriangles)
             ctx.fail(ErrorCode::LimitExceeded, o.pointer,
