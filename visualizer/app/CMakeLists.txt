@@ -5,12 +5,13 @@ add_library(shadelab_app
     src/explorer_panel.cpp
     src/fonts.cpp
     src/labels.cpp
+    src/player.cpp
     src/screenshot.cpp
     src/text_wrap.cpp
 )
 add_library(shadelab::app ALIAS shadelab_app)
 target_include_directories(shadelab_app PUBLIC include)
-target_link_libraries(shadelab_app PUBLIC shadelab::algorithms
+target_link_libraries(shadelab_app PUBLIC shadelab::algorithms shadelab::formats
                       PRIVATE PkgConfig::IMGUI PkgConfig::SDL2 PkgConfig::FREETYPE
                               PkgConfig::FONTCONFIG PkgConfig::STB OpenGL::GL ${CMAKE_DL_LIBS}
                               shadelab_warnings)
