@@ -6,6 +6,7 @@ add_library(shadelab_app
     src/fonts.cpp
     src/labels.cpp
     src/player.cpp
+    src/player_panel.cpp
     src/screenshot.cpp
     src/text_wrap.cpp
 )

@@ -54,9 +54,36 @@ void add_app_command(CLI::App& app) {
         float font_scale = 1.0f;
         float theta = -1.0f;
         bool figures = false;
+        std::string file, seek, grain, inspect, view, shading, image_size;
+        bool play = false;
+        float zoom = 0.0f;
+        int bench_frames = 0;
     };
     auto opt = std::make_shared<Options>();
-    CLI::App* sub = app.add_subcommand("app", "Open the visualizer (the local-model explorer)");
+    CLI::App* sub = app.add_subcommand(
+        "app",
+        "Open the visualizer: the step-through player on FILE, and the local-model explorer");
+    sub->add_option("file", opt->file,
+                    "A scene (.json) or a trace (.sltrace) to open in the player; without it the "
+                    "explorer is shown");
+    sub->add_option("--seek", opt->seek,
+                    "Start at this step: a number, end, \"pixel X,Y\", \"scanline Y\", "
+                    "\"triangle T\", \"vertex V\", \"object O\" (each may end in \"of object N\")");
+    sub->add_option("--grain", opt->grain, "Stepping grain")
+        ->check(CLI::IsMember({"object", "normal", "vertex", "triangle", "scanline", "pixel"}));
+    sub->add_option("--inspect", opt->inspect, "X,Y: show this pixel in the inspector");
+    sub->add_option("--view", opt->view, "The player's side view")
+        ->check(CLI::IsMember({"inspector", "parameters", "normals", "lighting", "compare"}));
+    sub->add_option("--shading", opt->shading, "Trace the scene in this mode")
+        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+    sub->add_option("--size", opt->image_size, "WxH: trace the scene at this image size");
+    sub->add_flag("--play", opt->play, "Start playing");
+    sub->add_option("--zoom", opt->zoom, "Canvas pixels per image pixel (centred on the step)")
+        ->check(CLI::Range(0.25f, 256.0f));
+    sub->add_option("--bench-frames", opt->bench_frames,
+                    "Measure: scrub the whole trace over this many frames, then change n a few "
+                    "times; print frame times and memory, then exit")
+        ->check(CLI::Range(2, 100000));
     sub->add_option("--screenshot", opt->screenshot,
                     "Render --frames frames, save the window to this PNG file and exit "
                     "(its directory is made when missing)");
@@ -91,6 +118,19 @@ void add_app_command(CLI::App& app) {
         o.font_scale = opt->font_scale;
         o.theta_deg = opt->theta;
         o.scroll_to_figures = opt->figures;
+        o.open = opt->file;
+        o.seek = opt->seek;
+        o.grain = opt->grain;
+        o.inspect = opt->inspect;
+        o.view = opt->view;
+        o.shading = opt->shading;
+        o.play = opt->play;
+        o.zoom = opt->zoom;
+        o.bench_frames = opt->bench_frames;
+        if (!opt->image_size.empty() &&
+            std::sscanf(opt->image_size.c_str(), "%dx%d", &o.image_width, &o.image_height) != 2)
+            throw InputError(ErrorCode::BadArgument, "--size",
+                             "expected WxH (e.g. 640x480), got \"" + opt->image_size + "\"");
         o.language = opt->lang == "ja"   ? app::Language::Japanese
                      : opt->lang == "en" ? app::Language::English
                                          : app::Language::JapaneseEnglish;

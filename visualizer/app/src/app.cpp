@@ -4,7 +4,10 @@
 #include "shadelab/app/app.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cinttypes>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -95,6 +98,15 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
         case Shortcut::Quit:
             s.quit = true;
             break;
+        case Shortcut::PlayPause:
+        case Shortcut::StepForward:
+        case Shortcut::StepBack:
+        case Shortcut::CoarserForward:
+        case Shortcut::CoarserBack:
+        case Shortcut::First:
+        case Shortcut::Last:
+            if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
+            break;
     }
 }
 
@@ -110,6 +122,10 @@ void draw_main_menu(AppState& s) {
         ImGui::GetMainViewport()->WorkSize.x < 48.0f * ImGui::GetFontSize())
         lang = Language::Japanese;
     if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu(widget_label(Text::MenuFile, lang).c_str())) {
+        if (ImGui::MenuItem(label(Text::MenuOpen, lang).c_str())) s.player.open_dialog = true;
+        ImGui::EndMenu();
+    }
     if (ImGui::BeginMenu(widget_label(Text::MenuView, lang).c_str())) {
         if (ImGui::BeginMenu(widget_label(Text::MenuLanguage, lang).c_str(), s.japanese_font)) {
             const struct {
@@ -138,6 +154,13 @@ void draw_main_menu(AppState& s) {
         if (ImGui::MenuItem(label(Text::MenuQuit, lang).c_str())) apply_shortcut(s, Shortcut::Quit);
         ImGui::EndMenu();
     }
+    // The two tabs: the player and the local-model explorer.
+    ImGui::Separator();
+    if (ImGui::MenuItem(widget_label(Text::TabPlayer, lang).c_str(), nullptr, s.tab == Tab::Player))
+        s.tab = Tab::Player;
+    if (ImGui::MenuItem(widget_label(Text::TabExplorer, lang).c_str(), nullptr,
+                        s.tab == Tab::Explorer))
+        s.tab = Tab::Explorer;
     // Font size and language at a click, for a lecturer at the projector.
     ImGui::Separator();
     // The buttons stay; their caption goes when the bar is short of room.
@@ -254,7 +277,18 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
         case SDLK_F1:
             return Shortcut::Help;
         case SDLK_F11:
+        case SDLK_f:
             return Shortcut::FullScreen;
+        case SDLK_SPACE:
+            return Shortcut::PlayPause;
+        case SDLK_RIGHT:
+            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserForward : Shortcut::StepForward;
+        case SDLK_LEFT:
+            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserBack : Shortcut::StepBack;
+        case SDLK_HOME:
+            return Shortcut::First;
+        case SDLK_END:
+            return Shortcut::Last;
         case SDLK_ESCAPE:
             return Shortcut::Escape;
         default:
@@ -262,6 +296,164 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
     }
 }
 
+// Arrow keys step again while held; the other shortcuts act once per press.
+bool repeats(Shortcut k) {
+    return k == Shortcut::StepForward || k == Shortcut::StepBack || k == Shortcut::CoarserForward ||
+           k == Shortcut::CoarserBack;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// VmRSS of this process, in bytes (0 when /proc is not there).
+std::uint64_t resident_bytes() {
+    std::FILE* f = std::fopen("/proc/self/status", "r");
+    if (!f) return 0;
+    char line[256];
+    std::uint64_t kb = 0;
+    while (std::fgets(line, sizeof line, f))
+        if (std::sscanf(line, "VmRSS: %" SCNu64 " kB", &kb) == 1) break;
+    std::fclose(f);
+    return kb * 1024;
+}
+
+// The player as the command line asks: a mode or size to re-trace in, the grain, the step,
+// the inspected pixel, the view, the zoom.
+void setup_player(AppState& s, const RunOptions& o) {
+    PlayerUi& ui = s.player;
+    Player& p = *ui.player;
+    const auto fail = [&](const std::string& m) {
+        ui.message = m;
+        std::fprintf(stderr, "shadelab app: %s\n", m.c_str());
+    };
+    if (p.empty()) return;
+    try {
+        bool again = false;
+        if (!o.shading.empty()) {
+            p.settings().shading = o.shading == "flat"    ? ShadingMode::Flat
+                                   : o.shading == "phong" ? ShadingMode::Phong
+                                                          : ShadingMode::Gouraud;
+            again = true;
+        }
+        if (o.image_width > 0 && o.image_height > 0) {
+            p.settings().width = o.image_width;
+            p.settings().height = o.image_height;
+            again = true;
+        }
+        if (again && p.has_scene()) p.retrace();
+    } catch (const std::exception& e) {
+        fail(e.what());
+    }
+    if (!o.grain.empty()) {
+        if (auto g = parse_grain(o.grain))
+            ui.grain = *g;
+        else
+            fail("--grain " + o.grain +
+                 ": expected object, normal, vertex, triangle, scanline or pixel");
+    }
+    if (!o.seek.empty()) {
+        try {
+            seek_by_text(p, o.seek);
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+    }
+    int x = 0, y = 0;
+    if (!o.inspect.empty() && std::sscanf(o.inspect.c_str(), "%d,%d", &x, &y) == 2) {
+        ui.inspect_x = x;
+        ui.inspect_y = y;
+    }
+    const struct {
+        const char* name;
+        PlayerView view;
+    } views[] = {{"inspector", PlayerView::Inspector},
+                 {"parameters", PlayerView::Parameters},
+                 {"normals", PlayerView::Normals},
+                 {"lighting", PlayerView::Lighting},
+                 {"compare", PlayerView::Compare}};
+    for (const auto& v : views)
+        if (o.view == v.name) {
+            ui.view = v.view;
+            ui.view_requested = true;
+        }
+    ui.playing = o.play;
+    if (o.zoom > 0.0f) {
+        ui.zoom = o.zoom;
+        // Centred on what the step is about: the pixel, the scanline's span, the triangle.
+        const StepPlace at = p.place();
+        const Trace& t = p.trace();
+        if (at.pixel != kNone) {
+            const PixelPlace pp = locate_pixel(t, at.pixel);
+            ui.pan_x = float(pp.x) + 0.5f;
+            ui.pan_y = float(pp.y) + 0.5f;
+        } else if (at.scanline != kNone) {
+            ui.pan_x = 0.5f * (t.scanlines[at.scanline].x_a + t.scanlines[at.scanline].x_b);
+            ui.pan_y = y_p(t.scanlines[at.scanline]);
+        } else if (ui.inspect_x >= 0) {
+            ui.pan_x = float(ui.inspect_x) + 0.5f;
+            ui.pan_y = float(ui.inspect_y) + 0.5f;
+        }
+    }
+}
+
+// --bench-frames: scrub the whole trace one frame at a time, then change a parameter a few
+// times; frame times from the start of a frame's work to the end of its drawing (glFinish).
+struct BenchClock {
+    static constexpr int kRetraces = 9;
+    double open_ms = 0.0;
+    std::uint64_t rss_before = 0, rss_after = 0;
+    std::vector<double> scrub_ms, change_ms;
+    std::chrono::steady_clock::time_point t0;
+    void before_frame(AppState& s, int frame, int frames) {
+        Player& p = *s.player.player;
+        t0 = std::chrono::steady_clock::now();
+        if (p.empty()) return;
+        if (frame <= frames) {
+            const std::uint64_t last = p.step_count() - 1;
+            p.seek(frames > 1 ? last * std::uint64_t(frame - 1) / std::uint64_t(frames - 1) : last);
+        } else if (p.has_scene() && !p.scene().materials.empty()) {
+            float& n = p.scene().materials[0].n;  // n: 10 → 11 → 10 …, a re-trace each time
+            n = (frame % 2) ? n + 1.0f : n - 1.0f;
+            s.player.retrace_requested = true;
+        }
+    }
+    bool after_frame(const AppState& s, int frame, int frames) {
+        glFinish();
+        const double ms = ms_since(t0);
+        if (frame <= frames)
+            scrub_ms.push_back(ms);
+        else
+            change_ms.push_back(ms);
+        const bool can_change = s.player.player->has_scene();
+        return frame >= frames + (can_change ? kRetraces : 0);
+    }
+    static double quantile(std::vector<double> v, double q) {
+        if (v.empty()) return 0.0;
+        std::sort(v.begin(), v.end());
+        return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
+    }
+    void report(const AppState& s, const RunOptions& o) const {
+        const Player& p = *s.player.player;
+        std::printf("bench: %s at %dx%d, %llu steps, trace %.1f MB\n", o.open.c_str(), p.width(),
+                    p.height(), static_cast<unsigned long long>(p.step_count()),
+                    p.empty() ? 0.0 : double(p.trace().byte_size()) / 1e6);
+        std::printf("  open (read or trace, index, final image): %.1f ms\n", open_ms);
+        // The first frames build the font atlas and the textures: left out.
+        std::vector<double> scrub(scrub_ms.begin() + (scrub_ms.size() > 3 ? 3 : 0), scrub_ms.end());
+        std::printf("  scrubbing, %zu frames: median %.2f ms, p99 %.2f ms\n", scrub.size(),
+                    quantile(scrub, 0.5), quantile(scrub, 0.99));
+        if (!change_ms.empty())
+            std::printf(
+                "  parameter change (n) to redrawn frame, %zu times: median %.1f ms, max %.1f ms\n",
+                change_ms.size(), quantile(change_ms, 0.5), quantile(change_ms, 1.0));
+        const double beyond = double(rss_after) - double(rss_before) -
+                              (p.empty() ? 0.0 : double(p.trace().byte_size()));
+        std::printf(
+            "  resident memory: +%.1f MB on opening, of which %.1f MB beyond the trace's records\n",
+            double(rss_after - rss_before) / 1e6, beyond / 1e6);
+    }
+};
 }  // namespace
 
 // --- [SECTION] run_app ---------------------------------------------------------------------
@@ -293,7 +485,7 @@ RunResult run_app(const RunOptions& o) {
         return r;
     }
     SDL_GL_MakeCurrent(window, gl);
-    SDL_GL_SetSwapInterval(o.screenshot.empty() ? 1 : 0);
+    SDL_GL_SetSwapInterval(o.screenshot.empty() && o.bench_frames == 0 ? 1 : 0);
 
     // Setup Dear ImGui: no imgui.ini in the working directory.
     IMGUI_CHECKVERSION();
@@ -312,8 +504,25 @@ RunResult run_app(const RunOptions& o) {
     if (o.scroll_to_figures) s.view.scroll_to_figures = 3;  // the layout settles in 2 frames
     const Fonts fonts{find_japanese_font(), find_symbol_font()};
     build_fonts(s, fonts, base_style);
+    if (!s.japanese_font) std::fprintf(stderr, "shadelab app: %s\n", s.font_message.c_str());
 
+    // The player: open, re-trace as asked, seek, inspect. Each failure is shown in the
+    // window (and printed); the player keeps what it had.
+    BenchClock bench;
+    if (!o.open.empty()) {
+        bench.rss_before = resident_bytes();
+        const auto t0 = std::chrono::steady_clock::now();
+        open_in_player(s, o.open);
+        bench.open_ms = ms_since(t0);
+        bench.rss_after = resident_bytes();
+    }
+    setup_player(s, o);
+
+    // Measuring and screenshots: the pointer out of the way (no hover, no tooltip).
+    if (!o.screenshot.empty() || o.bench_frames > 0)
+        SDL_WarpMouseInWindow(window, o.width - 1, o.height - 1);
     RunResult result;
+    auto last_frame = std::chrono::steady_clock::now();
     const int frames = std::max(o.frames, 1);
     for (int frame = 1; !s.quit; ++frame) {
         // Events: ImGui first; the shortcuts only when no text field has the keyboard.
@@ -324,8 +533,13 @@ RunResult run_app(const RunOptions& o) {
             if (ev.type == SDL_WINDOWEVENT && ev.window.event == SDL_WINDOWEVENT_CLOSE &&
                 ev.window.windowID == SDL_GetWindowID(window))
                 s.quit = true;
-            if (ev.type == SDL_KEYDOWN && !io.WantTextInput && ev.key.repeat == 0)
-                if (auto k = shortcut_for(ev.key.keysym)) apply_shortcut(s, *k, any_popup_open());
+            if (ev.type == SDL_KEYDOWN && !io.WantTextInput)
+                if (auto k = shortcut_for(ev.key.keysym); k && (ev.key.repeat == 0 || repeats(*k)))
+                    apply_shortcut(s, *k, any_popup_open());
+            if (ev.type == SDL_DROPFILE && ev.drop.file) {  // a scene or trace dropped on us
+                open_in_player(s, ev.drop.file);
+                SDL_free(ev.drop.file);
+            }
         }
         if (s.quit) break;
         // Full screen as the view asks (F11, Esc).
@@ -339,13 +553,21 @@ RunResult run_app(const RunOptions& o) {
             ImGui_ImplOpenGL3_CreateFontsTexture();
         }
 
+        const auto now = std::chrono::steady_clock::now();
+        advance_player(s, std::chrono::duration<double>(now - last_frame).count());
+        last_frame = now;
+        if (o.bench_frames > 0) bench.before_frame(s, frame, o.bench_frames);
+
         // Frame: the panels in order.
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         ImGui::NewFrame();
         apply_frame_requests(s);
         draw_main_menu(s);
-        draw_local_model_explorer(s);
+        if (s.tab == Tab::Player)
+            draw_player(s);
+        else
+            draw_local_model_explorer(s);
         draw_shortcuts_window(s);
         ImGui::Render();
 
@@ -370,7 +592,9 @@ RunResult run_app(const RunOptions& o) {
             s.quit = true;
         }
         SDL_GL_SwapWindow(window);
+        if (o.bench_frames > 0 && bench.after_frame(s, frame, o.bench_frames)) s.quit = true;
     }
+    if (o.bench_frames > 0) bench.report(s, o);
 
     // Cleanup.
     ImGui_ImplOpenGL3_Shutdown();

@@ -456,8 +456,7 @@ void draw_cos_n_plot(const AppState& s, Language lang, const LocalModel& m, ImVe
 // N up from the point O on the surface; L at θ from N (below the surface when θ > 90°: the
 // face is turned away from the light, and the diagram says so), R its mirror image, V at α
 // from R. Every label stays inside the child: the scale is set by the longest reach.
-void draw_vector_diagram(const AppState& s, Language lang, ImVec2 size) {
-    const ExplorerState& e = s.explorer;
+void draw_vector_diagram(const ExplorerState& e, Language lang, ImVec2 size) {
     ImGui::BeginChild("diagram", size, true);
     wrapped_heading(figure_title(Text::Diagram, lang));
     const DiagramVectors v = diagram_vectors(e);
@@ -524,6 +523,10 @@ void draw_vector_diagram(const AppState& s, Language lang, ImVec2 size) {
 }
 
 }  // namespace
+
+void draw_lighting_diagram(const ExplorerState& e, Language lang, float width, float height) {
+    draw_vector_diagram(e, lang, ImVec2(width, height));
+}
 
 // --- [SECTION] the panel -------------------------------------------------------------------
 void draw_local_model_explorer(AppState& s) {
@@ -614,7 +617,7 @@ void draw_local_model_explorer(AppState& s) {
     };
     draw_swatches(s, lang, model, place(layout.swatch));
     draw_cos_n_plot(s, lang, model, place(layout.plot));
-    draw_vector_diagram(s, lang, place(layout.diagram));
+    draw_vector_diagram(s.explorer, lang, place(layout.diagram));
     if (layout.compact) {
         ImGui::SetCursorPos(ImVec2(origin.x, origin.y + layout.figures_h));
         ImGui::Dummy(ImVec2(1.0f, style.ItemSpacing.y));

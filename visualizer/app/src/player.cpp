@@ -145,6 +145,7 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
     label_ = std::move(next->label);
     background_ = next->background;
     last_trace_ms_ = next->ms;
+    ++generation_;
 
     const Trace& t = *trace_;
     w_ = t.header.width;

@@ -7,6 +7,7 @@
 
 #include "shadelab/app/explorer.h"
 #include "shadelab/app/labels.h"
+#include "shadelab/app/player_panel.h"
 
 namespace shadelab::app {
 
@@ -25,8 +26,12 @@ struct ViewState {
     int scroll_to_figures = 0;  // > 0: scroll a compact page to the figures (for so many frames)
 };
 
+enum class Tab { Player, Explorer };
+
 struct AppState {
     ExplorerState explorer;
+    PlayerUi player;          // the step-through player (player_panel.h)
+    Tab tab = Tab::Explorer;  // the tab shown; opening a file shows the player
     ViewState view;
     bool japanese_font = true;  // false: no font with Japanese glyphs was found: English only
     std::string font_message;   // why the fonts are not the preferred ones, else empty
@@ -37,7 +42,24 @@ struct AppState {
 
 // The keyboard shortcuts, independent of SDL so tests can press them. Escape is the Esc key
 // (press_escape); Quit is the menu's Help → Quit.
-enum class Shortcut { Language, Larger, Smaller, ResetSize, Help, FullScreen, Escape, Quit };
+// The player's keys act on the player tab only.
+enum class Shortcut {
+    Language,
+    Larger,
+    Smaller,
+    ResetSize,
+    Help,
+    FullScreen,
+    Escape,
+    Quit,
+    PlayPause,
+    StepForward,
+    StepBack,
+    CoarserForward,
+    CoarserBack,
+    First,
+    Last,
+};
 struct ShortcutInfo {
     Shortcut shortcut;
     const char* keys;  // "L", "+ / =", ...
@@ -50,7 +72,12 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::ResetSize, "0", Text::KeyReset},
     {Shortcut::Help, "F1", Text::KeyHelp},
     {Shortcut::FullScreen, "F11", Text::KeyFullScreen},
+    {Shortcut::FullScreen, "F", Text::KeyFullScreen},
     {Shortcut::Escape, "Esc", Text::KeyEscape},
+    {Shortcut::PlayPause, "Space", Text::KeyPlay},
+    {Shortcut::StepForward, "\u2192 / \u2190", Text::KeyStep},
+    {Shortcut::CoarserForward, "Shift + \u2192 / \u2190", Text::KeyCoarser},
+    {Shortcut::First, "Home / End", Text::KeyHomeEnd},
 };
 // Escape with `popup_open` telling whether a menu or popup is open (ImGui's popup stack);
 // other shortcuts ignore it.
@@ -73,6 +100,12 @@ Language effective_language(const AppState& s);  // English when no Japanese fon
 void draw_main_menu(AppState& s);
 void draw_local_model_explorer(AppState& s);
 void draw_shortcuts_window(AppState& s);
+void draw_player(AppState& s);  // player_panel.cpp
+// Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
+// was, with the message in the window (and on stderr). Returns whether it opened.
+bool open_in_player(AppState& s, const std::string& file);
+// Play: advances by speed × dt steps of the chosen grain.
+void advance_player(AppState& s, double dt_seconds);
 
 // --- Running the window -------------------------------------------------------------------
 struct RunOptions {
@@ -84,6 +117,21 @@ struct RunOptions {
     float font_scale = kDefaultFontScale;  // kMinFontScale–kMaxFontScale
     float theta_deg = -1.0f;               // >= 0: the explorer's θ at start (else its default)
     bool scroll_to_figures = false;        // start with a compact page scrolled to its figures
+    // The player: a scene or trace to open (the player tab is then shown), and where to start.
+    std::string open;
+    std::string seek;     // a step number, or a step name: "pixel 20,14", "scanline 14",
+                          // "triangle 3", "vertex 2" (of object 0, or "... of object N")
+    std::string grain;    // object | normal | vertex | triangle | scanline | pixel
+    std::string inspect;  // "x,y": the inspector shows this pixel
+    std::string view;     // inspector | parameters | normals | lighting | compare
+    std::string shading;  // flat | gouraud | phong: re-trace in this mode
+    int image_width = 0, image_height = 0;  // > 0: re-trace at this size
+    bool play = false;                      // start playing
+    float zoom = 0.0f;                      // canvas pixels per image pixel (0: fit)
+    // Measurements: render so many frames scrubbing the whole trace, print the frame times
+    // (median, 99th percentile), the time of a parameter change to its redrawn frame, the
+    // resident memory; then exit.
+    int bench_frames = 0;
 };
 enum class RunStatus { Ok, NoDisplay, Failed };
 struct RunResult {

@@ -99,6 +99,75 @@ FormulaLanguage formula_language(Language l);
     X(TermSurface, "面自身の明るさ", "the surface's own light")                                                                    \
     X(TermTransmitted, "透過光", "transmitted")                                                                                    \
     X(TermTotal, "合計 (各チャンネル)", "total (per channel)")                                                                     \
+    X(TabPlayer, "プレーヤー", "Player")                                                                                           \
+    X(TabExplorer, "局所照明モデル", "Local model")                                                                                \
+    X(MenuFile, "ファイル", "File")                                                                                                \
+    X(MenuOpen, "開く…", "Open…")                                                                                                  \
+    X(PlayerTitle, "ステップ実行プレーヤー", "Step-through player")                                                                \
+    X(NothingOpen,                                                                                                                 \
+      "シーンかトレースを開く（ファイル → 開く、またはウィンドウへドラッグ＆ドロップ）",                                           \
+      "Open a scene or a trace (File → Open, or drag and drop it onto the window)")                                                \
+    X(Play, "再生", "play")                                                                                                        \
+    X(Pause, "一時停止", "pause")                                                                                                  \
+    X(Speed, "速さ（ステップ/秒）", "speed (steps/s)")                                                                             \
+    X(GrainLabel, "単位", "grain")                                                                                                 \
+    X(GrainObject, "物体", "object")                                                                                               \
+    X(GrainNormal, "法線の平均", "normal averaging")                                                                               \
+    X(GrainVertex, "頂点", "vertex")                                                                                               \
+    X(GrainTriangle, "三角形", "triangle")                                                                                         \
+    X(GrainScanline, "走査線", "scanline")                                                                                         \
+    X(GrainPixel, "画素", "pixel")                                                                                                 \
+    X(StepLabel, "ステップ", "step")                                                                                               \
+    X(JumpTriangle, "三角形へ", "to triangle")                                                                                     \
+    X(JumpScanline, "走査線 y へ", "to scanline y")                                                                                \
+    X(JumpPixel, "画素 (x, y) へ", "to pixel (x, y)")                                                                              \
+    X(FormulaPanel, "式（現在のステップ、数値入り）",                                                                              \
+      "Formula (the current step, with its numbers)")                                                                              \
+    X(AlgorithmPanel, "アルゴリズム", "Algorithm")                                                                                 \
+    X(Inspector, "画素の検査", "Inspector")                                                                                        \
+    X(InspectorHint, "画像の画素をクリックすると、その画素の導出と記録を表示",                                                     \
+      "click a pixel of the image: its derivation and its records")                                                                \
+    X(RecordsAtPixel, "この画素の記録（描画順、隠れたものも）",                                                                    \
+      "the records at this pixel (drawing order, hidden ones too)")                                                                \
+    X(SeekToWriter, "この画素を書いたステップへ", "seek to the step that wrote it")                                                \
+    X(Written, "書き込み", "written")                                                                                              \
+    X(Hidden, "隠れた（深度テストで不合格）", "hidden (failed the depth test)")                                                    \
+    X(Parameters, "パラメータ", "Parameters")                                                                                      \
+    X(NoScene, "トレースファイルにはシーンがないため、再トレースはできない",                                                       \
+      "a trace file holds no scene: nothing to re-trace")                                                                          \
+    X(ShadingLabel, "シェーディング", "shading")                                                                                   \
+    X(SceneModes, "シーンの指定どおり", "as the scene says")                                                                       \
+    X(ImageSize, "画像の大きさ (幅, 高さ)", "image size (width, height)")                                                          \
+    X(Apply, "適用", "apply")                                                                                                      \
+    X(LightPosition, "光源の位置", "light position")                                                                               \
+    X(LightDirection, "光の進む方向", "light direction")                                                                           \
+    X(NormalsView, "法線の平均", "Normal averaging")                                                                               \
+    X(LightingView, "照明", "Lighting")                                                                                            \
+    X(Compare, "比較", "Compare")                                                                                                  \
+    X(CompareRow, "輝度の断面（行 y、(R + G + B)/3）",                                                                             \
+      "intensity profile along row y, (R + G + B)/3")                                                                              \
+    X(LightingEvaluations, "照明の計算回数", "lighting evaluations")                                                               \
+    X(KeyPlay, "再生 / 一時停止", "play / pause")                                                                                  \
+    X(KeyStep, "選んだ単位で 1 ステップ進む / 戻る",                                                                               \
+      "one step of the chosen grain forward / back")                                                                               \
+    X(KeyCoarser, "一つ粗い単位で進む / 戻る",                                                                                     \
+      "one step of the next coarser grain forward / back")                                                                         \
+    X(KeyHomeEnd, "最初 / 最後のステップ", "first / last step")                                                                    \
+    X(CanvasHint,                                                                                                                  \
+      "ホイール: 拡大縮小、右ドラッグ: 移動、クリック: 検査、ダブルクリック: そのステップへ",                                      \
+      "wheel: zoom, right-drag: pan, click: inspect, double-click: seek to it")                                                    \
+    X(Fit, "全体表示", "fit")                                                                                                      \
+    X(NoLitPoint, "このステップには照明の計算がない", "no lighting is evaluated at this step")                                     \
+    X(NoNormal, "このステップには法線の平均がない", "no normal averaging at this step")                                            \
+    X(TracedIn, "トレース時間", "traced in")                                                                                       \
+    X(OpenTitle, "ファイルを開く（シーン .json / トレース .sltrace）",                                                             \
+      "Open a file (scene .json / trace .sltrace)")                                                                                \
+    X(Cancel, "キャンセル", "cancel")                                                                                              \
+    X(TruncatedTrace, "このトレースは max_bytes で打ち切られている（一部のみ）",                                                   \
+      "this trace was cut at max_bytes (partial)")                                                                                 \
+    X(OrbitHint, "ドラッグで回転", "drag to orbit")                                                                                \
+    X(TessellationNote, "球の分割数はシーンファイルで変える（stacks, slices）",                                                    \
+      "sphere tessellation: change stacks and slices in the scene file")                                                           \
     X(FontMissing, "日本語のフォントが見つからないため英語のみ表示（fonts-ipaexfont-gothic）",                                     \
       "No font with Japanese glyphs was found (install fonts-ipaexfont-gothic); "                                                  \
       "showing English only.")

@@ -78,6 +78,9 @@ public:
     void open_trace(Trace trace, std::string label);
     bool empty() const { return !trace_; }
     const std::string& label() const { return label_; }  // the file (or what was opened)
+    // Counts the traces installed (an opening, a re-trace): caches keyed on it know when the
+    // trace changed under them.
+    std::uint64_t generation() const { return generation_; }
     bool has_scene() const { return scene_ != nullptr; }
 
     // --- live parameters (scenes only) ---
@@ -154,6 +157,7 @@ private:
     PlayerRenderSettings settings_;
     std::string label_;
     double last_trace_ms_ = 0.0;
+    std::uint64_t generation_ = 0;
     glm::vec3 background_{0.0f};
     // Step tables: the first step of each object, triangle and scanline.
     std::vector<std::uint64_t> object_step_, triangle_step_, scanline_step_;

@@ -1,0 +1,103 @@
+// The player's window state and the plain functions behind its panels: the formula panel's
+// lines, the algorithm panel's pseudocode and highlighted line, the inspector's text, the
+// row profile of the comparison. Tests call these without a window; player_panel.cpp draws
+// them with Dear ImGui.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shadelab/app/explorer.h"
+#include "shadelab/app/labels.h"
+#include "shadelab/app/player.h"
+
+namespace shadelab::app {
+
+enum class PlayerView { Inspector, Parameters, Normals, Lighting, Compare };
+
+// Flat, Gouraud and Phong of the same scene, drawn once when asked (no trace).
+struct Comparison {
+    std::uint64_t generation = ~0ull;  // the player's generation it was made for
+    std::array<Image, 3> images;       // flat, Gouraud, Phong
+    std::array<RenderStats, 3> stats;
+    std::array<unsigned, 3> textures{};
+};
+
+struct PlayerUi {
+    std::shared_ptr<Player> player = std::make_shared<Player>();
+    bool playing = false;
+    float speed = 30.0f;  // steps of the grain per second
+    double carry = 0.0;   // fractional steps owed by play
+    Grain grain = Grain::Scanline;
+    PlayerView view = PlayerView::Inspector;
+    bool view_requested = false;  // select `view`'s tab in the next frame
+    // The canvas: zoom in screen pixels per image pixel (0: fit the panel), pan in image
+    // pixels (the image point at the panel's centre).
+    float zoom = 0.0f;
+    float pan_x = -1.0f, pan_y = -1.0f;  // < 0: the image's centre
+    int inspect_x = -1, inspect_y = -1;  // the inspected pixel, or -1
+    std::string message;                 // the last error, shown until dismissed
+    bool retrace_requested = false;
+    int profile_row = -1;  // the comparison's row (-1: the current scanline's, or the middle)
+    float orbit_yaw = 0.6f, orbit_pitch = 0.7f;  // the normal view: about N_v, elevation
+    int jump_triangle = 0, jump_y = 0, jump_x = 0, jump_py = 0;
+    bool open_dialog = false;
+    std::string dialog_dir;
+    std::array<char, 1024> path_field{};
+    std::array<int, 2> size_field{};  // the image-size field, set from the trace when it changes
+    std::uint64_t size_generation = ~0ull;
+    std::shared_ptr<Comparison> comparison;
+    // Caches: the canvas texture and the formula text, remade when the step changes.
+    unsigned texture = 0;
+    int texture_w = 0, texture_h = 0;
+    std::uint64_t shown_k = ~0ull, shown_generation = ~0ull;
+    std::vector<std::uint8_t> display;
+    std::uint64_t formula_k = ~0ull, formula_generation = ~0ull;
+    Language formula_lang = Language::English;
+    std::vector<std::pair<bool, std::string>> formula_text;  // (is a formula, the line)
+    int algorithm_grain = -1;  // the grain the algorithm panel last scrolled to
+};
+
+// --- the panels' texts --------------------------------------------------------------------
+// The formula panel: the current step named ("scanline y = 14 of triangle 0 of object 0"),
+// then the derivation lines as `shadelab trace show` prints them (to_text), each with
+// whether it carries a formula. Japanese lines in Japanese (with English after them in ja+en).
+std::vector<std::pair<bool, std::string>> formula_panel_text(const Player& p, Language lang);
+
+// The algorithm panel: the procedure of one shading mode in the lecture's terms, one line per
+// statement, each tagged with the grain of the step that runs it.
+struct AlgorithmLine {
+    int indent = 0;
+    Grain grain = Grain::Object;
+    bool runs_step = false;  // this line is where a step of `grain` happens
+    const char* ja = "";
+    const char* en = "";
+    std::optional<Formula> formula;  // shown after the words: formula_text (formula.h)
+};
+const std::vector<AlgorithmLine>& algorithm_lines(ShadingMode mode);
+// The line of the current step (the first line running that grain), or -1.
+int algorithm_current_line(ShadingMode mode, Grain g);
+ShadingMode current_mode(const Player& p);  // of the current step's object
+
+// The inspector at pixel (x, y): its decided derivation (trace show --pixel), then one line
+// per record at the pixel in drawing order.
+std::vector<std::string> inspector_text(const Player& p, int x, int y, Language lang);
+
+// The comparison's profile along row y: (R + G + B)/3 of each column, for one image.
+std::vector<float> row_profile(const Image& image, int y);
+
+// The player's shortcuts (Space, arrows, Home/End) acting on the player's state.
+void player_shortcut(PlayerUi& ui, int key);  // key: a Shortcut's value (app.h)
+
+// Parses a --seek value ("1234", "pixel 20,14", "scanline 14 of triangle 0", "triangle 3",
+// "vertex 2", optionally "... of object N") and seeks; throws InputError(BadArgument) naming it.
+void seek_by_text(Player& p, const std::string& text);
+
+// The explorer's N, L, R, V diagram (explorer_panel.cpp), for the player's lighting view.
+void draw_lighting_diagram(const ExplorerState& e, Language lang, float width, float height);
+
+}  // namespace shadelab::app
