@@ -1012,10 +1012,12 @@ void draw_compare(PlayerUi& ui, Language lang, ImVec2 size) {
     for (int m = 0; m < 3; ++m) {
         if (m) ImGui::SameLine();
         ImGui::BeginGroup();
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + shown_w);
         ImGui::TextColored(
             ImGui::ColorConvertU32ToFloat4(colours[m]), "%s: %s %llu", names[m],
             label(Text::LightingEvaluations, lang).c_str(),
             static_cast<unsigned long long>(c.stats[std::size_t(m)].lighting_evaluations));
+        ImGui::PopTextWrapPos();
         const ImVec2 a = ImGui::GetCursorScreenPos();
         ImGui::Image(texture_id(c.textures[std::size_t(m)]), ImVec2(shown_w, img_h));
         const float yline = a.y + (row + 0.5f) * img_h / first.height;

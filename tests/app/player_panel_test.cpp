@@ -1,0 +1,267 @@
+// The player's panels as plain functions (formula, algorithm, inspector, profile, keys,
+// --seek), and end to end: the real application under Xvfb opens a scene at a step, and
+// shows a bad file's message in its window instead of failing.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb/stb_image.h>
+
+#include "shadelab/app/app.h"
+#include "shadelab/error.h"
+
+using namespace shadelab;
+using namespace shadelab::app;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::filesystem::path kSource = SHADELAB_SOURCE_DIR;
+const std::string kTriangle = (kSource / "lessons/scenes/single_triangle.json").string();
+
+bool any_line(const std::vector<std::string>& lines, const std::string& part) {
+    for (const std::string& l : lines)
+        if (l.find(part) != std::string::npos) return true;
+    return false;
+}
+
+std::vector<std::string> texts(const std::vector<std::pair<bool, std::string>>& lines) {
+    std::vector<std::string> out;
+    for (const auto& l : lines) out.push_back(l.second);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("The formula panel shows the step's derivation, as trace show prints it",
+          "[app][player][panels]") {
+    Player p;
+    p.open_file(kTriangle);
+    seek_by_text(p, "pixel 20,14");
+    const auto lines = formula_panel_text(p, Language::English);
+    REQUIRE(lines.size() > 2);
+    CHECK_THAT(lines[0].second, Contains("pixel (20, 14)"));
+    CHECK_FALSE(lines[0].first);
+    // The rest is derive_pixel's text, line for line (the numbers worked by hand in
+    // tests/CMakeLists.txt: I_p = (0.860, 0.576, 0.292)).
+    const std::vector<std::string> want = derive_pixel(p.trace(), p.current().record);
+    const std::vector<std::string> got = texts(lines);
+    CHECK(std::vector<std::string>(got.begin() + 1, got.end()) == want);
+    CHECK(any_line(got,
+                   "= (0.746, 0.499, 0.253) · 0.1196 + (0.875, 0.586, 0.297) · 0.8804 = "
+                   "(0.860, 0.576, 0.292)"));
+    // Formula lines are marked: the I_p line is one, the heading statement is not.
+    bool ip_marked = false;
+    for (const auto& [formula, text] : lines)
+        if (text.find("I_p = I_a (x_b − x_p)/(x_b − x_a)") != std::string::npos)
+            ip_marked = formula;
+    CHECK(ip_marked);
+    // In Japanese the words change, the numbers do not.
+    const auto ja = texts(formula_panel_text(p, Language::Japanese));
+    CHECK(any_line(ja, "画素 (20, 14)"));
+    CHECK(any_line(ja, "(0.860, 0.576, 0.292)"));
+}
+
+TEST_CASE("The algorithm panel lights the line of the current step", "[app][player][panels]") {
+    // Each mode has a line for each grain, and the scanline's first line is x_a's formula.
+    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
+        for (int g = 0; g < kGrainCount; ++g) {
+            const int line = algorithm_current_line(m, Grain(g));
+            REQUIRE(line >= 0);
+            CHECK(algorithm_lines(m)[std::size_t(line)].grain == Grain(g));
+        }
+    const auto& gouraud = algorithm_lines(ShadingMode::Gouraud);
+    CHECK(gouraud[std::size_t(algorithm_current_line(ShadingMode::Gouraud, Grain::Scanline))]
+              .formula == Formula::EdgeXa);
+    CHECK(
+        gouraud[std::size_t(algorithm_current_line(ShadingMode::Gouraud, Grain::Pixel))].formula ==
+        Formula::Span);
+    const auto& phong = algorithm_lines(ShadingMode::Phong);
+    CHECK(phong[std::size_t(algorithm_current_line(ShadingMode::Phong, Grain::Pixel))].formula ==
+          Formula::NormalSpan);
+    Player p;
+    p.open_file(kTriangle);
+    CHECK(current_mode(p) == ShadingMode::Gouraud);  // the scene's mode
+    p.settings().shading = ShadingMode::Phong;
+    p.retrace();
+    CHECK(current_mode(p) == ShadingMode::Phong);
+}
+
+TEST_CASE("The inspector lists every record at a pixel and derives the one that set it",
+          "[app][player][panels]") {
+    Player p;
+    p.open_file(kTriangle);
+    const auto lines = inspector_text(p, 20, 14, Language::English);
+    CHECK(any_line(lines, "I_p = (0.860, 0.576, 0.292)  written"));
+    CHECK(any_line(lines, "pixel (20, 14): centre (x_p, y_p) = (20.5, 14.5)"));
+    CHECK(any_line(inspector_text(p, 0, 0, Language::English), "no record"));
+    // Two spheres' worth of overlap: the coarse sphere's back faces are hidden records.
+    Player q;
+    q.open_file(kSource / "lessons/scenes/coarse_sphere.json");
+    const Trace& t = q.trace();
+    bool found_hidden = false;
+    for (std::uint32_t i = 0; i < t.pixels.size() && !found_hidden; ++i) {
+        if (t.pixels[i].flags & PixelDepthPass) continue;
+        const PixelPlace at = locate_pixel(t, i);
+        const auto text = inspector_text(q, at.x, at.y, Language::English);
+        found_hidden = any_line(text, "hidden");
+        CHECK(q.records_at(at.x, at.y).size() >= 2);
+    }
+    CHECK(found_hidden);
+}
+
+TEST_CASE("The row profile is (R + G + B)/3 of each column", "[app][player][panels]") {
+    Image img;
+    img.width = 3;
+    img.height = 2;
+    img.color = {glm::vec3(0.0f),
+                 glm::vec3(0.3f, 0.6f, 0.9f),
+                 glm::vec3(1.0f, 0.0f, 0.5f),
+                 glm::vec3(0.1f),
+                 glm::vec3(0.2f),
+                 glm::vec3(0.3f)};
+    // Row 0: 0, (0.3 + 0.6 + 0.9)/3 = 0.6, (1 + 0 + 0.5)/3 = 0.5.
+    const std::vector<float> r0 = row_profile(img, 0);
+    REQUIRE(r0.size() == 3);
+    CHECK(r0[0] == Approx(0.0f));
+    CHECK(r0[1] == Approx(0.6f));
+    CHECK(r0[2] == Approx(0.5f));
+    CHECK(row_profile(img, 1)[2] == Approx(0.3f));
+    CHECK(row_profile(img, 2).empty());
+}
+
+TEST_CASE("The player's keys step at the grain and the next coarser one", "[app][player][keys]") {
+    AppState s;
+    s.tab = Tab::Player;
+    Player& p = *s.player.player;
+    p.open_file(kTriangle);
+    s.player.grain = Grain::Scanline;
+    apply_shortcut(s, Shortcut::First);
+    CHECK(p.step_index() == 0);
+    apply_shortcut(s, Shortcut::StepForward);
+    CHECK(p.current() == Step{Grain::Scanline, 0});
+    apply_shortcut(s, Shortcut::StepForward);
+    CHECK(p.current() == Step{Grain::Scanline, 1});
+    apply_shortcut(s, Shortcut::StepBack);
+    CHECK(p.current() == Step{Grain::Scanline, 0});
+    apply_shortcut(s, Shortcut::CoarserBack);  // Shift+←: the previous triangle
+    CHECK(p.current() == Step{Grain::Triangle, 0});
+    apply_shortcut(s, Shortcut::Last);
+    CHECK(p.step_index() == p.step_count() - 1);
+    apply_shortcut(s, Shortcut::PlayPause);  // at the end: play starts again from the top
+    CHECK(s.player.playing);
+    CHECK(p.step_index() == 0);
+    advance_player(s, 0.1);  // 30 steps/s × 0.1 s = 3 scanlines
+    CHECK(p.current() == Step{Grain::Scanline, 2});
+    // On the explorer's tab the player's keys do nothing.
+    s.tab = Tab::Explorer;
+    apply_shortcut(s, Shortcut::First);
+    CHECK(p.current() == Step{Grain::Scanline, 2});
+}
+
+TEST_CASE("--seek names steps by meaning and refuses what is not there", "[app][player][errors]") {
+    Player p;
+    p.open_file(kTriangle);
+    seek_by_text(p, "scanline 14");
+    CHECK(p.current().kind == Grain::Scanline);
+    CHECK(p.trace().scanlines[p.current().record].y == 14);
+    seek_by_text(p, "triangle 0");
+    CHECK(p.current() == Step{Grain::Triangle, 0});
+    seek_by_text(p, "vertex 2");
+    CHECK(p.current().kind == Grain::Vertex);
+    CHECK(p.trace().vertices[p.current().record].vertex == 2);
+    seek_by_text(p, "12");
+    CHECK(p.step_index() == 12);
+    seek_by_text(p, "end");
+    CHECK(p.step_index() == p.step_count() - 1);
+    const auto refused = [&](const std::string& text, const std::string& says) {
+        try {
+            seek_by_text(p, text);
+            FAIL("accepted " << text);
+        } catch (const InputError& e) {
+            CHECK(e.code() == ErrorCode::BadArgument);
+            CHECK_THAT(e.what(), Contains("--seek"));
+            CHECK_THAT(e.what(), Contains(says));
+        }
+    };
+    refused("triangle 5", "triangle 5 of object 0 is not in the trace");
+    refused("scanline 99", "no scanline at row 99");
+    refused("999999", "the trace has steps 0..");
+    refused("row 3", "not a step");
+    refused("pixel 0,0", "");  // background: no record there
+}
+
+// --- end to end, under Xvfb ---------------------------------------------------------------
+namespace {
+
+// Runs the real command line; skips the test (exit 77) without xvfb-run.
+int run_app(const std::string& args, const std::string& png, std::string& stderr_text) {
+    const std::string exe = SHADELAB_CLI;
+    REQUIRE(std::filesystem::exists(exe));
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
+        std::printf("SKIPPED: xvfb-run is not installed (Debian packages xvfb and xauth)\n");
+        std::fflush(stdout);
+        std::exit(SHADELAB_SKIP_CODE);
+    }
+    const std::string err = png + ".stderr";
+    std::filesystem::remove(png);
+    const std::string cmd = "xvfb-run -a -s \"-screen 0 1280x800x24\" \"" + exe + "\" app " + args +
+                            " --width 1280 --height 800 --lang en --frames 3 --screenshot \"" +
+                            png + "\" > /dev/null 2> \"" + err + "\"";
+    const int code = std::system(cmd.c_str());
+    std::ifstream in(err);
+    stderr_text.assign(std::istreambuf_iterator<char>(in), {});
+    return code;
+}
+
+// Pixels of the error text's colour (player_panel.cpp kError: 1.00, 0.45, 0.40 → 255, 115, 102).
+int error_coloured_pixels(const std::string& png) {
+    int w = 0, h = 0, n = 0;
+    stbi_uc* img = stbi_load(png.c_str(), &w, &h, &n, 3);
+    REQUIRE(img != nullptr);
+    int count = 0;
+    for (int i = 0; i < w * h; ++i)
+        if (img[3 * i] == 255 && img[3 * i + 1] == 115 && img[3 * i + 2] == 102) ++count;
+    stbi_image_free(img);
+    return count;
+}
+
+}  // namespace
+
+TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, not fatal",
+          "[app][e2e][player]") {
+    const auto dir = std::filesystem::temp_directory_path();
+    std::string err;
+    const std::string good = (dir / "shadelab_e2e_player.png").string();
+    REQUIRE(run_app("\"" + kTriangle + "\" --seek \"pixel 20,14\" --grain pixel", good, err) == 0);
+    CHECK(err.find("shadelab app:") == std::string::npos);
+    CHECK(error_coloured_pixels(good) == 0);
+    // A missing file, a non-trace and a broken scene: the window opens (the screenshot is
+    // written), stderr names the file and the problem, the message is drawn in red.
+    const std::string missing = (dir / "shadelab_no_such.sltrace").string();
+    std::filesystem::remove(missing);
+    const std::string junk = (dir / "shadelab_e2e_junk.sltrace").string();
+    std::ofstream(junk, std::ios::binary) << "this is not a trace, it is plain text........";
+    const std::string broken = (kSource / "tests/formats/data/negative_radius.json").string();
+    const struct {
+        std::string file, says;
+    } cases[] = {
+        {missing, "no such file"}, {junk, "not a ShadeLab trace"}, {broken, "/objects/0/radius"}};
+    for (const auto& c : cases) {
+        INFO(c.file);
+        const std::string png = (dir / "shadelab_e2e_bad.png").string();
+        REQUIRE(run_app("\"" + c.file + "\"", png, err) == 0);
+        CHECK_THAT(err, Contains(c.file));
+        CHECK_THAT(err, Contains(c.says));
+        CHECK(error_coloured_pixels(png) > 20);
+    }
+    std::filesystem::remove(junk);
+}
