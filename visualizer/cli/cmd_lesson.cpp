@@ -1,0 +1,322 @@
+// `shadelab lesson list|check|show|answer`: the lessons on the command line, for a student
+// without a display and for a lecturer checking a new lesson (docs/lesson-format.md).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "lang.h"
+#include "options.h"
+#include "shadelab/error.h"
+#include "shadelab/formats/image_file.h"
+#include "shadelab/lessons/lesson.h"
+#include "shadelab/lessons/question.h"
+
+namespace shadelab::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct LessonArgs {
+    std::vector<std::string> files;
+    std::string file;
+    std::string dir;
+    int step = 0;  // 1-based; 0: every step (show)
+    std::string answer;
+    std::uint64_t attempt = 0;
+    std::string image;
+    int precision = 3;
+    std::string lang;
+};
+
+lessons::Lang lesson_lang(const std::string& text) {
+    switch (parse_lang(text)) {
+        case Lang::Japanese:
+            return lessons::Lang::Japanese;
+        case Lang::JapaneseEnglish:
+            return lessons::Lang::JapaneseEnglish;
+        default:
+            return lessons::Lang::English;
+    }
+}
+
+void print(const std::string& text, const std::string& indent = "") {
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = text.find('\n', start);
+        const std::string line =
+            text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        std::printf("%s%s\n", indent.c_str(), line.c_str());
+        if (end == std::string::npos) break;
+        start = end + 1;
+    }
+}
+
+std::size_t step_index(const lessons::Lesson& lesson, int step, Lang l) {
+    if (step < 1 || std::size_t(step) > lesson.steps.size())
+        throw InputError(
+            ErrorCode::BadArgument, "--step",
+            tr(l,
+               "step " + std::to_string(step) + " does not exist; the lesson has steps 1.." +
+                   std::to_string(lesson.steps.size()),
+               "ステップ " + std::to_string(step) + " はない; このレッスンのステップは 1.." +
+                   std::to_string(lesson.steps.size())));
+    return std::size_t(step - 1);
+}
+
+std::string mode_name(const lessons::StepState& s) {
+    return std::string(to_string(s.options.shading.value_or(s.scene.shading)));
+}
+
+void print_question(const lessons::QuestionInstance& q, lessons::Lang lang, Lang l) {
+    std::printf("\n%s\n", tr(l, "Question:", "問題:").c_str());
+    print(in_language(q.prompt, lang), "  ");
+    if (q.question.kind == lessons::QuestionKind::Choice) {
+        for (std::size_t i = 0; i < q.choices.size(); ++i)
+            std::printf(
+                "  %zu) %s  %s\n", i + 1, q.choices[i].id.c_str(),
+                in_language(q.choices[i].label,
+                            lang == lessons::Lang::JapaneseEnglish ? lessons::Lang::Japanese : lang)
+                    .c_str());
+    }
+    const std::string how =
+        q.question.kind == lessons::QuestionKind::Number
+            ? tr(l, "a number, within ± " + format_number(q.question.tolerance, 4),
+                 "数値（許容誤差 ± " + format_number(q.question.tolerance, 4) + "）")
+        : q.question.kind == lessons::QuestionKind::Choice
+            ? tr(l, "the id or number of a choice", "選択肢の id か番号")
+            : tr(l, "a pixel x,y, within " + std::to_string(int(q.question.tolerance)) + " pixels",
+                 "画素 x,y（" + std::to_string(int(q.question.tolerance)) + " 画素以内）");
+    std::printf("  (%s: shadelab lesson answer FILE --step %zu ANSWER%s)\n",
+                tr(l, "answer with", "答え方").c_str(), q.step + 1,
+                q.attempt ? (" --attempt " + std::to_string(q.attempt)).c_str() : "");
+    std::printf("  %s\n", how.c_str());
+}
+
+// The profile of one row: I_p (the image's values) at up to 24 columns where something is drawn.
+void print_row_profile(const lessons::Rendered& r, int row, Lang l) {
+    std::printf("\n%s\n", tr(l, "row profile y = " + std::to_string(row) + " (x: r g b)",
+                             "行 y = " + std::to_string(row) + " の明るさ (x: r g b)")
+                              .c_str());
+    const int w = r.image.width;
+    std::vector<int> xs;
+    for (int x = 0; x < w; ++x)
+        if (std::isfinite(r.image.depth[std::size_t(row) * std::size_t(w) + std::size_t(x)]))
+            xs.push_back(x);
+    if (xs.empty()) {
+        std::printf(
+            "  %s\n",
+            tr(l, "(nothing drawn on this row)", "（この行には何も描かれていない）").c_str());
+        return;
+    }
+    const std::size_t stride = std::max<std::size_t>(1, (xs.size() + 23) / 24);
+    for (std::size_t i = 0; i < xs.size(); i += stride) {
+        const glm::vec3 c = r.image.color[std::size_t(row) * std::size_t(w) + std::size_t(xs[i])];
+        std::printf("  %4d: %s %s %s\n", xs[i], format_number(c.x).c_str(),
+                    format_number(c.y).c_str(), format_number(c.z).c_str());
+    }
+}
+
+void print_comparison(const lessons::StepState& s, Lang l) {
+    std::printf(
+        "\n%s\n",
+        tr(l, "the three shading modes on this scene:", "この場面での 3 つのシェーディング:")
+            .c_str());
+    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        RenderOptions o = s.options;
+        o.shading = m;
+        Image image;
+        const RenderStats st = render(s.scene, o, image);
+        std::printf("  %-8s %s\n", std::string(to_string(m)).c_str(),
+                    tr(l,
+                       std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
+                           std::to_string(st.pixels_written) + " pixels written",
+                       "照明計算 " + std::to_string(st.lighting_evaluations) +
+                           " 回, 画素書き込み " + std::to_string(st.pixels_written))
+                        .c_str());
+    }
+}
+
+void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
+    const Lang l = parse_lang(a.lang);
+    const lessons::Lang lang = lesson_lang(a.lang);
+    const lessons::Step& s = lesson.steps[k];
+    const lessons::StepState state = lessons::state_at(lesson, k);
+    std::string head = tr(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
+                       std::to_string(lesson.steps.size());
+    if (!s.title.en.empty())
+        head += ": " + in_language(s.title, lang == lessons::Lang::JapaneseEnglish
+                                                ? lessons::Lang::Japanese
+                                                : lang);
+    head +=
+        "  [" + mode_name(state) + (s.target ? ", " + to_string(*s.target) : std::string()) + "]";
+    std::printf("%s\n", head.c_str());
+    print(in_language(s.narration, lang), "  ");
+    if (!detail) return;
+    const lessons::Rendered r = lessons::render_state(state);
+    if (!a.image.empty()) formats::write_png(a.image, r.image);
+    const lessons::Show show =
+        s.show.value_or(s.target ? lessons::Show::Derivation : lessons::Show::Image);
+    std::printf("\n%s\n",
+                tr(l,
+                   std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
+                       mode_name(state) + " shading, " +
+                       std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
+                   std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
+                       mode_name(state) + " シェーディング, 照明計算 " +
+                       std::to_string(r.stats.lighting_evaluations) + " 回")
+                    .c_str());
+    if (s.target && show != lessons::Show::Comparison && show != lessons::Show::RowProfile) {
+        const RecordRef ref = find_step(r.trace, *s.target, lesson.file);
+        std::printf("\n");
+        for (const std::string& line : lessons::derivation_text(r, ref, lang, a.precision))
+            std::printf("%s\n", line.c_str());
+    }
+    if (show == lessons::Show::Comparison) print_comparison(state, l);
+    if (show == lessons::Show::RowProfile) print_row_profile(r, s.row, l);
+    if (s.question) print_question(lessons::pose(lesson, k, a.attempt), lang, l);
+}
+
+fs::path default_lesson_dir(const std::string& given) {
+    if (!given.empty()) return given;
+    std::error_code ec;
+    if (fs::is_directory("lessons/lessons", ec)) return "lessons/lessons";
+    return fs::path(SHADELAB_SOURCE_DIR) / "lessons" / "lessons";
+}
+
+void run_list(const LessonArgs& a) {
+    const Lang l = parse_lang(a.lang);
+    const lessons::Lang lang = lesson_lang(a.lang);
+    const fs::path dir = default_lesson_dir(a.dir);
+    const auto files = lessons::list_lessons(dir);
+    if (files.empty())
+        throw InputError(
+            ErrorCode::MissingFile, dir.string(),
+            tr(l, "no lesson files (*.json) here", "レッスンファイル (*.json) がない"));
+    for (const fs::path& f : files) {
+        const lessons::Lesson lesson = lessons::load_lesson(f, false);
+        const std::string shown = fs::exists("lessons/lessons") || !a.dir.empty()
+                                      ? f.string()
+                                      : "lessons/lessons/" + f.filename().string();
+        std::printf(
+            "%-40s %-6s %s (%zu %s)\n", shown.c_str(), lesson.section.c_str(),
+            in_language(lesson.title,
+                        lang == lessons::Lang::JapaneseEnglish ? lessons::Lang::Japanese : lang)
+                .c_str(),
+            lesson.steps.size(), tr(l, "steps", "ステップ").c_str());
+    }
+}
+
+void run_check(const LessonArgs& a) {
+    const Lang l = parse_lang(a.lang);
+    for (const std::string& file : a.files) {
+        const lessons::Lesson lesson = lessons::load_lesson(file);
+        std::size_t questions = 0;
+        for (const auto& s : lesson.steps) questions += s.question.has_value();
+        std::printf(
+            "%s: %s\n", file.c_str(),
+            tr(l,
+               "ok, " + std::to_string(lesson.steps.size()) + " steps, " +
+                   std::to_string(questions) + " questions, every reference found in the trace",
+               "OK: ステップ " + std::to_string(lesson.steps.size()) + ", 問題 " +
+                   std::to_string(questions) + ", すべての参照がトレースにある")
+                .c_str());
+    }
+}
+
+void run_show(const LessonArgs& a) {
+    const lessons::Lang lang = lesson_lang(a.lang);
+    const lessons::Lesson lesson = lessons::load_lesson(a.file);
+    const Lang l = parse_lang(a.lang);
+    if (a.step > 0) {
+        show_step(lesson, step_index(lesson, a.step, l), a, true);
+        return;
+    }
+    std::printf("%s  %s\n", lesson.section.c_str(), in_language(lesson.title, lang).c_str());
+    if (!lesson.summary.en.empty()) print(in_language(lesson.summary, lang), "  ");
+    std::printf("\n");
+    for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
+        show_step(lesson, k, a, false);
+        if (lesson.steps[k].question)
+            std::printf("  %s\n",
+                        tr(l, "(a question: --step " + std::to_string(k + 1) + " shows it)",
+                           "（問題あり: --step " + std::to_string(k + 1) + " で表示）")
+                            .c_str());
+        std::printf("\n");
+    }
+}
+
+void run_answer(const LessonArgs& a) {
+    const Lang l = parse_lang(a.lang);
+    const lessons::Lang lang = lesson_lang(a.lang);
+    const lessons::Lesson lesson = lessons::load_lesson(a.file);
+    const std::size_t k = step_index(lesson, a.step, l);
+    if (!lesson.steps[k].question)
+        throw InputError(ErrorCode::BadArgument, "--step",
+                         tr(l, "step " + std::to_string(a.step) + " asks no question",
+                            "ステップ " + std::to_string(a.step) + " には問題がない"));
+    const lessons::QuestionInstance q = lessons::pose(lesson, k, a.attempt);
+    print(in_language(q.prompt, lang));
+    const lessons::Feedback f = lessons::grade(q, a.answer, lang);
+    for (const std::string& line : f.lines) print(line);
+    std::fflush(stdout);
+    if (!f.correct) std::exit(3);  // a wrong answer: not an error, but scripts can tell
+}
+
+}  // namespace
+
+void add_lesson_command(CLI::App& app) {
+    CLI::App* lesson =
+        app.add_subcommand("lesson", "Lessons: list, check, show a step, answer a question");
+    lesson->require_subcommand(1);
+
+    auto list = std::make_shared<LessonArgs>();
+    CLI::App* li = lesson->add_subcommand("list", "List the lessons (lessons/lessons/*.json)");
+    li->add_option("--dir", list->dir, "Directory of lesson files");
+    add_lang_option(li, list->lang);
+    li->callback([list] { run_list(*list); });
+
+    auto check = std::make_shared<LessonArgs>();
+    CLI::App* c =
+        lesson->add_subcommand("check", "Load lessons and check every step against the trace");
+    c->add_option("file", check->files, "Lesson files")->required();
+    add_lang_option(c, check->lang);
+    c->callback([check] { run_check(*check); });
+
+    auto show = std::make_shared<LessonArgs>();
+    CLI::App* s = lesson->add_subcommand(
+        "show", "Print a lesson's narration, or one step with its derivation");
+    s->add_option("file", show->file, "Lesson file")->required();
+    s->add_option("--step", show->step,
+                  "Step number (1-based): its narration, derivation, question")
+        ->check(CLI::Range(1, 100000));
+    s->add_option("--attempt", show->attempt,
+                  "Practise: draw the question's random parameters anew");
+    s->add_option("--image", show->image, "With --step: write the step's render to this PNG");
+    s->add_option("--precision", show->precision, "Decimals (default 3)")->check(CLI::Range(1, 9));
+    add_lang_option(s, show->lang);
+    s->callback([show] { run_show(*show); });
+
+    auto answer = std::make_shared<LessonArgs>();
+    CLI::App* a = lesson->add_subcommand(
+        "answer",
+        "Answer a step's question: a number, a choice's id, or a pixel x,y (exit 3 if wrong)");
+    a->add_option("file", answer->file, "Lesson file")->required();
+    a->add_option("--step", answer->step, "Step number (1-based)")
+        ->required()
+        ->check(CLI::Range(1, 100000));
+    a->add_option("answer", answer->answer, "The answer")->required();
+    a->add_option("--attempt", answer->attempt,
+                  "The attempt the question was drawn with (default 0)");
+    add_lang_option(a, answer->lang);
+    a->callback([answer] { run_answer(*answer); });
+}
+
+}  // namespace shadelab::cli
