@@ -349,10 +349,14 @@ void number_from_angles(QuestionInstance& q) {
     const float as_rad = 180.0f / std::numbers::pi_v<float>;
     const LocalModel radians =
         local_model_from_angles(m, th * as_rad, al * as_rad, be * as_rad, L_p);
+    // Lambert's term unclamped, as the calculator gives it: K_d · L_p · cos(θ rad).
+    const double slip = q.question.quantity == Quantity::model_L_d
+                            ? double(m.K_d[c]) * L_p[c] * std::cos(double(th))
+                            : pick(radians);
     add_slip(q, {"度とラジアンの取り違え", "degrees taken as radians"},
              "cos θ = cos(" + num(th, 0) + " rad) = " + num(std::cos(th)) + ", cos α = cos(" +
                  num(al, 0) + " rad) = " + num(std::cos(al)),
-             pick(radians));
+             slip);
     if (q.question.quantity == Quantity::model_L_r) {
         Material one = m;
         one.n = 1.0f;
@@ -784,14 +788,49 @@ std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, La
             return derive_scanline(r.trace, record.index, o);
         case RecordKind::Vertices:
             return derive_vertex(r.trace, record.index, o);
+        case RecordKind::Objects: {
+            // The triangles of an object: what was drawn of it, then its first triangle.
+            const ObjectRecord& ob = r.trace.objects[record.index];
+            std::size_t drawn = 0;
+            for (std::uint32_t k = ob.first_triangle; k < ob.first_triangle + ob.triangle_count;
+                 ++k)
+                drawn += TriangleOutcome(r.trace.triangles[k].outcome) == TriangleOutcome::Drawn;
+            const std::string mode(to_string(ShadingMode(ob.shading)));
+            const std::string n = std::to_string(ob.object);
+            std::vector<std::string> out = {
+                lang == Lang::English
+                    ? "object " + n + ": " + std::to_string(ob.triangle_count) +
+                          " triangle records (" + std::to_string(drawn) + " drawn), " +
+                          std::to_string(ob.normal_count) + " vertex normals, " + mode + " shading"
+                    : "物体 " + n + ": 三角形の記録 " + std::to_string(ob.triangle_count) +
+                          "（描画 " + std::to_string(drawn) + "）, 頂点法線 " +
+                          std::to_string(ob.normal_count) + ", " + mode + " シェーディング"};
+            if (ob.triangle_count > 0) {
+                const auto first =
+                    derivation_text(r, {RecordKind::Triangles, ob.first_triangle}, lang, precision);
+                out.insert(out.end(), first.begin(), first.end());
+            }
+            return out;
+        }
         case RecordKind::Triangles: {
             const TriangleRecord& t = r.trace.triangles[record.index];
-            std::vector<std::string> out;
+            std::string corners;
+            for (std::uint32_t v : t.v)
+                corners += (corners.empty() ? "" : ", ") +
+                           (r.trace.vertices[v].vertex == kNone
+                                ? std::string("clip")
+                                : "v" + std::to_string(r.trace.vertices[v].vertex));
+            std::vector<std::string> out = {
+                (lang == Lang::English ? "triangle " + std::to_string(t.triangle) + " of object " +
+                                             std::to_string(t.object) + " (" + corners + ")"
+                                       : "物体 " + std::to_string(t.object) + " の三角形 " +
+                                             std::to_string(t.triangle) + " (" + corners + ")")};
             if (t.lighting != kNone) {
                 std::uint32_t material = 0;
                 for (const ObjectRecord& ob : r.trace.objects)
                     if (ob.object == t.object) material = ob.material;
-                out = derive_lighting(r.trace, t.lighting, material, o);
+                const auto lit = derive_lighting(r.trace, t.lighting, material, o);
+                out.insert(out.end(), lit.begin(), lit.end());
             }
             for (std::uint32_t v : t.v) {
                 const auto more = derive_vertex(r.trace, v, o);
