@@ -110,3 +110,26 @@ set_tests_properties("every shadelab command in README.md and docs/*.md runs as 
 if(SHADELAB_BUILD_APP)
     target_link_libraries(tests_app PRIVATE PkgConfig::IMGUI)
 endif()
+# The lesson commands: check passes on a shipped lesson; a right answer exits 0, a wrong one 3
+# with the expected value and the slip (I_p at (20, 14) = 0.860; swapped weights 0.761, worked
+# out above); a bad reference exits 1 naming the file, the JSON pointer and the problem.
+add_test(NAME "shadelab lesson check, show and answer (right 0, wrong 3, bad lesson 1)"
+         COMMAND sh -c [=[
+exe=$1; l=lessons/lessons/10_gouraud_triangle.json
+"$exe" lesson check "$l" || { echo "FAIL: lesson check exited with $?"; exit 1; }
+"$exe" lesson show "$l" --step 5 --lang ja | grep -qF 'I_p = I_a (x_b − x_p)/(x_b − x_a)' ||
+    { echo "FAIL: show --step 5 prints no I_p derivation"; exit 1; }
+"$exe" lesson answer "$l" --step 5 0.860 || { echo "FAIL: right answer exited with $?"; exit 1; }
+out=$("$exe" lesson answer "$l" --step 5 0.761); code=$?
+printf '%s\n' "$out"
+[ "$code" -eq 3 ] || { echo "FAIL: wrong answer exited with $code, expected 3"; exit 1; }
+printf '%s\n' "$out" | grep -qF 'expected I_p = 0.8600' || { echo "FAIL: no expected value"; exit 1; }
+printf '%s\n' "$out" | grep -qF 'the two weights swapped' || { echo "FAIL: no slip"; exit 1; }
+err=$("$exe" lesson check tests/lessons/data/bad_reference.json 2>&1); code=$?
+printf '%s\n' "$err"
+[ "$code" -eq 1 ] || { echo "FAIL: bad lesson exited with $code, expected 1"; exit 1; }
+printf '%s\n' "$err" | grep -qF 'bad_reference.json: /steps/1/triangle: triangle 40 does not exist; the scene has 1' ||
+    { echo "FAIL: the error does not name the place"; exit 1; }
+]=]
+                 sh $<TARGET_FILE:shadelab>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
