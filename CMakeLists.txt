@@ -51,6 +51,7 @@ if(SHADELAB_BUILD_APP)
     add_subdirectory(visualizer/app)       # shadelab::app      + SDL2, ImGui, GL
 endif()
 add_subdirectory(visualizer/cli)        # shadelab (the command line)
+add_subdirectory(lessons/exercises)     # the graded exercises: shadelab-grader + their package
 if(SHADELAB_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
