@@ -318,8 +318,20 @@ std::uint64_t resident_bytes() {
     return kb * 1024;
 }
 
-// The player as the command line asks: a mode or size to re-trace in, the grain, the step,
-// the inspected pixel, the view, the zoom.
+// The render the command line asks for (a mode, an image size), set before opening.
+void set_render_options(Player& p, const RunOptions& o) {
+    if (!o.shading.empty())
+        p.settings().shading = o.shading == "flat"    ? ShadingMode::Flat
+                               : o.shading == "phong" ? ShadingMode::Phong
+                                                      : ShadingMode::Gouraud;
+    if (o.image_width > 0 && o.image_height > 0) {
+        p.settings().width = o.image_width;
+        p.settings().height = o.image_height;
+    }
+}
+
+// The player as the command line asks: the grain, the step, the inspected pixel, the view,
+// the zoom.
 void setup_player(AppState& s, const RunOptions& o) {
     PlayerUi& ui = s.player;
     Player& p = *ui.player;
@@ -328,23 +340,6 @@ void setup_player(AppState& s, const RunOptions& o) {
         std::fprintf(stderr, "shadelab app: %s\n", m.c_str());
     };
     if (p.empty()) return;
-    try {
-        bool again = false;
-        if (!o.shading.empty()) {
-            p.settings().shading = o.shading == "flat"    ? ShadingMode::Flat
-                                   : o.shading == "phong" ? ShadingMode::Phong
-                                                          : ShadingMode::Gouraud;
-            again = true;
-        }
-        if (o.image_width > 0 && o.image_height > 0) {
-            p.settings().width = o.image_width;
-            p.settings().height = o.image_height;
-            again = true;
-        }
-        if (again && p.has_scene()) p.retrace();
-    } catch (const std::exception& e) {
-        fail(e.what());
-    }
     if (!o.grain.empty()) {
         if (auto g = parse_grain(o.grain))
             ui.grain = *g;
@@ -404,6 +399,10 @@ struct BenchClock {
     double open_ms = 0.0;
     std::uint64_t rss_before = 0, rss_after = 0;
     std::vector<double> scrub_ms, change_ms;
+    std::vector<double> build_ms;  // of scrub_ms: the step's work and building the UI (CPU)
+    void ui_built() {
+        if (build_ms.size() < scrub_ms.size() + 1) build_ms.push_back(ms_since(t0));
+    }
     std::chrono::steady_clock::time_point t0;
     void before_frame(AppState& s, int frame, int frames) {
         Player& p = *s.player.player;
@@ -441,8 +440,12 @@ struct BenchClock {
         std::printf("  open (read or trace, index, final image): %.1f ms\n", open_ms);
         // The first frames build the font atlas and the textures: left out.
         std::vector<double> scrub(scrub_ms.begin() + (scrub_ms.size() > 3 ? 3 : 0), scrub_ms.end());
-        std::printf("  scrubbing, %zu frames: median %.2f ms, p99 %.2f ms\n", scrub.size(),
-                    quantile(scrub, 0.5), quantile(scrub, 0.99));
+        std::vector<double> built(build_ms.begin() + (build_ms.size() > 3 ? 3 : 0), build_ms.end());
+        std::printf(
+            "  scrubbing, %zu frames: median %.2f ms, p99 %.2f ms (seek and UI built on the CPU: "
+            "median %.2f ms, p99 %.2f ms; the rest is drawing)\n",
+            scrub.size(), quantile(scrub, 0.5), quantile(scrub, 0.99), quantile(built, 0.5),
+            quantile(built, 0.99));
         if (!change_ms.empty())
             std::printf(
                 "  parameter change (n) to redrawn frame, %zu times: median %.1f ms, max %.1f ms\n",
@@ -510,6 +513,7 @@ RunResult run_app(const RunOptions& o) {
     // window (and printed); the player keeps what it had.
     BenchClock bench;
     if (!o.open.empty()) {
+        set_render_options(*s.player.player, o);
         bench.rss_before = resident_bytes();
         const auto t0 = std::chrono::steady_clock::now();
         open_in_player(s, o.open);
@@ -570,6 +574,7 @@ RunResult run_app(const RunOptions& o) {
             draw_local_model_explorer(s);
         draw_shortcuts_window(s);
         ImGui::Render();
+        if (o.bench_frames > 0 && frame <= o.bench_frames) bench.ui_built();
 
         // Rendering.
         int w = 0, h = 0;
