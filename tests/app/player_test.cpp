@@ -183,7 +183,8 @@ TEST_CASE("The flagship's last step is the render's image", "[app][player]") {
     p.settings().width = 160;  // small, so the brute-force check stays quick
     p.settings().height = 120;
     p.open_file(kSource / "lessons/scenes/four_spheres.json");
-    CHECK(p.final_rgb8() == to_rgb8(*p.rendered()));
+    p.seek(p.step_count() - 1);  // every pixel record applied, in drawing order
+    CHECK(p.image_rgb8() == to_rgb8(*p.rendered()));
     const std::uint64_t mid = p.step_count() / 2;
     p.seek(mid);
     CHECK(p.image_rgb8() ==
@@ -225,8 +226,16 @@ TEST_CASE("Inspecting pixel (x, y) gives its I_p and the step that wrote it", "[
     CHECK(p.trace().pixels[r].I_p.r == Approx(0.860).margin(0.0006));  // worked above
     CHECK(p.records_at(20, 14) == std::vector<std::uint32_t>{r});      // one triangle covers it
     CHECK(p.written_by(20, 14) == kNone);                              // not yet at step 0
+    p.take_dirty_rows();  // after opening: every row
     p.seek(*p.step_of({RecordKind::Pixels, r}));
     CHECK(p.written_by(20, 14) == r);
+    // The rows written on the way (the triangle's top, row 3, down to row 14) are dirty,
+    // and nothing after that.
+    const auto rows = p.take_dirty_rows();
+    CHECK(rows.first <= 14);
+    CHECK(rows.second == 15);
+    const auto none = p.take_dirty_rows();
+    CHECK(none.first >= none.second);
     // 0.860 · 255 = 219.3 → 219; 0.576 · 255 = 146.9 → 147; 0.292 · 255 = 74.5 → 74 or 75.
     const std::size_t at = 3 * (14 * std::size_t(p.width()) + 20);
     CHECK(int(p.image_rgb8()[at]) == 219);

@@ -169,7 +169,7 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
         }
     }
     total_ = k;
-    index_ = make_pixel_index(t);
+    index_.reset();  // made when first asked for (a step back, the inspector)
 
     // The final image, then back to the start (rewind takes the short way: a fresh image).
     writer_.assign(std::size_t(w_) * h_, kNone);
@@ -177,9 +177,16 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
     rgb_.resize(writer_.size() * 3);
     for (std::size_t i = 0; i < writer_.size(); ++i) std::copy(bg, bg + 3, &rgb_[3 * i]);
     applied_ = 0;
-    apply_forward(std::uint32_t(t.pixels.size()));
-    final_rgb_ = rgb_;
-    k_ = total_ ? total_ - 1 : 0;
+    k_ = 0;
+    if (image_ && image_->width == int(w_) && image_->height == int(h_)) {
+        final_rgb_ = to_rgb8(*image_);  // the render's image is the last step's (tested)
+    } else {
+        apply_forward(std::uint32_t(t.pixels.size()));
+        final_rgb_ = rgb_;
+        k_ = total_ ? total_ - 1 : 0;
+    }
+    dirty_y0_ = 0;
+    dirty_y1_ = int(h_);
 
     // Where to go: the same place if it still exists, else the same step number.
     constexpr std::uint64_t kNotFound = ~std::uint64_t(0);
@@ -440,8 +447,23 @@ std::uint32_t Player::pixels_before(std::uint64_t k) const {
     return t.scanlines[std::size_t(it - scanline_step_.begin())].first_pixel;
 }
 
+const PixelIndex& Player::pixel_index() const {
+    if (!index_) index_ = std::make_unique<PixelIndex>(make_pixel_index(*trace_));
+    return *index_;
+}
+
+std::pair<int, int> Player::take_dirty_rows() {
+    const std::pair<int, int> rows{dirty_y0_, dirty_y1_};
+    dirty_y0_ = int(h_);
+    dirty_y1_ = 0;
+    return rows;
+}
+
 void Player::set_pixel_from(std::size_t xy, std::uint32_t record) {
     writer_[xy] = record;
+    const int y = int(xy / w_);
+    dirty_y0_ = std::min(dirty_y0_, y);
+    dirty_y1_ = std::max(dirty_y1_, y + 1);
     const glm::vec3 c = record == kNone ? background_ : written_colour(*trace_, record);
     rgb_[3 * xy + 0] = to8(c.r);
     rgb_[3 * xy + 1] = to8(c.g);
@@ -483,7 +505,7 @@ void Player::rewind(std::uint32_t to) {
         if (writer_[xy] != i) continue;  // not the one shown (or already taken back)
         // The pixel's writer before `to`: the last depth-passing record there before it.
         std::uint32_t before = kNone;
-        for (std::uint32_t r : seek_pixel(t, index_, int(x), int(y))) {
+        for (std::uint32_t r : seek_pixel(t, pixel_index(), int(x), int(y))) {
             if (r >= to) break;
             if (t.pixels[r].flags & PixelDepthPass) before = r;
         }
@@ -508,7 +530,7 @@ void Player::seek(std::uint64_t k) {
 // --- the inspector -------------------------------------------------------------------------
 std::vector<std::uint32_t> Player::records_at(int x, int y) const {
     if (!trace_ || x < 0 || y < 0 || std::uint32_t(x) >= w_ || std::uint32_t(y) >= h_) return {};
-    return seek_pixel(*trace_, index_, x, y);
+    return seek_pixel(*trace_, pixel_index(), x, y);
 }
 
 std::uint32_t Player::final_writer(int x, int y) const {

@@ -382,14 +382,21 @@ ImTextureID texture_id(unsigned t) {
 }
 
 // The canvas image: pixels written so far in their colours, those still to come dimmed.
+// Only the rows that changed since the last frame are composed and uploaded again.
 void update_canvas_texture(PlayerUi& ui) {
-    const Player& p = *ui.player;
-    if (ui.shown_k == p.step_index() && ui.shown_generation == p.generation()) return;
+    Player& p = *ui.player;
+    const int w = p.width(), h = p.height();
+    const bool fresh = ui.shown_generation != p.generation() || ui.texture_w != w ||
+                       ui.texture_h != h || !ui.texture;
+    const std::pair<int, int> rows = p.take_dirty_rows();
+    const int y0 = fresh ? 0 : rows.first, y1 = fresh ? h : rows.second;
+    ui.shown_k = p.step_index();
+    ui.shown_generation = p.generation();
+    if (y0 >= y1) return;
     const std::vector<std::uint8_t>& now = p.image_rgb8();
     const std::vector<std::uint8_t>& last = p.final_rgb8();
     ui.display.resize(now.size());
-    const int w = p.width(), h = p.height();
-    for (int y = 0; y < h; ++y)
+    for (int y = y0; y < y1; ++y)
         for (int x = 0; x < w; ++x) {
             const std::size_t i = std::size_t(y) * w + x;
             const bool written = p.written_by(x, y) != kNone;
@@ -397,9 +404,14 @@ void update_canvas_texture(PlayerUi& ui) {
                 ui.display[3 * i + c] =
                     written ? now[3 * i + c] : std::uint8_t(last[3 * i + c] * 3 / 10);
         }
-    upload(ui.texture, ui.texture_w, ui.texture_h, w, h, ui.display.data());
-    ui.shown_k = p.step_index();
-    ui.shown_generation = p.generation();
+    if (fresh) {
+        upload(ui.texture, ui.texture_w, ui.texture_h, w, h, ui.display.data());
+    } else {
+        glBindTexture(GL_TEXTURE_2D, ui.texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, w, y1 - y0, GL_RGB, GL_UNSIGNED_BYTE,
+                        ui.display.data() + std::size_t(y0) * w * 3);
+    }
 }
 
 // --- [SECTION] canvas ----------------------------------------------------------------------

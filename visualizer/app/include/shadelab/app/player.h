@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shadelab/derivation.h"
@@ -130,6 +131,9 @@ public:
     int height() const { return int(h_); }
     // Pixel records applied so far (those of steps ≤ k).
     std::uint32_t pixels_applied() const { return applied_; }
+    // The rows [first, end) whose pixels changed since the last call (all of them after an
+    // opening or a re-trace), for a display that uploads only what changed.
+    std::pair<int, int> take_dirty_rows();
 
     // --- the inspector ---
     // Every pixel record at (x, y) in drawing order (hidden ones too); empty outside.
@@ -161,7 +165,9 @@ private:
     glm::vec3 background_{0.0f};
     // Step tables: the first step of each object, triangle and scanline.
     std::vector<std::uint64_t> object_step_, triangle_step_, scanline_step_;
-    PixelIndex index_;
+    const PixelIndex& pixel_index() const;
+    mutable std::unique_ptr<PixelIndex> index_;  // made on first use: a sort of every pixel
+    int dirty_y0_ = 0, dirty_y1_ = 0;
     std::uint64_t total_ = 0, k_ = 0;
     std::uint32_t w_ = 0, h_ = 0;
     std::uint32_t applied_ = 0;
