@@ -399,6 +399,7 @@ struct BenchClock {
     double open_ms = 0.0;
     std::uint64_t rss_before = 0, rss_after = 0;
     std::vector<double> scrub_ms, change_ms;
+    std::vector<double> trace_ms;  // of change_ms: the render with its trace recorder
     std::vector<double> build_ms;  // of scrub_ms: the step's work and building the UI (CPU)
     void ui_built() {
         if (build_ms.size() < scrub_ms.size() + 1) build_ms.push_back(ms_since(t0));
@@ -422,8 +423,10 @@ struct BenchClock {
         const double ms = ms_since(t0);
         if (frame <= frames)
             scrub_ms.push_back(ms);
-        else
+        else {
             change_ms.push_back(ms);
+            trace_ms.push_back(s.player.player->last_trace_ms());
+        }
         const bool can_change = s.player.player->has_scene();
         return frame >= frames + (can_change ? kRetraces : 0);
     }
@@ -450,6 +453,9 @@ struct BenchClock {
             std::printf(
                 "  parameter change (n) to redrawn frame, %zu times: median %.1f ms, max %.1f ms\n",
                 change_ms.size(), quantile(change_ms, 0.5), quantile(change_ms, 1.0));
+        if (!trace_ms.empty())
+            std::printf("    of which the traced render: median %.1f ms\n",
+                        quantile(trace_ms, 0.5));
         const double beyond = double(rss_after) - double(rss_before) -
                               (p.empty() ? 0.0 : double(p.trace().byte_size()));
         std::printf(
