@@ -226,7 +226,7 @@ TEST_CASE("Inspecting pixel (x, y) gives its I_p and the step that wrote it", "[
     CHECK(p.trace().pixels[r].I_p.r == Approx(0.860).margin(0.0006));  // worked above
     CHECK(p.records_at(20, 14) == std::vector<std::uint32_t>{r});      // one triangle covers it
     CHECK(p.written_by(20, 14) == kNone);                              // not yet at step 0
-    p.take_dirty_rows();  // after opening: every row
+    p.take_dirty_rows();                                               // after opening: every row
     p.seek(*p.step_of({RecordKind::Pixels, r}));
     CHECK(p.written_by(20, 14) == r);
     // The rows written on the way (the triangle's top, row 3, down to row 14) are dirty,
