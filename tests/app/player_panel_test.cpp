@@ -251,10 +251,30 @@ TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, no
     const std::string junk = (dir / "shadelab_e2e_junk.sltrace").string();
     std::ofstream(junk, std::ios::binary) << "this is not a trace, it is plain text........";
     const std::string broken = (kSource / "tests/formats/data/negative_radius.json").string();
+    // A real trace from the command line, then cut in half, then made version 3.
+    const std::string traced = (dir / "shadelab_e2e_good.sltrace").string();
+    const std::string render = std::string("\"") + SHADELAB_CLI + "\" render \"" + kTriangle +
+                               "\" --out \"" + (dir / "shadelab_e2e_good.png").string() +
+                               "\" --trace \"" + traced + "\" > /dev/null";
+    REQUIRE(std::system(render.c_str()) == 0);
+    std::string bytes;
+    {
+        std::ifstream in(traced, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    REQUIRE(bytes.size() > 64);
+    const std::string cut = (dir / "shadelab_e2e_cut.sltrace").string();
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    const std::string newer = (dir / "shadelab_e2e_newer.sltrace").string();
+    bytes[8] = 3;  // the u32 version at byte 8 (docs/trace-format.md)
+    std::ofstream(newer, std::ios::binary) << bytes;
     const struct {
         std::string file, says;
-    } cases[] = {
-        {missing, "no such file"}, {junk, "not a ShadeLab trace"}, {broken, "/objects/0/radius"}};
+    } cases[] = {{missing, "no such file"},
+                 {junk, "not a ShadeLab trace"},
+                 {broken, "/objects/0/radius"},
+                 {cut, "ends"},
+                 {newer, "version 3 is newer"}};
     for (const auto& c : cases) {
         INFO(c.file);
         const std::string png = (dir / "shadelab_e2e_bad.png").string();
@@ -263,5 +283,5 @@ TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, no
         CHECK_THAT(err, Contains(c.says));
         CHECK(error_coloured_pixels(png) > 20);
     }
-    std::filesystem::remove(junk);
+    for (const std::string& f : {junk, traced, cut, newer}) std::filesystem::remove(f);
 }
