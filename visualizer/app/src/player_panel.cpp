@@ -1150,7 +1150,7 @@ void advance_player(AppState& s, double dt) {
     PlayerUi& ui = s.player;
     Player& p = *ui.player;
     if (!ui.playing || p.empty()) return;
-    ui.carry += dt * double(ui.speed);
+    ui.carry += std::min(dt, 0.1) * double(ui.speed);  // a stalled frame does not owe a burst
     int steps = int(std::min(ui.carry, 1e6));
     ui.carry -= steps;
     // Pixels at high speed: jump straight to the n-th next pixel record.
