@@ -167,7 +167,8 @@ TEST_CASE("The player's keys step at the grain and the next coarser one", "[app]
     CHECK(p.current() == Step{Grain::Scanline, 2});
 }
 
-TEST_CASE("--seek names steps by meaning and refuses what is not there", "[app][player][errors]") {
+TEST_CASE("Seeking by text (--seek) names steps by meaning and refuses what is not there",
+          "[app][player][errors]") {
     Player p;
     p.open_file(kTriangle);
     seek_by_text(p, "scanline 14");
