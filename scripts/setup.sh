@@ -7,7 +7,7 @@ packages="g++ make cmake pkg-config
 libglm-dev catch2 libbenchmark-dev libstb-dev
 nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
 libsdl2-dev libimgui-dev libgl-dev libfreetype-dev
-libcairo2-dev libpango1.0-dev fontconfig fonts-ipaexfont-gothic
+libcairo2-dev libpango1.0-dev fontconfig fonts-ipaexfont-gothic libgif-dev
 xvfb xauth
 clang-format"
 

@@ -7,9 +7,10 @@ add_executable(shadelab
     cmd_render.cpp
     cmd_trace.cpp
     cmd_bench.cpp
+    cmd_figure.cpp
     options.cpp
 )
-target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats CLI11::CLI11
+target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats shadelab::figures CLI11::CLI11
                       $<$<BOOL:${SHADELAB_BUILD_APP}>:shadelab::app> shadelab_warnings)
 target_compile_definitions(shadelab PRIVATE
     SHADELAB_HAVE_APP=$<BOOL:${SHADELAB_BUILD_APP}>

@@ -16,7 +16,7 @@
 
 namespace {
 
-// The lessons of this checkout from any directory: for render, bench and scene check, an
+// The lessons of this checkout from any directory: for render, bench, scene check and figure, an
 // input path "lessons/…" that does not exist in the working directory is read from the
 // source tree's lessons/ (so `shadelab render lessons/scenes/four_spheres.json …` works
 // anywhere). Outputs (--out, -o, --trace) are never redirected.
@@ -24,7 +24,8 @@ std::vector<std::string> with_lessons_found(int argc, char** argv) {
     std::vector<std::string> args(argv, argv + argc);
     if (argc < 2) return args;
     const std::string_view command = args[1];
-    if (command != "render" && command != "bench" && command != "scene") return args;
+    if (command != "render" && command != "bench" && command != "scene" && command != "figure")
+        return args;
     namespace fs = std::filesystem;
     const fs::path source = SHADELAB_SOURCE_DIR;
     std::error_code ec;
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     shadelab::cli::add_render_command(app);
     shadelab::cli::add_trace_command(app);
     shadelab::cli::add_bench_command(app);
+    shadelab::cli::add_figure_command(app);
     const std::vector<std::string> args = with_lessons_found(argc, argv);
     std::vector<const char*> arg_pointers;
     for (const std::string& a : args) arg_pointers.push_back(a.c_str());

@@ -1,0 +1,21 @@
+# shadelab::figures: the lecture's figures drawn from scenes and traces with Cairo and Pango.
+# + cairo (PDF, SVG, PNG), pangocairo, fontconfig, giflib; never SDL or ImGui.
+pkg_check_modules(FIGURES_DEPS REQUIRED IMPORTED_TARGET pangocairo cairo-pdf cairo-svg cairo-png
+                  fontconfig)
+find_package(GIF REQUIRED)   # libgif-dev
+add_library(shadelab_figures
+    src/canvas.cpp
+    src/figure.cpp
+    src/fig_scanline.cpp
+    src/fig_averaging.cpp
+    src/fig_models.cpp
+    src/fig_renders.cpp
+    src/gif.cpp
+    src/spec.cpp
+    src/index.cpp
+)
+add_library(shadelab::figures ALIAS shadelab_figures)
+target_include_directories(shadelab_figures PUBLIC include)
+target_link_libraries(shadelab_figures PUBLIC shadelab::algorithms shadelab::formats
+                      PRIVATE PkgConfig::FIGURES_DEPS GIF::GIF nlohmann_json::nlohmann_json
+                              shadelab_warnings)

@@ -1,0 +1,115 @@
+// The lecture's figures, drawn with Cairo (shapes) and Pango (text) from a scene and the trace
+// of its render: every number printed on a figure is a record of that trace. docs/figures.md.
+// Outputs: PDF (fonts embedded), SVG (drawn glyphs plus the text as <text>), PNG at a DPI;
+// a 16:9 slide or an A4 column; Japanese, English or both. Depends on algorithms and formats.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadelab::figures {
+
+enum class Kind {
+    Scanline,            // 1: the scanline through P: a, b, I_a, I_b, I_p (§4.4.2 step 3)
+    Averaging,           // 2: N_v = Σ N_i / m at one vertex (3-D view and flattened fan)
+    Reflection,          // 3: Lambert (N, L, θ), Phong (N, L, R, V, α), cos^n α against α
+    Transparency,        // 4: K_t against β for several p, K_0 and K_1
+    ReflectionSequence,  // 5: diffuse → + specular → + ambient → + transparency
+    Shadings,            // 6: flat / Gouraud / Phong at two tessellations, lighting counts
+    MachBands,           // 7: a row's intensity under flat and Gouraud, under the strip
+    Flagship,            // 8: the plane with four spheres and shadows
+    RenderingEquation,   // 9: x, x′, x″ with g, ε, ρ, I beside the local model
+};
+inline constexpr Kind kAllKinds[] = {
+    Kind::Scanline,     Kind::Averaging,          Kind::Reflection,
+    Kind::Transparency, Kind::ReflectionSequence, Kind::Shadings,
+    Kind::MachBands,    Kind::Flagship,           Kind::RenderingEquation};
+std::string_view to_string(Kind k);  // "scanline", "averaging", ...
+// The kind named `name`, or nullopt.
+std::optional<Kind> parse_kind(std::string_view name);
+// The kinds' names, "scanline, averaging, …", for messages and --help.
+std::string kind_names();
+
+enum class Format { Pdf, Svg, Png };
+std::string_view to_string(Format f);  // "pdf", "svg", "png"
+enum class Size { Slide, Column };     // 16:9 slide (254 × 142.9 mm), A4 column (85 × 64 mm)
+std::string_view to_string(Size s);
+enum class Language { Japanese, English, JapaneseEnglish };
+std::string_view to_string(Language l);  // "ja", "en", "ja+en"
+
+// What to draw. Empty scene: the kind's shipped scene under lessons/scenes/ (default_scene).
+// The selection picks records of the trace; unset members take the kind's defaults (the
+// middle scanline of the triangle, the middle pixel of the span, the vertex with most faces).
+struct Selection {
+    std::optional<std::uint32_t> object;    // scene object index
+    std::optional<std::uint32_t> triangle;  // mesh triangle index of that object
+    std::optional<int> scanline;            // pixel row y
+    std::optional<int> pixel;               // pixel column x on that row
+    std::optional<std::uint32_t> vertex;    // mesh vertex index (averaging)
+    std::optional<int> row;                 // image row (Mach bands)
+    std::optional<double> view_azimuth;     // averaging: the 3-D view's azimuth and
+    std::optional<double> view_elevation;   // elevation about the vertex normal, degrees
+};
+
+// A range of steps for a step sequence: the scanlines of the selected triangle from
+// `first` to `last` (pixel rows), or the pixels of the selected scanline (`pixels`).
+struct Steps {
+    bool pixels = false;  // false: scanlines; true: the pixels of one scanline
+    std::optional<int> first, last;
+};
+
+struct Request {
+    Kind kind = Kind::Scanline;
+    std::filesystem::path scene;  // empty: default_scene(kind)
+    Selection selection;
+    Language language = Language::English;
+    Size size = Size::Slide;
+    Format format = Format::Pdf;
+    double dpi = 150;                  // PNG only
+    bool formulas = true;              // scanline: the three formulas with the numbers substituted
+    bool grid = false;                 // scanline: the pixel grid with the pixels written so far
+    std::string font = "IPAexGothic";  // the text face (must hold Japanese for ja)
+    std::optional<Steps> steps;        // scanline: a sequence (PDF pages, PNG frames, or a GIF)
+    std::filesystem::path out;
+};
+
+// The shipped scene a kind draws by default, relative to the source tree's lessons/.
+std::filesystem::path default_scene(Kind k, const std::filesystem::path& lessons_dir);
+
+// What a call wrote.
+struct Written {
+    std::vector<std::filesystem::path> files;
+    std::vector<std::string> texts;  // every text drawn (plain, without markup), in order
+};
+
+// Draws the figure and writes it to request.out (for steps with PNG: out_001.png, …; with
+// a .gif name: one animated GIF). Throws InputError for an unknown selection, a scene that
+// lacks what the kind needs, a missing font or an unwritable path; nothing is left half-
+// written (every file goes through a temporary file and a rename).
+Written make_figure(const Request& request, const std::filesystem::path& lessons_dir);
+
+// The `shadelab figure …` command that makes this request (scene paths as given).
+std::string command_line(const Request& request);
+
+// `shadelab figures --out DIR`: every kind in Japanese and English, as PDF, SVG and PNG, plus
+// the scanline sweep as a multi-page PDF and a GIF, and DIR/index.html showing them all with
+// the command that makes each. Each kind is prepared (rendered, traced) once for its six
+// files. `progress` is told of every file written with the seconds it took.
+struct SetEntry {
+    Request request;
+    double seconds = 0;  // preparing (shared by a kind's files, counted on its first) + drawing
+};
+std::vector<SetEntry> make_figure_set(
+    const std::filesystem::path& dir, const std::filesystem::path& lessons_dir, Size size,
+    double dpi, const std::function<void(const SetEntry&, int index, int total)>& progress);
+
+// A figure request from a spec file (JSON, docs/figures.md); relative paths are resolved
+// against the spec's directory. Errors read "FILE: /json/pointer: problem".
+std::vector<Request> load_spec(const std::filesystem::path& file);
+
+}  // namespace shadelab::figures

@@ -1,0 +1,487 @@
+// Figures 5 to 8, drawn from renders: the reflection sequence, flat / Gouraud / Phong at two
+// tessellations with their lighting counts, Mach bands along one row (the trace's pixel
+// records), and the flagship scene as the chapter's opening picture.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "figures_internal.h"
+#include "shadelab/error.h"
+#include "shadelab/formula.h"
+#include "shadelab/geometry.h"
+
+namespace shadelab::figures {
+
+namespace {
+
+struct Picture {
+    std::vector<std::uint8_t> rgb;
+    int w = 0, h = 0;
+    RenderStats stats;
+};
+
+Picture picture(const Scene& scene, int w, int h, std::optional<ShadingMode> shading = {}) {
+    RenderOptions ro;
+    ro.width = w;
+    ro.height = h;
+    ro.shading = shading;
+    Picture p;
+    const Image img = render_plain(scene, ro, &p.stats);
+    p.rgb = to_rgb(img);
+    p.w = img.width;
+    p.h = img.height;
+    return p;
+}
+
+// The picture fitted into a box keeping its aspect; returns where it went.
+Box place(Canvas& c, const Picture& p, Box b, bool nearest = false) {
+    const double s = std::min(b.w / p.w, b.h / p.h);
+    const Box at{b.x + (b.w - p.w * s) / 2, b.y + (b.h - p.h * s) / 2, p.w * s, p.h * s};
+    c.image(p.rgb, p.w, p.h, at.x, at.y, at.w, at.h, nearest);
+    c.rect(at.x, at.y, at.w, at.h, nullptr, &kGrey, 0.5);
+    return at;
+}
+
+std::string count_text(std::uint64_t n) {
+    std::string s = std::to_string(n), out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (i && (s.size() - i) % 3 == 0) out += ",";
+        out += s[i];
+    }
+    return out;
+}
+
+// A sphere object's centre and radius, from its mesh (the mean of its vertices, the largest
+// distance to them).
+bool sphere_of(const Object& o, glm::vec3& centre, float& radius) {
+    if (o.kind != ObjectKind::Sphere || o.mesh.positions.empty()) return false;
+    glm::vec3 sum(0.0f);
+    for (const glm::vec3& p : o.mesh.positions) sum += p;
+    centre = sum / float(o.mesh.positions.size());
+    radius = 0;
+    for (const glm::vec3& p : o.mesh.positions) radius = std::max(radius, glm::length(p - centre));
+    return true;
+}
+
+// --- figure 5 --------------------------------------------------------------------------------
+
+struct SequenceData {
+    std::string name;
+    std::vector<Picture> pictures;  // 4
+    std::string transparent_object;
+};
+
+void draw_sequence(Canvas& c, const SequenceData& d) {
+    const Box box =
+        frame(c, "The local model term by term: diffuse, + specular, + ambient, + transparency",
+              "局所照明モデルを項ごとに: 拡散反射, + 鏡面反射, + 環境光, + 透過",
+              c.note("scene ", "シーン ") + escape(d.name) + " · " +
+                  c.note("transparent in step 4: ", "4 で透明: ") + escape(d.transparent_object));
+    const bool wide = c.width() / c.height() > 1.5;
+    const int cols = wide ? 4 : 2, rows = wide ? 1 : 2;
+    const double gap = 10;
+    const double cw = (box.w - gap * (cols - 1)) / cols;
+    const double ch = (box.h - gap * (rows - 1)) / rows;
+    const char* names_en[] = {"diffuse only", "+ specular", "+ ambient", "+ transparency"};
+    const char* names_ja[] = {"拡散反射のみ", "+ 鏡面反射", "+ 環境光", "+ 透過"};
+    const char* formulas[] = {"L = L_d", "L = L_d + L_r", "L = L_d + L_r + L_c",
+                              "L = L_d + L_r + L_c + L_t"};
+    for (int k = 0; k < 4; ++k) {
+        const double x = box.x + (k % cols) * (cw + gap), y = box.y + (k / cols) * (ch + gap);
+        const Box head = c.text(
+            "<b>" + std::to_string(k + 1) + "</b>  " + escape(c.tr(names_en[k], names_ja[k])), x, y,
+            {}, wide ? 12 : 10.5, kInk);
+        const Box f = c.text(math(formulas[k]), x, y + head.h + 1, {}, wide ? 11 : 9.5,
+                             okabe_ito::blue, Face::Math);
+        place(c, d.pictures[std::size_t(k)], {x, f.y + f.h + 4, cw, y + ch - (f.y + f.h + 4)});
+    }
+}
+
+}  // namespace
+
+Drawing prepare_reflection_sequence(const Request&, const SceneInput& in) {
+    auto d = std::make_shared<SequenceData>();
+    d->name = in.name;
+    const Scene& scene = in.scene;
+    if (scene.lights.empty())
+        throw InputError(ErrorCode::BadReference, in.label,
+                         "the scene has no light: nothing to reflect");
+    // Step 4's transparent object: the scene's own transparent materials, or else its largest
+    // sphere made transparent with the default K_0, K_1, p.
+    Scene s4 = scene;
+    bool any = false;
+    for (const Material& m : scene.materials) any = any || m.transparent;
+    if (any) {
+        d->transparent_object = "the scene's transparent materials";
+    } else {
+        int best = -1;
+        float best_r = 0;
+        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+            glm::vec3 centre;
+            float r;
+            if (sphere_of(scene.objects[k], centre, r) && r > best_r) best = int(k), best_r = r;
+        }
+        if (best < 0) best = int(scene.objects.size()) - 1;
+        if (best < 0)
+            throw InputError(ErrorCode::BadReference, in.label, "the scene has no objects");
+        Material glass = scene.materials[s4.objects[std::size_t(best)].material];
+        glass.transparent = true;
+        glass.name += " (transparent)";
+        s4.materials.push_back(glass);
+        s4.objects[std::size_t(best)].material = std::uint32_t(s4.materials.size() - 1);
+        d->transparent_object =
+            scene.objects[std::size_t(best)].name + " (K_0 = " + format_number(glass.K_0, 2) +
+            ", K_1 = " + format_number(glass.K_1, 2) + ", p = " + format_exponent(glass.p) + ")";
+    }
+    Scene s1 = scene, s2 = scene, s3 = scene;
+    for (Material& m : s1.materials) {
+        m.K_r = glm::vec3(0.0f);
+        m.ambient = AmbientMode::Constant;
+        m.ambient_constant = glm::vec3(0.0f);
+        m.transparent = false;
+    }
+    for (Material& m : s2.materials) {
+        m.ambient = AmbientMode::Constant;
+        m.ambient_constant = glm::vec3(0.0f);
+        m.transparent = false;
+    }
+    for (Material& m : s3.materials) m.transparent = false;
+    const int w = 400, h = std::max(1, int(std::lround(400.0 * scene.height / scene.width)));
+    for (const Scene* s : {&s1, &s2, &s3, &s4}) d->pictures.push_back(picture(*s, w, h));
+    Drawing out;
+    out.draw = [d](Canvas& c, int) { draw_sequence(c, *d); };
+    return out;
+}
+
+// --- figure 6 --------------------------------------------------------------------------------
+
+namespace {
+
+struct ShadingsData {
+    std::string name;
+    std::uint64_t triangles[2] = {0, 0};
+    Picture pictures[2][3];  // [tessellation][flat, gouraud, phong]
+    int hx = 0, hy = 0;      // the Phong highlight (its brightest pixel, coarse)
+    float gouraud_at = 0, phong_at = 0;
+};
+
+float brightness(const Picture& p, int x, int y) {
+    const std::uint8_t* q = &p.rgb[(std::size_t(y) * std::size_t(p.w) + std::size_t(x)) * 3];
+    return (float(q[0]) + float(q[1]) + float(q[2])) / (3 * 255.0f);
+}
+
+void draw_shadings(Canvas& c, const ShadingsData& d) {
+    const Box box = frame(c, "Flat, Gouraud and Phong shading at two tessellations",
+                          "2 段階の分割でのフラット・グーロー・フォンシェーディング",
+                          c.note("scene ", "シーン ") + escape(d.name) + " · " +
+                              c.note("lighting evaluations: the renderer's own count",
+                                     "照明計算の回数はレンダラーの計数"));
+    const double label_w = 78;
+    const double cw = (box.w - label_w) / 3, top = box.y + 16;
+    const double ch = (box.y + box.h - top) / 2;
+    const char* modes_en[] = {"flat", "Gouraud", "Phong"};
+    const char* modes_ja[] = {"フラット", "グーロー", "フォン"};
+    for (int m = 0; m < 3; ++m)
+        c.text("<b>" + escape(c.tr(modes_en[m], modes_ja[m])) + "</b>",
+               box.x + label_w + cw * (m + 0.5), box.y, {0.5, 0}, 12, kInk);
+    for (int t = 0; t < 2; ++t) {
+        const double y = top + t * ch;
+        c.text(escape(c.tr(t == 0 ? "coarse" : "fine", t == 0 ? "粗い分割" : "細かい分割")) + "\n" +
+                   count_text(d.triangles[t]) + c.tr(" triangles", " 三角形"),
+               box.x, y + ch / 2 - 8, {0, 0.5}, 10, kInk, Face::Text, label_w - 4);
+        for (int m = 0; m < 3; ++m) {
+            const Picture& p = d.pictures[t][m];
+            const double x = box.x + label_w + cw * m;
+            const Box at = place(c, p, {x + 4, y + 2, cw - 8, ch - 22});
+            c.text(c.tr("lighting evaluations: ", "照明計算: ") +
+                       count_text(p.stats.lighting_evaluations),
+                   x + cw / 2, at.y + at.h + 3, {0.5, 0}, 9, kInk);
+            if (t == 0 && m >= 1) {
+                // Where Phong's highlight is; Gouraud misses it between the vertices.
+                const double hx = at.x + (d.hx + 0.5) * at.w / p.w;
+                const double hy = at.y + (d.hy + 0.5) * at.h / p.h;
+                const Rgb col = okabe_ito::orange;
+                c.circle(hx, hy, at.w * 0.09, nullptr, &col, 1.6);
+                if (m == 1)
+                    c.text(c.tr("highlight lost", "ハイライトが消える") + "\n" +
+                               format_number(d.gouraud_at, 2) + c.tr(" here vs ", " (フォン ") +
+                               format_number(d.phong_at, 2) + c.tr(" in Phong", ")"),
+                           hx + at.w * 0.1, hy - at.w * 0.1, {0, 1}, 8.5, kInk, Face::Text, 0,
+                           true);
+            }
+        }
+    }
+}
+
+}  // namespace
+
+Drawing prepare_shadings(const Request& r, const SceneInput& in) {
+    auto d = std::make_shared<ShadingsData>();
+    d->name = in.name;
+    const Scene& scene = in.scene;
+    std::optional<std::size_t> which = r.selection.object;
+    if (which && *which >= scene.objects.size())
+        throw InputError(ErrorCode::BadReference, in.label,
+                         "no object " + std::to_string(*which) + ": the scene has " +
+                             std::to_string(scene.objects.size()) + " objects");
+    glm::vec3 centre;
+    float radius = 0;
+    if (which) {
+        if (!sphere_of(scene.objects[*which], centre, radius))
+            throw InputError(ErrorCode::BadReference, in.label,
+                             "object " + std::to_string(*which) +
+                                 " is not a sphere: the "
+                                 "shadings figure re-tessellates a sphere");
+    } else {
+        for (std::size_t k = 0; k < scene.objects.size() && !which; ++k)
+            if (sphere_of(scene.objects[k], centre, radius)) which = k;
+        if (!which)
+            throw InputError(ErrorCode::BadReference, in.label,
+                             "the scene has no sphere: the shadings figure draws one at two "
+                             "tessellations");
+    }
+    Scene coarse = scene;
+    Scene fine = scene;
+    const std::size_t tris = scene.objects[*which].mesh.triangles.size();
+    fine.objects[*which].mesh = make_uv_sphere(centre, radius, 32, 48);
+    d->triangles[0] = tris;
+    d->triangles[1] = fine.objects[*which].mesh.triangles.size();
+    const int w = 240, h = std::max(1, int(std::lround(240.0 * scene.height / scene.width)));
+    const ShadingMode modes[] = {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong};
+    for (int m = 0; m < 3; ++m) {
+        d->pictures[0][m] = picture(coarse, w, h, modes[m]);
+        d->pictures[1][m] = picture(fine, w, h, modes[m]);
+    }
+    // The brightest pixel of the coarse Phong picture: the highlight.
+    const Picture& ph = d->pictures[0][2];
+    float best = -1;
+    for (int y = 0; y < ph.h; ++y)
+        for (int x = 0; x < ph.w; ++x)
+            if (brightness(ph, x, y) > best) best = brightness(ph, x, y), d->hx = x, d->hy = y;
+    d->phong_at = best;
+    d->gouraud_at = brightness(d->pictures[0][1], d->hx, d->hy);
+    Drawing out;
+    out.draw = [d](Canvas& c, int) { draw_shadings(c, *d); };
+    return out;
+}
+
+// --- figure 7 --------------------------------------------------------------------------------
+
+namespace {
+
+struct MachData {
+    std::string name;
+    int row = 0, width = 0, height = 0;
+    Picture flat, gouraud;
+    std::vector<float> flat_profile, gouraud_profile;  // per column; < 0: background
+    std::vector<int> flat_edges;                       // columns where a flat span starts
+};
+
+// The row's intensity per column from the trace's pixel records (the last one written at each
+// column wins, as in the image), the channels' mean.
+std::vector<float> profile(const Trace& t, int width, std::vector<int>* edges) {
+    std::vector<float> out(std::size_t(width), -1.0f);
+    for (const ScanlineRecord& s : t.scanlines) {
+        if (s.pixel_count == 0) continue;
+        if (edges) edges->push_back(s.first_x);
+        for (std::uint32_t i = 0; i < s.pixel_count; ++i) {
+            const PixelRecord& p = t.pixels[s.first_pixel + i];
+            if (!(p.flags & PixelDepthPass)) continue;
+            const glm::vec3 v = glm::clamp(p.I_p, 0.0f, 1.0f);
+            out[std::size_t(s.first_x + int(i))] = (v.r + v.g + v.b) / 3;
+        }
+    }
+    return out;
+}
+
+void draw_mach(Canvas& c, const MachData& d) {
+    const Box box = frame(c, "Mach bands: one row's intensity under flat and Gouraud shading",
+                          "マッハバンド: フラットとグーローでの 1 行の明るさ",
+                          c.note("scene ", "シーン ") + escape(d.name) + " · " +
+                              c.note("row ", "行 ") + std::to_string(d.row) + " · " +
+                              c.note("the profile is the trace's pixel records of that row",
+                                     "明るさの曲線はその行の画素の記録"));
+    const double strip_h = box.h * 0.17;
+    const double x0 = box.x + 40, w = box.w - 50;
+    // The strips: the rows around `row`, full width, the row marked.
+    const int half = std::max(4, int(std::lround(double(d.width) * strip_h / w / 2)));
+    const int y0 = std::clamp(d.row - half, 0, std::max(0, d.height - 2 * half));
+    auto strip = [&](const Picture& p, double y, const std::string& label) {
+        std::vector<std::uint8_t> rgb;
+        const int rows = std::min(2 * half, p.h - y0);
+        rgb.insert(rgb.end(), p.rgb.begin() + std::ptrdiff_t(y0) * p.w * 3,
+                   p.rgb.begin() + std::ptrdiff_t(y0 + rows) * p.w * 3);
+        c.image(rgb, p.w, rows, x0, y, w, strip_h, true);
+        const double ry = y + (d.row - y0 + 0.5) * strip_h / rows;
+        c.line(x0 - 6, ry, x0, ry, okabe_ito::vermillion, 1.6);
+        c.line(x0 + w, ry, x0 + w + 6, ry, okabe_ito::vermillion, 1.6);
+        c.text(label, x0 - 8, y + strip_h / 2, {1, 0.5}, 10, kInk);
+    };
+    strip(d.flat, box.y, c.tr("flat", "フラット"));
+    strip(d.gouraud, box.y + strip_h + 4, c.tr("Gouraud", "グーロー"));
+    // The profile.
+    const double py = box.y + 2 * strip_h + 16, ph = box.y + box.h - py - 30;
+    const Box area{x0, py, w, ph};
+    for (double v : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        const double y = area.y + area.h * (1 - v);
+        c.line(area.x, y, area.x + area.w, y, kLight, 0.6);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        c.text(buf, area.x - 4, y, {1, 0.5}, 9, kGrey);
+    }
+    c.line(area.x, area.y + area.h, area.x + area.w, area.y + area.h, kInk, 1);
+    c.line(area.x, area.y, area.x, area.y + area.h, kInk, 1);
+    auto X = [&](double col) { return area.x + col / d.width * area.w; };
+    auto Y = [&](double v) { return area.y + area.h * (1 - v); };
+    for (int e : d.flat_edges) c.line(X(e), area.y + area.h, X(e), area.y + area.h + 4, kGrey, 0.7);
+    auto curve = [&](const std::vector<float>& pr, Rgb col, std::vector<double> dash, bool steps) {
+        std::vector<double> xy;
+        for (std::size_t k = 0; k < pr.size(); ++k) {
+            if (pr[k] < 0) {
+                c.polyline(xy, col, 1.8, dash);
+                xy.clear();
+                continue;
+            }
+            if (steps) {
+                xy.push_back(X(double(k)));
+                xy.push_back(Y(pr[k]));
+                xy.push_back(X(double(k) + 1));
+                xy.push_back(Y(pr[k]));
+            } else {
+                xy.push_back(X(double(k) + 0.5));
+                xy.push_back(Y(pr[k]));
+            }
+        }
+        c.polyline(xy, col, 1.8, dash);
+    };
+    curve(d.flat_profile, okabe_ito::vermillion, {}, true);
+    curve(d.gouraud_profile, okabe_ito::blue, {5, 2.5}, false);
+    c.text(c.tr("x (pixel column)", "x（画素の列）"), area.x + area.w, area.y + area.h + 6, {1, 0},
+           10, kInk);
+    c.text(c.tr("intensity (mean of r, g, b)", "明るさ（r, g, b の平均）"), area.x + 4, area.y - 2,
+           {0, 1}, 10, kInk);
+    // Legend.
+    const double lx = area.x + area.w - 230, ly = area.y + 4;
+    c.rect(lx - 6, ly - 3, 236, 38, &kWhite, &kLight, 0.6, 0.9);
+    c.line(lx, ly + 7, lx + 24, ly + 7, okabe_ito::vermillion, 1.8);
+    c.text(c.tr("flat: a step at every edge", "フラット: 辺ごとに段差"), lx + 30, ly + 7, {0, 0.5},
+           9.5, kInk);
+    c.line(lx, ly + 23, lx + 24, ly + 23, okabe_ito::blue, 1.8, {5, 2.5});
+    c.text(c.tr("Gouraud: continuous, its slope still jumps", "グーロー: 連続だが傾きが変わる"),
+           lx + 30, ly + 23, {0, 0.5}, 9.5, kInk);
+    c.text(c.tr("ticks: where a triangle's span starts", "目盛り: 三角形の区間の始まり"), area.x,
+           area.y + area.h + 6, {0, 0}, 8.5, kGrey);
+}
+
+}  // namespace
+
+Drawing prepare_mach_bands(const Request& r, const SceneInput& in) {
+    auto d = std::make_shared<MachData>();
+    d->name = in.name;
+    const Scene& scene = in.scene;
+    d->width = scene.width;
+    d->height = scene.height;
+    d->row = r.selection.row.value_or(r.selection.scanline.value_or(scene.height / 2));
+    if (d->row < 0 || d->row >= scene.height)
+        throw InputError(ErrorCode::BadReference, in.label,
+                         "no row " + std::to_string(d->row) + ": the image has rows 0 to " +
+                             std::to_string(scene.height - 1));
+    TraceOptions to;
+    to.region_y0 = d->row;
+    to.region_y1 = d->row + 1;
+    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud}) {
+        RenderOptions ro;
+        ro.shading = m;
+        Traced t = render_traced(scene, ro, to);
+        Picture p;
+        p.rgb = to_rgb(t.image);
+        p.w = t.image.width;
+        p.h = t.image.height;
+        p.stats = t.stats;
+        if (m == ShadingMode::Flat) {
+            d->flat = std::move(p);
+            d->flat_profile = profile(t.trace, scene.width, &d->flat_edges);
+        } else {
+            d->gouraud = std::move(p);
+            d->gouraud_profile = profile(t.trace, scene.width, nullptr);
+        }
+    }
+    if (std::all_of(d->flat_profile.begin(), d->flat_profile.end(), [](float v) { return v < 0; }))
+        throw InputError(ErrorCode::BadReference, in.label,
+                         "row " + std::to_string(d->row) +
+                             " crosses no surface: choose a row through an object (--row)");
+    Drawing out;
+    out.draw = [d](Canvas& c, int) { draw_mach(c, *d); };
+    return out;
+}
+
+// --- figure 8 --------------------------------------------------------------------------------
+
+namespace {
+
+struct FlagshipData {
+    std::string name;
+    Picture picture;
+    std::size_t objects = 0, lights = 0, triangles = 0;
+    bool shadows = false;
+};
+
+void draw_flagship(Canvas& c, const FlagshipData& d) {
+    const bool wide = c.width() / c.height() > 1.5;
+    const Rgb dark{0.06, 0.07, 0.10};
+    c.rect(0, 0, c.width(), c.height(), &dark, nullptr);
+    const Box pic = wide ? Box{0, 0, c.height() * d.picture.w / d.picture.h, c.height()}
+                         : Box{0, 0, c.width(), c.width() * d.picture.h / d.picture.w};
+    c.image(d.picture.rgb, d.picture.w, d.picture.h, pic.x, pic.y, pic.w, pic.h, false);
+    const Box side = wide ? Box{pic.w + 22, 28, c.width() - pic.w - 40, c.height() - 50}
+                          : Box{18, pic.h + 10, c.width() - 36, c.height() - pic.h - 16};
+    double y = side.y;
+    const Rgb light{0.93, 0.93, 0.95}, soft{0.70, 0.72, 0.78};
+    y += c.text("<b>" + escape(c.tr("4. Shading", "4. シェーディング")) + "</b>", side.x, y, {},
+                wide ? 30 : 18, light, Face::Text, side.w)
+             .h;
+    if (c.language() != Language::English)
+        y += c.text(c.language() == Language::Japanese ? "濃淡づけ・陰影付け" : "Shading", side.x,
+                    y, {}, wide ? 13 : 10, soft)
+                 .h;
+    y += wide ? 18 : 6;
+    const char* items_en[] = {"lighting: the local illumination model",
+                              "flat, Gouraud and Phong shading", "shadows"};
+    const char* items_ja[] = {"照明: 局所照明モデル", "フラット・グーロー・フォンシェーディング",
+                              "影づけ"};
+    for (int k = 0; k < 3; ++k)
+        y += c.text("• " + escape(c.tr(items_en[k], items_ja[k])), side.x, y, {}, wide ? 12.5 : 9.5,
+                    light, Face::Text, side.w)
+                 .h +
+             (wide ? 4 : 1);
+    if (!wide) return;
+    y += 18;
+    c.text(escape(d.name) + "\n" + std::to_string(d.objects) + c.tr(" objects, ", " 物体, ") +
+               count_text(d.triangles) + c.tr(" triangles, ", " 三角形, ") +
+               std::to_string(d.lights) +
+               c.tr(d.shadows ? " light with shadows" : " light",
+                    d.shadows ? " 光源（影あり）" : " 光源") +
+               "\n" + c.tr("Phong shading, ", "フォンシェーディング, ") +
+               count_text(d.picture.stats.lighting_evaluations) +
+               c.tr(" lighting evaluations", " 回の照明計算"),
+           side.x, side.y + side.h, {0, 1}, 9.5, soft, Face::Text, side.w);
+}
+
+}  // namespace
+
+Drawing prepare_flagship(const Request&, const SceneInput& in) {
+    auto d = std::make_shared<FlagshipData>();
+    d->name = in.name;
+    const Scene& scene = in.scene;
+    d->picture = picture(scene, scene.width, scene.height, ShadingMode::Phong);
+    d->objects = scene.objects.size();
+    d->lights = scene.lights.size();
+    d->triangles = triangle_count(scene);
+    for (const Light& l : scene.lights) d->shadows = d->shadows || l.shadows;
+    Drawing out;
+    out.draw = [d](Canvas& c, int) { draw_flagship(c, *d); };
+    return out;
+}
+
+}  // namespace shadelab::figures
