@@ -19,6 +19,8 @@ endfunction()
 shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
 # nlohmann_json: trace_file_test parses the JSON export (formats keeps it PRIVATE).
 shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)
+# The figures (Cairo, Pango); stb reads the PNGs back to compare with the references.
+shadelab_add_tests(tests_figures figures shadelab::figures PkgConfig::STB)
 if(SHADELAB_BUILD_APP)
     shadelab_add_tests(tests_app app shadelab::app)
     # The end-to-end screenshot runs the real command line: build it first, and name it.

@@ -207,8 +207,7 @@ void draw_shadings(Canvas& c, const ShadingsData& d) {
                     c.text(c.tr("highlight lost", "ハイライトが消える") + "\n" +
                                format_number(d.gouraud_at, 2) + c.tr(" here vs ", " (フォン ") +
                                format_number(d.phong_at, 2) + c.tr(" in Phong", ")"),
-                           hx + at.w * 0.1, hy - at.w * 0.1, {0, 1}, 8.5, kInk, Face::Text, 0,
-                           true);
+                           at.x + 4, at.y + at.h - 4, {0, 1}, 8.5, kInk, Face::Text, 0, true);
             }
         }
     }
@@ -362,7 +361,7 @@ void draw_mach(Canvas& c, const MachData& d) {
     c.text(c.tr("intensity (mean of r, g, b)", "明るさ（r, g, b の平均）"), area.x + 4, area.y - 2,
            {0, 1}, 10, kInk);
     // Legend.
-    const double lx = area.x + area.w - 230, ly = area.y + 4;
+    const double lx = area.x + area.w - 230, ly = area.y + area.h - 46;
     c.rect(lx - 6, ly - 3, 236, 38, &kWhite, &kLight, 0.6, 0.9);
     c.line(lx, ly + 7, lx + 24, ly + 7, okabe_ito::vermillion, 1.8);
     c.text(c.tr("flat: a step at every edge", "フラット: 辺ごとに段差"), lx + 30, ly + 7, {0, 0.5},
@@ -439,7 +438,7 @@ void draw_flagship(Canvas& c, const FlagshipData& d) {
     double y = side.y;
     const Rgb light{0.93, 0.93, 0.95}, soft{0.70, 0.72, 0.78};
     y += c.text("<b>" + escape(c.tr("4. Shading", "4. シェーディング")) + "</b>", side.x, y, {},
-                wide ? 30 : 18, light, Face::Text, side.w)
+                wide ? 24 : 18, light, Face::Text, side.w)
              .h;
     if (c.language() != Language::English)
         y += c.text(c.language() == Language::Japanese ? "濃淡づけ・陰影付け" : "Shading", side.x,
