@@ -57,12 +57,12 @@ void draw(Canvas& c, const AveragingData& d) {
         table.w = box.x + box.w - table.x;
     } else {
         view.w = box.w * 0.5;
-        view.h = box.h * 0.55;
+        view.h = box.h * 0.5;
         fan.x = view.x + view.w;
         fan.w = box.w * 0.5;
         fan.h = view.h;
-        table.y = view.y + view.h + 4;
-        table.h = box.h - view.h - 4;
+        table.y = view.y + view.h + 2;
+        table.h = box.h - view.h - 2;
     }
 
     // --- the 3-D view: orthographic, from the azimuth and elevation about the vertex normal.
@@ -171,7 +171,7 @@ void draw(Canvas& c, const AveragingData& d) {
 
     // --- the numbers: each N_i, then N_v and N from the derivation.
     double y = table.y + 2;
-    const double size = wide ? 10.5 : 9;
+    const double size = wide ? 10.5 : 8;
     for (std::uint32_t k = 0; k < n.m; ++k) {
         const NormalContribution& nc = t.contributions[n.first_contribution + k];
         const Rgb col = kFaceColours[k % 7];
@@ -197,7 +197,10 @@ void draw(Canvas& c, const AveragingData& d) {
     for (const DerivationLine& l : lines) {
         if (l.formula == Formula::NormalAverage) {
             rows.push_back({math(l.name + " = " + l.symbolic), okabe_ito::vermillion});
-            for (const std::string& step : l.steps) rows.push_back({math("= " + step), kInk});
+            if (wide)
+                for (const std::string& step : l.steps) rows.push_back({math("= " + step), kInk});
+            else  // a column has no room for the m terms: their sum, as recorded
+                rows.push_back({math("= " + vec_text(n.sum) + " / " + std::to_string(n.m)), kInk});
             rows.push_back({math("= " + l.value), okabe_ito::vermillion});
         } else if (l.formula == Formula::UnitNormal) {
             rows.push_back({math(l.name + " = " + l.symbolic + " = " + l.value), kInk});

@@ -54,10 +54,12 @@ const DerivationLine* find_line(const std::vector<DerivationLine>& lines, Formul
 }
 
 // A formula as stacked lines of markup: "I_a = symbolic", "= step", …, "= value".
-std::vector<std::string> formula_markup(const DerivationLine& l) {
+// compact: only the last substitution (the weights) with the value.
+std::vector<std::string> formula_markup(const DerivationLine& l, bool compact) {
     std::vector<std::string> out;
     out.push_back(math(l.name + " = " + l.symbolic));
-    for (std::size_t k = 0; k < l.steps.size(); ++k) {
+    for (std::size_t k = compact && !l.steps.empty() ? l.steps.size() - 1 : 0; k < l.steps.size();
+         ++k) {
         std::string s = "= " + l.steps[k];
         if (k + 1 == l.steps.size() && !l.value.empty()) s += " = " + l.value;
         out.push_back(math(s));
@@ -97,7 +99,7 @@ void draw_state(Canvas& c, const ScanlineData& d, std::uint32_t s, std::uint32_t
             formulas.x = box.x + diagram.w + 14;
             formulas.w = box.w - diagram.w - 14;
         } else {
-            diagram.h = box.h * 0.60;
+            diagram.h = box.h * 0.64;
             formulas.y = box.y + diagram.h + 8;
             formulas.h = box.h - diagram.h - 8;
         }
@@ -123,6 +125,7 @@ void draw_state(Canvas& c, const ScanlineData& d, std::uint32_t s, std::uint32_t
         Box m;
     };
     std::vector<Label> labels;
+    const double lsize = wide ? 10 : 8.5;
     const double cx = (r1.x + r2.x + r3.x) / 3.0, cy = (r1.y + r2.y + r3.y) / 3.0;
     for (int k = 0; k < 3; ++k) {
         const VertexRecord& r = *rv[k];
@@ -138,28 +141,32 @@ void draw_state(Canvas& c, const ScanlineData& d, std::uint32_t s, std::uint32_t
         const std::string value = gouraud ? rgb_text(r.I) : format_rgb(r.N, 3);
         const std::string name = (gouraud ? "I_" : "N_") + std::to_string(k + 1) + " =";
         const std::string sep = value.size() > 8 ? "\n" : " ";
-        labels.push_back({r.x, r.y, ox, oy, a, math(name) + sep + math(value), 10, kInk, {}});
+        labels.push_back({r.x, r.y, ox, oy, a, math(name) + sep + math(value), lsize, kInk, {}});
     }
     const bool a_left = sl.x_a < sl.x_b;
     const double out_a = a_left ? -6 : 6, out_b = -out_a;
+    // Near the top vertex the values go below the scanline (clear of I_1), else above.
+    const float ytop = std::min({r1.y, r2.y, r3.y}), ybottom = std::max({r1.y, r2.y, r3.y});
+    const bool below = yp - ytop < (ybottom - ytop) / 2;
+    const double ab_dy = below ? 20 : -6, ab_ay = below ? 0 : 1, p_dy = below ? 50 : 23;
     labels.push_back(
         {sl.x_a,
          yp,
          out_a,
-         -6,
-         {a_left ? 0.7 : 0.3, 1},
+         ab_dy,
+         {a_left ? (below ? 1.0 : 0.7) : (below ? 0.0 : 0.3), ab_ay},
          math(Iname + "_a =") + (rgb_text(sl.I_a).size() > 8 ? "\n" : " ") + math(rgb_text(sl.I_a)),
-         10,
+         lsize,
          okabe_ito::blue,
          {}});
     labels.push_back(
         {sl.x_b,
          yp,
          out_b,
-         -6,
-         {a_left ? 0.3 : 0.7, 1},
+         ab_dy,
+         {a_left ? (below ? 0.0 : 0.3) : (below ? 1.0 : 0.7), ab_ay},
          math(Iname + "_b =") + (rgb_text(sl.I_b).size() > 8 ? "\n" : " ") + math(rgb_text(sl.I_b)),
-         10,
+         lsize,
          okabe_ito::blue,
          {}});
     labels.push_back({sl.x_a,
@@ -185,10 +192,10 @@ void draw_state(Canvas& c, const ScanlineData& d, std::uint32_t s, std::uint32_t
         labels.push_back({xp,
                           yp,
                           0,
-                          23,
+                          p_dy,
                           {0.5, 0},
                           math("I_p = " + rgb_text(t.pixels[pixel].I_p)),
-                          10,
+                          lsize,
                           kInk,
                           {}});
     }
@@ -344,7 +351,7 @@ void draw_state(Canvas& c, const ScanlineData& d, std::uint32_t s, std::uint32_t
     const double size = wide ? 9.5 : 8.5;
     for (const DerivationLine* l : shown) {
         if (!l) continue;
-        const std::vector<std::string> ml = formula_markup(*l);
+        const std::vector<std::string> ml = formula_markup(*l, !wide);
         for (std::size_t k = 0; k < ml.size(); ++k) {
             const double indent = k == 0 ? 0 : 16;
             const Box b = c.text(ml[k], formulas.x + indent, y, {}, k == 0 ? size + 1 : size,
