@@ -68,7 +68,9 @@ Request svg_request(Kind k, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("scanline figure: its numbers are the trace's records and the lecture's worked values") {
+TEST_CASE(
+    "figures: scanline figure: its numbers are the trace's records and the lecture's worked "
+    "values") {
     // Row 14, pixel 20 of the one-triangle lesson, worked out by hand in tests/CMakeLists.txt:
     // screen v0 (9.6, 28.8), v1 (40.2, 25.2), v2 (25.8, 3.6); y_p = 14.5 above v1, so
     // 1 = v2, 2 = v1, 3 = v0; I(v2) = (0.941, 0.632, 0.322), I(v1) = (0.554, 0.369, 0.185),
@@ -122,7 +124,7 @@ TEST_CASE("scanline figure: its numbers are the trace's records and the lecture'
     CHECK(has_text(td, "Ip = " + format_rgb(trace.pixels[p].I_p)));
 }
 
-TEST_CASE("averaging figure: each N_i and N_v are the face normals and their mean") {
+TEST_CASE("figures: averaging figure: each N_i and N_v are the face normals and their mean") {
     // Vertex 34 of the coarse sphere (8 stacks × 12 slices, r = 1 at the origin), recomputed
     // here with the algorithms' own averaging, independent of the trace and the figure.
     Request r = svg_request(Kind::Averaging, "averaging_34");
@@ -149,7 +151,7 @@ TEST_CASE("averaging figure: each N_i and N_v are the face normals and their mea
     CHECK(has_text(t, "N = Nv / |Nv| = " + vec(glm::normalize(sum))));
 }
 
-TEST_CASE("every figure's SVG holds its labels as text, in Japanese and in English") {
+TEST_CASE("figures: every figure's SVG holds its labels as text, in Japanese and in English") {
     struct Want {
         Kind kind;
         const char* en;
@@ -178,7 +180,7 @@ TEST_CASE("every figure's SVG holds its labels as text, in Japanese and in Engli
     }
 }
 
-TEST_CASE("each figure's PNG matches its stored reference within tolerance") {
+TEST_CASE("figures: each figure's PNG matches its stored reference within tolerance") {
     // References: tests/figures/data/KIND.png, 30 dpi, English, slide size (about 310 × 175
     // pixels). Tolerance: the mean absolute difference over all channels at most 2 (of 255)
     // and at most 1% of the pixels off by more than 64 in some channel: anti-aliasing and
@@ -223,7 +225,7 @@ TEST_CASE("each figure's PNG matches its stored reference within tolerance") {
     }
 }
 
-TEST_CASE("step sequences: one PDF page, one numbered PNG or one GIF frame per step") {
+TEST_CASE("figures: step sequences: one PDF page, one numbered PNG or one GIF frame per step") {
     Request r;
     r.kind = Kind::Scanline;
     r.steps = Steps{false, 10, 14};  // rows 10 to 14 of the one-triangle lesson: 5 steps
@@ -248,7 +250,7 @@ TEST_CASE("step sequences: one PDF page, one numbered PNG or one GIF frame per s
     CHECK(read(r.out).substr(0, 6) == "GIF89a");
 }
 
-TEST_CASE("bad requests: each gets its error, and no file is left half-written") {
+TEST_CASE("figures: bad requests: each gets its error, and no file is left half-written") {
     auto error_of = [](const Request& r) -> std::string {
         try {
             make_figure(r, kLessons);
@@ -305,7 +307,7 @@ TEST_CASE("bad requests: each gets its error, and no file is left half-written")
         CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
 }
 
-TEST_CASE("figure specs: read with defaults, errors named by file and JSON pointer") {
+TEST_CASE("figures: figure specs: read with defaults, errors named by file and JSON pointer") {
     const fs::path dir = out_dir();
     auto spec = [&](const std::string& name, const std::string& text) {
         const fs::path p = dir / name;

@@ -90,8 +90,11 @@ void write_index(const std::filesystem::path& dir, const std::vector<SetEntry>& 
     for (const std::string& key : order) {
         const std::vector<const SetEntry*>& g = groups[key];
         const Title t = title_of(g.front()->request.kind, g.front()->request.steps.has_value());
-        page +=
-            "<section>\n<h2>" + html(t.en) + " / " + html(t.ja) + "</h2>\n<div class=\"pair\">\n";
+        std::string heading = html(t.en) + " / " + html(t.ja);
+        for (std::size_t at = heading.find("K_t"); at != std::string::npos;
+             at = heading.find("K_t"))
+            heading.replace(at, 3, "K<sub>t</sub>");
+        page += "<section>\n<h2>" + heading + "</h2>\n<div class=\"pair\">\n";
         for (Language l : {Language::Japanese, Language::English}) {
             page += "<figure>\n";
             std::string links, commands;
