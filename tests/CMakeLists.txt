@@ -84,6 +84,29 @@ printf '%s
                  sh $<TARGET_FILE:shadelab>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# shadelab figure: a bad request exits 1 with a message naming what is wrong, and writes nothing.
+add_test(NAME "shadelab figure refuses bad requests and writes nothing"
+         COMMAND sh -c [=[
+exe=$1; out=$2/figure-cli; rm -rf "$out"; mkdir -p "$out"; fail=0
+check() {  # check EXPECTED ARGS...: exit status 1, EXPECTED in the message
+    want=$1; shift
+    msg=$("$exe" figure "$@" 2>&1); code=$?
+    [ "$code" -eq 1 ] || { echo "FAIL: $* exited with $code"; fail=1; }
+    printf '%s
+' "$msg" | grep -qF -- "$want" || { echo "FAIL: $*: no '$want' in: $msg"; fail=1; }
+}
+check "unknown figure kind 'scanlin'" scanlin --out "$out/a.pdf"
+check "no triangle 40 in object 0" scanline --triangle 40 --out "$out/a.pdf"
+check "has no scanline 900" scanline --scanline 900 --out "$out/a.pdf"
+check "no vertex normal is averaged" averaging --scene lessons/scenes/single_triangle.json --out "$out/a.svg"
+check "no such font is installed" scanline --font "No Such Font" --out "$out/a.png"
+check "cannot write: the directory" scanline --out "$out/missing/a.pdf"
+[ -z "$(ls -A "$out")" ] || { echo "FAIL: files left behind:"; ls -A "$out"; fail=1; }
+exit $fail
+]=]
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The probing's command-line cases (crash and data-loss findings): tests/formats/cli_probe.sh
 # runs one case, checking the exit status and the output.
 foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-trace

@@ -351,3 +351,27 @@ TEST_CASE("figures: figure specs: read with defaults, errors named by file and J
     CHECK_THAT(error_of("lang.json", R"({"kind": "scanline", "out": "a.pdf", "language": "fr"})"),
                Catch::Contains("lang.json: /language: expected \"ja\", \"en\" or \"ja+en\""));
 }
+
+TEST_CASE("figures: every font of a PDF is embedded, the Japanese face among them") {
+    // Each font descriptor Cairo writes must carry its font program (/FontFile2 for TrueType,
+    // /FontFile3 for CFF): a descriptor without one is a font the reader has to supply.
+    for (Kind k : {Kind::Scanline, Kind::Transparency, Kind::Flagship}) {
+        Request r;
+        r.kind = k;
+        r.language = Language::JapaneseEnglish;
+        r.out = out_dir() / (std::string(to_string(k)) + "_fonts.pdf");
+        make_figure(r, kLessons);
+        const std::string pdf = read(r.out);
+        auto count = [&](const std::string& what) {
+            std::size_t n = 0;
+            for (std::size_t at = pdf.find(what); at != std::string::npos;
+                 at = pdf.find(what, at + 1))
+                ++n;
+            return n;
+        };
+        INFO(r.out.string());
+        CHECK(count("/Type /FontDescriptor") > 0);
+        CHECK(count("/FontFile") == count("/Type /FontDescriptor"));
+        CHECK(count("IPAexGothic") > 0);
+    }
+}
