@@ -12,5 +12,6 @@ void add_render_command(CLI::App& app);  // cmd_render.cpp: render a scene to PN
 void add_trace_command(CLI::App& app);   // cmd_trace.cpp: trace show / stats / export
 void add_bench_command(CLI::App& app);   // cmd_bench.cpp: time the renderer
 void add_lesson_command(CLI::App& app);  // cmd_lesson.cpp: lesson list / check / show / answer
+void add_figure_command(CLI::App& app);  // cmd_figure.cpp: figure, figures
 
 }  // namespace shadelab::cli
