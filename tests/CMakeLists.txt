@@ -109,3 +109,59 @@ set_tests_properties("every shadelab command in README.md and docs/*.md runs as 
 if(SHADELAB_BUILD_APP)
     target_link_libraries(tests_app PRIVATE PkgConfig::IMGUI)
 endif()
+
+# The graded exercises (lessons/exercises, docs/exercises.md): the grader run on the reference,
+# on every untouched starter (built as a student's module is), on typical wrong answers and on
+# misbehaving functions (exercises/candidates.cpp, one module of many variants).
+function(shadelab_test_module target)
+    add_library(${target} MODULE ${ARGN})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/algorithms/include
+                               ${PROJECT_SOURCE_DIR}/lessons/exercises/grading)
+    target_link_libraries(${target} PRIVATE glm::glm)
+    target_compile_options(${target} PRIVATE -ffp-contract=off)
+    set_target_properties(${target} PROPERTIES PREFIX "")
+endfunction()
+shadelab_add_tests(tests_exercises exercises shadelab_exercise_results nlohmann_json::nlohmann_json)
+shadelab_test_module(exercise_candidates exercises/candidates.cpp)
+add_dependencies(tests_exercises shadelab_grader exercise_candidates)
+file(GLOB exercise_binds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lessons/exercises/*/bind.cpp)
+foreach(bind ${exercise_binds})
+    get_filename_component(dir ${bind} DIRECTORY)
+    get_filename_component(name ${dir} NAME)
+    shadelab_test_module(starter_${name} ${dir}/${name}.cpp ${bind})
+    set_target_properties(starter_${name} PROPERTIES OUTPUT_NAME ${name}
+                          LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-output/starters)
+    add_dependencies(tests_exercises starter_${name})
+endforeach()
+target_compile_definitions(tests_exercises PRIVATE
+    SHADELAB_GRADER="$<TARGET_FILE:shadelab_grader>"
+    SHADELAB_CANDIDATES="$<TARGET_FILE:exercise_candidates>"
+    SHADELAB_STARTERS="${PROJECT_BINARY_DIR}/test-output/starters")
+# The student's path through the command line: start an exercise, grade the untouched starter
+# (0 with the starter's hint), a second start keeps the file, the lecture's formula scores 10
+# (JUnit written), and a file that does not compile scores 0 with the compiler's message.
+add_test(NAME "shadelab exercise start, then grade: starter 0, formula 10, a broken file 0 with its error"
+         COMMAND sh -c [=[
+exe=$1; dir=$2
+rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 1
+fail() { echo "FAIL: $1"; exit 1; }
+"$exe" exercise start edge_I work --lang en || fail "exercise start exited with $?"
+out=$("$exe" grade edge_I --dir work --lang en) || fail "grade exited with $?"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "the starter did not score 0 / 10"
+printf '%s\n' "$out" | grep -q "is it still the starter?" || fail "no starter hint"
+again=$("$exe" exercise start edge_I work --lang en 2>&1) && fail "a second start overwrote the file"
+printf '%s\n' "$again" | grep -q "already exists (your work?)" || fail "no message for the kept file"
+sed -i 's|return glm::vec3(0.0f);|return I_1 * w.w_1 + I_2 * w.w_2;|' work/edge_I.cpp
+out=$("$exe" grade edge_I --dir work --format junit --out r.xml --lang en) || fail "grade exited with $?"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -q "^Total: 10 / 10$" || fail "the lecture's formula did not score 10 / 10"
+grep -q '<testsuites name="shadelab grade" tests="4" failures="0" errors="0"' r.xml || fail "r.xml"
+sed -i 's|return I_1 \* w.w_1|return I_1 * * w.w_1|' work/edge_I.cpp
+out=$("$exe" grade edge_I --dir work --lang en) || fail "grade exited with $?"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -q "build  \[not built" || fail "a broken file was not reported as not built"
+printf '%s\n' "$out" | grep -q "edge_I.cpp did not build; the compiler says:" || fail "no compiler message"
+printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a broken file did not score 0 / 10"
+]=]
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-cli)

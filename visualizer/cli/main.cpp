@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
     shadelab::cli::add_render_command(app);
     shadelab::cli::add_trace_command(app);
     shadelab::cli::add_bench_command(app);
+    shadelab::cli::add_grade_command(app);
+    shadelab::cli::add_exercise_command(app);
     const std::vector<std::string> args = with_lessons_found(argc, argv);
     std::vector<const char*> arg_pointers;
     for (const std::string& a : args) arg_pointers.push_back(a.c_str());

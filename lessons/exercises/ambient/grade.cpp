@@ -132,9 +132,15 @@ TEST_CASE("ambient: 2000 generated cases against the reference", "[ambient][poin
 TEST_CASE("ambient: inside the rasterizer, fraction and constant", "[ambient][points=3]") {
     Verdict v = verdict();
     generated(v);
-    // The one-triangle lesson uses the fraction 1/10; the four spheres a constant per material.
+    // The one-triangle lesson with a quarter for the slide's 1/10 (so that a 1/10 written into
+    // the code shows), and the four spheres with a constant per material.
+    RenderCase quarter = lesson_case("single_triangle.json", ShadingMode::Gouraud);
+    quarter.change = [](Scene& s) {
+        for (Material& m : s.materials) m.ambient_fraction = 0.25f;
+    };
+    quarter.change_en = "its ambient fraction made 1/4";
+    quarter.change_ja = "環境光の割合を 1/4 にしたもの";
     RenderCase spheres = lesson_case("four_spheres.json", ShadingMode::Gouraud);
     spheres.width = 200, spheres.height = 150;
-    if (check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint()))
-        check_render(spheres, v.hint());
+    if (check_render(quarter, v.hint())) check_render(spheres, v.hint());
 }

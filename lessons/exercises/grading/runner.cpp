@@ -160,6 +160,9 @@ CheckResult run_check(const Catch::TestCaseInfo& info, double time_limit, const 
     while (!output.empty() && output.back() == '\n') output.pop_back();
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", time_limit);
+    // A grader built with AddressSanitizer: its handler reports a SEGV and exits with 1.
+    const bool asan_segv = WIFEXITED(status) && WEXITSTATUS(status) != 0 &&
+                           output.find("ERROR: AddressSanitizer: SEGV") != std::string::npos;
     if (timed_out) {
         result.status = CheckStatus::TimedOut;
         output = say("The check ran longer than the time limit of ", "チェックが制限時間 ") +
@@ -167,14 +170,15 @@ CheckResult run_check(const Catch::TestCaseInfo& info, double time_limit, const 
                  say(" s and was stopped: does your function loop forever?",
                      " 秒を超えたので止めました。関数が無限ループしていませんか?") +
                  (output.empty() ? "" : "\n" + output);
-    } else if (WIFSIGNALED(status)) {
+    } else if (WIFSIGNALED(status) || asan_segv) {
         result.status = CheckStatus::Crashed;
-        output = say("The check crashed: ", "チェックがクラッシュしました: ") +
-                 signal_text(WTERMSIG(status)) +
-                 say(". Look for an out-of-range index, a null pointer or endless recursion in "
-                     "your function.",
-                     "。関数の中の範囲外の添字、ヌルポインタ、終わらない再帰を探してください。") +
-                 (output.empty() ? "" : "\n" + output);
+        output =
+            say("The check crashed: ", "チェックがクラッシュしました: ") +
+            (asan_segv ? "SIGSEGV (reported by AddressSanitizer)" : signal_text(WTERMSIG(status))) +
+            say(". Look for an out-of-range index, a null pointer or endless recursion in "
+                "your function.",
+                "。関数の中の範囲外の添字、ヌルポインタ、終わらない再帰を探してください。") +
+            (output.empty() ? "" : "\n" + output);
     } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
         result.status = CheckStatus::Passed;
         result.points = result.max_points;
@@ -290,6 +294,7 @@ int main(int argc, char** argv) {
             return 3;
         }
     }
+    complete_steps(table);  // an entry the module leaves empty is the reference's
     set_candidate(table);
 
     ExerciseResult result;
