@@ -11,7 +11,9 @@ void add_app_command(CLI::App& app);     // cmd_app.cpp: open the visualizer
 void add_render_command(CLI::App& app);  // cmd_render.cpp: render a scene to PNG (+ trace)
 void add_trace_command(CLI::App& app);   // cmd_trace.cpp: trace show / stats / export
 void add_bench_command(CLI::App& app);   // cmd_bench.cpp: time the renderer
-void add_grade_command(CLI::App& app);     // cmd_grade.cpp: grade the exercises
-void add_exercise_command(CLI::App& app);  // cmd_grade.cpp: exercise list / start
+
+// cmd_grade.cpp: grade the exercises; exercise list / start.
+void add_grade_command(CLI::App& app);
+void add_exercise_command(CLI::App& app);
 
 }  // namespace shadelab::cli
