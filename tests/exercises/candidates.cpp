@@ -3,6 +3,8 @@
 // misbehaving ones (a crash, an exception, an endless loop, NaN) that must fail only the check
 // they happen in. Plain formulas: the module links nothing but GLM.
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -99,8 +101,9 @@ glm::vec3 right_edge_I(glm::vec3 I_1, glm::vec3 I_2, EdgeWeights w) {
     return I_1 * w.w_1 + I_2 * w.w_2;
 }
 glm::vec3 crashing_edge_I(glm::vec3 I_1, glm::vec3 I_2, EdgeWeights w) {
-    if (w.w_1 == 1.0f) {
-        volatile int* nowhere = nullptr;
+    if (w.w_1 == 1.0f) {  // a write to an unmapped page (not null: the sanitizers' null
+                          // check would report it before the crash)
+        volatile int* nowhere = reinterpret_cast<volatile int*>(std::uintptr_t(16));
         *nowhere = 1;
     }
     return right_edge_I(I_1, I_2, w);

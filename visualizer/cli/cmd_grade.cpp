@@ -196,7 +196,7 @@ void run_start(const ExerciseArgs& a) {
 
 struct GradeArgs {
     std::vector<std::string> exercises;
-    std::string dir = "my-exercises", format = "text", out, lang;
+    std::string dir = "my-exercises", format = "text", out, lang, images;
     double time_limit = 10.0;
 };
 
@@ -238,6 +238,7 @@ void run_grade(const GradeArgs& a) {
                                 "に演習のファイルがない。`shadelab exercise list` で一覧"));
     }
     const fs::path build = dir / "build";
+    std::error_code ec;
     const std::string lang_name = lang == Lang::Japanese          ? "ja"
                                   : lang == Lang::JapaneseEnglish ? "ja+en"
                                                                   : "en";
@@ -285,9 +286,14 @@ void run_grade(const GradeArgs& a) {
         char limit[32];
         std::snprintf(limit, sizeof limit, "%g", a.time_limit);
         std::string json;
-        const int code = run_program({SHADELAB_GRADER, "--exercise", e->name, "--module",
-                                      module.string(), "--lang", lang_name, "--time-limit", limit},
-                                     json);
+        std::vector<std::string> grader = {SHADELAB_GRADER, "--exercise",    e->name,
+                                           "--module",      module.string(), "--lang",
+                                           lang_name,       "--time-limit",  limit};
+        if (!a.images.empty()) {
+            fs::create_directories(a.images, ec);
+            grader.insert(grader.end(), {"--images", a.images});
+        }
+        const int code = run_program(grader, json);
         try {
             if (code != 0) throw std::runtime_error(json);
             results.push_back(exercises::exercise_result_from_json(json));
@@ -331,6 +337,9 @@ void add_grade_command(CLI::App& app) {
     cmd->add_option("--out", args->out,
                     "Where to write (default: the terminal for text, results.json for gradescope, "
                     "results.xml for junit)");
+    cmd->add_option("--images", args->images,
+                    "Where a render that differs is written as a PNG: the reference, yours and the "
+                    "differing pixels side by side");
     cmd->add_option("--time-limit", args->time_limit, "Seconds each check may run (default 10)")
         ->check(CLI::Range(0.1, 600.0));
     add_lang_option(cmd, args->lang);

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "shadelab/derivation.h"
+#include "shadelab/formats/image_file.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/trace.h"
 
@@ -24,6 +25,10 @@ std::vector<ExerciseInfo>& registry() {
 StepFunctions& candidate_table() {
     static StepFunctions table{};
     return table;
+}
+std::string& image_prefix() {
+    static std::string prefix;
+    return prefix;
 }
 Lang& lang_setting() {
     static Lang lang = Lang::English;
@@ -468,6 +473,43 @@ std::string first_trace_difference(const Trace& want, const Trace& got) {
     return m;
 }
 
+void set_image_prefix(const std::string& prefix) {
+    image_prefix() = prefix;
+}
+
+Image side_by_side(const Image& want, const Image& got, std::size_t* differing) {
+    const int w = want.width, h = want.height;
+    const int scale = std::max(1, (240 + h - 1) / std::max(h, 1));
+    const int gap = 4, panel_w = w * scale;
+    Image out;
+    out.width = 3 * panel_w + 2 * gap;
+    out.height = h * scale;
+    out.color.assign(std::size_t(out.width) * std::size_t(out.height), glm::vec3(0.5f));
+    out.depth.assign(out.color.size(), 0.0f);
+    std::size_t count = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+            const glm::vec3 a = want.color[i];
+            const glm::vec3 b = got.color.size() == want.color.size() ? got.color[i] : glm::vec3(0);
+            const bool differs = !close(b, a);
+            count += differs;
+            const glm::vec3 marked = differs ? glm::vec3(1.0f, 0.0f, 1.0f) : 0.35f * a;
+            for (int dy = 0; dy < scale; ++dy) {
+                for (int dx = 0; dx < scale; ++dx) {
+                    const std::size_t row = std::size_t(y * scale + dy) * std::size_t(out.width);
+                    const int column = x * scale + dx;
+                    out.color[row + std::size_t(column)] = a;
+                    out.color[row + std::size_t(panel_w + gap + column)] = b;
+                    out.color[row + std::size_t(2 * (panel_w + gap) + column)] = marked;
+                }
+            }
+        }
+    }
+    if (differing) *differing = count;
+    return out;
+}
+
 bool check_render(const RenderCase& c, const std::string& hint) {
     Scene scene = load_lesson_scene(c.scene_file);
     if (c.change) c.change(scene);
@@ -514,6 +556,22 @@ bool check_render(const RenderCase& c, const std::string& hint) {
     if (difference.empty()) {
         SUCCEED("the traces of " + scene_text + " agree");
         return true;
+    }
+    if (!image_prefix().empty()) {
+        std::size_t differing = 0;
+        const Image both = side_by_side(want_image, got_image, &differing);
+        const std::string file =
+            image_prefix() + std::filesystem::path(c.scene_file).stem().string() + ".png";
+        try {
+            formats::write_png(file, both);
+            difference += say("Side by side (the reference | yours | the ",
+                              "並べた画像 (参照解 | あなた | 異なる画素 ") +
+                          std::to_string(differing) +
+                          say(" differing pixels in magenta): ", " 個をマゼンタで): ") + file +
+                          "\n";
+        } catch (const std::exception& e) {
+            difference += e.what() + std::string("\n");
+        }
     }
     FAIL_CHECK(
         say("Your function inside the rasterizer, rendering ", "ラスタライザの中のあなたの関数 (") +

@@ -153,6 +153,13 @@ Scene load_lesson_scene(const std::string& file);
 // and `hint` (from the suite's slips). Returns whether the traces agreed.
 bool check_render(const RenderCase& c, const std::string& hint);
 
+// Where check_render writes, when the traces differ, the reference's image, the candidate's
+// and the differing pixels side by side: `prefix` + the scene's name + ".png" (empty: none).
+void set_image_prefix(const std::string& prefix);
+// Reference | candidate | the reference dimmed with the differing pixels in magenta, each
+// scaled up by a whole factor to at least 240 pixels high, with 4-pixel grey gaps.
+Image side_by_side(const Image& want, const Image& got, std::size_t* differing = nullptr);
+
 // The first difference between two traces of the same scene, as text (empty: none).
 std::string first_trace_difference(const Trace& want, const Trace& got);
 

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,26 @@ std::string signal_text(int sig) {
     return s + " (" + strsignal(sig) + ")";
 }
 
+// A check's name in the grader's language: the suites name their checks in English with
+// four kinds of beginning, each with its Japanese.
+std::string check_name(const std::string& en) {
+    std::string ja = en;
+    const std::string inside = "inside the rasterizer";
+    if (en == "hand-worked cases") {
+        ja = "手計算の例";
+    } else if (en == "edge cases") {
+        ja = "境界の場合";
+    } else if (en.find(" generated cases") != std::string::npos) {
+        ja = en.substr(0, en.find(' ')) + " 個の生成した例 (参照解と比較)";
+    } else if (en.rfind(inside, 0) == 0) {
+        ja = "ラスタライザの中で (" + en.substr(inside.size() + 1) + ")";
+    }
+    std::string name = say(en, ja);
+    for (char& c : name)
+        if (c == '\n') c = ' ';
+    return name;
+}
+
 constexpr std::size_t kMaxOutput = 16 * 1024;  // of a check's feedback, kept
 
 // Runs one check in a child process: the child runs the one test case with the grading
@@ -103,6 +124,7 @@ CheckResult run_check(const Catch::TestCaseInfo& info, double time_limit, const 
     result.name = info.name;
     for (const std::string& tag : info.tags)  // "edge_I: hand-worked cases" → "hand-worked cases"
         if (result.name.rfind(tag + ": ", 0) == 0) result.name.erase(0, tag.size() + 2);
+    result.name = check_name(result.name);
     result.max_points = points_of(info);
     int fds[2];
     if (pipe(fds) != 0) {
@@ -203,6 +225,7 @@ int usage(const char* why) {
                  "usage: shadelab-grader --exercise NAME (--module FILE [--variant V] | "
                  "--reference)\n"
                  "                       [--time-limit SECONDS] [--lang ja|en|ja+en] [--out FILE]\n"
+                 "                       [--images DIR]\n"
                  "       shadelab-grader --list\n",
                  why);
     return 2;
@@ -224,7 +247,7 @@ std::string json_string(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string exercise, module, variant, out, lang;
+    std::string exercise, module, variant, out, lang, images;
     bool use_reference = false, list = false;
     double time_limit = 10.0;
     for (int i = 1; i < argc; ++i) {
@@ -244,6 +267,8 @@ int main(int argc, char** argv) {
             lang = value();
         else if (a == "--out")
             out = value();
+        else if (a == "--images")
+            images = value();
         else if (a == "--list")
             list = true;
         else
@@ -296,6 +321,8 @@ int main(int argc, char** argv) {
     }
     complete_steps(table);  // an entry the module leaves empty is the reference's
     set_candidate(table);
+    if (!images.empty())
+        set_image_prefix((std::filesystem::path(images) / (exercise + "-")).string());
 
     ExerciseResult result;
     result.exercise = info->name;
