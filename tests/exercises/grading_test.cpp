@@ -190,8 +190,9 @@ TEST_CASE("A mirrored I_a is placed at the first scanline of the one-triangle le
           std::string::npos);  // the reference's derivation at that scanline
 }
 
-TEST_CASE("--images writes the reference, the candidate and the differing pixels side by side",
-          "[exercises]") {
+TEST_CASE(
+    "Option --images writes the reference, the candidate and the differing pixels side by side",
+    "[exercises]") {
     const std::string dir = std::string(SHADELAB_BINARY_DIR) + "/test-output/grade-images";
     std::remove((dir + "/edge_I-single_triangle.png").c_str());
     std::filesystem::create_directories(dir);
@@ -367,7 +368,7 @@ bool is_number(const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("--format gradescope: results.json has Gradescope's documented shape", "[exercises]") {
+TEST_CASE("Format gradescope: results.json has Gradescope's documented shape", "[exercises]") {
     const std::vector<ExerciseResult> results = sample_results();
     const nlohmann::json j = nlohmann::json::parse(to_gradescope_json(results));  // valid JSON
     // Top level: "score" (number), "tests" (array); optional "output" (string),
@@ -405,7 +406,7 @@ TEST_CASE("--format gradescope: results.json has Gradescope's documented shape",
     CHECK(j["tests"][0]["output"].get<std::string>().rfind("failed\nI_a: 2 of 2 cases", 0) == 0);
 }
 
-TEST_CASE("--format junit: the XML has the usual JUnit elements and attributes", "[exercises]") {
+TEST_CASE("Format junit: the XML has the usual JUnit elements and attributes", "[exercises]") {
     const std::vector<ExerciseResult> results = sample_results();
     const std::string xml = to_junit_xml(results);
     XmlReader reader{xml};
