@@ -14,4 +14,8 @@ void add_bench_command(CLI::App& app);   // cmd_bench.cpp: time the renderer
 void add_lesson_command(CLI::App& app);  // cmd_lesson.cpp: lesson list / check / show / answer
 void add_figure_command(CLI::App& app);  // cmd_figure.cpp: figure, figures
 
+// cmd_grade.cpp: grade the exercises; exercise list / start.
+void add_grade_command(CLI::App& app);
+void add_exercise_command(CLI::App& app);
+
 }  // namespace shadelab::cli
