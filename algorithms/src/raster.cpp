@@ -41,9 +41,14 @@ std::vector<std::uint8_t> to_rgb8(const Image& image) {
 namespace {
 
 // The threads an untraced render with the reference steps uses: RenderOptions::threads, 0
-// for one per core, never more than the image has bands of rows.
-int render_threads(const RenderOptions& options, int height) {
+// for one per core, never more than the image has bands of rows. Every thread does the whole
+// geometry (vertex lighting, triangle set-up) and its share of the rows, so a render whose
+// triangles outnumber a quarter of its pixels, where the geometry is most of the work, takes
+// one: more would only spend the other cores' time, and their memory, on the same vertices.
+int render_threads(const Scene& scene, const RenderOptions& options, int width, int height) {
     if (options.steps) return 1;  // a table's functions need not be safe to call at once
+    if (std::uint64_t(width) * std::uint64_t(height) < 4 * std::uint64_t(triangle_count(scene)))
+        return 1;
     int n = options.threads;
     if (n <= 0) n = int(std::max(1u, std::thread::hardware_concurrency()));
     const int bands = (height + (1 << detail::kBandShift) - 1) >> detail::kBandShift;
@@ -66,7 +71,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     StepFunctions table = options.steps ? *options.steps : reference_steps();
     complete_steps(table);
     const Frame frame = make_frame(scene.camera, width, height);
-    const int threads = Sink::enabled ? 1 : render_threads(options, height);
+    const int threads = Sink::enabled ? 1 : render_threads(scene, options, width, height);
     const std::vector<ShadowMap> shadow_maps = make_shadow_maps(scene, options, frame, threads);
     sink.begin_render(scene, width, height, options.shading ? *options.shading : scene.shading);
 
@@ -122,7 +127,8 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     } else if constexpr (!Sink::enabled) {
         // Every band draws the same objects and triangles and meets the same errors; band
         // 0's is the one thrown, once all have stopped.
-        std::vector<std::pair<RenderStats, std::uint64_t>> results(static_cast<std::size_t>(threads));
+        std::vector<std::pair<RenderStats, std::uint64_t>> results(
+            static_cast<std::size_t>(threads));
         std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
         auto run = [&](int band) {
             try {
@@ -149,6 +155,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
             stats.lighting_evaluations += s.lighting_evaluations;
         }
     }
+    stats.threads = threads;
     sink.end_render();
     return stats;
 }

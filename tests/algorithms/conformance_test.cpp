@@ -968,6 +968,18 @@ TEST_CASE("Random meshes render the same bits on one thread and on 2, 3 and 8",
         drawn += s1.pixels_written > 0 ? 1 : 0;
     }
     CHECK(drawn > 100);
+    // A mesh with more triangles than a quarter of the pixels is drawn by one thread: the
+    // sphere of 2 · 48 · 23 = 2208 triangles in 64 × 64 = 4096 pixels (under 4 a triangle).
+    Scene s = ortho_scene(64, 64);
+    s.camera.ortho_height = 4;
+    s.objects = {triangles_object({}, {})};
+    s.objects[0].mesh = make_uv_sphere({0, 0, 0}, 1.5f, 24, 48);
+    RenderOptions options;
+    options.threads = 2;
+    Image a, b;
+    CHECK(render(s, options, a).threads == 1);
+    s.objects[0].mesh = make_uv_sphere({0, 0, 0}, 1.5f, 8, 16);  // 224 triangles: 2 threads
+    CHECK(render(s, options, b).threads == 2);
 }
 
 // --- bugs found, kept as cases

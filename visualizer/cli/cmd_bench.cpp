@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <memory>
 #include <random>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -64,11 +63,7 @@ void run_bench(const BenchArgs& a) {
         std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
         a.trace ? (en ? "fully traced" : "すべてトレース") : (en ? "untraced" : "トレースなし"),
         a.frames);
-    if (!a.trace) {
-        const int used = a.threads > 0 ? std::min(a.threads, kMaxRenderThreads)
-                                       : int(std::max(1u, std::thread::hardware_concurrency()));
-        std::printf(en ? "  threads: %d\n" : "  スレッド: %d\n", used);
-    }
+    std::printf(en ? "  threads: %d\n" : "  スレッド: %d\n", stats.threads);
     std::printf(en ? "  ms per frame: median %.3f  min %.3f  max %.3f\n"
                    : "  1 フレームの時間 (ms): 中央値 %.3f  最小 %.3f  最大 %.3f\n",
                 med, *std::min_element(ms.begin(), ms.end()),

@@ -47,8 +47,9 @@ struct RenderOptions {
     float shadow_bias = 0.5f;
     float shadow_normal_offset = 1.5f;
     // Threads of an untraced render with the reference steps (0: one per core). Each draws
-    // its own bands of rows, the image is the same bits with any number; traced renders and
-    // renders with a step table take one.
+    // its own bands of rows, the image is the same bits with any number; traced renders,
+    // renders with a step table and renders with more triangles than a quarter of their
+    // pixels (where every thread would mostly repeat the same geometry) take one.
     int threads = 1;
     std::function<void(float)> progress;  // called with 0..1 as objects are drawn
     // The per-step formulas; null: the reference ones, on the fast path. Given, the render
@@ -69,6 +70,7 @@ struct RenderStats {
     std::uint64_t scanlines = 0;
     std::uint64_t pixels_tested = 0, pixels_written = 0;
     std::uint64_t lighting_evaluations = 0;
+    int threads = 1;  // the threads that drew the rows (RenderOptions::threads)
 };
 
 // Draws the scene. Throws InputError for a scene that cannot be drawn (non-finite
