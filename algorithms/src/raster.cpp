@@ -45,14 +45,17 @@ namespace {
 // geometry (vertex lighting, triangle set-up) and its share of the rows, so a render whose
 // triangles outnumber a quarter of its pixels, where the geometry is most of the work, takes
 // one: more would only spend the other cores' time, and their memory, on the same vertices.
-int render_threads(const Scene& scene, const RenderOptions& options, int width, int height) {
+int asked_threads(const RenderOptions& options) {
     if (options.steps) return 1;  // a table's functions need not be safe to call at once
+    const int n = options.threads > 0 ? options.threads
+                                      : int(std::max(1u, std::thread::hardware_concurrency()));
+    return std::min(n, kMaxRenderThreads);
+}
+int render_threads(const Scene& scene, const RenderOptions& options, int width, int height) {
     if (std::uint64_t(width) * std::uint64_t(height) < 4 * std::uint64_t(triangle_count(scene)))
         return 1;
-    int n = options.threads;
-    if (n <= 0) n = int(std::max(1u, std::thread::hardware_concurrency()));
     const int bands = (height + (1 << detail::kBandShift) - 1) >> detail::kBandShift;
-    return std::clamp(n, 1, std::min(bands, kMaxRenderThreads));
+    return std::clamp(asked_threads(options), 1, bands);
 }
 
 template <class Sink>
@@ -72,7 +75,9 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     complete_steps(table);
     const Frame frame = make_frame(scene.camera, width, height);
     const int threads = Sink::enabled ? 1 : render_threads(scene, options, width, height);
-    const std::vector<ShadowMap> shadow_maps = make_shadow_maps(scene, options, frame, threads);
+    // The shadow maps' faces are separate work whatever the scene: as many threads as asked.
+    const std::vector<ShadowMap> shadow_maps =
+        make_shadow_maps(scene, options, frame, Sink::enabled ? 1 : asked_threads(options));
     sink.begin_render(scene, width, height, options.shading ? *options.shading : scene.shading);
 
     // 2. Opaque objects first, then transparent ones over them.
