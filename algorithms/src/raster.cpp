@@ -41,13 +41,21 @@ std::vector<std::uint8_t> to_rgb8(const Image& image) {
 namespace {
 
 // The threads an untraced render with the reference steps uses: RenderOptions::threads, 0
-// for one per core, never more than the image has bands of rows.
-int render_threads(const RenderOptions& options, int height) {
+// for one per core, never more than the image has bands of rows. Every thread does the whole
+// geometry (vertex lighting, triangle set-up) and its share of the rows, so a render whose
+// triangles outnumber a quarter of its pixels, where the geometry is most of the work, takes
+// one: more would only spend the other cores' time, and their memory, on the same vertices.
+int asked_threads(const RenderOptions& options) {
     if (options.steps) return 1;  // a table's functions need not be safe to call at once
-    int n = options.threads;
-    if (n <= 0) n = int(std::max(1u, std::thread::hardware_concurrency()));
+    const int n = options.threads > 0 ? options.threads
+                                      : int(std::max(1u, std::thread::hardware_concurrency()));
+    return std::min(n, kMaxRenderThreads);
+}
+int render_threads(const Scene& scene, const RenderOptions& options, int width, int height) {
+    if (std::uint64_t(width) * std::uint64_t(height) < 4 * std::uint64_t(triangle_count(scene)))
+        return 1;
     const int bands = (height + (1 << detail::kBandShift) - 1) >> detail::kBandShift;
-    return std::clamp(n, 1, std::min(bands, kMaxRenderThreads));
+    return std::clamp(asked_threads(options), 1, bands);
 }
 
 template <class Sink>
@@ -66,8 +74,10 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     StepFunctions table = options.steps ? *options.steps : reference_steps();
     complete_steps(table);
     const Frame frame = make_frame(scene.camera, width, height);
-    const int threads = Sink::enabled ? 1 : render_threads(options, height);
-    const std::vector<ShadowMap> shadow_maps = make_shadow_maps(scene, options, frame, threads);
+    const int threads = Sink::enabled ? 1 : render_threads(scene, options, width, height);
+    // The shadow maps' faces are separate work whatever the scene: as many threads as asked.
+    const std::vector<ShadowMap> shadow_maps =
+        make_shadow_maps(scene, options, frame, Sink::enabled ? 1 : asked_threads(options));
     sink.begin_render(scene, width, height, options.shading ? *options.shading : scene.shading);
 
     // 2. Opaque objects first, then transparent ones over them.
@@ -122,7 +132,8 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     } else if constexpr (!Sink::enabled) {
         // Every band draws the same objects and triangles and meets the same errors; band
         // 0's is the one thrown, once all have stopped.
-        std::vector<std::pair<RenderStats, std::uint64_t>> results(static_cast<std::size_t>(threads));
+        std::vector<std::pair<RenderStats, std::uint64_t>> results(
+            static_cast<std::size_t>(threads));
         std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
         auto run = [&](int band) {
             try {
@@ -149,6 +160,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
             stats.lighting_evaluations += s.lighting_evaluations;
         }
     }
+    stats.threads = threads;
     sink.end_render();
     return stats;
 }
