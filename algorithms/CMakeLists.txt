@@ -16,6 +16,7 @@ add_library(shadelab_algorithms
     src/derivation.cpp
     src/formula.cpp
     src/formula_table.cpp
+    src/path_trace.cpp
 )
 add_library(shadelab::algorithms ALIAS shadelab_algorithms)
 target_include_directories(shadelab_algorithms PUBLIC include)

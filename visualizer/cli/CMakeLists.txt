@@ -8,6 +8,7 @@ add_executable(shadelab
     cmd_trace.cpp
     cmd_bench.cpp
     cmd_lesson.cpp
+    cmd_pathtrace.cpp
     options.cpp
 )
 target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats shadelab::lessons CLI11::CLI11

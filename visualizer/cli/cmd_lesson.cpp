@@ -17,6 +17,7 @@
 #include "shadelab/formats/image_file.h"
 #include "shadelab/lessons/lesson.h"
 #include "shadelab/lessons/question.h"
+#include "shadelab/path_trace.h"
 
 namespace shadelab::cli {
 
@@ -144,6 +145,57 @@ void print_comparison(const lessons::StepState& s, Lang l) {
     }
 }
 
+// The rendering equation estimated (16 paths per pixel, 3 bounces) beside the local model:
+// the whole image's mean, and the step's pixel when it points at one.
+void print_path_trace(const lessons::StepState& state, const lessons::Rendered& local,
+                      const lessons::Step& s, const LessonArgs& a, Lang l) {
+    PathTraceOptions o;
+    o.width = local.image.width;
+    o.height = local.image.height;
+    o.shadows = state.options.shadows;
+    PathTracer tracer(state.scene, o);
+    tracer.add_samples(16);
+    const Image gi = tracer.image();
+    if (!a.image.empty()) {
+        const fs::path p(a.image);
+        formats::write_png(
+            p.parent_path() / (p.stem().string() + "-pathtrace" + p.extension().string()), gi);
+    }
+    std::printf("\n%s\n",
+                tr(l,
+                   "the rendering equation by Monte Carlo (16 paths per pixel, 3 diffuse bounces) "
+                   "against the local model:",
+                   "レンダリング方程式のモンテカルロ推定（画素あたり 16 経路、拡散反射 3 "
+                   "回）と局所照明モデル:")
+                    .c_str());
+    if (s.target && s.target->kind == StepName::Kind::Pixel) {
+        // The mean over the 5×5 pixels around the target: 400 paths, less noise than 16.
+        glm::vec3 g(0.0f), c(0.0f);
+        int n = 0;
+        for (int y = s.target->y - 2; y <= s.target->y + 2; ++y)
+            for (int x = s.target->x - 2; x <= s.target->x + 2; ++x) {
+                if (x < 0 || y < 0 || x >= gi.width || y >= gi.height) continue;
+                const std::size_t i = std::size_t(y) * std::size_t(gi.width) + std::size_t(x);
+                g += gi.color[i];
+                c += local.image.color[i];
+                ++n;
+            }
+        g /= float(n);
+        c /= float(n);
+        const std::string at =
+            "(" + std::to_string(s.target->x) + ", " + std::to_string(s.target->y) + ")";
+        std::printf("  %s\n", tr(l,
+                                 "around pixel " + at + " (5×5 mean): local model " +
+                                     format_rgb(c) + ", rendering equation " + format_rgb(g),
+                                 "画素 " + at + " の周り（5×5 の平均）: 局所モデル " +
+                                     format_rgb(c) + ", レンダリング方程式 " + format_rgb(g))
+                                  .c_str());
+    }
+    std::printf("  %s\n", tr(l, std::to_string(tracer.stats().rays) + " rays",
+                             "光線 " + std::to_string(tracer.stats().rays) + " 本")
+                              .c_str());
+}
+
 void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
     const Lang l = parse_lang(a.lang);
     const lessons::Lang lang = lesson_lang(a.lang);
@@ -181,6 +233,7 @@ void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a
     }
     if (show == lessons::Show::Comparison) print_comparison(state, l);
     if (show == lessons::Show::RowProfile) print_row_profile(r, s.row, l);
+    if (show == lessons::Show::PathTrace) print_path_trace(state, r, s, a, l);
     if (s.question) print_question(lessons::pose(lesson, k, a.attempt), lang, l);
 }
 

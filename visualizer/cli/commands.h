@@ -12,5 +12,7 @@ void add_render_command(CLI::App& app);  // cmd_render.cpp: render a scene to PN
 void add_trace_command(CLI::App& app);   // cmd_trace.cpp: trace show / stats / export
 void add_bench_command(CLI::App& app);   // cmd_bench.cpp: time the renderer
 void add_lesson_command(CLI::App& app);  // cmd_lesson.cpp: lesson list / check / show / answer
+void add_pathtrace_command(
+    CLI::App& app);  // cmd_pathtrace.cpp: the rendering equation, Monte Carlo
 
 }  // namespace shadelab::cli

@@ -24,14 +24,16 @@ std::vector<std::string> with_lessons_found(int argc, char** argv) {
     std::vector<std::string> args(argv, argv + argc);
     if (argc < 2) return args;
     const std::string_view command = args[1];
-    if (command != "render" && command != "bench" && command != "scene" && command != "lesson")
+    if (command != "render" && command != "bench" && command != "scene" && command != "lesson" &&
+        command != "pathtrace")
         return args;
     namespace fs = std::filesystem;
     const fs::path source = SHADELAB_SOURCE_DIR;
     std::error_code ec;
     for (std::size_t i = 2; i < args.size(); ++i) {
         const std::string_view before = args[i - 1];
-        if (before == "--out" || before == "-o" || before == "--trace" || before == "--image")
+        if (before == "--out" || before == "-o" || before == "--trace" || before == "--image" ||
+            before == "--local")
             continue;
         if (args[i].rfind("lessons/", 0) != 0 || fs::exists(args[i], ec)) continue;
         const fs::path found = source / args[i];
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
     shadelab::cli::add_trace_command(app);
     shadelab::cli::add_bench_command(app);
     shadelab::cli::add_lesson_command(app);
+    shadelab::cli::add_pathtrace_command(app);
     const std::vector<std::string> args = with_lessons_found(argc, argv);
     std::vector<const char*> arg_pointers;
     for (const std::string& a : args) arg_pointers.push_back(a.c_str());

@@ -605,7 +605,8 @@ Step read_step(const Context& ctx, const Node& n, const Scene& scene) {
                                  {{"image", Show::Image},
                                   {"comparison", Show::Comparison},
                                   {"row_profile", Show::RowProfile},
-                                  {"derivation", Show::Derivation}});
+                                  {"derivation", Show::Derivation},
+                                  {"path_trace", Show::PathTrace}});
     if (auto v = o.get("row")) s.row = int(read_int(ctx, *v, 0, kMaxImageSide - 1));
     if (s.show == Show::RowProfile && s.row < 0)
         ctx.fail(ErrorCode::MissingKey, child(n.pointer, "row"),
@@ -766,6 +767,8 @@ std::string_view to_string(Show s) {
             return "row_profile";
         case Show::Derivation:
             return "derivation";
+        case Show::PathTrace:
+            return "path_trace";
     }
     return "image";
 }

@@ -63,6 +63,7 @@ enum class Show {
     Comparison,  // the same scene under flat, Gouraud and Phong, with the lighting counts
     RowProfile,  // I_p along one pixel row (the step's `row`)
     Derivation,  // the derivation of the step's target (the default when it has one)
+    PathTrace,   // the Monte Carlo estimate of the rendering equation beside the local model
 };
 std::string_view to_string(Show s);
 
