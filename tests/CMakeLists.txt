@@ -116,6 +116,7 @@ endif()
 add_test(NAME "shadelab lesson check, show and answer (right 0, wrong 3, bad lesson 1)"
          COMMAND sh -c [=[
 exe=$1; l=lessons/lessons/10_gouraud_triangle.json
+XDG_DATA_HOME=$2/test-output/lesson-progress; export XDG_DATA_HOME; rm -rf "$XDG_DATA_HOME"
 "$exe" lesson check "$l" || { echo "FAIL: lesson check exited with $?"; exit 1; }
 "$exe" lesson show "$l" --step 5 --lang ja | grep -qF 'I_p = I_a (x_b − x_p)/(x_b − x_a)' ||
     { echo "FAIL: show --step 5 prints no I_p derivation"; exit 1; }
@@ -125,11 +126,15 @@ printf '%s\n' "$out"
 [ "$code" -eq 3 ] || { echo "FAIL: wrong answer exited with $code, expected 3"; exit 1; }
 printf '%s\n' "$out" | grep -qF 'expected I_p = 0.8600' || { echo "FAIL: no expected value"; exit 1; }
 printf '%s\n' "$out" | grep -qF 'the two weights swapped' || { echo "FAIL: no slip"; exit 1; }
+# The right answer to step 5 is remembered (0-based step 4), the wrong one is not a loss.
+grep -qF '"answered": [' "$XDG_DATA_HOME/shadelab/lessons-progress.json" &&
+    "$exe" lesson list | grep -F '10_gouraud_triangle.json' | grep -qF '1/6 answered' ||
+    { echo "FAIL: the progress is not remembered"; cat "$XDG_DATA_HOME/shadelab/lessons-progress.json"; exit 1; }
 err=$("$exe" lesson check tests/lessons/data/bad_reference.json 2>&1); code=$?
 printf '%s\n' "$err"
 [ "$code" -eq 1 ] || { echo "FAIL: bad lesson exited with $code, expected 1"; exit 1; }
 printf '%s\n' "$err" | grep -qF 'bad_reference.json: /steps/1/triangle: triangle 40 does not exist; the scene has 1' ||
     { echo "FAIL: the error does not name the place"; exit 1; }
 ]=]
-                 sh $<TARGET_FILE:shadelab>
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
 #include "shadelab/lessons/lesson.h"
+#include "shadelab/lessons/progress.h"
 #include "shadelab/lessons/question.h"
 #include "shadelab/path_trace.h"
 
@@ -237,6 +238,28 @@ void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a
     if (s.question) print_question(lessons::pose(lesson, k, a.attempt), lang, l);
 }
 
+// The student's progress (progress.h): read, changed, written back. A progress file that
+// cannot be read or written is said on stderr and otherwise left alone: the lesson goes on.
+lessons::Progress load_progress() {
+    try {
+        return lessons::read_progress(lessons::progress_file());
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "shadelab: progress not read: %s\n", e.what());
+        return {};
+    }
+}
+void save_progress(const lessons::Lesson& lesson, std::size_t step, bool correct) {
+    const fs::path file = lessons::progress_file();
+    if (file.empty()) return;
+    try {
+        lessons::Progress p = lessons::read_progress(file);
+        lessons::record(p, lesson, step, correct);
+        lessons::write_progress(file, p);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "shadelab: progress not saved: %s\n", e.what());
+    }
+}
+
 fs::path default_lesson_dir(const std::string& given) {
     if (!given.empty()) return given;
     std::error_code ec;
@@ -253,17 +276,19 @@ void run_list(const LessonArgs& a) {
         throw InputError(
             ErrorCode::MissingFile, dir.string(),
             tr(l, "no lesson files (*.json) here", "レッスンファイル (*.json) がない"));
+    const lessons::Progress progress = load_progress();
     for (const fs::path& f : files) {
         const lessons::Lesson lesson = lessons::load_lesson(f, false);
         const std::string shown = fs::exists("lessons/lessons") || !a.dir.empty()
                                       ? f.string()
                                       : "lessons/lessons/" + f.filename().string();
         std::printf(
-            "%-40s %-6s %s (%zu %s)\n", shown.c_str(), lesson.section.c_str(),
+            "%-44s %-6s %s (%zu %s, %s %s)\n", shown.c_str(), lesson.section.c_str(),
             in_language(lesson.title,
                         lang == lessons::Lang::JapaneseEnglish ? lessons::Lang::Japanese : lang)
                 .c_str(),
-            lesson.steps.size(), tr(l, "steps", "ステップ").c_str());
+            lesson.steps.size(), tr(l, "steps", "ステップ").c_str(),
+            lessons::summary(progress, lesson).c_str(), tr(l, "answered", "正解").c_str());
     }
 }
 
@@ -289,19 +314,25 @@ void run_show(const LessonArgs& a) {
     const lessons::Lesson lesson = lessons::load_lesson(a.file);
     const Lang l = parse_lang(a.lang);
     if (a.step > 0) {
-        show_step(lesson, step_index(lesson, a.step, l), a, true);
+        const std::size_t k = step_index(lesson, a.step, l);
+        show_step(lesson, k, a, true);
+        save_progress(lesson, k, false);
         return;
     }
     std::printf("%s  %s\n", lesson.section.c_str(), in_language(lesson.title, lang).c_str());
     if (!lesson.summary.en.empty()) print(in_language(lesson.summary, lang), "  ");
     std::printf("\n");
+    const lessons::Progress progress = load_progress();
+    const auto mine = progress.lessons.find(lesson.id);
     for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
         show_step(lesson, k, a, false);
+        const bool done = mine != progress.lessons.end() && mine->second.answered.count(k) > 0;
         if (lesson.steps[k].question)
             std::printf("  %s\n",
-                        tr(l, "(a question: --step " + std::to_string(k + 1) + " shows it)",
-                           "（問題あり: --step " + std::to_string(k + 1) + " で表示）")
-                            .c_str());
+                        done ? tr(l, "(question answered right)", "（問題: 正解済み）").c_str()
+                             : tr(l, "(a question: --step " + std::to_string(k + 1) + " shows it)",
+                                  "（問題あり: --step " + std::to_string(k + 1) + " で表示）")
+                                   .c_str());
         std::printf("\n");
     }
 }
@@ -319,6 +350,7 @@ void run_answer(const LessonArgs& a) {
     print(in_language(q.prompt, lang));
     const lessons::Feedback f = lessons::grade(q, a.answer, lang);
     for (const std::string& line : f.lines) print(line);
+    save_progress(lesson, k, f.correct);
     std::fflush(stdout);
     if (!f.correct) std::exit(3);  // a wrong answer: not an error, but scripts can tell
 }

@@ -2,6 +2,7 @@
 add_library(shadelab_lessons
     src/lesson_file.cpp
     src/question.cpp
+    src/progress.cpp
 )
 add_library(shadelab::lessons ALIAS shadelab_lessons)
 target_include_directories(shadelab_lessons PUBLIC include)
