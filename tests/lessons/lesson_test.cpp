@@ -135,6 +135,11 @@ TEST_CASE("bad lessons give located errors", "[lessons][errors]") {
                 "version 2 is newer than this build reads");
     check_error("gouraud_pixel_term.json", ErrorCode::BadReference, "/steps/0/question",
                 "is not lit on its own under gouraud shading");
+    // A key given twice is refused, not silently the last one.
+    CHECK_THROWS_WITH(
+        parse_lesson(R"({"shadelab_lesson": 1, "steps": [{"pixel": [1, 2], "pixel": [3, 4]}]})",
+                     "twice.json", kData),
+        Contains("twice.json: /steps/0/pixel") && Contains("duplicate key"));
     // JSON syntax and nesting: the line and column.
     CHECK_THROWS_WITH(parse_lesson("{\"shadelab_lesson\": 1,,}", "x.json", kData),
                       Contains("x.json:1:") && Contains("JSON syntax error"));

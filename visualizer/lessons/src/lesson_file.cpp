@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -657,10 +658,74 @@ void check_nesting(std::string_view text, const std::string& file) {
     }
 }
 
+// nlohmann keeps the last of two equal keys silently; a lesson saying "pixel" twice is a
+// mistake to show. A SAX pass over the (valid) text sees every key with the pointer of the
+// object holding it.
+class DuplicateKeys {
+public:
+    bool null() { return value(); }
+    bool boolean(bool) { return value(); }
+    bool number_integer(json::number_integer_t) { return value(); }
+    bool number_unsigned(json::number_unsigned_t) { return value(); }
+    bool number_float(json::number_float_t, const json::string_t&) { return value(); }
+    bool string(json::string_t&) { return value(); }
+    bool binary(json::binary_t&) { return value(); }
+    bool start_object(std::size_t) {
+        open_.push_back({false, {}, {}, 0});
+        return true;
+    }
+    bool start_array(std::size_t) {
+        open_.push_back({true, {}, {}, 0});
+        return true;
+    }
+    bool key(json::string_t& k) {
+        Open& o = open_.back();
+        o.key = k;
+        if (!o.seen.insert(k).second && found_.empty()) {
+            std::string at;
+            for (std::size_t i = 0; i + 1 < open_.size(); ++i)
+                at = open_[i].is_array ? child(at, open_[i].index)
+                                       : child(at, display_text(open_[i].key));
+            found_ = child(at, display_text(k));
+        }
+        return found_.empty();
+    }
+    bool end_object() { return end(); }
+    bool end_array() { return end(); }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) {
+        return false;
+    }
+    const std::string& found() const { return found_; }
+
+private:
+    struct Open {
+        bool is_array;
+        std::set<std::string> seen;
+        std::string key;
+        std::size_t index;
+    };
+    bool value() {
+        if (!open_.empty() && open_.back().is_array) ++open_.back().index;
+        return true;
+    }
+    bool end() {
+        open_.pop_back();
+        return value();
+    }
+    std::vector<Open> open_;
+    std::string found_;
+};
+
 json parse_json(std::string_view text, const std::string& file) {
     check_nesting(text, file);
     try {
-        return json::parse(text.begin(), text.end());
+        json document = json::parse(text.begin(), text.end());
+        DuplicateKeys finder;
+        json::sax_parse(text.begin(), text.end(), &finder);
+        if (!finder.found().empty())
+            throw InputError(ErrorCode::ParseError, file + ": " + finder.found(),
+                             "duplicate key: the object already has one");
+        return document;
     } catch (const json::parse_error& e) {
         std::string what = e.what();
         const std::size_t colon = what.find(": ", what.find("column "));
