@@ -536,9 +536,11 @@ void pose_choice(QuestionInstance& q, const std::string& place) {
                 const std::string id = t.vertices[v].vertex == kNone
                                            ? "c" + std::to_string(v)
                                            : "v" + std::to_string(t.vertices[v].vertex);
-                const std::string label = vertex_label(t, v);
+                // The choice's id names the vertex; its label says where it is on screen.
+                const std::string at =
+                    "(" + num(t.vertices[v].x, 1) + ", " + num(t.vertices[v].y, 1) + ")";
                 if (v == role[k]) q.correct_choice = q.choices.size();
-                q.choices.push_back({id, {label, label}});
+                q.choices.push_back({id, {"画面上 " + at, "on screen at " + at}});
             }
             const bool upper = sl.half == 0;
             q.reason = {
@@ -561,8 +563,8 @@ void pose_choice(QuestionInstance& q, const std::string& place) {
             if (m.K_0 == m.K_1) no_source(place, "K_0 = K_1: neither end is more transparent");
             const float head_on = transmission_K_t(m.K_0, m.K_1, m.p, 1.0f);
             const float grazing = transmission_K_t(m.K_0, m.K_1, m.p, 0.0f);
-            q.choices = {{"K_0", {"K_0（β = 0°、正面）", "K_0 (β = 0°, head-on)"}},
-                         {"K_1", {"K_1（β = 90°、輪郭）", "K_1 (β = 90°, at the rim)"}}};
+            q.choices = {{"K_0", {"β = 0°、正面", "β = 0°, head-on"}},
+                         {"K_1", {"β = 90°、輪郭", "β = 90°, at the rim"}}};
             q.correct_choice = head_on > grazing ? 0 : 1;
             const std::string numbers = "K_t(β = 0°) = " + num(head_on) +
                                         ", K_t(β = 90°) = " + num(grazing) +
@@ -591,9 +593,13 @@ void pose_choice(QuestionInstance& q, const std::string& place) {
                 o.shading = modes[i];
                 Image image;
                 counts[i] = render(q.state.scene, o, image).lighting_evaluations;
-                q.choices.push_back(
-                    {std::string(to_string(modes[i])),
-                     {std::string(to_string(modes[i])), std::string(to_string(modes[i]))}});
+                q.choices.push_back({std::string(to_string(modes[i])),
+                                     {i == 0   ? "フラット"
+                                      : i == 1 ? "グーロー"
+                                               : "フォン",
+                                      i == 0   ? "flat shading"
+                                      : i == 1 ? "Gouraud shading"
+                                               : "Phong shading"}});
                 list += (i ? ", " : "") + std::string(to_string(modes[i])) + " " +
                         std::to_string(counts[i]);
             }
@@ -608,8 +614,7 @@ void pose_choice(QuestionInstance& q, const std::string& place) {
             const std::uint32_t k = pixel_lighting(t, q.record->index, place);
             if (t.header.light_count == 0) no_source(place, "the scene has no light");
             const LightTermRecord& lt = t.light_terms[first_light_term(t, k)];
-            q.choices = {{"yes", {"はい（影の中）", "yes (in shadow)"}},
-                         {"no", {"いいえ（光が届く）", "no (lit)"}}};
+            q.choices = {{"yes", {"影の中", "in shadow"}}, {"no", {"光が届く", "lit"}}};
             const bool blocked = ShadowResult(lt.shadow) == ShadowResult::Blocked;
             q.correct_choice = blocked ? 0 : 1;
             q.reason = {
@@ -891,13 +896,14 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
             return bad("one of " + ids);
         }
         f.correct = chosen == q.correct_choice;
-        const std::string right = q.choices[q.correct_choice].id + " = " +
-                                  in_language(q.choices[q.correct_choice].label,
-                                              lang == Lang::JapaneseEnglish ? Lang::English : lang);
+        const ChoiceOption& c = q.choices[q.correct_choice];
+        const std::string right_en = c.id + " (" + c.label.en + ")";
+        const std::string right_ja = c.id + "（" + c.label.ja + "）";
         f.lines.push_back(
-            f.correct ? say("correct: " + right, "正解: " + right)
-                      : say("not yet: you chose " + q.choices[chosen].id + "; expected " + right,
-                            "不正解: 選んだのは " + q.choices[chosen].id + "; 正しくは " + right));
+            f.correct
+                ? say("correct: " + right_en, "正解: " + right_ja)
+                : say("not yet: you chose " + q.choices[chosen].id + "; expected " + right_en,
+                      "不正解: 選んだのは " + q.choices[chosen].id + "; 正しくは " + right_ja));
     } else {
         int x = 0, y = 0;
         const std::string text(answer);
