@@ -9,6 +9,7 @@ add_executable(shadelab
     cmd_bench.cpp
     cmd_lesson.cpp
     cmd_figure.cpp
+    cmd_pathtrace.cpp
     options.cpp
     cmd_grade.cpp
 )

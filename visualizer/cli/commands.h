@@ -17,5 +17,7 @@ void add_figure_command(CLI::App& app);  // cmd_figure.cpp: figure, figures
 // cmd_grade.cpp: grade the exercises; exercise list / start.
 void add_grade_command(CLI::App& app);
 void add_exercise_command(CLI::App& app);
+void add_pathtrace_command(
+    CLI::App& app);  // cmd_pathtrace.cpp: the rendering equation, Monte Carlo
 
 }  // namespace shadelab::cli
