@@ -24,6 +24,9 @@ ln -s "$src/shadelab" "$tmp/bin/shadelab"
 PATH="$tmp/bin:$PATH"
 export PATH
 unset LC_ALL LC_MESSAGES LANG  # the documented outputs are the English ones
+# Lesson progress and the like go to a home of the test's own, never the user's.
+XDG_DATA_HOME="$tmp/data"
+export XDG_DATA_HOME
 
 # One file per logical command: backslash continuations joined, a for/while/if block kept
 # whole; named FfileBblock_Ccommand.sh, its first line "# FILE:LINE".
