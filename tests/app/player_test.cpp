@@ -335,3 +335,42 @@ TEST_CASE("Bad files get an error naming the file, and the player keeps what it 
     CHECK_THROWS_AS(p.retrace(), InputError);
     for (const auto& f : {good, cut, newer, junk}) std::filesystem::remove(f);
 }
+
+TEST_CASE("A trace too large or a scene that cannot be drawn is refused, and nothing changes",
+          "[app][player][errors]") {
+    Player p;
+    p.open_file(kTriangle);
+    p.seek(20);
+    const Snapshot kept = snapshot(p);
+    const std::uint64_t count = p.step_count();
+    // A header of 65535 × 2 (the format's u16 sides allow it): 65535 > kMaxImageSide = 8192.
+    Trace huge;
+    huge.header.width = 65535;
+    huge.header.height = 2;
+    try {
+        p.open_trace(std::move(huge), "huge.sltrace");
+        FAIL("opened");
+    } catch (const InputError& e) {
+        CHECK(e.code() == ErrorCode::LimitExceeded);
+        CHECK_THAT(e.what(), Catch::Contains("huge.sltrace"));
+        CHECK_THAT(e.what(), Catch::Contains("8192"));
+    }
+    CHECK(snapshot(p) == kept);
+    CHECK(p.label() == kTriangle.string());
+
+    // A re-trace the rasterizer refuses (a side of 100000): the error names the scene's file,
+    // and the player keeps its scene, so a re-trace at a drawable size works again.
+    p.settings().width = 100000;
+    try {
+        p.retrace();
+        FAIL("re-traced");
+    } catch (const InputError& e) {
+        CHECK_THAT(e.what(), Catch::Contains(kTriangle.string()));
+    }
+    CHECK(p.has_scene());
+    CHECK(snapshot(p) == kept);
+    p.settings().width = 0;
+    p.retrace();
+    CHECK(p.step_count() == count);
+    CHECK(p.step_index() == 20);
+}

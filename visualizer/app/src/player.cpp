@@ -123,8 +123,14 @@ void Player::retrace() {
     next->trace = std::make_unique<Trace>();
     next->background = scene_->background;
     next->label = label_;
-    next->image = trace_scene(*scene_, settings_, *next->trace, next->stats, next->ms);
-    next->scene = std::move(scene_);
+    try {
+        next->image = trace_scene(*scene_, settings_, *next->trace, next->stats, next->ms);
+    } catch (const InputError& e) {
+        throw InputError(e.code(), e.place().empty() ? label_ : label_ + ": " + e.place(),
+                         e.message());
+    }
+    // A copy: install may still refuse, and then the player keeps its scene.
+    next->scene = std::make_unique<Scene>(*scene_);
     install(std::move(next), current_name(), k_);
 }
 
@@ -138,6 +144,68 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
     if (had_trace && old_step.kind == Grain::Normal && old_step.record != kNone)
         old_mesh_vertex = trace_->normals[old_step.record].vertex;
 
+    // Everything is built into locals first, then swapped in (moves that cannot throw): a
+    // refusal or a failed allocation leaves the player as it was.
+    const Trace& t = *next->trace;
+    if (t.header.width > std::uint32_t(kMaxImageSide) ||
+        t.header.height > std::uint32_t(kMaxImageSide))
+        throw InputError(ErrorCode::LimitExceeded, next->label,
+                         "image " + std::to_string(t.header.width) + "x" +
+                             std::to_string(t.header.height) + " exceeds the largest side, " +
+                             std::to_string(kMaxImageSide));
+    const std::uint32_t w = t.header.width, h = t.header.height;
+    std::vector<std::uint64_t> object_step(t.objects.size(), 0);
+    std::vector<std::uint64_t> triangle_step(t.triangles.size(), 0);
+    std::vector<std::uint64_t> scanline_step(t.scanlines.size(), 0);
+    std::uint64_t k = 0;
+    for (std::size_t o = 0; o < t.objects.size(); ++o) {
+        const ObjectRecord& ob = t.objects[o];
+        object_step[o] = k;
+        k += 1 + std::uint64_t(ob.normal_count) + ob.vertex_count;
+        for (std::uint32_t i = ob.first_triangle; i < ob.first_triangle + ob.triangle_count; ++i) {
+            const TriangleRecord& tr = t.triangles[i];
+            triangle_step[i] = k++;
+            for (std::uint32_t s = tr.first_scanline; s < tr.first_scanline + tr.scanline_count;
+                 ++s) {
+                scanline_step[s] = k;
+                k += 1 + std::uint64_t(t.scanlines[s].pixel_count);
+            }
+        }
+    }
+    std::vector<std::uint32_t> writer(std::size_t(w) * h, kNone);
+    const std::uint8_t bg[3] = {to8(next->background.r), to8(next->background.g),
+                                to8(next->background.b)};
+    std::vector<std::uint8_t> rgb(writer.size() * 3);
+    for (std::size_t i = 0; i < writer.size(); ++i) std::copy(bg, bg + 3, &rgb[3 * i]);
+    std::vector<std::uint8_t> final_rgb;
+    const bool have_final =
+        next->image && next->image->width == int(w) && next->image->height == int(h);
+    std::vector<std::uint32_t> final_writer;
+    if (have_final) {
+        final_rgb = to_rgb8(*next->image);  // the render's image is the last step's (tested)
+    } else {
+        // No render to show the end: every depth-passing pixel record, in order.
+        final_writer = writer;
+        final_rgb = rgb;
+        for (const ScanlineRecord& sl : t.scanlines)
+            for (std::uint32_t j = 0; j < sl.pixel_count; ++j) {
+                const std::uint32_t i = sl.first_pixel + j, x = sl.first_x + j;
+                if (!(t.pixels[i].flags & PixelDepthPass) || x >= w || sl.y >= h) continue;
+                const std::size_t xy = std::size_t(sl.y) * w + x;
+                final_writer[xy] = i;
+                const glm::vec3 c = written_colour(t, i);
+                final_rgb[3 * xy + 0] = to8(c.r);
+                final_rgb[3 * xy + 1] = to8(c.g);
+                final_rgb[3 * xy + 2] = to8(c.b);
+            }
+    }
+
+    if (!have_final) {
+        rgb = final_rgb;  // shown: the end
+        writer = std::move(final_writer);
+    }
+
+    // --- from here nothing throws until the seek ---
     trace_ = std::move(next->trace);
     scene_ = std::move(next->scene);
     image_ = std::move(next->image);
@@ -146,45 +214,18 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
     background_ = next->background;
     last_trace_ms_ = next->ms;
     ++generation_;
-
-    const Trace& t = *trace_;
-    w_ = t.header.width;
-    h_ = t.header.height;
-    object_step_.assign(t.objects.size(), 0);
-    triangle_step_.assign(t.triangles.size(), 0);
-    scanline_step_.assign(t.scanlines.size(), 0);
-    std::uint64_t k = 0;
-    for (std::size_t o = 0; o < t.objects.size(); ++o) {
-        const ObjectRecord& ob = t.objects[o];
-        object_step_[o] = k;
-        k += 1 + std::uint64_t(ob.normal_count) + ob.vertex_count;
-        for (std::uint32_t i = ob.first_triangle; i < ob.first_triangle + ob.triangle_count; ++i) {
-            const TriangleRecord& tr = t.triangles[i];
-            triangle_step_[i] = k++;
-            for (std::uint32_t s = tr.first_scanline; s < tr.first_scanline + tr.scanline_count;
-                 ++s) {
-                scanline_step_[s] = k;
-                k += 1 + std::uint64_t(t.scanlines[s].pixel_count);
-            }
-        }
-    }
+    w_ = w;
+    h_ = h;
+    object_step_.swap(object_step);
+    triangle_step_.swap(triangle_step);
+    scanline_step_.swap(scanline_step);
     total_ = k;
     index_.reset();  // made when first asked for (a step back, the inspector)
-
-    // The final image, then back to the start (rewind takes the short way: a fresh image).
-    writer_.assign(std::size_t(w_) * h_, kNone);
-    const std::uint8_t bg[3] = {to8(background_.r), to8(background_.g), to8(background_.b)};
-    rgb_.resize(writer_.size() * 3);
-    for (std::size_t i = 0; i < writer_.size(); ++i) std::copy(bg, bg + 3, &rgb_[3 * i]);
-    applied_ = 0;
-    k_ = 0;
-    if (image_ && image_->width == int(w_) && image_->height == int(h_)) {
-        final_rgb_ = to_rgb8(*image_);  // the render's image is the last step's (tested)
-    } else {
-        apply_forward(std::uint32_t(t.pixels.size()));
-        final_rgb_ = rgb_;
-        k_ = total_ ? total_ - 1 : 0;
-    }
+    final_rgb_.swap(final_rgb);
+    writer_.swap(writer);
+    rgb_.swap(rgb);
+    applied_ = have_final ? 0 : std::uint32_t(t.pixels.size());
+    k_ = have_final || total_ == 0 ? 0 : total_ - 1;
     dirty_y0_ = 0;
     dirty_y1_ = int(h_);
 
