@@ -374,3 +374,43 @@ TEST_CASE("A trace too large or a scene that cannot be drawn is refused, and not
     CHECK(p.step_count() == count);
     CHECK(p.step_index() == 20);
 }
+
+TEST_CASE("A trace whose records are not in drawing order is refused, naming the file",
+          "[app][player][errors]") {
+    Scene tri = load_scene(kTriangle);
+    Trace good;
+    TraceRecorder rec(good);
+    Image img;
+    render(tri, {}, img, rec);
+    REQUIRE(good.objects.size() == 1);
+    REQUIRE(good.scanlines.size() >= 2);
+    Player p;
+    p.open_trace(good, "good.sltrace");  // the recorder's own order passes
+    const std::uint64_t count = p.step_count();
+    const auto refused = [&](Trace t, const std::string& says) {
+        INFO(says);
+        try {
+            p.open_trace(std::move(t), "crafted.sltrace");
+            FAIL("opened");
+        } catch (const InputError& e) {
+            CHECK(e.code() == ErrorCode::Corrupt);
+            CHECK_THAT(e.what(), Catch::Contains("crafted.sltrace"));
+            CHECK_THAT(e.what(), Catch::Contains(says));
+        }
+        CHECK(p.label() == "good.sltrace");
+        CHECK(p.step_count() == count);
+    };
+    // Two objects claiming the same normals, vertices and triangles: the second's
+    // first_normal is 0, not the running sum normal_count of the first.
+    Trace twice = good;
+    twice.objects.push_back(twice.objects[0]);
+    refused(twice, "object 1: first_normal is not " + std::to_string(good.objects[0].normal_count));
+    // A scanline that names another triangle than the one that owns it (there is one: 0).
+    Trace stranger = good;
+    stranger.scanlines[1].triangle = 7;
+    refused(stranger, "scanline 1 names triangle 7, not its owner 0");
+    // A scanline whose pixels start past the previous one's end.
+    Trace gap = good;
+    gap.scanlines[1].first_pixel += 1;
+    refused(gap, "scanline 1: first_pixel is not " + std::to_string(good.scanlines[0].pixel_count));
+}

@@ -134,6 +134,52 @@ void Player::retrace() {
     install(std::move(next), current_name(), k_);
 }
 
+namespace {
+
+// The step tables walk the records as running sums: each object's normals, vertices and
+// triangles follow the previous object's, each triangle's scanlines the previous triangle's
+// (and are its own), each scanline's pixels the previous scanline's, covering every record.
+// A trace that is well-formed but not so (two objects claiming the same triangles) is refused.
+void check_record_order(const Trace& t, const std::string& file) {
+    const auto refuse = [&](const std::string& what) {
+        throw InputError(ErrorCode::Corrupt, file, what);
+    };
+    std::uint64_t n = 0, v = 0, tri = 0, s = 0, px = 0;
+    for (std::size_t o = 0; o < t.objects.size(); ++o) {
+        const ObjectRecord& ob = t.objects[o];
+        const std::string at = "object " + std::to_string(o);
+        if (ob.first_normal != n) refuse(at + ": first_normal is not " + std::to_string(n));
+        if (ob.first_vertex != v) refuse(at + ": first_vertex is not " + std::to_string(v));
+        if (ob.first_triangle != tri) refuse(at + ": first_triangle is not " + std::to_string(tri));
+        n += ob.normal_count;
+        v += ob.vertex_count;
+        tri += ob.triangle_count;
+    }
+    if (n != t.normals.size() || v != t.vertices.size() || tri != t.triangles.size())
+        refuse("the objects' normals, vertices and triangles do not cover the records");
+    for (std::size_t i = 0; i < t.triangles.size(); ++i) {
+        const TriangleRecord& tr = t.triangles[i];
+        if (tr.first_scanline != s)
+            refuse("triangle " + std::to_string(i) + ": first_scanline is not " +
+                   std::to_string(s));
+        for (std::uint64_t j = s; j < s + tr.scanline_count && j < t.scanlines.size(); ++j)
+            if (t.scanlines[j].triangle != i)
+                refuse("scanline " + std::to_string(j) + " names triangle " +
+                       std::to_string(t.scanlines[j].triangle) + ", not its owner " +
+                       std::to_string(i));
+        s += tr.scanline_count;
+    }
+    if (s != t.scanlines.size()) refuse("the triangles' scanlines do not cover the records");
+    for (std::size_t j = 0; j < t.scanlines.size(); ++j) {
+        if (t.scanlines[j].first_pixel != px)
+            refuse("scanline " + std::to_string(j) + ": first_pixel is not " + std::to_string(px));
+        px += t.scanlines[j].pixel_count;
+    }
+    if (px != t.pixels.size()) refuse("the scanlines' pixels do not cover the records");
+}
+
+}  // namespace
+
 // --- installing: the step tables, the pixel index, the final image --------------------------
 void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>& keep,
                      std::uint64_t fallback_k) {
@@ -154,6 +200,7 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
                              std::to_string(t.header.height) + " exceeds the largest side, " +
                              std::to_string(kMaxImageSide));
     const std::uint32_t w = t.header.width, h = t.header.height;
+    check_record_order(t, next->label);
     std::vector<std::uint64_t> object_step(t.objects.size(), 0);
     std::vector<std::uint64_t> triangle_step(t.triangles.size(), 0);
     std::vector<std::uint64_t> scanline_step(t.scanlines.size(), 0);
