@@ -414,3 +414,23 @@ TEST_CASE("A trace whose records are not in drawing order is refused, naming the
     gap.scanlines[1].first_pixel += 1;
     refused(gap, "scanline 1: first_pixel is not " + std::to_string(good.scanlines[0].pixel_count));
 }
+
+TEST_CASE("written_by is kNone outside the image and in an empty player", "[app][player]") {
+    Player empty;
+    CHECK(empty.written_by(0, 0) == kNone);
+    Player p;
+    p.open_file(kTriangle);
+    p.seek(p.step_count() - 1);
+    const int w = p.width(), h = p.height();
+    REQUIRE(w > 0);
+    for (const auto& [x, y] : {std::pair{-1, 0}, {0, -1}, {w, 0}, {0, h}, {w, h}, {-5, -5}})
+        CHECK(p.written_by(x, y) == kNone);
+    // Inside, it is the inspector's final writer at the last step.
+    bool some = false;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            CHECK(p.written_by(x, y) == p.final_writer(x, y));
+            some = some || p.written_by(x, y) != kNone;
+        }
+    CHECK(some);
+}

@@ -123,10 +123,13 @@ public:
     std::vector<DerivationLine> formula_lines(const DerivationOptions& o) const;
     // The image of the pixels written so far: RGB8, width × height, row-major from the top;
     // background where nothing is written yet. written_by(x, y): the pixel record that wrote
-    // it (the last depth-passing one so far), kNone where none.
+    // it (the last depth-passing one so far), kNone where none, outside the image or when empty.
     const std::vector<std::uint8_t>& image_rgb8() const { return rgb_; }
     const std::vector<std::uint8_t>& final_rgb8() const { return final_rgb_; }  // at the end
-    std::uint32_t written_by(int x, int y) const { return writer_[std::size_t(y) * w_ + x]; }
+    std::uint32_t written_by(int x, int y) const {
+        if (x < 0 || y < 0 || std::uint32_t(x) >= w_ || std::uint32_t(y) >= h_) return kNone;
+        return writer_[std::size_t(y) * w_ + x];
+    }
     int width() const { return int(w_); }
     int height() const { return int(h_); }
     // Pixel records applied so far (those of steps ≤ k).
