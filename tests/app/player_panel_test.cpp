@@ -197,7 +197,7 @@ TEST_CASE("Seeking by text (--seek) names steps by meaning and refuses what is n
     refused("scanline 99", "no scanline at row 99");
     refused("999999", "the trace has steps 0..");
     refused("row 3", "not a step");
-    refused("pixel 0,0", "");  // background: no record there
+    refused("pixel 0,0", "pixel (0, 0) is not in the trace; no triangle drew there");  // background
 }
 
 // --- end to end, under Xvfb ---------------------------------------------------------------
