@@ -123,7 +123,10 @@ void draw_main_menu(AppState& s) {
         lang = Language::Japanese;
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu(widget_label(Text::MenuFile, lang).c_str())) {
-        if (ImGui::MenuItem(label(Text::MenuOpen, lang).c_str())) s.player.open_dialog = true;
+        if (ImGui::MenuItem(label(Text::MenuOpen, lang).c_str())) {
+            s.player.open_dialog = true;
+            s.tab = Tab::Player;  // the dialog is the player's: on the explorer it would not show
+        }
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu(widget_label(Text::MenuView, lang).c_str())) {
