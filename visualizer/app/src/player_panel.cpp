@@ -783,8 +783,12 @@ void draw_parameters(PlayerUi& ui, Language lang) {
             changed |= ImGui::SliderFloat(label(Text::Exponent, lang).c_str(), &mat.n, 0.0f, 100.0f,
                                           "%.2f");
             int amb = mat.ambient == AmbientMode::Constant ? 1 : 0;
-            if (ImGui::RadioButton(label(Text::AmbientFraction, lang).c_str(), &amb, 0) ||
-                ImGui::RadioButton(label(Text::AmbientConstant, lang).c_str(), &amb, 1)) {
+            // Both drawn every frame (|| would skip the second on the frame the first is clicked).
+            const bool to_fraction =
+                ImGui::RadioButton(label(Text::AmbientFraction, lang).c_str(), &amb, 0);
+            const bool to_constant =
+                ImGui::RadioButton(label(Text::AmbientConstant, lang).c_str(), &amb, 1);
+            if (to_fraction || to_constant) {
                 mat.ambient = amb ? AmbientMode::Constant : AmbientMode::Fraction;
                 changed = true;
             }
@@ -1007,6 +1011,10 @@ void draw_compare(PlayerUi& ui, Language lang, ImVec2 size) {
         c.generation = p.generation();
     }
     const Image& first = c.images[0];
+    if (first.width <= 0 || first.height <= 0) {  // nothing drawn: no row to clamp to
+        ImGui::EndChild();
+        return;
+    }
     int row = ui.profile_row;
     if (row < 0) {
         const StepPlace at = p.place();
