@@ -434,3 +434,15 @@ TEST_CASE("written_by is kNone outside the image and in an empty player", "[app]
         }
     CHECK(some);
 }
+
+TEST_CASE("A transparent scene's last step, drawn from L_t, is the render's image",
+          "[app][player]") {
+    Player p;
+    p.open_file(kSource / "lessons/scenes/glass_sphere.json");
+    REQUIRE(p.rendered() != nullptr);
+    REQUIRE_FALSE(p.trace().composites.empty());  // the composite path is taken
+    p.seek(p.step_count() - 1);
+    // Applied pixel by pixel (written_colour: L_t for a transparent pixel), compared with the
+    // rasterizer's own image through the same 8-bit rule: equal byte for byte.
+    CHECK(p.image_rgb8() == to_rgb8(*p.rendered()));
+}
