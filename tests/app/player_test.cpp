@@ -335,3 +335,114 @@ TEST_CASE("Bad files get an error naming the file, and the player keeps what it 
     CHECK_THROWS_AS(p.retrace(), InputError);
     for (const auto& f : {good, cut, newer, junk}) std::filesystem::remove(f);
 }
+
+TEST_CASE("A trace too large or a scene that cannot be drawn is refused, and nothing changes",
+          "[app][player][errors]") {
+    Player p;
+    p.open_file(kTriangle);
+    p.seek(20);
+    const Snapshot kept = snapshot(p);
+    const std::uint64_t count = p.step_count();
+    // A header of 65535 × 2 (the format's u16 sides allow it): 65535 > kMaxImageSide = 8192.
+    Trace huge;
+    huge.header.width = 65535;
+    huge.header.height = 2;
+    try {
+        p.open_trace(std::move(huge), "huge.sltrace");
+        FAIL("opened");
+    } catch (const InputError& e) {
+        CHECK(e.code() == ErrorCode::LimitExceeded);
+        CHECK_THAT(e.what(), Catch::Contains("huge.sltrace"));
+        CHECK_THAT(e.what(), Catch::Contains("8192"));
+    }
+    CHECK(snapshot(p) == kept);
+    CHECK(p.label() == kTriangle.string());
+
+    // A re-trace the rasterizer refuses (a side of 100000): the error names the scene's file,
+    // and the player keeps its scene, so a re-trace at a drawable size works again.
+    p.settings().width = 100000;
+    try {
+        p.retrace();
+        FAIL("re-traced");
+    } catch (const InputError& e) {
+        CHECK_THAT(e.what(), Catch::Contains(kTriangle.string()));
+    }
+    CHECK(p.has_scene());
+    CHECK(snapshot(p) == kept);
+    p.settings().width = 0;
+    p.retrace();
+    CHECK(p.step_count() == count);
+    CHECK(p.step_index() == 20);
+}
+
+TEST_CASE("A trace whose records are not in drawing order is refused, naming the file",
+          "[app][player][errors]") {
+    Scene tri = load_scene(kTriangle);
+    Trace good;
+    TraceRecorder rec(good);
+    Image img;
+    render(tri, {}, img, rec);
+    REQUIRE(good.objects.size() == 1);
+    REQUIRE(good.scanlines.size() >= 2);
+    Player p;
+    p.open_trace(good, "good.sltrace");  // the recorder's own order passes
+    const std::uint64_t count = p.step_count();
+    const auto refused = [&](Trace t, const std::string& says) {
+        INFO(says);
+        try {
+            p.open_trace(std::move(t), "crafted.sltrace");
+            FAIL("opened");
+        } catch (const InputError& e) {
+            CHECK(e.code() == ErrorCode::Corrupt);
+            CHECK_THAT(e.what(), Catch::Contains("crafted.sltrace"));
+            CHECK_THAT(e.what(), Catch::Contains(says));
+        }
+        CHECK(p.label() == "good.sltrace");
+        CHECK(p.step_count() == count);
+    };
+    // Two objects claiming the same normals, vertices and triangles: the second's
+    // first_normal is 0, not the running sum normal_count of the first.
+    Trace twice = good;
+    twice.objects.push_back(twice.objects[0]);
+    refused(twice, "object 1: first_normal is not " + std::to_string(good.objects[0].normal_count));
+    // A scanline that names another triangle than the one that owns it (there is one: 0).
+    Trace stranger = good;
+    stranger.scanlines[1].triangle = 7;
+    refused(stranger, "scanline 1 names triangle 7, not its owner 0");
+    // A scanline whose pixels start past the previous one's end.
+    Trace gap = good;
+    gap.scanlines[1].first_pixel += 1;
+    refused(gap, "scanline 1: first_pixel is not " + std::to_string(good.scanlines[0].pixel_count));
+}
+
+TEST_CASE("written_by is kNone outside the image and in an empty player", "[app][player]") {
+    Player empty;
+    CHECK(empty.written_by(0, 0) == kNone);
+    Player p;
+    p.open_file(kTriangle);
+    p.seek(p.step_count() - 1);
+    const int w = p.width(), h = p.height();
+    REQUIRE(w > 0);
+    for (const auto& [x, y] : {std::pair{-1, 0}, {0, -1}, {w, 0}, {0, h}, {w, h}, {-5, -5}})
+        CHECK(p.written_by(x, y) == kNone);
+    // Inside, it is the inspector's final writer at the last step.
+    bool some = false;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            CHECK(p.written_by(x, y) == p.final_writer(x, y));
+            some = some || p.written_by(x, y) != kNone;
+        }
+    CHECK(some);
+}
+
+TEST_CASE("A transparent scene's last step, drawn from L_t, is the render's image",
+          "[app][player]") {
+    Player p;
+    p.open_file(kSource / "lessons/scenes/glass_sphere.json");
+    REQUIRE(p.rendered() != nullptr);
+    REQUIRE_FALSE(p.trace().composites.empty());  // the composite path is taken
+    p.seek(p.step_count() - 1);
+    // Applied pixel by pixel (written_colour: L_t for a transparent pixel), compared with the
+    // rasterizer's own image through the same 8-bit rule: equal byte for byte.
+    CHECK(p.image_rgb8() == to_rgb8(*p.rendered()));
+}
