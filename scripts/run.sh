@@ -1,6 +1,6 @@
 #!/bin/sh
-# Sets everything up, builds, and opens the step-through player on the lecture's flagship scene,
-# ready to play (the explorer is its other tab). The command line
+# Sets everything up, builds, and opens the first lesson beside the step-through player (the
+# explorer is its other tab). The command line
 # is ./shadelab at the top of the repository; on a terminal this offers, once, to link it into
 # ~/.local/bin so that `shadelab` works in any directory (as the README's examples are written).
 set -eu
@@ -29,4 +29,4 @@ if [ "$(readlink -f "$(command -v shadelab 2> /dev/null || echo /nonexistent)")"
         echo "The command line: $root/shadelab (e.g. $root/shadelab shade --theta 45)."
     fi
 fi
-exec ./shadelab app lessons/scenes/four_spheres.json --grain scanline "$@"
+exec ./shadelab app --lesson lessons/lessons/01_what_is_shading.json --grain scanline "$@"

@@ -5,6 +5,7 @@ add_library(shadelab_app
     src/explorer_panel.cpp
     src/fonts.cpp
     src/labels.cpp
+    src/lesson_panel.cpp
     src/player.cpp
     src/player_panel.cpp
     src/screenshot.cpp
@@ -12,7 +13,7 @@ add_library(shadelab_app
 )
 add_library(shadelab::app ALIAS shadelab_app)
 target_include_directories(shadelab_app PUBLIC include)
-target_link_libraries(shadelab_app PUBLIC shadelab::algorithms shadelab::formats
+target_link_libraries(shadelab_app PUBLIC shadelab::algorithms shadelab::formats shadelab::lessons
                       PRIVATE PkgConfig::IMGUI PkgConfig::SDL2 PkgConfig::FREETYPE
                               PkgConfig::FONTCONFIG PkgConfig::STB OpenGL::GL ${CMAKE_DL_LIBS}
                               shadelab_warnings)

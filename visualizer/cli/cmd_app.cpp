@@ -58,6 +58,7 @@ void add_app_command(CLI::App& app) {
         bool play = false;
         float zoom = 0.0f;
         int bench_frames = 0;
+        std::string lesson;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand(
@@ -66,6 +67,9 @@ void add_app_command(CLI::App& app) {
     sub->add_option("file", opt->file,
                     "A scene (.json) or a trace (.sltrace) to open in the player; without it the "
                     "explorer is shown");
+    sub->add_option("--lesson", opt->lesson,
+                    "A lesson (lessons/lessons/*.json): its panel beside the player, step by step")
+        ->check(CLI::ExistingFile);
     sub->add_option("--seek", opt->seek,
                     "Start at this step: a number, end, \"pixel X,Y\", \"scanline Y\", "
                     "\"triangle T\", \"vertex V\", \"object O\" (each may end in \"of object N\")");
@@ -119,6 +123,7 @@ void add_app_command(CLI::App& app) {
         o.theta_deg = opt->theta;
         o.scroll_to_figures = opt->figures;
         o.open = opt->file;
+        o.lesson = opt->lesson;
         o.seek = opt->seek;
         o.grain = opt->grain;
         o.inspect = opt->inspect;

@@ -526,6 +526,15 @@ RunResult run_app(const RunOptions& o) {
         bench.open_ms = ms_since(t0);
         bench.rss_after = resident_bytes();
     }
+    if (!o.lesson.empty()) {
+        try {
+            open_lesson(s.lesson, o.lesson, *s.player.player, lessons::progress_file());
+            s.tab = Tab::Player;
+        } catch (const std::exception& e) {
+            s.player.message = e.what();
+            std::fprintf(stderr, "shadelab app: %s\n", e.what());
+        }
+    }
     setup_player(s, o);
 
     // Measuring and screenshots: the pointer out of the way (no hover, no tooltip).
@@ -578,6 +587,7 @@ RunResult run_app(const RunOptions& o) {
             draw_player(s);
         else
             draw_local_model_explorer(s);
+        if (s.tab == Tab::Player && s.lesson.lesson) draw_lesson(s);
         draw_shortcuts_window(s);
         ImGui::Render();
         if (o.bench_frames > 0 && frame <= o.bench_frames) bench.ui_built();

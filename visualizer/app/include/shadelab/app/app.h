@@ -7,6 +7,7 @@
 
 #include "shadelab/app/explorer.h"
 #include "shadelab/app/labels.h"
+#include "shadelab/app/lesson_panel.h"
 #include "shadelab/app/player_panel.h"
 
 namespace shadelab::app {
@@ -31,6 +32,7 @@ enum class Tab { Player, Explorer };
 struct AppState {
     ExplorerState explorer;
     PlayerUi player;          // the step-through player (player_panel.h)
+    LessonSession lesson;     // the lesson beside the player (lesson_panel.h), when one is open
     Tab tab = Tab::Explorer;  // the tab shown; opening a file shows the player
     ViewState view;
     bool japanese_font = true;  // false: no font with Japanese glyphs was found: English only
@@ -119,6 +121,7 @@ struct RunOptions {
     bool scroll_to_figures = false;        // start with a compact page scrolled to its figures
     // The player: a scene or trace to open (the player tab is then shown), and where to start.
     std::string open;
+    std::string lesson;   // a lesson file: the lesson panel beside the player (lesson_panel.h)
     std::string seek;     // a step number, or a step name: "pixel 20,14", "scanline 14",
                           // "triangle 3", "vertex 2" (of object 0, or "... of object N")
     std::string grain;    // object | normal | vertex | triangle | scanline | pixel
