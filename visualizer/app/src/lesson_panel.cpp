@@ -106,7 +106,8 @@ void draw_lesson(AppState& a) {
     const lessons::Lang ll = lesson_lang(lang);
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(vp->WorkPos, ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x * 0.34f, vp->WorkSize.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x * kLessonPanelShare, vp->WorkSize.y),
+                             ImGuiCond_Always);
     ImGui::Begin("##lesson", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar);

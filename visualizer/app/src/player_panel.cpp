@@ -1184,8 +1184,14 @@ void draw_player(AppState& s) {
     Player& p = *ui.player;
     const Language lang = effective_language(s);
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(vp->WorkPos);
-    ImGui::SetNextWindowSize(vp->WorkSize);
+    ImVec2 pos = vp->WorkPos, size = vp->WorkSize;
+    if (s.lesson.lesson) {  // a lesson open: its panel on the left, the player beside it
+        const float lesson_width = vp->WorkSize.x * kLessonPanelShare;
+        pos.x += lesson_width;
+        size.x -= lesson_width;
+    }
+    ImGui::SetNextWindowPos(pos);
+    ImGui::SetNextWindowSize(size);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;

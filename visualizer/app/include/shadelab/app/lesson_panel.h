@@ -54,5 +54,7 @@ const lessons::Feedback& check_answer(LessonSession& s, std::string_view answer,
 // The ImGui window (with a Player tab beside it): title, narration, buttons, question.
 struct AppState;
 void draw_lesson(AppState& s);
+// The lesson panel's share of the window's width; the player takes the rest, beside it.
+inline constexpr float kLessonPanelShare = 0.34f;
 
 }  // namespace shadelab::app
