@@ -12,6 +12,7 @@
 
 #include "shadelab/error.h"
 #include "shadelab/normals.h"
+#include "shadelab/random.h"
 
 namespace shadelab {
 
@@ -38,17 +39,9 @@ struct Hit {
     float u = 0.0f, v = 0.0f;
 };
 
-// splitmix64 on the sample's coordinates: the same numbers in any order of evaluation.
-struct Rng {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    float uniform() { return float(next() >> 40) / float(1u << 24); }  // [0, 1)
-};
+// The generator is seeded from the sample's coordinates: the same numbers in any order of
+// evaluation.
+using Rng = SplitMix64;
 
 }  // namespace
 

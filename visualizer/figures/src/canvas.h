@@ -17,6 +17,9 @@
 
 namespace shadelab::figures {
 
+// Text for XML and HTML: & < > " as entities (the SVG's text, the index page).
+std::string xml_escape(std::string_view s);
+
 struct Rgb {
     double r = 0, g = 0, b = 0;
 };

@@ -10,23 +10,6 @@ namespace shadelab::figures {
 
 namespace {
 
-std::string html(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '&')
-            out += "&amp;";
-        else if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '"')
-            out += "&quot;";
-        else
-            out += c;
-    }
-    return out;
-}
-
 struct Title {
     const char* en;
     const char* ja;
@@ -90,7 +73,7 @@ void write_index(const std::filesystem::path& dir, const std::vector<SetEntry>& 
     for (const std::string& key : order) {
         const std::vector<const SetEntry*>& g = groups[key];
         const Title t = title_of(g.front()->request.kind, g.front()->request.steps.has_value());
-        std::string heading = html(t.en) + " / " + html(t.ja);
+        std::string heading = xml_escape(t.en) + " / " + xml_escape(t.ja);
         for (std::size_t at = heading.find("K_t"); at != std::string::npos;
              at = heading.find("K_t"))
             heading.replace(at, 3, "K<sub>t</sub>");
@@ -103,12 +86,13 @@ void write_index(const std::filesystem::path& dir, const std::vector<SetEntry>& 
                 const std::string name = e->request.out.filename().string();
                 const std::string ext = e->request.out.extension().string();
                 if (ext == ".png" || ext == ".gif")
-                    page += "<img src=\"" + html(name) + "\" alt=\"" +
-                            html(l == Language::Japanese ? t.ja : t.en) + "\">\n";
-                links += "<a href=\"" + html(name) + "\">" + html(ext.substr(1)) + "</a>";
+                    page += "<img src=\"" + xml_escape(name) + "\" alt=\"" +
+                            xml_escape(l == Language::Japanese ? t.ja : t.en) + "\">\n";
+                links +=
+                    "<a href=\"" + xml_escape(name) + "\">" + xml_escape(ext.substr(1)) + "</a>";
                 Request shown = e->request;
                 shown.out = name;
-                commands += "<code>" + html(command_line(shown)) + "</code>\n";
+                commands += "<code>" + xml_escape(command_line(shown)) + "</code>\n";
             }
             page += "<figcaption>" +
                     std::string(l == Language::Japanese ? "日本語: " : "English: ") + links + "\n" +

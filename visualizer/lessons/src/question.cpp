@@ -17,6 +17,7 @@
 
 #include "shadelab/error.h"
 #include "shadelab/formula.h"
+#include "shadelab/random.h"
 
 namespace shadelab::lessons {
 
@@ -43,20 +44,7 @@ int channel_index(char c) {
 // [SECTION] Random parameters
 // ------------------------------------------------------------------------------------------
 
-// splitmix64: the same numbers on every platform and standard library.
-struct Rng {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    float uniform(float lo, float hi) {
-        const float u = float(next() >> 40) / float(1u << 24);  // [0, 1)
-        return lo + (hi - lo) * u;
-    }
-};
+using Rng = SplitMix64;
 
 // Rounded to what a student can type back: 2 decimals (angles: whole degrees).
 float round_to(float v, float step) {
