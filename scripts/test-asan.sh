@@ -7,6 +7,8 @@ cd "$(dirname "$0")/.."
 # Stop at the first report, with a stack, and fail the test that made it.
 asan="halt_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# What system libraries keep until exit is not ShadeLab's leak (tests/lsan.supp says which).
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}"
 cmake --preset asan
 cmake --build --preset asan
 

@@ -34,7 +34,8 @@ TEST_CASE("path trace: a closed furnace of albedo rho converges to E / (1 - rho)
         PathTraceOptions o;
         o.bounces = bounces;
         o.emission = glm::vec3(0.2f);
-        PathTracer tracer(furnace(), o);
+        const Scene scene = furnace();
+        PathTracer tracer(scene, o);
         tracer.add_samples(4);
         const Image image = tracer.image();
         double sum = 0.0, worst = 0.0;

@@ -47,8 +47,11 @@ struct PathTraceStats {
 // A progressive render: add passes of samples, read the mean at any time.
 class PathTracer {
 public:
-    // Throws InputError for a scene the rasterizer would refuse (bad camera, sizes).
+    // Throws InputError for a scene the rasterizer would refuse (bad camera, sizes). The
+    // tracer reads the scene's materials as it samples: the scene must outlive it, so a
+    // temporary is refused at compile time.
     PathTracer(const Scene& scene, const PathTraceOptions& options);
+    PathTracer(Scene&&, const PathTraceOptions&) = delete;
     ~PathTracer();
     PathTracer(const PathTracer&) = delete;
     PathTracer& operator=(const PathTracer&) = delete;
