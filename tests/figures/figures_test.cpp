@@ -336,20 +336,36 @@ TEST_CASE("figures: figure specs: read with defaults, errors named by file and J
         }
         return "(no error)";
     };
+    // The messages are the scene loader's (one JSON reader serves scenes, lessons and specs).
     CHECK_THAT(error_of("kind.json", R"({"figures": [{"kind": "scanlin", "out": "a.pdf"}]})"),
-               Catch::Contains("kind.json: /figures/0/kind: unknown figure kind 'scanlin'"));
+               Catch::Contains("kind.json: /figures/0/kind: unknown value, expected one of "
+                               "\"scanline\", \"averaging\"") &&
+                   Catch::Contains("got \"scanlin\" (did you mean \"scanline\"?)"));
     CHECK_THAT(
         error_of("key.json", R"({"figures": [{"kind": "scanline", "out": "a.pdf", "colour": 1}]})"),
-        Catch::Contains("key.json: /figures/0/colour: unknown key 'colour'"));
+        Catch::Contains("key.json: /figures/0/colour: unknown key, expected one of kind, scene,") &&
+            Catch::Contains("got \"colour\""));
     CHECK_THAT(error_of("sel.json",
                         R"({"kind": "scanline", "out": "a.pdf", "selection": {"triangle": -1}})"),
-               Catch::Contains("sel.json: /selection/triangle: expected 0 to"));
+               Catch::Contains("sel.json: /selection/triangle: out of range, expected an integer "
+                               "in [0, 4294967294], got -1"));
     CHECK_THAT(error_of("out.json", R"({"kind": "scanline"})"),
-               Catch::Contains("out.json: /: missing key 'out'"));
+               Catch::Contains("out.json: /out: missing key, expected the file to write"));
     CHECK_THAT(error_of("syntax.json", "{\"kind\": \"scanline\",\n  \"out\": }"),
-               Catch::Contains("syntax.json:2:10: not valid JSON"));
+               Catch::Contains("syntax.json:2:10: JSON syntax error"));
     CHECK_THAT(error_of("lang.json", R"({"kind": "scanline", "out": "a.pdf", "language": "fr"})"),
-               Catch::Contains("lang.json: /language: expected \"ja\", \"en\" or \"ja+en\""));
+               Catch::Contains("lang.json: /language: unknown value, expected one of \"ja\", "
+                               "\"en\", \"ja+en\", got \"fr\""));
+    CHECK_THAT(error_of("twice.json",
+                        "{\"kind\": \"scanline\",\n \"out\": \"a.pdf\",\n"
+                        " \"kind\": \"flagship\"}"),
+               Catch::Contains("twice.json:3:2: duplicate key \"kind\" at the top level "
+                               "(first at line 1)"));
+    CHECK_THAT(error_of("deep.json", std::string(100000, '[') + std::string(100000, ']')),
+               Catch::Contains("deep.json:1:9: JSON nested deeper than 8 levels "
+                               "(kMaxSpecJsonDepth in shadelab/figures/figure.h)"));
+    CHECK_THAT(error_of("new.json", R"({"version": 2, "figures": []})"),
+               Catch::Contains("new.json: /version: version 2 is newer than this build reads"));
 }
 
 TEST_CASE("figures: every font of a PDF is embedded, the Japanese face among them") {

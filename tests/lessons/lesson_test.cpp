@@ -139,7 +139,8 @@ TEST_CASE("bad lessons give located errors", "[lessons][errors]") {
     CHECK_THROWS_WITH(
         parse_lesson(R"({"shadelab_lesson": 1, "steps": [{"pixel": [1, 2], "pixel": [3, 4]}]})",
                      "twice.json", kData),
-        Contains("twice.json: /steps/0/pixel") && Contains("duplicate key"));
+        // The second "pixel" opens at byte 51 of the line: column 52.
+        Contains("twice.json:1:52: duplicate key \"pixel\" in /steps/0 (first at line 1)"));
     // JSON syntax and nesting: the line and column.
     CHECK_THROWS_WITH(parse_lesson("{\"shadelab_lesson\": 1,,}", "x.json", kData),
                       Contains("x.json:1:") && Contains("JSON syntax error"));

@@ -8,9 +8,11 @@ add_library(shadelab_formats
     src/read_file.cpp
     src/output_file.cpp
     src/display_text.cpp
+    src/json_reader.cpp
 )
 add_library(shadelab::formats ALIAS shadelab_formats)
 target_include_directories(shadelab_formats PUBLIC include)
-target_link_libraries(shadelab_formats PUBLIC shadelab::algorithms
-                      PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
+# nlohmann_json is public: json_reader.h, the shared JSON reading, is written in its terms.
+target_link_libraries(shadelab_formats PUBLIC shadelab::algorithms nlohmann_json::nlohmann_json
+                      PRIVATE tinyobjloader::tinyobjloader
                               PkgConfig::STB shadelab_warnings)

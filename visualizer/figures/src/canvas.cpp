@@ -190,21 +190,6 @@ std::string mixed(std::string_view text) {
     return out;
 }
 
-std::string escape(std::string_view text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '&')
-            out += "&amp;";
-        else if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else
-            out += c;
-    }
-    return out;
-}
-
 Page page_of(Size s) {
     // A 16:9 slide is 10 × 5.625 in (254 × 142.9 mm); an A4 column 85 × 63.75 mm (4:3).
     if (s == Size::Slide) return {720, 405, 720, 405};

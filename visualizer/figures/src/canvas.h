@@ -109,8 +109,10 @@ std::string math(std::string_view notation);
 // Text with notation in it: the words holding _ or ^ typeset as math(), the rest escaped
 // ("走査線補間: I_a, I_b と I_p").
 std::string mixed(std::string_view text);
-// Plain text escaped for markup.
-std::string escape(std::string_view text);
+// Plain text escaped for Pango markup, which takes XML's entities.
+inline std::string escape(std::string_view text) {
+    return xml_escape(text);
+}
 
 // The design page of a size (units) and its size in points.
 struct Page {

@@ -4,213 +4,108 @@
 #include <fstream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "shadelab/error.h"
 #include "shadelab/figures/figure.h"
-#include "shadelab/formats/display_text.h"
+#include "shadelab/formats/json_reader.h"
+#include "shadelab/scene.h"
 
 namespace shadelab::figures {
 
 namespace {
 
-using nlohmann::json;
+// Places, messages, typed readers and the parse: the scene loader's (json_reader.h).
+using namespace formats::json_reader;
 
-struct Reader {
-    std::string file;
-    std::filesystem::path base;
+template <typename Enum>
+std::vector<std::pair<std::string, Enum>> names_of(std::initializer_list<Enum> values) {
+    std::vector<std::pair<std::string, Enum>> table;
+    for (Enum e : values) table.emplace_back(std::string(to_string(e)), e);
+    return table;
+}
 
-    [[noreturn]] void fail(ErrorCode code, const std::string& pointer,
-                           const std::string& message) const {
-        throw InputError(code, file + ": " + (pointer.empty() ? "/" : pointer), message);
-    }
+std::filesystem::path read_path(const Context& ctx, const Node& n) {
+    const std::filesystem::path p = read_string(ctx, n, false);
+    return p.is_relative() ? ctx.base_dir / p : p;
+}
 
-    static std::string type_name(const json& v) {
-        if (v.is_null()) return "null";
-        if (v.is_boolean()) return "a boolean";
-        if (v.is_number()) return "a number";
-        if (v.is_string()) return "a string";
-        if (v.is_array()) return "an array";
-        return "an object";
-    }
+std::uint32_t read_index(const Context& ctx, const Node& n) {
+    return std::uint32_t(read_int(ctx, n, 0, 4294967294));
+}
 
-    void keys(const json& obj, const std::string& at,
-              std::initializer_list<const char*> allowed) const {
-        if (!obj.is_object())
-            fail(ErrorCode::WrongType, at, "expected an object, got " + type_name(obj));
-        for (auto it = obj.begin(); it != obj.end(); ++it) {
-            bool ok = false;
-            for (const char* k : allowed) ok = ok || it.key() == k;
-            if (ok) continue;
-            std::string list;
-            for (const char* k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
-            fail(ErrorCode::UnknownKey, at + "/" + it.key(),
-                 "unknown key '" + formats::display_text(it.key()) + "', expected one of: " + list);
-        }
-    }
+int read_pixel(const Context& ctx, const Node& n) {
+    return int(read_int(ctx, n, 0, kMaxImageSide - 1));
+}
 
-    std::string string(const json& v, const std::string& at) const {
-        if (!v.is_string())
-            fail(ErrorCode::WrongType, at, "expected a string, got " + type_name(v));
-        return v.get<std::string>();
-    }
+void read_selection(const Context& ctx, const Node& n, Selection& s) {
+    const ObjectView o(
+        ctx, n,
+        {"object", "triangle", "scanline", "pixel", "vertex", "row", "azimuth", "elevation"});
+    if (auto v = o.get("object")) s.object = read_index(ctx, *v);
+    if (auto v = o.get("triangle")) s.triangle = read_index(ctx, *v);
+    if (auto v = o.get("scanline")) s.scanline = read_pixel(ctx, *v);
+    if (auto v = o.get("pixel")) s.pixel = read_pixel(ctx, *v);
+    if (auto v = o.get("vertex")) s.vertex = read_index(ctx, *v);
+    if (auto v = o.get("row")) s.row = read_pixel(ctx, *v);
+    if (auto v = o.get("azimuth")) s.view_azimuth = read_float(ctx, *v, Range{-360.0, 360.0});
+    if (auto v = o.get("elevation")) s.view_elevation = read_float(ctx, *v, Range{-90.0, 90.0});
+}
 
-    std::int64_t integer(const json& v, const std::string& at, std::int64_t lo,
-                         std::int64_t hi) const {
-        if (!v.is_number_integer() &&
-            !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
-            fail(ErrorCode::WrongType, at, "expected a whole number, got " + type_name(v));
-        const double d = v.get<double>();
-        if (!(d >= double(lo) && d <= double(hi)))
-            fail(ErrorCode::OutOfRange, at,
-                 "expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
-                     v.dump());
-        return std::int64_t(d);
-    }
+Steps read_steps(const Context& ctx, const Node& n) {
+    const ObjectView o(ctx, n, {"over", "first", "last"});
+    Steps st;
+    if (auto v = o.get("over"))
+        st.pixels = read_enum<bool>(ctx, *v, {{"scanlines", false}, {"pixels", true}});
+    if (auto v = o.get("first")) st.first = read_pixel(ctx, *v);
+    if (auto v = o.get("last")) st.last = read_pixel(ctx, *v);
+    if (st.first && st.last && *st.last < *st.first)
+        ctx.fail(ErrorCode::OutOfRange, n.pointer + "/last",
+                 "out of range, expected last >= first (" + std::to_string(*st.first) + "), got " +
+                     std::to_string(*st.last));
+    return st;
+}
 
-    double number(const json& v, const std::string& at, double lo, double hi) const {
-        if (!v.is_number())
-            fail(ErrorCode::WrongType, at, "expected a number, got " + type_name(v));
-        const double d = v.get<double>();
-        if (!std::isfinite(d) || d < lo || d > hi)
-            fail(ErrorCode::OutOfRange, at,
-                 "expected a number from " + json(lo).dump() + " to " + json(hi).dump() + ", got " +
-                     v.dump());
-        return d;
-    }
-
-    bool boolean(const json& v, const std::string& at) const {
-        if (!v.is_boolean())
-            fail(ErrorCode::WrongType, at, "expected true or false, got " + type_name(v));
-        return v.get<bool>();
-    }
-
-    std::filesystem::path path(const json& v, const std::string& at) const {
-        const std::filesystem::path p = string(v, at);
-        if (p.empty()) fail(ErrorCode::OutOfRange, at, "expected a file name, got an empty string");
-        return p.is_relative() ? base / p : p;
-    }
-
-    Request figure(const json& f, const std::string& at) const {
-        keys(f, at,
-             {"kind", "scene", "selection", "language", "size", "format", "dpi", "formulas", "grid",
-              "font", "steps", "out"});
-        Request r;
-        if (!f.contains("kind"))
-            fail(ErrorCode::MissingKey, at, "missing key 'kind' (" + kind_names() + ")");
-        const std::string kind = string(f["kind"], at + "/kind");
-        const auto k = parse_kind(kind);
-        if (!k)
-            fail(ErrorCode::BadReference, at + "/kind",
-                 "unknown figure kind '" + formats::display_text(kind) +
-                     "', expected one of: " + kind_names());
-        r.kind = *k;
-        if (!f.contains("out"))
-            fail(ErrorCode::MissingKey, at, "missing key 'out' (the file to write)");
-        r.out = path(f["out"], at + "/out");
-        if (f.contains("scene")) r.scene = path(f["scene"], at + "/scene");
-        if (f.contains("language")) {
-            const std::string l = string(f["language"], at + "/language");
-            if (l == "ja")
-                r.language = Language::Japanese;
-            else if (l == "en")
-                r.language = Language::English;
-            else if (l == "ja+en")
-                r.language = Language::JapaneseEnglish;
-            else
-                fail(ErrorCode::OutOfRange, at + "/language",
-                     "expected \"ja\", \"en\" or \"ja+en\", got \"" + formats::display_text(l) +
-                         "\"");
-        }
-        if (f.contains("size")) {
-            const std::string s = string(f["size"], at + "/size");
-            if (s == "slide")
-                r.size = Size::Slide;
-            else if (s == "column")
-                r.size = Size::Column;
-            else
-                fail(ErrorCode::OutOfRange, at + "/size",
-                     "expected \"slide\" or \"column\", got \"" + formats::display_text(s) + "\"");
-        }
-        std::string ext = r.out.extension().string();
-        for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-        r.format = ext == ".svg"                    ? Format::Svg
-                   : ext == ".png" || ext == ".gif" ? Format::Png
-                                                    : Format::Pdf;
-        if (f.contains("format")) {
-            const std::string s = string(f["format"], at + "/format");
-            if (s == "pdf")
-                r.format = Format::Pdf;
-            else if (s == "svg")
-                r.format = Format::Svg;
-            else if (s == "png")
-                r.format = Format::Png;
-            else
-                fail(ErrorCode::OutOfRange, at + "/format",
-                     "expected \"pdf\", \"svg\" or \"png\", got \"" + formats::display_text(s) +
-                         "\"");
-        }
-        if (f.contains("dpi")) r.dpi = number(f["dpi"], at + "/dpi", 10, 1200);
-        if (f.contains("formulas")) r.formulas = boolean(f["formulas"], at + "/formulas");
-        if (f.contains("grid")) r.grid = boolean(f["grid"], at + "/grid");
-        if (f.contains("font")) r.font = string(f["font"], at + "/font");
-        if (f.contains("selection")) {
-            const json& s = f["selection"];
-            const std::string sp = at + "/selection";
-            keys(s, sp,
-                 {"object", "triangle", "scanline", "pixel", "vertex", "row", "azimuth",
-                  "elevation"});
-            const std::int64_t big = 4294967294;
-            if (s.contains("object"))
-                r.selection.object = std::uint32_t(integer(s["object"], sp + "/object", 0, big));
-            if (s.contains("triangle"))
-                r.selection.triangle =
-                    std::uint32_t(integer(s["triangle"], sp + "/triangle", 0, big));
-            if (s.contains("scanline"))
-                r.selection.scanline = int(integer(s["scanline"], sp + "/scanline", 0, 8191));
-            if (s.contains("pixel"))
-                r.selection.pixel = int(integer(s["pixel"], sp + "/pixel", 0, 8191));
-            if (s.contains("vertex"))
-                r.selection.vertex = std::uint32_t(integer(s["vertex"], sp + "/vertex", 0, big));
-            if (s.contains("row")) r.selection.row = int(integer(s["row"], sp + "/row", 0, 8191));
-            if (s.contains("azimuth"))
-                r.selection.view_azimuth = number(s["azimuth"], sp + "/azimuth", -360, 360);
-            if (s.contains("elevation"))
-                r.selection.view_elevation = number(s["elevation"], sp + "/elevation", -90, 90);
-        }
-        if (f.contains("steps")) {
-            const json& s = f["steps"];
-            const std::string sp = at + "/steps";
-            keys(s, sp, {"over", "first", "last"});
-            Steps st;
-            if (s.contains("over")) {
-                const std::string over = string(s["over"], sp + "/over");
-                if (over == "pixels")
-                    st.pixels = true;
-                else if (over != "scanlines")
-                    fail(ErrorCode::OutOfRange, sp + "/over",
-                         "expected \"scanlines\" or \"pixels\", got \"" +
-                             formats::display_text(over) + "\"");
-            }
-            if (s.contains("first")) st.first = int(integer(s["first"], sp + "/first", 0, 8191));
-            if (s.contains("last")) st.last = int(integer(s["last"], sp + "/last", 0, 8191));
-            if (st.first && st.last && *st.last < *st.first)
-                fail(ErrorCode::OutOfRange, sp + "/last",
-                     "expected last >= first (" + std::to_string(*st.first) + "), got " +
-                         std::to_string(*st.last));
-            if (r.kind != Kind::Scanline)
-                fail(ErrorCode::BadArgument, sp,
+Request read_figure(const Context& ctx, const Node& n) {
+    const ObjectView o(ctx, n,
+                       {"kind", "scene", "selection", "language", "size", "format", "dpi",
+                        "formulas", "grid", "font", "steps", "out"});
+    Request r;
+    std::vector<std::pair<std::string, Kind>> kinds;
+    for (Kind k : kAllKinds) kinds.emplace_back(std::string(to_string(k)), k);
+    r.kind = read_enum(ctx, o.require("kind", "one of " + kind_names()), kinds);
+    r.out = read_path(ctx, o.require("out", "the file to write"));
+    if (auto v = o.get("scene")) r.scene = read_path(ctx, *v);
+    if (auto v = o.get("language"))
+        r.language = read_enum<Language>(ctx, *v,
+                                         {{"ja", Language::Japanese},
+                                          {"en", Language::English},
+                                          {"ja+en", Language::JapaneseEnglish}});
+    if (auto v = o.get("size"))
+        r.size = read_enum<Size>(ctx, *v, {{"slide", Size::Slide}, {"column", Size::Column}});
+    std::string ext = r.out.extension().string();
+    for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    r.format = ext == ".svg"                    ? Format::Svg
+               : ext == ".png" || ext == ".gif" ? Format::Png
+                                                : Format::Pdf;
+    if (auto v = o.get("format"))
+        r.format = read_enum(ctx, *v, names_of({Format::Pdf, Format::Svg, Format::Png}));
+    if (auto v = o.get("dpi")) r.dpi = read_float(ctx, *v, Range{10.0, 1200.0});
+    if (auto v = o.get("formulas")) r.formulas = read_bool(ctx, *v);
+    if (auto v = o.get("grid")) r.grid = read_bool(ctx, *v);
+    if (auto v = o.get("font")) r.font = read_string(ctx, *v);
+    if (auto v = o.get("selection")) read_selection(ctx, *v, r.selection);
+    if (auto v = o.get("steps")) {
+        if (r.kind != Kind::Scanline)
+            ctx.fail(ErrorCode::BadArgument, v->pointer,
                      "step sequences are made of the scanline figure only");
-            r.steps = st;
-        }
-        return r;
+        r.steps = read_steps(ctx, *v);
     }
-};
+    return r;
+}
 
 }  // namespace
 
 std::vector<Request> load_spec(const std::filesystem::path& file) {
-    Reader rd{file.string(), file.parent_path()};
+    const Context ctx{file.string(), file.parent_path()};
     std::ifstream in(file, std::ios::binary);
     std::error_code ec;
     if (!in || std::filesystem::is_directory(file, ec))
@@ -219,45 +114,27 @@ std::vector<Request> load_spec(const std::filesystem::path& file) {
     std::ostringstream ss;
     ss << in.rdbuf();
     const std::string text = ss.str();
-    if (text.size() > (1u << 20))
-        throw InputError(ErrorCode::LimitExceeded, file.string(), "a figure spec is at most 1 MiB");
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-            if (text[i] == '\n')
-                ++line, column = 1;
-            else
-                ++column;
-        }
-        std::string what = e.what();
-        const std::size_t colon = what.find("error: ");
-        if (colon != std::string::npos) what = what.substr(colon + 7);
-        throw InputError(ErrorCode::ParseError,
-                         file.string() + ":" + std::to_string(line) + ":" + std::to_string(column),
-                         "not valid JSON: " + what);
-    }
+    if (text.size() > kMaxSpecFileBytes)
+        throw InputError(ErrorCode::LimitExceeded, file.string(),
+                         "figure spec of " + std::to_string(text.size()) +
+                             " bytes, expected at most " + std::to_string(kMaxSpecFileBytes) +
+                             " (kMaxSpecFileBytes in shadelab/figures/figure.h)");
+    const json doc = parse_json(
+        text, file.string(), {kMaxSpecJsonDepth, "kMaxSpecJsonDepth in shadelab/figures/figure.h"});
+    const Node root{doc, ""};
+    if (!doc.is_object() || !doc.contains("figures")) return {read_figure(ctx, root)};
+    const ObjectView top(ctx, root, {"version", "figures"});
+    if (auto v = top.get("version"))
+        if (read_int(ctx, *v, 1, 1LL << 53) > 1)
+            ctx.fail(ErrorCode::UnsupportedVersion, v->pointer,
+                     "version " + v->value.dump() + " is newer than this build reads, expected 1");
+    const Node list = top.require("figures", "an array of figures");
+    require_array(ctx, list, 0, "an array of figures");
+    if (list.value.empty())
+        ctx.fail(ErrorCode::OutOfRange, list.pointer, "empty array, expected at least one figure");
     std::vector<Request> out;
-    if (!doc.is_object())
-        rd.fail(ErrorCode::WrongType, "", "expected an object, got " + Reader::type_name(doc));
-    if (doc.contains("figures")) {
-        rd.keys(doc, "", {"version", "figures"});
-        if (doc.contains("version") && rd.integer(doc["version"], "/version", 1, 1000) != 1)
-            rd.fail(ErrorCode::UnsupportedVersion, "/version",
-                    "this build reads version 1, got " + doc["version"].dump());
-        const json& list = doc["figures"];
-        if (!list.is_array())
-            rd.fail(ErrorCode::WrongType, "/figures",
-                    "expected an array, got " + Reader::type_name(list));
-        if (list.empty())
-            rd.fail(ErrorCode::OutOfRange, "/figures", "expected at least one figure");
-        for (std::size_t k = 0; k < list.size(); ++k)
-            out.push_back(rd.figure(list[k], "/figures/" + std::to_string(k)));
-    } else {
-        out.push_back(rd.figure(doc, ""));
-    }
+    for (std::size_t k = 0; k < list.value.size(); ++k)
+        out.push_back(read_figure(ctx, element(list, k)));
     return out;
 }
 

@@ -2,7 +2,7 @@
 // checked against the render of its state. The schema: docs/lesson-format.md.
 //
 // Index of this file
-//   [SECTION] Places and typed readers
+//   [SECTION] Typed readers            (the shared ones: shadelab/formats/json_reader.h)
 //   [SECTION] Parameters, targets, questions
 //   [SECTION] The document
 //   [SECTION] States and the checks against the trace
@@ -16,6 +16,7 @@
 
 #include "shadelab/error.h"
 #include "shadelab/formats/display_text.h"
+#include "shadelab/formats/json_reader.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/lessons/lesson.h"
 #include "shadelab/lessons/question.h"
@@ -28,210 +29,46 @@ using formats::display_text;
 using nlohmann::json;
 
 // ------------------------------------------------------------------------------------------
-// [SECTION] Places and typed readers
+// [SECTION] Typed readers
 // ------------------------------------------------------------------------------------------
 
-struct Node {
-    const json& value;
-    std::string pointer;
-};
+// Places, messages, typed readers and the parse: shadelab/formats/json_reader.h, shared with
+// the scene loader. A lesson names its intervals by their two ends.
+using formats::json_reader::child_pointer;
+using formats::json_reader::Context;
+using formats::json_reader::element;
+using formats::json_reader::in_quotes;
+using formats::json_reader::join;
+using formats::json_reader::Node;
+using formats::json_reader::ObjectView;
+using formats::json_reader::Range;
+using formats::json_reader::read_bool;
+using formats::json_reader::read_enum;
+using formats::json_reader::read_int;
+using formats::json_reader::read_string;
+using formats::json_reader::suggestion;
 
-std::string child(const std::string& parent, std::string_view key) {
-    std::string out = parent + "/";
-    for (char c : key)
-        out += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
-    return out;
-}
-std::string child(const std::string& parent, std::size_t i) {
-    return parent + "/" + std::to_string(i);
-}
-
-std::string in_quotes(std::string_view s) {
-    return "\"" + display_text(s) + "\"";
-}
-
-std::string join(const std::vector<std::string>& items) {
-    std::string out;
-    for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-    return out;
+float read_number(const Context& ctx, const Node& n, double lo = -1e30, double hi = 1e30) {
+    return formats::json_reader::read_float(ctx, n, Range{lo, hi});
 }
 
-// Edit distance with transpositions (optimal string alignment): "pixle" is 1 from "pixel".
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                                d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-        }
-    return d[a.size()][b.size()];
+glm::vec3 read_xyz(const Context& ctx, const Node& n, double lo = -1e6, double hi = 1e6) {
+    return formats::json_reader::read_vec3(ctx, n, Range{lo, hi});
 }
 
-std::string suggestion(std::string_view got, const std::vector<std::string>& candidates) {
-    if (got.size() > 2 * formats::kShownTextChars) return "";
-    std::string best;
-    std::size_t best_distance = std::max<std::size_t>(2, got.size() / 3) + 1;
-    for (const std::string& c : candidates) {
-        const std::size_t d = edit_distance(got, c);
-        if (d < best_distance) {
-            best_distance = d;
-            best = c;
-        }
-    }
-    return best.empty() ? "" : " (did you mean " + in_quotes(best) + "?)";
-}
-
-std::string describe(const json& v) {
-    std::string text = v.dump();
-    if (text.size() > formats::kShownTextChars) text = display_text(text) + "…";
-    switch (v.type()) {
-        case json::value_t::string:
-            return "a string " + in_quotes(v.get<std::string>());
-        case json::value_t::array:
-            return "an array " + text;
-        case json::value_t::object:
-            return "an object " + text;
-        case json::value_t::null:
-            return "null";
-        case json::value_t::boolean:
-            return text;
-        default:
-            return "a number " + text;
-    }
-}
-
-struct Context {
-    std::string file;
-    std::filesystem::path base_dir;
-
-    std::string place(const std::string& pointer) const {
-        return file + ": " + (pointer.empty() ? std::string("(top level)") : pointer);
-    }
-    [[noreturn]] void fail(ErrorCode code, const std::string& pointer,
-                           const std::string& message) const {
-        throw InputError(code, place(pointer), message);
-    }
-    [[noreturn]] void wrong_type(const Node& n, const std::string& expected) const {
-        fail(ErrorCode::WrongType, n.pointer,
-             "wrong type, expected " + expected + ", got " + describe(n.value));
-    }
-};
-
-// An object whose keys are checked against the ones its schema allows.
-class ObjectView {
-public:
-    ObjectView(const Context& ctx, const Node& node, std::vector<std::string> keys)
-        : ctx_(ctx), node_(node), keys_(std::move(keys)) {
-        if (!node.value.is_object()) ctx.wrong_type(node, "an object");
-        for (const auto& [key, value] : node.value.items())
-            if (std::find(keys_.begin(), keys_.end(), key) == keys_.end())
-                ctx.fail(ErrorCode::UnknownKey, child(node.pointer, display_text(key)),
-                         "unknown key, expected one of " + join(keys_) + ", got " + in_quotes(key) +
-                             suggestion(key, keys_));
-    }
-    bool has(std::string_view key) const { return node_.value.contains(key); }
-    std::optional<Node> get(std::string_view key) const {
-        const auto it = node_.value.find(key);
-        if (it == node_.value.end()) return std::nullopt;
-        return Node{*it, child(node_.pointer, key)};
-    }
-    Node require(std::string_view key, const std::string& expected) const {
-        if (auto n = get(key)) return *n;
-        ctx_.fail(ErrorCode::MissingKey, child(node_.pointer, key),
-                  "missing key, expected " + expected);
-    }
-    const std::string& pointer() const { return node_.pointer; }
-
-private:
-    const Context& ctx_;
-    const Node& node_;
-    std::vector<std::string> keys_;
-};
-
-Node element(const Node& n, std::size_t i) {
-    return Node{n.value[i], child(n.pointer, i)};
-}
-
-float read_float(const Context& ctx, const Node& n, double lo = -1e30, double hi = 1e30) {
-    std::ostringstream words;
-    words << "a number in [" << lo << ", " << hi << "]";
-    if (!n.value.is_number()) ctx.wrong_type(n, words.str());
-    const double v = n.value.get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi)
-        ctx.fail(ErrorCode::OutOfRange, n.pointer,
-                 "out of range, expected " + words.str() + ", got " + n.value.dump());
-    return float(v);
-}
-
-long long read_int(const Context& ctx, const Node& n, long long lo, long long hi) {
-    const std::string words =
-        "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (!n.value.is_number()) ctx.wrong_type(n, words);
-    const double v = n.value.get<double>();
-    if (v != std::floor(v)) ctx.wrong_type(n, words);
-    if (!(v >= double(lo) && v <= double(hi)))
-        ctx.fail(ErrorCode::OutOfRange, n.pointer,
-                 "out of range, expected " + words + ", got " + n.value.dump());
-    return static_cast<long long>(v);
-}
-
-bool read_bool(const Context& ctx, const Node& n) {
-    if (!n.value.is_boolean()) ctx.wrong_type(n, "true or false");
-    return n.value.get<bool>();
-}
-
-std::string read_string(const Context& ctx, const Node& n) {
-    if (!n.value.is_string()) ctx.wrong_type(n, "a string");
-    return n.value.get<std::string>();
-}
-
-glm::vec3 read_vec3(const Context& ctx, const Node& n, double lo = -1e6, double hi = 1e6) {
-    if (!n.value.is_array() || n.value.size() != 3)
-        ctx.wrong_type(n, "an array of 3 numbers [x, y, z]");
-    glm::vec3 v;
-    for (std::size_t i = 0; i < 3; ++i) v[int(i)] = read_float(ctx, element(n, i), lo, hi);
-    return v;
-}
-
-// [r, g, b] or one number (grey).
-glm::vec3 read_colour(const Context& ctx, const Node& n, double hi = 1.0) {
-    if (n.value.is_number()) return glm::vec3(read_float(ctx, n, 0.0, hi));
-    if (!n.value.is_array() || n.value.size() != 3)
-        ctx.wrong_type(n, "one number or an array of 3 numbers [r, g, b]");
-    glm::vec3 v;
-    for (std::size_t i = 0; i < 3; ++i) v[int(i)] = read_float(ctx, element(n, i), 0.0, hi);
-    return v;
+// [r, g, b] or one number (grey), each in [0, hi].
+glm::vec3 read_rgb(const Context& ctx, const Node& n, double hi = 1.0) {
+    return formats::json_reader::read_colour(ctx, n, Range{0.0, hi});
 }
 
 std::array<float, 2> read_range(const Context& ctx, const Node& n, double lo, double hi) {
     if (!n.value.is_array() || n.value.size() != 2) ctx.wrong_type(n, "an array [lo, hi]");
-    const std::array<float, 2> r{read_float(ctx, element(n, 0), lo, hi),
-                                 read_float(ctx, element(n, 1), lo, hi)};
+    const std::array<float, 2> r{read_number(ctx, element(n, 0), lo, hi),
+                                 read_number(ctx, element(n, 1), lo, hi)};
     if (r[1] < r[0])
         ctx.fail(ErrorCode::OutOfRange, n.pointer,
                  "empty range, expected lo <= hi, got " + n.value.dump());
     return r;
-}
-
-template <class Enum>
-Enum read_enum(const Context& ctx, const Node& n,
-               const std::vector<std::pair<std::string, Enum>>& table) {
-    std::vector<std::string> names, bare;
-    for (const auto& e : table) {
-        names.push_back("\"" + e.first + "\"");
-        bare.push_back(e.first);
-    }
-    if (!n.value.is_string()) ctx.wrong_type(n, "one of " + join(names));
-    const std::string s = n.value.get<std::string>();
-    for (const auto& [name, value] : table)
-        if (name == s) return value;
-    ctx.fail(ErrorCode::OutOfRange, n.pointer,
-             "unknown value, expected one of " + join(names) + ", got " + in_quotes(s) +
-                 suggestion(s, bare));
 }
 
 const std::vector<std::pair<std::string, ShadingMode>> kModes = {
@@ -282,25 +119,25 @@ Parameters read_parameters(const Context& ctx, const Node& n, const Scene& scene
     for (const Material& m : scene.materials) materials.push_back(m.name);
     for (const Light& l : scene.lights) lights.push_back(l.name);
     if (auto v = o.get("material")) p.material = read_index_or_name(ctx, *v, "material", materials);
-    if (auto v = o.get("n")) p.n = read_float(ctx, *v, 0.0, 10000.0);
-    if (auto v = o.get("K_d")) p.K_d = read_colour(ctx, *v);
-    if (auto v = o.get("K_r")) p.K_r = read_colour(ctx, *v);
+    if (auto v = o.get("n")) p.n = read_number(ctx, *v, 0.0, 10000.0);
+    if (auto v = o.get("K_d")) p.K_d = read_rgb(ctx, *v);
+    if (auto v = o.get("K_r")) p.K_r = read_rgb(ctx, *v);
     if (auto v = o.get("ambient"))
         p.ambient = read_enum<AmbientMode>(
             ctx, *v, {{"fraction", AmbientMode::Fraction}, {"constant", AmbientMode::Constant}});
-    if (auto v = o.get("ambient_fraction")) p.ambient_fraction = read_float(ctx, *v, 0.0, 1.0);
-    if (auto v = o.get("ambient_constant")) p.ambient_constant = read_colour(ctx, *v);
+    if (auto v = o.get("ambient_fraction")) p.ambient_fraction = read_number(ctx, *v, 0.0, 1.0);
+    if (auto v = o.get("ambient_constant")) p.ambient_constant = read_rgb(ctx, *v);
     if (auto v = o.get("transparent")) p.transparent = read_bool(ctx, *v);
-    if (auto v = o.get("K_0")) p.K_0 = read_float(ctx, *v, 0.0, 1.0);
-    if (auto v = o.get("K_1")) p.K_1 = read_float(ctx, *v, 0.0, 1.0);
-    if (auto v = o.get("p")) p.p = read_float(ctx, *v, 0.0, 100.0);
+    if (auto v = o.get("K_0")) p.K_0 = read_number(ctx, *v, 0.0, 1.0);
+    if (auto v = o.get("K_1")) p.K_1 = read_number(ctx, *v, 0.0, 1.0);
+    if (auto v = o.get("p")) p.p = read_number(ctx, *v, 0.0, 100.0);
     const bool light_change = o.has("light_position") || o.has("L_p");
     if (auto v = o.get("light")) p.light = read_index_or_name(ctx, *v, "light", lights);
     if (light_change && scene.lights.empty())
         ctx.fail(ErrorCode::BadReference, o.pointer(),
                  "changes a light, but the scene has no light");
-    if (auto v = o.get("light_position")) p.light_position = read_vec3(ctx, *v);
-    if (auto v = o.get("L_p")) p.L_p = read_colour(ctx, *v, 100.0);
+    if (auto v = o.get("light_position")) p.light_position = read_xyz(ctx, *v);
+    if (auto v = o.get("L_p")) p.L_p = read_rgb(ctx, *v, 100.0);
     if (auto v = o.get("shadows")) p.shadows = read_bool(ctx, *v);
     return p;
 }
@@ -414,9 +251,8 @@ RandomSpec read_random(const Context& ctx, const Node& n, const Scene& scene) {
     if (auto v = o.get("beta")) r.beta = read_range(ctx, *v, -360.0, 360.0);
     if (auto v = o.get("light_position")) {
         const ObjectView box(ctx, *v, {"min", "max"});
-        r.light_position =
-            std::array<glm::vec3, 2>{read_vec3(ctx, box.require("min", "[x, y, z]")),
-                                     read_vec3(ctx, box.require("max", "[x, y, z]"))};
+        r.light_position = std::array<glm::vec3, 2>{read_xyz(ctx, box.require("min", "[x, y, z]")),
+                                                    read_xyz(ctx, box.require("max", "[x, y, z]"))};
         if (scene.lights.empty())
             ctx.fail(ErrorCode::BadReference, v->pointer, "the scene has no light to move");
     }
@@ -431,8 +267,8 @@ RandomSpec read_random(const Context& ctx, const Node& n, const Scene& scene) {
         if (scene.objects[std::size_t(i)].mesh.triangles.empty())
             ctx.fail(ErrorCode::BadReference, obj.pointer, "the object has no triangle");
         r.triangle_object = std::uint32_t(i);
-        r.triangle_box = {read_vec3(ctx, t.require("min", "[x, y, z]")),
-                          read_vec3(ctx, t.require("max", "[x, y, z]"))};
+        r.triangle_box = {read_xyz(ctx, t.require("min", "[x, y, z]")),
+                          read_xyz(ctx, t.require("max", "[x, y, z]"))};
     }
     return r;
 }
@@ -494,7 +330,7 @@ Question read_question(const Context& ctx, const Node& n, const Scene& scene,
         std::string_view("xyz").find(q.channel) == std::string_view::npos)
         q.channel = 'x';
     if (q.kind == QuestionKind::Pixel) q.tolerance = 2.0f;
-    if (auto v = o.get("tolerance")) q.tolerance = read_float(ctx, *v, 0.0, 1000.0);
+    if (auto v = o.get("tolerance")) q.tolerance = read_number(ctx, *v, 0.0, 1000.0);
     if (auto v = o.get("object")) {
         const long long i = read_int(ctx, *v, 0, 1 << 30);
         if (std::size_t(i) >= scene.objects.size())
@@ -506,9 +342,9 @@ Question read_question(const Context& ctx, const Node& n, const Scene& scene,
     if (auto v = o.get("random")) q.random = read_random(ctx, *v, scene);
     if (auto v = o.get("angles")) {
         const ObjectView a(ctx, *v, {"theta", "alpha", "beta"});
-        if (auto t = a.get("theta")) q.theta = read_float(ctx, *t, -360.0, 360.0);
-        if (auto t = a.get("alpha")) q.alpha = read_float(ctx, *t, -360.0, 360.0);
-        if (auto t = a.get("beta")) q.beta = read_float(ctx, *t, -360.0, 360.0);
+        if (auto t = a.get("theta")) q.theta = read_number(ctx, *t, -360.0, 360.0);
+        if (auto t = a.get("alpha")) q.alpha = read_number(ctx, *t, -360.0, 360.0);
+        if (auto t = a.get("beta")) q.beta = read_number(ctx, *t, -360.0, 360.0);
     }
     if (auto v = o.get("explanation")) q.explanation = read_text(ctx, *v);
     return q;
@@ -549,7 +385,7 @@ std::optional<StepName> read_target(const Context& ctx, const ObjectView& o, con
         n.object = std::uint32_t(i);
         pointer = object->pointer;
     } else if (scene.objects.size() != 1) {
-        ctx.fail(ErrorCode::MissingKey, child(o.pointer(), "object"),
+        ctx.fail(ErrorCode::MissingKey, child_pointer(o.pointer(), "object"),
                  "missing key, expected the object (the scene has " +
                      std::to_string(scene.objects.size()) + ")");
     }
@@ -558,7 +394,7 @@ std::optional<StepName> read_target(const Context& ctx, const ObjectView& o, con
         ctx.fail(ErrorCode::OutOfRange, vertex->pointer,
                  "a step points at one thing, expected \"vertex\" or \"triangle\", not both");
     if (scanline && !triangle)
-        ctx.fail(ErrorCode::MissingKey, child(o.pointer(), "triangle"),
+        ctx.fail(ErrorCode::MissingKey, child_pointer(o.pointer(), "triangle"),
                  "missing key, expected the triangle the scanline crosses");
     if (vertex) {
         const long long i = read_int(ctx, *vertex, 0, 1ll << 32);
@@ -610,10 +446,10 @@ Step read_step(const Context& ctx, const Node& n, const Scene& scene) {
                                   {"path_trace", Show::PathTrace}});
     if (auto v = o.get("row")) s.row = int(read_int(ctx, *v, 0, kMaxImageSide - 1));
     if (s.show == Show::RowProfile && s.row < 0)
-        ctx.fail(ErrorCode::MissingKey, child(n.pointer, "row"),
+        ctx.fail(ErrorCode::MissingKey, child_pointer(n.pointer, "row"),
                  "missing key, expected the pixel row the profile runs along");
     if (s.show == Show::Derivation && !s.target)
-        ctx.fail(ErrorCode::MissingKey, child(n.pointer, "show"),
+        ctx.fail(ErrorCode::MissingKey, child_pointer(n.pointer, "show"),
                  "a derivation needs a target, expected \"pixel\", \"vertex\" or \"scanline\"");
     if (auto v = o.get("question")) s.question = read_question(ctx, *v, scene, s.target);
     return s;
@@ -622,122 +458,6 @@ Step read_step(const Context& ctx, const Node& n, const Scene& scene) {
 // ------------------------------------------------------------------------------------------
 // [SECTION] The document
 // ------------------------------------------------------------------------------------------
-
-std::string line_column(std::string_view text, std::size_t offset) {
-    offset = std::min(offset, text.size());
-    std::size_t line = 1, start = 0;
-    for (std::size_t i = 0; i < offset; ++i)
-        if (text[i] == '\n') {
-            ++line;
-            start = i + 1;
-        }
-    return std::to_string(line) + ":" + std::to_string(offset - start + 1);
-}
-
-// Bounded nesting before anything recursive reads the text (as the scene loader does).
-void check_nesting(std::string_view text, const std::string& file) {
-    std::size_t depth = 0;
-    bool in_string = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (c == '\\')
-                ++i;
-            else if (c == '"')
-                in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > kMaxLessonJsonDepth)
-                throw InputError(ErrorCode::LimitExceeded, file + ":" + line_column(text, i),
-                                 "JSON nested deeper than " + std::to_string(kMaxLessonJsonDepth) +
-                                     " levels (kMaxLessonJsonDepth in shadelab/lessons/lesson.h)");
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
-}
-
-// nlohmann keeps the last of two equal keys silently; a lesson saying "pixel" twice is a
-// mistake to show. A SAX pass over the (valid) text sees every key with the pointer of the
-// object holding it.
-class DuplicateKeys {
-public:
-    bool null() { return value(); }
-    bool boolean(bool) { return value(); }
-    bool number_integer(json::number_integer_t) { return value(); }
-    bool number_unsigned(json::number_unsigned_t) { return value(); }
-    bool number_float(json::number_float_t, const json::string_t&) { return value(); }
-    bool string(json::string_t&) { return value(); }
-    bool binary(json::binary_t&) { return value(); }
-    bool start_object(std::size_t) {
-        open_.push_back({false, {}, {}, 0});
-        return true;
-    }
-    bool start_array(std::size_t) {
-        open_.push_back({true, {}, {}, 0});
-        return true;
-    }
-    bool key(json::string_t& k) {
-        Open& o = open_.back();
-        o.key = k;
-        if (!o.seen.insert(k).second && found_.empty()) {
-            std::string at;
-            for (std::size_t i = 0; i + 1 < open_.size(); ++i)
-                at = open_[i].is_array ? child(at, open_[i].index)
-                                       : child(at, display_text(open_[i].key));
-            found_ = child(at, display_text(k));
-        }
-        return found_.empty();
-    }
-    bool end_object() { return end(); }
-    bool end_array() { return end(); }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) {
-        return false;
-    }
-    const std::string& found() const { return found_; }
-
-private:
-    struct Open {
-        bool is_array;
-        std::set<std::string> seen;
-        std::string key;
-        std::size_t index;
-    };
-    bool value() {
-        if (!open_.empty() && open_.back().is_array) ++open_.back().index;
-        return true;
-    }
-    bool end() {
-        open_.pop_back();
-        return value();
-    }
-    std::vector<Open> open_;
-    std::string found_;
-};
-
-json parse_json(std::string_view text, const std::string& file) {
-    check_nesting(text, file);
-    try {
-        json document = json::parse(text.begin(), text.end());
-        DuplicateKeys finder;
-        json::sax_parse(text.begin(), text.end(), &finder);
-        if (!finder.found().empty())
-            throw InputError(ErrorCode::ParseError, file + ": " + finder.found(),
-                             "duplicate key: the object already has one");
-        return document;
-    } catch (const json::parse_error& e) {
-        std::string what = e.what();
-        const std::size_t colon = what.find(": ", what.find("column "));
-        if (colon != std::string::npos) what = what.substr(colon + 2);
-        if (what.rfind("syntax error ", 0) == 0) what = what.substr(13);
-        throw InputError(ErrorCode::ParseError,
-                         file + ":" + line_column(text, e.byte > 0 ? e.byte - 1 : 0),
-                         "JSON syntax error " + what);
-    } catch (const json::exception& e) {
-        throw InputError(ErrorCode::ParseError, file, e.what());
-    }
-}
 
 void check_version(const Context& ctx, const json& root) {
     const auto v = root.find("shadelab_lesson");
@@ -917,7 +637,9 @@ Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
                          "lesson file of " + std::to_string(json_text.size()) +
                              " bytes, expected at most " + std::to_string(kMaxLessonFileBytes) +
                              " (kMaxLessonFileBytes in shadelab/lessons/lesson.h)");
-    const json document = parse_json(json_text, file_label);
+    const json document = formats::json_reader::parse_json(
+        json_text, file_label,
+        {kMaxLessonJsonDepth, "kMaxLessonJsonDepth in shadelab/lessons/lesson.h"});
     const Node root{document, ""};
     if (!document.is_object()) ctx.wrong_type(root, "an object {\"shadelab_lesson\": 1, …}");
     check_version(ctx, document);

@@ -111,5 +111,7 @@ std::vector<SetEntry> make_figure_set(
 // A figure request from a spec file (JSON, docs/figures.md); relative paths are resolved
 // against the spec's directory. Errors read "FILE: /json/pointer: problem".
 std::vector<Request> load_spec(const std::filesystem::path& file);
+inline constexpr std::size_t kMaxSpecFileBytes = std::size_t(1) << 20;  // 1 MiB of JSON
+inline constexpr std::size_t kMaxSpecJsonDepth = 8;                     // a spec needs 4
 
 }  // namespace shadelab::figures
