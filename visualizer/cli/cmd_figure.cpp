@@ -22,6 +22,9 @@ const std::filesystem::path kLessons = std::filesystem::path(SHADELAB_SOURCE_DIR
 
 struct FigureArgs {
     std::string kind, scene, out, spec, format, size = "slide", lang, steps, font = "IPAexGothic";
+    std::string csv =
+        (std::filesystem::path(SHADELAB_SOURCE_DIR) / "bench" / "scaling.csv").string();
+    std::string over = "pixels";
     double dpi = 150;
     std::int64_t object = -1, triangle = -1, vertex = -1;
     int scanline = -1, pixel = -1, row = -1, first = -1, last = -1;
@@ -41,19 +44,8 @@ figures::Language figure_language(const std::string& text) {
     return figures::Language::English;
 }
 
-figures::Request request_of(const FigureArgs& a) {
-    figures::Request r;
-    const auto kind = figures::parse_kind(a.kind);
-    if (!kind)
-        throw InputError(
-            ErrorCode::BadArgument, "figure",
-            "unknown figure kind '" + a.kind + "', expected one of: " + figures::kind_names());
-    r.kind = *kind;
-    r.scene = a.scene;
-    if (a.out.empty())
-        throw InputError(ErrorCode::BadArgument, "--out", "no output file given (--out FILE)");
-    r.out = a.out;
-    std::string ext = r.out.extension().string();
+figures::Format format_of(const FigureArgs& a) {
+    std::string ext = std::filesystem::path(a.out).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     std::string format = a.format;
     if (format.empty()) {
@@ -67,9 +59,41 @@ figures::Request request_of(const FigureArgs& a) {
                                  "': cannot tell the format from the name; use a .pdf, "
                                  ".svg, .png or .gif name, or --format");
     }
-    r.format = format == "svg"   ? figures::Format::Svg
-               : format == "png" ? figures::Format::Png
-                                 : figures::Format::Pdf;
+    return format == "svg"   ? figures::Format::Svg
+           : format == "png" ? figures::Format::Png
+                             : figures::Format::Pdf;
+}
+
+// `shadelab figure scaling`: bench/scaling.sh's table as a chart (docs/performance.md).
+figures::ScalingPlot scaling_plot_of(const FigureArgs& a) {
+    figures::ScalingPlot p;
+    if (a.out.empty())
+        throw InputError(ErrorCode::BadArgument, "--out", "no output file given (--out FILE)");
+    p.csv = a.csv;
+    p.over = a.over == "triangles" ? figures::ScalingAxis::Triangles : figures::ScalingAxis::Pixels;
+    p.out = a.out;
+    p.format = format_of(a);
+    p.size = a.size == "column" ? figures::Size::Column : figures::Size::Slide;
+    p.dpi = a.dpi;
+    p.language = figure_language(a.lang);
+    p.font = a.font;
+    refuse_same_file(a.out, "--out", a.csv, "the table (--csv)");
+    return p;
+}
+
+figures::Request request_of(const FigureArgs& a) {
+    figures::Request r;
+    const auto kind = figures::parse_kind(a.kind);
+    if (!kind)
+        throw InputError(
+            ErrorCode::BadArgument, "figure",
+            "unknown figure kind '" + a.kind + "', expected one of: " + figures::kind_names());
+    r.kind = *kind;
+    r.scene = a.scene;
+    if (a.out.empty())
+        throw InputError(ErrorCode::BadArgument, "--out", "no output file given (--out FILE)");
+    r.out = a.out;
+    r.format = format_of(a);
     r.size = a.size == "column" ? figures::Size::Column : figures::Size::Slide;
     r.dpi = a.dpi;
     r.language = figure_language(a.lang);
@@ -120,6 +144,11 @@ void run_figure(const FigureArgs& a) {
         }
         return;
     }
+    if (a.kind == "scaling") {
+        report(figures::plot_scaling(scaling_plot_of(a)),
+               std::chrono::duration<double, std::milli>(clock::now() - start).count());
+        return;
+    }
     if (a.kind.empty())
         throw InputError(
             ErrorCode::BadArgument, "figure",
@@ -152,7 +181,9 @@ void add_figure_command(CLI::App& app) {
     auto a = std::make_shared<FigureArgs>();
     CLI::App* cmd = app.add_subcommand(
         "figure", "Draw one of the lecture's figures from a scene and its trace (PDF, SVG, PNG)");
-    cmd->add_option("kind", a->kind, "The figure: " + figures::kind_names());
+    cmd->add_option("kind", a->kind,
+                    "The figure: " + figures::kind_names() +
+                        "; or scaling (bench/scaling.sh's table as a chart)");
     cmd->add_option("--spec", a->spec, "Draw the figures a figure spec (JSON) names");
     cmd->add_option("--scene", a->scene, "Scene file (default: the kind's lesson scene)");
     cmd->add_option("--out,-o", a->out, "Output file: .pdf, .svg, .png (or .gif for --steps)");
@@ -188,6 +219,10 @@ void add_figure_command(CLI::App& app) {
     cmd->add_option("--first", a->first, "First step (row or column)")->check(CLI::Range(0, 8191));
     cmd->add_option("--last", a->last, "Last step (row or column)")->check(CLI::Range(0, 8191));
     cmd->add_option("--font", a->font, "Text font family (default IPAexGothic)");
+    cmd->add_option("--csv", a->csv,
+                    "Scaling: the table bench/scaling.sh wrote (default bench/scaling.csv)");
+    cmd->add_option("--over", a->over, "Scaling: pixels (the size sweep) or triangles")
+        ->check(CLI::IsMember({"pixels", "triangles"}));
     add_lang_option(cmd, a->lang);
     cmd->callback([a] { run_figure(*a); });
 

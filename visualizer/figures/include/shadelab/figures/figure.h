@@ -108,6 +108,29 @@ std::vector<SetEntry> make_figure_set(
     const std::filesystem::path& dir, const std::filesystem::path& lessons_dir, Size size,
     double dpi, const std::function<void(const SetEntry&, int index, int total)>& progress);
 
+// How the cost grows (docs/performance.md): bench/scaling.sh's CSV as a chart of the median
+// frame time against the image's pixels (its size sweep) or the sphere's triangles (its
+// triangle sweep), both axes logarithmic, one line per mode and run (untraced on 1 and 2
+// threads, traced). Errors name the CSV's line.
+enum class ScalingAxis { Pixels, Triangles };
+struct ScalingRow {
+    bool over_triangles = false;             // the sweep: sizes (false) or triangle counts (true)
+    std::string scene, size, mode, threads;  // size "640x480"; threads "1", "2", … or "traced"
+    double pixels = 0, triangles = 0, median_ms = 0, peak_rss_mb = 0;
+};
+std::vector<ScalingRow> read_scaling_csv(const std::filesystem::path& file);
+struct ScalingPlot {
+    std::filesystem::path csv;
+    ScalingAxis over = ScalingAxis::Pixels;
+    Language language = Language::English;
+    Size size = Size::Slide;
+    Format format = Format::Svg;
+    double dpi = 150;
+    std::string font = "IPAexGothic";
+    std::filesystem::path out;
+};
+Written plot_scaling(const ScalingPlot& plot);
+
 // A figure request from a spec file (JSON, docs/figures.md); relative paths are resolved
 // against the spec's directory. Errors read "FILE: /json/pointer: problem".
 std::vector<Request> load_spec(const std::filesystem::path& file);
