@@ -174,6 +174,9 @@ TEST_CASE("Seeking by text (--seek) names steps by meaning and refuses what is n
     seek_by_text(p, "scanline 14");
     CHECK(p.current().kind == Grain::Scanline);
     CHECK(p.trace().scanlines[p.current().record].y == 14);
+    seek_by_text(p, "scanline 20 of triangle 0");  // the single triangle spans rows 4..28
+    CHECK(p.current().kind == Grain::Scanline);
+    CHECK(p.trace().scanlines[p.current().record].y == 20);
     seek_by_text(p, "triangle 0");
     CHECK(p.current() == Step{Grain::Triangle, 0});
     seek_by_text(p, "vertex 2");
@@ -197,6 +200,9 @@ TEST_CASE("Seeking by text (--seek) names steps by meaning and refuses what is n
     refused("scanline 99", "no scanline at row 99");
     refused("999999", "the trace has steps 0..");
     refused("row 3", "not a step");
+    refused("scanline 14 of triangle 3", "triangle 3 of object 0 is not in the trace");
+    refused("scanline 14 of triangle x", "the triangle is not a number");
+    refused("pixel 20,14 of triangle 0", "only a scanline is named \"of triangle T\"");
     refused("pixel 0,0", "pixel (0, 0) is not in the trace; no triangle drew there");  // background
 }
 

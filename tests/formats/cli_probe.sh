@@ -143,6 +143,16 @@ index-options)
     run "$shadelab" trace show "$work/t.sltrace" --vertex -1
     expect_failure
     expect_text "--vertex: expected an index" ;;
+app-options)
+    # The app's --size and --inspect are read before any window opens: a malformed value is
+    # an error, not the scene's size or no pixel.
+    run "$shadelab" app $scene --size 0x0
+    expect_failure
+    expect_text "--size: expected WIDTHxHEIGHT with 1..8192 pixels per side, got '0x0'"
+    run "$shadelab" app $scene --inspect 3,x
+    expect_failure
+    expect_text "--inspect: expected X,Y (two pixel indices >= 0), got '3,x'"
+    ;;
 scene-check-names)
     # Names holding terminal escapes and new lines are printed escaped, long ones cut.
     long=$(awk 'BEGIN { for (i = 0; i < 5000; i++) printf "n" }')

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.h"
+#include "options.h"
 #include "shadelab/error.h"
 
 #if SHADELAB_HAVE_APP
@@ -132,10 +133,14 @@ void add_app_command(CLI::App& app) {
         o.play = opt->play;
         o.zoom = opt->zoom;
         o.bench_frames = opt->bench_frames;
-        if (!opt->image_size.empty() &&
-            std::sscanf(opt->image_size.c_str(), "%dx%d", &o.image_width, &o.image_height) != 2)
-            throw InputError(ErrorCode::BadArgument, "--size",
-                             "expected WxH (e.g. 640x480), got \"" + opt->image_size + "\"");
+        // The same readers as render's --size and trace show's --pixel: "0x0" or "3,x" is an
+        // error here too, not silently the scene's size or no pixel.
+        if (!opt->image_size.empty())
+            parse_size(opt->image_size, "--size", o.image_width, o.image_height);
+        if (!opt->inspect.empty()) {
+            int x = 0, y = 0;
+            parse_xy(opt->inspect, "--inspect", x, y);
+        }
         o.language = opt->lang == "ja"   ? app::Language::Japanese
                      : opt->lang == "en" ? app::Language::English
                                          : app::Language::JapaneseEnglish;

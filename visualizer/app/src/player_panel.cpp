@@ -244,8 +244,8 @@ void seek_by_text(Player& p, const std::string& text) {
         return InputError(ErrorCode::BadArgument, "--seek",
                           "\"" + text + "\": " + why +
                               "; expected a step number, \"end\", \"pixel X,Y\", \"scanline Y\", "
-                              "\"triangle T\", \"vertex V\" or \"object O\" (each may end in "
-                              "\"of object N\")");
+                              "\"scanline Y of triangle T\", \"triangle T\", \"vertex V\" or "
+                              "\"object O\" (each may end in \"of object N\")");
     };
     if (p.empty()) throw bad("nothing is open");
     std::istringstream in(text);
@@ -268,7 +268,20 @@ void seek_by_text(Player& p, const std::string& text) {
     if (of != std::string::npos && std::sscanf(rest.c_str() + of, "of object %u", &object) != 1)
         throw bad("the object is not a number");
     n.object = object;
-    if (word == "pixel" && std::sscanf(rest.c_str(), " %d , %d", &a, &b) == 2) {
+    unsigned triangle = 0;
+    const std::size_t of_triangle = rest.find("of triangle");
+    if (of_triangle != std::string::npos &&
+        std::sscanf(rest.c_str() + of_triangle, "of triangle %u", &triangle) != 1)
+        throw bad("the triangle is not a number");
+    if (of_triangle != std::string::npos && word != "scanline")
+        throw bad("only a scanline is named \"of triangle T\"");
+    if (word == "scanline" && of_triangle != std::string::npos &&
+        std::sscanf(rest.c_str(), " %d", &a) == 1) {
+        // Row y of that triangle: the trace's own names (find_step).
+        n.kind = StepName::Kind::Scanline;
+        n.triangle = triangle;
+        n.y = a;
+    } else if (word == "pixel" && std::sscanf(rest.c_str(), " %d , %d", &a, &b) == 2) {
         n.kind = StepName::Kind::Pixel;
         n.x = a;
         n.y = b;
