@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
 
 #include "shadelab/error.h"
 #include "shadelab/lessons/progress.h"
@@ -50,6 +53,48 @@ TEST_CASE("progress: recorded, written and read back; a wrong answer counts no s
     const LessonProgress& l = back.lessons.at("09_normal_averaging");
     CHECK(l.step == 2);
     CHECK(l.answered == std::set<std::size_t>{0, 1});
+}
+
+TEST_CASE("progress: the attempts of random questions, optional beside an older file's keys",
+          "[lessons][progress]") {
+    fs::create_directories(kOut);
+    const Lesson lesson = load_lesson(kRoot / "lessons/lessons/10_gouraud_triangle.json", false);
+    const fs::path file = kOut / "attempts.json";
+    // A file written before attempts were remembered reads as every attempt 0.
+    std::ofstream(file)
+        << R"({"shadelab_progress": 1, "lessons": {"10_gouraud_triangle": {"step": 5, "answered": [4]}}})";
+    Progress p = read_progress(file);
+    CHECK(attempt_of(p, lesson, 5) == 0);
+    CHECK(p.lessons.at("10_gouraud_triangle").answered == std::set<std::size_t>{4});
+    // Recorded, written, read back; the other keys are as before.
+    record_attempt(p, lesson, 5, 3);
+    write_progress(file, p);
+    const Progress back = read_progress(file);
+    CHECK(attempt_of(back, lesson, 5) == 3);
+    CHECK(attempt_of(back, lesson, 4) == 0);
+    CHECK(back.lessons.at("10_gouraud_triangle").step == 5);
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    CHECK_THAT(text, Contains("\"attempts\"") && Contains("\"5\": 3"));
+    // Without an attempt above 0 the key is not written: the file stays as older builds wrote.
+    Progress plain;
+    record(plain, lesson, 2, true);
+    record_attempt(plain, lesson, 5, 0);
+    write_progress(file, plain);
+    std::ifstream in2(file);
+    const std::string text2((std::istreambuf_iterator<char>(in2)), {});
+    CHECK(text2.find("attempts") == std::string::npos);
+    // Malformed attempts are refused with their place.
+    std::ofstream(file)
+        << R"({"shadelab_progress": 1, "lessons": {"x": {"step": 1, "answered": [], "attempts": {"five": 2}}}})";
+    CHECK_THROWS_WITH(read_progress(file), Contains("attempts.json: /lessons/x/attempts/five") &&
+                                               Contains("step number"));
+    std::ofstream(file)
+        << R"({"shadelab_progress": 1, "lessons": {"x": {"step": 1, "answered": [], "attempts": {"5": -2}}}})";
+    CHECK_THROWS_WITH(read_progress(file), Contains("/lessons/x/attempts/5"));
+    std::ofstream(file)
+        << R"({"shadelab_progress": 1, "lessons": {"x": {"step": 1, "answered": [], "attempts": [1]}}})";
+    CHECK_THROWS_WITH(read_progress(file), Contains("/lessons/x/attempts"));
 }
 
 TEST_CASE("progress: a malformed or newer file is refused with its place", "[lessons][progress]") {

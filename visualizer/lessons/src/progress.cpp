@@ -1,7 +1,10 @@
 // The student's progress file (progress.h): a small JSON document,
 //   {"shadelab_progress": 1, "lessons": {"10_gouraud_triangle": {"step": 4, "answered": [0, 1]}}}
+// with, for a lesson whose random questions were posed with new numbers, "attempts": {"5": 2}
+// (optional: older files have none, older builds ignore it).
 #include "shadelab/lessons/progress.h"
 
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -65,14 +68,30 @@ Progress read_progress(const fs::path& file) {
             if (!s.is_number_unsigned()) fail(at + "/answered", "expected step numbers");
             lp.answered.insert(s.get<std::size_t>());
         }
+        if (!l.contains("attempts")) continue;
+        if (!l["attempts"].is_object()) fail(at + "/attempts", "expected {\"step\": attempt, ...}");
+        for (const auto& [step, attempt] : l["attempts"].items()) {
+            std::size_t k = 0;
+            const auto [end, err] = std::from_chars(step.data(), step.data() + step.size(), k);
+            if (step.empty() || err != std::errc() || end != step.data() + step.size())
+                fail(at + "/attempts/" + step, "expected a step number as the key");
+            if (!attempt.is_number_unsigned())
+                fail(at + "/attempts/" + step, "expected an attempt number (0, 1, 2, ...)");
+            lp.attempts[k] = attempt.get<std::uint64_t>();
+        }
     }
     return p;
 }
 
 void write_progress(const fs::path& file, const Progress& progress) {
     json doc = {{"shadelab_progress", kProgressFormatVersion}, {"lessons", json::object()}};
-    for (const auto& [id, l] : progress.lessons)
+    for (const auto& [id, l] : progress.lessons) {
         doc["lessons"][id] = {{"step", l.step}, {"answered", json(l.answered)}};
+        json attempts = json::object();
+        for (const auto& [k, attempt] : l.attempts)
+            if (attempt > 0) attempts[std::to_string(k)] = attempt;
+        if (!attempts.empty()) doc["lessons"][id]["attempts"] = std::move(attempts);
+    }
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
     if (ec)
@@ -85,6 +104,18 @@ void record(Progress& progress, const Lesson& lesson, std::size_t step, bool cor
     LessonProgress& lp = progress.lessons[lesson.id];
     lp.step = std::max(lp.step, step);
     if (correct) lp.answered.insert(step);
+}
+
+std::uint64_t attempt_of(const Progress& progress, const Lesson& lesson, std::size_t step) {
+    const auto it = progress.lessons.find(lesson.id);
+    if (it == progress.lessons.end()) return 0;
+    const auto a = it->second.attempts.find(step);
+    return a == it->second.attempts.end() ? 0 : a->second;
+}
+
+void record_attempt(Progress& progress, const Lesson& lesson, std::size_t step,
+                    std::uint64_t attempt) {
+    progress.lessons[lesson.id].attempts[step] = attempt;
 }
 
 std::string summary(const Progress& progress, const Lesson& lesson) {
