@@ -1,28 +1,72 @@
-// The lesson panel's model without a window: a shipped lesson walked step by step through a
-// Player, each question answered with the answer the lessons module computes from the render.
+// The lesson panel's model without a window: shipped lessons walked step by step through a
+// player, each question answered with the answer the lessons module computes from the render;
+// the drive of `shadelab app --lesson-step` and its refusals; a wrong answer's feedback; new
+// numbers for a random question; the view a step's show mode selects. End to end under Xvfb:
+// every shipped lesson opened in the real application and driven to its last step, and a
+// wrong answer's feedback drawn in the window in its colour.
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
-#include "shadelab/app/lesson_panel.h"
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb/stb_image.h>
+
+#include "shadelab/app/app.h"
+#include "shadelab/app/screenshot.h"
 #include "shadelab/error.h"
 
 using namespace shadelab;
 using namespace shadelab::app;
+using Catch::Matchers::Contains;
 
 namespace {
 const std::filesystem::path kSource = SHADELAB_SOURCE_DIR;
-const std::filesystem::path kLesson = kSource / "lessons/lessons/01_what_is_shading.json";
+const std::filesystem::path kLessons = kSource / "lessons/lessons";
+const std::filesystem::path kLesson = kLessons / "01_what_is_shading.json";
+const std::filesystem::path kGouraud = kLessons / "10_gouraud_triangle.json";
+
+std::filesystem::path fresh_dir(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / name;
+    std::filesystem::remove_all(dir);
+    return dir;
+}
+
+// Drives the session as `shadelab app --lesson-step` does, one action at a time; the log.
+std::string drive(LessonSession& s, PlayerUi& ui, const LessonDrive& d, Language lang) {
+    check_drive(*s.lesson, d, lang);
+    std::string log = step_heading(s, lang) + "\n";
+    for (int i = 0; i < 1000 && drive_step(s, d, ui, lang, &log); ++i) {
+    }
+    return log;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+}
+
 }  // namespace
 
 TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, to the end") {
-    const auto dir = std::filesystem::temp_directory_path() / "shadelab_lesson_panel_test";
-    std::filesystem::remove_all(dir);
+    const auto dir = fresh_dir("shadelab_lesson_panel_test");
     const auto progress = dir / "progress.json";
-    Player player;
+    PlayerUi ui;
+    Player& player = *ui.player;
     LessonSession s;
-    open_lesson(s, kLesson, player, progress);
+    open_lesson(s, kLesson, ui, progress);
     REQUIRE(s.lesson);
     const std::size_t n = s.lesson->steps.size();
     REQUIRE(n >= 2);
@@ -36,7 +80,7 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
             ++questions;
             // Not revealed before the answer.
             CHECK_FALSE(can_advance(s));
-            CHECK_FALSE(next_step(s, player));
+            CHECK_FALSE(next_step(s, ui));
             // A wrong kind of answer is refused with an error, and nothing is revealed.
             CHECK_THROWS_AS(check_answer(s, "not an answer", Language::English), InputError);
             const lessons::Feedback& f =
@@ -46,15 +90,15 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
         }
         if (k + 1 < n) {
             CHECK(can_advance(s));
-            REQUIRE(next_step(s, player));
+            REQUIRE(next_step(s, ui));
         }
     }
     CHECK_FALSE(can_advance(s));
     CHECK(questions > 0);
     // Back one step and forwards again: what was revealed stays revealed.
-    REQUIRE(previous_step(s, player));
+    REQUIRE(previous_step(s, ui));
     CHECK(s.step == n - 2);
-    CHECK(next_step(s, player));
+    CHECK(next_step(s, ui));
     // The progress file holds every question answered right, and reopening resumes there.
     const lessons::Progress p = lessons::read_progress(progress);
     const auto& lp = p.lessons.at(s.lesson->id);
@@ -62,8 +106,387 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
     CHECK(lessons::summary(p, *s.lesson) ==
           std::to_string(questions) + "/" + std::to_string(questions));
     LessonSession again;
-    Player player2;
-    open_lesson(again, kLesson, player2, progress);
+    PlayerUi ui2;
+    open_lesson(again, kLesson, ui2, progress);
     CHECK(again.step == n - 1);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("lesson panel: every shipped lesson driven to its last step as a student would",
+          "[lessons][drive]") {
+    const auto files = lessons::list_lessons(kLessons);
+    REQUIRE(files.size() == 14);
+    for (const auto& file : files) {
+        INFO(file.string());
+        PlayerUi ui;
+        LessonSession s;
+        open_lesson(s, file, ui, {});
+        const std::size_t n = s.lesson->steps.size();
+        std::size_t questions = 0;
+        for (const auto& st : s.lesson->steps) questions += st.question.has_value();
+        const std::string log = drive(s, ui, {n, 0, std::nullopt}, Language::English);
+        CHECK(s.step == n - 1);
+        // One heading per step, the last one last; every question before it answered right.
+        const auto lines = split_lines(log);
+        REQUIRE(lines.size() == n);
+        CHECK(lines.back().rfind("step " + std::to_string(n) + "/" + std::to_string(n), 0) == 0);
+        const bool last_asks = s.lesson->steps[n - 1].question.has_value();
+        CHECK(lessons::summary(s.progress, *s.lesson) ==
+              std::to_string(questions - (last_asks ? 1 : 0)) + "/" + std::to_string(questions));
+        const lessons::Step& last = s.lesson->steps[n - 1];
+        if (last.target) CHECK(to_string(ui.player->current_name()) == to_string(*last.target));
+    }
+}
+
+TEST_CASE("lesson panel: a wrong answer's feedback is the lessons module's, with the slip",
+          "[lessons][drive]") {
+    // Lesson 10, step 5: I_p (r) at pixel (20, 14) of the one triangle. Worked out by hand in
+    // tests/CMakeLists.txt: I_a = 0.746, I_b = 0.875, weights (x_b − x_p)/(x_b − x_a) = 0.1196
+    // and (x_p − x_a)/(x_b − x_a) = 0.8804, so I_p = 0.746 · 0.1196 + 0.875 · 0.8804 = 0.860;
+    // with the two weights swapped 0.746 · 0.8804 + 0.875 · 0.1196 = 0.761.
+    for (const Language lang : {Language::English, Language::Japanese}) {
+        PlayerUi ui;
+        LessonSession s;
+        open_lesson(s, kGouraud, ui, {});
+        const std::string log = drive(s, ui, {5, 0, std::string("0.761")}, lang);
+        REQUIRE(s.step == 4);
+        REQUIRE(s.feedback);
+        CHECK_FALSE(s.feedback->correct);
+        // The same lines as the lessons module grades the same question with (and as
+        // `shadelab lesson answer --step 5 0.761` prints).
+        const lessons::QuestionInstance q = lessons::pose(*s.lesson, 4, 0);
+        const lessons::Feedback module = lessons::grade(q, "0.761", lesson_lang(lang));
+        CHECK(s.feedback->lines == module.lines);
+        REQUIRE(s.feedback->slip);
+        CHECK(std::abs(s.feedback->slip->value - 0.761) < 0.001);
+        CHECK(std::abs(s.question->expected - 0.860) < 0.0005);
+        if (lang == Language::English) {
+            CHECK(s.feedback->lines[0] ==
+                  "not yet: you answered 0.761; expected I_p = 0.8600 (± 0.0050)");
+            CHECK_THAT(s.feedback->lines[1],
+                       Contains("your answer is what you get with the two weights swapped"));
+        } else {
+            CHECK_THAT(s.feedback->lines[0], Contains("不正解: 答え 0.761; 正しくは I_p = 0.8600"));
+        }
+        // The log (what the app prints): the headings of steps 2..5, the prompt, the lines.
+        const auto lines = split_lines(log);
+        REQUIRE(lines.size() == 5 + 1 + module.lines.size());
+        CHECK(lines[4].rfind("step 5/6", 0) == 0);
+        CHECK(lines[5] == lessons::in_language(q.prompt, lesson_lang(lang)));
+        CHECK(std::vector<std::string>(lines.begin() + 6, lines.end()) == module.lines);
+        // Steps 1 to 4 were answered right on the way; the wrong answer counts nothing.
+        CHECK(lessons::summary(s.progress, *s.lesson) == "4/6");
+    }
+}
+
+TEST_CASE("lesson panel: a drive the lesson cannot take is refused, naming the option",
+          "[lessons][drive][errors]") {
+    const lessons::Lesson gouraud = lessons::load_lesson(kGouraud);
+    const lessons::Lesson shading = lessons::load_lesson(kLesson);
+    const auto refused = [](const lessons::Lesson& l, const LessonDrive& d,
+                            const std::string& says) {
+        INFO(says);
+        CHECK_THROWS_WITH(check_drive(l, d, Language::English), Contains(says));
+    };
+    refused(gouraud, {7, 0, std::nullopt},
+            "--lesson-step: step 7 does not exist; " + gouraud.file + " has steps 1..6");
+    refused(gouraud, {0, 0, std::nullopt}, "step 0 does not exist");
+    // Lesson 01, step 1 asks nothing; its questions are on steps 3 and 4.
+    refused(
+        shading, {1, 0, std::string("yes")},
+        "--answer: step 1 of " + shading.file + " asks no question; the steps with one are 3, 4");
+    refused(shading, {2, 1, std::nullopt}, "--attempt: step 2");
+    // Step 5's question (I_p at (20, 14)) draws nothing: it has only attempt 0.
+    refused(gouraud, {5, 2, std::nullopt}, "draws no random parameters");
+    refused(gouraud, {5, 0, std::string("abc")},
+            "--answer: step 5: expected a number, got \"abc\"");
+    refused(gouraud, {5, 0, std::string("")}, "expected a number");
+    refused(gouraud, {2, 0, std::string("v9")}, "expected one of v");
+    const lessons::Lesson phong = lessons::load_lesson(kLessons / "05_phong_specular.json");
+    refused(phong, {4, 0, std::string("12")}, "expected a pixel x,y");
+    // What can be driven is not refused.
+    CHECK_NOTHROW(check_drive(gouraud, {6, 3, std::string("0.5")}, Language::English));
+    CHECK_NOTHROW(check_drive(gouraud, {2, 0, std::string("2")}, Language::English));
+}
+
+TEST_CASE("lesson panel: new numbers pose the next attempt, and the player follows them",
+          "[lessons][new-numbers]") {
+    const auto dir = fresh_dir("shadelab_lesson_new_numbers");
+    const auto progress = dir / "progress.json";
+    AppState a;
+    a.tab = Tab::Player;
+    open_lesson(a.lesson, kGouraud, a.player, progress);
+    LessonSession& s = a.lesson;
+    (void)drive(s, a.player, {6, 0, std::nullopt}, Language::English);
+    REQUIRE(s.step == 5);  // step 6: I_p (r) at pixel (24, 18) of a random triangle
+    REQUIRE(can_draw_new_numbers(s));
+    const lessons::QuestionInstance first = *s.question;
+    CHECK(first.attempt == 0);
+    const Player& player = *a.player.player;
+    // The player shows the drawn triangle, not the lesson's own: the answer read from the
+    // player's own render at (24, 18) is the question's.
+    const auto player_I_p = [&] {
+        REQUIRE(player.rendered());
+        const Image& img = *player.rendered();
+        return double(img.color[std::size_t(18) * std::size_t(img.width) + 24].r);
+    };
+    CHECK(std::abs(player_I_p() - first.expected) < 1e-5);
+
+    // The button: attempt 1, as `shadelab lesson answer --step 6 --attempt 1` poses it.
+    new_numbers(s, a.player);
+    REQUIRE(s.question);
+    CHECK(s.question->attempt == 1);
+    const lessons::QuestionInstance module = lessons::pose(*s.lesson, 5, 1);
+    CHECK(s.question->drawn == module.drawn);
+    CHECK(s.question->drawn != first.drawn);
+    CHECK(s.question->expected == module.expected);
+    CHECK(std::abs(s.question->expected - first.expected) > 0.005);  // a different answer
+    CHECK(lessons::answer_text(*s.question) == lessons::answer_text(module));
+    CHECK(std::abs(player_I_p() - module.expected) < 1e-5);
+    CHECK(to_string(player.current_name()) == to_string(*s.lesson->steps[5].target));
+    // The old answer is no longer right; the new one is.
+    CHECK_FALSE(check_answer(s, lessons::answer_text(first), Language::English).correct);
+    CHECK(check_answer(s, lessons::answer_text(module), Language::English).correct);
+
+    // The key N: attempt 2; remembered in the progress file, and reopening poses attempt 2.
+    apply_shortcut(a, Shortcut::NewNumbers);
+    CHECK(s.question->attempt == 2);
+    CHECK(s.question->expected == lessons::pose(*s.lesson, 5, 2).expected);
+    CHECK(lessons::attempt_of(lessons::read_progress(progress), *s.lesson, 5) == 2);
+    AppState b;
+    open_lesson(b.lesson, kGouraud, b.player, progress);
+    CHECK(b.lesson.step == 5);
+    REQUIRE(b.lesson.question);
+    CHECK(b.lesson.question->attempt == 2);
+    CHECK(b.lesson.question->drawn == s.question->drawn);
+
+    // On the explorer tab, or on a question that draws nothing, N does nothing.
+    a.tab = Tab::Explorer;
+    apply_shortcut(a, Shortcut::NewNumbers);
+    CHECK(s.question->attempt == 2);
+    a.tab = Tab::Player;
+    REQUIRE(previous_step(s, a.player));
+    CHECK_FALSE(can_draw_new_numbers(s));
+    apply_shortcut(a, Shortcut::NewNumbers);
+    CHECK(s.question->attempt == 0);
+    CHECK_THROWS_WITH(new_numbers(s, a.player), Contains("draws no random parameters"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("lesson panel: a calculator question's new numbers leave the player's render alone",
+          "[lessons][new-numbers]") {
+    // Lesson 04, step 4: L_d from a random θ (degrees); no scene parameter is drawn.
+    PlayerUi ui;
+    LessonSession s;
+    open_lesson(s, kLessons / "04_lambert.json", ui, {});
+    (void)drive(s, ui, {4, 0, std::nullopt}, Language::English);
+    const std::uint64_t generation = ui.player->generation();
+    const double before = s.question->expected;
+    // Attempts 0 and 1 of seed 7 both draw θ = 43° (`shadelab lesson show
+    // lessons/lessons/04_lambert.json --step 4 --attempt 1`): the button skips to attempt 2.
+    CHECK_THAT(lessons::in_language(s.question->prompt, lessons::Lang::English),
+               Contains("(θ = 43°)"));
+    REQUIRE(lessons::pose(*s.lesson, 3, 1).drawn == s.question->drawn);
+    new_numbers(s, ui);
+    CHECK(s.question->attempt == 2);
+    CHECK(s.question->drawn == "θ = 35°");
+    CHECK(ui.player->generation() == generation);
+    // L_d = K_d · L_p · cos θ with K_d = 0.8 (r), L_p = 1: 0.8 · cos 35° = 0.8 · 0.81915 = 0.6553.
+    const float theta = s.question->question.theta;
+    CHECK(theta == 35.0f);
+    const double pi = 3.14159265358979323846;
+    CHECK(std::abs(s.question->expected - 0.8 * std::cos(double(theta) * pi / 180.0)) < 1e-4);
+    CHECK(std::abs(s.question->expected - 0.6553) < 1e-4);
+    CHECK(s.question->expected != before);
+}
+
+TEST_CASE("lesson panel: a step's show mode selects the player's comparison and row profile",
+          "[lessons][view]") {
+    // Lesson 08: step 2 shows the row profile at row 110, step 3 asks a question (no show),
+    // step 4 shows the row profile again.
+    PlayerUi ui;
+    LessonSession s;
+    open_lesson(s, kLessons / "08_flat_mach_bands.json", ui, {});
+    REQUIRE(s.lesson->steps[1].show == lessons::Show::RowProfile);
+    CHECK(ui.view == PlayerView::Inspector);
+    REQUIRE(next_step(s, ui));
+    CHECK(ui.view == PlayerView::Compare);
+    CHECK(ui.view_requested);
+    CHECK(ui.profile_row == s.lesson->steps[1].row);
+    CHECK(ui.profile_row == 110);
+    // A step that asks for no view leaves the comparison the lesson chose.
+    ui.view_requested = false;
+    REQUIRE(next_step(s, ui));
+    CHECK(ui.view == PlayerView::Inspector);
+    CHECK(ui.view_requested);
+    CHECK(ui.profile_row == -1);
+    check_answer(s, lessons::answer_text(*s.question), Language::English);
+    REQUIRE(next_step(s, ui));  // step 4: the row profile again
+    CHECK(ui.view == PlayerView::Compare);
+    CHECK(ui.profile_row == 110);
+    REQUIRE(previous_step(s, ui));
+    CHECK(ui.view == PlayerView::Inspector);
+    REQUIRE(previous_step(s, ui));  // step 2: the row profile, whatever the student had
+    CHECK(ui.view == PlayerView::Compare);
+    ui.view = PlayerView::Lighting;  // ...who then picks another tab
+    REQUIRE(previous_step(s, ui));   // step 1 asks for nothing: the student's tab stays
+    CHECK(ui.view == PlayerView::Lighting);
+
+    // Lesson 01, step 4: the comparison, with the row of the current scanline (-1).
+    PlayerUi ui1;
+    LessonSession s1;
+    open_lesson(s1, kLesson, ui1, {});
+    ui1.view = PlayerView::Normals;  // the student's choice, kept by steps 2 and 3
+    (void)drive(s1, ui1, {3, 0, std::nullopt}, Language::English);
+    CHECK(ui1.view == PlayerView::Normals);
+    (void)drive(s1, ui1, {4, 0, std::nullopt}, Language::English);
+    REQUIRE(s1.step == 3);
+    CHECK(ui1.view == PlayerView::Compare);
+    CHECK(ui1.profile_row == -1);
+    // The mapping itself.
+    lessons::Step st;
+    CHECK_FALSE(step_view(st));
+    st.show = lessons::Show::Image;
+    CHECK_FALSE(step_view(st));
+    st.show = lessons::Show::RowProfile;
+    st.row = 42;
+    REQUIRE(step_view(st));
+    CHECK(step_view(st)->view == PlayerView::Compare);
+    CHECK(step_view(st)->row == 42);
+}
+
+// --- end to end, under Xvfb ---------------------------------------------------------------
+namespace {
+
+struct Run {
+    int code = 0;
+    std::string out, err;
+};
+
+// Runs `shadelab app ARGS` (under xvfb-run when `window`), capturing stdout and stderr.
+Run run_cli(const std::string& args, bool window) {
+    const std::string exe = SHADELAB_CLI;
+    REQUIRE(std::filesystem::exists(exe));
+    if (window && std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
+        std::printf("SKIPPED: xvfb-run is not installed (Debian packages xvfb and xauth)\n");
+        std::fflush(stdout);
+        std::exit(SHADELAB_SKIP_CODE);
+    }
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string out = (dir / "shadelab_e2e_lesson.stdout").string();
+    const std::string err = (dir / "shadelab_e2e_lesson.stderr").string();
+    const std::string prefix =
+        window ? "xvfb-run -a -s \"-screen 0 1280x800x24\" " : "env -u DISPLAY -u WAYLAND_DISPLAY ";
+    const std::string cmd =
+        prefix + "\"" + exe + "\" app " + args + " > \"" + out + "\" 2> \"" + err + "\"";
+    Run r;
+    r.code = std::system(cmd.c_str());
+    const auto slurp = [](const std::string& f) {
+        std::ifstream in(f);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+std::string window_args(const std::string& png) {
+    return " --width 1280 --height 800 --frames 3 --screenshot \"" + png + "\"";
+}
+
+// Pixels of exactly this colour (the feedback's text colour, at the glyphs' cores).
+int pixels_of(const std::string& png, const std::array<float, 3>& c) {
+    int w = 0, h = 0, n = 0;
+    stbi_uc* img = stbi_load(png.c_str(), &w, &h, &n, 3);
+    REQUIRE(img != nullptr);
+    int rgb[3];
+    for (int i = 0; i < 3; ++i) rgb[i] = int(c[std::size_t(i)] * 255.0f + 0.5f);
+    int count = 0;
+    for (int i = 0; i < w * h; ++i)
+        if (img[3 * i] == rgb[0] && img[3 * i + 1] == rgb[1] && img[3 * i + 2] == rgb[2]) ++count;
+    stbi_image_free(img);
+    return count;
+}
+
+}  // namespace
+
+TEST_CASE("shadelab app --lesson-step: every shipped lesson opened and stepped to its end",
+          "[app][e2e][lessons]") {
+    const std::string png =
+        (std::filesystem::temp_directory_path() / "shadelab_e2e_lesson.png").string();
+    for (const auto& file : lessons::list_lessons(kLessons)) {
+        INFO(file.string());
+        const lessons::Lesson l = lessons::load_lesson(file, false);
+        const std::string n = std::to_string(l.steps.size());
+        std::filesystem::remove(png);
+        const Run r = run_cli("--lesson \"" + file.string() + "\" --lesson-step " + n +
+                                  " --lang en" + window_args(png),
+                              true);
+        INFO(r.out << r.err);
+        CHECK(r.code == 0);
+        CHECK(r.err.find("shadelab app:") == std::string::npos);
+        CHECK_THAT(r.out, Contains("step " + n + "/" + n));
+        CHECK(read_png_stats(png).ok);
+        CHECK(read_png_stats(png).distinct_colours > 50);
+    }
+}
+
+TEST_CASE("shadelab app --answer: the wrong answer's feedback in the window, right in green",
+          "[app][e2e][lessons]") {
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string wrong_png = (dir / "shadelab_e2e_lesson_wrong.png").string();
+    const std::string right_png = (dir / "shadelab_e2e_lesson_right.png").string();
+    const std::string lesson = "--lesson \"" + kGouraud.string() + "\" --lesson-step 5 --lang en";
+    const Run wrong = run_cli(lesson + " --answer 0.761" + window_args(wrong_png), true);
+    INFO(wrong.out << wrong.err);
+    REQUIRE(wrong.code == 0);
+    // What the window shows is what the lessons module says (and `shadelab lesson answer`).
+    const lessons::Lesson l = lessons::load_lesson(kGouraud);
+    const lessons::QuestionInstance q = lessons::pose(l, 4, 0);
+    const lessons::Feedback f = lessons::grade(q, "0.761", lessons::Lang::English);
+    std::string expected = q.prompt.en + "\n";
+    for (const std::string& line : f.lines) expected += line + "\n";
+    expected += "wrote " + wrong_png + "\n";
+    const std::size_t at = wrong.out.find(q.prompt.en + "\n");
+    REQUIRE(at != std::string::npos);
+    CHECK(wrong.out.substr(at) == expected);
+    CHECK_THAT(wrong.out, Contains("the two weights swapped"));
+    // Drawn in the wrong answer's colour, none in the right one's; the right answer the other
+    // way round.
+    CHECK(pixels_of(wrong_png, kFeedbackWrong) > 200);
+    CHECK(pixels_of(wrong_png, kFeedbackRight) == 0);
+    const Run right = run_cli(lesson + " --answer 0.860" + window_args(right_png), true);
+    REQUIRE(right.code == 0);
+    CHECK_THAT(right.out, Contains("correct: I_p = 0.8600"));
+    CHECK(pixels_of(right_png, kFeedbackRight) > 50);
+    CHECK(pixels_of(right_png, kFeedbackWrong) == 0);
+}
+
+TEST_CASE("shadelab app --lesson-step refuses what the lesson cannot do, with exit 1",
+          "[app][lessons][errors]") {
+    // Checked before any window: no display is needed to be told.
+    const std::string lesson = "--lesson \"" + kGouraud.string() + "\"";
+    const struct {
+        std::string args, says;
+    } cases[] = {
+        {lesson + " --lesson-step 9", "--lesson-step: step 9 does not exist;"},
+        {lesson + " --lesson-step 5 --answer abc",
+         "--answer: step 5: expected a number, got \"abc\""},
+        {lesson + " --lesson-step 5 --attempt 1", "draws no random parameters"},
+        {"--lesson \"" + kLesson.string() + "\" --lesson-step 2 --answer yes",
+         "asks no question; the steps with one are 3, 4"},
+        {lesson + " --lesson-step 0", "--lesson-step"},
+        {"--lesson-step 2", "--lesson"},  // needs a lesson
+        {"--lesson \"" + (kSource / "tests/lessons/data/bad_reference.json").string() +
+             "\" --lesson-step 1",
+         "bad_reference.json: /steps/1/triangle: triangle 40 does not exist"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.args);
+        const Run r = run_cli(c.args + " --screenshot /nonexistent/never.png", false);
+        INFO(r.out << r.err);
+        CHECK(r.code != 0);
+        CHECK_THAT(r.err, Contains(c.says));
+        CHECK(r.err.find("no display") == std::string::npos);
+    }
 }

@@ -1,5 +1,6 @@
 // `shadelab app`: opens the visualizer; with --screenshot, renders a few frames, saves the
 // window as PNG and exits (how the UI is tested and documented under Xvfb).
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -59,6 +60,9 @@ void add_app_command(CLI::App& app) {
         float zoom = 0.0f;
         int bench_frames = 0;
         std::string lesson;
+        std::size_t lesson_step = 0;
+        std::uint64_t attempt = 0;
+        std::string answer;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand(
@@ -70,6 +74,22 @@ void add_app_command(CLI::App& app) {
     sub->add_option("--lesson", opt->lesson,
                     "A lesson (lessons/lessons/*.json): its panel beside the player, step by step")
         ->check(CLI::ExistingFile);
+    CLI::Option* lesson_step =
+        sub->add_option("--lesson-step", opt->lesson_step,
+                        "Go to this step of the lesson (1-based) as a student would: each earlier "
+                        "question answered with its computed answer (no progress is kept)")
+            ->needs("--lesson")
+            ->excludes("file")
+            ->check(CLI::Range(std::size_t(1), std::size_t(100000)));
+    sub->add_option("--attempt", opt->attempt,
+                    "With --lesson-step: pose the step's random question with new numbers, "
+                    "attempt K (as `shadelab lesson answer --attempt K`)")
+        ->needs(lesson_step);
+    CLI::Option* answer =
+        sub->add_option("--answer", opt->answer,
+                        "With --lesson-step: type this answer into the step's question and press "
+                        "Check (a number, a choice's id, a pixel x,y)")
+            ->needs(lesson_step);
     sub->add_option("--seek", opt->seek,
                     "Start at this step: a number, end, \"pixel X,Y\", \"scanline Y\", "
                     "\"triangle T\", \"vertex V\", \"object O\" (each may end in \"of object N\")");
@@ -112,7 +132,7 @@ void add_app_command(CLI::App& app) {
     sub->add_flag("--show-figures", opt->figures,
                   "Start scrolled to the figures when the results scroll as one page (large "
                   "text, small window)");
-    sub->callback([opt] {
+    sub->callback([opt, answer] {
 #if SHADELAB_HAVE_APP
         app::RunOptions o;
         o.screenshot = opt->screenshot;
@@ -124,6 +144,9 @@ void add_app_command(CLI::App& app) {
         o.scroll_to_figures = opt->figures;
         o.open = opt->file;
         o.lesson = opt->lesson;
+        o.lesson_drive.step = opt->lesson_step;
+        o.lesson_drive.attempt = opt->attempt;
+        if (*answer) o.lesson_drive.answer = opt->answer;
         o.seek = opt->seek;
         o.grain = opt->grain;
         o.inspect = opt->inspect;
@@ -145,7 +168,7 @@ void add_app_command(CLI::App& app) {
             throw CLI::RuntimeError(1);
         }
         if (r.status == app::RunStatus::Failed)
-            throw InputError(ErrorCode::BadArgument, "--screenshot", r.detail);
+            throw InputError(ErrorCode::BadArgument, r.option, r.detail);
         if (!opt->screenshot.empty()) std::printf("wrote %s\n", opt->screenshot.c_str());
 #else
         std::fprintf(stderr,

@@ -107,6 +107,15 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
         case Shortcut::Last:
             if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
             break;
+        case Shortcut::NewNumbers:
+            if (s.tab != Tab::Player || !can_draw_new_numbers(s.lesson)) break;
+            try {
+                new_numbers(s.lesson, s.player);
+            } catch (const std::exception& e) {  // the draw failed: the question stays
+                s.lesson.message = e.what();
+                std::fprintf(stderr, "shadelab app: %s\n", e.what());
+            }
+            break;
     }
 }
 
@@ -294,6 +303,8 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
             return Shortcut::Last;
         case SDLK_ESCAPE:
             return Shortcut::Escape;
+        case SDLK_n:
+            return Shortcut::NewNumbers;
         default:
             return std::nullopt;
     }
@@ -470,6 +481,18 @@ struct BenchClock {
 
 // --- [SECTION] run_app ---------------------------------------------------------------------
 RunResult run_app(const RunOptions& o) {
+    AppState s;
+    // A lesson driven from the command line is opened and its drive checked before any
+    // window: a step, an attempt or an answer it cannot take is an error (InputError) even
+    // without a display. It keeps no progress: a scripted walk is not the student's.
+    const bool driving = !o.lesson.empty() && o.lesson_drive.step > 0;
+    std::string drive_log;
+    if (driving) {
+        open_lesson(s.lesson, o.lesson, s.player, {});
+        check_drive(*s.lesson.lesson, o.lesson_drive, o.language);
+        drive_log = step_heading(s.lesson, o.language) + "\n";
+    }
+
     // Setup SDL: no display is a plain, expected outcome, reported to the caller.
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
         return {RunStatus::NoDisplay, "neither DISPLAY nor WAYLAND_DISPLAY is set"};
@@ -509,7 +532,6 @@ RunResult run_app(const RunOptions& o) {
     ImGui_ImplSDL2_InitForOpenGL(window, gl);
     ImGui_ImplOpenGL3_Init("#version 330");
 
-    AppState s;
     s.view.language = o.language;
     set_font_scale(s, o.font_scale);
     if (o.theta_deg >= 0.0f) s.explorer.theta_deg = std::min(o.theta_deg, 180.0f);
@@ -529,15 +551,16 @@ RunResult run_app(const RunOptions& o) {
         bench.open_ms = ms_since(t0);
         bench.rss_after = resident_bytes();
     }
-    if (!o.lesson.empty()) {
+    if (!o.lesson.empty() && !driving) {
         try {
-            open_lesson(s.lesson, o.lesson, *s.player.player, lessons::progress_file());
+            open_lesson(s.lesson, o.lesson, s.player, lessons::progress_file());
             s.tab = Tab::Player;
         } catch (const std::exception& e) {
             s.player.message = e.what();
             std::fprintf(stderr, "shadelab app: %s\n", e.what());
         }
     }
+    if (driving) s.tab = Tab::Player;
     setup_player(s, o);
 
     // Measuring and screenshots: the pointer out of the way (no hover, no tooltip).
@@ -546,6 +569,8 @@ RunResult run_app(const RunOptions& o) {
     RunResult result;
     auto last_frame = std::chrono::steady_clock::now();
     const int frames = std::max(o.frames, 1);
+    bool driven = !driving;  // the drive is done: the screenshot's frames count from then
+    int settled = 0;         // frames drawn since
     for (int frame = 1; !s.quit; ++frame) {
         // Events: ImGui first; the shortcuts only when no text field has the keyboard.
         SDL_Event ev;
@@ -579,6 +604,19 @@ RunResult run_app(const RunOptions& o) {
         advance_player(s, std::chrono::duration<double>(now - last_frame).count());
         last_frame = now;
         if (o.bench_frames > 0) bench.before_frame(s, frame, o.bench_frames);
+        // The lesson's drive: one action a frame, as a student pressing the buttons, so each
+        // step is drawn on its way.
+        if (!driven) {
+            try {
+                driven = !drive_step(s.lesson, o.lesson_drive, s.player, o.language, &drive_log);
+            } catch (const std::exception& e) {
+                result = {RunStatus::Failed, e.what(), "--lesson-step"};
+                break;
+            }
+            std::fputs(drive_log.c_str(), stdout);
+            drive_log.clear();
+        }
+        settled += driven ? 1 : 0;
 
         // Frame: the panels in order.
         ImGui_ImplOpenGL3_NewFrame();
@@ -604,7 +642,7 @@ RunResult run_app(const RunOptions& o) {
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         // Screenshot mode: read the back buffer (rows bottom-up) after `frames` frames.
-        if (!o.screenshot.empty() && frame >= frames) {
+        if (!o.screenshot.empty() && settled >= frames) {
             std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
             glPixelStorei(GL_PACK_ALIGNMENT, 1);
             glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());

@@ -23,7 +23,7 @@ lessons::Lang lesson_lang(Language lang) {
     return lessons::Lang::JapaneseEnglish;
 }
 
-void open_lesson(LessonSession& s, const std::filesystem::path& file, Player& player,
+void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player,
                  const std::filesystem::path& progress_path) {
     LessonSession next;
     next.lesson = lessons::load_lesson(file);
@@ -32,35 +32,84 @@ void open_lesson(LessonSession& s, const std::filesystem::path& file, Player& pl
     // Resume where the student was: every step up to the one reached is revealed.
     if (auto it = next.progress.lessons.find(next.lesson->id); it != next.progress.lessons.end())
         next.reached = std::min(it->second.step, next.lesson->steps.size() - 1);
+    next.set_compare = s.set_compare;  // the view the player is in now
     s = std::move(next);
     go_to_step(s, s.reached, player);
 }
 
-void go_to_step(LessonSession& s, std::size_t k, Player& player) {
-    if (!s.lesson || s.lesson->steps.empty()) return;
-    k = std::min({k, s.reached, s.lesson->steps.size() - 1});
-    const lessons::Lesson& l = *s.lesson;
-    const lessons::Step& st = l.steps[k];
-    lessons::StepState state = lessons::state_at(l, k);
+std::optional<StepView> step_view(const lessons::Step& step) {
+    if (step.show == lessons::Show::Comparison) return StepView{PlayerView::Compare, -1};
+    if (step.show == lessons::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
+    return std::nullopt;
+}
+
+namespace {
+
+// The player on a step's state: its scene (with the question's random parameters when it
+// has them), its mode, size and shadows; then its target.
+void show_state(Player& player, lessons::StepState state, const lessons::Lesson& l,
+                const lessons::Step& st) {
     player.settings().shading = state.options.shading;
     player.settings().width = state.options.width;
     player.settings().height = state.options.height;
     player.settings().shadows = state.options.shadows;
     player.open_scene(std::move(state.scene), l.scene_label);
     if (st.target) player.seek_to(*st.target);
+}
+
+// The view the step asks for; a step that asks for none leaves the comparison the lesson
+// chose for the step before, so the student is not left on a view nobody asked for.
+void show_view(LessonSession& s, const lessons::Step& st, PlayerUi& ui) {
+    if (const std::optional<StepView> v = step_view(st)) {
+        ui.view = v->view;
+        ui.profile_row = v->row;
+        ui.view_requested = true;
+        s.set_compare = true;
+    } else if (s.set_compare) {
+        if (ui.view == PlayerView::Compare) {
+            ui.view = PlayerView::Inspector;
+            ui.view_requested = true;
+        }
+        ui.profile_row = -1;
+        s.set_compare = false;
+    }
+}
+
+void save(LessonSession& s) {
+    if (!s.progress_path.empty()) lessons::write_progress(s.progress_path, s.progress);
+}
+
+// Whether a question's random parameters change the scene (not only the angles of a
+// calculator question), so the player must follow them.
+bool draws_scene(const lessons::Question& q) {
+    if (!q.random) return false;
+    const lessons::RandomSpec& r = *q.random;
+    return r.n || r.K_d || r.L_p || r.light_position || r.triangle_object;
+}
+
+}  // namespace
+
+void go_to_step(LessonSession& s, std::size_t k, PlayerUi& ui) {
+    if (!s.lesson || s.lesson->steps.empty()) return;
+    k = std::min({k, s.reached, s.lesson->steps.size() - 1});
+    const lessons::Lesson& l = *s.lesson;
+    const lessons::Step& st = l.steps[k];
+    // Posed before anything changes: a question that cannot be posed leaves all as it was.
+    std::optional<lessons::QuestionInstance> q;
+    if (st.question) q = lessons::pose(l, k, lessons::attempt_of(s.progress, l, k));
+    show_state(*ui.player, q ? q->state : lessons::state_at(l, k), l, st);
+    show_view(s, st, ui);
     s.step = k;
-    s.question.reset();
+    s.question = std::move(q);
     s.feedback.reset();
     s.answer.fill('\0');
     s.answered = false;
-    if (st.question) {
-        s.question = lessons::pose(l, k);
-        // A question answered right before (the progress file) need not be answered again.
+    // A question answered right before (the progress file) need not be answered again.
+    if (s.question)
         if (auto it = s.progress.lessons.find(l.id); it != s.progress.lessons.end())
             s.answered = it->second.answered.count(k) > 0;
-    }
     lessons::record(s.progress, l, k, false);
-    if (!s.progress_path.empty()) lessons::write_progress(s.progress_path, s.progress);
+    save(s);
 }
 
 bool can_advance(const LessonSession& s) {
@@ -68,14 +117,14 @@ bool can_advance(const LessonSession& s) {
     return !s.question || s.answered;
 }
 
-bool next_step(LessonSession& s, Player& player) {
+bool next_step(LessonSession& s, PlayerUi& player) {
     if (!can_advance(s)) return false;
     s.reached = std::max(s.reached, s.step + 1);
     go_to_step(s, s.step + 1, player);
     return true;
 }
 
-bool previous_step(LessonSession& s, Player& player) {
+bool previous_step(LessonSession& s, PlayerUi& player) {
     if (!s.lesson || s.step == 0) return false;
     go_to_step(s, s.step - 1, player);
     return true;
@@ -87,8 +136,111 @@ const lessons::Feedback& check_answer(LessonSession& s, std::string_view answer,
     s.feedback = lessons::grade(*s.question, answer, lesson_lang(lang));
     s.answered = true;
     lessons::record(s.progress, *s.lesson, s.step, s.feedback->correct);
-    if (!s.progress_path.empty()) lessons::write_progress(s.progress_path, s.progress);
+    save(s);
     return *s.feedback;
+}
+
+bool can_draw_new_numbers(const LessonSession& s) {
+    return s.lesson && s.question && s.question->question.random.has_value();
+}
+
+void pose_attempt(LessonSession& s, std::uint64_t k, PlayerUi& ui) {
+    if (!can_draw_new_numbers(s))
+        throw InputError(ErrorCode::BadArgument, "lesson",
+                         "this step's question draws no random parameters: no new numbers");
+    const lessons::Lesson& l = *s.lesson;
+    const lessons::Step& st = l.steps[s.step];
+    lessons::QuestionInstance q = lessons::pose(l, s.step, k);
+    if (draws_scene(q.question)) show_state(*ui.player, q.state, l, st);
+    s.question = std::move(q);
+    s.feedback.reset();
+    s.answer.fill('\0');
+    lessons::record_attempt(s.progress, l, s.step, k);
+    save(s);
+}
+
+void new_numbers(LessonSession& s, PlayerUi& ui) {
+    if (!can_draw_new_numbers(s)) return pose_attempt(s, 0, ui);  // refused there
+    // The next attempt whose values are not the ones shown (a range of whole degrees can
+    // draw the same θ twice); the attempt number stays the command line's.
+    std::uint64_t k = s.question->attempt + 1;
+    for (int tries = 1; tries < kNewNumbersTries; ++tries, ++k)
+        if (lessons::pose(*s.lesson, s.step, k).drawn != s.question->drawn) break;
+    pose_attempt(s, k, ui);
+}
+
+void check_drive(const lessons::Lesson& l, const LessonDrive& d, Language lang) {
+    const std::size_t n = l.steps.size();
+    const std::string steps = "; " + l.file + " has steps 1.." + std::to_string(n);
+    if (d.step < 1 || d.step > n)
+        throw InputError(ErrorCode::BadArgument, "--lesson-step",
+                         "step " + std::to_string(d.step) + " does not exist" + steps);
+    const lessons::Step& st = l.steps[d.step - 1];
+    if (!st.question && (d.answer || d.attempt > 0)) {
+        std::string asking;
+        for (std::size_t k = 0; k < n; ++k)
+            if (l.steps[k].question) asking += (asking.empty() ? "" : ", ") + std::to_string(k + 1);
+        throw InputError(ErrorCode::BadArgument, d.answer ? "--answer" : "--attempt",
+                         "step " + std::to_string(d.step) + " of " + l.file +
+                             " asks no question; the steps with one are " +
+                             (asking.empty() ? std::string("none") : asking));
+    }
+    if (d.attempt > 0 && !st.question->random)
+        throw InputError(ErrorCode::BadArgument, "--attempt",
+                         "the question of step " + std::to_string(d.step) + " of " + l.file +
+                             " draws no random parameters, so it has only attempt 0");
+    if (!d.answer) return;
+    const lessons::QuestionInstance q = lessons::pose(l, d.step - 1, d.attempt);
+    try {
+        (void)lessons::grade(q, *d.answer, lesson_lang(lang));
+    } catch (const InputError& e) {
+        throw InputError(ErrorCode::BadArgument, "--answer",
+                         "step " + std::to_string(d.step) + ": " + e.message());
+    }
+}
+
+std::string step_heading(const LessonSession& s, Language lang) {
+    if (!s.lesson) return "";
+    const lessons::Step& st = s.lesson->steps[s.step];
+    std::string line =
+        "step " + std::to_string(s.step + 1) + "/" + std::to_string(s.lesson->steps.size());
+    if (!st.title.en.empty()) line += ": " + lessons::in_language(st.title, lesson_lang(lang));
+    return line;
+}
+
+bool drive_step(LessonSession& s, const LessonDrive& d, PlayerUi& ui, Language lang,
+                std::string* log) {
+    if (!s.lesson || d.step == 0) return false;
+    const lessons::Lesson& l = *s.lesson;
+    const lessons::Lang ll = lesson_lang(lang);
+    const auto say = [&](const std::string& line) {
+        if (log) *log += line + "\n";
+    };
+    const std::size_t target = std::min(d.step, l.steps.size()) - 1;
+    if (s.step < target) {
+        if (s.question && !s.answered) {  // answered as a student who knows would
+            check_answer(s, lessons::answer_text(*s.question), lang);
+            return true;
+        }
+        if (!next_step(s, ui))
+            throw InputError(ErrorCode::BadArgument, "--lesson-step",
+                             "cannot go on from step " + std::to_string(s.step + 1));
+        say(step_heading(s, lang));
+        return true;
+    }
+    if (s.step > target) return false;
+    if (s.question && s.question->attempt != d.attempt) {
+        pose_attempt(s, d.attempt, ui);
+        say("attempt " + std::to_string(d.attempt) + ": " +
+            lessons::in_language(s.question->prompt, ll));
+        return true;
+    }
+    if (d.answer && s.question && !s.feedback) {
+        say(lessons::in_language(s.question->prompt, ll));
+        for (const std::string& line : check_answer(s, *d.answer, lang).lines) say(line);
+        return true;
+    }
+    return false;
 }
 
 namespace {
@@ -101,7 +253,7 @@ const char* pick(Language lang, const char* ja, const char* en) {
 
 void draw_lesson(AppState& a) {
     LessonSession& s = a.lesson;
-    Player& player = *a.player.player;
+    PlayerUi& player = a.player;
     const Language lang = effective_language(a);
     const lessons::Lang ll = lesson_lang(lang);
     const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -160,9 +312,18 @@ void draw_lesson(AppState& a) {
         }
         if (ImGui::Button(pick(lang, "答え合わせ", "Check")))
             guard([&] { check_answer(s, s.answer.data(), lang); });
+        if (can_draw_new_numbers(s)) {
+            // Practise: attempt k + 1, new values from the seed (the N key does the same).
+            ImGui::SameLine();
+            if (ImGui::Button(pick(lang, "新しい数値 (N)", "New numbers (N)")))
+                guard([&] { new_numbers(s, player); });
+            ImGui::SameLine();
+            ImGui::TextDisabled("%s %llu", pick(lang, "試行", "attempt"),
+                                static_cast<unsigned long long>(q.attempt));
+        }
         if (s.feedback) {
-            const ImVec4 colour = s.feedback->correct ? ImVec4(0.5f, 0.9f, 0.5f, 1.0f)
-                                                      : ImVec4(1.0f, 0.6f, 0.4f, 1.0f);
+            const std::array<float, 3>& c = s.feedback->correct ? kFeedbackRight : kFeedbackWrong;
+            const ImVec4 colour(c[0], c[1], c[2], 1.0f);
             ImGui::PushStyleColor(ImGuiCol_Text, colour);
             for (const std::string& line : s.feedback->lines)
                 ImGui::TextWrapped("%s", line.c_str());

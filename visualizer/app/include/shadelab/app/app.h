@@ -61,6 +61,7 @@ enum class Shortcut {
     CoarserBack,
     First,
     Last,
+    NewNumbers,  // the lesson panel's random question, posed again with new numbers
 };
 struct ShortcutInfo {
     Shortcut shortcut;
@@ -80,6 +81,7 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::StepForward, "\u2192 / \u2190", Text::KeyStep},
     {Shortcut::CoarserForward, "Shift + \u2192 / \u2190", Text::KeyCoarser},
     {Shortcut::First, "Home / End", Text::KeyHomeEnd},
+    {Shortcut::NewNumbers, "N", Text::KeyNewNumbers},
 };
 // Escape with `popup_open` telling whether a menu or popup is open (ImGui's popup stack);
 // other shortcuts ignore it.
@@ -121,7 +123,10 @@ struct RunOptions {
     bool scroll_to_figures = false;        // start with a compact page scrolled to its figures
     // The player: a scene or trace to open (the player tab is then shown), and where to start.
     std::string open;
-    std::string lesson;   // a lesson file: the lesson panel beside the player (lesson_panel.h)
+    std::string lesson;  // a lesson file: the lesson panel beside the player (lesson_panel.h)
+    // Driving the lesson (lesson.step > 0): to that step, an attempt, an answer checked; then
+    // the screenshot. The progress file is then neither read nor written.
+    LessonDrive lesson_drive;
     std::string seek;     // a step number, or a step name: "pixel 20,14", "scanline 14",
                           // "triangle 3", "vertex 2" (of object 0, or "... of object N")
     std::string grain;    // object | normal | vertex | triangle | scanline | pixel
@@ -139,8 +144,11 @@ struct RunOptions {
 enum class RunStatus { Ok, NoDisplay, Failed };
 struct RunResult {
     RunStatus status = RunStatus::Ok;
-    std::string detail;  // what failed (SDL's message, a file name)
+    std::string detail;                   // what failed (SDL's message, a file name)
+    std::string option = "--screenshot";  // Failed: the option it is about
 };
+// Throws InputError, before any window, for a lesson that cannot be driven as asked (a bad
+// lesson file, a step out of range, an answer that is not one: lesson_panel.h check_drive).
 RunResult run_app(const RunOptions& options);
 
 }  // namespace shadelab::app

@@ -153,6 +153,8 @@ FormulaLanguage formula_language(Language l);
     X(KeyCoarser, "一つ粗い単位で進む / 戻る",                                                                                     \
       "one step of the next coarser grain forward / back")                                                                         \
     X(KeyHomeEnd, "最初 / 最後のステップ", "first / last step")                                                                    \
+    X(KeyNewNumbers, "レッスンの問題を新しい数値で（乱数の問題）",                                                                 \
+      "a lesson's random question with new numbers")                                                                               \
     X(CanvasHint,                                                                                                                  \
       "ホイール: 拡大縮小、右ドラッグ: 移動、クリック: 検査、ダブルクリック: そのステップへ",                                      \
       "wheel: zoom, right-drag: pan, click: inspect, double-click: seek to it")                                                    \

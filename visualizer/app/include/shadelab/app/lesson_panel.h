@@ -2,12 +2,16 @@
 // step is applied to the player (its scene with every earlier step's parameters, its shading
 // mode, its size and shadows, then a seek to the step's target through Player::seek_to); the
 // step's question is posed from the real render, graded with the lessons module's feedback,
-// and the next step is revealed only once it is answered. Progress goes to progress.h's file.
+// and the next step is revealed only once it is answered. A random question can be posed
+// again with new numbers (attempt k + 1, as `shadelab lesson answer --attempt K`), the player
+// following the drawn parameters. A step's show mode (comparison, row profile) selects the
+// player's view. Progress goes to progress.h's file.
 // The model (LessonSession and its functions) needs no window; draw_lesson is the ImGui part.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -15,6 +19,7 @@
 
 #include "shadelab/app/labels.h"
 #include "shadelab/app/player.h"
+#include "shadelab/app/player_panel.h"
 #include "shadelab/lessons/lesson.h"
 #include "shadelab/lessons/progress.h"
 #include "shadelab/lessons/question.h"
@@ -31,29 +36,74 @@ struct LessonSession {
     std::filesystem::path progress_path;  // empty: progress is not saved
     lessons::Progress progress;
     std::array<char, 64> answer{};
-    std::string message;  // the last error
+    std::string message;       // the last error
+    bool set_compare = false;  // the shown step put the player on the comparison view
 };
 
 lessons::Lang lesson_lang(Language lang);
 
 // Loads the lesson (throws InputError naming the file), reads the progress from
 // `progress_path` (empty: none), and applies the first step to the player.
-void open_lesson(LessonSession& s, const std::filesystem::path& file, Player& player,
+void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player,
                  const std::filesystem::path& progress_path);
-// Applies step k (clamped to the steps revealed) to the player and poses its question.
-void go_to_step(LessonSession& s, std::size_t k, Player& player);
+// Applies step k (clamped to the steps revealed) to the player and poses its question, with
+// the attempt the progress remembers for it. The player shows the question's state (its
+// random parameters drawn) and its target, in the view the step's show mode asks for.
+void go_to_step(LessonSession& s, std::size_t k, PlayerUi& player);
 // Whether the next step may be shown: there is one, and the shown step has no question or
 // it was answered.
 bool can_advance(const LessonSession& s);
-bool next_step(LessonSession& s, Player& player);
-bool previous_step(LessonSession& s, Player& player);
+bool next_step(LessonSession& s, PlayerUi& player);
+bool previous_step(LessonSession& s, PlayerUi& player);
 // Grades an answer of the shown step's question, records it in the progress (and the file)
 // and reveals the next step. Throws InputError for text that is not an answer of its kind.
 const lessons::Feedback& check_answer(LessonSession& s, std::string_view answer, Language lang);
 
+// New numbers: whether the shown step's question draws random parameters, and posing it
+// again with the next attempt (or attempt `k`): new values from the seed, the answer computed
+// from the real render, the player following the new scene. The attempt is remembered in the
+// progress. Throws InputError when the question draws nothing, or when the draw fails (then
+// the question and the player stay as they were).
+// new_numbers skips an attempt that happens to draw the values shown (up to kNewNumbersTries).
+bool can_draw_new_numbers(const LessonSession& s);
+void new_numbers(LessonSession& s, PlayerUi& player);
+inline constexpr int kNewNumbersTries = 8;
+void pose_attempt(LessonSession& s, std::uint64_t k, PlayerUi& player);
+
+// The player's view a step's show mode asks for: the comparison (with its row profile at the
+// step's row for `row_profile`); none for the others (the player keeps the student's view).
+struct StepView {
+    PlayerView view = PlayerView::Compare;
+    int row = -1;  // the row profile's row; -1: the current scanline's
+};
+std::optional<StepView> step_view(const lessons::Step& step);
+
+// Driving the panel without a hand on it (shadelab app --lesson FILE --lesson-step N
+// [--attempt K] [--answer TEXT]): go to step N as a student would, one action at a time —
+// each earlier question answered with its computed answer, then Next — then pose attempt K
+// of step N's question and Check TEXT.
+struct LessonDrive {
+    std::size_t step = 0;  // 1-based; 0: no driving
+    std::uint64_t attempt = 0;
+    std::optional<std::string> answer;
+};
+// Refuses a drive the lesson cannot do, before any window: a step out of range, an answer or
+// an attempt for a step without a question, an attempt for a question that draws nothing,
+// text that is not an answer of the question's kind. InputError names the option.
+void check_drive(const lessons::Lesson& lesson, const LessonDrive& d, Language lang);
+// One action of the drive (answer, next, pose the attempt, check); returns false when there
+// is nothing left to do. `log` (may be null) is told what was done, as lines for stdout.
+// "step 3/8: x_a", the line the drive logs for each step it reaches.
+std::string step_heading(const LessonSession& s, Language lang);
+bool drive_step(LessonSession& s, const LessonDrive& d, PlayerUi& player, Language lang,
+                std::string* log = nullptr);
+
 // The ImGui window (with a Player tab beside it): title, narration, buttons, question.
 struct AppState;
 void draw_lesson(AppState& s);
+// The feedback's text colours (RGB): a right answer, a wrong one.
+inline constexpr std::array<float, 3> kFeedbackRight{0.5f, 0.9f, 0.5f};
+inline constexpr std::array<float, 3> kFeedbackWrong{1.0f, 0.6f, 0.4f};
 // The lesson panel's share of the window's width; the player takes the rest, beside it.
 inline constexpr float kLessonPanelShare = 0.34f;
 
