@@ -222,6 +222,8 @@ TEST_CASE("a degree/radian mix-up is recognised, on an inline scene", "[lessons]
     REQUIRE(f.slip);
     CHECK(f.slip->name.en == "degrees taken as radians");
     CHECK(f.slip->value == Approx(0.42026).margin(1e-4));
+    // The slip's formula with its numbers: K_d, L_p and the calculator's cosine.
+    CHECK(f.slip->formula == "L_d = K_d · L_p · cos(45 rad) = 0.800 · 1.000 · 0.525");
     CHECK(grade(q, "0.566", Lang::English).correct);
     CHECK_THROWS_AS(grade(q, "zero", Lang::English), InputError);
 }

@@ -341,9 +341,13 @@ void number_from_angles(QuestionInstance& q) {
     const double slip = q.question.quantity == Quantity::model_L_d
                             ? double(m.K_d[c]) * L_p[c] * std::cos(double(th))
                             : pick(radians);
+    const std::string cos_rad = "cos(" + num(th, 0) + " rad)";
     add_slip(q, {"度とラジアンの取り違え", "degrees taken as radians"},
-             "cos θ = cos(" + num(th, 0) + " rad) = " + num(std::cos(th)) + ", cos α = cos(" +
-                 num(al, 0) + " rad) = " + num(std::cos(al)),
+             q.question.quantity == Quantity::model_L_d
+                 ? "L_d = K_d · L_p · " + cos_rad + " = " + num(m.K_d[c]) + " · " + num(L_p[c]) +
+                       " · " + num(std::cos(th))
+                 : "cos θ = " + cos_rad + " = " + num(std::cos(th)) + ", cos α = cos(" +
+                       num(al, 0) + " rad) = " + num(std::cos(al)),
              slip);
     if (q.question.quantity == Quantity::model_L_r) {
         Material one = m;
