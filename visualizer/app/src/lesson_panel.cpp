@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string_view>
+#include <vector>
 
 #include <imgui.h>
 
 #include "shadelab/app/app.h"
+#include "shadelab/app/text_wrap.h"
 #include "shadelab/error.h"
 
 namespace shadelab::app {
@@ -236,6 +239,7 @@ bool drive_step(LessonSession& s, const LessonDrive& d, PlayerUi& ui, Language l
         return true;
     }
     if (d.answer && s.question && !s.feedback) {
+        std::snprintf(s.answer.data(), s.answer.size(), "%s", d.answer->c_str());  // typed
         say(lessons::in_language(s.question->prompt, ll));
         for (const std::string& line : check_answer(s, *d.answer, lang).lines) say(line);
         return true;
@@ -247,6 +251,39 @@ namespace {
 
 const char* pick(Language lang, const char* ja, const char* en) {
     return lang == Language::English ? en : ja;
+}
+
+const ImVec4 kTitle{0.55f, 0.80f, 1.00f, 1.0f};  // the player's headings' colour
+const ImVec4 kDim{0.62f, 0.62f, 0.66f, 1.0f};
+
+ImVec4 colour_of(const std::array<float, 3>& c) {
+    return {c[0], c[1], c[2], 1.0f};
+}
+
+// Text wrapped to the panel (text_wrap.h: never inside a number, between Japanese
+// characters), each of its lines ('\n', as ja+en gives) on its own; with `hang`, a line's
+// continuation indented under its first, so a derivation keeps its shape.
+void wrapped(const std::string& text, const ImVec4& colour, bool hang = false) {
+    const MeasureText measure = [](std::string_view t) {
+        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+    };
+    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find('\n', start), text.size());
+        const std::string_view line = std::string_view(text).substr(start, end - start);
+        const std::size_t lead = std::min(line.find_first_not_of(' '), line.size());
+        const std::string indent(lead, ' '), more = hang ? indent + "  " : indent;
+        const float width =
+            std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(more.c_str()).x,
+                     4.0f * ImGui::GetFontSize());
+        const std::vector<std::string> parts = wrap_text(line.substr(lead), width, measure);
+        if (parts.empty()) ImGui::TextUnformatted("");
+        for (std::size_t i = 0; i < parts.size(); ++i)
+            ImGui::TextUnformatted(((i ? more : indent) + parts[i]).c_str());
+        start = end + 1;
+    }
+    ImGui::PopStyleColor();
 }
 
 }  // namespace
@@ -263,6 +300,7 @@ void draw_lesson(AppState& a) {
     ImGui::Begin("##lesson", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar);
+    const ImVec4 text_colour = ImGui::GetStyleColorVec4(ImGuiCol_Text);
     const auto guard = [&](auto&& f) {
         try {
             f();
@@ -272,24 +310,32 @@ void draw_lesson(AppState& a) {
         }
     };
     if (!s.lesson) {
-        ImGui::TextWrapped("%s",
-                           pick(lang, "レッスンが開かれていません (shadelab app --lesson FILE)",
-                                "No lesson is open (shadelab app --lesson FILE)"));
+        wrapped(pick(lang, "レッスンが開かれていません (shadelab app --lesson FILE)",
+                     "No lesson is open (shadelab app --lesson FILE)"),
+                text_colour);
         ImGui::End();
         return;
     }
     const lessons::Lesson& l = *s.lesson;
     const lessons::Step& st = l.steps[s.step];
-    ImGui::TextWrapped("%s", lessons::in_language(l.title, ll).c_str());
+    wrapped(lessons::in_language(l.title, ll), kTitle);
     ImGui::Text("%s %zu / %zu", pick(lang, "ステップ", "Step"), s.step + 1, l.steps.size());
     ImGui::Separator();
-    if (!st.title.en.empty()) ImGui::TextWrapped("%s", lessons::in_language(st.title, ll).c_str());
-    ImGui::TextWrapped("%s", lessons::in_language(st.narration, ll).c_str());
+    if (!st.title.en.empty()) wrapped(lessons::in_language(st.title, ll), kTitle);
+    wrapped(lessons::in_language(st.narration, ll), text_colour);
     ImGui::Separator();
 
+    // The footer (Previous / Next, the count) stays in view below a long feedback, which
+    // scrolls on its own.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const bool hint = s.question && !s.answered;
+    const float footer_h = ImGui::GetFrameHeightWithSpacing() +
+                           ImGui::GetTextLineHeightWithSpacing() *
+                               (1.0f + (hint ? 1.0f : 0.0f) + (s.message.empty() ? 0 : 2)) +
+                           style.ItemSpacing.y + 2.0f;
     if (s.question) {
         const lessons::QuestionInstance& q = *s.question;
-        ImGui::TextWrapped("%s", lessons::in_language(q.prompt, ll).c_str());
+        wrapped(lessons::in_language(q.prompt, ll), text_colour);
         if (q.question.kind == lessons::QuestionKind::Choice) {
             for (std::size_t i = 0; i < q.choices.size(); ++i) {
                 const std::string text = lessons::in_language(q.choices[i].label, ll);
@@ -299,10 +345,10 @@ void draw_lesson(AppState& a) {
             }
         } else {
             if (q.question.kind == lessons::QuestionKind::Pixel) {
-                ImGui::TextWrapped(
-                    "%s",
+                wrapped(
                     pick(lang, "x,y を入力するか、プレイヤーで画素を調べてから「調べた画素」",
-                         "Type x,y, or inspect a pixel in the player, then \"Inspected pixel\""));
+                         "Type x,y, or inspect a pixel in the player, then \"Inspected pixel\""),
+                    kDim);
                 if (a.player.inspect_x >= 0 &&
                     ImGui::Button(pick(lang, "調べた画素", "Inspected pixel")))
                     std::snprintf(s.answer.data(), s.answer.size(), "%d,%d", a.player.inspect_x,
@@ -319,15 +365,17 @@ void draw_lesson(AppState& a) {
                 guard([&] { new_numbers(s, player); });
             ImGui::SameLine();
             ImGui::TextDisabled("%s %llu", pick(lang, "試行", "attempt"),
-                                static_cast<unsigned long long>(q.attempt));
+                                static_cast<unsigned long long>(s.question->attempt));
         }
         if (s.feedback) {
-            const std::array<float, 3>& c = s.feedback->correct ? kFeedbackRight : kFeedbackWrong;
-            const ImVec4 colour(c[0], c[1], c[2], 1.0f);
-            ImGui::PushStyleColor(ImGuiCol_Text, colour);
-            for (const std::string& line : s.feedback->lines)
-                ImGui::TextWrapped("%s", line.c_str());
-            ImGui::PopStyleColor();
+            // The verdict and the slip in the answer's colour; the expected value's
+            // derivation after them in the text's.
+            const ImVec4 verdict = colour_of(s.feedback->correct ? kFeedbackRight : kFeedbackWrong);
+            const std::size_t coloured = 1 + (s.feedback->slip ? 1 : 0);
+            ImGui::BeginChild("feedback", ImVec2(0.0f, -footer_h), false);
+            for (std::size_t i = 0; i < s.feedback->lines.size(); ++i)
+                wrapped(s.feedback->lines[i], i < coloured ? verdict : text_colour, true);
+            ImGui::EndChild();
         }
         ImGui::Separator();
     }
@@ -343,12 +391,11 @@ void draw_lesson(AppState& a) {
         (can_advance(s) && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false)))
         guard([&] { next_step(s, player); });
     ImGui::EndDisabled();
-    if (s.question && !s.answered)
-        ImGui::TextWrapped(
-            "%s", pick(lang, "答えると次のステップに進めます", "Answer the question to go on"));
+    if (hint)
+        wrapped(pick(lang, "答えると次のステップに進めます", "Answer the question to go on"), kDim);
     ImGui::Text("%s %s", pick(lang, "正解:", "Answered right:"),
                 lessons::summary(s.progress, l).c_str());
-    if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
+    if (!s.message.empty()) wrapped(s.message, colour_of(kFeedbackWrong));
     ImGui::End();
 }
 
