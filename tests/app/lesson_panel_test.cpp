@@ -483,7 +483,7 @@ TEST_CASE("shadelab app --lesson-step refuses what the lesson cannot do, with ex
     };
     for (const auto& c : cases) {
         INFO(c.args);
-        const Run r = run_cli(c.args + " --screenshot /nonexistent/never.png", false);
+        const Run r = run_cli(c.args + " --lang en --screenshot /nonexistent/never.png", false);
         INFO(r.out << r.err);
         CHECK(r.code != 0);
         CHECK_THAT(r.err, Contains(c.says));
