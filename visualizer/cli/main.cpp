@@ -19,13 +19,14 @@ namespace {
 // The lessons of this checkout from any directory: for render, bench, scene check and figure, an
 // input path "lessons/…" that does not exist in the working directory is read from the
 // source tree's lessons/ (so `shadelab render lessons/scenes/four_spheres.json …` works
-// anywhere). Outputs (--out, -o, --trace) are never redirected.
+// anywhere, and `shadelab app --lesson lessons/…` too). Outputs (--out, -o, --trace,
+// --screenshot) are never redirected.
 std::vector<std::string> with_lessons_found(int argc, char** argv) {
     std::vector<std::string> args(argv, argv + argc);
     if (argc < 2) return args;
     const std::string_view command = args[1];
     if (command != "render" && command != "bench" && command != "scene" && command != "lesson" &&
-        command != "figure" && command != "pathtrace")
+        command != "figure" && command != "pathtrace" && command != "app")
         return args;
     namespace fs = std::filesystem;
     const fs::path source = SHADELAB_SOURCE_DIR;
@@ -33,7 +34,7 @@ std::vector<std::string> with_lessons_found(int argc, char** argv) {
     for (std::size_t i = 2; i < args.size(); ++i) {
         const std::string_view before = args[i - 1];
         if (before == "--out" || before == "-o" || before == "--trace" || before == "--image" ||
-            before == "--local")
+            before == "--local" || before == "--screenshot")
             continue;
         if (args[i].rfind("lessons/", 0) != 0 || fs::exists(args[i], ec)) continue;
         const fs::path found = source / args[i];
