@@ -30,10 +30,7 @@ PixelRange pixel_centres_in(float lo, float hi, int limit) {
 std::vector<std::uint8_t> to_rgb8(const Image& image) {
     std::vector<std::uint8_t> out(image.color.size() * 3);
     for (std::size_t i = 0; i < image.color.size(); ++i) {
-        for (int c = 0; c < 3; ++c) {
-            const float v = std::clamp(image.color[i][c], 0.0f, 1.0f);  // NaN: only from a table
-            out[3 * i + c] = std::uint8_t(std::lround(v * 255.0f));
-        }
+        for (int c = 0; c < 3; ++c) out[3 * i + c] = to_byte(image.color[i][c]);
     }
     return out;
 }

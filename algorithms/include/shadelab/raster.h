@@ -4,6 +4,8 @@
 // them can be given in the options. Its rooms: docs/architecture.md.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -82,5 +84,9 @@ RenderStats render(const Scene& scene, const RenderOptions& options, Image& imag
 
 // Clamps to [0, 1] and quantises to 8-bit RGB (no gamma: the lecture's values as they are).
 std::vector<std::uint8_t> to_rgb8(const Image& image);
+// One channel as to_rgb8 writes it: clamped to [0, 1], scaled to 255 and rounded.
+inline std::uint8_t to_byte(float v) {
+    return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
 
 }  // namespace shadelab

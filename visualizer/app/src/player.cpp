@@ -18,10 +18,6 @@ namespace {
 constexpr const char* kGrainNames[kGrainCount] = {"object",   "normal",   "vertex",
                                                   "triangle", "scanline", "pixel"};
 
-std::uint8_t to8(float v) {  // to_rgb8's rule: clamp to [0, 1], round
-    return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
-
 }  // namespace
 
 const char* grain_name(Grain g) {
@@ -220,8 +216,8 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
         }
     }
     std::vector<std::uint32_t> writer(std::size_t(w) * h, kNone);
-    const std::uint8_t bg[3] = {to8(next->background.r), to8(next->background.g),
-                                to8(next->background.b)};
+    const std::uint8_t bg[3] = {to_byte(next->background.r), to_byte(next->background.g),
+                                to_byte(next->background.b)};
     std::vector<std::uint8_t> rgb(writer.size() * 3);
     for (std::size_t i = 0; i < writer.size(); ++i) std::copy(bg, bg + 3, &rgb[3 * i]);
     std::vector<std::uint8_t> final_rgb;
@@ -241,9 +237,9 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
                 const std::size_t xy = std::size_t(sl.y) * w + x;
                 final_writer[xy] = i;
                 const glm::vec3 c = written_colour(t, i);
-                final_rgb[3 * xy + 0] = to8(c.r);
-                final_rgb[3 * xy + 1] = to8(c.g);
-                final_rgb[3 * xy + 2] = to8(c.b);
+                final_rgb[3 * xy + 0] = to_byte(c.r);
+                final_rgb[3 * xy + 1] = to_byte(c.g);
+                final_rgb[3 * xy + 2] = to_byte(c.b);
             }
     }
 
@@ -553,9 +549,9 @@ void Player::set_pixel_from(std::size_t xy, std::uint32_t record) {
     dirty_y0_ = std::min(dirty_y0_, y);
     dirty_y1_ = std::max(dirty_y1_, y + 1);
     const glm::vec3 c = record == kNone ? background_ : written_colour(*trace_, record);
-    rgb_[3 * xy + 0] = to8(c.r);
-    rgb_[3 * xy + 1] = to8(c.g);
-    rgb_[3 * xy + 2] = to8(c.b);
+    rgb_[3 * xy + 0] = to_byte(c.r);
+    rgb_[3 * xy + 1] = to_byte(c.g);
+    rgb_[3 * xy + 2] = to_byte(c.b);
 }
 
 void Player::apply_forward(std::uint32_t to) {

@@ -20,6 +20,7 @@
 #include "shadelab/app/app.h"
 #include "shadelab/app/text_wrap.h"
 #include "shadelab/error.h"
+#include "shadelab/formula.h"
 
 namespace shadelab::app {
 
@@ -901,7 +902,8 @@ void draw_normals(PlayerUi& ui, Language lang, ImVec2 size) {
     float radius = 1e-6f;
     for (const auto& f : faces)
         for (const glm::vec3& c : f) radius = std::max(radius, glm::length(c - P));
-    ImGui::Text("N_v = Σ N_i / m, m = %u: N_v = %s", n.m, format_rgb(n.N_v).c_str());
+    ImGui::Text("%s, m = %u: N_v = %s", formula_text(Formula::NormalAverage).c_str(), n.m,
+                format_rgb(n.N_v).c_str());
     ImGui::TextColored(kDimText, "%s", label(Text::OrbitHint, lang).c_str());
     ImGui::BeginChild("orbit", size, true, ImGuiWindowFlags_NoScrollbar);
     const ImVec2 o = ImGui::GetCursorScreenPos();
