@@ -14,6 +14,7 @@ add_library(shadelab_algorithms
     src/raster/phong_lanes.cpp
     src/trace.cpp
     src/derivation.cpp
+    src/trace_compare.cpp
     src/formula.cpp
     src/formula_table.cpp
     src/path_trace.cpp

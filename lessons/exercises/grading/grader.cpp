@@ -11,7 +11,9 @@
 #include "shadelab/derivation.h"
 #include "shadelab/formats/image_file.h"
 #include "shadelab/formats/scene_file.h"
+#include "shadelab/formats/trace_file.h"
 #include "shadelab/trace.h"
+#include "shadelab/trace_compare.h"
 
 namespace shadelab::exercises {
 
@@ -29,6 +31,15 @@ StepFunctions& candidate_table() {
 std::string& image_prefix() {
     static std::string prefix;
     return prefix;
+}
+struct TraceOutput {
+    std::string prefix;  // empty: check_render compares
+    StepFunctions student{};
+    int cases = 0;  // render cases written so far in this process
+};
+TraceOutput& trace_output() {
+    static TraceOutput out;
+    return out;
 }
 Lang& lang_setting() {
     static Lang lang = Lang::English;
@@ -79,15 +90,11 @@ std::string say(const std::string& en, const std::string& ja) {
 }
 
 std::string show(float v) {
-    if (std::isnan(v)) return "NaN";
-    if (std::isinf(v)) return v > 0 ? "+inf" : "-inf";
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", double(v));
-    return buffer;
+    return format_value(v);
 }
 
 std::string show(glm::vec3 v) {
-    return "(" + show(v.x) + ", " + show(v.y) + ", " + show(v.z) + ")";
+    return format_value(v);
 }
 
 std::string show(const FaceNormal& f) {
@@ -106,12 +113,10 @@ std::string show(SpanWeights w) {
 // [SECTION] comparing -------------------------------------------------------------------------
 
 bool close(float got, float want) {
-    if (std::isnan(got) || std::isnan(want)) return false;
-    if (std::isinf(want) || std::isinf(got)) return got == want;
-    return std::abs(double(got) - double(want)) <= 1e-5 + 1e-4 * std::abs(double(want));
+    return values_agree(want, got);
 }
 bool close(glm::vec3 got, glm::vec3 want) {
-    return close(got.x, want.x) && close(got.y, want.y) && close(got.z, want.z);
+    return values_agree(want, got);
 }
 bool close(const FaceNormal& got, const FaceNormal& want) {
     if (!close(got.cross, want.cross) || !close(got.area, want.area)) return false;
@@ -246,199 +251,26 @@ Scene load_lesson_scene(const std::string& file) {
 
 namespace {
 
-struct FieldDiff {
-    std::string field, want, got;
-};
-using Diffs = std::vector<FieldDiff>;
-
-template <class T>
-void field(Diffs& d, const char* name, T want, T got) {
-    if constexpr (std::is_integral_v<T>) {
-        if (want != got) d.push_back({name, std::to_string(want), std::to_string(got)});
-    } else {
-        if (!close(got, want)) d.push_back({name, show(want), show(got)});
+// Where the difference is, in the grader's words: the step's name with what places it.
+std::string where_text(const TraceDifference& d) {
+    if (d.record_count)
+        return d.stage == CompareStage::Vertices ? say("the vertices", "頂点")
+                                                 : say("the triangles", "三角形");
+    switch (d.stage) {
+        case CompareStage::VertexNormals:
+        case CompareStage::Triangles:
+            return to_string(*d.step);
+        case CompareStage::Vertices:
+            return d.step ? to_string(*d.step)
+                          : "clip vertex record " + std::to_string(d.clip_vertex);
+        case CompareStage::Scanlines:
+            return to_string(*d.step) + " (y_p = " + show(d.y_p) + ", " +
+                   (d.half ? say("lower half", "下半分") : say("upper half", "上半分")) + ")";
+        case CompareStage::Pixels:
+            return to_string(*d.step) + say(" of ", " (") + to_string(d.triangle) + say("", ")") +
+                   ", x_p = " + show(d.x_p) + ", y_p = " + show(d.y_p);
     }
-}
-
-// A difference found: where, what, and the reference's derivation there.
-struct Found {
-    std::string where, stage;
-    Diffs diffs;
-    std::vector<std::string> derivation;
-};
-
-std::uint32_t material_of(const Trace& t, std::uint32_t object) {
-    for (const ObjectRecord& o : t.objects)
-        if (o.object == object) return o.material;
-    return 0;
-}
-
-Diffs lighting_diffs(const Trace& a, std::uint32_t i, const Trace& b, std::uint32_t j) {
-    Diffs d;
-    const LightingRecord &x = a.lightings[i], &y = b.lightings[j];
-    field(d, "N", x.N, y.N);
-    for (std::uint32_t k = 0; k < a.header.light_count; ++k) {
-        const LightTermRecord& p = a.light_terms[first_light_term(a, i) + k];
-        const LightTermRecord& q = b.light_terms[first_light_term(b, j) + k];
-        field(d, "R", p.R, q.R);
-        field(d, "cos θ", p.cos_theta, q.cos_theta);
-        field(d, "cos α", p.cos_alpha, q.cos_alpha);
-        field(d, "cos^n α", p.cos_n_alpha, q.cos_n_alpha);
-        field(d, "L_d (one light)", p.L_d, q.L_d);
-        field(d, "L_r (one light)", p.L_r, q.L_r);
-    }
-    field(d, "L_d", x.L_d, y.L_d);
-    field(d, "L_r", x.L_r, y.L_r);
-    field(d, "L_c", x.L_c, y.L_c);
-    field(d, "K_t", x.K_t, y.K_t);
-    field(d, "L_p'", x.L_surface, y.L_surface);
-    return d;
-}
-
-std::string triangle_name(const Trace& t, std::uint32_t tri) {
-    StepName n;
-    n.kind = StepName::Kind::MeshTriangle;
-    n.object = t.triangles[tri].object;
-    n.triangle = t.triangles[tri].triangle;
-    return to_string(n);
-}
-
-// Walks both traces stage by stage; the first record whose fields differ is the answer.
-std::optional<Found> first_difference(const Trace& a, const Trace& b, int& count) {
-    std::optional<Found> found;
-    auto note = [&](std::string where, std::string stage, Diffs d,
-                    const std::function<std::vector<std::string>()>& derive) {
-        if (d.empty()) return;
-        ++count;
-        if (!found) found = Found{std::move(where), std::move(stage), std::move(d), derive()};
-    };
-    // 1. The vertex normals.
-    if (a.normals.size() == b.normals.size()) {
-        for (std::size_t k = 0; k < a.normals.size() && !found; ++k) {
-            const NormalRecord &x = a.normals[k], &y = b.normals[k];
-            Diffs d;
-            field(d, "Σ N_i", x.sum, y.sum);
-            field(d, "N_v", x.N_v, y.N_v);
-            field(d, "N_v / |N_v|", x.unit, y.unit);
-            StepName n;
-            n.kind = StepName::Kind::MeshVertex, n.object = x.object, n.vertex = x.vertex;
-            note(to_string(n), "vertex normals", d, [&] {
-                const RecordRef r = find_step(a, n);
-                return r.kind == RecordKind::Vertices ? derive_vertex(a, r.index)
-                                                      : std::vector<std::string>{};
-            });
-        }
-    }
-    if (found) return found;
-    // 2. The vertices and their lightings (Gouraud: I_1, I_2, I_3).
-    if (a.vertices.size() != b.vertices.size()) {
-        return Found{say("the vertices", "頂点"),
-                     "vertices",
-                     {{"vertex records", std::to_string(a.vertices.size()),
-                       std::to_string(b.vertices.size())}},
-                     {}};
-    }
-    for (std::uint32_t k = 0; k < a.vertices.size(); ++k) {
-        const VertexRecord &x = a.vertices[k], &y = b.vertices[k];
-        Diffs d;
-        field(d, "N", x.N, y.N);
-        field(d, "x", x.x, y.x);
-        field(d, "y", x.y, y.y);
-        field(d, "I", x.I, y.I);
-        field(d, "K_t", x.K_t, y.K_t);
-        if (x.lighting != kNone && y.lighting != kNone) {
-            const Diffs l = lighting_diffs(a, x.lighting, b, y.lighting);
-            d.insert(d.begin(), l.begin(), l.end());
-        }
-        StepName n;
-        n.kind = StepName::Kind::MeshVertex, n.object = x.object, n.vertex = x.vertex;
-        const std::string where =
-            x.vertex == kNone ? "clip vertex record " + std::to_string(k) : to_string(n);
-        note(where, "vertices", d, [&] { return derive_vertex(a, k); });
-    }
-    if (found) return found;
-    // 3. The triangles (flat: the face's lighting and I).
-    if (a.triangles.size() != b.triangles.size()) {
-        return Found{say("the triangles", "三角形"),
-                     "triangles",
-                     {{"triangle records", std::to_string(a.triangles.size()),
-                       std::to_string(b.triangles.size())}},
-                     {}};
-    }
-    for (std::uint32_t k = 0; k < a.triangles.size(); ++k) {
-        const TriangleRecord &x = a.triangles[k], &y = b.triangles[k];
-        Diffs d;
-        if (x.lighting != kNone && y.lighting != kNone)
-            d = lighting_diffs(a, x.lighting, b, y.lighting);
-        field(d, "I (flat)", x.I_flat, y.I_flat);
-        field(d, "outcome", x.outcome, y.outcome);
-        field(d, "first row", x.first_y, y.first_y);
-        field(d, "scanlines", x.scanline_count, y.scanline_count);
-        note(triangle_name(a, k), "triangles", d, [&] {
-            return x.lighting == kNone ? std::vector<std::string>{}
-                                       : derive_lighting(a, x.lighting, material_of(a, x.object));
-        });
-    }
-    if (found) return found;
-    // 4. The scanlines, row by row within each triangle.
-    for (std::uint32_t k = 0; k < a.triangles.size(); ++k) {
-        const TriangleRecord &ta = a.triangles[k], &tb = b.triangles[k];
-        for (std::uint32_t r = 0; r < std::min(ta.scanline_count, tb.scanline_count); ++r) {
-            const std::uint32_t i = ta.first_scanline + r, j = tb.first_scanline + r;
-            const ScanlineRecord &x = a.scanlines[i], &y = b.scanlines[j];
-            Diffs d;
-            field(d, "w_1 of edge 1–2 (y_p − y_2)/(y_1 − y_2)", x.w_a1, y.w_a1);
-            field(d, "w_2 of edge 1–2 (y_1 − y_p)/(y_1 − y_2)", x.w_a2, y.w_a2);
-            field(d, "w_1 of edge 1–3 (y_p − y_3)/(y_1 − y_3)", x.w_b1, y.w_b1);
-            field(d, "w_3 of edge 1–3 (y_1 − y_p)/(y_1 − y_3)", x.w_b3, y.w_b3);
-            field(d, "x_a", x.x_a, y.x_a);
-            field(d, "x_b", x.x_b, y.x_b);
-            const bool phong = ta.shading == std::uint32_t(ShadingMode::Phong);
-            field(d, phong ? "N_a" : "I_a", x.I_a, y.I_a);
-            field(d, phong ? "N_b" : "I_b", x.I_b, y.I_b);
-            field(d, "K_t at a", x.K_t_a, y.K_t_a);
-            field(d, "K_t at b", x.K_t_b, y.K_t_b);
-            StepName n;
-            n.kind = StepName::Kind::Scanline, n.object = ta.object, n.triangle = ta.triangle,
-            n.y = x.y;
-            note(to_string(n) + " (y_p = " + show(y_p(x)) + ", " +
-                     (x.half ? say("lower half", "下半分") : say("upper half", "上半分")) + ")",
-                 "scanlines", d, [&] { return derive_scanline(a, i); });
-        }
-    }
-    if (found) return found;
-    // 5. The pixels, column by column within each scanline (a span that ends one pixel
-    // sooner because x_a moved in its last bits is not a difference), with Phong's lightings.
-    for (std::uint32_t k = 0; k < a.triangles.size(); ++k) {
-        const TriangleRecord &ta = a.triangles[k], &tb = b.triangles[k];
-        for (std::uint32_t r = 0; r < std::min(ta.scanline_count, tb.scanline_count); ++r) {
-            const ScanlineRecord& x = a.scanlines[ta.first_scanline + r];
-            const ScanlineRecord& y = b.scanlines[tb.first_scanline + r];
-            for (std::uint32_t p = 0; p < x.pixel_count; ++p) {
-                const int column = x.first_x + int(p);
-                const int q = column - y.first_x;
-                if (q < 0 || q >= int(y.pixel_count)) continue;
-                const std::uint32_t i = x.first_pixel + p, j = y.first_pixel + std::uint32_t(q);
-                const PixelRecord &u = a.pixels[i], &v = b.pixels[j];
-                Diffs d;
-                const PixelPlace pa = locate_pixel(a, i), pb = locate_pixel(b, j);
-                if (pa.lighting != kNone && pb.lighting != kNone)
-                    d = lighting_diffs(a, pa.lighting, b, pb.lighting);
-                field(d, "I_p", u.I_p, v.I_p);
-                field(d, "z_p", u.z_p, v.z_p);
-                if (pa.composite != kNone && pb.composite != kNone) {
-                    field(d, "K_t", a.composites[pa.composite].K_t, b.composites[pb.composite].K_t);
-                    field(d, "L_t", a.composites[pa.composite].L_t, b.composites[pb.composite].L_t);
-                }
-                StepName n;
-                n.kind = StepName::Kind::Pixel, n.x = column, n.y = x.y;
-                note(to_string(n) + say(" of ", " (") + triangle_name(a, k) + say("", ")") +
-                         ", x_p = " + show(float(column) + 0.5f) + ", y_p = " + show(y_p(x)),
-                     "pixels", d, [&] { return derive_pixel(a, i); });
-            }
-        }
-    }
-    return found;
+    return "";
 }
 
 // The derivation lines worth showing: at most `limit`, from the last lines (where the value
@@ -451,19 +283,19 @@ std::vector<std::string> tail(const std::vector<std::string>& lines, std::size_t
 }  // namespace
 
 std::string first_trace_difference(const Trace& want, const Trace& got) {
-    int count = 0;
-    const std::optional<Found> f = first_difference(want, got, count);
+    const std::optional<TraceDifference> f = compare_traces(want, got);
     if (!f) return "";
-    std::string m = say("The first difference is at ", "最初の違いは ") + f->where +
-                    say("", " です") + " (" + f->stage + "; " + std::to_string(count) +
+    std::string m = say("The first difference is at ", "最初の違いは ") + where_text(*f) +
+                    say("", " です") + " (" + std::string(to_string(f->stage)) + "; " +
+                    std::to_string(f->differing_records) +
                     say(" records of that stage differ", " 件のレコードが異なる") + "):\n";
-    for (std::size_t i = 0; i < f->diffs.size() && i < 4; ++i) {
-        const FieldDiff& d = f->diffs[i];
+    for (std::size_t i = 0; i < f->fields.size() && i < 4; ++i) {
+        const FieldDifference& d = f->fields[i];
         m += "  " + d.field + ": " + say("expected ", "期待値 ") + d.want +
              say(", got ", "、結果 ") + d.got + "\n";
     }
-    if (f->diffs.size() > 4)
-        m += "  " + say("and ", "他に ") + std::to_string(f->diffs.size() - 4) +
+    if (f->fields.size() > 4)
+        m += "  " + say("and ", "他に ") + std::to_string(f->fields.size() - 4) +
              say(" more values", " 個の値") + "\n";
     if (!f->derivation.empty()) {
         m += say("The reference computes it there as:", "参照解ではそこを次のように計算します:") +
@@ -477,38 +309,35 @@ void set_image_prefix(const std::string& prefix) {
     image_prefix() = prefix;
 }
 
-Image side_by_side(const Image& want, const Image& got, std::size_t* differing) {
-    const int w = want.width, h = want.height;
-    const int scale = std::max(1, (240 + h - 1) / std::max(h, 1));
-    const int gap = 4, panel_w = w * scale;
-    Image out;
-    out.width = 3 * panel_w + 2 * gap;
-    out.height = h * scale;
-    out.color.assign(std::size_t(out.width) * std::size_t(out.height), glm::vec3(0.5f));
-    out.depth.assign(out.color.size(), 0.0f);
-    std::size_t count = 0;
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-            const glm::vec3 a = want.color[i];
-            const glm::vec3 b = got.color.size() == want.color.size() ? got.color[i] : glm::vec3(0);
-            const bool differs = !close(b, a);
-            count += differs;
-            const glm::vec3 marked = differs ? glm::vec3(1.0f, 0.0f, 1.0f) : 0.35f * a;
-            for (int dy = 0; dy < scale; ++dy) {
-                for (int dx = 0; dx < scale; ++dx) {
-                    const std::size_t row = std::size_t(y * scale + dy) * std::size_t(out.width);
-                    const int column = x * scale + dx;
-                    out.color[row + std::size_t(column)] = a;
-                    out.color[row + std::size_t(panel_w + gap + column)] = b;
-                    out.color[row + std::size_t(2 * (panel_w + gap) + column)] = marked;
-                }
-            }
-        }
-    }
-    if (differing) *differing = count;
-    return out;
+void set_trace_output(const std::string& prefix, const StepFunctions& student) {
+    trace_output().prefix = prefix;
+    trace_output().student = student;
+    set_candidate(reference_steps());
 }
+
+namespace {
+
+// The render case traced twice, each trace written as soon as it is made (trace mode).
+void write_traces(const Scene& scene, const RenderOptions& options, const RenderCase& c) {
+    TraceOutput& out = trace_output();
+    const std::string base = out.prefix + std::to_string(++out.cases) + "-" +
+                             std::filesystem::path(c.scene_file).stem().string();
+    Image image;
+    {
+        Trace want;
+        TraceRecorder recorder(want);
+        render(scene, options, image, recorder);
+        formats::write_trace(base + ".reference.sltrace", want);
+    }
+    RenderOptions student = options;
+    student.steps = &out.student;
+    Trace got;
+    TraceRecorder recorder(got);
+    render(scene, student, image, recorder);
+    formats::write_trace(base + ".student.sltrace", got);
+}
+
+}  // namespace
 
 bool check_render(const RenderCase& c, const std::string& hint) {
     Scene scene = load_lesson_scene(c.scene_file);
@@ -517,6 +346,11 @@ bool check_render(const RenderCase& c, const std::string& hint) {
     want_options.shading = c.shading;
     want_options.width = c.width;
     want_options.height = c.height;
+    if (!trace_output().prefix.empty()) {
+        write_traces(scene, want_options, c);
+        SUCCEED("the traces of lessons/scenes/" + c.scene_file + " written");
+        return true;
+    }
     RenderOptions got_options = want_options;
     got_options.steps = &candidate();
     Trace want, got;

@@ -18,6 +18,7 @@
 #include "shadelab/raster.h"
 #include "shadelab/scene.h"
 #include "shadelab/steps.h"
+#include "shadelab/trace_compare.h"
 
 namespace shadelab::exercises {
 
@@ -156,12 +157,18 @@ bool check_render(const RenderCase& c, const std::string& hint);
 // Where check_render writes, when the traces differ, the reference's image, the candidate's
 // and the differing pixels side by side: `prefix` + the scene's name + ".png" (empty: none).
 void set_image_prefix(const std::string& prefix);
-// Reference | candidate | the reference dimmed with the differing pixels in magenta, each
-// scaled up by a whole factor to at least 240 pixels high, with 4-pixel grey gaps.
-Image side_by_side(const Image& want, const Image& got, std::size_t* differing = nullptr);
+// The picture written there is shadelab::side_by_side (trace_compare.h).
 
-// The first difference between two traces of the same scene, as text (empty: none).
+// The first difference between two traces of the same scene (compare_traces, trace_compare.h),
+// as text in the grader's language (empty: none).
 std::string first_trace_difference(const Trace& want, const Trace& got);
+
+// Instead of comparing, check_render writes the traces of its renders for the visualizer:
+// `prefix` + N + "-" + the scene's name + ".reference.sltrace" and ".student.sltrace", N the
+// render case's number in the check (1, 2, …), the reference's written before the student's
+// render starts. The student's table is `student`; the checks' own cases then run on the
+// reference (candidate() is the reference), so that only the render runs the student's code.
+void set_trace_output(const std::string& prefix, const StepFunctions& student);
 
 // A random number source for generated cases: the same cases on every run (fixed seed).
 class Cases {

@@ -2,6 +2,8 @@
 // (the exercise's Catch2 test cases) each in its own process with a time limit, and prints
 // the results as JSON (results.h). A check's process that dies on a signal, runs past the
 // limit or exits without a verdict counts as failed with the reason; the grader goes on.
+// With --traces DIR it runs only the render checks, each writing the reference's trace and
+// the module's into DIR instead of comparing them (for `shadelab app --exercise`).
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -225,7 +227,7 @@ int usage(const char* why) {
                  "usage: shadelab-grader --exercise NAME (--module FILE [--variant V] | "
                  "--reference)\n"
                  "                       [--time-limit SECONDS] [--lang ja|en|ja+en] [--out FILE]\n"
-                 "                       [--images DIR]\n"
+                 "                       [--images DIR] [--traces DIR]\n"
                  "       shadelab-grader --list\n",
                  why);
     return 2;
@@ -247,7 +249,7 @@ std::string json_string(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string exercise, module, variant, out, lang, images;
+    std::string exercise, module, variant, out, lang, images, traces;
     bool use_reference = false, list = false;
     double time_limit = 10.0;
     for (int i = 1; i < argc; ++i) {
@@ -269,6 +271,8 @@ int main(int argc, char** argv) {
             out = value();
         else if (a == "--images")
             images = value();
+        else if (a == "--traces")
+            traces = value();
         else if (a == "--list")
             list = true;
         else
@@ -321,6 +325,9 @@ int main(int argc, char** argv) {
     }
     complete_steps(table);  // an entry the module leaves empty is the reference's
     set_candidate(table);
+    // --traces: only the render checks, each writing its reference and student traces.
+    if (!traces.empty())
+        set_trace_output((std::filesystem::path(traces) / (exercise + "-")).string(), table);
     if (!images.empty())
         set_image_prefix((std::filesystem::path(images) / (exercise + "-")).string());
 
@@ -328,7 +335,9 @@ int main(int argc, char** argv) {
     result.exercise = info->name;
     result.title = say(info->title_en, info->title_ja);
     for (const Catch::TestCase& tc : Catch::getRegistryHub().getTestCaseRegistry().getAllTests())
-        if (has_tag(tc, info->name)) result.checks.push_back(run_check(tc, time_limit, argv[0]));
+        if (has_tag(tc, info->name) &&
+            (traces.empty() || tc.name.find("inside the rasterizer") != std::string::npos))
+            result.checks.push_back(run_check(tc, time_limit, argv[0]));
     const std::string json = to_json(result);
     if (out.empty()) {
         std::fwrite(json.data(), 1, json.size(), stdout);
