@@ -191,6 +191,52 @@ target_compile_definitions(tests_exercises PRIVATE
     SHADELAB_GRADER="$<TARGET_FILE:shadelab_grader>"
     SHADELAB_CANDIDATES="$<TARGET_FILE:exercise_candidates>"
     SHADELAB_STARTERS="${PROJECT_BINARY_DIR}/test-output/starters")
+# Side by side through the command line, headless: an exercise's reference beside a wrong
+# answer (the suite's mirrored I_a, an already built module) and beside a student's untouched
+# starter (built as `shadelab grade` builds it), each with its first difference and a
+# screenshot; a module that crashes in the render leaves the reference alone with the
+# reason; two traces of different sizes and an unknown exercise open with the message on
+# stderr (and in the window) and exit 0. Skipped (77) without xvfb-run.
+if(SHADELAB_BUILD_APP)
+add_test(NAME "shadelab app --exercise and --compare: side by side under Xvfb"
+         COMMAND sh -c [=[
+exe=$1; mod=$2; dir=$3
+command -v xvfb-run > /dev/null 2>&1 || { echo "SKIPPED: xvfb-run is not installed"; exit 77; }
+rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 1
+fail() { echo "FAIL: $1"; cat err.txt 2> /dev/null; exit 1; }
+app() { xvfb-run -a -s "-screen 0 1600x1000x24" "$exe" app --lang en --frames 3 "$@"; }
+out=$(app --exercise edge_I --module "$mod" --variant mirror --screenshot mirror.png 2> err.txt) ||
+    fail "app --exercise exited with $?"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -qF "first difference: scanline y = 4 of triangle 0 of object 0 (scanlines): I_a expected (0.925" ||
+    fail "the mirrored I_a's first difference is not scanline y = 4"
+[ -s mirror.png ] || fail "no screenshot"
+app --exercise edge_I --module "$mod" --variant crash_always --screenshot crash.png 2> err.txt ||
+    fail "a crashing module took the window down: exit $?"
+grep -qF "The check crashed: SIGSEGV" err.txt || fail "the crash is not said"
+grep -qF "your render did not finish: the reference is shown alone" err.txt || fail "no reference alone"
+[ -s crash.png ] || fail "no screenshot after the crash"
+"$exe" exercise start edge_I work --lang en > /dev/null || fail "exercise start exited with $?"
+out=$(app --exercise edge_I --dir work --screenshot starter.png 2> err.txt) || fail "app --exercise --dir exited with $?"
+printf '%s\n' "$out" | grep -qF "first difference: vertex" ||
+    printf '%s\n' "$out" | grep -qF "first difference: scanline y = 4" || fail "the starter shows no difference: $out"
+[ -s work/build/modules/edge_I.so ] || fail "the starter's module was not built"
+"$exe" render lessons/scenes/single_triangle.json --out a.png --trace a.sltrace > /dev/null || fail "render a"
+"$exe" render lessons/scenes/single_triangle.json --size 96x72 --out b.png --trace b.sltrace > /dev/null || fail "render b"
+app a.sltrace --compare a.sltrace --screenshot same.png > out.txt 2> err.txt || fail "app --compare exited with $?"
+grep -qF "no difference: the traces agree record by record" out.txt || fail "a trace beside itself differs"
+app a.sltrace --compare b.sltrace --screenshot sizes.png 2> err.txt || fail "different sizes: exit $?"
+grep -qF "b.sltrace: is 96×72 pixels but a.sltrace is 48×36" err.txt || fail "different sizes not said"
+app --exercise no_such --screenshot none.png 2> err.txt || fail "unknown exercise: exit $?"
+grep -qF "no_such: no such exercise; the exercises are: ambient," err.txt || fail "unknown exercise not said"
+[ -s none.png ] || fail "no window for the unknown exercise"
+echo "ok"
+]=]
+                 sh $<TARGET_FILE:shadelab> $<TARGET_FILE:exercise_candidates>
+                    ${PROJECT_BINARY_DIR}/test-output/app-side-by-side)
+set_tests_properties("shadelab app --exercise and --compare: side by side under Xvfb"
+                     PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 # The student's path through the command line: start an exercise, grade the untouched starter
 # (0 with the starter's hint), a second start keeps the file, the lecture's formula scores 10
 # (JUnit written), and a file that does not compile scores 0 with the compiler's message.

@@ -108,6 +108,11 @@ glm::vec3 crashing_edge_I(glm::vec3 I_1, glm::vec3 I_2, EdgeWeights w) {
     }
     return right_edge_I(I_1, I_2, w);
 }
+glm::vec3 always_crashing_edge_I(glm::vec3, glm::vec3, EdgeWeights) {  // on every call
+    volatile int* nowhere = reinterpret_cast<volatile int*>(std::uintptr_t(16));
+    *nowhere = 1;
+    return glm::vec3(0.0f);
+}
 glm::vec3 throwing_edge_I(glm::vec3 I_1, glm::vec3 I_2, EdgeWeights w) {
     if (w.w_1 == 1.0f) throw std::runtime_error("I_a at vertex 1 is not implemented");
     return right_edge_I(I_1, I_2, w);
@@ -167,6 +172,7 @@ extern "C" int shadelab_exercise_module(int abi, const char* exercise, const cha
     if (e == "edge_I" && v == "mirror") return t->edge_I = mirror_edge_I, 0;
     if (e == "edge_I" && v == "first_term") return t->edge_I = first_term_edge_I, 0;
     if (e == "edge_I" && v == "crash") return t->edge_I = crashing_edge_I, 0;
+    if (e == "edge_I" && v == "crash_always") return t->edge_I = always_crashing_edge_I, 0;
     if (e == "edge_I" && v == "throw") return t->edge_I = throwing_edge_I, 0;
     if (e == "edge_I" && v == "loop") return t->edge_I = looping_edge_I, 0;
     if (e == "edge_I" && v == "nan") return t->edge_I = nan_edge_I, 0;

@@ -9,6 +9,7 @@ add_library(shadelab_app
     src/player.cpp
     src/player_panel.cpp
     src/screenshot.cpp
+    src/side_by_side.cpp
     src/text_wrap.cpp
 )
 add_library(shadelab::app ALIAS shadelab_app)

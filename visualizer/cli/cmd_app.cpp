@@ -1,13 +1,20 @@
 // `shadelab app`: opens the visualizer; with --screenshot, renders a few frames, saves the
 // window as PNG and exits (how the UI is tested and documented under Xvfb).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.h"
+#include "exercise_build.h"
+#include "lang.h"
+#include "results.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/trace_file.h"
+#include "shadelab/trace_compare.h"
 
 #if SHADELAB_HAVE_APP
 #include "shadelab/app/app.h"
@@ -42,6 +49,166 @@ std::string command_name() {
                  detail.c_str(), me.c_str(), me.c_str(), me.c_str());
 }
 
+// shadelab app --exercise: which exercise, whose module, how long its render may run.
+struct ExerciseArgs {
+    std::string name, dir = "my-exercises", module, variant;
+    double time_limit = 10.0;
+};
+
+#if SHADELAB_HAVE_APP
+namespace fs = std::filesystem;
+
+// A directory of its own under the system's temporary one, removed with everything in it.
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        std::string name = (fs::temp_directory_path() / "shadelab-app-XXXXXX").string();
+        if (!mkdtemp(name.data()))
+            throw InputError(ErrorCode::MissingFile, name, "cannot make a temporary directory");
+        path = name;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+};
+
+// What the window opens for --exercise: the reference's trace and the student's, named, and
+// what went wrong on the way (shown in the window and on stderr; the rest still opens).
+struct Sides {
+    std::string reference, student, reference_label, student_label, message;
+};
+
+void add_message(Sides& s, const std::string& m) {
+    s.message += (s.message.empty() ? "" : "\n") + m;
+}
+
+// The exercise's render case(s) traced by the grader: the student's module runs in the
+// grader's forked check process (a crash, an exception or an endless loop stays there),
+// which writes each trace to `temp`; we read the files.
+Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
+    Sides sides;
+    std::vector<ExerciseEntry> list;
+    const ExerciseEntry* entry = nullptr;
+    try {
+        list = list_exercises();
+        entry = &find_entry(list, a.name, lang);
+    } catch (const InputError& e) {
+        add_message(sides, e.what());
+        return sides;
+    }
+    std::string module = a.module;
+    if (module.empty()) {
+        try {
+            configure_exercises(a.dir, lang);
+            const ModuleBuild built = build_exercise_module(a.dir, *entry, lang);
+            if (!built.error.empty())
+                add_message(sides, built.error);
+            else
+                module = built.module.string();
+        } catch (const InputError& e) {
+            add_message(sides, e.what());
+        }
+    } else if (!fs::is_regular_file(module)) {
+        add_message(sides, module + ": " + tr(lang, "no such module file", "モジュールがない"));
+        module.clear();
+    }
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", a.time_limit);
+    const auto grade = [&](bool reference, std::string& output) {
+        std::vector<std::string> args = {SHADELAB_GRADER,
+                                         "--exercise",
+                                         entry->name,
+                                         "--traces",
+                                         temp.string(),
+                                         "--time-limit",
+                                         limit,
+                                         "--lang",
+                                         lang == Lang::English    ? "en"
+                                         : lang == Lang::Japanese ? "ja"
+                                                                  : "ja+en"};
+        if (reference) {
+            args.push_back("--reference");
+        } else {
+            args.insert(args.end(), {"--module", module});
+            if (!a.variant.empty()) args.insert(args.end(), {"--variant", a.variant});
+        }
+        return run_program(args, output);
+    };
+    std::string output;
+    bool student_ran = false;
+    if (!module.empty()) {
+        if (grade(false, output) != 0) {
+            add_message(sides, tr(lang, "the grader could not load the module: ",
+                                  "採点プログラムがモジュールを読み込めなかった: ") +
+                                   last_lines(output, 10));
+        } else {
+            student_ran = true;
+            try {  // a check that crashed, threw or ran too long: its words
+                for (const exercises::CheckResult& c :
+                     exercises::exercise_result_from_json(output).checks)
+                    if (c.status != exercises::CheckStatus::Passed) add_message(sides, c.output);
+            } catch (const std::exception& e) {
+                add_message(sides, e.what());
+            }
+        }
+    }
+    if (!student_ran) {  // the reference alone, beside the message
+        output.clear();
+        if (grade(true, output) != 0) add_message(sides, last_lines(output, 10));
+    }
+    // The render cases in order; the first whose traces differ is shown (else the first).
+    std::vector<fs::path> cases;
+    std::error_code ec;
+    for (const auto& f : fs::directory_iterator(temp, ec)) {
+        const std::string n = f.path().filename().string();
+        if (n.size() > 18 && n.ends_with(".reference.sltrace")) cases.push_back(f.path());
+    }
+    std::sort(cases.begin(), cases.end());
+    if (cases.empty()) {
+        add_message(sides, tr(lang, "no render was traced for exercise ",
+                              "演習の描画をトレースできなかった: ") +
+                               entry->name);
+        return sides;
+    }
+    const auto student_of = [](const fs::path& reference) {
+        std::string s = reference.string();
+        return s.substr(0, s.size() - 18) + ".student.sltrace";
+    };
+    fs::path chosen = cases.front();
+    for (const fs::path& c : cases) {
+        if (!fs::exists(student_of(c))) continue;
+        try {
+            if (compare_traces(formats::read_trace(c), formats::read_trace(student_of(c)))) {
+                chosen = c;
+                break;
+            }
+        } catch (const InputError&) {
+        }
+    }
+    // "edge_I-1-single_triangle.reference.sltrace" → "single_triangle"
+    std::string scene = chosen.filename().string();
+    scene = scene.substr(0, scene.size() - 18);
+    scene = scene.substr(std::min(scene.size(), scene.find('-', entry->name.size() + 1) + 1));
+    sides.reference = chosen.string();
+    sides.reference_label = tr(lang, "reference", "参照解") + " · " + entry->name +
+                            " · lessons/scenes/" + scene + ".json";
+    if (student_ran && fs::exists(student_of(chosen))) {
+        sides.student = student_of(chosen);
+        sides.student_label = tr(lang, "yours", "あなたの関数") + " · " +
+                              (a.module.empty() ? (fs::path(a.dir) / entry->starter).string()
+                                                : fs::path(a.module).filename().string()) +
+                              (a.variant.empty() ? "" : " (" + a.variant + ")");
+    } else if (student_ran) {
+        add_message(sides, tr(lang, "your render did not finish: the reference is shown alone",
+                              "あなたの関数での描画が終わらなかったので参照解だけを表示"));
+    }
+    return sides;
+}
+#endif
+
 }  // namespace
 
 void add_app_command(CLI::App& app) {
@@ -59,6 +226,9 @@ void add_app_command(CLI::App& app) {
         float zoom = 0.0f;
         int bench_frames = 0;
         std::string lesson;
+        std::string compare;
+        bool first_difference = false;
+        ExerciseArgs exercise;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand(
@@ -70,6 +240,23 @@ void add_app_command(CLI::App& app) {
     sub->add_option("--lesson", opt->lesson,
                     "A lesson (lessons/lessons/*.json): its panel beside the player, step by step")
         ->check(CLI::ExistingFile);
+    sub->add_option("--compare", opt->compare,
+                    "A second trace (or scene) beside FILE: both step together, the pixels that "
+                    "differ marked, and the first difference one key away (D)");
+    sub->add_flag("--first-difference", opt->first_difference,
+                  "Side by side: start at the first difference (the D key)");
+    sub->add_option("--exercise", opt->exercise.name,
+                    "Open an exercise side by side: the reference's render of its lesson scene and "
+                    "yours (your file in --dir built as `shadelab grade` builds it)");
+    sub->add_option("--dir", opt->exercise.dir,
+                    "With --exercise: your exercises' directory (default: my-exercises)");
+    sub->add_option("--module", opt->exercise.module,
+                    "With --exercise: an already built module (.so) instead of building --dir");
+    sub->add_option("--variant", opt->exercise.variant,
+                    "With --exercise --module: the module's variant (the test suite's modules)");
+    sub->add_option("--time-limit", opt->exercise.time_limit,
+                    "With --exercise: seconds your render may run (default 10)")
+        ->check(CLI::Range(0.1, 600.0));
     sub->add_option("--seek", opt->seek,
                     "Start at this step: a number, end, \"pixel X,Y\", \"scanline Y\", "
                     "\"triangle T\", \"vertex V\", \"object O\" (each may end in \"of object N\")");
@@ -132,6 +319,29 @@ void add_app_command(CLI::App& app) {
         o.play = opt->play;
         o.zoom = opt->zoom;
         o.bench_frames = opt->bench_frames;
+        o.first_difference = opt->first_difference;
+        std::unique_ptr<TempDir> temp;  // the exercise's traces, while the window is open
+        if (!opt->exercise.name.empty()) {
+            if (!opt->file.empty() || !opt->compare.empty())
+                throw InputError(ErrorCode::BadArgument, "--exercise",
+                                 "opens its own traces: give no FILE and no --compare with it");
+            const Lang lang = opt->lang == "ja"   ? Lang::Japanese
+                              : opt->lang == "en" ? Lang::English
+                                                  : Lang::JapaneseEnglish;
+            temp = std::make_unique<TempDir>();
+            const Sides sides = exercise_sides(opt->exercise, lang, temp->path);
+            o.open = sides.reference;
+            o.compare = sides.student;
+            o.open_label = sides.reference_label;
+            o.compare_label = sides.student_label;
+            o.message = sides.message;
+            if (o.open.empty() && o.message.empty()) o.message = "--exercise: nothing to open";
+        } else if (!opt->compare.empty()) {
+            if (opt->file.empty())
+                throw InputError(ErrorCode::BadArgument, "--compare",
+                                 "needs FILE: shadelab app A.sltrace --compare B.sltrace");
+            o.compare = opt->compare;
+        }
         if (!opt->image_size.empty() &&
             std::sscanf(opt->image_size.c_str(), "%dx%d", &o.image_width, &o.image_height) != 2)
             throw InputError(ErrorCode::BadArgument, "--size",

@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "exercise_build.h"
 #include "lang.h"
 #include "results.h"
 #include "shadelab/error.h"
@@ -25,12 +26,7 @@
 
 namespace shadelab::cli {
 
-namespace {
-
 namespace fs = std::filesystem;
-using exercises::CheckResult;
-using exercises::CheckStatus;
-using exercises::ExerciseResult;
 
 // Runs a program (no shell), its standard output and error into `output`; the exit status,
 // or 127 when it could not be started.
@@ -70,11 +66,6 @@ std::string last_lines(const std::string& text, int count) {
     return at == std::string::npos ? text : text.substr(at + 1);
 }
 
-struct ExerciseEntry {
-    std::string name, starter, title_en, title_ja;
-    double points = 0.0;
-};
-
 // The exercises the grader knows (shadelab-grader --list: one JSON object per line).
 std::vector<ExerciseEntry> list_exercises() {
     std::string output;
@@ -111,6 +102,61 @@ const ExerciseEntry& find_entry(const std::vector<ExerciseEntry>& list, const st
         ErrorCode::BadArgument, name,
         tr(lang, "no such exercise; the exercises are: ", "そのような演習はない。演習: ") + names);
 }
+
+void configure_exercises(const fs::path& dir, Lang lang) {
+    if (!fs::is_regular_file(dir / "CMakeLists.txt"))
+        throw InputError(ErrorCode::MissingFile, dir.string(),
+                         tr(lang,
+                            "has no CMakeLists.txt: start an exercise first, e.g. `shadelab "
+                            "exercise start edge_I " +
+                                dir.string() + "`",
+                            "に CMakeLists.txt がない: まず演習を始める (例: `shadelab exercise "
+                            "start edge_I " +
+                                dir.string() + "`)"));
+    const fs::path build = dir / "build";
+    // Configure once (again only when the cache is missing): the package of this build.
+    if (!fs::exists(build / "CMakeCache.txt")) {
+        std::string output;
+        if (run_program({"cmake", "-S", dir.string(), "-B", build.string(),
+                         "-DShadeLabExercises_DIR=" + std::string(SHADELAB_EXERCISES_PACKAGE)},
+                        output) != 0)
+            throw InputError(ErrorCode::BadArgument, (dir / "CMakeLists.txt").string(),
+                             tr(lang, "cmake could not configure the project:\n",
+                                "cmake がプロジェクトを構成できなかった:\n") +
+                                 last_lines(output, 30));
+    }
+}
+
+ModuleBuild build_exercise_module(const fs::path& dir, const ExerciseEntry& e, Lang lang) {
+    const fs::path build = dir / "build";
+    const fs::path source = dir / e.starter;
+    if (!fs::exists(source))
+        return {{},
+                tr(lang,
+                   source.string() + " is missing: `shadelab exercise start " + e.name + " " +
+                       dir.string() + "` copies the starter there",
+                   source.string() + " がない: `shadelab exercise start " + e.name + " " +
+                       dir.string() + "` でスターターをコピーする")};
+    std::string output;
+    // A new file needs the project's list of modules re-read: cmake . does it.
+    if (run_program({"cmake", "--build", build.string(), "--target", e.name}, output) != 0) {
+        std::string again;
+        run_program({"cmake", build.string()}, again);
+        output.clear();
+        if (run_program({"cmake", "--build", build.string(), "--target", e.name}, output) != 0)
+            return {{},
+                    tr(lang, source.string() + " did not build; the compiler says:\n",
+                       source.string() + " がビルドできなかった。コンパイラの出力:\n") +
+                        last_lines(output, 40)};
+    }
+    return {build / "modules" / (e.name + ".so"), ""};
+}
+
+namespace {
+
+using exercises::CheckResult;
+using exercises::CheckStatus;
+using exercises::ExerciseResult;
 
 std::string read_text(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -217,15 +263,7 @@ ExerciseResult not_built(const ExerciseEntry& e, Lang lang, const std::string& w
 void run_grade(const GradeArgs& a) {
     const Lang lang = parse_lang(a.lang);
     const fs::path dir = a.dir;
-    if (!fs::is_regular_file(dir / "CMakeLists.txt"))
-        throw InputError(ErrorCode::MissingFile, dir.string(),
-                         tr(lang,
-                            "has no CMakeLists.txt: start an exercise first, e.g. `shadelab "
-                            "exercise start edge_I " +
-                                dir.string() + "`",
-                            "に CMakeLists.txt がない: まず演習を始める (例: `shadelab exercise "
-                            "start edge_I " +
-                                dir.string() + "`)"));
+    if (!fs::is_regular_file(dir / "CMakeLists.txt")) configure_exercises(dir, lang);  // says why
     const std::vector<ExerciseEntry> list = list_exercises();
     std::vector<const ExerciseEntry*> chosen;
     for (const std::string& name : a.exercises) chosen.push_back(&find_entry(list, name, lang));
@@ -237,52 +275,19 @@ void run_grade(const GradeArgs& a) {
                              tr(lang, "holds no exercise file; `shadelab exercise list` shows them",
                                 "に演習のファイルがない。`shadelab exercise list` で一覧"));
     }
-    const fs::path build = dir / "build";
     std::error_code ec;
     const std::string lang_name = lang == Lang::Japanese          ? "ja"
                                   : lang == Lang::JapaneseEnglish ? "ja+en"
                                                                   : "en";
-    // Configure once (again only when the cache is missing): the package of this build.
-    if (!fs::exists(build / "CMakeCache.txt")) {
-        std::string output;
-        if (run_program({"cmake", "-S", dir.string(), "-B", build.string(),
-                         "-DShadeLabExercises_DIR=" + std::string(SHADELAB_EXERCISES_PACKAGE)},
-                        output) != 0)
-            throw InputError(ErrorCode::BadArgument, (dir / "CMakeLists.txt").string(),
-                             tr(lang, "cmake could not configure the project:\n",
-                                "cmake がプロジェクトを構成できなかった:\n") +
-                                 last_lines(output, 30));
-    }
+    configure_exercises(dir, lang);
     std::vector<ExerciseResult> results;
     for (const ExerciseEntry* e : chosen) {
-        const fs::path source = dir / e->starter;
-        if (!fs::exists(source)) {
-            results.push_back(
-                not_built(*e, lang,
-                          tr(lang,
-                             source.string() + " is missing: `shadelab exercise start " + e->name +
-                                 " " + dir.string() + "` copies the starter there",
-                             source.string() + " がない: `shadelab exercise start " + e->name +
-                                 " " + dir.string() + "` でスターターをコピーする")));
+        const ModuleBuild built = build_exercise_module(dir, *e, lang);
+        if (!built.error.empty()) {
+            results.push_back(not_built(*e, lang, built.error));
             continue;
         }
-        std::string output;
-        // A new file needs the project's list of modules re-read: cmake . does it.
-        if (run_program({"cmake", "--build", build.string(), "--target", e->name}, output) != 0) {
-            std::string again;
-            run_program({"cmake", build.string()}, again);
-            output.clear();
-            if (run_program({"cmake", "--build", build.string(), "--target", e->name}, output) !=
-                0) {
-                results.push_back(
-                    not_built(*e, lang,
-                              tr(lang, source.string() + " did not build; the compiler says:\n",
-                                 source.string() + " がビルドできなかった。コンパイラの出力:\n") +
-                                  last_lines(output, 40)));
-                continue;
-            }
-        }
-        const fs::path module = build / "modules" / (e->name + ".so");
+        const fs::path& module = built.module;
         char limit[32];
         std::snprintf(limit, sizeof limit, "%g", a.time_limit);
         std::string json;

@@ -105,6 +105,7 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
         case Shortcut::CoarserBack:
         case Shortcut::First:
         case Shortcut::Last:
+        case Shortcut::FirstDifference:
             if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
             break;
     }
@@ -292,6 +293,8 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
             return Shortcut::First;
         case SDLK_END:
             return Shortcut::Last;
+        case SDLK_d:
+            return Shortcut::FirstDifference;
         case SDLK_ESCAPE:
             return Shortcut::Escape;
         default:
@@ -525,7 +528,11 @@ RunResult run_app(const RunOptions& o) {
         set_render_options(*s.player.player, o);
         bench.rss_before = resident_bytes();
         const auto t0 = std::chrono::steady_clock::now();
-        open_in_player(s, o.open);
+        if (o.compare.empty())
+            open_in_player(s, o.open);
+        else if (open_side_by_side(s, o.open, o.compare, o.open_label, o.compare_label))
+            std::printf("side by side: %s\n",  // what the window's status line says, for logs
+                        difference_summary(*s.player.pair, Language::English).c_str());
         bench.open_ms = ms_since(t0);
         bench.rss_after = resident_bytes();
     }
@@ -539,6 +546,13 @@ RunResult run_app(const RunOptions& o) {
         }
     }
     setup_player(s, o);
+    if (o.first_difference && s.player.pair) player_shortcut(s.player, int(Shortcut::FirstDifference));
+    if (!o.message.empty()) {  // said by the caller (why a side is missing): shown first
+        s.tab = Tab::Player;
+        s.player.message =
+            s.player.message.empty() ? o.message : o.message + "\n" + s.player.message;
+        std::fprintf(stderr, "shadelab app: %s\n", o.message.c_str());
+    }
 
     // Measuring and screenshots: the pointer out of the way (no hover, no tooltip).
     if (!o.screenshot.empty() || o.bench_frames > 0)

@@ -81,7 +81,7 @@ Scene& Player::scene() {
     return *scene_;
 }
 
-void Player::open_file(const std::filesystem::path& file) {
+void Player::open_file(const std::filesystem::path& file, std::string label) {
     // A scene is JSON text (its first non-blank byte is '{'); anything else is read as a trace,
     // whose reader names what is wrong with a file that is not one.
     std::ifstream in(file, std::ios::binary);
@@ -94,10 +94,11 @@ void Player::open_file(const std::filesystem::path& file) {
     while (in.get(c) && (c == ' ' || c == '\n' || c == '\r' || c == '\t')) {
     }
     in.close();
+    if (label.empty()) label = file.string();
     if (c == '{')
-        open_scene(formats::load_scene(file), file.string());
+        open_scene(formats::load_scene(file), std::move(label));
     else
-        open_trace(formats::read_trace(file), file.string());
+        open_trace(formats::read_trace(file), std::move(label));
 }
 
 void Player::open_scene(Scene scene, std::string label) {

@@ -234,9 +234,16 @@ void player_shortcut(PlayerUi& ui, int key) {
         case Shortcut::Last:
             p.seek(p.step_count());
             break;
+        case Shortcut::FirstDifference:
+            if (ui.pair && ui.pair->active()) {
+                ui.playing = false;
+                ui.pair->go_to_first_difference();
+            }
+            break;
         default:
             break;
     }
+    if (ui.pair && ui.pair->active()) ui.pair->follow();
 }
 
 void seek_by_text(Player& p, const std::string& text) {
@@ -381,45 +388,57 @@ ImTextureID texture_id(unsigned t) {
     return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t));
 }
 
-// The canvas image: pixels written so far in their colours, those still to come dimmed.
-// Only the rows that changed since the last frame are composed and uploaded again.
-void update_canvas_texture(PlayerUi& ui) {
-    Player& p = *ui.player;
+// The canvas image: pixels written so far in their colours, those still to come dimmed, and
+// (side by side) the pixels whose final colours differ tinted magenta. Only the rows that
+// changed since the last frame are composed and uploaded again.
+void update_canvas_texture(CanvasCache& cache, Player& p, const std::vector<std::uint8_t>* mask) {
     const int w = p.width(), h = p.height();
-    const bool fresh = ui.shown_generation != p.generation() || ui.texture_w != w ||
-                       ui.texture_h != h || !ui.texture;
+    const int marked = mask ? 1 : 0;
+    const bool fresh = cache.shown_generation != p.generation() || cache.texture_w != w ||
+                       cache.texture_h != h || !cache.texture || cache.marked != marked;
     const std::pair<int, int> rows = p.take_dirty_rows();
     const int y0 = fresh ? 0 : rows.first, y1 = fresh ? h : rows.second;
-    ui.shown_k = p.step_index();
-    ui.shown_generation = p.generation();
+    cache.shown_k = p.step_index();
+    cache.shown_generation = p.generation();
+    cache.marked = marked;
     if (y0 >= y1) return;
     const std::vector<std::uint8_t>& now = p.image_rgb8();
     const std::vector<std::uint8_t>& last = p.final_rgb8();
-    ui.display.resize(now.size());
+    cache.display.resize(now.size());
+    const bool tint = mask && mask->size() == std::size_t(w) * std::size_t(h);
     for (int y = y0; y < y1; ++y)
         for (int x = 0; x < w; ++x) {
             const std::size_t i = std::size_t(y) * w + x;
             const bool written = p.written_by(x, y) != kNone;
-            for (int c = 0; c < 3; ++c)
-                ui.display[3 * i + c] =
-                    written ? now[3 * i + c] : std::uint8_t(last[3 * i + c] * 3 / 10);
+            const bool differs = tint && (*mask)[i];
+            for (int c = 0; c < 3; ++c) {
+                const int v = written ? now[3 * i + c] : last[3 * i + c] * 3 / 10;
+                // Magenta over the pixel's own colour, (255, 0, 255) at 40 %: the shading
+                // still shows through; the canvas outlines the regions too.
+                const int magenta = c == 1 ? 0 : 255;
+                cache.display[3 * i + c] = std::uint8_t(differs ? (3 * v + 2 * magenta) / 5 : v);
+            }
         }
     if (fresh) {
-        upload(ui.texture, ui.texture_w, ui.texture_h, w, h, ui.display.data());
+        upload(cache.texture, cache.texture_w, cache.texture_h, w, h, cache.display.data());
     } else {
-        glBindTexture(GL_TEXTURE_2D, ui.texture);
+        glBindTexture(GL_TEXTURE_2D, cache.texture);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, w, y1 - y0, GL_RGB, GL_UNSIGNED_BYTE,
-                        ui.display.data() + std::size_t(y0) * w * 3);
+                        cache.display.data() + std::size_t(y0) * w * 3);
     }
 }
 
 // --- [SECTION] canvas ----------------------------------------------------------------------
-void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size) {
-    Player& p = *ui.player;
+// One canvas: `p`'s image and the overlays of its step. Side by side the two canvases share
+// the zoom, the pan and the inspected pixel; a double click seeks the reference (ui.player),
+// which the other side follows.
+void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
+                    const std::vector<std::uint8_t>* mask, const char* id, Language lang,
+                    ImVec2 size) {
     const Trace& t = p.trace();
-    update_canvas_texture(ui);
-    ImGui::BeginChild("canvas", size, true,
+    update_canvas_texture(cache, p, mask);
+    ImGui::BeginChild(id, size, true,
                       ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -451,8 +470,9 @@ void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size) {
         const int px = int(std::floor(at.x)), py = int(std::floor(at.y));
         if (px >= 0 && py >= 0 && px < p.width() && py < p.height()) {
             if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
-                const std::uint32_t r = p.final_writer(px, py);
-                if (r != kNone) p.seek(*p.step_of({RecordKind::Pixels, r}));
+                Player& lead = *ui.player;
+                const std::uint32_t r = lead.final_writer(px, py);
+                if (r != kNone) lead.seek(*lead.step_of({RecordKind::Pixels, r}));
             } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
                 ui.inspect_x = px;
                 ui.inspect_y = py;
@@ -477,7 +497,7 @@ void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size) {
     };
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->PushClipRect(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), true);
-    dl->AddImage(texture_id(ui.texture), S(0, 0), S(w, h));
+    dl->AddImage(texture_id(cache.texture), S(0, 0), S(w, h));
     // Grid lines and pixel centres once a pixel is large enough to see them.
     if (z >= 8.0f) {
         const ImVec2 a = image_at(origin),
@@ -493,6 +513,32 @@ void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size) {
             for (int y = y0; y < y1; ++y)
                 for (int x = x0; x < x1; ++x)
                     dl->AddCircleFilled(S(x + 0.5f, y + 0.5f), 1.5f, IM_COL32(200, 200, 200, 120));
+    }
+    // Side by side: the differing pixels' regions outlined, each edge between a differing
+    // pixel and one that agrees (or the image's border), over the visible part.
+    if (mask && mask->size() == std::size_t(p.width()) * std::size_t(p.height())) {
+        const ImVec2 a = image_at(origin),
+                     b = image_at(ImVec2(origin.x + avail.x, origin.y + avail.y));
+        const int x0 = std::max(0, int(a.x)), x1 = std::min(p.width(), int(b.x) + 1);
+        const int y0 = std::max(0, int(a.y)), y1 = std::min(p.height(), int(b.y) + 1);
+        const auto on = [&](int x, int y) {
+            return x >= 0 && y >= 0 && x < p.width() && y < p.height() &&
+                   (*mask)[std::size_t(y) * std::size_t(p.width()) + std::size_t(x)] != 0;
+        };
+        const ImU32 line = IM_COL32(255, 40, 255, 255);
+        const float thick = std::clamp(z * 0.12f, 1.0f, 3.0f);
+        int segments = 0;  // a mask like noise would give more lines than help: the tint stays
+        for (int y = y0; y < y1 && segments < 20000; ++y)
+            for (int x = x0; x < x1; ++x) {
+                if (!on(x, y)) continue;
+                const float fx = float(x), fy = float(y);
+                if (!on(x - 1, y)) dl->AddLine(S(fx, fy), S(fx, fy + 1), line, thick), ++segments;
+                if (!on(x + 1, y))
+                    dl->AddLine(S(fx + 1, fy), S(fx + 1, fy + 1), line, thick), ++segments;
+                if (!on(x, y - 1)) dl->AddLine(S(fx, fy), S(fx + 1, fy), line, thick), ++segments;
+                if (!on(x, y + 1))
+                    dl->AddLine(S(fx, fy + 1), S(fx + 1, fy + 1), line, thick), ++segments;
+            }
     }
     // The overlays of the current step.
     const StepPlace at = p.place();
@@ -571,6 +617,10 @@ void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size) {
     ImGui::SetCursorScreenPos(ImVec2(origin.x + 4, origin.y + avail.y - fs - 4));
     ImGui::TextColored(kDimText, "%s  ×%.1f", label(Text::CanvasHint, lang).c_str(), double(z));
     ImGui::EndChild();
+}
+
+void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size) {
+    draw_canvas_of(ui, *ui.player, ui.canvas, nullptr, "canvas", lang, size);
 }
 
 // --- [SECTION] timeline --------------------------------------------------------------------
@@ -1078,6 +1128,118 @@ void draw_compare(PlayerUi& ui, Language lang, ImVec2 size) {
     ImGui::EndChild();
 }
 
+// --- side by side: the reference | the student's, one timeline ----------------------------
+const ImVec4 kMagenta{1.00f, 0.30f, 1.00f, 1.0f};
+const ImVec4 kAgree{0.45f, 0.90f, 0.55f, 1.0f};
+
+// The status, the button and the legend, then the two canvases with their names.
+void draw_pair(PlayerUi& ui, Language lang, ImVec2 size) {
+    SideBySide& pair = *ui.pair;
+    ImGui::BeginChild("pair", size, false, ImGuiWindowFlags_NoScrollbar);
+    const bool differs = pair.first_difference().has_value() || pair.differing_pixel_count() > 0;
+    ImGui::PushStyleColor(ImGuiCol_Text, differs ? kMagenta : kAgree);
+    ImGui::TextWrapped("%s", difference_summary(pair, lang).c_str());
+    ImGui::PopStyleColor();
+    ImGui::BeginDisabled(!pair.first_difference() ||
+                         pair.first_difference()->want_record.kind == RecordKind::None);
+    if (ImGui::Button((label(Text::FirstDifference, lang) + "###firstdiff").c_str()))
+        player_shortcut(ui, int(Shortcut::FirstDifference));
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::Checkbox((label(Text::MarkDifferences, lang) + "###mark").c_str(), &ui.mark_differences);
+    // The legend: a swatch of the tint, and what it means.
+    const ImVec2 sw = ImGui::GetCursorScreenPos();
+    const float box = ImGui::GetTextLineHeight();
+    ImGui::GetWindowDrawList()->AddRectFilled(
+        ImVec2(sw.x, sw.y + 2), ImVec2(sw.x + box, sw.y + box + 2), IM_COL32(255, 0, 255, 255));
+    ImGui::Dummy(ImVec2(box, box));
+    ImGui::SameLine();
+    ImGui::TextColored(kDimText, "%s", label(Text::DifferLegend, lang).c_str());
+    const Follow how = pair.last_follow();
+    const float gap = ImGui::GetStyle().ItemSpacing.x;
+    const float half = std::floor((ImGui::GetContentRegionAvail().x - gap) * 0.5f);
+    const std::vector<std::uint8_t>* mask = ui.mark_differences ? &pair.mask() : nullptr;
+    // The names above each canvas, the student's with how it follows.
+    const auto name = [&](const Player& p, const ImVec4& colour, const char* note) {
+        ImGui::BeginGroup();
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + half);
+        ImGui::TextColored(colour, "%s", p.label().c_str());
+        if (note) ImGui::TextColored(kError, "%s", note);
+        ImGui::PopTextWrapPos();
+        ImGui::EndGroup();
+    };
+    const std::string follow_note = how == Follow::Parent    ? label(Text::FollowParent, lang)
+                                    : how == Follow::Missing ? label(Text::FollowMissing, lang)
+                                                             : std::string();
+    const float y0 = ImGui::GetCursorPosY();
+    name(pair.reference(), kHeading, nullptr);
+    ImGui::SameLine(half + gap);
+    ImGui::SetCursorPosY(y0);
+    name(pair.student(), kHeading, follow_note.empty() ? nullptr : follow_note.c_str());
+    const float canvas_h = ImGui::GetContentRegionAvail().y;
+    draw_canvas_of(ui, pair.reference(), ui.canvas, mask, "canvas", lang, ImVec2(half, canvas_h));
+    ImGui::SameLine();
+    draw_canvas_of(ui, pair.student(), ui.student_canvas, mask, "student_canvas", lang,
+                   ImVec2(half, canvas_h));
+    ImGui::EndChild();
+}
+
+// The formula panel side by side: the reference's derivation at the step and the student's,
+// the lines whose numbers differ marked.
+void draw_pair_formula(PlayerUi& ui, Language lang, ImVec2 size) {
+    SideBySide& pair = *ui.pair;
+    ImGui::BeginChild("formula", size, true);
+    heading(label(Text::FormulaPanel, lang));
+    if (ui.compared_k != pair.reference().step_index() ||
+        ui.compared_student_k != pair.student().step_index() || ui.compared_lang != lang ||
+        ui.formula_generation != pair.reference().generation()) {
+        ui.compared = compare_formula_text(pair.reference(), pair.student(), lang);
+        ui.compared_scroll = true;  // bring the first differing line into view
+        ui.compared_k = pair.reference().step_index();
+        ui.compared_student_k = pair.student().step_index();
+        ui.compared_lang = lang;
+        ui.formula_generation = pair.reference().generation();
+    }
+    wrapped_line(step_heading(pair.reference(), lang), kHighlight);
+    const float gap = ImGui::GetStyle().ItemSpacing.x;
+    const float half = std::floor((ImGui::GetContentRegionAvail().x - gap) * 0.5f);
+    const auto column = [&](const char* id, const std::vector<ComparedLine>& lines,
+                            const std::string& title) {
+        ImGui::BeginChild(id, ImVec2(half, 0.0f), false, ImGuiWindowFlags_HorizontalScrollbar);
+        ImGui::TextColored(kHeading, "%s", title.c_str());
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        bool scrolled = false;
+        for (const ComparedLine& l : lines) {
+            if (l.differs && ui.compared_scroll && !scrolled) {
+                ImGui::SetScrollHereY(0.2f);
+                scrolled = true;
+            }
+            if (!l.differs) {
+                wrapped_line(l.text, l.formula ? ImVec4(1, 1, 1, 1) : kDimText);
+                continue;
+            }
+            // A differing line: magenta on a dark magenta band, drawn under the text.
+            dl->ChannelsSplit(2);
+            dl->ChannelsSetCurrent(1);
+            ImGui::BeginGroup();
+            wrapped_line("\u2260 " + l.text, kMagenta);
+            ImGui::EndGroup();
+            dl->ChannelsSetCurrent(0);
+            const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+            dl->AddRectFilled(ImVec2(a.x - 2, a.y), ImVec2(b.x + 4, b.y),
+                              IM_COL32(80, 20, 80, 255));
+            dl->ChannelsMerge();
+        }
+        ImGui::EndChild();
+    };
+    column("formula_reference", ui.compared.reference, pair.reference().label());
+    ImGui::SameLine();
+    column("formula_student", ui.compared.student,
+           pair.student().label() + " · " + to_string(pair.student().current_name()));
+    ui.compared_scroll = false;
+    ImGui::EndChild();
+}
+
 void draw_open_dialog(AppState& s, Language lang) {
     PlayerUi& ui = s.player;
     if (ui.open_dialog) {
@@ -1139,6 +1301,7 @@ void draw_open_dialog(AppState& s, Language lang) {
 bool open_in_player(AppState& s, const std::string& file) {
     try {
         s.player.player->open_file(file);
+        s.player.pair.reset();  // another file: no longer side by side
         s.player.message.clear();
         s.player.playing = false;
         s.player.inspect_x = s.player.inspect_y = -1;
@@ -1152,6 +1315,39 @@ bool open_in_player(AppState& s, const std::string& file) {
         s.tab = Tab::Player;
         return false;
     }
+}
+
+bool open_side_by_side(AppState& s, const std::string& reference, const std::string& student,
+                       const std::string& reference_label, const std::string& student_label) {
+    PlayerUi& ui = s.player;
+    const auto fail = [&](const std::string& why) {
+        ui.message = why;
+        std::fprintf(stderr, "shadelab app: %s\n", why.c_str());
+        return false;
+    };
+    s.tab = Tab::Player;
+    auto left = std::make_shared<Player>(), right = std::make_shared<Player>();
+    try {
+        left->open_file(reference, reference_label);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+    ui.player = left;  // the reference, alone until the other side opens too
+    ui.pair.reset();
+    ui.playing = false;
+    ui.inspect_x = ui.inspect_y = -1;
+    ui.zoom = 0.0f;
+    ui.pan_x = ui.pan_y = -1.0f;
+    ui.message.clear();
+    try {
+        right->open_file(student, student_label);
+        auto pair = std::make_shared<SideBySide>();
+        pair->open(left, right);
+        ui.pair = std::move(pair);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+    return true;
 }
 
 void advance_player(AppState& s, double dt) {
@@ -1177,6 +1373,7 @@ void advance_player(AppState& s, double dt) {
             ui.playing = false;
             break;
         }
+    if (ui.pair && ui.pair->active()) ui.pair->follow();
 }
 
 void draw_player(AppState& s) {
@@ -1196,6 +1393,8 @@ void draw_player(AppState& s) {
                                    ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("###player", nullptr, flags);
+    if (ui.pair && !ui.pair->active()) ui.pair.reset();
+    if (ui.pair) ui.pair->follow();  // the student's side to the reference's step
     if (ui.retrace_requested) {
         ui.retrace_requested = false;
         try {
@@ -1241,7 +1440,9 @@ void draw_player(AppState& s) {
         3.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * style.WindowPadding.y;
     ImGui::BeginChild("left", ImVec2(left_w, 0.0f), false);
     const float canvas_h = ImGui::GetContentRegionAvail().y - timeline_h - style.ItemSpacing.y;
-    if (ui.view == PlayerView::Compare)
+    if (ui.pair)
+        draw_pair(ui, lang, ImVec2(0.0f, canvas_h));
+    else if (ui.view == PlayerView::Compare)
         draw_compare(ui, lang, ImVec2(0.0f, canvas_h));
     else
         draw_canvas(ui, lang, ImVec2(0.0f, canvas_h));
@@ -1254,10 +1455,16 @@ void draw_player(AppState& s) {
     const float right_h = ImGui::GetContentRegionAvail().y;
     const bool big_view = ui.view == PlayerView::Normals || ui.view == PlayerView::Lighting;
     const float algo_h = std::min(
-        big_view ? right_h * 0.2f : right_h * 0.3f,
+        big_view || ui.pair ? right_h * 0.2f : right_h * 0.3f,
         (algorithm_lines(current_mode(p)).size() + 2.6f) * ImGui::GetTextLineHeightWithSpacing());
-    const float formula_h = std::max(right_h * (big_view ? 0.32f : 0.40f), 8.0f * fs);
-    draw_formula(ui, lang, ImVec2(0.0f, formula_h));
+    const float formula_h = std::max(right_h * (ui.pair    ? 0.55f
+                                                : big_view ? 0.32f
+                                                           : 0.40f),
+                                     8.0f * fs);
+    if (ui.pair)
+        draw_pair_formula(ui, lang, ImVec2(0.0f, formula_h));
+    else
+        draw_formula(ui, lang, ImVec2(0.0f, formula_h));
     draw_algorithm(ui, lang, ImVec2(0.0f, algo_h));
     if (ImGui::BeginTabBar("views")) {
         const struct {

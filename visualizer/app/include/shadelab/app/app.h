@@ -61,6 +61,7 @@ enum class Shortcut {
     CoarserBack,
     First,
     Last,
+    FirstDifference,  // side by side: both sides to the first difference
 };
 struct ShortcutInfo {
     Shortcut shortcut;
@@ -80,6 +81,7 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::StepForward, "\u2192 / \u2190", Text::KeyStep},
     {Shortcut::CoarserForward, "Shift + \u2192 / \u2190", Text::KeyCoarser},
     {Shortcut::First, "Home / End", Text::KeyHomeEnd},
+    {Shortcut::FirstDifference, "D", Text::KeyFirstDifference},
 };
 // Escape with `popup_open` telling whether a menu or popup is open (ImGui's popup stack);
 // other shortcuts ignore it.
@@ -106,6 +108,14 @@ void draw_player(AppState& s);  // player_panel.cpp
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);
+// Opens two traces (or scenes) side by side: `reference` in the player and `student` beside
+// it, stepping together (side_by_side.h). A file that does not open, or two of different
+// sizes: the message in the window (and on stderr), and what did open is shown alone.
+// Labels, when given, name the sides instead of the files' paths. Returns whether both opened
+// as a pair.
+bool open_side_by_side(AppState& s, const std::string& reference, const std::string& student,
+                       const std::string& reference_label = "",
+                       const std::string& student_label = "");
 // Play: advances by speed × dt steps of the chosen grain.
 void advance_player(AppState& s, double dt_seconds);
 
@@ -121,7 +131,12 @@ struct RunOptions {
     bool scroll_to_figures = false;        // start with a compact page scrolled to its figures
     // The player: a scene or trace to open (the player tab is then shown), and where to start.
     std::string open;
-    std::string lesson;   // a lesson file: the lesson panel beside the player (lesson_panel.h)
+    std::string lesson;  // a lesson file: the lesson panel beside the player (lesson_panel.h)
+    // Side by side: `open` is the reference and `compare` the trace beside it (a student's);
+    // the labels name them in the window; `message` is shown in the player (and printed), e.g.
+    // why the student's side could not be made.
+    std::string compare, open_label, compare_label, message;
+    bool first_difference = false;  // side by side: start at the first difference
     std::string seek;     // a step number, or a step name: "pixel 20,14", "scanline 14",
                           // "triangle 3", "vertex 2" (of object 0, or "... of object N")
     std::string grain;    // object | normal | vertex | triangle | scanline | pixel

@@ -168,6 +168,14 @@ FormulaLanguage formula_language(Language l);
     X(OrbitHint, "ドラッグで回転", "drag to orbit")                                                                                \
     X(TessellationNote, "球の分割数はシーンファイルで変える（stacks, slices）",                                                    \
       "sphere tessellation: change stacks and slices in the scene file")                                                           \
+    X(FirstDifference, "最初の違いへ (D)", "Go to the first difference (D)")                                                       \
+    X(MarkDifferences, "色の違う画素を示す", "mark the pixels that differ")                                                        \
+    X(DifferLegend, "マゼンタ = 最終画像で色 (8 ビット) が違う画素",                                                               \
+      "magenta = final 8-bit colour differs")                                                                                      \
+    X(FollowParent, "右のトレースにこのステップはない (スパンが違う): それを含むステップを表示",                                   \
+      "the right-hand trace has no such step (its span differs): showing the step that holds it")                                  \
+    X(FollowMissing, "右のトレースにこのステップはない", "the right-hand trace has no such step")                                  \
+    X(KeyFirstDifference, "最初の違いへ (並べて比較)", "first difference (side by side)")                                          \
     X(FontMissing, "日本語のフォントが見つからないため英語のみ表示（fonts-ipaexfont-gothic）",                                     \
       "No font with Japanese glyphs was found (install fonts-ipaexfont-gothic); "                                                  \
       "showing English only.")

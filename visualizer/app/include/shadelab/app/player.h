@@ -72,7 +72,8 @@ public:
     // --- opening (each throws InputError naming the file and the problem, and then leaves
     // the player exactly as it was) ---
     // A scene file (JSON) or a trace file (.sltrace), told apart by their first bytes.
-    void open_file(const std::filesystem::path& file);
+    // `label` names it in the window (default: the file's path).
+    void open_file(const std::filesystem::path& file, std::string label = "");
     // A scene: traced now with the real rasterizer (algorithms `render` + TraceRecorder).
     void open_scene(Scene scene, std::string label);
     // A trace already made (a file's): no scene, so no re-trace.

@@ -14,6 +14,7 @@
 #include "shadelab/app/explorer.h"
 #include "shadelab/app/labels.h"
 #include "shadelab/app/player.h"
+#include "shadelab/app/side_by_side.h"
 
 namespace shadelab::app {
 
@@ -25,6 +26,16 @@ struct Comparison {
     std::array<Image, 3> images;       // flat, Gouraud, Phong
     std::array<RenderStats, 3> stats;
     std::array<unsigned, 3> textures{};
+};
+
+// One canvas's texture: the image composed for display (written pixels, those to come
+// dimmed, differing pixels tinted), uploaded again only where rows changed.
+struct CanvasCache {
+    unsigned texture = 0;
+    int texture_w = 0, texture_h = 0;
+    std::uint64_t shown_k = ~0ull, shown_generation = ~0ull;
+    int marked = -1;  // the tint the texture was made with (-1: none yet)
+    std::vector<std::uint8_t> display;
 };
 
 struct PlayerUi {
@@ -52,14 +63,20 @@ struct PlayerUi {
     std::uint64_t size_generation = ~0ull;
     std::shared_ptr<Comparison> comparison;
     // Caches: the canvas texture and the formula text, remade when the step changes.
-    unsigned texture = 0;
-    int texture_w = 0, texture_h = 0;
-    std::uint64_t shown_k = ~0ull, shown_generation = ~0ull;
-    std::vector<std::uint8_t> display;
+    CanvasCache canvas;
     std::uint64_t formula_k = ~0ull, formula_generation = ~0ull;
     Language formula_lang = Language::English;
     std::vector<std::pair<bool, std::string>> formula_text;  // (is a formula, the line)
     int algorithm_grain = -1;  // the grain the algorithm panel last scrolled to
+    // Side by side (side_by_side.h): `player` is the reference, `pair` holds the student's
+    // player beside it; both canvases step together. Closed by opening another file.
+    std::shared_ptr<SideBySide> pair;
+    CanvasCache student_canvas;
+    bool mark_differences = true;  // tint the pixels whose colours differ
+    std::uint64_t compared_k = ~0ull, compared_student_k = ~0ull;
+    Language compared_lang = Language::English;
+    ComparedFormulas compared;  // the pair's formula panel, remade when a step changes
+    bool compared_scroll = false;
 };
 
 // --- the panels' texts --------------------------------------------------------------------
