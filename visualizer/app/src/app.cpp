@@ -546,7 +546,8 @@ RunResult run_app(const RunOptions& o) {
         }
     }
     setup_player(s, o);
-    if (o.first_difference && s.player.pair) player_shortcut(s.player, int(Shortcut::FirstDifference));
+    if (o.first_difference && s.player.pair)
+        player_shortcut(s.player, int(Shortcut::FirstDifference));
     if (!o.message.empty()) {  // said by the caller (why a side is missing): shown first
         s.tab = Tab::Player;
         s.player.message =
