@@ -194,8 +194,8 @@ target_compile_definitions(tests_exercises PRIVATE
 # Side by side through the command line, headless: an exercise's reference beside a wrong
 # answer (the suite's mirrored I_a, an already built module) and beside a student's untouched
 # starter (built as `shadelab grade` builds it), each with its first difference and a
-# screenshot; a module that crashes in the render leaves the reference alone with the
-# reason; two traces of different sizes and an unknown exercise open with the message on
+# screenshot; a module that crashes in the render, and a file that does not compile, leave
+# the reference alone with the reason; two traces of different sizes and an unknown exercise open with the message on
 # stderr (and in the window) and exit 0. Skipped (77) without xvfb-run.
 if(SHADELAB_BUILD_APP)
 add_test(NAME "shadelab app --exercise and --compare: side by side under Xvfb"
@@ -221,6 +221,11 @@ out=$(app --exercise edge_I --dir work --screenshot starter.png 2> err.txt) || f
 printf '%s\n' "$out" | grep -qF "first difference: vertex" ||
     printf '%s\n' "$out" | grep -qF "first difference: scanline y = 4" || fail "the starter shows no difference: $out"
 [ -s work/build/modules/edge_I.so ] || fail "the starter's module was not built"
+sed -i 's|return glm::vec3(0.0f);|return I_1 * * w.w_1;|' work/edge_I.cpp
+app --exercise edge_I --dir work --screenshot broken.png 2> err.txt || fail "a broken file: exit $?"
+grep -qF "edge_I.cpp did not build; the compiler says:" err.txt || fail "the broken file is not said"
+grep -qF "error: " err.txt || fail "the compiler's words are not shown"
+[ -s broken.png ] || fail "no window for the broken file"
 "$exe" render lessons/scenes/single_triangle.json --out a.png --trace a.sltrace > /dev/null || fail "render a"
 "$exe" render lessons/scenes/single_triangle.json --size 96x72 --out b.png --trace b.sltrace > /dev/null || fail "render b"
 app a.sltrace --compare a.sltrace --screenshot same.png > out.txt 2> err.txt || fail "app --compare exited with $?"
@@ -262,6 +267,7 @@ out=$("$exe" grade edge_I --dir work --lang en) || fail "grade exited with $?"
 printf '%s\n' "$out"
 printf '%s\n' "$out" | grep -q "build  \[not built" || fail "a broken file was not reported as not built"
 printf '%s\n' "$out" | grep -q "edge_I.cpp did not build; the compiler says:" || fail "no compiler message"
+printf '%s\n' "$out" | grep -q "error: " || fail "the compiler's own words are missing"
 printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a broken file did not score 0 / 10"
 ]=]
                  sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-cli)

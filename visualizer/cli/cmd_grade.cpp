@@ -61,9 +61,15 @@ int run_program(const std::vector<std::string>& args, std::string& output) {
 
 // The last `count` lines of a text (a compiler's errors come last).
 std::string last_lines(const std::string& text, int count) {
+    // Back over `count` line ends (the text's own last newline ends its last line); a text of
+    // fewer lines is given whole.
     std::size_t at = text.size();
-    for (int k = 0; k <= count && at > 0; ++k) at = text.rfind('\n', at - 1);
-    return at == std::string::npos ? text : text.substr(at + 1);
+    for (int k = 0; k <= count; ++k) {
+        if (at == 0) return text;
+        at = text.rfind('\n', at - 1);
+        if (at == std::string::npos) return text;
+    }
+    return text.substr(at + 1);
 }
 
 // The exercises the grader knows (shadelab-grader --list: one JSON object per line).

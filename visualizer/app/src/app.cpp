@@ -528,7 +528,15 @@ RunResult run_app(const RunOptions& o) {
         set_render_options(*s.player.player, o);
         bench.rss_before = resident_bytes();
         const auto t0 = std::chrono::steady_clock::now();
-        if (o.compare.empty())
+        if (o.compare.empty() && !o.open_label.empty()) {  // named (an exercise's reference)
+            try {
+                s.player.player->open_file(o.open, o.open_label);
+            } catch (const std::exception& e) {
+                s.player.message = e.what();
+                std::fprintf(stderr, "shadelab app: %s\n", e.what());
+            }
+            s.tab = Tab::Player;
+        } else if (o.compare.empty())
             open_in_player(s, o.open);
         else if (open_side_by_side(s, o.open, o.compare, o.open_label, o.compare_label))
             std::printf("side by side: %s\n",  // what the window's status line says, for logs
