@@ -61,7 +61,8 @@ enum class Shortcut {
     CoarserBack,
     First,
     Last,
-    NewNumbers,  // the lesson panel's random question, posed again with new numbers
+    NewNumbers,       // the lesson panel's random question, posed again with new numbers
+    FirstDifference,  // side by side: both sides to the first difference
 };
 struct ShortcutInfo {
     Shortcut shortcut;
@@ -82,6 +83,7 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::CoarserForward, "Shift + \u2192 / \u2190", Text::KeyCoarser},
     {Shortcut::First, "Home / End", Text::KeyHomeEnd},
     {Shortcut::NewNumbers, "N", Text::KeyNewNumbers},
+    {Shortcut::FirstDifference, "D", Text::KeyFirstDifference},
 };
 // Escape with `popup_open` telling whether a menu or popup is open (ImGui's popup stack);
 // other shortcuts ignore it.
@@ -108,6 +110,14 @@ void draw_player(AppState& s);  // player_panel.cpp
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);
+// Opens two traces (or scenes) side by side: `reference` in the player and `student` beside
+// it, stepping together (side_by_side.h). A file that does not open, or two of different
+// sizes: the message in the window (and on stderr), and what did open is shown alone.
+// Labels, when given, name the sides instead of the files' paths. Returns whether both opened
+// as a pair.
+bool open_side_by_side(AppState& s, const std::string& reference, const std::string& student,
+                       const std::string& reference_label = "",
+                       const std::string& student_label = "");
 // Play: advances by speed × dt steps of the chosen grain.
 void advance_player(AppState& s, double dt_seconds);
 
@@ -127,12 +137,17 @@ struct RunOptions {
     // Driving the lesson (lesson.step > 0): to that step, an attempt, an answer checked; then
     // the screenshot. The progress file is then neither read nor written.
     LessonDrive lesson_drive;
-    std::string seek;     // a step number, or a step name: "pixel 20,14", "scanline 14",
-                          // "triangle 3", "vertex 2" (of object 0, or "... of object N")
-    std::string grain;    // object | normal | vertex | triangle | scanline | pixel
-    std::string inspect;  // "x,y": the inspector shows this pixel
-    std::string view;     // inspector | parameters | normals | lighting | compare
-    std::string shading;  // flat | gouraud | phong: re-trace in this mode
+    // Side by side: `open` is the reference and `compare` the trace beside it (a student's);
+    // the labels name them in the window; `message` is shown in the player (and printed), e.g.
+    // why the student's side could not be made.
+    std::string compare, open_label, compare_label, message;
+    bool first_difference = false;  // side by side: start at the first difference
+    std::string seek;               // a step number, or a step name: "pixel 20,14", "scanline 14",
+                                    // "triangle 3", "vertex 2" (of object 0, or "... of object N")
+    std::string grain;              // object | normal | vertex | triangle | scanline | pixel
+    std::string inspect;            // "x,y": the inspector shows this pixel
+    std::string view;               // inspector | parameters | normals | lighting | compare
+    std::string shading;            // flat | gouraud | phong: re-trace in this mode
     int image_width = 0, image_height = 0;  // > 0: re-trace at this size
     bool play = false;                      // start playing
     float zoom = 0.0f;                      // canvas pixels per image pixel (0: fit)
