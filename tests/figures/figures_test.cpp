@@ -16,7 +16,7 @@
 #include "shadelab/raster.h"
 
 #define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
+#include "png_compare.h"
 
 namespace fs = std::filesystem;
 using namespace shadelab;
@@ -186,7 +186,7 @@ TEST_CASE("figures: each figure's PNG matches its stored reference within tolera
     // and at most 1% of the pixels off by more than 64 in some channel: anti-aliasing and
     // glyph rasterising may move by a level, a misplaced label or curve moves far more.
     // SHADELAB_UPDATE_FIGURE_REFERENCES=1 rewrites the references (then look at them).
-    const bool update = std::getenv("SHADELAB_UPDATE_FIGURE_REFERENCES") != nullptr;
+    const bool update = test::updating_figure_references();
     for (Kind k : kAllKinds) {
         Request r;
         r.kind = k;
@@ -199,29 +199,7 @@ TEST_CASE("figures: each figure's PNG matches its stored reference within tolera
         make_figure(r, kLessons);
         if (update) continue;
         INFO(to_string(k));
-        int w0, h0, n0, w1, h1, n1;
-        unsigned char* a = stbi_load(r.out.string().c_str(), &w0, &h0, &n0, 3);
-        unsigned char* b = stbi_load(ref.string().c_str(), &w1, &h1, &n1, 3);
-        REQUIRE(a);
-        REQUIRE(b);
-        REQUIRE(w0 == w1);
-        REQUIRE(h0 == h1);
-        double sum = 0;
-        std::size_t far = 0;
-        const std::size_t n = std::size_t(w0) * std::size_t(h0);
-        for (std::size_t i = 0; i < n; ++i) {
-            int worst = 0;
-            for (int c = 0; c < 3; ++c) {
-                const int d = std::abs(int(a[3 * i + c]) - int(b[3 * i + c]));
-                sum += d;
-                worst = std::max(worst, d);
-            }
-            if (worst > 64) ++far;
-        }
-        stbi_image_free(a);
-        stbi_image_free(b);
-        CHECK(sum / double(3 * n) <= 2.0);
-        CHECK(double(far) <= 0.01 * double(n));
+        test::check_png_matches(r.out, ref);
     }
 }
 

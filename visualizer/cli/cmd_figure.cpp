@@ -21,7 +21,8 @@ namespace {
 const std::filesystem::path kLessons = std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons";
 
 struct FigureArgs {
-    std::string kind, scene, out, spec, format, size = "slide", lang, steps, font = "IPAexGothic";
+    std::string kind, lesson, scene, out, spec, format, size = "slide", lang, steps,
+                                                        font = "IPAexGothic";
     double dpi = 150;
     std::int64_t object = -1, triangle = -1, vertex = -1;
     int scanline = -1, pixel = -1, row = -1, first = -1, last = -1;
@@ -50,9 +51,13 @@ figures::Request request_of(const FigureArgs& a) {
             "unknown figure kind '" + a.kind + "', expected one of: " + figures::kind_names());
     r.kind = *kind;
     r.scene = a.scene;
-    if (a.out.empty())
+    // Lesson slides without --out: LESSON.pdf in the working directory.
+    const std::string out = a.out.empty() && r.kind == figures::Kind::Lesson && !a.lesson.empty()
+                                ? std::filesystem::path(a.lesson).stem().string() + ".pdf"
+                                : a.out;
+    if (out.empty())
         throw InputError(ErrorCode::BadArgument, "--out", "no output file given (--out FILE)");
-    r.out = a.out;
+    r.out = out;
     std::string ext = r.out.extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     std::string format = a.format;
@@ -63,14 +68,31 @@ figures::Request request_of(const FigureArgs& a) {
             format = "png";
         else
             throw InputError(ErrorCode::BadArgument, "--out",
-                             "'" + a.out +
+                             "'" + out +
                                  "': cannot tell the format from the name; use a .pdf, "
                                  ".svg, .png or .gif name, or --format");
     }
     r.format = format == "svg"   ? figures::Format::Svg
                : format == "png" ? figures::Format::Png
                                  : figures::Format::Pdf;
-    r.size = a.size == "column" ? figures::Size::Column : figures::Size::Slide;
+    r.size = a.size == "column" ? figures::Size::Column
+             : a.size == "a4"   ? figures::Size::A4
+                                : figures::Size::Slide;
+    if (r.kind == figures::Kind::Lesson) {
+        if (a.lesson.empty())
+            throw InputError(ErrorCode::BadArgument, "figure lesson",
+                             "which lesson? give its file: shadelab figure lesson FILE --out "
+                             "slides.pdf");
+        r.lesson = a.lesson;
+        if (!a.steps.empty()) r.lesson_steps = figures::parse_step_range(a.steps);
+        refuse_same_file(out, "--out", a.lesson, "the lesson file");
+    } else if (!a.lesson.empty()) {
+        throw InputError(ErrorCode::BadArgument, a.lesson,
+                         "figure " + a.kind + " takes no file (only figure lesson FILE does)");
+    } else if (!a.steps.empty() && a.steps != "scanlines" && a.steps != "pixels") {
+        throw InputError(ErrorCode::BadArgument, "--steps",
+                         "'" + a.steps + "': expected scanlines or pixels");
+    }
     r.dpi = a.dpi;
     r.language = figure_language(a.lang);
     r.grid = a.grid;
@@ -84,7 +106,7 @@ figures::Request request_of(const FigureArgs& a) {
     if (a.row >= 0) r.selection.row = a.row;
     if (a.azimuth < 1e8) r.selection.view_azimuth = a.azimuth;
     if (a.elevation < 1e8) r.selection.view_elevation = a.elevation;
-    if (!a.steps.empty()) {
+    if (!a.steps.empty() && r.kind != figures::Kind::Lesson) {
         figures::Steps s;
         s.pixels = a.steps == "pixels";
         if (a.first >= 0) s.first = a.first;
@@ -153,13 +175,15 @@ void add_figure_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "figure", "Draw one of the lecture's figures from a scene and its trace (PDF, SVG, PNG)");
     cmd->add_option("kind", a->kind, "The figure: " + figures::kind_names());
+    cmd->add_option("file", a->lesson, "lesson: the lesson file (lessons/lessons/*.json)");
     cmd->add_option("--spec", a->spec, "Draw the figures a figure spec (JSON) names");
     cmd->add_option("--scene", a->scene, "Scene file (default: the kind's lesson scene)");
     cmd->add_option("--out,-o", a->out, "Output file: .pdf, .svg, .png (or .gif for --steps)");
     cmd->add_option("--format", a->format, "pdf | svg | png (default: from the --out name)")
         ->check(CLI::IsMember({"pdf", "svg", "png"}));
-    cmd->add_option("--size", a->size, "slide (16:9, default) | column (A4 column, 85 mm)")
-        ->check(CLI::IsMember({"slide", "column"}));
+    cmd->add_option("--size", a->size,
+                    "slide (16:9, default) | column (A4 column, 85 mm) | a4 (lesson: A4 landscape)")
+        ->check(CLI::IsMember({"slide", "column", "a4"}));
     cmd->add_option("--dpi", a->dpi, "PNG resolution (default 150)")
         ->check(finite_validator())
         ->check(CLI::Range(10.0, 1200.0));
@@ -182,9 +206,8 @@ void add_figure_command(CLI::App& app) {
     cmd->add_flag("--grid", a->grid, "Scanline: the pixel grid with the pixels written so far");
     cmd->add_flag("--no-formulas", a->no_formulas, "Scanline: leave out the formulas");
     cmd->add_option("--steps", a->steps,
-                    "A step sequence: the triangle's scanlines or one scanline's pixels; PDF: one "
-                    "page each, PNG: numbered frames, .gif: an animation")
-        ->check(CLI::IsMember({"scanlines", "pixels"}));
+                    "scanline: scanlines|pixels, a step sequence (PDF: one page each, PNG: "
+                    "numbered frames, .gif: an animation); lesson: the steps A-B drawn");
     cmd->add_option("--first", a->first, "First step (row or column)")->check(CLI::Range(0, 8191));
     cmd->add_option("--last", a->last, "Last step (row or column)")->check(CLI::Range(0, 8191));
     cmd->add_option("--font", a->font, "Text font family (default IPAexGothic)");

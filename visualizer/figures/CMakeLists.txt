@@ -10,12 +10,13 @@ add_library(shadelab_figures
     src/fig_averaging.cpp
     src/fig_models.cpp
     src/fig_renders.cpp
+    src/fig_lesson.cpp
     src/gif.cpp
     src/spec.cpp
     src/index.cpp
 )
 add_library(shadelab::figures ALIAS shadelab_figures)
 target_include_directories(shadelab_figures PUBLIC include)
-target_link_libraries(shadelab_figures PUBLIC shadelab::algorithms shadelab::formats
+target_link_libraries(shadelab_figures PUBLIC shadelab::algorithms shadelab::formats shadelab::lessons
                       PRIVATE PkgConfig::FIGURES_DEPS GIF::GIF nlohmann_json::nlohmann_json
                               shadelab_warnings)

@@ -208,6 +208,8 @@ std::string escape(std::string_view text) {
 Page page_of(Size s) {
     // A 16:9 slide is 10 × 5.625 in (254 × 142.9 mm); an A4 column 85 × 63.75 mm (4:3).
     if (s == Size::Slide) return {720, 405, 720, 405};
+    // A4 landscape, 297 × 210 mm: the slide's width, its height stretched to the page.
+    if (s == Size::A4) return {720, 720 * 210.0 / 297.0, 297 / 25.4 * 72, 210 / 25.4 * 72};
     return {480, 360, 85 / 25.4 * 72, 63.75 / 25.4 * 72};
 }
 
@@ -372,7 +374,7 @@ std::string scripts(const std::string& markup, double size) {
 }
 
 PangoLayout* make_layout(cairo_t* cr, const std::string& font, const std::string& source,
-                         double size, Face face, double max_width) {
+                         double size, Face face, double max_width, double hanging) {
     const std::string markup = scripts(source, size);
     PangoLayout* layout = pango_cairo_create_layout(cr);
     pango_cairo_context_set_resolution(pango_layout_get_context(layout), 72);
@@ -399,14 +401,16 @@ PangoLayout* make_layout(cairo_t* cr, const std::string& font, const std::string
     if (max_width > 0) {
         pango_layout_set_width(layout, int(max_width * PANGO_SCALE));
         pango_layout_set_wrap(layout, PANGO_WRAP_WORD_CHAR);
+        if (hanging > 0) pango_layout_set_indent(layout, -int(hanging * PANGO_SCALE));
     }
     return layout;
 }
 
 }  // namespace
 
-Box Canvas::measure(const std::string& markup, double size, Face face, double max_width) {
-    PangoLayout* layout = make_layout(cr_, font_, markup, size, face, max_width);
+Box Canvas::measure(const std::string& markup, double size, Face face, double max_width,
+                    double hanging) {
+    PangoLayout* layout = make_layout(cr_, font_, markup, size, face, max_width, hanging);
     PangoRectangle logical;
     pango_layout_get_extents(layout, nullptr, &logical);
     g_object_unref(layout);
@@ -414,8 +418,8 @@ Box Canvas::measure(const std::string& markup, double size, Face face, double ma
 }
 
 Box Canvas::text(const std::string& markup, double x, double y, Anchor a, double size, Rgb c,
-                 Face face, double max_width, bool halo) {
-    PangoLayout* layout = make_layout(cr_, font_, markup, size, face, max_width);
+                 Face face, double max_width, bool halo, double hanging) {
+    PangoLayout* layout = make_layout(cr_, font_, markup, size, face, max_width, hanging);
     // Lines of a label anchored at its right (centre) are aligned right (centred).
     pango_layout_set_alignment(layout, a.x > 0.75   ? PANGO_ALIGN_RIGHT
                                        : a.x > 0.25 ? PANGO_ALIGN_CENTER

@@ -84,11 +84,13 @@ public:
     void arc(double x, double y, double r, double a0, double a1, Rgb c, double w = 1.2);
 
     // Pango markup at (x, y), anchored; size in design units; max_width wraps (0: none).
-    // halo: a white box behind the text (labels over lines).
+    // halo: a white box behind the text (labels over lines). hanging: the wrapped lines
+    // after the first are indented by this much (a formula's continuation).
     Box text(const std::string& markup, double x, double y, Anchor a = {}, double size = 13,
-             Rgb c = kInk, Face face = Face::Text, double max_width = 0, bool halo = false);
+             Rgb c = kInk, Face face = Face::Text, double max_width = 0, bool halo = false,
+             double hanging = 0);
     Box measure(const std::string& markup, double size = 13, Face face = Face::Text,
-                double max_width = 0);
+                double max_width = 0, double hanging = 0);
     // A rendered image, nearest-neighbour (pixels stay pixels) or smooth.
     void image(const std::vector<std::uint8_t>& rgb, int w, int h, double x, double y, double dw,
                double dh, bool nearest = true);

@@ -28,6 +28,7 @@ constexpr KindName kKindNames[] = {
     {Kind::MachBands, "mach-bands"},
     {Kind::Flagship, "flagship"},
     {Kind::RenderingEquation, "rendering-equation"},
+    {Kind::Lesson, "lesson"},
 };
 
 }  // namespace
@@ -54,7 +55,7 @@ std::string_view to_string(Format f) {
     return f == Format::Pdf ? "pdf" : f == Format::Svg ? "svg" : "png";
 }
 std::string_view to_string(Size s) {
-    return s == Size::Slide ? "slide" : "column";
+    return s == Size::Slide ? "slide" : s == Size::Column ? "column" : "a4";
 }
 std::string_view to_string(Language l) {
     return l == Language::English ? "en" : l == Language::Japanese ? "ja" : "ja+en";
@@ -74,6 +75,7 @@ std::filesystem::path default_scene(Kind k, const std::filesystem::path& lessons
         case Kind::Flagship:
         case Kind::Transparency:
         case Kind::RenderingEquation:
+        case Kind::Lesson:  // a lesson names its own scene
             return scenes / "four_spheres.json";
     }
     return scenes / "four_spheres.json";
@@ -185,6 +187,8 @@ Drawing prepare(const Request& r, const SceneInput& in) {
             return prepare_flagship(r, in);
         case Kind::RenderingEquation:
             return prepare_rendering_equation(r, in);
+        case Kind::Lesson:
+            return prepare_lesson(r);
     }
     throw InputError(ErrorCode::BadArgument, "figure", "unknown kind");
 }
@@ -225,9 +229,22 @@ SceneInput load_input(const Request& r, const std::filesystem::path& lessons_dir
 void check_request(const Request& r) {
     check_output_path(r.out);
     const bool gif = lower_extension(r.out) == ".gif";
+    if (r.kind == Kind::Lesson && gif)
+        throw InputError(ErrorCode::BadArgument, r.out.string(),
+                         "lesson slides are written as PDF, SVG or PNG, not as a GIF");
     if (gif && !r.steps)
         throw InputError(ErrorCode::BadArgument, r.out.string(),
                          "a GIF is written for a step sequence only (--steps)");
+    if (r.kind != Kind::Lesson && r.lesson_steps)
+        throw InputError(ErrorCode::BadArgument, "--steps",
+                         "a range of steps (A-B) chooses a lesson's slides: figure lesson FILE");
+    if (r.kind == Kind::Lesson && r.size == Size::Column)
+        throw InputError(ErrorCode::BadArgument, "--size",
+                         "lesson slides are drawn as slide (16:9) or a4 (a handout page)");
+    if (r.kind != Kind::Lesson && r.size == Size::A4)
+        throw InputError(ErrorCode::BadArgument, "--size",
+                         "a4 is the lesson slides' handout page; the figures are drawn as "
+                         "slide or column");
     if (r.steps && r.kind != Kind::Scanline)
         throw InputError(ErrorCode::BadArgument, "--steps",
                          "step sequences are made of the scanline figure only");
@@ -282,12 +299,17 @@ std::string shell_word(const std::string& s) {
 
 Written make_figure(const Request& r, const std::filesystem::path& lessons_dir) {
     check_request(r);
+    if (r.kind == Kind::Lesson) return write_drawing(r, prepare_lesson(r));
     const SceneInput in = load_input(r, lessons_dir);
     return write_drawing(r, prepare(r, in));
 }
 
 std::string command_line(const Request& r) {
     std::string s = "shadelab figure " + std::string(to_string(r.kind));
+    if (r.kind == Kind::Lesson) s += " " + shell_word(r.lesson.string());
+    if (r.lesson_steps)
+        s += " --steps " + std::to_string((*r.lesson_steps)[0]) + "-" +
+             std::to_string((*r.lesson_steps)[1]);
     if (!r.scene.empty()) s += " --scene " + shell_word(r.scene.string());
     const Selection& q = r.selection;
     if (q.object) s += " --object " + std::to_string(*q.object);
@@ -323,7 +345,7 @@ std::vector<SetEntry> make_figure_set(
     require_font(Request{}.font);
     const Language languages[] = {Language::Japanese, Language::English};
     const Format formats[] = {Format::Pdf, Format::Svg, Format::Png};
-    const int total = int(std::size(kAllKinds)) * 6 + 4;
+    const int total = int(std::size(kAllKinds)) * 6 + 4 + 4;
     std::vector<SetEntry> out;
     auto file_of = [&](const std::string& stem, Language l, const char* ext) {
         return dir / (stem + "." + (l == Language::Japanese ? "ja" : "en") + ext);
@@ -350,8 +372,8 @@ std::vector<SetEntry> make_figure_set(
                                 f == Format::Pdf   ? ".pdf"
                                 : f == Format::Svg ? ".svg"
                                                    : ".png");
-                write_drawing(r, d);
-                out.push_back({r, seconds(start)});
+                const Written w = write_drawing(r, d);
+                out.push_back({r, seconds(start), w.files});
                 if (progress) progress(out.back(), int(out.size()), total);
                 start = clock::now();
             }
@@ -371,8 +393,28 @@ std::vector<SetEntry> make_figure_set(
             r.language = l;
             r.format = std::string(ext) == ".pdf" ? Format::Pdf : Format::Png;
             r.out = file_of("scanline-steps", l, ext);
-            write_drawing(r, d);
-            out.push_back({r, seconds(start)});
+            const Written w = write_drawing(r, d);
+            out.push_back({r, seconds(start), w.files});
+            if (progress) progress(out.back(), int(out.size()), total);
+            start = clock::now();
+        }
+    // One lesson's slides (the one-triangle Gouraud lesson): a PDF and numbered PNGs per
+    // language, prepared (loaded, posed, rendered) once.
+    Request slides;
+    slides.kind = Kind::Lesson;
+    slides.size = Size::Slide;
+    slides.dpi = std::min(dpi, 72.0);
+    slides.lesson = lessons_dir / "lessons" / "10_gouraud_triangle.json";
+    start = clock::now();
+    const Drawing lesson = prepare_lesson(slides);
+    for (Language l : languages)
+        for (const char* ext : {".pdf", ".png"}) {
+            Request r = slides;
+            r.language = l;
+            r.format = std::string(ext) == ".pdf" ? Format::Pdf : Format::Png;
+            r.out = file_of("lesson-10", l, ext);
+            const Written w = write_drawing(r, lesson);
+            out.push_back({r, seconds(start), w.files});
             if (progress) progress(out.back(), int(out.size()), total);
             start = clock::now();
         }

@@ -59,6 +59,9 @@ Drawing prepare_shadings(const Request& r, const SceneInput& in);
 Drawing prepare_mach_bands(const Request& r, const SceneInput& in);
 Drawing prepare_flagship(const Request& r, const SceneInput& in);
 Drawing prepare_rendering_equation(const Request& r, const SceneInput& in);
+// The lesson's slides (fig_lesson.cpp): loads the lesson, poses its questions, renders each
+// step's state; throws the lessons module's located errors and a bad range's.
+Drawing prepare_lesson(const Request& r);
 
 // DIR/index.html: every figure of the set with its PNG, links to its PDF and SVG, and the
 // command that makes it (index.cpp).

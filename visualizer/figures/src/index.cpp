@@ -35,6 +35,9 @@ Title title_of(Kind k, bool steps) {
             return {"8. The opening picture", "8. 扉の絵"};
         case Kind::RenderingEquation:
             return {"9. The rendering equation", "9. レンダリング方程式"};
+        case Kind::Lesson:
+            return {"Lesson slides: Gouraud shading on one triangle",
+                    "レッスンのスライド: 1 つの三角形のグーローシェーディング"};
     }
     return {"?", "?"};
 }
@@ -85,13 +88,26 @@ void write_index(const std::filesystem::path& dir, const std::vector<SetEntry>& 
                 if (e->request.language != l) continue;
                 const std::string name = e->request.out.filename().string();
                 const std::string ext = e->request.out.extension().string();
-                if (ext == ".png" || ext == ".gif")
-                    page += "<img src=\"" + xml_escape(name) + "\" alt=\"" +
-                            xml_escape(l == Language::Japanese ? t.ja : t.en) + "\">\n";
-                links +=
-                    "<a href=\"" + xml_escape(name) + "\">" + xml_escape(ext.substr(1)) + "</a>";
+                const std::string alt = xml_escape(l == Language::Japanese ? t.ja : t.en);
+                if (e->files.size() > 1) {
+                    // Numbered pages: the first two slides after the title shown, all linked.
+                    links += xml_escape(ext.substr(1)) + " ";
+                    for (std::size_t k = 0; k < e->files.size(); ++k) {
+                        const std::string f = xml_escape(e->files[k].filename().string());
+                        if (ext == ".png" && (k == 1 || k == 2))
+                            page += "<img src=\"" + f + "\" alt=\"" + alt + "\">\n";
+                        links += "<a href=\"" + f + "\">" + std::to_string(k + 1) + "</a>";
+                    }
+                } else {
+                    if (ext == ".png" || ext == ".gif")
+                        page += "<img src=\"" + xml_escape(name) + "\" alt=\"" + alt + "\">\n";
+                    links += "<a href=\"" + xml_escape(name) + "\">" + xml_escape(ext.substr(1)) +
+                             "</a>";
+                }
                 Request shown = e->request;
                 shown.out = name;
+                if (shown.kind == Kind::Lesson)
+                    shown.lesson = "lessons/lessons/" + shown.lesson.filename().string();
                 commands += "<code>" + xml_escape(command_line(shown)) + "</code>\n";
             }
             page += "<figcaption>" +

@@ -4,6 +4,7 @@
 // a 16:9 slide or an A4 column; Japanese, English or both. Depends on algorithms and formats.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -24,12 +25,13 @@ enum class Kind {
     MachBands,           // 7: a row's intensity under flat and Gouraud, under the strip
     Flagship,            // 8: the plane with four spheres and shadows
     RenderingEquation,   // 9: x, x′, x″ with g, ε, ρ, I beside the local model
+    Lesson,              // a lesson's steps as slides (Request::lesson); not in the set's loop
 };
 inline constexpr Kind kAllKinds[] = {
     Kind::Scanline,     Kind::Averaging,          Kind::Reflection,
     Kind::Transparency, Kind::ReflectionSequence, Kind::Shadings,
     Kind::MachBands,    Kind::Flagship,           Kind::RenderingEquation};
-std::string_view to_string(Kind k);  // "scanline", "averaging", ...
+std::string_view to_string(Kind k);  // "scanline", "averaging", ..., "lesson"
 // The kind named `name`, or nullopt.
 std::optional<Kind> parse_kind(std::string_view name);
 // The kinds' names, "scanline, averaging, …", for messages and --help.
@@ -37,7 +39,9 @@ std::string kind_names();
 
 enum class Format { Pdf, Svg, Png };
 std::string_view to_string(Format f);  // "pdf", "svg", "png"
-enum class Size { Slide, Column };     // 16:9 slide (254 × 142.9 mm), A4 column (85 × 64 mm)
+// 16:9 slide (254 × 142.9 mm), A4 column (85 × 64 mm), A4 landscape page (297 × 210 mm: the
+// lesson slides as a handout).
+enum class Size { Slide, Column, A4 };
 std::string_view to_string(Size s);
 enum class Language { Japanese, English, JapaneseEnglish };
 std::string_view to_string(Language l);  // "ja", "en", "ja+en"
@@ -76,7 +80,16 @@ struct Request {
     std::string font = "IPAexGothic";  // the text face (must hold Japanese for ja)
     std::optional<Steps> steps;        // scanline: a sequence (PDF pages, PNG frames, or a GIF)
     std::filesystem::path out;
+    // Kind::Lesson: the lesson file (lessons/lessons/*.json) and the steps drawn, 1-based and
+    // inclusive (unset: every step). The slides: a title page, then one slide per step; a
+    // step with a question gives the question's slide and its answer's slide.
+    std::filesystem::path lesson;
+    std::optional<std::array<int, 2>> lesson_steps;
 };
+
+// "3-5" or "4" as a 1-based inclusive range of lesson steps; throws InputError(BadArgument,
+// "--steps") for anything else. The range is checked against the lesson when it is drawn.
+std::array<int, 2> parse_step_range(std::string_view text);
 
 // The shipped scene a kind draws by default, relative to the source tree's lessons/.
 std::filesystem::path default_scene(Kind k, const std::filesystem::path& lessons_dir);
@@ -103,6 +116,7 @@ std::string command_line(const Request& request);
 struct SetEntry {
     Request request;
     double seconds = 0;  // preparing (shared by a kind's files, counted on its first) + drawing
+    std::vector<std::filesystem::path> files;  // what it wrote (several for numbered pages)
 };
 std::vector<SetEntry> make_figure_set(
     const std::filesystem::path& dir, const std::filesystem::path& lessons_dir, Size size,
