@@ -215,14 +215,17 @@ std::string step_heading(const LessonData& d, std::size_t k, bool ja) {
 }
 
 std::string caption_of(const Canvas& c, const LessonData& d, const StepData& s,
-                       const ls::Rendered& r) {
+                       const ls::Rendered& r, bool question) {
     const ShadingMode m = mode_of(s.state);
+    // A question's slide leaves out the count (a question may ask for it).
+    const std::string count =
+        question ? std::string()
+                 : c.note(std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
+                          "照明計算 " + std::to_string(r.stats.lighting_evaluations) + " 回") +
+                       " · ";
     return escape(d.lesson.id) + " · " + c.note("scene ", "シーン ") +
            escape(d.lesson.scene_label) + " · " + std::to_string(r.image.width) + "×" +
-           std::to_string(r.image.height) + ", " + mode_name(m) + " · " +
-           c.note(std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
-                  "照明計算 " + std::to_string(r.stats.lighting_evaluations) + " 回") +
-           " · " +
+           std::to_string(r.image.height) + ", " + mode_name(m) + " · " + count +
            c.note("every number is a record of the render's trace",
                   "数値はすべてレンダリングのトレースの記録");
 }
@@ -357,7 +360,12 @@ void draw_target(Canvas& c, const View& v, const Trace& t, RecordRef ref, bool n
             const PixelPlace at = locate_pixel(t, ref.index);
             const ScanlineRecord& sl = t.scanlines[at.scanline];
             draw_triangle(c, v, t, sl.triangle, okabe_ito::blue, 1.0, nullptr, false, false);
-            draw_scanline(c, v, t, sl, numbers);
+            // The scanline with a and b where the triangle is large enough to tell them apart.
+            const TriangleRecord& tri = t.triangles[sl.triangle];
+            float x0 = 1e30f, x1 = -1e30f;
+            for (std::uint32_t k : tri.v)
+                x0 = std::min(x0, t.vertices[k].x), x1 = std::max(x1, t.vertices[k].x);
+            if ((x1 - x0) * v.s > 90) draw_scanline(c, v, t, sl, numbers);
             draw_pixel_mark(c, v, at.x, at.y,
                             "<b><i>P</i></b> " + math("(" + std::to_string(at.x) + ", " +
                                                       std::to_string(at.y) + ")"));
@@ -365,7 +373,10 @@ void draw_target(Canvas& c, const View& v, const Trace& t, RecordRef ref, bool n
         }
         case RecordKind::Scanlines: {
             const ScanlineRecord& sl = t.scanlines[ref.index];
-            draw_triangle(c, v, t, sl.triangle, okabe_ito::blue, 1.2, &sl, numbers, true);
+            // A question's slide names the vertices only: the crossed edges would tell which
+            // one is vertex 1.
+            draw_triangle(c, v, t, sl.triangle, okabe_ito::blue, 1.2, numbers ? &sl : nullptr,
+                          numbers, true);
             draw_scanline(c, v, t, sl, numbers);
             break;
         }
@@ -419,19 +430,23 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
             const Shaded& sh = s.comparison[k];
             const Box cell{b.x + double(k) * (w + gap), b.y, w, b.h - th};
             const View v = draw_image(c, sh.image, cell);
+            const std::string count =
+                numbers
+                    ? "\n" +
+                          escape(c.tr(
+                              std::to_string(sh.stats.lighting_evaluations) + " lightings",
+                              "照明計算 " + std::to_string(sh.stats.lighting_evaluations) + " 回"))
+                    : std::string();
             const Box t =
-                c.text("<b>" + escape(mode_name(sh.mode)) + "</b>\n" +
-                           escape(c.tr(std::to_string(sh.stats.lighting_evaluations) + " lightings",
-                                       "照明計算 " + std::to_string(sh.stats.lighting_evaluations) +
-                                           " 回")),
-                       cell.x + w / 2, v.bottom() + 4, {0.5, 0}, note, kInk, Face::Text, w);
+                c.text("<b>" + escape(mode_name(sh.mode)) + "</b>" + count, cell.x + w / 2,
+                       v.bottom() + 4, {0.5, 0}, note, kInk, Face::Text, w);
             below = std::max(below, t.y + t.h);
         }
         return below;
     }
     if (s.show == ls::Show::PathTrace && s.path_samples > 0) {
-        const double gap = 8, w = (b.w - gap) / 2;
-        const double th = c.measure("Ag", note).h * 2 + 4;
+        const double gap = 6, th = c.measure("Ag", note).h + 4;
+        const double h = (b.h - 3 * th - gap) / 2;  // and the line naming the target
         const Image* images[2] = {&r.image, &s.path_traced};
         double below = b.y;
         const std::string names[2] = {
@@ -439,11 +454,11 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
             c.tr("the rendering equation (" + std::to_string(s.path_samples) + " paths/pixel)",
                  "レンダリング方程式（画素あたり " + std::to_string(s.path_samples) + " 経路）")};
         for (int k = 0; k < 2; ++k) {
-            const Box cell{b.x + k * (w + gap), b.y, w, b.h - th};
+            const Box cell{b.x, below + (k ? gap : 0), b.w, h};
             const View v = draw_image(c, *images[k], cell);
             if (k == 0 && mark) draw_target(c, v, r.trace, *mark, numbers);
-            const Box t = c.text(escape(names[k]), cell.x + w / 2, v.bottom() + 4, {0.5, 0}, note,
-                                 kInk, Face::Text, w);
+            const Box t = c.text(escape(names[k]), cell.x + b.w / 2, v.bottom() + 2, {0.5, 0}, note,
+                                 kInk, Face::Text, b.w);
             below = std::max(below, t.y + t.h);
         }
         return below;
@@ -454,7 +469,9 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
         const double yr = v.Y(row + 0.5);
         marked_line(c, v.X(0), yr, v.X(r.image.width), yr, okabe_ito::vermillion, 1.2, {5, 3});
         // I_p along the row: the mean of r, g, b of the drawn pixels.
-        const Box plot{b.x + 30, top.y + top.h + 10, b.w - 40, b.h - top.h - 30};
+        // Under the image, column for column.
+        const Box plot{v.X(0), v.bottom() + 10, v.X(r.image.width) - v.X(0),
+                       b.y + b.h - v.bottom() - 30};
         c.line(plot.x, plot.y + plot.h, plot.x + plot.w, plot.y + plot.h, kGrey, 0.8);
         c.line(plot.x, plot.y, plot.x, plot.y + plot.h, kGrey, 0.8);
         c.text("1", plot.x - 4, plot.y, {1, 0.5}, 8, kGrey);
@@ -466,7 +483,7 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
             if (!std::isfinite(r.image.depth[i])) continue;
             const glm::vec3 col = r.image.color[i];
             const double m = std::clamp(double(col.x + col.y + col.z) / 3.0, 0.0, 1.0);
-            xy.push_back(plot.x + (x + 0.5) / w * plot.w);
+            xy.push_back(v.X(x + 0.5));
             xy.push_back(plot.y + plot.h * (1 - m));
         }
         c.polyline(xy, okabe_ito::blue, 1.4);
@@ -601,13 +618,18 @@ void draw_step(Canvas& c, const LessonData& d, std::size_t k, SlideKind kind) {
     std::string en = step_heading(d, k, false), ja = step_heading(d, k, true);
     if (question) en += " · question", ja += "　問題";
     if (answer) en += " · answer", ja += "　答え";
-    const Box box = head(c, d, en, ja, caption_of(c, d, s, r));
+    const Box box = head(c, d, en, ja, caption_of(c, d, s, r, question));
     const bool wide = c.width() / c.height() > 1.5;
     const double pic_w = box.w * (wide ? (question ? 0.47 : 0.42) : 0.5);
-    const Box pic{box.x, box.y, pic_w, box.h};
-    const Box col{box.x + pic_w + 16, box.y, box.w - pic_w - 16, box.h};
+    // The three shadings take the slide's width, the text goes under them; else the
+    // picture is left of the text.
+    const bool across = s.show == ls::Show::Comparison && !s.comparison.empty();
+    const Box pic =
+        across ? Box{box.x, box.y, box.w, box.h * 0.52} : Box{box.x, box.y, pic_w, box.h};
+    Box col{box.x + pic_w + 16, box.y, box.w - pic_w - 16, box.h};
     const double below =
         draw_picture(c, s, r, answer ? s.answer_mark : s.target, !question, pic, step.row);
+    if (across) col = {box.x, below + 10, box.w, box.y + box.h - below - 10};
     // Under the picture: what is marked.
     if (step.target && s.show != ls::Show::Comparison && s.show != ls::Show::RowProfile)
         c.text(escape(to_string(*step.target)) + " · " + escape(mode_name(mode_of(s.state))),
