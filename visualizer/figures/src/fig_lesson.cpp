@@ -54,6 +54,16 @@ struct LessonData {
     std::array<int, 2> range{1, 1};
 };
 
+// A path as a slide shows it: from the source tree's lessons/ on ("lessons/lessons/x.json"),
+// so a slide made from an absolute path names no directory of the machine it was made on.
+std::string shown_path(const std::string& path) {
+    for (const char* dir : {"lessons/lessons/", "lessons/scenes/"}) {
+        const std::size_t at = path.rfind(dir);
+        if (at != std::string::npos && (at == 0 || path[at - 1] == '/')) return path.substr(at);
+    }
+    return path;
+}
+
 ls::Lang lang_of(Language l) {
     return l == Language::English    ? ls::Lang::English
            : l == Language::Japanese ? ls::Lang::Japanese
@@ -224,7 +234,7 @@ std::string caption_of(const Canvas& c, const LessonData& d, const StepData& s,
                           "照明計算 " + std::to_string(r.stats.lighting_evaluations) + " 回") +
                        " · ";
     return escape(d.lesson.id) + " · " + c.note("scene ", "シーン ") +
-           escape(d.lesson.scene_label) + " · " + std::to_string(r.image.width) + "×" +
+           escape(shown_path(d.lesson.scene_label)) + " · " + std::to_string(r.image.width) + "×" +
            std::to_string(r.image.height) + ", " + mode_name(m) + " · " + count +
            c.note("every number is a record of the render's trace",
                   "数値はすべてレンダリングのトレースの記録");
@@ -505,7 +515,7 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
 // ------------------------------------------------------------------------------------------
 
 std::string command(const LessonData& d, std::size_t k) {
-    return "shadelab lesson show " + d.label + " --step " + std::to_string(k + 1);
+    return "shadelab lesson show " + shown_path(d.label) + " --step " + std::to_string(k + 1);
 }
 
 void draw_title(Canvas& c, const LessonData& d) {
@@ -532,11 +542,11 @@ void draw_title(Canvas& c, const LessonData& d) {
         y = line.y + line.h + 2;
         if (y > c.height() - 40) break;
     }
-    const std::string caption = escape(d.label) + " · " + c.note("scene ", "シーン ") +
-                                escape(L.scene_label) + " · " +
+    const std::string caption = escape(shown_path(d.label)) + " · " + c.note("scene ", "シーン ") +
+                                escape(shown_path(L.scene_label)) + " · " +
                                 escape(c.note(std::to_string(L.steps.size()) + " steps",
                                               "ステップ " + std::to_string(L.steps.size()))) +
-                                " · shadelab figure lesson " + escape(d.label);
+                                " · shadelab figure lesson " + escape(shown_path(d.label));
     c.text(caption, 18, c.height() - 8, {0, 1}, 8.5, kGrey, Face::Text, c.width() - 36);
 }
 
@@ -722,8 +732,9 @@ void draw_step(Canvas& c, const LessonData& d, std::size_t k, SlideKind kind) {
         c.text(slips, col.x, bottom - sh, {}, 8.5, kGrey, Face::Text, col.w);
         bottom -= sh + 6;
     }
-    derivation(c, lines, {col.x, y, col.w, bottom - y},
-               "shadelab lesson answer " + d.label + " --step " + std::to_string(k + 1));
+    derivation(
+        c, lines, {col.x, y, col.w, bottom - y},
+        "shadelab lesson answer " + shown_path(d.label) + " --step " + std::to_string(k + 1));
 }
 
 }  // namespace

@@ -307,9 +307,11 @@ Written make_figure(const Request& r, const std::filesystem::path& lessons_dir) 
 std::string command_line(const Request& r) {
     std::string s = "shadelab figure " + std::string(to_string(r.kind));
     if (r.kind == Kind::Lesson) s += " " + shell_word(r.lesson.string());
-    if (r.lesson_steps)
-        s += " --steps " + std::to_string((*r.lesson_steps)[0]) + "-" +
-             std::to_string((*r.lesson_steps)[1]);
+    if (r.lesson_steps) {
+        const auto [first, last] = *r.lesson_steps;
+        s += " --steps " + std::to_string(first) +
+             (first == last ? std::string() : "-" + std::to_string(last));
+    }
     if (!r.scene.empty()) s += " --scene " + shell_word(r.scene.string());
     const Selection& q = r.selection;
     if (q.object) s += " --object " + std::to_string(*q.object);
@@ -398,8 +400,9 @@ std::vector<SetEntry> make_figure_set(
             if (progress) progress(out.back(), int(out.size()), total);
             start = clock::now();
         }
-    // One lesson's slides (the one-triangle Gouraud lesson): a PDF and numbered PNGs per
-    // language, prepared (loaded, posed, rendered) once.
+    // One lesson's slides (the one-triangle Gouraud lesson), prepared (loaded, posed,
+    // rendered) once: every slide as a PDF, and the first step's (the title, the question,
+    // its answer: the first three pages) as numbered PNGs for the index, per language.
     Request slides;
     slides.kind = Kind::Lesson;
     slides.size = Size::Slide;
@@ -407,13 +410,15 @@ std::vector<SetEntry> make_figure_set(
     slides.lesson = lessons_dir / "lessons" / "10_gouraud_triangle.json";
     start = clock::now();
     const Drawing lesson = prepare_lesson(slides);
+    const Drawing first_step{3, lesson.draw};
     for (Language l : languages)
         for (const char* ext : {".pdf", ".png"}) {
             Request r = slides;
             r.language = l;
             r.format = std::string(ext) == ".pdf" ? Format::Pdf : Format::Png;
+            if (r.format == Format::Png) r.lesson_steps = std::array<int, 2>{1, 1};
             r.out = file_of("lesson-10", l, ext);
-            const Written w = write_drawing(r, lesson);
+            const Written w = write_drawing(r, r.format == Format::Pdf ? lesson : first_step);
             out.push_back({r, seconds(start), w.files});
             if (progress) progress(out.back(), int(out.size()), total);
             start = clock::now();

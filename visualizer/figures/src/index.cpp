@@ -91,7 +91,7 @@ void write_index(const std::filesystem::path& dir, const std::vector<SetEntry>& 
                 const std::string alt = xml_escape(l == Language::Japanese ? t.ja : t.en);
                 if (e->files.size() > 1) {
                     // Numbered pages: the first two slides after the title shown, all linked.
-                    links += xml_escape(ext.substr(1)) + " ";
+                    links += " " + xml_escape(ext.substr(1)) + " ";
                     for (std::size_t k = 0; k < e->files.size(); ++k) {
                         const std::string f = xml_escape(e->files[k].filename().string());
                         if (ext == ".png" && (k == 1 || k == 2))
