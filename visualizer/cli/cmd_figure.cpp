@@ -164,7 +164,9 @@ void run_figures(const std::string& dir, const std::string& size, double dpi) {
             std::fflush(stdout);
         });
     const double s = std::chrono::duration<double>(clock::now() - start).count();
-    std::printf("%zu files and %s in %.2f s\n", entries.size(),
+    std::size_t files = 0;
+    for (const figures::SetEntry& e : entries) files += e.files.size();
+    std::printf("%zu files and %s in %.2f s\n", files,
                 (std::filesystem::path(dir) / "index.html").string().c_str(), s);
 }
 

@@ -1,7 +1,8 @@
 // The lecture's figures, drawn with Cairo (shapes) and Pango (text) from a scene and the trace
 // of its render: every number printed on a figure is a record of that trace. docs/figures.md.
 // Outputs: PDF (fonts embedded), SVG (drawn glyphs plus the text as <text>), PNG at a DPI;
-// a 16:9 slide or an A4 column; Japanese, English or both. Depends on algorithms and formats.
+// a 16:9 slide or an A4 column; Japanese, English or both; a lesson's steps as slides.
+// Depends on algorithms, formats and lessons.
 #pragma once
 
 #include <array>
