@@ -102,6 +102,10 @@ check "has no scanline 900" scanline --scanline 900 --out "$out/a.pdf"
 check "no vertex normal is averaged" averaging --scene lessons/scenes/single_triangle.json --out "$out/a.svg"
 check "no such font is installed" scanline --font "No Such Font" --out "$out/a.png"
 check "cannot write: the directory" scanline --out "$out/missing/a.pdf"
+check "steps 3-9 do not exist" lesson lessons/lessons/10_gouraud_triangle.json --steps 3-9 --out "$out/s.pdf"
+check "expected a step or a range" lesson lessons/lessons/10_gouraud_triangle.json --steps a --out "$out/s.pdf"
+check "cannot open the lesson file" lesson lessons/lessons/no_such_lesson.json --out "$out/s.pdf"
+check "which lesson?" lesson --out "$out/s.pdf"
 [ -z "$(ls -A "$out")" ] || { echo "FAIL: files left behind:"; ls -A "$out"; fail=1; }
 exit $fail
 ]=]
