@@ -308,3 +308,37 @@ TEST_CASE("lesson slides: a bad lesson or a bad range gets its located error, no
     for (const auto& e : fs::directory_iterator(out_dir()))
         CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
 }
+
+TEST_CASE("lesson slides: from a figure spec, with the lesson, its steps and the a4 page") {
+    const fs::path dir = out_dir();
+    auto spec = [&](const std::string& name, const std::string& text) {
+        const fs::path p = dir / name;
+        std::ofstream(p) << text;
+        return p;
+    };
+    const std::string lesson = kGouraud.string();
+    const auto ok = load_spec(spec(
+        "lesson_spec.json", R"({"kind": "lesson", "lesson": ")" + lesson + R"(", "steps": "2-3",
+        "size": "a4", "language": "ja", "out": "handout.pdf"})"));
+    REQUIRE(ok.size() == 1);
+    CHECK(ok[0].kind == Kind::Lesson);
+    CHECK(ok[0].lesson == kGouraud);
+    CHECK(ok[0].lesson_steps == std::array<int, 2>{2, 3});
+    CHECK(ok[0].size == Size::A4);
+    make_figure(ok[0], kLessons);
+    CHECK(pdf_pages(dir / "handout.pdf") == 5);  // the title, two questions, two answers
+
+    auto error_of_spec = [&](const std::string& name, const std::string& text) -> std::string {
+        try {
+            load_spec(spec(name, text));
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "(no error)";
+    };
+    CHECK_THAT(error_of_spec("no_lesson.json", R"({"kind": "lesson", "out": "a.pdf"})"),
+               Catch::Contains("no_lesson.json: /: missing key 'lesson'"));
+    CHECK_THAT(error_of_spec("bad_steps.json", R"({"kind": "lesson", "lesson": "x.json",
+        "steps": "two", "out": "a.pdf"})"),
+               Catch::Contains("bad_steps.json: /steps: expected a step or a range"));
+}

@@ -94,7 +94,7 @@ struct Reader {
     Request figure(const json& f, const std::string& at) const {
         keys(f, at,
              {"kind", "scene", "selection", "language", "size", "format", "dpi", "formulas", "grid",
-              "font", "steps", "out"});
+              "font", "steps", "out", "lesson"});
         Request r;
         if (!f.contains("kind"))
             fail(ErrorCode::MissingKey, at, "missing key 'kind' (" + kind_names() + ")");
@@ -109,6 +109,9 @@ struct Reader {
             fail(ErrorCode::MissingKey, at, "missing key 'out' (the file to write)");
         r.out = path(f["out"], at + "/out");
         if (f.contains("scene")) r.scene = path(f["scene"], at + "/scene");
+        if (f.contains("lesson")) r.lesson = path(f["lesson"], at + "/lesson");
+        if (r.kind == Kind::Lesson && r.lesson.empty())
+            fail(ErrorCode::MissingKey, at, "missing key 'lesson' (the lesson file)");
         if (f.contains("language")) {
             const std::string l = string(f["language"], at + "/language");
             if (l == "ja")
@@ -128,9 +131,12 @@ struct Reader {
                 r.size = Size::Slide;
             else if (s == "column")
                 r.size = Size::Column;
+            else if (s == "a4")
+                r.size = Size::A4;
             else
                 fail(ErrorCode::OutOfRange, at + "/size",
-                     "expected \"slide\" or \"column\", got \"" + formats::display_text(s) + "\"");
+                     "expected \"slide\", \"column\" or \"a4\", got \"" + formats::display_text(s) +
+                         "\"");
         }
         std::string ext = r.out.extension().string();
         for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
@@ -178,7 +184,18 @@ struct Reader {
             if (s.contains("elevation"))
                 r.selection.view_elevation = number(s["elevation"], sp + "/elevation", -90, 90);
         }
-        if (f.contains("steps")) {
+        if (f.contains("steps") && r.kind == Kind::Lesson) {
+            // A lesson's steps: "3" or "2-5".
+            const std::string text = string(f["steps"], at + "/steps");
+            try {
+                r.lesson_steps = parse_step_range(text);
+            } catch (const InputError&) {
+                fail(ErrorCode::BadArgument, at + "/steps",
+                     "expected a step or a range of the lesson's steps, e.g. \"3\" or \"2-5\", "
+                     "got \"" +
+                         formats::display_text(text) + "\"");
+            }
+        } else if (f.contains("steps")) {
             const json& s = f["steps"];
             const std::string sp = at + "/steps";
             keys(s, sp, {"over", "first", "last"});
