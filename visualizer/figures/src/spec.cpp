@@ -67,20 +67,25 @@ Steps read_steps(const Context& ctx, const Node& n) {
 Request read_figure(const Context& ctx, const Node& n) {
     const ObjectView o(ctx, n,
                        {"kind", "scene", "selection", "language", "size", "format", "dpi",
-                        "formulas", "grid", "font", "steps", "out"});
+                        "formulas", "grid", "font", "steps", "out", "lesson"});
     Request r;
     std::vector<std::pair<std::string, Kind>> kinds;
     for (Kind k : kAllKinds) kinds.emplace_back(std::string(to_string(k)), k);
     r.kind = read_enum(ctx, o.require("kind", "one of " + kind_names()), kinds);
     r.out = read_path(ctx, o.require("out", "the file to write"));
     if (auto v = o.get("scene")) r.scene = read_path(ctx, *v);
+    if (auto v = o.get("lesson")) r.lesson = read_path(ctx, *v);
+    if (r.kind == Kind::Lesson && r.lesson.empty())
+        ctx.fail(ErrorCode::MissingKey, child_pointer(n.pointer, "lesson"),
+                 "missing key, expected the lesson file (lessons/lessons/*.json)");
     if (auto v = o.get("language"))
         r.language = read_enum<Language>(ctx, *v,
                                          {{"ja", Language::Japanese},
                                           {"en", Language::English},
                                           {"ja+en", Language::JapaneseEnglish}});
     if (auto v = o.get("size"))
-        r.size = read_enum<Size>(ctx, *v, {{"slide", Size::Slide}, {"column", Size::Column}});
+        r.size = read_enum<Size>(
+            ctx, *v, {{"slide", Size::Slide}, {"column", Size::Column}, {"a4", Size::A4}});
     std::string ext = r.out.extension().string();
     for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
     r.format = ext == ".svg"                    ? Format::Svg
@@ -93,7 +98,18 @@ Request read_figure(const Context& ctx, const Node& n) {
     if (auto v = o.get("grid")) r.grid = read_bool(ctx, *v);
     if (auto v = o.get("font")) r.font = read_string(ctx, *v);
     if (auto v = o.get("selection")) read_selection(ctx, *v, r.selection);
-    if (auto v = o.get("steps")) {
+    if (auto v = o.get("steps"); v && r.kind == Kind::Lesson) {
+        // A lesson's steps: "3" or "2-5".
+        const std::string text = read_string(ctx, *v);
+        try {
+            r.lesson_steps = parse_step_range(text);
+        } catch (const InputError&) {
+            ctx.fail(ErrorCode::BadArgument, v->pointer,
+                     "expected a step or a range of the lesson's steps, e.g. \"3\" or \"2-5\", "
+                     "got " +
+                         in_quotes(text));
+        }
+    } else if (auto v = o.get("steps")) {
         if (r.kind != Kind::Scanline)
             ctx.fail(ErrorCode::BadArgument, v->pointer,
                      "step sequences are made of the scanline figure only");
