@@ -98,22 +98,23 @@ Request read_figure(const Context& ctx, const Node& n) {
     if (auto v = o.get("grid")) r.grid = read_bool(ctx, *v);
     if (auto v = o.get("font")) r.font = read_string(ctx, *v);
     if (auto v = o.get("selection")) read_selection(ctx, *v, r.selection);
-    if (auto v = o.get("steps"); v && r.kind == Kind::Lesson) {
+    const std::optional<Node> steps = o.get("steps");
+    if (steps && r.kind == Kind::Lesson) {
         // A lesson's steps: "3" or "2-5".
-        const std::string text = read_string(ctx, *v);
+        const std::string text = read_string(ctx, *steps);
         try {
             r.lesson_steps = parse_step_range(text);
         } catch (const InputError&) {
-            ctx.fail(ErrorCode::BadArgument, v->pointer,
+            ctx.fail(ErrorCode::BadArgument, steps->pointer,
                      "expected a step or a range of the lesson's steps, e.g. \"3\" or \"2-5\", "
                      "got " +
                          in_quotes(text));
         }
-    } else if (auto v = o.get("steps")) {
+    } else if (steps) {
         if (r.kind != Kind::Scanline)
-            ctx.fail(ErrorCode::BadArgument, v->pointer,
+            ctx.fail(ErrorCode::BadArgument, steps->pointer,
                      "step sequences are made of the scanline figure only");
-        r.steps = read_steps(ctx, *v);
+        r.steps = read_steps(ctx, *steps);
     }
     return r;
 }
