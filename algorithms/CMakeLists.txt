@@ -12,6 +12,7 @@ add_library(shadelab_algorithms
     src/raster/clipping.cpp
     src/raster/scanline.cpp
     src/raster/phong_lanes.cpp
+    src/raster/workers.cpp
     src/trace.cpp
     src/derivation.cpp
     src/formula.cpp

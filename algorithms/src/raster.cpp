@@ -14,18 +14,9 @@
 #include <glm/geometric.hpp>
 
 #include "raster/internal.h"
+#include "raster/workers.h"
 
 namespace shadelab {
-
-PixelRange pixel_centres_in(float lo, float hi, int limit) {
-    // Centre c + 0.5 >= lo  <=>  c >= lo − 0.5; centre < hi  <=>  c < hi − 0.5.
-    const float first = std::ceil(lo - 0.5f);
-    const float end = std::ceil(hi - 0.5f);
-    // NaN (a step table's x_a may be one) gives an empty range, never an int of NaN.
-    const int f = !(first >= 0.0f) ? 0 : (first > float(limit) ? limit : int(first));
-    const int e = !(end >= 0.0f) ? 0 : (end > float(limit) ? limit : int(end));
-    return {f, std::max(f, e)};
-}
 
 std::vector<std::uint8_t> to_rgb8(const Image& image) {
     std::vector<std::uint8_t> out(image.color.size() * 3);
@@ -68,8 +59,10 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     check_scene(scene, width, height);
     image.width = width;
     image.height = height;
-    image.color.assign(std::size_t(width) * std::size_t(height), scene.background);
-    image.depth.assign(image.color.size(), std::numeric_limits<float>::infinity());
+    // Sized only: each row is cleared when first drawn into (internal.h, clear_row).
+    image.color.resize(std::size_t(width) * std::size_t(height));
+    image.depth.resize(image.color.size());
+    std::vector<std::uint8_t> row_cleared(std::size_t(height), 0);
     // A step table's empty entries take the reference functions.
     StepFunctions table = options.steps ? *options.steps : reference_steps();
     complete_steps(table);
@@ -105,7 +98,8 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
                     {},
                     LocalModel{},
                     true,
-                    PhongBatch{}};
+                    PhongBatch{},
+                    row_cleared.data()};
         for (std::size_t i = 0; i < scene.lights.size(); ++i)
             if (scene.lights[i].type == LightType::Directional)
                 ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
@@ -120,6 +114,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
                 draw_object<Out, ReferenceSteps>(ctx, out, order[k]);
             if (band == 0 && options.progress) options.progress(float(k + 1) / float(order.size()));
         }
+        finish_rows(ctx);
         RenderStats stats = ctx.stats;
         stats.lighting_evaluations -= ctx.shared_lightings;  // added back once below
         return std::pair{stats, ctx.shared_lightings};
@@ -143,10 +138,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
                 errors[std::size_t(band)] = std::current_exception();
             }
         };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
-        run(0);
-        for (std::thread& t : pool) t.join();
+        run_parallel(threads, run);  // kept threads (workers.h)
         for (const std::exception_ptr& e : errors)
             if (e) std::rethrow_exception(e);
         // The geometry's counts are every band's (band 0's); the rows' are summed.

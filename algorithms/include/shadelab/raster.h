@@ -22,7 +22,22 @@ namespace shadelab {
 struct PixelRange {
     int first, end;
 };
-PixelRange pixel_centres_in(float lo, float hi, int limit);
+// ceil(v) as an int, clamped to [0, limit] (NaN: 0), by integer steps on the same float.
+// Without SSE4.1 (the x86-64 baseline) std::ceil is a library call; taken twice per scanline
+// it was a twelfth of a Gouraud frame. For v in (−1, limit), int(v) truncates towards zero,
+// and is ceil(v) unless it fell below v.
+inline int clamped_ceil(float v, int limit) {
+    if (!(v > -1.0f)) return 0;           // ceil(v) <= −1, or NaN (a step table's x_a may be)
+    if (v >= float(limit)) return limit;  // ceil(v) >= limit
+    const int t = int(v);
+    return float(t) < v ? t + 1 : t;
+}
+// Centre c + 0.5 >= lo  <=>  c >= lo − 0.5; centre < hi  <=>  c < hi − 0.5.
+inline PixelRange pixel_centres_in(float lo, float hi, int limit) {
+    const int first = clamped_ceil(lo - 0.5f, limit);
+    const int end = clamped_ceil(hi - 0.5f, limit);
+    return {first, end > first ? end : first};
+}
 
 // --- Rendering ------------------------------------------------------------------------------
 

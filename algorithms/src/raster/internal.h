@@ -10,9 +10,11 @@
 //   ../raster.cpp     the entry points
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -236,7 +238,27 @@ struct Context {
     // (Traced, P is recorded, so it is always interpolated.)
     bool needs_surface_point = true;
     PhongBatch phong;  // filled across spans and triangles of one object, lit when full
+    // Rows are cleared to the background (and depth +inf) when first drawn into, so a row is
+    // in the cache when its pixels are tested; clearing the whole 10 MB image first (at
+    // 800 × 800) had it back from memory at every depth test. One flag per row, each set by
+    // the row's own thread; rows nothing touched are cleared at the end (finish_rows).
+    std::uint8_t* row_cleared = nullptr;
 };
+
+// Clears row y of the image to the background and depth +inf, unless it was already.
+inline void clear_row(Context& ctx, int y) {
+    if (ctx.row_cleared[y]) return;
+    ctx.row_cleared[y] = 1;
+    const std::size_t row = std::size_t(y) * std::size_t(ctx.frame.width);
+    std::fill_n(ctx.image.color.data() + row, ctx.frame.width, ctx.scene.background);
+    std::fill_n(ctx.image.depth.data() + row, ctx.frame.width,
+                std::numeric_limits<float>::infinity());
+}
+// Clears the rows of this band that nothing was drawn into.
+inline void finish_rows(Context& ctx) {
+    for (int y = 0; y < ctx.frame.height; ++y)
+        if (ctx.band.owns(y)) clear_row(ctx, y);
+}
 
 // The steps a render runs with: the reference policy, or the table the options gave.
 template <class Steps>

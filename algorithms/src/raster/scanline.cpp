@@ -208,6 +208,7 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
                 pixel_centres_in(std::min(a.x, b.x), std::max(a.x, b.x), ctx.frame.width);
             ++ctx.stats.scanlines;
             ctx.stats.pixels_tested += std::uint64_t(cols.end - cols.first);
+            clear_row(ctx, y);
             const Slot<ScanlineRecord> scanline = sink.scanline(triangle, y);
             if (scanline) {
                 ScanlineRecord& r = *scanline.at;

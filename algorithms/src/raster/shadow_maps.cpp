@@ -4,12 +4,12 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "internal.h"
+#include "workers.h"
 
 namespace shadelab::detail {
 
@@ -223,14 +223,11 @@ std::vector<ShadowMap> make_shadow_maps(const Scene& scene, const RenderOptions&
     }
     // Each face is drawn by one thread alone, so the maps are the same with any number.
     std::atomic<std::size_t> next{0};
-    auto work = [&] {
+    auto work = [&](int /*part*/) {
         for (std::size_t k; (k = next++) < jobs.size();)
             draw_shadow_face(scene, *jobs[k].face, jobs[k].size, jobs[k].orthographic);
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(threads, int(jobs.size())); ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
+    run_parallel(std::min<int>(threads, int(jobs.size())), work);  // kept threads (workers.h)
     return maps;
 }
 
