@@ -213,6 +213,19 @@ inline constexpr int kBandShift = 3;  // bands of 8 rows
 struct Band {
     int index = 0, count = 1;
     bool owns(int y) const { return count == 1 || (y >> kBandShift) % count == index; }
+    // The first row >= y of this thread's bands, and the row after y in them: a triangle's
+    // rows are walked band by band, so the rows of the other threads cost one step per
+    // band, not a test (and a division) per row.
+    int next(int y) const {
+        if (count == 1) return y;
+        const int band = y >> kBandShift;
+        const int ahead = (index - band % count + count) % count;  // bands to the next of ours
+        return ahead == 0 ? y : (band + ahead) << kBandShift;
+    }
+    int step(int y) const {
+        ++y;
+        return y & ((1 << kBandShift) - 1) ? y : next(y);  // within the band, or the next
+    }
 };
 
 struct Context {

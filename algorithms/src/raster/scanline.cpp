@@ -195,8 +195,8 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
         const WorkVertex& v_3 = half == 0 ? B : T;
         const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, ctx.frame.height)
                                           : pixel_centres_in(M.y, B.y, ctx.frame.height);
-        for (int y = rows.first; y < rows.end; ++y) {
-            if (!ctx.band.owns(y)) continue;  // another thread's row
+        // This thread's rows only (internal.h, Band): the others draw the rest.
+        for (int y = ctx.band.next(rows.first); y < rows.end; y = ctx.band.step(y)) {
             const float y_p = float(y) + 0.5f;
             // The scanline crosses edge 1–2 at a and edge 1–3 at b.
             const EdgeWeights w_a = steps.edge_weights(v_1.y, v_2.y, y_p);
