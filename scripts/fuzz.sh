@@ -43,7 +43,8 @@ seeds="tests/fuzz/corpus/$target"
 if [ "$target" = fuzz_trace ]; then
     # Trace seeds are rendered now rather than committed: the one-triangle lesson at every
     # trace level, and tests/fuzz/trace_seed.json (two lights, shadows, transparency, a coarse
-    # sphere), at 12x9 pixels, so that each section holds a few records.
+    # sphere), at 12x9 pixels, so that each section holds a few records; compressed (the
+    # default) and stored as they are.
     cmake --build "$build" -j2 --target shadelab
     cli="$build/visualizer/cli/shadelab"
     seeds="$build/seeds/fuzz_trace"
@@ -56,6 +57,12 @@ if [ "$target" = fuzz_trace ]; then
         done
         "$cli" render tests/fuzz/trace_seed.json --shading $shading --out "$png" \
             --trace "$seeds/mixed-$shading.sltrace" >/dev/null
+        # The same with every section stored as it is (--trace-compression 0), so that
+        # mutations of the records reach validate_trace, not only zstd's checksum.
+        "$cli" render tests/fuzz/trace_seed.json --shading $shading --out "$png" \
+            --trace-compression 0 --trace "$seeds/mixed-$shading-raw.sltrace" >/dev/null
+        "$cli" render lessons/scenes/single_triangle.json --size 12x9 --shading $shading \
+            --trace-compression 0 --out "$png" --trace "$seeds/triangle-$shading-raw.sltrace" >/dev/null
     done
 fi
 

@@ -5,7 +5,7 @@ set -eu
 
 packages="g++ make cmake pkg-config
 libglm-dev catch2 libbenchmark-dev libstb-dev
-nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
+nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libzstd-dev
 libsdl2-dev libimgui-dev libgl-dev libfreetype-dev
 libcairo2-dev libpango1.0-dev fontconfig fonts-ipaexfont-gothic libgif-dev
 xvfb xauth

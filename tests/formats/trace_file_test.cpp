@@ -61,10 +61,24 @@ void write_bytes(const std::filesystem::path& file, const std::vector<std::uint8
     out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 }
 
-// The good file's bytes, written once by write_trace.
+// The good file's bytes, written once by write_trace with the records stored as they are
+// (level 0), so that a test can change a record in place.
 const std::vector<std::uint8_t>& good_bytes() {
     static const std::vector<std::uint8_t> bytes = [] {
         const auto file = out_file("good.sltrace");
+        shadelab::formats::TraceWriteOptions o;
+        o.level = 0;
+        shadelab::formats::write_trace(file, single_triangle_trace(), o);
+        return read_bytes(file);
+    }();
+    return bytes;
+}
+
+// The same trace as write_trace stores it by default: every section but the header
+// compressed.
+const std::vector<std::uint8_t>& compressed_bytes() {
+    static const std::vector<std::uint8_t> bytes = [] {
+        const auto file = out_file("compressed.sltrace");
         shadelab::formats::write_trace(file, single_triangle_trace());
         return read_bytes(file);
     }();
@@ -96,18 +110,42 @@ void fix_checksum(std::vector<std::uint8_t>& b) {
 }
 
 // Where a section starts (its u32 tag), found by walking the layout of docs/trace-format.md:
-// 8-byte magic, u32 version, u32 count, then sections of 16 header bytes + size × count.
+// 8-byte magic, u32 version, u32 count, then sections. Version 3: 28 header bytes (u32 tag,
+// u32 record size, u64 count, u32 encoding, u64 stored bytes) + the stored bytes; version 2:
+// 16 header bytes + size × count.
+constexpr std::size_t kSectionHeader = 28;
 std::size_t section_offset(const std::vector<std::uint8_t>& b, const char (&name)[5]) {
     std::uint32_t want;
     std::memcpy(&want, name, 4);
+    const bool v2 = get<std::uint32_t>(b, 8) == 2;
     std::size_t at = 16;
     while (at + 16 <= b.size() - 8) {
         if (get<std::uint32_t>(b, at) == want) return at;
-        at += 16 + std::size_t(get<std::uint32_t>(b, at + 4)) *
-                       std::size_t(get<std::uint64_t>(b, at + 8));
+        at += v2 ? 16 + std::size_t(get<std::uint32_t>(b, at + 4)) *
+                            std::size_t(get<std::uint64_t>(b, at + 8))
+                 : kSectionHeader + std::size_t(get<std::uint64_t>(b, at + 20));
     }
     FAIL("no section " << name);
     return 0;
+}
+// The stored bytes of a version 3 section, and the file with them replaced (the section's
+// stored size updated and the checksum recomputed).
+std::vector<std::uint8_t> stored_of(const std::vector<std::uint8_t>& b, const char (&name)[5]) {
+    const std::size_t at = section_offset(b, name);
+    const auto n = std::size_t(get<std::uint64_t>(b, at + 20));
+    return {b.begin() + std::ptrdiff_t(at + kSectionHeader),
+            b.begin() + std::ptrdiff_t(at + kSectionHeader + n)};
+}
+std::vector<std::uint8_t> with_stored(const std::vector<std::uint8_t>& b, const char (&name)[5],
+                                      const std::vector<std::uint8_t>& stored) {
+    const std::size_t at = section_offset(b, name);
+    const auto n = std::size_t(get<std::uint64_t>(b, at + 20));
+    std::vector<std::uint8_t> out(b.begin(), b.begin() + std::ptrdiff_t(at + kSectionHeader));
+    put<std::uint64_t>(out, at + 20, stored.size());
+    out.insert(out.end(), stored.begin(), stored.end());
+    out.insert(out.end(), b.begin() + std::ptrdiff_t(at + kSectionHeader + n), b.end());
+    fix_checksum(out);
+    return out;
 }
 
 // Writes `bytes` to `name` and reads it back, expecting an InputError.
@@ -171,30 +209,123 @@ TEST_CASE("A trace written and read back has byte-identical records", "[formats]
 
 TEST_CASE("The file is magic, version, 13 sections of the documented sizes and a checksum",
           "[formats][trace]") {
-    const auto& b = good_bytes();
     const Trace& t = single_triangle_trace();
-    CHECK(std::memcmp(b.data(), "SLTRACE\0", 8) == 0);
-    CHECK(get<std::uint32_t>(b, 8) == 2);    // version
-    CHECK(get<std::uint32_t>(b, 12) == 13);  // HEAD + 12 record sections
-    // HEAD is the first section: one 60-byte header record.
-    CHECK(section_offset(b, "HEAD") == 16);
-    CHECK(get<std::uint32_t>(b, 20) == 60);
-    CHECK(get<std::uint64_t>(b, 24) == 1);
-    // PIXL: 20-byte records, as many as the trace holds; SCAN: 84-byte records.
+    for (const bool compressed : {false, true}) {
+        INFO((compressed ? "compressed" : "stored as they are"));
+        const auto& b = compressed ? compressed_bytes() : good_bytes();
+        CHECK(std::memcmp(b.data(), "SLTRACE\0", 8) == 0);
+        CHECK(get<std::uint32_t>(b, 8) == 3);    // version
+        CHECK(get<std::uint32_t>(b, 12) == 13);  // HEAD + 12 record sections
+        // HEAD is the first section, always stored as it is: one 60-byte header record.
+        CHECK(section_offset(b, "HEAD") == 16);
+        CHECK(get<std::uint32_t>(b, 20) == 60);
+        CHECK(get<std::uint64_t>(b, 24) == 1);
+        CHECK(get<std::uint32_t>(b, 32) == 0);   // encoding 0: as it is
+        CHECK(get<std::uint64_t>(b, 36) == 60);  // stored bytes
+        CHECK(std::memcmp(b.data() + 44, &t.header, 60) == 0);
+        // PIXL: 20-byte records, as many as the trace holds; SCAN: 84-byte records.
+        const std::size_t pixl = section_offset(b, "PIXL");
+        CHECK(get<std::uint32_t>(b, pixl + 4) == 20);
+        CHECK(get<std::uint64_t>(b, pixl + 8) == t.pixels.size());
+        const std::size_t scan = section_offset(b, "SCAN");
+        CHECK(get<std::uint32_t>(b, scan + 4) == 84);
+        CHECK(get<std::uint64_t>(b, scan + 8) == t.scanlines.size());
+        // LGHT: the scene's one light, 44 bytes.
+        const std::size_t lght = section_offset(b, "LGHT");
+        CHECK(get<std::uint32_t>(b, lght + 4) == 44);
+        CHECK(get<std::uint64_t>(b, lght + 8) == 1);
+        CHECK(get<std::uint64_t>(b, b.size() - 8) == fnv1a_64(b.data(), b.size() - 8));
+        if (!compressed) {
+            // Every section stored as it is: 16 file-header bytes, 28 per section header (13
+            // sections), the records as in memory, and the 8-byte checksum.
+            CHECK(b.size() == 16 + 13 * 28 + t.byte_size() + 8);
+            CHECK(get<std::uint32_t>(b, pixl + 16) == 0);
+            CHECK(get<std::uint64_t>(b, pixl + 20) == t.pixels.size() * 20);
+            CHECK(std::memcmp(b.data() + pixl + 28, t.pixels.data(), t.pixels.size() * 20) == 0);
+        } else {
+            // The pixels and scanlines are one zstd frame each (encoding 1; a frame starts with
+            // zstd's magic number 0xFD2FB528), in fewer bytes than the records.
+            for (const std::size_t at : {pixl, scan}) {
+                CHECK(get<std::uint32_t>(b, at + 16) == 1);
+                CHECK(get<std::uint32_t>(b, at + 28) == 0xFD2FB528u);
+            }
+            CHECK(get<std::uint64_t>(b, pixl + 20) < t.pixels.size() * 20);
+            CHECK(b.size() < good_bytes().size());
+        }
+    }
+}
+
+TEST_CASE("Every shipped scene in every mode round-trips bit for bit, compressed or not",
+          "[formats][trace]") {
+    const char* scenes[] = {"single_triangle", "coarse_sphere", "four_spheres", "african_head",
+                            "glass_sphere",    "lit_sphere",    "normal_fan"};
+    const shadelab::ShadingMode modes[] = {
+        shadelab::ShadingMode::Flat, shadelab::ShadingMode::Gouraud, shadelab::ShadingMode::Phong};
+    for (const char* name : scenes) {
+        const shadelab::Scene scene =
+            shadelab::load_scene(kRoot / "lessons/scenes" / (std::string(name) + ".json"));
+        for (const shadelab::ShadingMode mode : modes) {
+            shadelab::RenderOptions options;
+            options.shading = mode;
+            Trace t;
+            shadelab::TraceRecorder recorder(t);
+            shadelab::Image image;
+            shadelab::render(scene, options, image, recorder);
+            for (const int level : {0, shadelab::formats::kTraceCompressionLevel}) {
+                INFO(name << ", mode " << int(mode) << ", level " << level);
+                const auto file = out_file("every_scene.sltrace");
+                shadelab::formats::TraceWriteOptions o;
+                o.level = level;
+                const std::uint64_t size = shadelab::formats::write_trace(file, t, o);
+                CHECK(size == std::filesystem::file_size(file));
+                if (level == 0) CHECK(size == 16 + 13 * 28 + t.byte_size() + 8);
+                shadelab::formats::TraceFileInfo info;
+                const Trace r = shadelab::formats::read_trace(file, &info);
+                CHECK(info.version == 3);
+                CHECK(info.file_bytes == size);
+                CHECK(std::memcmp(&r.header, &t.header, sizeof t.header) == 0);
+                require_same_records(r.materials, t.materials, "materials");
+                require_same_records(r.lights, t.lights, "lights");
+                require_same_records(r.objects, t.objects, "objects");
+                require_same_records(r.normals, t.normals, "normals");
+                require_same_records(r.contributions, t.contributions, "contributions");
+                require_same_records(r.vertices, t.vertices, "vertices");
+                require_same_records(r.lightings, t.lightings, "lightings");
+                require_same_records(r.light_terms, t.light_terms, "light_terms");
+                require_same_records(r.triangles, t.triangles, "triangles");
+                require_same_records(r.scanlines, t.scanlines, "scanlines");
+                require_same_records(r.pixels, t.pixels, "pixels");
+                require_same_records(r.composites, t.composites, "composites");
+            }
+        }
+    }
+}
+
+TEST_CASE("A version 2 file (the records as they are, 16-byte section headers) is still read",
+          "[formats][trace]") {
+    const Trace& t = single_triangle_trace();
+    const auto file = out_file("v2.sltrace");
+    shadelab::formats::TraceWriteOptions o;
+    o.version = 2;
+    shadelab::formats::write_trace(file, t, o);
+    const auto b = read_bytes(file);
+    // The version 2 layout, checked here by hand: 16 + 13 × 16 + the records + 8 bytes, each
+    // section a u32 tag, u32 size, u64 count and the records exactly as in memory.
+    REQUIRE(b.size() == 16 + 13 * 16 + t.byte_size() + 8);
+    CHECK(get<std::uint32_t>(b, 8) == 2);
+    CHECK(section_offset(b, "MATL") == 92);  // 16 + HEAD's 16 + 60
     const std::size_t pixl = section_offset(b, "PIXL");
-    CHECK(get<std::uint32_t>(b, pixl + 4) == 20);
     CHECK(get<std::uint64_t>(b, pixl + 8) == t.pixels.size());
-    const std::size_t scan = section_offset(b, "SCAN");
-    CHECK(get<std::uint32_t>(b, scan + 4) == 84);
-    CHECK(get<std::uint64_t>(b, scan + 8) == t.scanlines.size());
-    // LGHT: the scene's one light, 44 bytes.
-    const std::size_t lght = section_offset(b, "LGHT");
-    CHECK(get<std::uint32_t>(b, lght + 4) == 44);
-    CHECK(get<std::uint64_t>(b, lght + 8) == 1);
-    // Size: 16 file-header bytes, 16 per section header (13 sections), the records, and the
-    // 8-byte checksum. byte_size() counts the header record and every record vector.
-    CHECK(b.size() == 16 + 13 * 16 + t.byte_size() + 8);
+    CHECK(std::memcmp(b.data() + pixl + 16, t.pixels.data(), t.pixels.size() * 20) == 0);
     CHECK(get<std::uint64_t>(b, b.size() - 8) == fnv1a_64(b.data(), b.size() - 8));
+    shadelab::formats::TraceFileInfo info;
+    const Trace r = shadelab::formats::read_trace(file, &info);
+    CHECK(info.version == 2);
+    CHECK(info.stored[11] == t.pixels.size() * 20);  // pixels: the twelfth section
+    require_same_records(r.pixels, t.pixels, "pixels");
+    require_same_records(r.scanlines, t.scanlines, "scanlines");
+    require_same_records(r.vertices, t.vertices, "vertices");
+    CHECK(r.byte_size() == t.byte_size());
 }
 
 // --- Damage ------------------------------------------------------------------------------
@@ -221,14 +352,14 @@ TEST_CASE("A truncated trace is Truncated, naming the file and where it ends",
         CHECK_THAT(e.message(), Contains("checksum"));
     }
     SECTION("62 bytes: inside the header record") {
-        // 16 file-header bytes + 16 section-header bytes; the 60-byte record is cut.
+        // 16 file-header bytes + 28 section-header bytes; the 60-byte record is cut.
         const InputError e = read_error("cut62.sltrace", first_bytes(62));
         CHECK(e.code() == ErrorCode::Truncated);
         CHECK_THAT(e.message(), Contains("section 'header'"));
     }
     SECTION("inside the pixel records") {
         // Three whole pixel records and 5 bytes of the fourth, then nothing.
-        const std::size_t cut = section_offset(g, "PIXL") + 16 + 3 * 20 + 5;
+        const std::size_t cut = section_offset(g, "PIXL") + kSectionHeader + 3 * 20 + 5;
         const InputError e = read_error("cut_pixels.sltrace", first_bytes(cut));
         CHECK(e.code() == ErrorCode::Truncated);
         CHECK_THAT(e.what(), Contains("cut_pixels.sltrace"));
@@ -236,7 +367,8 @@ TEST_CASE("A truncated trace is Truncated, naming the file and where it ends",
     }
     SECTION("the checksum missing") {
         // The last 8 bytes were the checksum: the reader takes the last 8 it has as the
-        // checksum, so the final section (composites, empty: 16 header bytes) loses its count.
+        // checksum, so the final section (composites, empty: 28 header bytes) loses its
+        // stored size.
         REQUIRE(single_triangle_trace().composites.empty());
         const InputError e = read_error("no_checksum.sltrace", first_bytes(g.size() - 8));
         CHECK(e.code() == ErrorCode::Truncated);
@@ -249,7 +381,7 @@ TEST_CASE("A changed byte fails the checksum", "[formats][trace][errors]") {
     // Byte 4 of pixel record 0 is the first byte of its z_p (after the u32 flags); the
     // structure stays valid.
     static_assert(offsetof(shadelab::PixelRecord, z_p) == 4);
-    const std::size_t at = section_offset(b, "PIXL") + 16 + 4;
+    const std::size_t at = section_offset(b, "PIXL") + kSectionHeader + 4;
     b[at] ^= 0x40;
     const InputError e = read_error("flipped.sltrace", b);
     CHECK(e.code() == ErrorCode::Corrupt);
@@ -260,19 +392,19 @@ TEST_CASE("A changed byte fails the checksum", "[formats][trace][errors]") {
 TEST_CASE("A newer version, another file, a changed record size or extra bytes are named",
           "[formats][trace][errors]") {
     std::vector<std::uint8_t> b = good_bytes();
-    SECTION("version 3") {
-        put<std::uint32_t>(b, 8, 3);
-        const InputError e = read_error("v3.sltrace", b);
+    SECTION("version 4") {
+        put<std::uint32_t>(b, 8, 4);
+        const InputError e = read_error("v4.sltrace", b);
         CHECK(e.code() == ErrorCode::UnsupportedVersion);
-        CHECK_THAT(e.place(), Contains("v3.sltrace"));
-        CHECK(e.message() == "version 3 is newer than this build reads (up to 2)");
+        CHECK_THAT(e.place(), Contains("v4.sltrace"));
+        CHECK(e.message() == "version 4 is newer than this build reads (up to 3)");
     }
     SECTION("version 1, the layout before the compact records") {
         put<std::uint32_t>(b, 8, 1);
         const InputError e = read_error("v1.sltrace", b);
         CHECK(e.code() == ErrorCode::UnsupportedVersion);
         CHECK(e.message() ==
-              "version 1 is older than this build reads (2): render the scene "
+              "version 1 is older than this build reads (2 and 3): render the scene "
               "again to make a new trace");
     }
     SECTION("version 0") {
@@ -324,7 +456,7 @@ TEST_CASE("A valid checksum over a bad cross-reference is Corrupt, naming the re
     static_assert(offsetof(shadelab::ScanlineRecord, half) == 6);
     static_assert(offsetof(shadelab::ScanlineRecord, first_pixel) == 18 * 4);
     static_assert(offsetof(shadelab::ScanlineRecord, first_x) == 19 * 4);
-    const std::size_t scan0 = section_offset(b, "SCAN") + 16;
+    const std::size_t scan0 = section_offset(b, "SCAN") + kSectionHeader;
     SECTION("a scanline's pixel range") {
         put<std::uint32_t>(b, scan0 + 18 * 4, 0x7fffff00u);
         fix_checksum(b);
@@ -350,7 +482,7 @@ TEST_CASE("A valid checksum over a bad cross-reference is Corrupt, naming the re
         CHECK_THAT(e.message(), Contains("half 2 is not 0 or 1"));
     }
     SECTION("a pixel's unknown flag") {
-        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 20, 0x100u);
+        put<std::uint32_t>(b, section_offset(b, "PIXL") + kSectionHeader + 3 * 20, 0x100u);
         fix_checksum(b);
         const InputError e = read_error("bad_flags.sltrace", b);
         CHECK(e.code() == ErrorCode::Corrupt);
@@ -358,7 +490,7 @@ TEST_CASE("A valid checksum over a bad cross-reference is Corrupt, naming the re
         CHECK_THAT(e.message(), Contains("unknown flags 256"));
     }
     SECTION("a lit pixel in a Gouraud scanline, which owns no lighting records") {
-        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 20,
+        put<std::uint32_t>(b, section_offset(b, "PIXL") + kSectionHeader + 3 * 20,
                            shadelab::PixelDepthPass | shadelab::PixelLit);
         fix_checksum(b);
         const InputError e = read_error("bad_lit.sltrace", b);
@@ -366,7 +498,7 @@ TEST_CASE("A valid checksum over a bad cross-reference is Corrupt, naming the re
         CHECK_THAT(e.message(), Contains("lit pixels but no first_lighting"));
     }
     SECTION("a transparent pixel without its composite") {
-        put<std::uint32_t>(b, section_offset(b, "PIXL") + 16 + 3 * 20,
+        put<std::uint32_t>(b, section_offset(b, "PIXL") + kSectionHeader + 3 * 20,
                            shadelab::PixelDepthPass | shadelab::PixelTransparent);
         fix_checksum(b);
         const InputError e = read_error("bad_composite.sltrace", b);
@@ -380,6 +512,197 @@ TEST_CASE("A valid checksum over a bad cross-reference is Corrupt, naming the re
         CHECK(e.code() == ErrorCode::Corrupt);
         CHECK_THAT(e.message(), Contains("checksum mismatch"));
     }
+}
+
+TEST_CASE("Damaged compressed records are located errors", "[formats][trace][errors]") {
+    const auto& c = compressed_bytes();
+    const Trace& t = single_triangle_trace();
+    const std::size_t pixl = section_offset(c, "PIXL");
+    REQUIRE(get<std::uint32_t>(c, pixl + 16) == 1);  // compressed
+    const std::string at = "section 'pixels' (at byte " + std::to_string(pixl) + ")";
+    const std::vector<std::uint8_t> frame = stored_of(c, "PIXL");
+    const std::size_t frame_at = pixl + kSectionHeader, frame_end = frame_at + frame.size();
+    const std::size_t raw = t.pixels.size() * 20;  // 355 records of 20 bytes: 7100
+    REQUIRE(raw == 7100);
+    SECTION("a flipped byte in the frame's own checksum (its last 4 bytes)") {
+        std::vector<std::uint8_t> b = c;
+        b[frame_end - 1] ^= 0x01;
+        fix_checksum(b);  // the file's checksum is right: only zstd's can tell
+        const InputError e = read_error("z_checksum.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.place(), Contains("z_checksum.sltrace"));
+        CHECK(e.message() ==
+              at + ": the compressed records are damaged (Restored data doesn't match checksum)");
+    }
+    SECTION("a flipped byte inside the frame, the file's checksum left as it was") {
+        // The section walk (and zstd) runs before the file's checksum is compared.
+        std::vector<std::uint8_t> b = c;
+        b[frame_at + frame.size() / 2] ^= 0x20;
+        const InputError e = read_error("z_flipped.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.message(), StartsWith(at + ": the compressed records are damaged ("));
+    }
+    SECTION("the frame cut short, its stored size cut to match") {
+        const std::vector<std::uint8_t> half(frame.begin(),
+                                             frame.begin() + std::ptrdiff_t(frame.size() / 2));
+        const InputError e = read_error("z_short.sltrace", with_stored(c, "PIXL", half));
+        CHECK(e.code() == ErrorCode::Truncated);
+        CHECK(e.message() == at + ": the compressed records end after 0 of 7100 bytes");
+    }
+    SECTION("the file cut inside a compressed section") {
+        // 20 bytes of the frame, the last 8 of which the reader takes for the checksum.
+        std::vector<std::uint8_t> b(c.begin(), c.begin() + std::ptrdiff_t(frame_at + 20));
+        const InputError e = read_error("z_cut.sltrace", b);
+        CHECK(e.code() == ErrorCode::Truncated);
+        CHECK(e.message() == at + " claims " + std::to_string(frame.size()) +
+                                 " stored bytes but the file ends after 12");
+    }
+    SECTION("a record count the frame's size does not match") {
+        std::vector<std::uint8_t> b = c;
+        put<std::uint64_t>(b, pixl + 8, t.pixels.size() + 1);
+        fix_checksum(b);
+        const InputError e = read_error("z_count.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK(e.message() ==
+              at + ": the zstd frame declares 7100 bytes, expected 356 records × 20 = 7120");
+    }
+    // A zstd frame by hand (RFC 8878): magic, a frame header descriptor 0xE0 (single segment,
+    // an 8-byte content size, no checksum), the content size, then RLE blocks, each a 3-byte
+    // header (bit 0 last block, bits 1-2 type 1 = RLE, bits 3-23 the size, at most 128 KiB)
+    // and the one byte repeated.
+    auto rle_frame = [](std::uint64_t content, std::size_t blocks) {
+        std::vector<std::uint8_t> f = {0x28, 0xB5, 0x2F, 0xFD, 0xE0};
+        for (int i = 0; i < 8; ++i) f.push_back(std::uint8_t(content >> (8 * i)));
+        for (std::size_t k = 0; k < blocks; ++k) {
+            const std::uint64_t left = content - std::min<std::uint64_t>(content, k * 131072ull);
+            const auto n = std::uint32_t(std::min<std::uint64_t>(left, 131072));
+            const std::uint32_t h = (k + 1 == blocks ? 1u : 0u) | (1u << 1) | (n << 3);
+            f.push_back(std::uint8_t(h));
+            f.push_back(std::uint8_t(h >> 8));
+            f.push_back(std::uint8_t(h >> 16));
+            f.push_back(0);
+        }
+        return f;
+    };
+    SECTION("a bomb: a 17-byte frame that declares 100 000 pixel records, 2 MB") {
+        // One block holds at most 128 KiB, and takes at least 4 bytes: 17 bytes hold at most
+        // 32768 · 17 = 557 056. Refused before anything is allocated.
+        std::vector<std::uint8_t> b = with_stored(c, "PIXL", rle_frame(2'000'000, 1));
+        put<std::uint64_t>(b, pixl + 8, 100'000);
+        fix_checksum(b);
+        const InputError e = read_error("z_bomb.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK(e.message() == at + ": the zstd frame declares 2000000 bytes, more than its 17 " +
+                                 "stored bytes can hold (at most 557056)");
+    }
+    SECTION("a real bomb: 610 kB of RLE blocks that unpack to 20 GB of pixel records") {
+        // 10⁹ records of 20 bytes = 2·10¹⁰ bytes in ⌈2·10¹⁰ / 131072⌉ = 152 588 blocks of 4
+        // bytes: a valid frame, refused because the trace would pass kMaxTraceReadBytes.
+        const std::uint64_t content = 20'000'000'000ull;
+        const std::vector<std::uint8_t> f = rle_frame(content, 152'588);
+        REQUIRE(f.size() == 13 + 4 * 152'588);
+        std::vector<std::uint8_t> b = with_stored(c, "PIXL", f);
+        put<std::uint64_t>(b, pixl + 8, 1'000'000'000ull);
+        fix_checksum(b);
+        const InputError e = read_error("z_real_bomb.sltrace", b);
+        CHECK(e.code() == ErrorCode::LimitExceeded);
+        // Counted so far: every section before the pixels (the header included), then these.
+        const std::uint64_t total = t.byte_size() - raw + content;
+        CHECK(e.message() == at + ": the records reach " + std::to_string(total) +
+                                 " bytes in memory, more than a trace may hold (17179869184, "
+                                 "kMaxTraceReadBytes in shadelab/formats/trace_file.h)");
+    }
+    SECTION("stored bytes that are not a zstd frame") {
+        const std::string text = "not a zstd frame";
+        const InputError e =
+            read_error("z_not_zstd.sltrace",
+                       with_stored(c, "PIXL", std::vector<std::uint8_t>(text.begin(), text.end())));
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK(e.message() == at + ": the stored bytes are not a zstd frame");
+    }
+    SECTION("bytes after the frame") {
+        std::vector<std::uint8_t> longer = frame;
+        longer.insert(longer.end(), 3, std::uint8_t(0));
+        const InputError e = read_error("z_after.sltrace", with_stored(c, "PIXL", longer));
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK(e.message() == at + ": 3 stored bytes after the zstd frame");
+    }
+    SECTION("an unknown encoding") {
+        std::vector<std::uint8_t> b = c;
+        put<std::uint32_t>(b, pixl + 16, 7);
+        fix_checksum(b);
+        const InputError e = read_error("z_encoding.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK(e.message() == at + ": unknown encoding 7 (0 as is, 1 zstd)");
+    }
+    SECTION("records stored as they are, with a stored size that disagrees") {
+        std::vector<std::uint8_t> b = good_bytes();
+        const std::size_t p = section_offset(b, "PIXL");
+        put<std::uint64_t>(b, p + 20, raw + 1);
+        fix_checksum(b);
+        const InputError e = read_error("z_raw_size.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK(e.message() == "section 'pixels' (at byte " + std::to_string(p) +
+                                 "): 7101 stored bytes for 355 records of 20 bytes stored as "
+                                 "they are");
+    }
+}
+
+TEST_CASE("A compressed trace cut at every byte, or with any one byte changed, is refused",
+          "[formats][trace][errors]") {
+    const auto& c = compressed_bytes();
+    for (std::size_t n = 0; n < c.size(); ++n) {
+        INFO("the first " << n << " bytes");
+        try {
+            (void)shadelab::formats::parse_trace(c.data(), n, "cut");
+            FAIL("loaded");
+        } catch (const InputError& e) {
+            CHECK((e.code() == ErrorCode::Truncated || e.code() == ErrorCode::Corrupt));
+            CHECK_THAT(std::string(e.what()), StartsWith("cut: "));
+        }
+    }
+    // Each byte flipped with the file's checksum recomputed, so that the change reaches the
+    // section walk, zstd and validate_trace: it loads (a changed float in the header, say) or
+    // is an InputError, never a crash. A flip inside a zstd frame never changes a record
+    // silently: zstd's structure or its checksum of the records refuses it, or the flip hit a
+    // bit zstd does not read (the frame header's unused bit, a table entry no symbol uses)
+    // and every record is as written.
+    const Trace& t = single_triangle_trace();
+    std::vector<bool> in_frame(c.size(), false);
+    std::size_t frames = 0;
+    for (std::size_t at = 16; at + 8 < c.size();) {
+        const auto stored = std::size_t(get<std::uint64_t>(c, at + 20));
+        if (get<std::uint32_t>(c, at + 16) == 1) {
+            ++frames;
+            for (std::size_t k = 0; k < stored; ++k) in_frame[at + kSectionHeader + k] = true;
+        }
+        at += kSectionHeader + stored;
+    }
+    CHECK(frames >= 5);  // at least the normals, vertices, lightings, scanlines, pixels
+    std::size_t refused = 0, flips = 0;
+    for (std::size_t at = 0; at + 8 < c.size(); ++at) {
+        std::vector<std::uint8_t> b = c;
+        b[at] ^= 0x10;
+        fix_checksum(b);
+        try {
+            const Trace r = shadelab::formats::parse_trace(b.data(), b.size(), "flipped");
+            if (in_frame[at]) {
+                INFO("byte " << at << ", inside a zstd frame, loaded");
+                require_same_records(r.normals, t.normals, "normals");
+                require_same_records(r.vertices, t.vertices, "vertices");
+                require_same_records(r.lightings, t.lightings, "lightings");
+                require_same_records(r.light_terms, t.light_terms, "light_terms");
+                require_same_records(r.triangles, t.triangles, "triangles");
+                require_same_records(r.scanlines, t.scanlines, "scanlines");
+                require_same_records(r.pixels, t.pixels, "pixels");
+            }
+        } catch (const InputError& e) {
+            refused += in_frame[at] ? 1 : 0;
+            CHECK_THAT(std::string(e.what()), StartsWith("flipped: "));
+        }
+        flips += in_frame[at] ? 1 : 0;
+    }
+    CHECK(refused * 10 >= flips * 9);  // zstd refuses nearly every flip in a frame
 }
 
 TEST_CASE("A missing trace file is MissingFile, naming it", "[formats][trace][errors]") {
@@ -441,6 +764,26 @@ TEST_CASE("The JSON export holds the recorded numbers under trace.h's names",
 
     CHECK(doc["vertices"][1]["I"][0].get<float>() == t.vertices[1].I.r);
     CHECK(doc["triangles"][0]["outcome"] == "drawn");
+}
+
+TEST_CASE("The JSON export is the same from a file of either version as it was before",
+          "[formats][trace][json]") {
+    // kBefore: the FNV-1a of the single triangle's export made by the build before trace
+    // format 3 (shadelab trace export t.sltrace -o t.json, a version 2 file).
+    constexpr std::uint64_t kBefore = 0x4be5a9912dd62f40ull;
+    const Trace& t = single_triangle_trace();
+    for (const std::uint32_t version : {2u, 3u}) {
+        INFO("version " << version);
+        const auto file = out_file("json_v" + std::to_string(version) + ".sltrace");
+        shadelab::formats::TraceWriteOptions o;
+        o.version = version;
+        shadelab::formats::write_trace(file, t, o);
+        std::ostringstream out;
+        shadelab::formats::export_trace_json(shadelab::formats::read_trace(file), out);
+        const std::string json = out.str();
+        CHECK(fnv1a_64(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()) == kBefore);
+        CHECK_THAT(json, Contains("\"version\": 2"));
+    }
 }
 
 TEST_CASE("The JSON export refuses more pixel records than its limit",

@@ -24,6 +24,7 @@ struct RenderArgs {
     std::string scene, out, trace, shading, size, level = "pixels", region;
     std::int64_t object = -1, triangle = -1;
     double max_mb = 2048;
+    int compression = formats::kTraceCompressionLevel;  // zstd level of the trace file
     bool no_shadows = false;
     int threads = 0;   // untraced renders: 0 is one per core
     std::string lang;  // ja | en | ja+en; empty: the locale's (lang.h)
@@ -109,16 +110,19 @@ void run_render(const RenderArgs& a) {
                 static_cast<unsigned long long>(stats.pixels_written),
                 static_cast<unsigned long long>(stats.lighting_evaluations));
     if (!a.trace.empty()) {
-        formats::write_trace(a.trace, trace);
-        std::printf(lang == Lang::English
-                        ? "%s: %zu pixel, %zu scanline, %zu triangle records, %s%s\n"
-                        : "%s: 記録 画素 %zu, 走査線 %zu, 三角形 %zu, %s%s\n",
-                    a.trace.c_str(), trace.pixels.size(), trace.scanlines.size(),
-                    trace.triangles.size(), format_bytes(trace.byte_size()).c_str(),
-                    !trace.header.truncated ? ""
-                    : lang == Lang::English
-                        ? " (TRUNCATED at --trace-max-mb: trace a --region or raise the limit)"
-                        : " (--trace-max-mb で打ち切り: --region で範囲を絞るか上限を上げる)");
+        formats::TraceWriteOptions wo;
+        wo.level = a.compression;
+        const std::uint64_t file_bytes = formats::write_trace(a.trace, trace, wo);
+        std::printf(
+            lang == Lang::English
+                ? "%s: %zu pixel, %zu scanline, %zu triangle records, %s (%s in the file)%s\n"
+                : "%s: 記録 画素 %zu, 走査線 %zu, 三角形 %zu, %s (ファイル %s)%s\n",
+            a.trace.c_str(), trace.pixels.size(), trace.scanlines.size(), trace.triangles.size(),
+            format_bytes(trace.byte_size()).c_str(), format_bytes(file_bytes).c_str(),
+            !trace.header.truncated ? ""
+            : lang == Lang::English
+                ? " (TRUNCATED at --trace-max-mb: trace a --region or raise the limit)"
+                : " (--trace-max-mb で打ち切り: --region で範囲を絞るか上限を上げる)");
     }
 }
 
@@ -144,6 +148,10 @@ void add_render_command(CLI::App& app) {
                     "Stop recording beyond this many MB (default 2048)")
         ->check(finite_validator())
         ->check(CLI::Range(1.0, 1e6));
+    cmd->add_option("--trace-compression", args->compression,
+                    "zstd level of the trace file, 1..19 (default 3); 0 stores the records as "
+                    "they are")
+        ->check(CLI::Range(0, formats::kMaxTraceCompressionLevel));
     cmd->add_flag("--no-shadows", args->no_shadows, "Ignore every light's shadows");
     cmd->add_option("--threads", args->threads,
                     "Threads of an untraced render (default 0: one per core; the image is the "

@@ -110,7 +110,8 @@ void run_show(const TraceArgs& a) {
 }
 
 void run_stats(const TraceArgs& a) {
-    const Trace t = formats::read_trace(a.file);
+    formats::TraceFileInfo info;
+    const Trace t = formats::read_trace(a.file, &info);
     const TraceHeader& h = t.header;
     const Lang lang = parse_lang(a.lang);
     const std::string mode(to_string(ShadingMode(h.shading)));
@@ -125,12 +126,17 @@ void run_stats(const TraceArgs& a) {
            size + ", " + mode + " シェーディング, 光源 " + lights + " 個, " + level + " まで記録" +
                (h.truncated ? "（上限で打ち切り）" : ""))
             .c_str());
+    // Each section: its records, their bytes in memory, and what they take in the file
+    // (compressed, from version 3 on). info.stored[0] is the header's.
+    std::size_t section = 1;
     auto row = [&](const char* name, const char* name_ja, std::size_t n, std::size_t record) {
         const std::string label = tr(lang, name, name_ja);
         const std::size_t pad = label.size() - display_width(label);  // wide characters
-        std::printf("  %-*s %10zu %s  %10s\n", int(14 + pad), label.c_str(), n,
+        std::printf("  %-*s %10zu %s  %10s  %10s %s\n", int(14 + pad), label.c_str(), n,
                     tr(lang, "records", "件").c_str(),
-                    format_bytes(std::uint64_t(n) * record).c_str());
+                    format_bytes(std::uint64_t(n) * record).c_str(),
+                    format_bytes(info.stored[section++]).c_str(),
+                    tr(lang, "in the file", "(ファイル内)").c_str());
     };
     row("materials", "材質", t.materials.size(), sizeof(MaterialRecord));
     row("lights", "光源", t.lights.size(), sizeof(LightRecord));
@@ -168,14 +174,23 @@ void run_stats(const TraceArgs& a) {
                              "照明計算: " + n(t.lightings.size()) + " 回（影の中の光源項 " +
                                  n(shadowed) + "）")
                               .c_str());
-    std::string total = tr(lang, "total ", "合計 ") + format_bytes(t.byte_size());
-    if (!t.pixels.empty()) {
+    // Both sizes: the records in memory (what the player holds) and the file (version 3
+    // stores the sections compressed), each per pixel record.
+    auto per_pixel = [&](std::uint64_t bytes) {
+        if (t.pixels.empty()) return std::string();
         char per[64];
-        std::snprintf(per, sizeof per, "%.1f", double(t.byte_size()) / double(t.pixels.size()));
-        total += tr(lang, std::string(", ") + per + " bytes per pixel record",
-                    std::string(", 画素記録あたり ") + per + " バイト");
-    }
-    std::printf("  %s\n", total.c_str());
+        std::snprintf(per, sizeof per, "%.1f", double(bytes) / double(t.pixels.size()));
+        return tr(lang, std::string(", ") + per + " bytes per pixel record",
+                  std::string(", 画素記録あたり ") + per + " バイト");
+    };
+    const std::string version = std::to_string(info.version);
+    std::printf("  %s\n", (tr(lang, "total in memory ", "合計 メモリ上 ") +
+                           format_bytes(t.byte_size()) + per_pixel(t.byte_size()))
+                              .c_str());
+    std::printf("  %s\n",
+                (tr(lang, "the file (version " + version + ") ", "ファイル (版 " + version + ") ") +
+                 format_bytes(info.file_bytes) + per_pixel(info.file_bytes))
+                    .c_str());
 }
 
 void run_export(const TraceArgs& a) {

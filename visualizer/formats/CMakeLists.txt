@@ -1,4 +1,6 @@
-# shadelab::formats: scene, OBJ, trace and image files. + nlohmann_json, tinyobjloader, stb.
+# shadelab::formats: scene, OBJ, trace and image files. + nlohmann_json, tinyobjloader, stb,
+# libzstd (the trace file's sections).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # libzstd-dev
 add_library(shadelab_formats
     src/scene_file.cpp
     src/obj_file.cpp
@@ -13,4 +15,4 @@ add_library(shadelab::formats ALIAS shadelab_formats)
 target_include_directories(shadelab_formats PUBLIC include)
 target_link_libraries(shadelab_formats PUBLIC shadelab::algorithms
                       PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
-                              PkgConfig::STB shadelab_warnings)
+                              PkgConfig::STB PkgConfig::ZSTD shadelab_warnings)

@@ -1,19 +1,27 @@
-// The binary trace format. Layout (little-endian):
+// The binary trace format, version 3 (docs/trace-format.md, "Binary layout"). Little-endian:
 //   "SLTRACE\0"  u32 version  u32 section count
-//   per section: u32 tag  u32 record size  u64 record count  then the records as in memory
-//   u64 FNV-1a checksum of every byte before it
+//   per section: u32 tag  u32 record size  u64 record count  u32 encoding  u64 stored bytes,
+//                then the stored bytes: the records as in memory (encoding 0), or one zstd
+//                frame of the records byte-transposed in blocks (encoding 1)
+//   u64 FNV-1a checksum of every byte before it (the stored bytes, as they are in the file)
 // Sections come in a fixed order (HEAD MATL LGHT OBJS NORM CONT VERT LITE LTRM TRIS SCAN PIXL
-// COMP).
+// COMP). Version 2 files (the same records, always stored as they are, and a 16-byte section
+// header without encoding and stored bytes) are still read.
 #include "shadelab/formats/trace_file.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstring>
 #include <deque>
 #include <fstream>
 #include <iterator>
+#include <memory>
+#include <new>
 #include <string_view>
 #include <vector>
+
+#include <zstd.h>
 
 #include "shadelab/error.h"
 #include "shadelab/formats/output_file.h"
@@ -56,12 +64,47 @@ void for_each_section(TraceT& t, F&& f) {
 }
 constexpr std::uint32_t kSectionCount = 13;  // HEAD + the twelve above
 
-// The file as pieces to write in order: small header parts copied into `head` (kept in a
-// deque, so their addresses stay put), the records as views of the trace's own vectors.
-// The checksum runs over the pieces as they are added; nothing as large as a section is
-// ever copied, so writing a trace takes no memory beyond it.
+// How a section's records are stored (version 3).
+enum Encoding : std::uint32_t {
+    kStoredAsIs = 0,  // count × size bytes, the records as in memory
+    kZstdShuffled = 1,
+};
+
+// --- the byte transposition ---
+// A section's records are cut into blocks of kBlockRecords(size) records (the last one may be
+// shorter). Within a block of n records of `size` bytes, byte b of record i goes to position
+// b · n + i: the block holds byte 0 of every record, then byte 1 of every record, and so on,
+// so that the bytes of one field (the high bytes of a float, the zero high bytes of an index)
+// lie side by side for the compressor. Lossless: unshuffle is its inverse.
+constexpr std::size_t kBlockBytes = std::size_t(1) << 20;
+constexpr std::size_t block_records(std::size_t size) {
+    return kBlockBytes / size;  // every record is at most 92 bytes: never 0
+}
+
+void shuffle(const std::uint8_t* in, std::size_t n, std::size_t size, std::uint8_t* out) {
+    for (std::size_t i = 0; i < n; ++i, in += size)
+        for (std::size_t b = 0; b < size; ++b) out[b * n + i] = in[b];
+}
+
+void unshuffle(const std::uint8_t* in, std::size_t n, std::size_t size, std::uint8_t* out) {
+    for (std::size_t i = 0; i < n; ++i, out += size)
+        for (std::size_t b = 0; b < size; ++b) out[b] = in[b * n + i];
+}
+
+struct CCtxFree {
+    void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
+};
+struct DCtxFree {
+    void operator()(ZSTD_DCtx* c) const { ZSTD_freeDCtx(c); }
+};
+
+// The file as pieces to write in order: small header parts copied into `head`, the stored
+// sections into `stored` (both deques, so their addresses stay put). The checksum runs over
+// the pieces as they are added.
 class Writer {
 public:
+    explicit Writer(const TraceWriteOptions& o) : options(o) {}
+
     void bytes(const void* p, std::size_t n) {
         hash = fnv1a(static_cast<const std::uint8_t*>(p), n, hash);
         pieces.emplace_back(static_cast<const char*>(p), n);
@@ -72,16 +115,77 @@ public:
         bytes(copy.data(), copy.size());
     }
     template <class T>
-    void section(std::uint32_t t, const T* records, std::uint64_t count) {
+    void section(std::uint32_t t, const T* records, std::uint64_t count, bool may_compress) {
+        const std::size_t raw = std::size_t(count) * sizeof(T);
+        const auto* p = reinterpret_cast<const std::uint8_t*>(records);
         value(t);
         value(std::uint32_t(sizeof(T)));
         value(count);
-        if (count) bytes(records, std::size_t(count) * sizeof(T));
+        if (options.version == 2) {
+            if (raw) bytes(records, raw);
+            return;
+        }
+        if (raw && may_compress && options.level > 0) {
+            std::string& z = stored.emplace_back();
+            compress(p, std::size_t(count), sizeof(T), z);
+            if (z.size() < raw) {
+                value(std::uint32_t(kZstdShuffled));
+                value(std::uint64_t(z.size()));
+                bytes(z.data(), z.size());
+                return;
+            }
+            stored.pop_back();  // no smaller: store the records as they are
+        }
+        value(std::uint32_t(kStoredAsIs));
+        value(std::uint64_t(raw));
+        if (raw) bytes(records, raw);
     }
+
+    // One zstd frame (with its content size and checksum) of the records, block by block.
+    void compress(const std::uint8_t* p, std::size_t count, std::size_t size, std::string& out) {
+        if (!cctx) cctx.reset(ZSTD_createCCtx());
+        if (!cctx) throw std::bad_alloc();
+        ZSTD_CCtx_reset(cctx.get(), ZSTD_reset_session_only);
+        ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, options.level);
+        ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
+        ZSTD_CCtx_setPledgedSrcSize(cctx.get(), count * size);
+        const std::size_t per_block = block_records(size);
+        block.resize(std::min(count, per_block) * size);
+        const std::size_t chunk = ZSTD_CStreamOutSize();
+        std::size_t used = 0;
+        for (std::size_t first = 0; first < count; first += per_block) {
+            const std::size_t n = std::min(per_block, count - first);
+            shuffle(p + first * size, n, size, block.data());
+            ZSTD_inBuffer in{block.data(), n * size, 0};
+            const bool last = first + n == count;
+            for (;;) {
+                if (out.size() - used < chunk) out.resize(std::max(2 * out.size(), used + chunk));
+                ZSTD_outBuffer o{out.data() + used, out.size() - used, 0};
+                const std::size_t left =
+                    ZSTD_compressStream2(cctx.get(), &o, &in, last ? ZSTD_e_end : ZSTD_e_continue);
+                if (ZSTD_isError(left))
+                    throw InputError(ErrorCode::LimitExceeded, "trace",
+                                     std::string("cannot compress: ") + ZSTD_getErrorName(left));
+                used += o.pos;
+                if (last ? left == 0 : in.pos == in.size) break;
+            }
+        }
+        out.resize(used);
+        out.shrink_to_fit();
+    }
+
+    TraceWriteOptions options;
     std::uint64_t hash = fnv1a(nullptr, 0);  // FNV-1a of everything so far
     std::vector<std::string_view> pieces;
-    std::deque<std::string> head;
+    std::deque<std::string> head, stored;
+    std::unique_ptr<ZSTD_CCtx, CCtxFree> cctx;
+    std::vector<std::uint8_t> block;
 };
+
+// "section 'pixels' (at byte 1234)": where a section's tag starts.
+std::string located(const char* name, std::size_t at) {
+    return std::string("section '") + name + "' (at byte " + std::to_string(at) + ")";
+}
 
 class Reader {
 public:
@@ -106,11 +210,12 @@ public:
     }
     template <class T>
     void section(std::uint32_t want_tag, const char* name, std::vector<T>& out) {
+        const std::size_t at = pos;
         const auto t = value<std::uint32_t>(name);
         if (t != want_tag)
             throw InputError(ErrorCode::Corrupt, label,
                              std::string("expected section '") + name + "' at byte " +
-                                 std::to_string(pos - 4) + ", found another tag");
+                                 std::to_string(at) + ", found another tag");
         const auto record_size = value<std::uint32_t>(name);
         if (record_size != sizeof(T))
             throw InputError(ErrorCode::Corrupt, label,
@@ -118,40 +223,201 @@ public:
                                  std::to_string(record_size) + " bytes, expected " +
                                  std::to_string(sizeof(T)));
         const auto count = value<std::uint64_t>(name);
-        if (count > (size - pos) / sizeof(T))
+        std::uint32_t encoding = kStoredAsIs;
+        std::uint64_t stored = 0;
+        if (version >= 3) {
+            encoding = value<std::uint32_t>(name);
+            stored = value<std::uint64_t>(name);
+            if (encoding != kStoredAsIs && encoding != kZstdShuffled)
+                throw InputError(ErrorCode::Corrupt, label,
+                                 located(name, at) + ": unknown encoding " +
+                                     std::to_string(encoding) + " (0 as is, 1 zstd)");
+        }
+        if (encoding == kStoredAsIs) {
+            if (count > (size - pos) / sizeof(T))
+                throw InputError(ErrorCode::Truncated, label,
+                                 std::string("section '") + name + "' claims " +
+                                     std::to_string(count) + " records but the file ends after " +
+                                     std::to_string((size - pos) / sizeof(T)));
+            if (version >= 3 && stored != count * sizeof(T))
+                throw InputError(ErrorCode::Corrupt, label,
+                                 located(name, at) + ": " + std::to_string(stored) +
+                                     " stored bytes for " + std::to_string(count) + " records of " +
+                                     std::to_string(sizeof(T)) + " bytes stored as they are");
+            reserve(name, at, count * sizeof(T));
+            note_stored(count * sizeof(T));
+            out.resize(std::size_t(count));
+            bytes(out.data(), out.size() * sizeof(T), name);
+            return;
+        }
+        if (stored > size - pos)
             throw InputError(ErrorCode::Truncated, label,
-                             std::string("section '") + name + "' claims " + std::to_string(count) +
-                                 " records but the file ends after " +
-                                 std::to_string((size - pos) / sizeof(T)));
-        out.resize(std::size_t(count));
-        bytes(out.data(), out.size() * sizeof(T), name);
+                             located(name, at) + " claims " + std::to_string(stored) +
+                                 " stored bytes but the file ends after " +
+                                 std::to_string(size - pos));
+        // Records are named by u32 indices (kNone is no record): a section cannot hold more.
+        if (count >= kNone)
+            throw InputError(ErrorCode::Corrupt, label,
+                             located(name, at) + ": " + std::to_string(count) +
+                                 " records; indices are 32-bit, so at most " +
+                                 std::to_string(kNone - 1ull));
+        const std::uint64_t raw = count * sizeof(T);
+        const std::uint8_t* frame = data + pos;
+        const unsigned long long declared = ZSTD_getFrameContentSize(frame, std::size_t(stored));
+        if (declared == ZSTD_CONTENTSIZE_ERROR)
+            throw InputError(ErrorCode::Corrupt, label,
+                             located(name, at) + ": the stored bytes are not a zstd frame");
+        if (declared == ZSTD_CONTENTSIZE_UNKNOWN)
+            throw InputError(ErrorCode::Corrupt, label,
+                             located(name, at) + ": the zstd frame does not declare its size");
+        if (declared != raw)
+            throw InputError(ErrorCode::Corrupt, label,
+                             located(name, at) + ": the zstd frame declares " +
+                                 std::to_string(declared) + " bytes, expected " +
+                                 std::to_string(count) + " records × " + std::to_string(sizeof(T)) +
+                                 " = " + std::to_string(raw));
+        // A zstd block takes at least 4 bytes (3 of header, 1 of an RLE byte) and gives at most
+        // 128 KiB: a frame of `stored` bytes cannot hold more than 32768 × stored.
+        if (raw / kMaxZstdRatio > stored)
+            throw InputError(ErrorCode::Corrupt, label,
+                             located(name, at) + ": the zstd frame declares " +
+                                 std::to_string(raw) + " bytes, more than its " +
+                                 std::to_string(stored) + " stored bytes can hold (at most " +
+                                 std::to_string(stored * kMaxZstdRatio) + ")");
+        reserve(name, at, raw);
+        note_stored(stored);
+        decompress(name, at, frame, std::size_t(stored), std::size_t(count), out);
+        pos += std::size_t(stored);
     }
+
+    void note_stored(std::uint64_t n) {
+        if (info && sections_read < info->stored.size()) info->stored[sections_read] = n;
+        ++sections_read;
+    }
+
+    // Counts a section against kMaxTraceReadBytes before anything is allocated for it.
+    void reserve(const char* name, std::size_t at, std::uint64_t raw) {
+        total += raw;
+        if (total > kMaxTraceReadBytes)
+            throw InputError(ErrorCode::LimitExceeded, label,
+                             located(name, at) + ": the records reach " + std::to_string(total) +
+                                 " bytes in memory, more than a trace may hold (" +
+                                 std::to_string(kMaxTraceReadBytes) +
+                                 ", kMaxTraceReadBytes in shadelab/formats/trace_file.h)");
+    }
+
+    // Decompresses one frame into `out`, block by block: the vector's memory is reserved once
+    // and filled only as far as the frame really goes, so a frame that stops short never costs
+    // the memory it declared.
+    template <class T>
+    void decompress(const char* name, std::size_t at, const std::uint8_t* frame, std::size_t stored,
+                    std::size_t count, std::vector<T>& out) {
+        if (!dctx) {
+            dctx.reset(ZSTD_createDCtx());
+            if (!dctx) throw std::bad_alloc();
+            // The writer's levels (1..19) use windows of at most 8 MiB; refuse larger ones
+            // rather than let a frame ask for up to 2 GiB of window.
+            ZSTD_DCtx_setParameter(dctx.get(), ZSTD_d_windowLogMax, 24);
+        }
+        ZSTD_DCtx_reset(dctx.get(), ZSTD_reset_session_only);
+        // zstd buffers what it reads, so the place of a finding is the section's (its tag).
+        auto damaged = [&](const std::string& why) {
+            return InputError(
+                ErrorCode::Corrupt, label,
+                located(name, at) + ": the compressed records are damaged (" + why + ")");
+        };
+        const std::size_t per_block = block_records(sizeof(T));
+        block.resize(std::min(count, per_block) * sizeof(T));
+        out.clear();
+        out.reserve(count);
+        ZSTD_inBuffer in{frame, stored, 0};
+        std::size_t left = 1;  // what ZSTD_decompressStream last asked for; 0: the frame ended
+        for (std::size_t first = 0; first < count; first += per_block) {
+            const std::size_t n = std::min(per_block, count - first);
+            ZSTD_outBuffer o{block.data(), n * sizeof(T), 0};
+            while (o.pos < o.size) {
+                if (left == 0 || in.pos == in.size)
+                    throw InputError(ErrorCode::Truncated, label,
+                                     located(name, at) + ": the compressed records end after " +
+                                         std::to_string(first * sizeof(T) + o.pos) + " of " +
+                                         std::to_string(count * sizeof(T)) + " bytes");
+                const std::size_t before_in = in.pos, before_out = o.pos;
+                left = ZSTD_decompressStream(dctx.get(), &o, &in);
+                if (ZSTD_isError(left)) throw damaged(ZSTD_getErrorName(left));
+                if (in.pos == before_in && o.pos == before_out && left != 0)
+                    throw damaged("no progress");
+            }
+            out.resize(first + n);
+            unshuffle(block.data(), n, sizeof(T),
+                      reinterpret_cast<std::uint8_t*>(out.data() + first));
+        }
+        // The frame's end: its checksum, which zstd compares with what it gave.
+        while (left != 0) {
+            if (in.pos == in.size)
+                throw InputError(ErrorCode::Truncated, label,
+                                 located(name, at) +
+                                     ": the compressed records end before their frame's checksum");
+            std::uint8_t spare = 0;  // anything written here is past the declared size
+            ZSTD_outBuffer o{&spare, 1, 0};
+            const std::size_t before_in = in.pos;
+            left = ZSTD_decompressStream(dctx.get(), &o, &in);
+            if (ZSTD_isError(left)) throw damaged(ZSTD_getErrorName(left));
+            if (o.pos != 0) throw damaged("more bytes than the frame declares");
+            if (in.pos == before_in && left != 0) throw damaged("no progress");
+        }
+        if (in.pos != in.size)
+            throw InputError(ErrorCode::Corrupt, label,
+                             located(name, at) + ": " + std::to_string(in.size - in.pos) +
+                                 " stored bytes after the zstd frame");
+    }
+
+    static constexpr std::uint64_t kMaxZstdRatio = 32768;
 
     const std::uint8_t* data;
     std::size_t size;       // bytes this reader may read (the file less its checksum)
     std::size_t file_size;  // the whole file, for messages
     std::size_t pos = 0;
     const std::string& label;
+    std::uint32_t version = kTraceFormatVersion;
+    std::uint64_t total = 0;  // the records' bytes in memory so far
+    TraceFileInfo* info = nullptr;
+    std::size_t sections_read = 0;
+    std::unique_ptr<ZSTD_DCtx, DCtxFree> dctx;
+    std::vector<std::uint8_t> block;
 };
 
 }  // namespace
 
-void write_trace(const std::filesystem::path& file, const Trace& trace) {
-    Writer w;
+std::uint64_t write_trace(const std::filesystem::path& file, const Trace& trace,
+                          const TraceWriteOptions& options) {
+    if (options.version != 2 && options.version != 3)
+        throw InputError(ErrorCode::BadArgument, file.string(),
+                         "trace format version " + std::to_string(options.version) +
+                             " cannot be written (2 or 3)");
+    if (options.level < 0 || options.level > kMaxTraceCompressionLevel)
+        throw InputError(ErrorCode::BadArgument, file.string(),
+                         "compression level " + std::to_string(options.level) + " is not 0.." +
+                             std::to_string(kMaxTraceCompressionLevel));
+    Writer w(options);
     w.bytes(kMagic, sizeof kMagic);
-    w.value(kTraceFormatVersion);
+    w.value(options.version);
     w.value(kSectionCount);
-    w.section(tag("HEAD"), &trace.header, 1);
+    // The header stays as it is, at a fixed place (byte 16), for tools that only look at it.
+    w.section(tag("HEAD"), &trace.header, 1, false);
     for_each_section(trace, [&](std::uint32_t t, const char*, const auto& v) {
-        w.section(t, v.data(), v.size());
+        w.section(t, v.data(), v.size(), true);
     });
     const std::uint64_t checksum = w.hash;
     w.value(checksum);
+    std::uint64_t total = 0;
+    for (std::string_view p : w.pieces) total += p.size();
     // Through a temporary file and a rename: a failed write never truncates an older trace.
     write_output_file(file, w.pieces);
+    return total;
 }
 
-Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string& label) {
+Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string& label,
+                  TraceFileInfo* info) {
     Reader r(data, size, size, label);
     char magic[8];
     r.bytes(magic, sizeof magic, "the file signature");
@@ -164,20 +430,20 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
                          "version " + std::to_string(version) +
                              " is newer than this build reads (up to " +
                              std::to_string(kTraceFormatVersion) + ")");
-    if (version < kTraceFormatVersion)
+    if (version < kOldestTraceFormatVersion)
         throw InputError(ErrorCode::UnsupportedVersion, label,
                          "version " + std::to_string(version) +
                              " is older than this build reads (" +
+                             std::to_string(kOldestTraceFormatVersion) + " and " +
                              std::to_string(kTraceFormatVersion) +
                              "): render the scene again to make a new trace");
-    // The checksum covers everything before it: test it before trusting any count. The file
-    // must hold the section count (4 bytes) and the checksum after the version: one of 20..23
-    // bytes used to start the section walk past the end of what it may read.
+    // The checksum covers everything before it. The file must hold the section count (4
+    // bytes) and the checksum after the version: one of 20..23 bytes used to start the section
+    // walk past the end of what it may read.
     if (size < r.pos + 4 + 8)
         throw InputError(ErrorCode::Truncated, label, "ends before its checksum");
-    std::uint64_t stored;
-    std::memcpy(&stored, data + size - 8, 8);
-    const std::uint64_t computed = fnv1a(data, size - 8);
+    std::uint64_t checksum;
+    std::memcpy(&checksum, data + size - 8, 8);
     const auto sections = r.value<std::uint32_t>("the section count");
     if (sections != kSectionCount)
         throw InputError(
@@ -187,6 +453,11 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
     std::vector<TraceHeader> header;
     Reader body(data, size - 8, size, label);
     body.pos = r.pos;
+    body.version = version;
+    TraceFileInfo found;
+    found.version = version;
+    found.file_bytes = size;
+    body.info = &found;
     body.section(tag("HEAD"), "header", header);
     if (header.size() != 1)
         throw InputError(ErrorCode::Corrupt, label, "expected one header record");
@@ -197,28 +468,37 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
         throw InputError(
             ErrorCode::Corrupt, label,
             std::to_string(size - 8 - body.pos) + " unexpected bytes after the last section");
-    if (stored != computed)
+    if (checksum != fnv1a(data, size - 8))
         throw InputError(ErrorCode::Corrupt, label,
                          "checksum mismatch: the file was changed or damaged");
     validate_trace(t, label);
+    if (info) *info = found;
     return t;
 }
 
-Trace read_trace(const std::filesystem::path& file) {
+Trace read_trace(const std::filesystem::path& file, TraceFileInfo* info) {
     std::error_code ec;
     if (std::filesystem::is_directory(file, ec))
         throw InputError(ErrorCode::MissingFile, file.string(),
                          "is a directory, expected a trace file (.sltrace)");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be opened");
+    // One read of the whole file when its size is known (a regular file), else byte by byte.
     std::vector<std::uint8_t> bytes;
+    const std::uintmax_t known = std::filesystem::file_size(file, ec);
     try {
-        bytes.assign(std::istreambuf_iterator<char>(in), {});
+        if (!ec && std::filesystem::is_regular_file(file, ec)) {
+            bytes.resize(std::size_t(known));
+            in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+            bytes.resize(std::size_t(in.gcount()));
+        } else {
+            bytes.assign(std::istreambuf_iterator<char>(in), {});
+        }
     } catch (const std::ios_base::failure&) {
         throw InputError(ErrorCode::MissingFile, file.string(), "cannot be read");
     }
     if (in.bad()) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be read");
-    return parse_trace(bytes.data(), bytes.size(), file.string());
+    return parse_trace(bytes.data(), bytes.size(), file.string(), info);
 }
 
 }  // namespace shadelab::formats

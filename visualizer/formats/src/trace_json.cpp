@@ -202,6 +202,10 @@ static json records(const std::vector<T>& v) {
     return a;
 }
 
+// The export's own version: the records' fields as trace format 2 defined them. Format 3
+// changed only how the binary file stores them (compressed), so the export stayed 2.
+constexpr int kJsonVersion = 2;
+
 void formats::export_trace_json(const Trace& t, std::ostream& out, std::uint64_t max_pixels) {
     if (t.pixels.size() > max_pixels)
         throw InputError(ErrorCode::LimitExceeded, "trace export",
@@ -211,7 +215,7 @@ void formats::export_trace_json(const Trace& t, std::ostream& out, std::uint64_t
     const TraceHeader& h = t.header;
     json doc = {
         {"format", "shadelab-trace"},
-        {"version", kTraceFormatVersion},
+        {"version", kJsonVersion},
         {"header",
          {{"width", h.width},
           {"height", h.height},
