@@ -180,9 +180,12 @@ TEST_CASE("A trace cut short by max_bytes, or limited to a region, stays consist
             Image img;
             render(s, o, img, rec);
             CHECK(trace.header.truncated == 1);
-            CHECK(trace.byte_size() >= to.max_bytes);
-            // It stops within a scanline (and, for Phong, its pending batch) of the limit.
-            CHECK(trace.byte_size() < to.max_bytes + 120 * (84 + 20 + 92 + 2 * 84));
+            // The budget holds the vectors' capacity, not only their records: they never
+            // pass it, and the records fill at least a third of it (a reallocation needs the
+            // old buffer and the new one at once, both counted).
+            CHECK(rec.capacity_bytes() <= to.max_bytes);
+            CHECK(trace.byte_size() <= to.max_bytes);
+            CHECK(trace.byte_size() * 3 >= to.max_bytes);
             CHECK_NOTHROW(validate_trace(trace, "truncated"));
             CHECK(same_colours(plain, img));
         }

@@ -237,7 +237,9 @@ struct TraceOptions {
     int region_x1 = 1 << 30, region_y1 = 1 << 30;  // scanlines and pixels recorded
     std::uint32_t object = kNone;                  // only this object (kNone: all)
     std::uint32_t triangle = kNone;                // only this mesh triangle (kNone: all)
-    std::uint64_t max_bytes = 2ull << 30;          // stop recording (and say so) beyond this
+    // The trace's memory: its vectors never hold more than this allocated, counting a
+    // reallocation's old and new buffers together; recording stops (and says so) there.
+    std::uint64_t max_bytes = 2ull << 30;
 };
 
 struct TraceHeader {
@@ -430,16 +432,18 @@ public:
                                   float x1, float y1);
     // Row y of the triangle just recorded (nothing when the triangle was not).
     Slot<ScanlineRecord> scanline(Slot<TriangleRecord> triangle, int y);
-    // Pixel (x, y) of the scanline just recorded: asked for every pixel, so inline.
+    // Pixel (x, y) of the scanline just recorded: asked for every pixel, so inline. Makes room
+    // first for what the pixel may bring (a Phong pixel's lighting and light terms, a
+    // transparent pixel's composite), so that those never find the budget spent.
     Slot<PixelRecord> pixel(Slot<ScanlineRecord> scanline, int x, int y) {
-        if (!scanline || !wants_pixel(x, y)) return {};
+        if (!scanline || !wants_pixel(x, y) || !pixel_room()) return {};
         if (scanline->pixel_count == 0) scanline->first_x = std::uint16_t(x);  // region's edge
         ++scanline->pixel_count;
         const auto index = std::uint32_t(trace.pixels.size());
         return {&trace.pixels.emplace_back(), index};  // filled in place by the rasterizer
     }
     PixelRecord* pixel_at(std::uint32_t index) { return &trace.pixels[index]; }
-    // The composite of pixel record `pixel`, the one just recorded.
+    // The composite of pixel record `pixel`, the one just recorded (its room was made then).
     void composite(std::uint32_t pixel, glm::vec3 L_b, float K_t, glm::vec3 L_t) {
         trace.composites.push_back({pixel, L_b, K_t, L_t});
     }
@@ -455,12 +459,36 @@ public:
                x < options.region_x1 && y >= options.region_y0 && y < options.region_y1;
     }
     bool full() const;  // max_bytes reached: recording stopped
+    // What the trace's vectors hold allocated: their capacities' bytes, and the header's. The
+    // recorder keeps this, with the buffer a growing vector is leaving, within max_bytes.
+    std::uint64_t capacity_bytes() const;
 
     Trace& trace;
     TraceOptions options;
 
 private:
+    // Room for one more pixel, and for what it may bring: the fast path inline.
+    bool pixel_room() {
+        const Trace& t = trace;
+        const std::size_t lit =
+            object_lit_ ? t.lightings.size() + std::size_t(pending_lightings_) + 1 : 0;
+        if (t.pixels.size() < t.pixels.capacity() && lit <= t.lightings.capacity() &&
+            lit * t.header.light_count <= t.light_terms.capacity() &&
+            (!object_transparent_ || t.composites.size() < t.composites.capacity()))
+            return true;
+        return grow_for_pixel();
+    }
+    bool grow_for_pixel();
+    // Makes v's capacity at least `need` records, growing it within max_bytes: to twice its
+    // capacity, or less when the budget, with the old buffer still counted, allows less.
+    // False (and recording stops) when even `need` does not fit.
+    template <class T>
+    bool ensure(std::vector<T>& v, std::size_t need);
+
     std::uint32_t object_record_ = kNone;  // the object being drawn, when recorded
+    bool object_lit_ = false;              // its pixels are lit one by one (Phong)
+    bool object_transparent_ = false;      // its pixels are composited
+    bool cut_ = false;                     // a record was refused: the budget is spent
     std::int64_t pending_lightings_ = 0;   // see expect_lightings
 };
 

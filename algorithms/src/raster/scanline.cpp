@@ -54,8 +54,9 @@ template <class Sink, class Steps>
     } else {
         LocalModel& m = ctx.model;
         evaluate_local_model_with(steps, material, N, V, lights, glm::vec3(0.0f), m);
-        if (record) {  // Gouraud vertices, flat faces and per-pixel Phong pixels
-            LightingSlot slot = sink.lighting();
+        // Gouraud vertices, flat faces and per-pixel Phong pixels; a vertex's or a face's
+        // lighting finds no room once the trace budget is spent (lighting stays kNone).
+        if (LightingSlot slot = record ? sink.lighting() : LightingSlot{}) {
             lighting = slot.index;
             fill_record(m, P, *slot.at);
             for (std::size_t i = 0; i < lights.size(); ++i)
