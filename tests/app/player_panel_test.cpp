@@ -252,7 +252,7 @@ TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, no
     const std::string junk = (dir / "shadelab_e2e_junk.sltrace").string();
     std::ofstream(junk, std::ios::binary) << "this is not a trace, it is plain text........";
     const std::string broken = (kSource / "tests/formats/data/negative_radius.json").string();
-    // A real trace from the command line, then cut in half, then made version 3.
+    // A real trace from the command line, then cut in half, then made version 4.
     const std::string traced = (dir / "shadelab_e2e_good.sltrace").string();
     const std::string render = std::string("\"") + SHADELAB_CLI + "\" render \"" + kTriangle +
                                "\" --out \"" + (dir / "shadelab_e2e_good.png").string() +
@@ -267,7 +267,7 @@ TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, no
     const std::string cut = (dir / "shadelab_e2e_cut.sltrace").string();
     std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
     const std::string newer = (dir / "shadelab_e2e_newer.sltrace").string();
-    bytes[8] = 3;  // the u32 version at byte 8 (docs/trace-format.md)
+    bytes[8] = 4;  // the u32 version at byte 8 (docs/trace-format.md); 2 and 3 are read
     std::ofstream(newer, std::ios::binary) << bytes;
     const struct {
         std::string file, says;
@@ -275,7 +275,7 @@ TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, no
                  {junk, "not a ShadeLab trace"},
                  {broken, "/objects/0/radius"},
                  {cut, "ends"},
-                 {newer, "version 3 is newer"}};
+                 {newer, "version 4 is newer"}};
     for (const auto& c : cases) {
         INFO(c.file);
         const std::string png = (dir / "shadelab_e2e_bad.png").string();

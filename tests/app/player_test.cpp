@@ -294,7 +294,7 @@ TEST_CASE("Bad files get an error naming the file, and the player keeps what it 
     };
     refused(temp_file("missing.sltrace"), ErrorCode::MissingFile, "no such file");
 
-    // A real trace, then cut, then its version made 3, then bytes that are no trace.
+    // A real trace, then cut, then its version made 4, then bytes that are no trace.
     Scene tri = load_scene(kTriangle);
     Trace t;
     TraceRecorder rec(t);
@@ -314,10 +314,10 @@ TEST_CASE("Bad files get an error naming the file, and the player keeps what it 
     write(cut, bytes.substr(0, bytes.size() / 2));
     refused(cut, ErrorCode::Truncated, "");
     const auto newer = temp_file("newer.sltrace");
-    std::string v3 = bytes;
-    v3[8] = 3;  // u32 version at byte 8 (docs/trace-format.md)
-    write(newer, v3);
-    refused(newer, ErrorCode::UnsupportedVersion, "version 3 is newer");
+    std::string v4 = bytes;
+    v4[8] = 4;  // u32 version at byte 8 (docs/trace-format.md); this build reads 2 and 3
+    write(newer, v4);
+    refused(newer, ErrorCode::UnsupportedVersion, "version 4 is newer");
     const auto junk = temp_file("junk.png");
     write(junk, "\x89PNG\r\n\x1a\n not a trace at all, but long enough to have a header");
     refused(junk, ErrorCode::ParseError, "not a ShadeLab trace");
