@@ -405,11 +405,12 @@ void TraceRecorder::begin_render(const Scene& scene, int width, int height, Shad
     for (const Light& l : scene.lights) trace.lights.push_back(to_record(l));
     // A full pixel-level trace holds about one pixel record per image pixel: reserving that
     // much up front saves the copies (and first touches) of growing by doubling. At most a
-    // quarter of the budget, so that the other levels have room to grow.
+    // sixteenth of the budget, so that the other levels (a Phong pixel's lighting and light
+    // terms are 9 times its size) have room to grow.
     if (options.level == TraceLevel::Pixels && trace.pixels.capacity() == 0) {
         const std::uint64_t used = capacity_bytes();
         const std::uint64_t share =
-            used < options.max_bytes ? (options.max_bytes - used) / 4 / sizeof(PixelRecord) : 0;
+            used < options.max_bytes ? (options.max_bytes - used) / 16 / sizeof(PixelRecord) : 0;
         trace.pixels.reserve(std::size_t(
             std::min<std::uint64_t>(std::uint64_t(width) * std::uint64_t(height), share)));
     }

@@ -145,7 +145,8 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--triangle", args->triangle, "Trace only this mesh triangle (index)")
         ->check(index_validator());
     cmd->add_option("--trace-max-mb", args->max_mb,
-                    "Stop recording beyond this many MB (default 2048)")
+                    "The trace's memory in MB, its vectors' spare room included: recording stops "
+                    "there (default 2048)")
         ->check(finite_validator())
         ->check(CLI::Range(1.0, 1e6));
     cmd->add_option("--trace-compression", args->compression,
