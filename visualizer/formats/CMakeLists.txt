@@ -1,4 +1,6 @@
-# shadelab::formats: scene, OBJ, trace and image files. + nlohmann_json, tinyobjloader, stb.
+# shadelab::formats: scene, OBJ, trace and image files. + nlohmann_json, tinyobjloader, stb,
+# libzstd (the trace file's sections).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # libzstd-dev
 add_library(shadelab_formats
     src/scene_file.cpp
     src/obj_file.cpp
@@ -14,5 +16,5 @@ add_library(shadelab::formats ALIAS shadelab_formats)
 target_include_directories(shadelab_formats PUBLIC include)
 # nlohmann_json is public: json_reader.h, the shared JSON reading, is written in its terms.
 target_link_libraries(shadelab_formats PUBLIC shadelab::algorithms nlohmann_json::nlohmann_json
-                      PRIVATE tinyobjloader::tinyobjloader
-                              PkgConfig::STB shadelab_warnings)
+                      PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB PkgConfig::ZSTD
+                              shadelab_warnings)
