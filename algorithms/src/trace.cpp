@@ -378,6 +378,10 @@ std::string to_string(const Trace& trace, std::uint32_t pixel) {
 TraceRecorder::TraceRecorder(Trace& t, TraceOptions o) : trace(t), options(o) {}
 
 void TraceRecorder::begin_render(const Scene& scene, int width, int height, ShadingMode shading) {
+    // A recorder used for a second render starts with the budget unspent again.
+    cut_ = false;
+    object_lit_ = object_transparent_ = false;
+    pending_lightings_ = 0;
     TraceHeader& h = trace.header;
     h.width = std::uint32_t(width);
     h.height = std::uint32_t(height);

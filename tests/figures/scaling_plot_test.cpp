@@ -60,7 +60,11 @@ TEST_CASE("figures: the scaling table is read with its sizes, and bad lines are 
                Contains("cells.csv:2: expected 10 comma-separated cells, got 6"));
     CHECK_THAT(
         error_of(write("ms.csv", std::string(kHeader) + "size,x,320x240,1,flat,1,nan,20,-,3\n")),
-        Contains("ms.csv:2: median_ms: expected a positive number, got \"nan\""));
+        Contains("ms.csv:2: median_ms: expected a positive number up to 1e12, got \"nan\""));
+    // A side of 1e200 pixels is refused: its decades would never end (the chart hung on it).
+    CHECK_THAT(error_of(write("huge.csv",
+                              std::string(kHeader) + "size,x,1e200x1e200,1,flat,1,5,20,-,3\n")),
+               Contains("huge.csv:2: width: expected a positive number up to 1e12, got \"1e200\""));
     CHECK_THAT(
         error_of(write("mode.csv", std::string(kHeader) + "size,x,320x240,1,toon,1,5,20,-,3\n")),
         Contains("mode.csv:2: mode: expected flat, gouraud or phong, got \"toon\""));

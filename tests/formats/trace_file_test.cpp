@@ -612,6 +612,21 @@ TEST_CASE("Damaged compressed records are located errors", "[formats][trace][err
                                  " bytes in memory, more than a trace may hold (17179869184, "
                                  "kMaxTraceReadBytes in shadelab/formats/trace_file.h)");
     }
+    SECTION("a damaged file's large frame is not unpacked: the checksum is checked first") {
+        // 4·10⁸ records of 20 bytes = 8·10⁹ bytes (under kMaxTraceReadBytes) in ⌈8·10⁹ /
+        // 131072⌉ = 61 036 RLE blocks: 244 kB that would fill 8 GB. The last block's type is
+        // made the reserved one (bits 1-2 = 3), so unpacking first would end in "the compressed
+        // records are damaged" after 8 GB; the checksum is left as the original file's, so the
+        // file is damaged, and that is said before any unpacking.
+        const std::uint64_t content = 8'000'000'000ull;
+        std::vector<std::uint8_t> f = rle_frame(content, 61'036);
+        f[f.size() - 4] |= 0x06;
+        std::vector<std::uint8_t> b = with_stored(c, "PIXL", f);
+        put<std::uint64_t>(b, pixl + 8, 400'000'000ull);
+        const InputError e = read_error("z_damaged_bomb.sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK(e.message() == "checksum mismatch: the file was changed or damaged");
+    }
     SECTION("stored bytes that are not a zstd frame") {
         const std::string text = "not a zstd frame";
         const InputError e =

@@ -4,8 +4,10 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace shadelab::detail {
@@ -44,10 +46,21 @@ public:
             ++generation_;
         }
         wake_.notify_all();
-        job(0);
+        // Every part has returned before the job's captures go out of scope, also when one
+        // threw (bad_alloc of a shadow map face): then the first exception is rethrown here.
+        std::exception_ptr failed;
+        try {
+            job(0);
+        } catch (...) {
+            failed = std::current_exception();
+        }
         std::unique_lock lock(mutex_);
         done_.wait(lock, [&] { return pending_ == 0; });
         job_ = nullptr;
+        if (!failed) failed = std::exchange(error_, nullptr);
+        error_ = nullptr;
+        lock.unlock();
+        if (failed) std::rethrow_exception(failed);
     }
 
 private:
@@ -60,8 +73,14 @@ private:
             if (part >= parts_) continue;  // a call with fewer parts than threads
             const PartJob* job = job_;
             lock.unlock();
-            (*job)(part);
+            std::exception_ptr failed;
+            try {
+                (*job)(part);
+            } catch (...) {
+                failed = std::current_exception();
+            }
             lock.lock();
+            if (failed && !error_) error_ = failed;
             if (--pending_ == 0) done_.notify_one();
         }
     }
@@ -70,6 +89,7 @@ private:
     std::condition_variable wake_, done_;
     std::vector<std::thread> threads_;
     const PartJob* job_ = nullptr;
+    std::exception_ptr error_;  // the first a kept thread caught in this call
     int parts_ = 0, pending_ = 0;
     std::uint64_t generation_ = 0;
     bool stop_ = false;
@@ -92,10 +112,20 @@ void run_parallel(int parts, PartJob job) {
         workers.run(parts, job);
         return;
     }
+    std::vector<std::exception_ptr> failed(static_cast<std::size_t>(parts));
+    const auto guarded = [&](int part) {
+        try {
+            job(part);
+        } catch (...) {
+            failed[std::size_t(part)] = std::current_exception();
+        }
+    };
     std::vector<std::thread> threads;
-    for (int part = 1; part < parts; ++part) threads.emplace_back([&job, part] { job(part); });
-    job(0);
+    for (int part = 1; part < parts; ++part) threads.emplace_back(guarded, part);
+    guarded(0);
     for (std::thread& t : threads) t.join();
+    for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
 }
 
 }  // namespace shadelab::detail

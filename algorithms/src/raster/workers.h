@@ -22,8 +22,10 @@ private:
 };
 
 // Runs job(0), …, job(parts − 1) at once and returns when all have returned: part 0 on the
-// calling thread, the others on kept threads (started the first time they are needed). The
-// job must not throw. Renders on several threads of the program at once are safe: while one
+// calling thread, the others on kept threads (started the first time they are needed). A
+// part that throws does not stop the others: once all have returned, the first exception
+// (by part number on own threads; the caller's first on kept ones) is rethrown here.
+// Renders on several threads of the program at once are safe: while one
 // render holds the kept threads, another starts its own for the time of the call.
 void run_parallel(int parts, PartJob job);
 

@@ -31,6 +31,13 @@ FormulaLanguage formula_language(Language l) {
     return l == Language::English ? FormulaLanguage::English : FormulaLanguage::Japanese;
 }
 
+DerivationOptions derivation_options(Language l) {
+    DerivationOptions o;
+    o.language = formula_language(l);
+    o.with_english = l == Language::JapaneseEnglish;
+    return o;
+}
+
 namespace {
 
 // "θ: 法線…" + "θ: normal…" → "θ: 法線… (normal…)": the shared first word once.

@@ -27,13 +27,6 @@ namespace shadelab::app {
 // --- [SECTION] texts -----------------------------------------------------------------------
 namespace {
 
-DerivationOptions derivation_options(Language lang) {
-    DerivationOptions o;
-    o.language = formula_language(lang);
-    o.with_english = lang == Language::JapaneseEnglish;
-    return o;
-}
-
 Text grain_text(Grain g) {
     constexpr Text texts[kGrainCount] = {Text::GrainObject,   Text::GrainNormal,
                                          Text::GrainVertex,   Text::GrainTriangle,

@@ -197,13 +197,6 @@ bool SideBySide::differs_at(int x, int y) const {
 // --- the formula panel of the pair ---------------------------------------------------------
 namespace {
 
-DerivationOptions options_for(Language lang) {
-    DerivationOptions o;
-    o.language = formula_language(lang);
-    o.with_english = lang == Language::JapaneseEnglish;
-    return o;
-}
-
 bool same_kind(const DerivationLine& a, const DerivationLine& b) {
     return a.depth == b.depth && a.formula == b.formula && a.name == b.name && a.label == b.label;
 }
@@ -225,7 +218,7 @@ ComparedFormulas compare_formula_text(const Player& reference, const Player& stu
     ComparedFormulas out;
     if (reference.empty() || student.empty() || reference.step_count() == 0) return out;
     out.heading = to_string(reference.current_name());
-    const DerivationOptions o = options_for(lang);
+    const DerivationOptions o = derivation_options(lang);
     const std::vector<DerivationLine> a = reference.formula_lines(o), b = student.formula_lines(o);
     // Each reference line with the next student line of the same formula (a few lines ahead
     // at most): the lines skipped over are the student's alone.

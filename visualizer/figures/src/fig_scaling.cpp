@@ -35,9 +35,11 @@ double positive_number(const std::string& text, const std::string& place, const 
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used != text.size() || !std::isfinite(v) || v <= 0)
+    // A measurement is at most 1e12 (ms, MB, triangles, a side's pixels): the chart takes
+    // whole decades of its range, and a side of 1e200 would give it endless ones.
+    if (used != text.size() || !std::isfinite(v) || v <= 0 || v > 1e12)
         throw InputError(ErrorCode::ParseError, place,
-                         std::string(what) + ": expected a positive number, got \"" +
+                         std::string(what) + ": expected a positive number up to 1e12, got \"" +
                              formats::display_text(text) + "\"");
     return v;
 }

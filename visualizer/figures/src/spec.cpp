@@ -71,6 +71,7 @@ Request read_figure(const Context& ctx, const Node& n) {
     Request r;
     std::vector<std::pair<std::string, Kind>> kinds;
     for (Kind k : kAllKinds) kinds.emplace_back(std::string(to_string(k)), k);
+    kinds.emplace_back(std::string(to_string(Kind::Lesson)), Kind::Lesson);  // not in the set
     r.kind = read_enum(ctx, o.require("kind", "one of " + kind_names()), kinds);
     r.out = read_path(ctx, o.require("out", "the file to write"));
     if (auto v = o.get("scene")) r.scene = read_path(ctx, *v);

@@ -312,6 +312,7 @@ public:
     template <class T>
     void decompress(const char* name, std::size_t at, const std::uint8_t* frame, std::size_t stored,
                     std::size_t count, std::vector<T>& out) {
+        if (std::uint64_t(count) * sizeof(T) > kUncheckedUnpackBytes) verify_checksum();
         if (!dctx) {
             dctx.reset(ZSTD_createDCtx());
             if (!dctx) throw std::bad_alloc();
@@ -371,6 +372,21 @@ public:
                                  " stored bytes after the zstd frame");
     }
 
+    // A large frame is unpacked only from a file whose checksum holds (it covers the stored
+    // bytes, so it costs no unpacking): a damaged file of a few hundred kilobytes could
+    // otherwise declare gigabytes of records and have them filled before the mismatch was
+    // seen. Smaller frames are unpacked first, so a damaged or cut file names its section.
+    static constexpr std::uint64_t kUncheckedUnpackBytes = std::uint64_t(64) << 20;
+    void verify_checksum() {
+        if (checksum_verified || size + 8 > file_size) return;  // (the body's reader only)
+        std::uint64_t stored_checksum;
+        std::memcpy(&stored_checksum, data + size, 8);
+        if (stored_checksum != fnv1a(data, size))
+            throw InputError(ErrorCode::Corrupt, label,
+                             "checksum mismatch: the file was changed or damaged");
+        checksum_verified = true;
+    }
+
     static constexpr std::uint64_t kMaxZstdRatio = 32768;
 
     const std::uint8_t* data;
@@ -382,6 +398,7 @@ public:
     std::uint64_t total = 0;  // the records' bytes in memory so far
     TraceFileInfo* info = nullptr;
     std::size_t sections_read = 0;
+    bool checksum_verified = false;
     std::unique_ptr<ZSTD_DCtx, DCtxFree> dctx;
     std::vector<std::uint8_t> block;
 };

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "shadelab/derivation.h"
 #include "shadelab/formula.h"
 
 namespace shadelab::app {
@@ -15,6 +16,8 @@ enum class Language { JapaneseEnglish, Japanese, English };
 std::string_view to_string(Language l);  // "ja+en", "ja", "en"
 Language next_language(Language l);      // the L key: ja+en → ja → en → ja+en
 FormulaLanguage formula_language(Language l);
+// The derivations (trace show's lines) in the interface's language; ja+en adds the English.
+DerivationOptions derivation_options(Language l);
 
 // X(id, Japanese, English)
 #define SHADELAB_APP_TEXTS(X)                                                                                                      \
