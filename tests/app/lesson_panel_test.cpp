@@ -4,6 +4,8 @@
 // numbers for a random question; the view a step's show mode selects. End to end under Xvfb:
 // every shipped lesson opened in the real application and driven to its last step, and a
 // wrong answer's feedback drawn in the window in its colour.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -372,9 +374,11 @@ Run run_cli(const std::string& args, bool window) {
         std::fflush(stdout);
         std::exit(SHADELAB_SKIP_CODE);
     }
+    // Files of this process's own: ctest runs the test cases as processes side by side.
     const auto dir = std::filesystem::temp_directory_path();
-    const std::string out = (dir / "shadelab_e2e_lesson.stdout").string();
-    const std::string err = (dir / "shadelab_e2e_lesson.stderr").string();
+    const std::string stem = "shadelab_e2e_lesson_" + std::to_string(getpid());
+    const std::string out = (dir / (stem + ".stdout")).string();
+    const std::string err = (dir / (stem + ".stderr")).string();
     const std::string prefix =
         window ? "xvfb-run -a -s \"-screen 0 1280x800x24\" " : "env -u DISPLAY -u WAYLAND_DISPLAY ";
     const std::string cmd =
