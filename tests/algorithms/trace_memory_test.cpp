@@ -64,10 +64,28 @@ bool same_bytes(const shadelab::Image& a, const shadelab::Image& b) {
 
 }  // namespace
 
-// Replacing the global allocation functions is allowed ([replacement.functions]); the
-// aligned forms are left to the library, whose new and delete match each other.
+// Replacing the global allocation functions is allowed ([replacement.functions]). Every
+// plain form is replaced, the nothrow ones too, so whatever the library allocates is freed
+// by the same pair (an address sanitizer checks that new and delete match); the aligned forms
+// are left to the library, whose new and delete match each other.
 void* operator new(std::size_t n) {
     return allocate(n);
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+    void* p = std::malloc(n ? n : 1);
+    count(p, true);
+    return p;
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+    void* p = std::malloc(n ? n : 1);
+    count(p, true);
+    return p;
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+    release(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+    release(p);
 }
 void* operator new[](std::size_t n) {
     return allocate(n);
