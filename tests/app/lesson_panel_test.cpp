@@ -414,7 +414,7 @@ int pixels_of(const std::string& png, const std::array<float, 3>& c) {
 
 }  // namespace
 
-TEST_CASE("shadelab app --lesson-step: every shipped lesson opened and stepped to its end",
+TEST_CASE("shadelab app --lesson-step under Xvfb: every shipped lesson stepped to its end",
           "[app][e2e][lessons]") {
     const std::string png =
         (std::filesystem::temp_directory_path() / "shadelab_e2e_lesson.png").string();
@@ -435,7 +435,7 @@ TEST_CASE("shadelab app --lesson-step: every shipped lesson opened and stepped t
     }
 }
 
-TEST_CASE("shadelab app --answer: the wrong answer's feedback in the window, right in green",
+TEST_CASE("shadelab app --answer under Xvfb: a wrong answer's feedback, a right one in green",
           "[app][e2e][lessons]") {
     const auto dir = std::filesystem::temp_directory_path();
     const std::string wrong_png = (dir / "shadelab_e2e_lesson_wrong.png").string();
