@@ -5,11 +5,10 @@
 #include "shadelab/raster.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <thread>
-#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -29,10 +28,10 @@ std::vector<std::uint8_t> to_rgb8(const Image& image) {
 namespace {
 
 // The threads an untraced render with the reference steps uses: RenderOptions::threads, 0
-// for one per core, never more than the image has bands of rows. Every thread does the whole
-// geometry (vertex lighting, triangle set-up) and its share of the rows, so a render whose
-// triangles outnumber a quarter of its pixels, where the geometry is most of the work, takes
-// one: more would only spend the other cores' time, and their memory, on the same vertices.
+// for one per core, never more than the image has bands of rows. The geometry is done once,
+// on the calling thread, and kept for the bands (internal.h, PreparedScene): a render whose
+// triangles outnumber a quarter of its pixels, where the geometry is most of the work and
+// what is kept would outweigh the image, takes one thread and keeps nothing.
 int asked_threads(const RenderOptions& options) {
     if (options.steps) return 1;  // a table's functions need not be safe to call at once
     const int n = options.threads > 0 ? options.threads
@@ -42,7 +41,7 @@ int asked_threads(const RenderOptions& options) {
 int render_threads(const Scene& scene, const RenderOptions& options, int width, int height) {
     if (std::uint64_t(width) * std::uint64_t(height) < 4 * std::uint64_t(triangle_count(scene)))
         return 1;
-    const int bands = (height + (1 << detail::kBandShift) - 1) >> detail::kBandShift;
+    const int bands = (height + detail::kBandRows - 1) / detail::kBandRows;
     return std::clamp(asked_threads(options), 1, bands);
 }
 
@@ -78,25 +77,15 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
                 order.push_back(i);
         }
     }
-    // Each thread draws the whole scene into its own bands of rows (internal.h, Band); the
-    // calling thread is band 0 and reports the progress.
-    auto draw = [&]<class Out>(Out& out, int band) {
-        Context ctx{scene,
-                    options,
-                    frame,
-                    shadow_maps,
-                    image,
-                    RenderStats{},
-                    Band{band, threads},
-                    0,
-                    TableSteps{&table},
-                    {},
-                    {},
-                    {},
-                    LocalModel{},
-                    true,
-                    PhongBatch{},
-                    row_cleared.data()};
+    // A drawing's state: the whole image, or (several threads) one band at a time.
+    auto make_context = [&]() {
+        Context ctx{.scene = scene,
+                    .options = options,
+                    .frame = frame,
+                    .shadow_maps = shadow_maps,
+                    .image = image};
+        ctx.table = TableSteps{&table};
+        ctx.row_cleared = row_cleared.data();
         for (std::size_t i = 0; i < scene.lights.size(); ++i)
             if (scene.lights[i].type == LightType::Directional)
                 ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
@@ -104,49 +93,46 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
         for (std::size_t i = 0; i < scene.lights.size(); ++i)
             if (scene.lights[i].type == LightType::Point || ctx.shadow_maps[i].active)
                 ctx.needs_surface_point = true;
-        for (std::size_t k = 0; k < order.size(); ++k) {
-            if (options.steps)
-                draw_object<Out, TableSteps>(ctx, out, order[k]);
-            else
-                draw_object<Out, ReferenceSteps>(ctx, out, order[k]);
-            if (band == 0 && options.progress) options.progress(float(k + 1) / float(order.size()));
-        }
-        finish_rows(ctx);
-        RenderStats stats = ctx.stats;
-        stats.lighting_evaluations -= ctx.shared_lightings;  // added back once below
-        return std::pair{stats, ctx.shared_lightings};
+        return ctx;
     };
     RenderStats stats;
     if (Sink::enabled || threads == 1) {
-        const auto [s, shared] = draw(sink, 0);
-        stats = s;
-        stats.lighting_evaluations += shared;
+        Context ctx = make_context();
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            if (options.steps)
+                draw_object<Sink, TableSteps>(ctx, sink, order[k]);
+            else
+                draw_object<Sink, ReferenceSteps>(ctx, sink, order[k]);
+            if (options.progress) options.progress(float(k + 1) / float(order.size()));
+        }
+        finish_rows(ctx);
+        stats = ctx.stats;
     } else if constexpr (!Sink::enabled) {
-        // Every band draws the same objects and triangles and meets the same errors; band
-        // 0's is the one thrown, once all have stopped.
-        std::vector<std::pair<RenderStats, std::uint64_t>> results(
-            static_cast<std::size_t>(threads));
-        std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-        auto run = [&](int band) {
-            try {
-                NoTrace none;
-                results[std::size_t(band)] = draw(none, band);
-            } catch (...) {
-                errors[std::size_t(band)] = std::current_exception();
+        // The geometry once, here (its errors and counts are one thread's), then the bands
+        // of rows, each thread taking the next band as it finishes one, so a thread on a
+        // busier core takes fewer. The calling thread reports the progress.
+        Context geometry = make_context();
+        PreparedScene prepared;
+        prepare_scene(geometry, order, prepared);
+        stats = geometry.stats;
+        const int bands = int(prepared.band_start.size()) - 1;
+        std::atomic<int> next_band{0}, bands_done{0};
+        std::vector<RenderStats> results(static_cast<std::size_t>(threads));
+        auto run = [&](int part) {
+            Context ctx = make_context();
+            for (int b; (b = next_band.fetch_add(1, std::memory_order_relaxed)) < bands;) {
+                draw_band(ctx, prepared, b);
+                const int done = bands_done.fetch_add(1, std::memory_order_relaxed) + 1;
+                if (part == 0 && options.progress) options.progress(float(done) / float(bands));
             }
+            results[std::size_t(part)] = ctx.stats;
         };
-        run_parallel(threads, run);  // kept threads (workers.h)
-        for (const std::exception_ptr& e : errors)
-            if (e) std::rethrow_exception(e);
-        // The geometry's counts are every band's (band 0's); the rows' are summed.
-        stats = results[0].first;
-        stats.scanlines = stats.pixels_tested = stats.pixels_written = 0;
-        stats.lighting_evaluations = results[0].second;
-        for (const auto& [s, shared] : results) {
+        run_parallel(threads, run);  // kept threads (workers.h); rethrows the first error
+        for (const RenderStats& s : results) {
             stats.scanlines += s.scanlines;
             stats.pixels_tested += s.pixels_tested;
             stats.pixels_written += s.pixels_written;
-            stats.lighting_evaluations += s.lighting_evaluations;
+            stats.lighting_evaluations += s.lighting_evaluations;  // Phong's pixels
         }
     }
     stats.threads = threads;

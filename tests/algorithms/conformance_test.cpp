@@ -944,7 +944,7 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
 
 TEST_CASE("Random meshes render the same bits on one thread and on 2, 3 and 8",
           "[raster][random][threads]") {
-    // 64 × 64 images are 8 bands of 8 rows: 3 threads take bands 0, 3, 6 / 1, 4, 7 / 2, 5.
+    // 64 × 64 images are 4 bands of 16 rows, taken by the threads as they finish the last.
     const std::uint64_t seed = seed_of_run();
     int drawn = 0;
     for (int i = 0; i < 200; ++i) {
@@ -953,6 +953,7 @@ TEST_CASE("Random meshes render the same bits on one thread and on 2, 3 and 8",
         if (c.reject) continue;
         INFO("SHADELAB_SEED=" << seed << ", mesh " << i << ": " << c.what);
         RenderOptions options;
+        options.threads = 1;  // (0 would be one per core)
         Image one;
         const RenderStats s1 = render(c.scene, options, one);
         for (int threads : {2, 3, 8}) {

@@ -1,6 +1,7 @@
-// Both cores: an untraced render drawn by several threads, each its own bands of rows, gives
-// the image of one thread bit for bit (colour and depth) and the same counts, for every
-// shipped scene in every mode, with and without shadows.
+// Both cores: an untraced render drawn by several threads (the geometry done once, then bands
+// of rows taken by the threads as they finish the last) gives the image of one thread bit for
+// bit (colour and depth) and the same counts, for every shipped scene in every mode, with
+// shadows (glass included).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -25,7 +26,8 @@ bool same_bits(const shadelab::Image& a, const shadelab::Image& b) {
 
 TEST_CASE("Every shipped scene and mode renders the same bits on 1, 2, 3 and 8 threads",
           "[formats][threads]") {
-    const char* scenes[] = {"single_triangle", "coarse_sphere", "four_spheres", "african_head"};
+    const char* scenes[] = {"single_triangle", "coarse_sphere", "four_spheres", "african_head",
+                            "glass_sphere",    "lit_sphere",    "normal_fan"};
     for (const char* name : scenes) {
         shadelab::Scene scene =
             shadelab::load_scene(kRoot / "lessons/scenes" / (std::string(name) + ".json"));
@@ -34,6 +36,7 @@ TEST_CASE("Every shipped scene and mode renders the same bits on 1, 2, 3 and 8 t
                           shadelab::ShadingMode::Phong}) {
             shadelab::RenderOptions options;
             options.shading = mode;
+            options.threads = 1;  // (0 would be one per core)
             shadelab::Image one;
             const shadelab::RenderStats s1 = shadelab::render(scene, options, one);
             for (int threads : {2, 3, 8}) {
@@ -42,9 +45,9 @@ TEST_CASE("Every shipped scene and mode renders the same bits on 1, 2, 3 and 8 t
                 shadelab::Image many;
                 const shadelab::RenderStats sn = shadelab::render(scene, options, many);
                 CHECK(same_bits(one, many));
-                // As many as asked, up to one per band of 8 rows (the single triangle's 36
-                // rows are 5 bands); every scene here has 4 pixels a triangle or more.
-                CHECK(sn.threads == std::min(threads, (many.height + 7) / 8));
+                // As many as asked, up to one per band of 16 rows (the single triangle's 36
+                // rows are 3 bands); every scene here has 4 pixels a triangle or more.
+                CHECK(sn.threads == std::min(threads, (many.height + 15) / 16));
                 CHECK(sn.triangles_in == s1.triangles_in);
                 CHECK(sn.triangles_drawn == s1.triangles_drawn);
                 CHECK(sn.triangles_skipped == s1.triangles_skipped);
@@ -54,7 +57,6 @@ TEST_CASE("Every shipped scene and mode renders the same bits on 1, 2, 3 and 8 t
                 CHECK(sn.pixels_written == s1.pixels_written);
                 CHECK(sn.lighting_evaluations == s1.lighting_evaluations);
             }
-            options.threads = 1;
         }
     }
 }

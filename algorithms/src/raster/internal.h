@@ -204,28 +204,30 @@ struct PhongBatch {
     float Px[kLanes], Py[kLanes], Pz[kLanes];
 };
 
-// The rows one thread of an untraced render draws: bands of kBandRows rows dealt round
-// robin to `count` threads (this one is `index`), so that every thread gets a share of the
-// busy middle of the image. Each thread draws every object and triangle in the scene's order,
-// but only its own rows: each pixel sees the same writes in the same order as with one thread,
-// so the image is the same bits.
-inline constexpr int kBandShift = 3;  // bands of 8 rows
-struct Band {
-    int index = 0, count = 1;
-    bool owns(int y) const { return count == 1 || (y >> kBandShift) % count == index; }
-    // The first row >= y of this thread's bands, and the row after y in them: a triangle's
-    // rows are walked band by band, so the rows of the other threads cost one step per
-    // band, not a test (and a division) per row.
-    int next(int y) const {
-        if (count == 1) return y;
-        const int band = y >> kBandShift;
-        const int ahead = (index - band % count + count) % count;  // bands to the next of ours
-        return ahead == 0 ? y : (band + ahead) << kBandShift;
-    }
-    int step(int y) const {
-        ++y;
-        return y & ((1 << kBandShift) - 1) ? y : next(y);  // within the band, or the next
-    }
+// The rows a drawing fills: all of them (one thread, or traced), or one band of kBandRows
+// rows of an untraced render on several threads, whose threads take the bands in turn as they
+// finish the last (raster.cpp). Each band draws every triangle that reaches its rows, in the
+// scene's order: each pixel sees the same writes in the same order as with one thread, so
+// the image is the same bits.
+inline constexpr int kBandRows = 16;
+struct RowWindow {
+    int first = 0, end = std::numeric_limits<int>::max();
+};
+
+// What the rasterizer knows of the object it draws.
+struct ObjectContext {
+    std::uint32_t object = 0;
+    const Material* material = nullptr;
+    ShadingMode mode = ShadingMode::Gouraud;
+    bool transparent = false;
+    bool traced = false;  // the sink records this object
+};
+
+// Flat shading's one lighting of a face: I = L_p' and K_t at its centroid, and its record.
+struct FlatFace {
+    glm::vec3 I{0.0f};
+    float K_t = 0.0f;
+    std::uint32_t lighting = kNone;
 };
 
 struct Context {
@@ -234,23 +236,20 @@ struct Context {
     Frame frame;
     const std::vector<ShadowMap>& shadow_maps;
     Image& image;
-    RenderStats stats;
-    Band band;
-    // Lightings every band does alike (Gouraud's vertices, flat faces): counted once in the
-    // render's stats however many threads draw.
-    std::uint64_t shared_lightings = 0;
-    TableSteps table;  // the steps given in the options (TableSteps paths only)
+    RenderStats stats{};
+    RowWindow rows{};
+    TableSteps table{};  // the steps given in the options (TableSteps paths only)
     // Per light, the constant part of each lighting: L for a directional light.
     std::array<glm::vec3, kMaxLights> directional_L{};
     // Scratch reused by every lighting (no clearing of kMaxLights entries per pixel).
     std::array<LightSample, kMaxLights> samples{};
     std::array<ShadowProbe, kMaxLights> probes{};
-    LocalModel model;
+    LocalModel model{};
     // Does lighting depend on the surface point P (a point light, a shadow map, a
     // perspective view vector)? If not, untraced Phong shading need not interpolate it.
     // (Traced, P is recorded, so it is always interpolated.)
     bool needs_surface_point = true;
-    PhongBatch phong;  // filled across spans and triangles of one object, lit when full
+    PhongBatch phong{};  // filled across spans and triangles of one object, lit when full
     // Rows are cleared to the background (and depth +inf) when first drawn into, so a row is
     // in the cache when its pixels are tested; clearing the whole 10 MB image first (at
     // 800 × 800) had it back from memory at every depth test. One flag per row, each set by
@@ -267,10 +266,10 @@ inline void clear_row(Context& ctx, int y) {
     std::fill_n(ctx.image.depth.data() + row, ctx.frame.width,
                 std::numeric_limits<float>::infinity());
 }
-// Clears the rows of this band that nothing was drawn into.
+// Clears the rows of the window that nothing was drawn into.
 inline void finish_rows(Context& ctx) {
-    for (int y = 0; y < ctx.frame.height; ++y)
-        if (ctx.band.owns(y)) clear_row(ctx, y);
+    const int end = std::min(ctx.rows.end, ctx.frame.height);
+    for (int y = ctx.rows.first; y < end; ++y) clear_row(ctx, y);
 }
 
 // The steps a render runs with: the reference policy, or the table the options gave.
@@ -316,6 +315,32 @@ inline glm::vec3 sample_lights(Context& ctx, glm::vec3 P, glm::vec3 N) {
 // Draws one object of the scene (scanline.cpp), for each sink and step policy.
 template <class Sink, class Steps>
 void draw_object(Context& ctx, Sink& sink, std::uint32_t object);
+
+// An untraced render on several threads does the geometry once (scanline.cpp,
+// prepare_scene): every object's vertices lit and projected and its triangles set up (and
+// clipped) in drawing order, on the calling thread, with the errors and counts of one thread.
+// Then each band of rows draws the triangles that reach it (draw_band).
+struct PreparedObject {
+    ObjectContext oc;
+    std::vector<WorkVertex> vertices;  // the mesh's, then those made by clipping
+};
+struct PreparedTriangle {
+    std::uint32_t object = 0;  // in PreparedScene::objects
+    std::uint32_t v[3] = {};   // in its vertices
+    glm::vec3 face_N{0.0f};
+    FlatFace flat;
+};
+struct PreparedScene {
+    std::vector<PreparedObject> objects;
+    std::vector<PreparedTriangle> triangles;  // in drawing order, every object's
+    // The triangles reaching each band: band b's are band_triangles[band_start[b] …
+    // band_start[b + 1]), in drawing order.
+    std::vector<std::uint32_t> band_start, band_triangles;
+};
+// The geometry, in `ctx.stats` (triangles, lightings of vertices and faces).
+void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, PreparedScene& out);
+// Band `band`'s rows (ctx.rows): its triangles scanned, its untouched rows cleared.
+void draw_band(Context& ctx, const PreparedScene& scene, int band);
 
 // Phong's opaque spans and their lighting in lanes (phong_lanes.cpp), reference steps only.
 template <class Sink>

@@ -7,6 +7,7 @@
 // Index: [SECTION] lighting  [SECTION] pixels  [SECTION] scanlines  [SECTION] triangles
 //        [SECTION] objects
 #include <algorithm>
+#include <functional>
 #include <numeric>
 #include <string>
 
@@ -18,22 +19,6 @@
 namespace shadelab::detail {
 
 namespace {
-
-// What the rasterizer knows of the object it draws.
-struct ObjectContext {
-    std::uint32_t object = 0;
-    const Material* material = nullptr;
-    ShadingMode mode = ShadingMode::Gouraud;
-    bool transparent = false;
-    bool traced = false;  // the sink records this object
-};
-
-// Flat shading's one lighting of a face: I = L_p' and K_t at its centroid, and its record.
-struct FlatFace {
-    glm::vec3 I{0.0f};
-    float K_t = 0.0f;
-    std::uint32_t lighting = kNone;
-};
 
 // [SECTION] lighting -------------------------------------------------------------------------
 
@@ -196,8 +181,9 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
         const WorkVertex& v_3 = half == 0 ? B : T;
         const PixelRange rows = half == 0 ? pixel_centres_in(T.y, M.y, ctx.frame.height)
                                           : pixel_centres_in(M.y, B.y, ctx.frame.height);
-        // This thread's rows only (internal.h, Band): the others draw the rest.
-        for (int y = ctx.band.next(rows.first); y < rows.end; y = ctx.band.step(y)) {
+        // The window's rows only (internal.h, RowWindow): other bands draw the rest.
+        const int end = std::min(rows.end, ctx.rows.end);
+        for (int y = std::max(rows.first, ctx.rows.first); y < end; ++y) {
             const float y_p = float(y) + 0.5f;
             // The scanline crosses edge 1–2 at a and edge 1–3 at b.
             const EdgeWeights w_a = steps.edge_weights(v_1.y, v_2.y, y_p);
@@ -229,14 +215,42 @@ void scan_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Work
 
 // [SECTION] triangles ------------------------------------------------------------------------
 
+// Twice the signed screen area; zero means every pixel centre misses the triangle.
+inline float twice_area(const WorkVertex* const wv[3]) {
+    return (wv[1]->x - wv[0]->x) * (wv[2]->y - wv[0]->y) -
+           (wv[2]->x - wv[0]->x) * (wv[1]->y - wv[0]->y);
+}
+
+// scan_triangle in the object's mode, opaque or transparent.
+template <class Sink, class Steps>
+void scan_in_mode(Context& ctx, Sink& sink, const ObjectContext& oc, const WorkVertex* wv[3],
+                  glm::vec3 face_N, const FlatFace& flat, Slot<TriangleRecord> r) {
+    constexpr auto Flat = ShadingMode::Flat, Gouraud = ShadingMode::Gouraud,
+                   Phong = ShadingMode::Phong;
+    auto scan = [&]<ShadingMode Mode>() {
+        oc.transparent
+            ? scan_triangle<Mode, true, Sink, Steps>(ctx, sink, oc, wv, face_N, flat, r)
+            : scan_triangle<Mode, false, Sink, Steps>(ctx, sink, oc, wv, face_N, flat, r);
+    };
+    switch (oc.mode) {
+        case Flat:
+            scan.template operator()<Flat>();
+            break;
+        case Gouraud:
+            scan.template operator()<Gouraud>();
+            break;
+        case Phong:
+            scan.template operator()<Phong>();
+            break;
+    }
+}
+
 // One screen triangle: recorded, skipped when it has no area, else scanned in its mode.
 template <class Sink, class Steps>
 void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std::uint32_t tri,
                           std::uint32_t clip_part, const WorkVertex* wv[3], glm::vec3 face_N,
                           const FlatFace& flat) {
-    // Twice the signed screen area; zero means every pixel centre misses it.
-    const float area2 = (wv[1]->x - wv[0]->x) * (wv[2]->y - wv[0]->y) -
-                        (wv[2]->x - wv[0]->x) * (wv[1]->y - wv[0]->y);
+    const float area2 = twice_area(wv);
     Slot<TriangleRecord> r;
     if constexpr (Sink::enabled) {
         r = sink.triangle(oc.object, tri, std::min({wv[0]->x, wv[1]->x, wv[2]->x}),
@@ -259,24 +273,7 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
         return;
     }
     ++ctx.stats.triangles_drawn;
-    constexpr auto Flat = ShadingMode::Flat, Gouraud = ShadingMode::Gouraud,
-                   Phong = ShadingMode::Phong;
-    auto scan = [&]<ShadingMode Mode>() {
-        oc.transparent
-            ? scan_triangle<Mode, true, Sink, Steps>(ctx, sink, oc, wv, face_N, flat, r)
-            : scan_triangle<Mode, false, Sink, Steps>(ctx, sink, oc, wv, face_N, flat, r);
-    };
-    switch (oc.mode) {
-        case Flat:
-            scan.template operator()<Flat>();
-            break;
-        case Gouraud:
-            scan.template operator()<Gouraud>();
-            break;
-        case Phong:
-            scan.template operator()<Phong>();
-            break;
-    }
+    scan_in_mode<Sink, Steps>(ctx, sink, oc, wv, face_N, flat, r);
 }
 
 // A triangle that never reaches the screen, recorded with the reason.
@@ -313,10 +310,11 @@ void project_to_screen(const Context& ctx, Sink& sink, const Object& object,
 }
 
 // One mesh triangle: its face normal, (flat) its one lighting at the centroid, then the
-// screen triangle, or the polygon left by clipping drawn as a fan.
-template <class Sink, class Steps>
+// screen triangle, or the polygon left by clipping as a fan, each handed to
+// emit(wv, clip part, face_N, flat): drawn (draw_object) or kept for the bands (prepare_scene).
+template <class Sink, class Steps, class Emit>
 void draw_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Object& object,
-                   std::vector<WorkVertex>& work, std::uint32_t t) {
+                   std::vector<WorkVertex>& work, std::uint32_t t, Emit&& emit) {
     const Steps steps = steps_of<Steps>(ctx);
     const Mesh& mesh = object.mesh;
     const Triangle& tri = mesh.triangles[t];
@@ -331,14 +329,13 @@ void draw_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Obje
             ctx, sink, *oc.material, (p_1 + p_2 + p_3) / 3.0f, face_N, oc.traced, flat.lighting);
         flat.I = m.L_surface;
         flat.K_t = m.K_t;
-        ++ctx.shared_lightings;
     }
     const WorkVertex &a = work[tri[0]], &b = work[tri[1]], &c = work[tri[2]];
     const float W = float(ctx.frame.width), H = float(ctx.frame.height);
     if (in_front(a) && in_front(b) && in_front(c) && in_guard_band(a, W, H) &&
         in_guard_band(b, W, H) && in_guard_band(c, W, H)) {
         const WorkVertex* wv[3] = {&a, &b, &c};
-        draw_screen_triangle<Sink, Steps>(ctx, sink, oc, t, 0, wv, face_N, flat);
+        emit(wv, 0u, face_N, flat);
         return;
     }
     if (!in_front(a) && !in_front(b) && !in_front(c)) {
@@ -367,8 +364,7 @@ void draw_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, const Obje
     for (int k = 1; k + 1 < poly.count; ++k) {
         const WorkVertex* part[3] = {&poly.v[0], &poly.v[std::size_t(k)],
                                      &poly.v[std::size_t(k + 1)]};
-        draw_screen_triangle<Sink, Steps>(ctx, sink, oc, t, std::uint32_t(k - 1), part, face_N,
-                                          flat);
+        emit(part, std::uint32_t(k - 1), face_N, flat);
     }
 }
 
@@ -393,7 +389,6 @@ std::vector<WorkVertex> prepare_vertices(Context& ctx, Sink& sink, const ObjectC
                 light_point<Sink, Steps>(ctx, sink, *oc.material, v.P, v.N, oc.traced, lighting);
             v.I = m.L_surface;
             v.K_t = m.K_t;
-            ++ctx.shared_lightings;
         }
         if (Slot<VertexRecord> r = sink.vertex(oc.object)) {
             r->vertex = i;
@@ -425,35 +420,143 @@ std::vector<std::uint32_t> drawing_order(const Mesh& mesh, const std::vector<Wor
     return order;
 }
 
-}  // namespace
-
-template <class Sink, class Steps>
-void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
+ObjectContext object_context(const Context& ctx, std::uint32_t object_index) {
     const Object& object = ctx.scene.objects[object_index];
     ObjectContext oc;
     oc.object = object_index;
     oc.material = &ctx.scene.materials[object.material];
     oc.mode = ctx.options.shading ? *ctx.options.shading : shading_of(ctx.scene, object);
     oc.transparent = oc.material->transparent;
-    oc.traced = sink.begin_object(object_index, oc.mode, object.material);
+    return oc;
+}
 
-    // 1. Vertex normals: N_v = Σ N_i / m (docs/lecture.md §4.4.2 step 1; flat shading has none).
+// Steps 1 and 2 of an object: N_v = Σ N_i / m (docs/lecture.md §4.4.2 step 1; flat shading
+// has none), then the vertices lit (Gouraud) and projected.
+template <class Sink, class Steps>
+std::vector<WorkVertex> object_vertices(Context& ctx, Sink& sink, const ObjectContext& oc) {
+    const Object& object = ctx.scene.objects[oc.object];
     NormalAveraging normals;
     if (oc.mode != ShadingMode::Flat) {
         if constexpr (Steps::kTable)
             normals = average_vertex_normals(object.mesh, ctx.scene.normal_weighting, *ctx.table.f);
         else
             normals = average_vertex_normals(object.mesh, ctx.scene.normal_weighting);
-        sink.normals(object_index, normals);
+        sink.normals(oc.object, normals);
     }
-    // 2. The vertices: lit (Gouraud) and projected.
-    std::vector<WorkVertex> work = prepare_vertices<Sink, Steps>(ctx, sink, oc, object, normals);
+    return prepare_vertices<Sink, Steps>(ctx, sink, oc, object, normals);
+}
+
+}  // namespace
+
+template <class Sink, class Steps>
+void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
+    const Object& object = ctx.scene.objects[object_index];
+    ObjectContext oc = object_context(ctx, object_index);
+    oc.traced = sink.begin_object(object_index, oc.mode, object.material);
+    // 1., 2. The vertex normals, the vertices lit and projected.
+    std::vector<WorkVertex> work = object_vertices<Sink, Steps>(ctx, sink, oc);
     // 3. The triangles, scanline by scanline.
     ctx.stats.triangles_in += object.mesh.triangles.size();
-    for (std::uint32_t t : drawing_order(object.mesh, work, oc.transparent))
-        draw_triangle<Sink, Steps>(ctx, sink, oc, object, work, t);
+    for (std::uint32_t t : drawing_order(object.mesh, work, oc.transparent)) {
+        draw_triangle<Sink, Steps>(ctx, sink, oc, object, work, t,
+                                   [&](const WorkVertex* wv[3], std::uint32_t part,
+                                       glm::vec3 face_N, const FlatFace& flat) {
+                                       draw_screen_triangle<Sink, Steps>(ctx, sink, oc, t, part, wv,
+                                                                         face_N, flat);
+                                   });
+    }
     if (ctx.phong.count) light_phong_batch(ctx, sink, *oc.material);  // the object's last pixels
     sink.end_object();
+}
+
+void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, PreparedScene& out) {
+    NoTrace none;
+    out.objects.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        PreparedObject& po = out.objects[k];
+        po.oc = object_context(ctx, order[k]);
+        const Object& object = ctx.scene.objects[order[k]];
+        po.vertices = object_vertices<NoTrace, ReferenceSteps>(ctx, none, po.oc);
+        ctx.stats.triangles_in += object.mesh.triangles.size();
+        // A clipped triangle's polygon vertices follow the mesh's.
+        std::vector<WorkVertex> made;
+        const auto mesh_vertices = std::uint32_t(po.vertices.size());
+        for (std::uint32_t t : drawing_order(object.mesh, po.vertices, po.oc.transparent)) {
+            draw_triangle<NoTrace, ReferenceSteps>(
+                ctx, none, po.oc, object, po.vertices, t,
+                [&](const WorkVertex* wv[3], std::uint32_t, glm::vec3 face_N,
+                    const FlatFace& flat) {
+                    if (twice_area(wv) == 0.0f) {  // as draw_screen_triangle
+                        ++ctx.stats.triangles_skipped;
+                        return;
+                    }
+                    ++ctx.stats.triangles_drawn;
+                    PreparedTriangle& p = out.triangles.emplace_back();
+                    p.object = std::uint32_t(k);
+                    p.face_N = face_N;
+                    p.flat = flat;
+                    const WorkVertex* base = po.vertices.data();
+                    const std::less<const WorkVertex*> before;  // any two pointers
+                    for (int i = 0; i < 3; ++i) {
+                        if (!before(wv[i], base) && before(wv[i], base + mesh_vertices)) {
+                            p.v[i] = std::uint32_t(wv[i] - base);
+                        } else {
+                            p.v[i] = mesh_vertices + std::uint32_t(made.size());
+                            made.push_back(*wv[i]);
+                        }
+                    }
+                });
+        }
+        po.vertices.insert(po.vertices.end(), made.begin(), made.end());
+    }
+    // The bands each triangle's rows reach, then the triangles of each band in drawing order
+    // (counted, then placed).
+    const int height = ctx.frame.height;
+    const int bands = (height + kBandRows - 1) / kBandRows;
+    auto band_range = [&](const PreparedTriangle& p) {
+        const std::vector<WorkVertex>& v = out.objects[p.object].vertices;
+        const float lo = std::min({v[p.v[0]].y, v[p.v[1]].y, v[p.v[2]].y});
+        const float hi = std::max({v[p.v[0]].y, v[p.v[1]].y, v[p.v[2]].y});
+        const PixelRange rows = pixel_centres_in(lo, hi, height);
+        if (rows.end == rows.first) return std::pair{0, 0};  // no row's centre
+        return std::pair{rows.first / kBandRows, (rows.end + kBandRows - 1) / kBandRows};
+    };
+    out.band_start.assign(std::size_t(bands) + 1, 0);
+    for (const PreparedTriangle& p : out.triangles) {
+        const auto [first, end] = band_range(p);
+        for (int b = first; b < end; ++b) ++out.band_start[std::size_t(b) + 1];
+    }
+    for (int b = 0; b < bands; ++b)
+        out.band_start[std::size_t(b) + 1] += out.band_start[std::size_t(b)];
+    out.band_triangles.resize(out.band_start.back());
+    std::vector<std::uint32_t> next(out.band_start.begin(), out.band_start.end() - 1);
+    for (std::uint32_t i = 0; i < out.triangles.size(); ++i) {
+        const auto [first, end] = band_range(out.triangles[i]);
+        for (int b = first; b < end; ++b) out.band_triangles[next[std::size_t(b)]++] = i;
+    }
+}
+
+void draw_band(Context& ctx, const PreparedScene& scene, int band) {
+    NoTrace none;
+    ctx.rows = {band * kBandRows, std::min((band + 1) * kBandRows, ctx.frame.height)};
+    const std::uint32_t* it = scene.band_triangles.data() + scene.band_start[std::size_t(band)];
+    const std::uint32_t* end =
+        scene.band_triangles.data() + scene.band_start[std::size_t(band) + 1];
+    const PreparedObject* object = nullptr;
+    for (; it != end; ++it) {
+        const PreparedTriangle& p = scene.triangles[*it];
+        const PreparedObject& po = scene.objects[p.object];
+        if (object != &po) {  // lanes never mix materials
+            if (object && ctx.phong.count) light_phong_batch(ctx, none, *object->oc.material);
+            object = &po;
+        }
+        const WorkVertex* wv[3] = {&po.vertices[p.v[0]], &po.vertices[p.v[1]],
+                                   &po.vertices[p.v[2]]};
+        scan_in_mode<NoTrace, ReferenceSteps>(ctx, none, po.oc, wv, p.face_N, p.flat,
+                                              Slot<TriangleRecord>{});
+    }
+    if (object && ctx.phong.count) light_phong_batch(ctx, none, *object->oc.material);
+    finish_rows(ctx);
 }
 
 template void draw_object<NoTrace, ReferenceSteps>(Context&, NoTrace&, std::uint32_t);
