@@ -35,3 +35,9 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
 endif()
 # No fused multiply-add: a shared edge must give the same bits from both triangles.
 target_compile_options(shadelab_algorithms PUBLIC -ffp-contract=off)
+# Square roots set no errno (nothing here reads it) and floating-point operations raise no
+# traps (none is ever enabled). Neither changes a bit of any result; both let the lanes' loops
+# (phong_lanes.cpp) become SIMD operations, where a choice between two values would otherwise
+# stay a branch per lane. For every file: link-time optimisation keeps either only where all
+# files of the library have it.
+target_compile_options(shadelab_algorithms PRIVATE -fno-math-errno -fno-trapping-math)

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -262,9 +263,16 @@ inline void clear_row(Context& ctx, int y) {
     if (ctx.row_cleared[y]) return;
     ctx.row_cleared[y] = 1;
     const std::size_t row = std::size_t(y) * std::size_t(ctx.frame.width);
-    std::fill_n(ctx.image.color.data() + row, ctx.frame.width, ctx.scene.background);
-    std::fill_n(ctx.image.depth.data() + row, ctx.frame.width,
-                std::numeric_limits<float>::infinity());
+    // Four pixels (48 bytes) at a time, copied whole: filling 12-byte colours one by one
+    // was a tenth of a Gouraud frame.
+    const glm::vec3 bg = ctx.scene.background;
+    const glm::vec3 four[4] = {bg, bg, bg, bg};
+    glm::vec3* color = ctx.image.color.data() + row;
+    const int width = ctx.frame.width;
+    int x = 0;
+    for (; x + 4 <= width; x += 4) std::memcpy(color + x, four, sizeof four);
+    for (; x < width; ++x) color[x] = bg;
+    std::fill_n(ctx.image.depth.data() + row, width, std::numeric_limits<float>::infinity());
 }
 // Clears the rows of the window that nothing was drawn into.
 inline void finish_rows(Context& ctx) {

@@ -53,7 +53,7 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
     const std::size_t light_count = ctx.scene.lights.size();
     struct Lanes {  // no initialisers: filled lane by lane, for the lights there are
         float Lx[kLanes], Ly[kLanes], Lz[kLanes];
-        bool shadow[kLanes];
+        std::int32_t shadow[kLanes];  // 0 or 1 (as wide as a float: one SIMD choice)
         ShadowResult result[kLanes];  // the shadow test as the trace records it
         float depth[kLanes], occluder[kLanes];
         float cos_theta[kLanes];
@@ -107,19 +107,24 @@ void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
             for (int k = 0; k < kLanes; ++k) l.power[k] = std::pow(l.cos_alpha[k], m.n);
         }
         // Per lane cos^n α as used and Schlick's weight, then per channel L_d and L_r:
-        // loops over the lanes alone, so each is one run of SIMD operations.
+        // loops over the lanes alone, so each is one run of SIMD operations. Both sides of
+        // every choice are computed, then chosen: an operation done only on one side would
+        // keep the loop from being one (it might raise a floating-point exception the other
+        // side does not), and with it the channel loop was a fifth of a Phong frame.
         float lambert[kLanes], cos_n[kLanes], c5[kLanes];
         for (int k = 0; k < kLanes; ++k) {
             lambert[k] = lambert_cos(l.cos_theta[k]);
             cos_n[k] = specular_gate(l.cos_theta[k], l.cos_alpha[k], l.power[k]);
-            c5[k] = schlick ? schlick_weight(l.cos_theta[k]) : 0.0f;
+            const float weight = schlick_weight(l.cos_theta[k]);
+            c5[k] = schlick ? weight : 0.0f;
         }
         const float K_d[3] = {m.K_d.x, m.K_d.y, m.K_d.z};
         const float K_r0[3] = {m.K_r.x, m.K_r.y, m.K_r.z}, L_pc[3] = {L_p.x, L_p.y, L_p.z};
         for (int c = 0; c < 3; ++c) {
             for (int k = 0; k < kLanes; ++k) {
                 const float d = lambert_term(K_d[c], L_pc[c], lambert[k]);
-                const float K_r = schlick ? schlick_mix(K_r0[c], c5[k]) : K_r0[c];
+                const float mixed = schlick_mix(K_r0[c], c5[k]);
+                const float K_r = schlick ? mixed : K_r0[c];
                 const float r = phong_specular(K_r, L_pc[c], cos_n[k]);
                 Ld[c][k] += l.shadow[k] ? 0.0f : d;
                 Lr[c][k] += l.shadow[k] ? 0.0f : r;
