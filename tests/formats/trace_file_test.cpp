@@ -11,6 +11,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include "shadelab/error.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/formats/trace_file.h"
+#include "shadelab/formats/trace_sections.h"
 #include "shadelab/raster.h"
 #include "shadelab/trace.h"
 
@@ -173,6 +175,39 @@ void require_same_records(const std::vector<T>& a, const std::vector<T>& b, cons
     if (!a.empty()) CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
+// One record section seen as bytes: its name, record count and size, and its records.
+struct SectionBytes {
+    const char* name;
+    std::size_t count, record_size;
+    const void* data;
+};
+
+std::vector<SectionBytes> section_bytes(const Trace& t) {
+    std::vector<SectionBytes> sections;
+    shadelab::formats::for_each_section(t, [&](std::uint32_t, const char* name, const auto& v) {
+        using Record = typename std::decay_t<decltype(v)>::value_type;
+        sections.push_back({name, v.size(), sizeof(Record), v.data()});
+    });
+    return sections;
+}
+
+// a and b hold the same header and, byte for byte, the same records in every section of the
+// file's own list (trace_sections.h), so a section added there is compared here too.
+void require_same_trace(const Trace& a, const Trace& b) {
+    CHECK(std::memcmp(&a.header, &b.header, sizeof a.header) == 0);
+    const std::vector<SectionBytes> sa = section_bytes(a), sb = section_bytes(b);
+    REQUIRE(sa.size() == shadelab::formats::kTraceSectionCount - 1);  // all but HEAD
+    REQUIRE(sb.size() == sa.size());
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+        INFO(sa[i].name);
+        REQUIRE(sa[i].count == sb[i].count);
+        REQUIRE(sa[i].record_size == sb[i].record_size);
+        if (sa[i].count != 0)
+            CHECK(std::memcmp(sa[i].data, sb[i].data, sa[i].count * sa[i].record_size) == 0);
+    }
+    CHECK(a.byte_size() == b.byte_size());
+}
+
 }  // namespace
 
 // --- Round trip --------------------------------------------------------------------------
@@ -191,20 +226,7 @@ TEST_CASE("A trace written and read back has byte-identical records", "[formats]
     shadelab::formats::write_trace(file, t);
     const Trace r = shadelab::formats::read_trace(file);
 
-    CHECK(std::memcmp(&r.header, &t.header, sizeof t.header) == 0);
-    require_same_records(r.materials, t.materials, "materials");
-    require_same_records(r.lights, t.lights, "lights");
-    require_same_records(r.objects, t.objects, "objects");
-    require_same_records(r.normals, t.normals, "normals");
-    require_same_records(r.contributions, t.contributions, "contributions");
-    require_same_records(r.vertices, t.vertices, "vertices");
-    require_same_records(r.lightings, t.lightings, "lightings");
-    require_same_records(r.light_terms, t.light_terms, "light_terms");
-    require_same_records(r.triangles, t.triangles, "triangles");
-    require_same_records(r.scanlines, t.scanlines, "scanlines");
-    require_same_records(r.pixels, t.pixels, "pixels");
-    require_same_records(r.composites, t.composites, "composites");
-    CHECK(r.byte_size() == t.byte_size());
+    require_same_trace(r, t);
 }
 
 TEST_CASE("The file is magic, version, 13 sections of the documented sizes and a checksum",
@@ -283,19 +305,7 @@ TEST_CASE("Every shipped scene in every mode round-trips bit for bit, compressed
                 const Trace r = shadelab::formats::read_trace(file, &info);
                 CHECK(info.version == 3);
                 CHECK(info.file_bytes == size);
-                CHECK(std::memcmp(&r.header, &t.header, sizeof t.header) == 0);
-                require_same_records(r.materials, t.materials, "materials");
-                require_same_records(r.lights, t.lights, "lights");
-                require_same_records(r.objects, t.objects, "objects");
-                require_same_records(r.normals, t.normals, "normals");
-                require_same_records(r.contributions, t.contributions, "contributions");
-                require_same_records(r.vertices, t.vertices, "vertices");
-                require_same_records(r.lightings, t.lightings, "lightings");
-                require_same_records(r.light_terms, t.light_terms, "light_terms");
-                require_same_records(r.triangles, t.triangles, "triangles");
-                require_same_records(r.scanlines, t.scanlines, "scanlines");
-                require_same_records(r.pixels, t.pixels, "pixels");
-                require_same_records(r.composites, t.composites, "composites");
+                require_same_trace(r, t);
             }
         }
     }
@@ -322,10 +332,7 @@ TEST_CASE("A version 2 file (the records as they are, 16-byte section headers) i
     const Trace r = shadelab::formats::read_trace(file, &info);
     CHECK(info.version == 2);
     CHECK(info.stored[11] == t.pixels.size() * 20);  // pixels: the twelfth section
-    require_same_records(r.pixels, t.pixels, "pixels");
-    require_same_records(r.scanlines, t.scanlines, "scanlines");
-    require_same_records(r.vertices, t.vertices, "vertices");
-    CHECK(r.byte_size() == t.byte_size());
+    require_same_trace(r, t);
 }
 
 // --- Damage ------------------------------------------------------------------------------

@@ -5,8 +5,9 @@
 //                frame of the records byte-transposed in blocks (encoding 1)
 //   u64 FNV-1a checksum of every byte before it (the stored bytes, as they are in the file)
 // Sections come in a fixed order (HEAD MATL LGHT OBJS NORM CONT VERT LITE LTRM TRIS SCAN PIXL
-// COMP). Version 2 files (the same records, always stored as they are, and a 16-byte section
-// header without encoding and stored bytes) are still read.
+// COMP; the record sections' list is trace_sections.h). Version 2 files (the same records, always
+// stored as they are, and a 16-byte section header without encoding and stored bytes) are still
+// read.
 #include "shadelab/formats/trace_file.h"
 
 #include <algorithm>
@@ -25,6 +26,7 @@
 
 #include "shadelab/error.h"
 #include "shadelab/formats/output_file.h"
+#include "shadelab/formats/trace_sections.h"
 
 namespace shadelab::formats {
 
@@ -34,35 +36,12 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'L', 'T', 'R', 'A', 'C', 'E', '\0'};
 
-constexpr std::uint32_t tag(const char (&s)[5]) {
-    return std::uint32_t(s[0]) | std::uint32_t(s[1]) << 8 | std::uint32_t(s[2]) << 16 |
-           std::uint32_t(s[3]) << 24;
-}
-
 // FNV-1a over n bytes, continuing from h (the offset basis to start).
 std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n,
                     std::uint64_t h = 1469598103934665603ull) {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
     return h;
 }
-
-// Calls f(tag, name, vector) for each section in file order.
-template <class TraceT, class F>
-void for_each_section(TraceT& t, F&& f) {
-    f(tag("MATL"), "materials", t.materials);
-    f(tag("LGHT"), "lights", t.lights);
-    f(tag("OBJS"), "objects", t.objects);
-    f(tag("NORM"), "normals", t.normals);
-    f(tag("CONT"), "contributions", t.contributions);
-    f(tag("VERT"), "vertices", t.vertices);
-    f(tag("LITE"), "lightings", t.lightings);
-    f(tag("LTRM"), "light_terms", t.light_terms);
-    f(tag("TRIS"), "triangles", t.triangles);
-    f(tag("SCAN"), "scanlines", t.scanlines);
-    f(tag("PIXL"), "pixels", t.pixels);
-    f(tag("COMP"), "composites", t.composites);
-}
-constexpr std::uint32_t kSectionCount = 13;  // HEAD + the twelve above
 
 // How a section's records are stored (version 3).
 enum Encoding : std::uint32_t {
@@ -418,9 +397,9 @@ std::uint64_t write_trace(const std::filesystem::path& file, const Trace& trace,
     Writer w(options);
     w.bytes(kMagic, sizeof kMagic);
     w.value(options.version);
-    w.value(kSectionCount);
+    w.value(kTraceSectionCount);
     // The header stays as it is, at a fixed place (byte 16), for tools that only look at it.
-    w.section(tag("HEAD"), &trace.header, 1, false);
+    w.section(trace_section_tag("HEAD"), &trace.header, 1, false);
     for_each_section(trace, [&](std::uint32_t t, const char*, const auto& v) {
         w.section(t, v.data(), v.size(), true);
     });
@@ -462,10 +441,10 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
     std::uint64_t checksum;
     std::memcpy(&checksum, data + size - 8, 8);
     const auto sections = r.value<std::uint32_t>("the section count");
-    if (sections != kSectionCount)
+    if (sections != kTraceSectionCount)
         throw InputError(
             ErrorCode::Corrupt, label,
-            std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
+            std::to_string(sections) + " sections, expected " + std::to_string(kTraceSectionCount));
     Trace t;
     std::vector<TraceHeader> header;
     Reader body(data, size - 8, size, label);
@@ -475,7 +454,7 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
     found.version = version;
     found.file_bytes = size;
     body.info = &found;
-    body.section(tag("HEAD"), "header", header);
+    body.section(trace_section_tag("HEAD"), "header", header);
     if (header.size() != 1)
         throw InputError(ErrorCode::Corrupt, label, "expected one header record");
     t.header = header[0];
