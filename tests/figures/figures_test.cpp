@@ -15,6 +15,8 @@
 #include "shadelab/normals.h"
 #include "shadelab/raster.h"
 
+#include "figure_test_files.h"
+
 #define STB_IMAGE_IMPLEMENTATION
 #include "png_compare.h"
 
@@ -31,24 +33,6 @@ fs::path out_dir() {
     const fs::path d = fs::path(SHADELAB_BINARY_DIR) / "test-output" / "figures";
     fs::create_directories(d);
     return d;
-}
-
-std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// The SVG's text layer: every <text> element's content, in order.
-std::vector<std::string> svg_texts(const fs::path& svg) {
-    const std::string s = read(svg);
-    std::vector<std::string> out;
-    const std::regex text("<text[^>]*>([^<]*)</text>");
-    for (auto it = std::sregex_iterator(s.begin(), s.end(), text); it != std::sregex_iterator();
-         ++it)
-        out.push_back((*it)[1].str());
-    return out;
 }
 
 bool has_text(const std::vector<std::string>& texts, const std::string& want) {
@@ -82,7 +66,7 @@ TEST_CASE(
     r.selection.pixel = 20;
     r.grid = true;
     make_figure(r, kLessons);
-    const std::vector<std::string> t = svg_texts(r.out);
+    const std::vector<std::string> t = test::svg_texts(r.out);
     CHECK(has_text(t, "I1 = (0.941, 0.632, 0.322)"));
     CHECK(has_text(t, "I2 = (0.554, 0.369, 0.185)"));
     CHECK(has_text(t, "I3 = (0.789, 0.527, 0.264)"));
@@ -104,7 +88,7 @@ TEST_CASE(
     // And against the records of an independent traced render, for the default row.
     Request d = svg_request(Kind::Scanline, "scanline_default");
     make_figure(d, kLessons);
-    const std::vector<std::string> td = svg_texts(d.out);
+    const std::vector<std::string> td = test::svg_texts(d.out);
     const Scene scene = load_scene(kLessons / "scenes" / "single_triangle.json");
     Trace trace;
     TraceRecorder rec(trace);
@@ -130,7 +114,7 @@ TEST_CASE("figures: averaging figure: each N_i and N_v are the face normals and 
     Request r = svg_request(Kind::Averaging, "averaging_34");
     r.selection.vertex = 34;
     make_figure(r, kLessons);
-    const std::vector<std::string> t = svg_texts(r.out);
+    const std::vector<std::string> t = test::svg_texts(r.out);
     const Scene scene = load_scene(kLessons / "scenes" / "coarse_sphere.json");
     const NormalAveraging avg = average_vertex_normals(scene.objects[0].mesh);
     const VertexNormalRecord& v = avg.vertices.at(34);
@@ -175,7 +159,7 @@ TEST_CASE("figures: every figure's SVG holds its labels as text, in Japanese and
             r.language = l;
             make_figure(r, kLessons);
             INFO(r.out.string());
-            CHECK(has_text(svg_texts(r.out), l == Language::English ? w.en : w.ja));
+            CHECK(has_text(test::svg_texts(r.out), l == Language::English ? w.en : w.ja));
         }
     }
 }
@@ -210,7 +194,7 @@ TEST_CASE("figures: step sequences: one PDF page, one numbered PNG or one GIF fr
     r.format = Format::Pdf;
     r.out = out_dir() / "sweep.pdf";
     make_figure(r, kLessons);
-    const std::string pdf = read(r.out);
+    const std::string pdf = test::read_file_text(r.out);
     const std::regex page("/Type /Page\\b(?!s)");
     CHECK(std::distance(std::sregex_iterator(pdf.begin(), pdf.end(), page),
                         std::sregex_iterator()) == 5);
@@ -225,7 +209,7 @@ TEST_CASE("figures: step sequences: one PDF page, one numbered PNG or one GIF fr
 
     r.out = out_dir() / "sweep.gif";
     make_figure(r, kLessons);
-    CHECK(read(r.out).substr(0, 6) == "GIF89a");
+    CHECK(test::read_file_text(r.out).substr(0, 6) == "GIF89a");
 }
 
 TEST_CASE("figures: bad requests: each gets its error, and no file is left half-written") {
@@ -237,8 +221,7 @@ TEST_CASE("figures: bad requests: each gets its error, and no file is left half-
         }
         return "(no error)";
     };
-    const fs::path keep = out_dir() / "kept.pdf";
-    { std::ofstream(keep) << "the old contents"; }
+    const fs::path keep = test::make_kept_file(out_dir());
     Request r;
     r.out = keep;
 
@@ -280,19 +263,12 @@ TEST_CASE("figures: bad requests: each gets its error, and no file is left half-
     CHECK_THAT(error_of(u), Catch::Contains("is a directory"));
 
     // The file named by every failed request is untouched, and no temporary file is left.
-    CHECK(read(keep) == "the old contents");
-    for (const auto& e : fs::directory_iterator(out_dir()))
-        CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
+    test::check_kept_file_untouched(keep);
 }
 
 TEST_CASE("figures: figure specs: read with defaults, errors named by file and JSON pointer") {
     const fs::path dir = out_dir();
-    auto spec = [&](const std::string& name, const std::string& text) {
-        const fs::path p = dir / name;
-        std::ofstream(p) << text;
-        return p;
-    };
-    const auto ok = load_spec(spec("ok.json", R"({"version": 1, "figures": [
+    const auto ok = load_spec(test::write_text_file(dir / "ok.json", R"({"version": 1, "figures": [
         {"kind": "scanline", "selection": {"scanline": 14, "pixel": 20}, "language": "ja",
          "size": "column", "out": "fig1.svg"},
         {"kind": "mach-bands", "selection": {"row": 100}, "out": "fig7.png", "dpi": 72}]})"));
@@ -308,7 +284,7 @@ TEST_CASE("figures: figure specs: read with defaults, errors named by file and J
 
     auto error_of = [&](const std::string& name, const std::string& text) -> std::string {
         try {
-            load_spec(spec(name, text));
+            load_spec(test::write_text_file(dir / name, text));
         } catch (const InputError& e) {
             return e.what();
         }
@@ -355,7 +331,7 @@ TEST_CASE("figures: every font of a PDF is embedded, the Japanese face among the
         r.language = Language::JapaneseEnglish;
         r.out = out_dir() / (std::string(to_string(k)) + "_fonts.pdf");
         make_figure(r, kLessons);
-        const std::string pdf = read(r.out);
+        const std::string pdf = test::read_file_text(r.out);
         auto count = [&](const std::string& what) {
             std::size_t n = 0;
             for (std::size_t at = pdf.find(what); at != std::string::npos;

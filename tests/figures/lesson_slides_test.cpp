@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "figure_test_files.h"
 #include "png_compare.h"
 #include "shadelab/derivation.h"
 #include "shadelab/error.h"
@@ -34,29 +35,11 @@ fs::path out_dir() {
     return d;
 }
 
-std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::size_t pdf_pages(const fs::path& pdf) {
-    const std::string s = read(pdf);
+    const std::string s = test::read_file_text(pdf);
     const std::regex page("/Type /Page\\b(?!s)");
     return std::size_t(
         std::distance(std::sregex_iterator(s.begin(), s.end(), page), std::sregex_iterator()));
-}
-
-// The SVG's text layer, every <text> element's content.
-std::vector<std::string> svg_texts(const fs::path& svg) {
-    const std::string s = read(svg);
-    std::vector<std::string> out;
-    const std::regex text("<text[^>]*>([^<]*)</text>");
-    for (auto it = std::sregex_iterator(s.begin(), s.end(), text); it != std::sregex_iterator();
-         ++it)
-        out.push_back((*it)[1].str());
-    return out;
 }
 
 // A text as the SVG's layer holds it: the notation's sub- and superscripts set inline
@@ -168,9 +151,9 @@ TEST_CASE(
         r.lesson_steps = std::array<int, 2>{1, 1};
         const Written w = make_figure(r, kLessons);
         REQUIRE(w.files.size() == 3);  // title, question, answer
-        const std::vector<std::string> title = svg_texts(w.files[0]);
-        const std::vector<std::string> question = svg_texts(w.files[1]);
-        const std::vector<std::string> answer = svg_texts(w.files[2]);
+        const std::vector<std::string> title = test::svg_texts(w.files[0]);
+        const std::vector<std::string> question = test::svg_texts(w.files[1]);
+        const std::vector<std::string> answer = test::svg_texts(w.files[2]);
         INFO(w.files[1].string());
         CHECK(has_text(title, ja ? "グーローシェーディング: 1 つの三角形の走査線補間"
                                  : "Gouraud shading: scanline interpolation on one triangle"));
@@ -225,7 +208,7 @@ TEST_CASE(
         r.lesson_steps = std::array<int, 2>{1, 1};
         const Written w = make_figure(r, kLessons);
         REQUIRE(w.files.size() == 2);  // title, step
-        const std::vector<std::string> t = svg_texts(w.files[1]);
+        const std::vector<std::string> t = test::svg_texts(w.files[1]);
         INFO(w.files[1].string());
         CHECK(has_text(t, as_drawn(ja ? L.steps[0].narration.ja : L.steps[0].narration.en)));
         const std::vector<std::string> lines = lessons::derivation_text(
@@ -265,8 +248,7 @@ TEST_CASE("lesson slides: two slides' PNGs match their stored references within 
 }
 
 TEST_CASE("lesson slides: a bad lesson or a bad range gets its located error, no file is left") {
-    const fs::path keep = out_dir() / "kept.pdf";
-    { std::ofstream(keep) << "the old contents"; }
+    const fs::path keep = test::make_kept_file(out_dir());
     Request r = slides(kGouraud, Format::Pdf, "kept");
     r.out = keep;
 
@@ -284,7 +266,7 @@ TEST_CASE("lesson slides: a bad lesson or a bad range gets its located error, no
 
     // A lesson that points at a triangle the scene lacks: the lessons module's error, with
     // the file and the JSON pointer.
-    std::string text = read(kGouraud);
+    std::string text = test::read_file_text(kGouraud);
     const std::string scene = "\"../scenes/single_triangle.json\"";
     text.replace(text.find(scene), scene.size(),
                  "\"" + (kLessons / "scenes" / "single_triangle.json").string() + "\"");
@@ -304,21 +286,15 @@ TEST_CASE("lesson slides: a bad lesson or a bad range gets its located error, no
     r.out = out_dir() / "slides.gif";
     CHECK_THAT(error_of(r), Catch::Contains("not as a GIF"));
 
-    CHECK(read(keep) == "the old contents");
-    for (const auto& e : fs::directory_iterator(out_dir()))
-        CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
+    test::check_kept_file_untouched(keep);
 }
 
 TEST_CASE("lesson slides: from a figure spec, with the lesson, its steps and the a4 page") {
     const fs::path dir = out_dir();
-    auto spec = [&](const std::string& name, const std::string& text) {
-        const fs::path p = dir / name;
-        std::ofstream(p) << text;
-        return p;
-    };
     const std::string lesson = kGouraud.string();
-    const auto ok = load_spec(spec(
-        "lesson_spec.json", R"({"kind": "lesson", "lesson": ")" + lesson + R"(", "steps": "2-3",
+    const auto ok = load_spec(
+        test::write_text_file(dir / "lesson_spec.json",
+                              R"({"kind": "lesson", "lesson": ")" + lesson + R"(", "steps": "2-3",
         "size": "a4", "language": "ja", "out": "handout.pdf"})"));
     REQUIRE(ok.size() == 1);
     CHECK(ok[0].kind == Kind::Lesson);
@@ -330,7 +306,7 @@ TEST_CASE("lesson slides: from a figure spec, with the lesson, its steps and the
 
     auto error_of_spec = [&](const std::string& name, const std::string& text) -> std::string {
         try {
-            load_spec(spec(name, text));
+            load_spec(test::write_text_file(dir / name, text));
         } catch (const InputError& e) {
             return e.what();
         }
