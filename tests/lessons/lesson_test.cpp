@@ -177,6 +177,40 @@ TEST_CASE("normal averaging at the pyramid's apex, worked by hand", "[lessons][h
     CHECK(pose(lesson, 3).expected == Approx(1.0 / (2.0 * std::sqrt(5.0))).margin(1e-5));
 }
 
+TEST_CASE("the N_v-not-normalised slip: the mean, or the given normal, as it is, worked by hand",
+          "[lessons][hand]") {
+    // Lesson 09, vertex 0 (the working above): the slip lights the apex with the mean
+    // N_v = Σ N_i / m = (0, 0.89443, 0) itself, |N_v| = 0.8944 (not with Σ N_i = (0, 3.5777, 0)):
+    //   cos θ = N_v·L = 0.89443 · 0.94072 = 0.84141,
+    //   R = 2 (N_v·L) N_v − L = (−0.28222, 1.50515 − 0.94072, −0.18814), cos α = 0.56443,
+    //   cos^5 α = 0.057288; L_d = 0.8 · 0.84141 = 0.67313, L_r = 0.2 · 0.057288 = 0.011458,
+    //   I = 1.1 (L_d + L_r) = 0.75304.
+    // (Σ N_i would give cos α = 23.142 and I ≈ 1.46 · 10^6.)
+    const Lesson fan = load_lesson(kLessons / "09_normal_averaging.json");
+    const QuestionInstance apex = pose(fan, 2);
+    const Feedback f = grade(apex, "0.753", Lang::English);
+    CHECK_FALSE(f.correct);
+    REQUIRE(f.slip);
+    CHECK(f.slip->name.en == "N_v not normalised");
+    CHECK(f.slip->value == Approx(0.75304).margin(2e-5));
+    CHECK_THAT(f.slip->formula, Contains("|N_v| = 0.8944"));
+    // Lesson 10, vertex v2 of single_triangle.json: no faces are averaged, N_v is the scene's
+    // normal (0, 0.7, 1) as written, |N_v| = 1.2207. L = (−0.3, 0.4, 1)/√1.25 = (−0.26833,
+    // 0.35777, 0.89443), V = (0, 0, 1), K_d = 0.9 (r), K_r = 0.4, n = 8:
+    //   cos θ = 0.7 · 0.35777 + 0.89443 = 1.14487 (more than 1: the tell-tale of the slip),
+    //   R = 2 · 1.14487 · (0, 0.7, 1) − L = (0.26833, 1.24504, 1.39531), cos α = 1.39531,
+    //   cos^8 α = 14.367; L_d = 0.9 · 1.14487 = 1.03038, L_r = 0.4 · 14.367 = 5.74668,
+    //   I = 1.1 (L_d + L_r) = 7.45476 — against 0.94128 with the unit N.
+    const Lesson gouraud = load_lesson(kLessons / "10_gouraud_triangle.json");
+    const QuestionInstance v2 = pose(gouraud, 0);
+    CHECK(v2.expected == Approx(0.94128).margin(2e-5));
+    const Feedback g = grade(v2, "7.45", Lang::English);
+    REQUIRE(g.slip);
+    CHECK(g.slip->name.en == "N_v not normalised");
+    CHECK(g.slip->value == Approx(7.45476).margin(2e-4));
+    CHECK_THAT(g.slip->formula, Contains("|N_v| = 1.2207"));
+}
+
 TEST_CASE("I_p on the one triangle, and the swapped-weights slip, worked by hand",
           "[lessons][hand]") {
     // tests/CMakeLists.txt works pixel (20, 14) of single_triangle.json out by hand:
