@@ -263,6 +263,56 @@ TEST_CASE("a degree/radian mix-up is recognised, on an inline scene", "[lessons]
     CHECK_THROWS_AS(grade(q, "zero", Lang::English), InputError);
 }
 
+TEST_CASE("an answer that is not of the question's kind is refused in one language at a time",
+          "[lessons][errors]") {
+    auto refusal = [](const QuestionInstance& q, const std::string& answer, Lang lang) {
+        try {
+            grade(q, answer, lang);
+        } catch (const InputError& e) {
+            CHECK(e.code() == ErrorCode::BadArgument);
+            CHECK(e.place() == "answer");
+            return e.message();
+        }
+        FAIL("\"" << answer << "\" was graded");
+        return std::string();
+    };
+    // The Japanese message holds no English word: once the echoed answer is taken out, no
+    // Latin letter is left but the x, y of a pixel and a choice's id.
+    auto latin_letters = [](std::string text, const std::string& answer) {
+        text.erase(text.find(answer), answer.size());
+        std::string letters;
+        for (const char c : text)
+            if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) letters += c;
+        return letters;
+    };
+    const Lesson gouraud = load_lesson(kLessons / "10_gouraud_triangle.json");
+    const QuestionInstance number = pose(gouraud, 4), choice = pose(gouraud, 1);
+    const QuestionInstance pixel = pose(load_lesson(kLessons / "05_phong_specular.json"), 3);
+    REQUIRE(number.question.kind == QuestionKind::Number);
+    REQUIRE(choice.question.kind == QuestionKind::Choice);
+    REQUIRE(pixel.question.kind == QuestionKind::Pixel);
+
+    CHECK(refusal(number, "abc", Lang::English) == "expected a number, got \"abc\"");
+    const std::string number_ja = refusal(number, "abc", Lang::Japanese);
+    CHECK(number_ja == "数値を入力してください（入力: \"abc\"）");
+    CHECK(latin_letters(number_ja, "abc").empty());
+    CHECK(refusal(number, "", Lang::English) == "expected a number, got \"\"");
+    CHECK(refusal(number, "abc", Lang::JapaneseEnglish) ==
+          number_ja + "\nexpected a number, got \"abc\"");
+
+    CHECK(refusal(choice, "v9", Lang::English) == "expected one of v0, v1, v2, got \"v9\"");
+    const std::string choice_ja = refusal(choice, "v9", Lang::Japanese);
+    CHECK(choice_ja == "v0, v1, v2 のいずれかを入力してください（入力: \"v9\"）");
+    CHECK(latin_letters(choice_ja, "v9") == "vvv");  // the ids v0, v1, v2
+
+    CHECK(refusal(pixel, "12", Lang::English) == "expected a pixel x,y, got \"12\"");
+    const std::string pixel_ja = refusal(pixel, "12", Lang::Japanese);
+    CHECK(pixel_ja == "画素の座標「x,y」を入力してください（入力: \"12\"）");
+    CHECK(latin_letters(pixel_ja, "12") == "xy");
+    CHECK(refusal(pixel, "1,2z", Lang::Japanese) ==
+          "画素の座標「x,y」を入力してください（入力: \"1,2z\"）");
+}
+
 TEST_CASE("random parameters: the same seed and attempt give the same question, others differ",
           "[lessons][random]") {
     const Lesson lesson = load_lesson(kLessons / "05_phong_specular.json");

@@ -844,11 +844,12 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
     auto say = [lang](const std::string& en, const std::string& ja) {
         return in_language({ja, en}, lang);
     };
-    auto bad = [&](const std::string& expected) -> Feedback {
+    // What the answer should have been, in each language: {ja, en}.
+    auto bad = [&](const Text& expected) -> Feedback {
         throw InputError(
             ErrorCode::BadArgument, "answer",
-            say("expected " + expected + ", got \"" + std::string(answer) + "\"",
-                expected + " を入力してください（入力: \"" + std::string(answer) + "\"）"));
+            say("expected " + expected.en + ", got \"" + std::string(answer) + "\"",
+                expected.ja + "を入力してください（入力: \"" + std::string(answer) + "\"）"));
     };
     Feedback f;
     std::string given;
@@ -859,7 +860,7 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
         if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-            return bad("a number");
+            return bad({"数値", "a number"});
         f.correct = std::fabs(v - q.expected) <= double(q.question.tolerance) + 1e-9;
         given = text;
         const std::string expected =
@@ -885,7 +886,7 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
             std::string ids;
             for (std::size_t i = 0; i < q.choices.size(); ++i)
                 ids += (i ? ", " : "") + q.choices[i].id;
-            return bad("one of " + ids);
+            return bad({ids + " のいずれか", "one of " + ids});
         }
         f.correct = chosen == q.correct_choice;
         const ChoiceOption& c = q.choices[q.correct_choice];
@@ -900,12 +901,12 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
         int x = 0, y = 0;
         const std::string text(answer);
         const std::size_t comma = text.find(',');
-        if (comma == std::string::npos) return bad("a pixel x,y");
+        if (comma == std::string::npos) return bad({"画素の座標「x,y」", "a pixel x,y"});
         const auto r1 = std::from_chars(text.data(), text.data() + comma, x);
         const auto r2 = std::from_chars(text.data() + comma + 1, text.data() + text.size(), y);
         if (r1.ec != std::errc() || r1.ptr != text.data() + comma || r2.ec != std::errc() ||
             r2.ptr != text.data() + text.size())
-            return bad("a pixel x,y");
+            return bad({"画素の座標「x,y」", "a pixel x,y"});
         const int dist = std::max(std::abs(x - q.x), std::abs(y - q.y));
         f.correct = dist <= int(q.question.tolerance);
         const std::string at = "(" + std::to_string(q.x) + ", " + std::to_string(q.y) + ")";
