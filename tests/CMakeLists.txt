@@ -159,6 +159,16 @@ printf '%s\n' "$out" | grep -qF 'the two weights swapped' || { echo "FAIL: no sl
 grep -qF '"answered": [' "$XDG_DATA_HOME/shadelab/lessons-progress.json" &&
     "$exe" lesson list | grep -F '10_gouraud_triangle.json' | grep -qF '1/6 answered' ||
     { echo "FAIL: the progress is not remembered"; cat "$XDG_DATA_HOME/shadelab/lessons-progress.json"; exit 1; }
+# An explicit --attempt of step 6's random question is kept as the lesson panel keeps it
+# ("attempts", 0-based step 5); a show without --attempt leaves it; --attempt 0 drops it.
+p="$XDG_DATA_HOME/shadelab/lessons-progress.json"
+"$exe" lesson answer "$l" --step 6 --attempt 2 9 >/dev/null; code=$?
+[ "$code" -eq 3 ] || { echo "FAIL: answer 9 at attempt 2 exited with $code, expected 3"; exit 1; }
+tr -d ' \n' <"$p" | grep -qF '"attempts":{"5":2}' || { echo "FAIL: attempt 2 not kept"; cat "$p"; exit 1; }
+"$exe" lesson show "$l" --step 6 >/dev/null || { echo "FAIL: show --step 6 exited with $?"; exit 1; }
+tr -d ' \n' <"$p" | grep -qF '"attempts":{"5":2}' || { echo "FAIL: show dropped attempt 2"; cat "$p"; exit 1; }
+"$exe" lesson show "$l" --step 6 --attempt 0 >/dev/null || { echo "FAIL: show --attempt 0 exited with $?"; exit 1; }
+! grep -qF '"attempts"' "$p" || { echo "FAIL: attempt 0 not kept"; cat "$p"; exit 1; }
 err=$("$exe" lesson check tests/lessons/data/bad_reference.json 2>&1); code=$?
 printf '%s\n' "$err"
 [ "$code" -eq 1 ] || { echo "FAIL: bad lesson exited with $code, expected 1"; exit 1; }

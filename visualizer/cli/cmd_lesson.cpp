@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,10 +34,15 @@ struct LessonArgs {
     int step = 0;  // 1-based; 0: every step (show)
     std::string answer;
     std::uint64_t attempt = 0;
+    bool attempt_given = false;  // --attempt was on the command line (0 included)
     std::string image;
     int precision = 3;
     std::string lang;
 };
+
+std::optional<std::uint64_t> given_attempt(const LessonArgs& a) {
+    return a.attempt_given ? std::optional<std::uint64_t>(a.attempt) : std::nullopt;
+}
 
 lessons::Lang lesson_lang(const std::string& text) {
     switch (parse_lang(text)) {
@@ -248,12 +254,19 @@ lessons::Progress load_progress() {
         return {};
     }
 }
-void save_progress(const lessons::Lesson& lesson, std::size_t step, bool correct) {
+// `attempt`: the attempt an explicit --attempt posed the step's question with. For a question
+// that draws random parameters it is kept as the lesson panel keeps its New numbers, so both
+// come back to the same numbers; without --attempt the kept attempt is left as it is.
+void save_progress(const lessons::Lesson& lesson, std::size_t step, bool correct,
+                   std::optional<std::uint64_t> attempt) {
     const fs::path file = lessons::progress_file();
     if (file.empty()) return;
     try {
         lessons::Progress p = lessons::read_progress(file);
         lessons::record(p, lesson, step, correct);
+        const auto& question = lesson.steps[step].question;
+        if (attempt && question && question->random)
+            lessons::record_attempt(p, lesson, step, *attempt);
         lessons::write_progress(file, p);
     } catch (const InputError& e) {
         std::fprintf(stderr, "shadelab: progress not saved: %s\n", e.what());
@@ -316,7 +329,7 @@ void run_show(const LessonArgs& a) {
     if (a.step > 0) {
         const std::size_t k = step_index(lesson, a.step, l);
         show_step(lesson, k, a, true);
-        save_progress(lesson, k, false);
+        save_progress(lesson, k, false, given_attempt(a));
         return;
     }
     std::printf("%s  %s\n", lesson.section.c_str(), in_language(lesson.title, lang).c_str());
@@ -350,7 +363,7 @@ void run_answer(const LessonArgs& a) {
     print(in_language(q.prompt, lang));
     const lessons::Feedback f = lessons::grade(q, a.answer, lang);
     for (const std::string& line : f.lines) print(line);
-    save_progress(lesson, k, f.correct);
+    save_progress(lesson, k, f.correct, given_attempt(a));
     std::fflush(stdout);
     if (!f.correct) std::exit(3);  // a wrong answer: not an error, but scripts can tell
 }
@@ -382,12 +395,15 @@ void add_lesson_command(CLI::App& app) {
     s->add_option("--step", show->step,
                   "Step number (1-based): its narration, derivation, question")
         ->check(CLI::Range(1, 100000));
-    s->add_option("--attempt", show->attempt,
-                  "Practise: draw the question's random parameters anew");
+    CLI::Option* show_attempt = s->add_option(
+        "--attempt", show->attempt, "Practise: draw the question's random parameters anew");
     s->add_option("--image", show->image, "With --step: write the step's render to this PNG");
     s->add_option("--precision", show->precision, "Decimals (default 3)")->check(CLI::Range(1, 9));
     add_lang_option(s, show->lang);
-    s->callback([show] { run_show(*show); });
+    s->callback([show, show_attempt] {
+        show->attempt_given = show_attempt->count() > 0;
+        run_show(*show);
+    });
 
     auto answer = std::make_shared<LessonArgs>();
     CLI::App* a = lesson->add_subcommand(
@@ -398,10 +414,13 @@ void add_lesson_command(CLI::App& app) {
         ->required()
         ->check(CLI::Range(1, 100000));
     a->add_option("answer", answer->answer, "The answer")->required();
-    a->add_option("--attempt", answer->attempt,
-                  "The attempt the question was drawn with (default 0)");
+    CLI::Option* answer_attempt = a->add_option(
+        "--attempt", answer->attempt, "The attempt the question was drawn with (default 0)");
     add_lang_option(a, answer->lang);
-    a->callback([answer] { run_answer(*answer); });
+    a->callback([answer, answer_attempt] {
+        answer->attempt_given = answer_attempt->count() > 0;
+        run_answer(*answer);
+    });
 }
 
 }  // namespace shadelab::cli
