@@ -55,8 +55,10 @@ inline std::filesystem::path make_kept_file(const std::filesystem::path& dir) {
 // directory holds no temporary file (a name with ".tmp" in it) left by a failed write.
 inline void check_kept_file_untouched(const std::filesystem::path& keep) {
     CHECK(read_file_text(keep) == kKeptContents);
-    for (const auto& e : std::filesystem::directory_iterator(keep.parent_path()))
+    for (const auto& e : std::filesystem::directory_iterator(keep.parent_path())) {
+        INFO("left in the directory: " << e.path().string());
         CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
+    }
 }
 
 }  // namespace shadelab::test
