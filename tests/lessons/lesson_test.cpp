@@ -177,6 +177,40 @@ TEST_CASE("normal averaging at the pyramid's apex, worked by hand", "[lessons][h
     CHECK(pose(lesson, 3).expected == Approx(1.0 / (2.0 * std::sqrt(5.0))).margin(1e-5));
 }
 
+TEST_CASE("the N_v-not-normalised slip: the mean, or the given normal, as it is, worked by hand",
+          "[lessons][hand]") {
+    // Lesson 09, vertex 0 (the working above): the slip lights the apex with the mean
+    // N_v = Σ N_i / m = (0, 0.89443, 0) itself, |N_v| = 0.8944 (not with Σ N_i = (0, 3.5777, 0)):
+    //   cos θ = N_v·L = 0.89443 · 0.94072 = 0.84141,
+    //   R = 2 (N_v·L) N_v − L = (−0.28222, 1.50515 − 0.94072, −0.18814), cos α = 0.56443,
+    //   cos^5 α = 0.057288; L_d = 0.8 · 0.84141 = 0.67313, L_r = 0.2 · 0.057288 = 0.011458,
+    //   I = 1.1 (L_d + L_r) = 0.75304.
+    // (Σ N_i would give cos α = 23.142 and I ≈ 1.46 · 10^6.)
+    const Lesson fan = load_lesson(kLessons / "09_normal_averaging.json");
+    const QuestionInstance apex = pose(fan, 2);
+    const Feedback f = grade(apex, "0.753", Lang::English);
+    CHECK_FALSE(f.correct);
+    REQUIRE(f.slip);
+    CHECK(f.slip->name.en == "N_v not normalised");
+    CHECK(f.slip->value == Approx(0.75304).margin(2e-5));
+    CHECK_THAT(f.slip->formula, Contains("|N_v| = 0.8944"));
+    // Lesson 10, vertex v2 of single_triangle.json: no faces are averaged, N_v is the scene's
+    // normal (0, 0.7, 1) as written, |N_v| = 1.2207. L = (−0.3, 0.4, 1)/√1.25 = (−0.26833,
+    // 0.35777, 0.89443), V = (0, 0, 1), K_d = 0.9 (r), K_r = 0.4, n = 8:
+    //   cos θ = 0.7 · 0.35777 + 0.89443 = 1.14487 (more than 1: the tell-tale of the slip),
+    //   R = 2 · 1.14487 · (0, 0.7, 1) − L = (0.26833, 1.24504, 1.39531), cos α = 1.39531,
+    //   cos^8 α = 14.367; L_d = 0.9 · 1.14487 = 1.03038, L_r = 0.4 · 14.367 = 5.74668,
+    //   I = 1.1 (L_d + L_r) = 7.45476 — against 0.94128 with the unit N.
+    const Lesson gouraud = load_lesson(kLessons / "10_gouraud_triangle.json");
+    const QuestionInstance v2 = pose(gouraud, 0);
+    CHECK(v2.expected == Approx(0.94128).margin(2e-5));
+    const Feedback g = grade(v2, "7.45", Lang::English);
+    REQUIRE(g.slip);
+    CHECK(g.slip->name.en == "N_v not normalised");
+    CHECK(g.slip->value == Approx(7.45476).margin(2e-4));
+    CHECK_THAT(g.slip->formula, Contains("|N_v| = 1.2207"));
+}
+
 TEST_CASE("I_p on the one triangle, and the swapped-weights slip, worked by hand",
           "[lessons][hand]") {
     // tests/CMakeLists.txt works pixel (20, 14) of single_triangle.json out by hand:
@@ -227,6 +261,56 @@ TEST_CASE("a degree/radian mix-up is recognised, on an inline scene", "[lessons]
     CHECK(f.slip->formula == "L_d = K_d · L_p · cos(45 rad) = 0.800 · 1.000 · 0.525");
     CHECK(grade(q, "0.566", Lang::English).correct);
     CHECK_THROWS_AS(grade(q, "zero", Lang::English), InputError);
+}
+
+TEST_CASE("an answer that is not of the question's kind is refused in one language at a time",
+          "[lessons][errors]") {
+    auto refusal = [](const QuestionInstance& q, const std::string& answer, Lang lang) {
+        try {
+            grade(q, answer, lang);
+        } catch (const InputError& e) {
+            CHECK(e.code() == ErrorCode::BadArgument);
+            CHECK(e.place() == "answer");
+            return e.message();
+        }
+        FAIL("\"" << answer << "\" was graded");
+        return std::string();
+    };
+    // The Japanese message holds no English word: once the echoed answer is taken out, no
+    // Latin letter is left but the x, y of a pixel and a choice's id.
+    auto latin_letters = [](std::string text, const std::string& answer) {
+        text.erase(text.find(answer), answer.size());
+        std::string letters;
+        for (const char c : text)
+            if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) letters += c;
+        return letters;
+    };
+    const Lesson gouraud = load_lesson(kLessons / "10_gouraud_triangle.json");
+    const QuestionInstance number = pose(gouraud, 4), choice = pose(gouraud, 1);
+    const QuestionInstance pixel = pose(load_lesson(kLessons / "05_phong_specular.json"), 3);
+    REQUIRE(number.question.kind == QuestionKind::Number);
+    REQUIRE(choice.question.kind == QuestionKind::Choice);
+    REQUIRE(pixel.question.kind == QuestionKind::Pixel);
+
+    CHECK(refusal(number, "abc", Lang::English) == "expected a number, got \"abc\"");
+    const std::string number_ja = refusal(number, "abc", Lang::Japanese);
+    CHECK(number_ja == "数値を入力してください（入力: \"abc\"）");
+    CHECK(latin_letters(number_ja, "abc").empty());
+    CHECK(refusal(number, "", Lang::English) == "expected a number, got \"\"");
+    CHECK(refusal(number, "abc", Lang::JapaneseEnglish) ==
+          number_ja + "\nexpected a number, got \"abc\"");
+
+    CHECK(refusal(choice, "v9", Lang::English) == "expected one of v0, v1, v2, got \"v9\"");
+    const std::string choice_ja = refusal(choice, "v9", Lang::Japanese);
+    CHECK(choice_ja == "v0, v1, v2 のいずれかを入力してください（入力: \"v9\"）");
+    CHECK(latin_letters(choice_ja, "v9") == "vvv");  // the ids v0, v1, v2
+
+    CHECK(refusal(pixel, "12", Lang::English) == "expected a pixel x,y, got \"12\"");
+    const std::string pixel_ja = refusal(pixel, "12", Lang::Japanese);
+    CHECK(pixel_ja == "画素の座標「x,y」を入力してください（入力: \"12\"）");
+    CHECK(latin_letters(pixel_ja, "12") == "xy");
+    CHECK(refusal(pixel, "1,2z", Lang::Japanese) ==
+          "画素の座標「x,y」を入力してください（入力: \"1,2z\"）");
 }
 
 TEST_CASE("random parameters: the same seed and attempt give the same question, others differ",
