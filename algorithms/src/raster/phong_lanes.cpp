@@ -33,8 +33,17 @@ struct LaneFloats {
 
 }  // namespace
 
+// On x86-64 the lanes are also compiled for AVX2 (8 floats to an operation instead of 4), and
+// the program picks that version where the processor has it. The same operations in the same
+// order, without fused multiply-adds: the same bits either way.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SHADELAB_LANES [[gnu::target_clones("avx2", "default")]]
+#else
+#define SHADELAB_LANES
+#endif
+
 template <class Sink>
-void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
+SHADELAB_LANES void light_phong_batch(Context& ctx, Sink& sink, const Material& m) {
     PhongBatch& b = ctx.phong;
     const int n = b.count;
     for (int k = n; k < kLanes; ++k) {  // idle lanes repeat lane 0 (never written back)
