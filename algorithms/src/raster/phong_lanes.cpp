@@ -220,16 +220,18 @@ void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange c
         if (!pass) continue;
         depth_row[x] = z_p;
         const glm::vec3 N_p = phong_normal(N_a, N_b, w, face_N);
-        glm::vec3 P_p{0.0f};
-        if (Sink::enabled || ctx.needs_surface_point) P_p = interpolate_span(P_a, P_b, w);
         const int k = b.count++;
         b.pixel[k] = row + std::size_t(x);
-        b.record[k] = record;
         if constexpr (Sink::enabled) {
+            b.record[k] = record;
             if (record != kNone) ++b.recorded, sink.expect_lightings(1);
         }
         b.Nx[k] = N_p.x, b.Ny[k] = N_p.y, b.Nz[k] = N_p.z;
-        b.Px[k] = P_p.x, b.Py[k] = P_p.y, b.Pz[k] = P_p.z;
+        // P_p only where the lighting reads it (untraced: else the lanes keep their zeros).
+        if (Sink::enabled || ctx.needs_surface_point) {
+            const glm::vec3 P_p = interpolate_span(P_a, P_b, w);
+            b.Px[k] = P_p.x, b.Py[k] = P_p.y, b.Pz[k] = P_p.z;
+        }
         if (b.count == kLanes) light_phong_batch(ctx, sink, m);
     }
 }
