@@ -41,7 +41,7 @@ int asked_threads(const RenderOptions& options) {
 int render_threads(const Scene& scene, const RenderOptions& options, int width, int height) {
     if (std::uint64_t(width) * std::uint64_t(height) < 4 * std::uint64_t(triangle_count(scene)))
         return 1;
-    const int bands = (height + detail::kBandRows - 1) / detail::kBandRows;
+    const int bands = (height + detail::kMinBandRows - 1) / detail::kMinBandRows;
     return std::clamp(asked_threads(options), 1, bands);
 }
 
@@ -58,7 +58,6 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
     // Sized only: each row is cleared when first drawn into (internal.h, clear_row).
     image.color.resize(std::size_t(width) * std::size_t(height));
     image.depth.resize(image.color.size());
-    std::vector<std::uint8_t> row_cleared(std::size_t(height), 0);
     // A step table's empty entries take the reference functions.
     StepFunctions table = options.steps ? *options.steps : reference_steps();
     complete_steps(table);
@@ -85,7 +84,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
                     .shadow_maps = shadow_maps,
                     .image = image};
         ctx.table = TableSteps{&table};
-        ctx.row_cleared = row_cleared.data();
+        ctx.row_cleared.assign(std::size_t(height), 0);
         for (std::size_t i = 0; i < scene.lights.size(); ++i)
             if (scene.lights[i].type == LightType::Directional)
                 ctx.directional_L[i] = -glm::normalize(scene.lights[i].direction);
@@ -113,7 +112,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
         // busier core takes fewer. The calling thread reports the progress.
         Context geometry = make_context();
         PreparedScene prepared;
-        prepare_scene(geometry, order, prepared);
+        prepare_scene(geometry, order, band_rows(height, threads), prepared);
         stats = geometry.stats;
         const int bands = int(prepared.band_start.size()) - 1;
         std::atomic<int> next_band{0}, bands_done{0};

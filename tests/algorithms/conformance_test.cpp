@@ -944,7 +944,8 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
 
 TEST_CASE("Random meshes render the same bits on one thread and on 2, 3 and 8",
           "[raster][random][threads]") {
-    // 64 × 64 images are 4 bands of 16 rows, taken by the threads as they finish the last.
+    // 64 × 64 images are bands of 8 rows (a quarter of a thread's share, at least 8), taken
+    // by the threads as they finish the last: 8 bands for 2 or 3 threads or 8.
     const std::uint64_t seed = seed_of_run();
     int drawn = 0;
     for (int i = 0; i < 200; ++i) {

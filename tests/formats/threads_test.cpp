@@ -45,9 +45,9 @@ TEST_CASE("Every shipped scene and mode renders the same bits on 1, 2, 3 and 8 t
                 shadelab::Image many;
                 const shadelab::RenderStats sn = shadelab::render(scene, options, many);
                 CHECK(same_bits(one, many));
-                // As many as asked, up to one per band of 16 rows (the single triangle's 36
-                // rows are 3 bands); every scene here has 4 pixels a triangle or more.
-                CHECK(sn.threads == std::min(threads, (many.height + 15) / 16));
+                // As many as asked, up to one per 8 rows (the single triangle's 36 rows: 5);
+                // every scene here has 4 pixels a triangle or more.
+                CHECK(sn.threads == std::min(threads, (many.height + 7) / 8));
                 CHECK(sn.triangles_in == s1.triangles_in);
                 CHECK(sn.triangles_drawn == s1.triangles_drawn);
                 CHECK(sn.triangles_skipped == s1.triangles_skipped);

@@ -205,12 +205,18 @@ struct PhongBatch {
     float Px[kLanes], Py[kLanes], Pz[kLanes];
 };
 
-// The rows a drawing fills: all of them (one thread, or traced), or one band of kBandRows
-// rows of an untraced render on several threads, whose threads take the bands in turn as they
-// finish the last (raster.cpp). Each band draws every triangle that reaches its rows, in the
-// scene's order: each pixel sees the same writes in the same order as with one thread, so
-// the image is the same bits.
-inline constexpr int kBandRows = 16;
+// The rows a drawing fills: all of them (one thread, or traced), or one band of rows of an
+// untraced render on several threads, whose threads take the bands in turn as they finish the
+// last (raster.cpp). Each band draws every triangle that reaches its rows, in the scene's
+// order: each pixel sees the same writes in the same order as with one thread, so the image
+// is the same bits. A band is a multiple of kMinBandRows rows, about a quarter of a thread's
+// share of the image (band_rows): a triangle reaching two bands is set up in each, so bands
+// of 16 rows made the head's frame on two threads a fifth slower than bands of 100.
+inline constexpr int kMinBandRows = 8, kMaxBandRows = 128;
+inline int band_rows(int height, int threads) {
+    const int rows = (height / (4 * threads) + kMinBandRows - 1) / kMinBandRows * kMinBandRows;
+    return std::clamp(rows, kMinBandRows, kMaxBandRows);
+}
 struct RowWindow {
     int first = 0, end = std::numeric_limits<int>::max();
 };
@@ -253,9 +259,10 @@ struct Context {
     PhongBatch phong{};  // filled across spans and triangles of one object, lit when full
     // Rows are cleared to the background (and depth +inf) when first drawn into, so a row is
     // in the cache when its pixels are tested; clearing the whole 10 MB image first (at
-    // 800 × 800) had it back from memory at every depth test. One flag per row, each set by
-    // the row's own thread; rows nothing touched are cleared at the end (finish_rows).
-    std::uint8_t* row_cleared = nullptr;
+    // 800 × 800) had it back from memory at every depth test. One flag per row; rows nothing
+    // touched are cleared at the end (finish_rows). Each thread has its own flags: flags of
+    // neighbouring bands in one cache line, written by two threads, made them a fifth slower.
+    std::vector<std::uint8_t> row_cleared{};
 };
 
 // Clears row y of the image to the background and depth +inf, unless it was already.
@@ -341,12 +348,14 @@ struct PreparedTriangle {
 struct PreparedScene {
     std::vector<PreparedObject> objects;
     std::vector<PreparedTriangle> triangles;  // in drawing order, every object's
-    // The triangles reaching each band: band b's are band_triangles[band_start[b] …
-    // band_start[b + 1]), in drawing order.
+    // The triangles reaching each band of `band_rows` rows: band b's are
+    // band_triangles[band_start[b] … band_start[b + 1]), in drawing order.
+    int band_rows = kMinBandRows;
     std::vector<std::uint32_t> band_start, band_triangles;
 };
 // The geometry, in `ctx.stats` (triangles, lightings of vertices and faces).
-void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, PreparedScene& out);
+void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, int band_rows,
+                   PreparedScene& out);
 // Band `band`'s rows (ctx.rows): its triangles scanned, its untouched rows cleared.
 void draw_band(Context& ctx, const PreparedScene& scene, int band);
 

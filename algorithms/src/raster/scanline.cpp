@@ -488,7 +488,8 @@ void draw_object(Context& ctx, Sink& sink, std::uint32_t object_index) {
     sink.end_object();
 }
 
-void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, PreparedScene& out) {
+void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, int band_rows,
+                   PreparedScene& out) {
     NoTrace none;
     out.objects.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) {
@@ -531,14 +532,15 @@ void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, Prepar
     // The bands each triangle's rows reach, then the triangles of each band in drawing order
     // (counted, then placed).
     const int height = ctx.frame.height;
-    const int bands = (height + kBandRows - 1) / kBandRows;
+    out.band_rows = band_rows;
+    const int bands = (height + band_rows - 1) / band_rows;
     auto band_range = [&](const PreparedTriangle& p) {
         const std::vector<WorkVertex>& v = out.objects[p.object].vertices;
         const float lo = std::min({v[p.v[0]].y, v[p.v[1]].y, v[p.v[2]].y});
         const float hi = std::max({v[p.v[0]].y, v[p.v[1]].y, v[p.v[2]].y});
         const PixelRange rows = pixel_centres_in(lo, hi, height);
         if (rows.end == rows.first) return std::pair{0, 0};  // no row's centre
-        return std::pair{rows.first / kBandRows, (rows.end + kBandRows - 1) / kBandRows};
+        return std::pair{rows.first / band_rows, (rows.end + band_rows - 1) / band_rows};
     };
     out.band_start.assign(std::size_t(bands) + 1, 0);
     for (const PreparedTriangle& p : out.triangles) {
@@ -557,7 +559,8 @@ void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, Prepar
 
 void draw_band(Context& ctx, const PreparedScene& scene, int band) {
     NoTrace none;
-    ctx.rows = {band * kBandRows, std::min((band + 1) * kBandRows, ctx.frame.height)};
+    const int rows = scene.band_rows;
+    ctx.rows = {band * rows, std::min((band + 1) * rows, ctx.frame.height)};
     const std::uint32_t* it = scene.band_triangles.data() + scene.band_start[std::size_t(band)];
     const std::uint32_t* end =
         scene.band_triangles.data() + scene.band_start[std::size_t(band) + 1];
