@@ -2,13 +2,15 @@
 # Side by side: `shadelab bench` of two builds on the same scene, in interleaved rounds
 # (A B A B …), so a drifting machine shifts both alike. Prints, per case, the median over
 # the rounds of each build's median frame time and of the per-round ratio NEW/OLD.
-#   bench/compare.sh OLD_SHADELAB NEW_SHADELAB [ROUNDS] [SCENE]
-# Cases: the head in Gouraud and Phong shading, untraced and fully traced.
+#   bench/compare.sh OLD_SHADELAB NEW_SHADELAB [ROUNDS] [SCENE] [THREADS]
+# Cases: the head in Gouraud and Phong shading, untraced and fully traced, on THREADS threads
+# (default 0: one per core; a traced render takes one).
 set -eu
 old=$1
 new=$2
 rounds=${3:-7}
 scene=${4:-"$(dirname "$0")/../lessons/scenes/african_head.json"}
+threads=${5:-0}
 # The English report in every locale (older builds have no --lang).
 median_of() {
     v=$(LC_ALL=C LANG=C "$@" | awk '/ms per frame/ { print $5 }')
@@ -23,8 +25,10 @@ for shading in gouraud phong; do
         rows=""
         r=0
         while [ "$r" -lt "$rounds" ]; do
-            a=$(median_of "$old" bench "$scene" --shading "$shading" --frames "$frames" $trace)
-            b=$(median_of "$new" bench "$scene" --shading "$shading" --frames "$frames" $trace)
+            a=$(median_of "$old" bench "$scene" --shading "$shading" --frames "$frames" \
+                --threads "$threads" $trace)
+            b=$(median_of "$new" bench "$scene" --shading "$shading" --frames "$frames" \
+                --threads "$threads" $trace)
             rows="$rows$a $b
 "
             r=$((r + 1))
