@@ -114,8 +114,8 @@ std::string_view to_string(TraceLevel l) {
     return "?";
 }
 
-template <class T>
-static std::uint64_t bytes(const std::vector<T>& v) {
+template <class T, class A>
+static std::uint64_t bytes(const std::vector<T, A>& v) {
     return std::uint64_t(v.size()) * sizeof(T);
 }
 
@@ -543,8 +543,8 @@ bool TraceRecorder::full() const {
     return cut_ || trace.byte_size() + pending >= options.max_bytes;
 }
 
-template <class T>
-static std::uint64_t capacity_of(const std::vector<T>& v) {
+template <class T, class A>
+static std::uint64_t capacity_of(const std::vector<T, A>& v) {
     return std::uint64_t(v.capacity()) * sizeof(T);
 }
 
@@ -557,8 +557,8 @@ std::uint64_t TraceRecorder::capacity_bytes() const {
            capacity_of(t.composites);
 }
 
-template <class T>
-bool TraceRecorder::ensure(std::vector<T>& v, std::size_t need) {
+template <class T, class A>
+bool TraceRecorder::ensure(std::vector<T, A>& v, std::size_t need) {
     if (need <= v.capacity()) return true;
     if (cut_) return false;
     // While the vector moves, its old buffer and the new one are both held: the new one gets

@@ -27,8 +27,8 @@ struct Digest {
         const auto* p = static_cast<const unsigned char*>(data);
         for (std::size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
     }
-    template <class T>
-    void add(const std::vector<T>& v) {
+    template <class T, class A>
+    void add(const std::vector<T, A>& v) {
         const std::uint64_t n = v.size();
         add(&n, sizeof n);
         if (!v.empty()) add(v.data(), v.size() * sizeof(T));

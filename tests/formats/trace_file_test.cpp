@@ -168,8 +168,9 @@ std::vector<std::uint8_t> first_bytes(std::size_t n) {
     return {g.begin(), g.begin() + std::ptrdiff_t(n)};
 }
 
-template <class T>
-void require_same_records(const std::vector<T>& a, const std::vector<T>& b, const char* name) {
+template <class T, class A>
+void require_same_records(const std::vector<T, A>& a, const std::vector<T, A>& b,
+                          const char* name) {
     INFO(name);
     REQUIRE(a.size() == b.size());
     if (!a.empty()) CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);

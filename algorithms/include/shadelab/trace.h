@@ -11,9 +11,11 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -253,6 +255,31 @@ struct TraceHeader {
     std::uint32_t truncated = 0;  // 1 if max_bytes stopped the recording
 };
 
+// The allocator of the lighting records: a record appended with resize() is left for its
+// writer to fill (all of its fields, always), not zeroed first. A Phong frame appends 176
+// bytes of them per lit pixel; zeroing them before writing them was a seventh of a traced
+// frame. Records are plain data, so the vectors are used as any std::vector.
+template <class T>
+struct RecordAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = RecordAllocator<U>;
+    };
+    RecordAllocator() = default;
+    template <class U>
+    RecordAllocator(const RecordAllocator<U>&) noexcept {}  // NOLINT: as std::allocator's
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;  // default-initialised: not zeroed
+    }
+    template <class U, class... A>
+    void construct(U* p, A&&... a) {
+        ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+    }
+};
+template <class T>
+using RecordVector = std::vector<T, RecordAllocator<T>>;
+
 struct Trace {
     TraceHeader header;
     std::vector<MaterialRecord> materials;  // Scene::materials, in order
@@ -261,8 +288,8 @@ struct Trace {
     std::vector<NormalRecord> normals;
     std::vector<NormalContribution> contributions;
     std::vector<VertexRecord> vertices;
-    std::vector<LightingRecord> lightings;
-    std::vector<LightTermRecord> light_terms;
+    RecordVector<LightingRecord> lightings;  // each filled by its writer (RecordAllocator)
+    RecordVector<LightTermRecord> light_terms;
     std::vector<TriangleRecord> triangles;
     std::vector<ScanlineRecord> scanlines;
     std::vector<PixelRecord> pixels;
@@ -482,8 +509,8 @@ private:
     // Makes v's capacity at least `need` records, growing it within max_bytes: to twice its
     // capacity, or less when the budget, with the old buffer still counted, allows less.
     // False (and recording stops) when even `need` does not fit.
-    template <class T>
-    bool ensure(std::vector<T>& v, std::size_t need);
+    template <class T, class A>
+    bool ensure(std::vector<T, A>& v, std::size_t need);
 
     std::uint32_t object_record_ = kNone;  // the object being drawn, when recorded
     bool object_lit_ = false;              // its pixels are lit one by one (Phong)

@@ -187,8 +187,8 @@ public:
         bytes(&v, sizeof v, what);
         return v;
     }
-    template <class T>
-    void section(std::uint32_t want_tag, const char* name, std::vector<T>& out) {
+    template <class T, class A>
+    void section(std::uint32_t want_tag, const char* name, std::vector<T, A>& out) {
         const std::size_t at = pos;
         const auto t = value<std::uint32_t>(name);
         if (t != want_tag)
@@ -288,9 +288,9 @@ public:
     // Decompresses one frame into `out`, block by block: the vector's memory is reserved once
     // and filled only as far as the frame really goes, so a frame that stops short never costs
     // the memory it declared.
-    template <class T>
+    template <class T, class A>
     void decompress(const char* name, std::size_t at, const std::uint8_t* frame, std::size_t stored,
-                    std::size_t count, std::vector<T>& out) {
+                    std::size_t count, std::vector<T, A>& out) {
         if (std::uint64_t(count) * sizeof(T) > kUncheckedUnpackBytes) verify_checksum();
         if (!dctx) {
             dctx.reset(ZSTD_createDCtx());

@@ -191,8 +191,8 @@ static void to_json(json& j, const CompositeRecord& r) {
     j = {{"pixel", r.pixel}, {"L_b", vec(r.L_b)}, {"K_t", r.K_t}, {"L_t", vec(r.L_t)}};
 }
 
-template <class T>
-static json records(const std::vector<T>& v) {
+template <class T, class A>
+static json records(const std::vector<T, A>& v) {
     json a = json::array();
     for (const T& r : v) {
         json j;
