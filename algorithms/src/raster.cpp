@@ -127,6 +127,7 @@ RenderStats render_with(const Scene& scene, const RenderOptions& options, Image&
             results[std::size_t(part)] = ctx.stats;
         };
         run_parallel(threads, run);  // kept threads (workers.h); rethrows the first error
+        if (options.progress) options.progress(1.0f);  // the last band may be another's
         for (const RenderStats& s : results) {
             stats.scanlines += s.scanlines;
             stats.pixels_tested += s.pixels_tested;

@@ -947,14 +947,32 @@ TEST_CASE("Random meshes render the same bits on one thread and on 2, 3 and 8",
     // 64 × 64 images are bands of 8 rows (a quarter of a thread's share, at least 8), taken
     // by the threads as they finish the last: 8 bands for 2 or 3 threads or 8.
     const std::uint64_t seed = seed_of_run();
-    int drawn = 0;
+    int drawn = 0, refused = 0;
     for (int i = 0; i < 200; ++i) {
         Rng g(seed + 0x2545F4914F6CDD1Dull * std::uint64_t(i + 1));
         const RandomCase c = random_case(g, i);
-        if (c.reject) continue;
         INFO("SHADELAB_SEED=" << seed << ", mesh " << i << ": " << c.what);
         RenderOptions options;
         options.threads = 1;  // (0 would be one per core)
+        // A refused scene: the same error, word for word, on every number of threads (the
+        // shared geometry meets its errors in one thread's order).
+        auto refusal = [&](int threads) {
+            options.threads = threads;
+            Image img;
+            try {
+                render(c.scene, options, img);
+            } catch (const InputError& e) {
+                return std::string(e.place()) + " | " + e.message();
+            }
+            return std::string("(rendered)");
+        };
+        if (c.reject) {
+            const std::string first = refusal(1);
+            CHECK(first != "(rendered)");
+            for (int threads : {2, 3, 8}) CHECK(refusal(threads) == first);
+            ++refused;
+            continue;
+        }
         Image one;
         const RenderStats s1 = render(c.scene, options, one);
         for (int threads : {2, 3, 8}) {
@@ -964,12 +982,19 @@ TEST_CASE("Random meshes render the same bits on one thread and on 2, 3 and 8",
             CHECK(same_colours(one, many));
             CHECK(std::memcmp(one.depth.data(), many.depth.data(),
                               one.depth.size() * sizeof(float)) == 0);
+            CHECK(sn.triangles_in == s1.triangles_in);
+            CHECK(sn.triangles_drawn == s1.triangles_drawn);
+            CHECK(sn.triangles_skipped == s1.triangles_skipped);
+            CHECK(sn.clipped == s1.clipped);  // near plane and guard band
+            CHECK(sn.scanlines == s1.scanlines);
+            CHECK(sn.pixels_tested == s1.pixels_tested);
             CHECK(sn.pixels_written == s1.pixels_written);
             CHECK(sn.lighting_evaluations == s1.lighting_evaluations);
         }
         drawn += s1.pixels_written > 0 ? 1 : 0;
     }
     CHECK(drawn > 100);
+    CHECK(refused > 5);
     // A mesh with more triangles than a quarter of the pixels is drawn by one thread: the
     // sphere of 2 · 48 · 23 = 2208 triangles in 64 × 64 = 4096 pixels (under 4 a triangle).
     Scene s = ortho_scene(64, 64);

@@ -43,10 +43,22 @@ inline std::filesystem::path write_text_file(const std::filesystem::path& file,
     return file;
 }
 
-// A file that failed requests name as their output: dir/kept.pdf holding kKeptContents.
+// Does any of `texts` contain `want`?
+inline bool has_text(const std::vector<std::string>& texts, const std::string& want) {
+    for (const std::string& t : texts)
+        if (t.find(want) != std::string::npos) return true;
+    return false;
+}
+
+// A file that failed requests name as their output: dir/kept-NAME/kept.pdf holding
+// kKeptContents, alone in its directory (other tests, run at the same time, write theirs
+// into dir).
 inline constexpr const char* kKeptContents = "the old contents";
-inline std::filesystem::path make_kept_file(const std::filesystem::path& dir) {
-    const std::filesystem::path keep = dir / "kept.pdf";
+inline std::filesystem::path make_kept_file(const std::filesystem::path& dir,
+                                            const std::string& name) {
+    const std::filesystem::path own = dir / ("kept-" + name);
+    std::filesystem::create_directories(own);
+    const std::filesystem::path keep = own / "kept.pdf";
     write_text_file(keep, kKeptContents);
     return keep;
 }

@@ -23,6 +23,7 @@
 namespace fs = std::filesystem;
 using namespace shadelab;
 using namespace shadelab::figures;
+using shadelab::test::has_text;
 
 namespace {
 
@@ -33,12 +34,6 @@ fs::path out_dir() {
     const fs::path d = fs::path(SHADELAB_BINARY_DIR) / "test-output" / "figures";
     fs::create_directories(d);
     return d;
-}
-
-bool has_text(const std::vector<std::string>& texts, const std::string& want) {
-    for (const std::string& t : texts)
-        if (t.find(want) != std::string::npos) return true;
-    return false;
 }
 
 Request svg_request(Kind k, const std::string& name) {
@@ -221,7 +216,7 @@ TEST_CASE("figures: bad requests: each gets its error, and no file is left half-
         }
         return "(no error)";
     };
-    const fs::path keep = test::make_kept_file(out_dir());
+    const fs::path keep = test::make_kept_file(out_dir(), "figures");
     Request r;
     r.out = keep;
 

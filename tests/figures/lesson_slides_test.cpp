@@ -21,6 +21,7 @@
 namespace fs = std::filesystem;
 using namespace shadelab;
 using namespace shadelab::figures;
+using shadelab::test::has_text;
 
 namespace {
 
@@ -78,12 +79,6 @@ std::string as_drawn(const std::string& text) {
             esc += c;
     }
     return esc;
-}
-
-bool has_text(const std::vector<std::string>& texts, const std::string& want) {
-    for (const std::string& t : texts)
-        if (t.find(want) != std::string::npos) return true;
-    return false;
 }
 
 Request slides(const fs::path& lesson, Format f, const std::string& name) {
@@ -248,7 +243,7 @@ TEST_CASE("lesson slides: two slides' PNGs match their stored references within 
 }
 
 TEST_CASE("lesson slides: a bad lesson or a bad range gets its located error, no file is left") {
-    const fs::path keep = test::make_kept_file(out_dir());
+    const fs::path keep = test::make_kept_file(out_dir(), "slides");
     Request r = slides(kGouraud, Format::Pdf, "kept");
     r.out = keep;
 

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/raster.h"
@@ -32,15 +35,23 @@ TEST_CASE("Every shipped scene and mode renders the same bits on 1, 2, 3 and 8 t
         shadelab::Scene scene =
             shadelab::load_scene(kRoot / "lessons/scenes" / (std::string(name) + ".json"));
         for (shadelab::Light& l : scene.lights) l.shadows = true;  // the maps drawn in parallel
-        for (auto mode : {shadelab::ShadingMode::Flat, shadelab::ShadingMode::Gouraud,
-                          shadelab::ShadingMode::Phong}) {
+        // The scene's own modes (the last case below) mixed: object k in mode k mod 3.
+        for (std::size_t k = 0; k < scene.objects.size(); ++k)
+            scene.objects[k].shading = shadelab::ShadingMode(k % 3);
+        // Each mode for every object, then each object's own (objects of different modes in
+        // one band: Phong lanes lit before the next object's pixels).
+        for (auto mode : {std::optional(shadelab::ShadingMode::Flat),
+                          std::optional(shadelab::ShadingMode::Gouraud),
+                          std::optional(shadelab::ShadingMode::Phong),
+                          std::optional<shadelab::ShadingMode>()}) {
             shadelab::RenderOptions options;
             options.shading = mode;
             options.threads = 1;  // (0 would be one per core)
             shadelab::Image one;
             const shadelab::RenderStats s1 = shadelab::render(scene, options, one);
             for (int threads : {2, 3, 8}) {
-                INFO(name << " " << shadelab::to_string(mode) << ", " << threads << " threads");
+                INFO(name << " " << (mode ? shadelab::to_string(*mode) : "(mixed modes)") << ", "
+                          << threads << " threads");
                 options.threads = threads;
                 shadelab::Image many;
                 const shadelab::RenderStats sn = shadelab::render(scene, options, many);
@@ -58,5 +69,27 @@ TEST_CASE("Every shipped scene and mode renders the same bits on 1, 2, 3 and 8 t
                 CHECK(sn.lighting_evaluations == s1.lighting_evaluations);
             }
         }
+    }
+}
+
+TEST_CASE("Progress on several threads rises to 1, from the calling thread", "[formats][threads]") {
+    const shadelab::Scene scene = shadelab::load_scene(kRoot / "lessons/scenes/four_spheres.json");
+    for (int threads : {1, 2, 3}) {
+        INFO(threads << " threads");
+        shadelab::RenderOptions options;
+        options.threads = threads;
+        std::vector<float> seen;
+        const std::thread::id caller = std::this_thread::get_id();
+        bool elsewhere = false;
+        options.progress = [&](float p) {
+            seen.push_back(p);
+            elsewhere = elsewhere || std::this_thread::get_id() != caller;
+        };
+        shadelab::Image image;
+        shadelab::render(scene, options, image);
+        REQUIRE(!seen.empty());
+        CHECK(seen.back() == 1.0f);
+        CHECK(std::is_sorted(seen.begin(), seen.end()));
+        CHECK(!elsewhere);
     }
 }

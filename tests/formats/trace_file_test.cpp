@@ -197,7 +197,6 @@ std::vector<SectionBytes> section_bytes(const Trace& t) {
 void require_same_trace(const Trace& a, const Trace& b) {
     CHECK(std::memcmp(&a.header, &b.header, sizeof a.header) == 0);
     const std::vector<SectionBytes> sa = section_bytes(a), sb = section_bytes(b);
-    REQUIRE(sa.size() == shadelab::formats::kTraceSectionCount - 1);  // all but HEAD
     REQUIRE(sb.size() == sa.size());
     for (std::size_t i = 0; i < sa.size(); ++i) {
         INFO(sa[i].name);

@@ -63,12 +63,14 @@ struct RenderOptions {
     // shadow_normal_offset · texel · sin θ, less shadow_bias · texel.
     float shadow_bias = 0.5f;
     float shadow_normal_offset = 1.5f;
-    // Threads of an untraced render with the reference steps (0: one per core). Each draws
-    // its own bands of rows, the image is the same bits with any number; traced renders,
-    // renders with a step table and renders with more triangles than a quarter of their
-    // pixels (where every thread would mostly repeat the same geometry) take one.
+    // Threads of an untraced render with the reference steps (0: one per core). The geometry
+    // is done once, shared, then the threads take bands of rows in turn; the image is the same
+    // bits with any number. Traced renders, renders with a step table and renders with more
+    // triangles than a quarter of their pixels (where the geometry is the work) take one.
     int threads = 1;
-    std::function<void(float)> progress;  // called with 0..1 as objects are drawn
+    // Called with 0..1 as objects (one thread) or bands of rows (several) are drawn, from the
+    // calling thread, last with 1.
+    std::function<void(float)> progress;
     // The per-step formulas; null: the reference ones, on the fast path. Given, the render
     // takes the plain per-pixel path and calls the table at every step (steps.h).
     const StepFunctions* steps = nullptr;

@@ -35,8 +35,10 @@ struct LaneFloats {
 
 // On x86-64 the lanes are also compiled for AVX2 (8 floats to an operation instead of 4), and
 // the program picks that version where the processor has it. The same operations in the same
-// order, without fused multiply-adds: the same bits either way.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// order, without fused multiply-adds: the same bits either way. Not under the address
+// sanitizer, whose build (in CI) thus runs the other version against the same golden digests.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define SHADELAB_LANES [[gnu::target_clones("avx2", "default")]]
 #else
 #define SHADELAB_LANES

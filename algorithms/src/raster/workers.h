@@ -1,5 +1,5 @@
 // A few threads kept from render to render for its parallel parts (the shadow maps' faces,
-// the vertices, the bands of rows). Starting a thread costs tens of microseconds, and a
+// the bands of rows). Starting a thread costs tens of microseconds, and a
 // frame of the head at 800 × 800 is a few milliseconds: a render that started its threads
 // anew each time spent a part of every frame waiting for them.
 #pragma once
