@@ -1,4 +1,4 @@
-# libFuzzer targets for the three readers (opt-in: -DSHADELAB_BUILD_FUZZERS=ON, clang only).
+# libFuzzer targets for the four readers (opt-in: -DSHADELAB_BUILD_FUZZERS=ON, clang only).
 # scripts/fuzz.sh configures build/fuzz with clang and runs one target; docs/fuzzing.md.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SHADELAB_BUILD_FUZZERS needs clang (libFuzzer): "
@@ -9,7 +9,7 @@ set(SHADELAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recove
                         -fno-omit-frame-pointer)
 # The readers and everything they call are instrumented too (coverage and sanitizers), not
 # only the entry points: the flags go to every target of this build.
-foreach(lib shadelab_algorithms shadelab_formats)
+foreach(lib shadelab_algorithms shadelab_formats shadelab_lessons)
     if(TARGET ${lib})
         target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                               -fno-sanitize-recover=undefined
@@ -25,6 +25,12 @@ foreach(target fuzz_scene fuzz_obj fuzz_trace)
 endforeach()
 target_compile_definitions(fuzz_scene PRIVATE
     SHADELAB_FUZZ_OBJ_DIR="${PROJECT_SOURCE_DIR}/tests/formats/data")
+add_executable(fuzz_lesson fuzz_lesson.cpp)
+target_link_libraries(fuzz_lesson PRIVATE shadelab::lessons shadelab_warnings)
+target_compile_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
+target_link_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
+target_compile_definitions(fuzz_lesson PRIVATE
+    SHADELAB_FUZZ_LESSON_DIR="${PROJECT_SOURCE_DIR}/lessons/lessons")
 # Link-time optimisation of the core needs a linker plugin clang may not have here.
 set_property(TARGET shadelab_algorithms PROPERTY INTERPROCEDURAL_OPTIMIZATION OFF)
 # scripts/fuzz.sh renders the trace seeds with the command line of this build: it links the
