@@ -240,6 +240,13 @@ inline float twice_area(const WorkVertex* const wv[3]) {
            (wv[2]->x - wv[0]->x) * (wv[1]->y - wv[0]->y);
 }
 
+// Counts a screen triangle as drawn or, with no area (every pixel centre misses it), as
+// skipped; true when drawn.
+inline bool count_screen_triangle(Context& ctx, float area2) {
+    ++(area2 == 0.0f ? ctx.stats.triangles_skipped : ctx.stats.triangles_drawn);
+    return area2 != 0.0f;
+}
+
 // scan_triangle in the object's mode, opaque or transparent.
 template <class Sink, class Steps>
 void scan_in_mode(Context& ctx, Sink& sink, const ObjectContext& oc, const WorkVertex* wv[3],
@@ -287,12 +294,8 @@ void draw_screen_triangle(Context& ctx, Sink& sink, const ObjectContext& oc, std
         r->I_flat = flat.I;
         r->transparent = oc.transparent;
     }
-    if (area2 == 0.0f) {
-        ++ctx.stats.triangles_skipped;
-        return;
-    }
-    ++ctx.stats.triangles_drawn;
-    scan_in_mode<Sink, Steps>(ctx, sink, oc, wv, face_N, flat, r);
+    if (count_screen_triangle(ctx, area2))
+        scan_in_mode<Sink, Steps>(ctx, sink, oc, wv, face_N, flat, r);
 }
 
 // A triangle that never reaches the screen, recorded with the reason.
@@ -506,11 +509,7 @@ void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, int ba
                 ctx, none, po.oc, object, po.vertices, t,
                 [&](const WorkVertex* wv[3], std::uint32_t, glm::vec3 face_N,
                     const FlatFace& flat) {
-                    if (twice_area(wv) == 0.0f) {  // as draw_screen_triangle
-                        ++ctx.stats.triangles_skipped;
-                        return;
-                    }
-                    ++ctx.stats.triangles_drawn;
+                    if (!count_screen_triangle(ctx, twice_area(wv))) return;
                     PreparedTriangle& p = out.triangles.emplace_back();
                     p.object = std::uint32_t(k);
                     p.face_N = face_N;
