@@ -23,7 +23,7 @@ std::string_view to_string(AmbientMode m) {
 
 // R = 2(N·L)N − L: L mirrored about N.
 glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L) {
-    return 2.0f * glm::dot(N, L) * N - L;
+    return reflect_given_cos(N, L, glm::dot(N, L));
 }
 
 float cos_beta_of(glm::vec3 N, glm::vec3 V) {

@@ -113,11 +113,12 @@ NormalAveraging average_with(const Steps& steps, const Mesh& mesh, NormalWeighti
             r.outcome = NormalOutcome::NoFaces;
             continue;
         }
-        for (std::uint32_t c = r.first_contribution; c < r.first_contribution + r.m; ++c) {
-            r.sum += out.contributions[c].weight * out.contributions[c].N_i;
-            r.weight_sum += out.contributions[c].weight;
-        }
-        r.N_v = r.weight_sum > 0.0f ? r.sum / r.weight_sum : glm::vec3(0.0f);
+        NormalSum sum;
+        for (std::uint32_t c = r.first_contribution; c < r.first_contribution + r.m; ++c)
+            sum.add(out.contributions[c].N_i, out.contributions[c].weight);
+        r.sum = sum.sum;
+        r.weight_sum = sum.weight_sum;
+        r.N_v = sum.N_v();
         if constexpr (Steps::kTable) {  // the table's N_v = Σ N_i / m (the plain mean only)
             if (weighting == NormalWeighting::Mean) {
                 N_i.clear();

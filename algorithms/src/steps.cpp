@@ -2,12 +2,14 @@
 // rasterizer's fast path inlines, so a render with this table gives the default's bits.
 #include "shadelab/steps.h"
 
+#include "shadelab/normals.h"
+
 namespace shadelab {
 
 glm::vec3 mean_normal(std::span<const glm::vec3> N_i) {
-    glm::vec3 sum(0.0f);
-    for (glm::vec3 N : N_i) sum += 1.0f * N;  // as the weighted sum with every w_i = 1
-    return N_i.empty() ? glm::vec3(0.0f) : sum / float(N_i.size());
+    NormalSum sum;
+    for (glm::vec3 N : N_i) sum.add(N, 1.0f);  // every w_i = 1
+    return sum.N_v();
 }
 
 const StepFunctions& reference_steps() {

@@ -99,6 +99,11 @@ inline bool is_whole_exponent(float n) {
     return n >= 0.0f && n <= kWholeExponentMax && n == std::floor(n);
 }
 
+// R = 2(N·L)N − L: L mirrored about N, given cos θ = N·L already taken (the Phong lanes
+// take the dot products over arrays of pixels and record R with this).
+inline glm::vec3 reflect_given_cos(glm::vec3 N, glm::vec3 L, float cos_theta) {
+    return 2.0f * cos_theta * N - L;
+}
 // R = 2(N·L)N − L: L mirrored about N.
 glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L);
 

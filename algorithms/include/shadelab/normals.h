@@ -36,6 +36,19 @@ enum class NormalOutcome {
 };
 std::string_view to_string(NormalOutcome o);
 
+// N_v = Σ w_i N_i / Σ w_i, summed in the order the faces are added: the lecture's
+// N_v = (Σ N_i) / m when every w_i = 1. The one copy of the formula: the averaging below and
+// the reference step function (mean_normal, steps.h) both use it.
+struct NormalSum {
+    glm::vec3 sum{0.0f};      // Σ w_i N_i
+    float weight_sum = 0.0f;  // Σ w_i (= m for the plain mean)
+    void add(glm::vec3 N_i, float w) {
+        sum += w * N_i;
+        weight_sum += w;
+    }
+    glm::vec3 N_v() const { return weight_sum > 0.0f ? sum / weight_sum : glm::vec3(0.0f); }
+};
+
 struct VertexNormalRecord {
     std::uint32_t vertex = 0;
     std::uint32_t first_contribution = 0;  // range in NormalAveraging::contributions

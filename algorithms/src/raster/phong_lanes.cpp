@@ -104,7 +104,9 @@ SHADELAB_LANES void light_phong_batch(Context& ctx, Sink& sink, const Material& 
             }
         }
         for (int k = 0; k < kLanes; ++k) {
-            // cos θ = N·L, R = 2(N·L)N − L, cos α = R·V, summed as glm::dot sums.
+            // cos θ = N·L, R = 2(N·L)N − L, cos α = R·V, summed as glm::dot sums. R is
+            // reflect_given_cos (lighting.h) written per component, so the loop is SIMD; a
+            // test holds the recorded terms to the local model.
             l.cos_theta[k] = b.Nx[k] * l.Lx[k] + b.Ny[k] * l.Ly[k] + b.Nz[k] * l.Lz[k];
             const float twice = 2.0f * l.cos_theta[k];
             const float Rx = twice * b.Nx[k] - l.Lx[k], Ry = twice * b.Ny[k] - l.Ly[k],
@@ -172,7 +174,7 @@ SHADELAB_LANES void light_phong_batch(Context& ctx, Sink& sink, const Material& 
                 const float cos_theta = l.cos_theta[k];
                 LightTermRecord& t = *slot.terms++;
                 t.L = L;
-                t.R = 2.0f * cos_theta * N - L;
+                t.R = reflect_given_cos(N, L, cos_theta);
                 t.cos_theta = cos_theta;
                 t.cos_alpha = l.cos_alpha[k];
                 t.K_r = schlick ? schlick_mix(m.K_r, schlick_weight(cos_theta)) : m.K_r;
