@@ -1,6 +1,7 @@
 #!/bin/sh
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (the `asan`
-# preset, a Debug build in build/asan): sets up, configures, builds with 2 jobs, runs ctest.
+# preset, a Debug build at -O1 in build/asan: assertions on, and about three times as fast as
+# -O0): sets up, configures, builds with 2 jobs, runs ctest.
 set -eu
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -16,6 +17,6 @@ cmake --build --preset asan
 # libraries (SDL's D-Bus connection, fontconfig's cache, a GL driver already unloaded, which
 # LeakSanitizer cannot even name) is reported as leaked. None of it is ShadeLab's, and it
 # cannot be suppressed by library name, so these run with every ASan check but the leak check.
-xvfb='under Xvfb|every shadelab command in README'
+xvfb='under Xvfb|every shadelab command in '
 ASAN_OPTIONS="${ASAN_OPTIONS:-$asan:detect_leaks=1}" ctest --preset asan -E "$xvfb"
 ASAN_OPTIONS="${ASAN_OPTIONS:-$asan}:detect_leaks=0" ctest --preset asan -R "$xvfb"

@@ -129,12 +129,21 @@ add_test(NAME "shadelab commands follow --lang and the locale; trace show names 
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs/cli_language_test.sh
                  $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR})
 # Every shadelab command of the sh code blocks in README.md and docs/*.md, run as printed
-# through ./shadelab in a temporary directory; none may write into the repository.
-add_test(NAME "every shadelab command in README.md and docs/*.md runs as printed"
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.sh
-                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shadelab>)
-set_tests_properties("every shadelab command in README.md and docs/*.md runs as printed"
-                     PROPERTIES TIMEOUT 900)
+# through ./shadelab in a temporary directory; none may write into the repository. One test
+# per document that shows a shadelab command, so that ctest runs them side by side.
+file(GLOB shadelab_documents RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/*.md)
+foreach(document ${shadelab_documents})
+    file(READ ${PROJECT_SOURCE_DIR}/${document} text)
+    if(NOT text MATCHES "```sh[^`]*shadelab")
+        continue()
+    endif()
+    set(name "every shadelab command in ${document} runs as printed")
+    add_test(NAME "${name}"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.sh
+                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shadelab> ${document})
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 900)
+endforeach()
 # The app tests that run ImGui frames headless (escape_imgui_test.cpp) include imgui.h.
 if(SHADELAB_BUILD_APP)
     target_link_libraries(tests_app PRIVATE PkgConfig::IMGUI)
@@ -285,3 +294,16 @@ printf '%s\n' "$out" | grep -q "error: " || fail "the compiler's own words are m
 printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a broken file did not score 0 / 10"
 ]=]
                  sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-cli)
+
+# What the command line prints and writes (lesson show at every step of every lesson, trace
+# show, the figure set, slides, the graded starters) against digests taken when the upper
+# modules were reorganised: moving code must leave every output as it was. Refresh the list
+# only for an intended change of output, and say which in the commit:
+#     sh tests/behaviour/outputs.sh build/default/visualizer/cli/shadelab /tmp/o > tests/behaviour/outputs.sha256
+add_test(NAME "the command line's outputs are those of tests/behaviour/outputs.sha256"
+         COMMAND sh tests/behaviour/outputs.sh $<TARGET_FILE:shadelab>
+                 ${PROJECT_BINARY_DIR}/test-output/behaviour --check
+                 ${PROJECT_SOURCE_DIR}/tests/behaviour/outputs.sha256
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("the command line's outputs are those of tests/behaviour/outputs.sha256"
+                     PROPERTIES TIMEOUT 900 LABELS outputs)

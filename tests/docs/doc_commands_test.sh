@@ -7,14 +7,19 @@
 #   other tools shown next to them (convert, a bench binary, cmake) are named and skipped.
 #   `shadelab app` without --screenshot needs a screen: skipped. With --screenshot it runs
 #   under xvfb-run when that exists.
-# Usage: doc_commands_test.sh SOURCE_DIR [SHADELAB_EXE]; SHADELAB_EXE defaults to the
-# launcher's own choice (build/default). Exits non-zero when a command fails.
+#   A `shadelab bench` command runs with its --frames lowered to 2: the test checks that the
+#   command works as printed, not how fast (that is the benchmark's work).
+# Usage: doc_commands_test.sh SOURCE_DIR [SHADELAB_EXE [DOCUMENT]]; SHADELAB_EXE defaults to
+# the launcher's own choice (build/default); DOCUMENT (README.md, docs/player.md, …) runs that
+# document's commands alone, and all of them without it. Exits non-zero when a command fails.
 set -u
 src=$(cd "$1" && pwd)
-if [ $# -ge 2 ]; then
+if [ $# -ge 2 ] && [ -n "$2" ]; then
     SHADELAB_EXE="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"
     export SHADELAB_EXE
 fi
+documents="$src/README.md $src/docs/*.md"
+[ $# -ge 3 ] && documents="$src/$3"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -31,8 +36,9 @@ export XDG_DATA_HOME
 # One file per logical command: backslash continuations joined, a for/while/if block kept
 # whole; named FfileBblock_Ccommand.sh, its first line "# FILE:LINE".
 fileno=0
-for md in "$src/README.md" "$src"/docs/*.md; do
-    [ -f "$md" ] || continue
+# shellcheck disable=SC2086
+for md in $documents; do
+    [ -f "$md" ] || { echo "FAIL: no such document: $md"; exit 1; }
     fileno=$((fileno + 1))
     awk -v out="$tmp/cmds" -v name="${md#"$src"/}" -v fileno="$fileno" '
         BEGIN { block = 0 }
@@ -109,6 +115,9 @@ for b in $blocks; do
         if ! (cd "$work" && command -v "$prog" > /dev/null 2>&1); then
             echo "skipped ($prog not found): $where: $cmd"
             continue
+        fi
+        if printf '%s\n' "$cmd" | grep -qE 'shadelab +bench( |$)'; then
+            cmd=$(printf '%s\n' "$cmd" | sed -E 's/--frames [0-9]+/--frames 2/g')
         fi
         ran=$((ran + 1))
         if (cd "$work" && sh -c "set -e
