@@ -1,7 +1,12 @@
 # shadelab::lessons: lesson files, their steps and questions. + nlohmann_json; no window.
 add_library(shadelab_lessons
     src/lesson_file.cpp
-    src/question.cpp
+    src/random_parameters.cpp
+    src/answer_sources.cpp
+    src/typical_slips.cpp
+    src/pose.cpp
+    src/grade.cpp
+    src/derivation_text.cpp
     src/progress.cpp
 )
 add_library(shadelab::lessons ALIAS shadelab_lessons)

@@ -1,0 +1,132 @@
+// Grading an answer typed by the student (a number, a choice, a pixel) against the question
+// as posed: the verdict, the expected answer, the typical slip the answer matches, the rule
+// and the derivation, in the student's language.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "question_internal.h"
+#include "shadelab/error.h"
+
+namespace shadelab::lessons {
+
+std::string answer_text(const QuestionInstance& q) {
+    switch (q.question.kind) {
+        case QuestionKind::Number: {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.6g", q.expected);
+            return buf;
+        }
+        case QuestionKind::Choice:
+            return q.choices[q.correct_choice].id;
+        case QuestionKind::Pixel:
+            return std::to_string(q.x) + "," + std::to_string(q.y);
+    }
+    return "";
+}
+
+Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
+    auto say = [lang](const std::string& en, const std::string& ja) {
+        return in_language({ja, en}, lang);
+    };
+    // What the answer should have been, in each language: {ja, en}.
+    auto bad = [&](const Text& expected) -> Feedback {
+        throw InputError(
+            ErrorCode::BadArgument, "answer",
+            say("expected " + expected.en + ", got \"" + std::string(answer) + "\"",
+                expected.ja + "を入力してください（入力: \"" + std::string(answer) + "\"）"));
+    };
+    Feedback f;
+    std::string given;
+    const QuestionKind kind = q.question.kind;
+    const std::string name(to_string(q.question.quantity));
+    if (kind == QuestionKind::Number) {
+        const std::string text(answer);
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+            return bad({"数値", "a number"});
+        f.correct = std::fabs(v - q.expected) <= double(q.question.tolerance) + 1e-9;
+        given = text;
+        const std::string expected =
+            num(q.expected, 4) + " (± " + num(q.question.tolerance, 4) + ")";
+        f.lines.push_back(
+            f.correct
+                ? say("correct: " + name + " = " + expected, "正解: " + name + " = " + expected)
+                : say("not yet: you answered " + given + "; expected " + name + " = " + expected,
+                      "不正解: 答え " + given + "; 正しくは " + name + " = " + expected));
+        if (!f.correct)
+            for (const Slip& s : q.slips)
+                if (std::fabs(v - s.value) <=
+                    std::max(double(q.question.tolerance), 0.0015 * std::fabs(s.value))) {
+                    f.slip = s;
+                    break;
+                }
+    } else if (kind == QuestionKind::Choice) {
+        const std::string text(answer);
+        std::size_t chosen = q.choices.size();
+        for (std::size_t i = 0; i < q.choices.size(); ++i)
+            if (q.choices[i].id == text || std::to_string(i + 1) == text) chosen = i;
+        if (chosen == q.choices.size()) {
+            std::string ids;
+            for (std::size_t i = 0; i < q.choices.size(); ++i)
+                ids += (i ? ", " : "") + q.choices[i].id;
+            return bad({ids + " のいずれか", "one of " + ids});
+        }
+        f.correct = chosen == q.correct_choice;
+        const ChoiceOption& c = q.choices[q.correct_choice];
+        const std::string right_en = c.id + " (" + c.label.en + ")";
+        const std::string right_ja = c.id + "（" + c.label.ja + "）";
+        f.lines.push_back(
+            f.correct
+                ? say("correct: " + right_en, "正解: " + right_ja)
+                : say("not yet: you chose " + q.choices[chosen].id + "; expected " + right_en,
+                      "不正解: 選んだのは " + q.choices[chosen].id + "; 正しくは " + right_ja));
+    } else {
+        int x = 0, y = 0;
+        const std::string text(answer);
+        const std::size_t comma = text.find(',');
+        if (comma == std::string::npos) return bad({"画素の座標「x,y」", "a pixel x,y"});
+        const auto r1 = std::from_chars(text.data(), text.data() + comma, x);
+        const auto r2 = std::from_chars(text.data() + comma + 1, text.data() + text.size(), y);
+        if (r1.ec != std::errc() || r1.ptr != text.data() + comma || r2.ec != std::errc() ||
+            r2.ptr != text.data() + text.size())
+            return bad({"画素の座標「x,y」", "a pixel x,y"});
+        const int dist = std::max(std::abs(x - q.x), std::abs(y - q.y));
+        f.correct = dist <= int(q.question.tolerance);
+        const std::string at = "(" + std::to_string(q.x) + ", " + std::to_string(q.y) + ")";
+        const std::string tol = std::to_string(int(q.question.tolerance));
+        f.lines.push_back(
+            f.correct
+                ? say("correct: " + at + " (within " + tol + " pixels)",
+                      "正解: " + at + "（" + tol + " 画素以内）")
+                : say("not yet: you clicked (" + std::to_string(x) + ", " + std::to_string(y) +
+                          "), " + std::to_string(dist) + " pixels away; expected " + at,
+                      "不正解: (" + std::to_string(x) + ", " + std::to_string(y) + ") は " +
+                          std::to_string(dist) + " 画素離れている; 正しくは " + at));
+        if (!f.correct)
+            for (const Slip& s : q.slips) {
+                if (std::max(std::abs(x - s.x), std::abs(y - s.y)) <= int(q.question.tolerance))
+                    f.slip = s;
+            }
+    }
+    if (f.slip)
+        f.lines.push_back(
+            say("your answer is what you get with " + f.slip->name.en + ": " + f.slip->formula +
+                    " = " + (kind == QuestionKind::Pixel ? std::string() : num(f.slip->value, 4)),
+                "その答えは「" + f.slip->name.ja + "」の結果: " + f.slip->formula +
+                    (kind == QuestionKind::Pixel ? std::string() : " = " + num(f.slip->value, 4))));
+    if (!q.reason.en.empty()) f.lines.push_back(say("why: " + q.reason.en, "理由: " + q.reason.ja));
+    const std::vector<DerivationLine>& why = lang == Lang::English ? q.why : q.why_ja;
+    if (!why.empty()) {
+        f.lines.push_back(say("the derivation:", "導出:"));
+        for (const std::string& l : to_text(why)) f.lines.push_back("  " + l);
+    }
+    if (!q.question.explanation.en.empty())
+        f.lines.push_back(in_language(q.question.explanation, lang));
+    return f;
+}
+
+}  // namespace shadelab::lessons
