@@ -1,6 +1,10 @@
 # shadelab::lessons: lesson files, their steps and questions. + nlohmann_json; no window.
 add_library(shadelab_lessons
     src/lesson_file.cpp
+    src/read_step.cpp
+    src/read_question.cpp
+    src/lesson_check.cpp
+    src/step_state.cpp
     src/random_parameters.cpp
     src/answer_sources.cpp
     src/typical_slips.cpp
