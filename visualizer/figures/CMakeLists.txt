@@ -12,6 +12,11 @@ add_library(shadelab_figures
     src/fig_renders.cpp
     src/fig_scaling.cpp
     src/fig_lesson.cpp
+    src/fig_lesson_text.cpp
+    src/fig_lesson_picture.cpp
+    src/fig_lesson_shows.cpp
+    src/fig_lesson_slides.cpp
+    src/fig_lesson_question.cpp
     src/gif.cpp
     src/spec.cpp
     src/index.cpp
