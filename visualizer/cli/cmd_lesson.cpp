@@ -19,7 +19,7 @@
 #include "shadelab/lessons/lesson.h"
 #include "shadelab/lessons/progress.h"
 #include "shadelab/lessons/question.h"
-#include "shadelab/path_trace.h"
+#include "shadelab/lessons/step_view.h"
 
 namespace shadelab::cli {
 
@@ -109,40 +109,36 @@ void print_question(const lessons::QuestionInstance& q, lessons::Lang lang, Lang
 }
 
 // The profile of one row: I_p (the image's values) at up to 24 columns where something is drawn.
-void print_row_profile(const lessons::Rendered& r, int row, Lang l) {
+void print_row_profile(const lessons::RowProfile& profile, Lang l) {
+    const int row = profile.y;
     std::printf("\n%s\n", tr(l, "row profile y = " + std::to_string(row) + " (x: r g b)",
                              "行 y = " + std::to_string(row) + " の明るさ (x: r g b)")
                               .c_str());
-    const int w = r.image.width;
-    std::vector<int> xs;
-    for (int x = 0; x < w; ++x)
-        if (std::isfinite(r.image.depth[std::size_t(row) * std::size_t(w) + std::size_t(x)]))
-            xs.push_back(x);
-    if (xs.empty()) {
+    std::vector<lessons::RowSample> drawn;
+    for (const lessons::RowSample& c : profile.columns)
+        if (c.drawn) drawn.push_back(c);
+    if (drawn.empty()) {
         std::printf(
             "  %s\n",
             tr(l, "(nothing drawn on this row)", "（この行には何も描かれていない）").c_str());
         return;
     }
-    const std::size_t stride = std::max<std::size_t>(1, (xs.size() + 23) / 24);
-    for (std::size_t i = 0; i < xs.size(); i += stride) {
-        const glm::vec3 c = r.image.color[std::size_t(row) * std::size_t(w) + std::size_t(xs[i])];
-        std::printf("  %4d: %s %s %s\n", xs[i], format_number(c.x).c_str(),
+    const std::size_t stride = std::max<std::size_t>(1, (drawn.size() + 23) / 24);
+    for (std::size_t i = 0; i < drawn.size(); i += stride) {
+        const glm::vec3 c = drawn[i].I_p;
+        std::printf("  %4d: %s %s %s\n", drawn[i].x, format_number(c.x).c_str(),
                     format_number(c.y).c_str(), format_number(c.z).c_str());
     }
 }
 
-void print_comparison(const lessons::StepState& s, Lang l) {
+void print_comparison(const std::vector<lessons::ModeRender>& modes, Lang l) {
     std::printf(
         "\n%s\n",
         tr(l, "the three shading modes on this scene:", "この場面での 3 つのシェーディング:")
             .c_str());
-    for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
-        RenderOptions o = s.options;
-        o.shading = m;
-        Image image;
-        const RenderStats st = render(s.scene, o, image);
-        std::printf("  %-8s %s\n", std::string(to_string(m)).c_str(),
+    for (const lessons::ModeRender& m : modes) {
+        const RenderStats& st = m.stats;
+        std::printf("  %-8s %s\n", std::string(to_string(m.mode)).c_str(),
                     tr(l,
                        std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
                            std::to_string(st.pixels_written) + " pixels written",
@@ -153,44 +149,25 @@ void print_comparison(const lessons::StepState& s, Lang l) {
 }
 
 // The rendering equation estimated (16 paths per pixel, 3 bounces) beside the local model:
-// the whole image's mean, and the step's pixel when it points at one.
-void print_path_trace(const lessons::StepState& state, const lessons::Rendered& local,
-                      const lessons::Step& s, const LessonArgs& a, Lang l) {
-    PathTraceOptions o;
-    o.width = local.image.width;
-    o.height = local.image.height;
-    o.shadows = state.options.shadows;
-    PathTracer tracer(state.scene, o);
-    tracer.add_samples(16);
-    const Image gi = tracer.image();
+// around the step's pixel when it points at one, and the rays traced.
+void print_path_trace(const lessons::PathTraceView& pt, const LessonArgs& a, Lang l) {
     if (!a.image.empty()) {
         const fs::path p(a.image);
         formats::write_png(
-            p.parent_path() / (p.stem().string() + "-pathtrace" + p.extension().string()), gi);
+            p.parent_path() / (p.stem().string() + "-pathtrace" + p.extension().string()),
+            pt.image);
     }
     std::printf("\n%s\n",
                 tr(l,
-                   "the rendering equation by Monte Carlo (16 paths per pixel, 3 diffuse bounces) "
-                   "against the local model:",
-                   "レンダリング方程式のモンテカルロ推定（画素あたり 16 経路、拡散反射 3 "
-                   "回）と局所照明モデル:")
+                   "the rendering equation by Monte Carlo (" + std::to_string(pt.samples) +
+                       " paths per pixel, 3 diffuse bounces) against the local model:",
+                   "レンダリング方程式のモンテカルロ推定（画素あたり " +
+                       std::to_string(pt.samples) + " 経路、拡散反射 3 回）と局所照明モデル:")
                     .c_str());
-    if (s.target && s.target->kind == StepName::Kind::Pixel) {
-        // The mean over the 5×5 pixels around the target: 400 paths, less noise than 16.
-        glm::vec3 g(0.0f), c(0.0f);
-        int n = 0;
-        for (int y = s.target->y - 2; y <= s.target->y + 2; ++y)
-            for (int x = s.target->x - 2; x <= s.target->x + 2; ++x) {
-                if (x < 0 || y < 0 || x >= gi.width || y >= gi.height) continue;
-                const std::size_t i = std::size_t(y) * std::size_t(gi.width) + std::size_t(x);
-                g += gi.color[i];
-                c += local.image.color[i];
-                ++n;
-            }
-        g /= float(n);
-        c /= float(n);
+    if (pt.around) {
+        const glm::vec3 c = pt.around->local, g = pt.around->estimate;
         const std::string at =
-            "(" + std::to_string(s.target->x) + ", " + std::to_string(s.target->y) + ")";
+            "(" + std::to_string(pt.around->x) + ", " + std::to_string(pt.around->y) + ")";
         std::printf("  %s\n", tr(l,
                                  "around pixel " + at + " (5×5 mean): local model " +
                                      format_rgb(c) + ", rendering equation " + format_rgb(g),
@@ -198,9 +175,9 @@ void print_path_trace(const lessons::StepState& state, const lessons::Rendered& 
                                      format_rgb(c) + ", レンダリング方程式 " + format_rgb(g))
                                   .c_str());
     }
-    std::printf("  %s\n", tr(l, std::to_string(tracer.stats().rays) + " rays",
-                             "光線 " + std::to_string(tracer.stats().rays) + " 本")
-                              .c_str());
+    std::printf("  %s\n",
+                tr(l, std::to_string(pt.rays) + " rays", "光線 " + std::to_string(pt.rays) + " 本")
+                    .c_str());
 }
 
 void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
@@ -221,8 +198,7 @@ void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a
     if (!detail) return;
     const lessons::Rendered r = lessons::render_state(state);
     if (!a.image.empty()) formats::write_png(a.image, r.image);
-    const lessons::Show show =
-        s.show.value_or(s.target ? lessons::Show::Derivation : lessons::Show::Image);
+    const lessons::Show show = lessons::show_of(s);
     std::printf("\n%s\n",
                 tr(l,
                    std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
@@ -238,9 +214,10 @@ void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a
         for (const std::string& line : lessons::derivation_text(r, ref, lang, a.precision))
             std::printf("%s\n", line.c_str());
     }
-    if (show == lessons::Show::Comparison) print_comparison(state, l);
-    if (show == lessons::Show::RowProfile) print_row_profile(r, s.row, l);
-    if (show == lessons::Show::PathTrace) print_path_trace(state, r, s, a, l);
+    if (show == lessons::Show::Comparison) print_comparison(lessons::step_comparison(state), l);
+    if (show == lessons::Show::RowProfile) print_row_profile(lessons::step_row_profile(s, r), l);
+    if (show == lessons::Show::PathTrace)
+        print_path_trace(lessons::step_path_trace(s, state, r), a, l);
     if (s.question) print_question(lessons::pose(lesson, k, a.attempt), lang, l);
 }
 

@@ -11,6 +11,7 @@ add_library(shadelab_lessons
     src/pose.cpp
     src/grade.cpp
     src/derivation_text.cpp
+    src/step_view.cpp
     src/progress.cpp
 )
 add_library(shadelab::lessons ALIAS shadelab_lessons)

@@ -12,7 +12,6 @@
 // fig_lesson_slides.cpp and fig_lesson_question.cpp draw them.
 #include "fig_lesson.h"
 #include "shadelab/error.h"
-#include "shadelab/path_trace.h"
 
 namespace shadelab::figures {
 
@@ -95,7 +94,7 @@ Drawing prepare_lesson(const Request& r) {
         const std::string place = d->label + ": /steps/" + std::to_string(k);
         StepData s;
         s.state = ls::state_at(L, k);
-        s.show = step.show.value_or(step.target ? ls::Show::Derivation : ls::Show::Image);
+        s.show = ls::show_of(step);
         if (step.question) {
             s.qa = ls::pose(L, k, 0);
             // A question's picture is the question's state as posed (its random parameters
@@ -113,25 +112,9 @@ Drawing prepare_lesson(const Request& r) {
             s.target = find_step(s.rendered.trace, *step.target, place);
             if (!s.answer_mark) s.answer_mark = s.target;
         }
-        if (s.show == ls::Show::Comparison)
-            for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
-                RenderOptions o = s.state.options;
-                o.shading = m;
-                Shaded sh;
-                sh.mode = m;
-                sh.stats = render(s.state.scene, o, sh.image);
-                s.comparison.push_back(std::move(sh));
-            }
-        if (s.show == ls::Show::PathTrace) {
-            PathTraceOptions o;
-            o.width = s.rendered.image.width;
-            o.height = s.rendered.image.height;
-            o.shadows = s.state.options.shadows;
-            PathTracer tracer(s.state.scene, o);
-            s.path_samples = 16;
-            tracer.add_samples(s.path_samples);
-            s.path_traced = tracer.image();
-        }
+        if (s.show == ls::Show::Comparison) s.comparison = ls::step_comparison(s.state);
+        if (s.show == ls::Show::PathTrace)
+            s.path_trace = ls::step_path_trace(step, s.state, s.rendered);
         d->steps[k] = std::move(s);
         if (step.question) {
             d->slides.push_back({SlideKind::Question, k});

@@ -11,6 +11,7 @@
 #include "figures_internal.h"
 #include "shadelab/lessons/lesson.h"
 #include "shadelab/lessons/question.h"
+#include "shadelab/lessons/step_view.h"
 
 namespace shadelab::figures::slides {
 
@@ -22,20 +23,13 @@ struct Slide {
     std::size_t step = 0;
 };
 
-struct Shaded {
-    ShadingMode mode = ShadingMode::Flat;
-    Image image;
-    RenderStats stats;
-};
-
 struct StepData {
     ls::StepState state;
     ls::Rendered rendered;            // the picture of the step (or of its question as posed)
     std::optional<RecordRef> target;  // the step's target in rendered.trace
     ls::Show show = ls::Show::Image;
-    std::vector<Shaded> comparison;          // Show::Comparison: flat, Gouraud, Phong
-    Image path_traced;                       // Show::PathTrace
-    int path_samples = 0;                    //   its paths per pixel
+    std::vector<ls::ModeRender> comparison;  // Show::Comparison: flat, Gouraud, Phong
+    ls::PathTraceView path_trace;            // Show::PathTrace
     std::optional<ls::QuestionInstance> qa;  // the question, posed (attempt 0)
     std::optional<RecordRef> answer_mark;    // the answer slide's mark
 };

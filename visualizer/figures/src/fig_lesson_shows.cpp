@@ -16,7 +16,7 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
         const double th = c.measure("Ag", note).h * 2 + 4;
         double below = b.y;
         for (std::size_t k = 0; k < s.comparison.size(); ++k) {
-            const Shaded& sh = s.comparison[k];
+            const ls::ModeRender& sh = s.comparison[k];
             const Box cell{b.x + double(k) * (w + gap), b.y, w, b.h - th};
             const View v = draw_image(c, sh.image, cell);
             const std::string count =
@@ -33,15 +33,17 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
         }
         return below;
     }
-    if (s.show == ls::Show::PathTrace && s.path_samples > 0) {
+    if (s.show == ls::Show::PathTrace && s.path_trace.samples > 0) {
         const double gap = 6, th = c.measure("Ag", note).h + 4;
         const double h = (b.h - 3 * th - gap) / 2;  // and the line naming the target
-        const Image* images[2] = {&r.image, &s.path_traced};
+        const Image* images[2] = {&r.image, &s.path_trace.image};
         double below = b.y;
         const std::string names[2] = {
             c.tr("the local model", "局所照明モデル"),
-            c.tr("the rendering equation (" + std::to_string(s.path_samples) + " paths/pixel)",
-                 "レンダリング方程式（画素あたり " + std::to_string(s.path_samples) + " 経路）")};
+            c.tr(
+                "the rendering equation (" + std::to_string(s.path_trace.samples) + " paths/pixel)",
+                "レンダリング方程式（画素あたり " + std::to_string(s.path_trace.samples) +
+                    " 経路）")};
         for (int k = 0; k < 2; ++k) {
             const Box cell{b.x, below + (k ? gap : 0), b.w, h};
             const View v = draw_image(c, *images[k], cell);
@@ -66,13 +68,11 @@ double draw_picture(Canvas& c, const StepData& s, const ls::Rendered& r,
         c.text("1", plot.x - 4, plot.y, {1, 0.5}, 8, kGrey);
         c.text("0", plot.x - 4, plot.y + plot.h, {1, 0.5}, 8, kGrey);
         std::vector<double> xy;
-        const int w = r.image.width;
-        for (int x = 0; x < w; ++x) {
-            const std::size_t i = std::size_t(row) * std::size_t(w) + std::size_t(x);
-            if (!std::isfinite(r.image.depth[i])) continue;
-            const glm::vec3 col = r.image.color[i];
-            const double m = std::clamp(double(col.x + col.y + col.z) / 3.0, 0.0, 1.0);
-            xy.push_back(v.X(x + 0.5));
+        for (const ls::RowSample& col : ls::row_profile(r.image, row).columns) {
+            if (!col.drawn) continue;
+            const glm::vec3 I = col.I_p;
+            const double m = std::clamp(double(I.x + I.y + I.z) / 3.0, 0.0, 1.0);
+            xy.push_back(v.X(col.x + 0.5));
             xy.push_back(plot.y + plot.h * (1 - m));
         }
         c.polyline(xy, okabe_ito::blue, 1.4);

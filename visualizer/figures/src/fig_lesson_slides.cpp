@@ -73,7 +73,7 @@ void draw_step(Canvas& c, const LessonData& d, std::size_t k, SlideKind kind) {
             derivation(c, lines, {col.x, y, col.w, col.y + col.h - y}, more);
         } else if (s.show == ls::Show::Comparison) {
             std::string list;
-            for (const Shaded& sh : s.comparison)
+            for (const ls::ModeRender& sh : s.comparison)
                 list +=
                     mode_name(sh.mode) + ": " +
                     c.tr(std::to_string(sh.stats.lighting_evaluations) + " lighting evaluations, " +
