@@ -7,7 +7,15 @@ add_library(shadelab_app
     src/labels.cpp
     src/lesson_panel.cpp
     src/player.cpp
+    src/player_canvas.cpp
+    src/player_formula_panel.cpp
+    src/player_pair_view.cpp
     src/player_panel.cpp
+    src/player_seek.cpp
+    src/player_side_views.cpp
+    src/player_timeline.cpp
+    src/player_widgets.cpp
+    src/player_window.cpp
     src/screenshot.cpp
     src/side_by_side.cpp
     src/text_wrap.cpp

@@ -106,7 +106,7 @@ Language effective_language(const AppState& s);  // English when no Japanese fon
 void draw_main_menu(AppState& s);
 void draw_local_model_explorer(AppState& s);
 void draw_shortcuts_window(AppState& s);
-void draw_player(AppState& s);  // player_panel.cpp
+void draw_player(AppState& s);  // player_window.cpp
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);

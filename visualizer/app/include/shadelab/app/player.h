@@ -4,7 +4,7 @@
 // seeking and scrubbing never copy the trace nor replay the render: the steps are index
 // arithmetic over the trace's records (three prefix tables), and the image "pixels written so
 // far" is kept incrementally, forwards by applying pixel records, backwards by asking the
-// pixel index which record wrote each pixel before. The panels (player_panel.cpp), the tests
+// pixel index which record wrote each pixel before. The panels (player_*.cpp), the tests
 // and the lessons all drive this class.
 //
 // The steps, in the order the rasterizer takes them (docs/lecture.md §4.4):

@@ -1,7 +1,7 @@
 // The player's window state and the plain functions behind its panels: the formula panel's
 // lines, the algorithm panel's pseudocode and highlighted line, the inspector's text, the
-// row profile of the comparison. Tests call these without a window; player_panel.cpp draws
-// them with Dear ImGui.
+// row profile of the comparison (player_panel.cpp). Tests call these without a window; the
+// player_*.cpp files beside it draw them with Dear ImGui, the window in player_window.cpp.
 #pragma once
 
 #include <array>
@@ -107,6 +107,7 @@ std::vector<std::string> inspector_text(const Player& p, int x, int y, Language 
 // The comparison's profile along row y: (R + G + B)/3 of each column, for one image.
 std::vector<float> row_profile(const Image& image, int y);
 
+// --- the keys and seeking (player_seek.cpp) -----------------------------------------------
 // The player's shortcuts (Space, arrows, Home/End) acting on the player's state.
 void player_shortcut(PlayerUi& ui, int key);  // key: a Shortcut's value (app.h)
 

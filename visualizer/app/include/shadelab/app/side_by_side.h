@@ -4,7 +4,7 @@
 // triangle and clip part, scanline row, pixel column), not by number: a wrong function can
 // change how long a span is, and then the step numbers part. The first record where the
 // traces differ (compare_traces) and the pixels whose colours differ are found once, when
-// the pair is opened. player_panel.cpp draws the pair; the tests drive this class.
+// the pair is opened. player_pair_view.cpp draws the pair; the tests drive this class.
 #pragma once
 
 #include <cstddef>

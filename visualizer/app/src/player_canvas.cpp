@@ -1,0 +1,263 @@
+// The canvas: the image as drawn up to the current step (the rest dimmed), zoom and pan,
+// the pixel grid, the step's overlays (edges, vertices 1, 2, 3, the scanline's a and b, the
+// pixel P), and side by side the differing pixels tinted and outlined.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <SDL_opengl.h>
+
+#include "player_ui.h"
+
+namespace shadelab::app::player_ui {
+
+namespace {
+
+const ImU32 kEdge = IM_COL32(255, 220, 60, 255);
+const ImU32 kScan = IM_COL32(90, 200, 255, 255);
+const ImU32 kPoint = IM_COL32(255, 110, 200, 255);
+const ImU32 kInspect = IM_COL32(80, 255, 160, 255);
+
+std::string num(float v, int precision = 3) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", precision, double(v));
+    return b;
+}
+
+// The canvas image: pixels written so far in their colours, those still to come dimmed, and
+// (side by side) the pixels whose final colours differ tinted magenta. Only the rows that
+// changed since the last frame are composed and uploaded again.
+void update_canvas_texture(CanvasCache& cache, Player& p, const std::vector<std::uint8_t>* mask) {
+    const int w = p.width(), h = p.height();
+    const int marked = mask ? 1 : 0;
+    const bool fresh = cache.shown_generation != p.generation() || cache.texture_w != w ||
+                       cache.texture_h != h || !cache.texture || cache.marked != marked;
+    const std::pair<int, int> rows = p.take_dirty_rows();
+    const int y0 = fresh ? 0 : rows.first, y1 = fresh ? h : rows.second;
+    cache.shown_k = p.step_index();
+    cache.shown_generation = p.generation();
+    cache.marked = marked;
+    if (y0 >= y1) return;
+    const std::vector<std::uint8_t>& now = p.image_rgb8();
+    const std::vector<std::uint8_t>& last = p.final_rgb8();
+    cache.display.resize(now.size());
+    const bool tint = mask && mask->size() == std::size_t(w) * std::size_t(h);
+    for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = std::size_t(y) * w + x;
+            const bool written = p.written_by(x, y) != kNone;
+            const bool differs = tint && (*mask)[i];
+            for (int c = 0; c < 3; ++c) {
+                const int v = written ? now[3 * i + c] : last[3 * i + c] * 3 / 10;
+                // Magenta over the pixel's own colour, (255, 0, 255) at 40 %: the shading
+                // still shows through; the canvas outlines the regions too.
+                const int magenta = c == 1 ? 0 : 255;
+                cache.display[3 * i + c] = std::uint8_t(differs ? (3 * v + 2 * magenta) / 5 : v);
+            }
+        }
+    if (fresh) {
+        upload(cache.texture, cache.texture_w, cache.texture_h, w, h, cache.display.data());
+    } else {
+        glBindTexture(GL_TEXTURE_2D, cache.texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, w, y1 - y0, GL_RGB, GL_UNSIGNED_BYTE,
+                        cache.display.data() + std::size_t(y0) * w * 3);
+    }
+}
+
+}  // namespace
+
+// One canvas: `p`'s image and the overlays of its step. Side by side the two canvases share
+// the zoom, the pan and the inspected pixel; a double click seeks the reference (ui.player),
+// which the other side follows.
+void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
+                    const std::vector<std::uint8_t>* mask, const char* id, Language lang,
+                    ImVec2 size) {
+    const Trace& t = p.trace();
+    update_canvas_texture(cache, p, mask);
+    ImGui::BeginChild(id, size, true,
+                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    if (avail.x < 8 || avail.y < 8 || p.width() == 0) {
+        ImGui::EndChild();
+        return;
+    }
+    const float w = float(p.width()), h = float(p.height());
+    const float fit = std::min(avail.x / w, avail.y / h);
+    float z = ui.zoom > 0.0f ? ui.zoom : fit;
+    float cx = ui.pan_x >= 0.0f ? ui.pan_x : w * 0.5f, cy = ui.pan_y >= 0.0f ? ui.pan_y : h * 0.5f;
+    const ImVec2 centre{origin.x + avail.x * 0.5f, origin.y + avail.y * 0.5f};
+    ImGui::InvisibleButton("canvas_hit", avail,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    const ImGuiIO& io = ImGui::GetIO();
+    const auto image_at = [&](ImVec2 s) {
+        return ImVec2(cx + (s.x - centre.x) / z, cy + (s.y - centre.y) / z);
+    };
+    if (ImGui::IsItemHovered()) {
+        if (io.MouseWheel != 0.0f) {  // zoom about the point under the mouse
+            const ImVec2 under = image_at(io.MousePos);
+            z = std::clamp(z * std::pow(1.25f, io.MouseWheel), fit * 0.25f, 256.0f);
+            cx = under.x - (io.MousePos.x - centre.x) / z;
+            cy = under.y - (io.MousePos.y - centre.y) / z;
+            ui.zoom = z;
+        }
+        const ImVec2 at = image_at(io.MousePos);
+        const int px = int(std::floor(at.x)), py = int(std::floor(at.y));
+        if (px >= 0 && py >= 0 && px < p.width() && py < p.height()) {
+            if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+                Player& lead = *ui.player;
+                const std::uint32_t r = lead.final_writer(px, py);
+                if (r != kNone) lead.seek(*lead.step_of({RecordKind::Pixels, r}));
+            } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+                ui.inspect_x = px;
+                ui.inspect_y = py;
+                ui.view = PlayerView::Inspector;
+                ui.view_requested = true;
+            }
+            ImGui::SetTooltip("(%d, %d)", px, py);
+        }
+    }
+    if (ImGui::IsItemActive() && (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
+                                  ImGui::IsMouseDragging(ImGuiMouseButton_Middle))) {
+        cx -= io.MouseDelta.x / z;
+        cy -= io.MouseDelta.y / z;
+        ui.zoom = z;
+    }
+    if (ui.zoom > 0.0f) {
+        ui.pan_x = cx;
+        ui.pan_y = cy;
+    }
+    const auto S = [&](float x, float y) {
+        return ImVec2(centre.x + (x - cx) * z, centre.y + (y - cy) * z);
+    };
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->PushClipRect(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), true);
+    dl->AddImage(texture_id(cache.texture), S(0, 0), S(w, h));
+    // Grid lines and pixel centres once a pixel is large enough to see them.
+    if (z >= 8.0f) {
+        const ImVec2 a = image_at(origin),
+                     b = image_at(ImVec2(origin.x + avail.x, origin.y + avail.y));
+        const int x0 = std::max(0, int(a.x)), x1 = std::min(p.width(), int(b.x) + 1);
+        const int y0 = std::max(0, int(a.y)), y1 = std::min(p.height(), int(b.y) + 1);
+        const ImU32 grid = IM_COL32(128, 128, 128, 90);
+        for (int x = x0; x <= x1; ++x)
+            dl->AddLine(S(float(x), float(y0)), S(float(x), float(y1)), grid);
+        for (int y = y0; y <= y1; ++y)
+            dl->AddLine(S(float(x0), float(y)), S(float(x1), float(y)), grid);
+        if (z >= 14.0f)
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x)
+                    dl->AddCircleFilled(S(x + 0.5f, y + 0.5f), 1.5f, IM_COL32(200, 200, 200, 120));
+    }
+    // Side by side: the differing pixels' regions outlined, each edge between a differing
+    // pixel and one that agrees (or the image's border), over the visible part.
+    if (mask && mask->size() == std::size_t(p.width()) * std::size_t(p.height())) {
+        const ImVec2 a = image_at(origin),
+                     b = image_at(ImVec2(origin.x + avail.x, origin.y + avail.y));
+        const int x0 = std::max(0, int(a.x)), x1 = std::min(p.width(), int(b.x) + 1);
+        const int y0 = std::max(0, int(a.y)), y1 = std::min(p.height(), int(b.y) + 1);
+        const auto on = [&](int x, int y) {
+            return x >= 0 && y >= 0 && x < p.width() && y < p.height() &&
+                   (*mask)[std::size_t(y) * std::size_t(p.width()) + std::size_t(x)] != 0;
+        };
+        const ImU32 line = IM_COL32(255, 40, 255, 255);
+        const float thick = std::clamp(z * 0.12f, 1.0f, 3.0f);
+        int segments = 0;  // a mask like noise would give more lines than help: the tint stays
+        for (int y = y0; y < y1 && segments < 20000; ++y)
+            for (int x = x0; x < x1; ++x) {
+                if (!on(x, y)) continue;
+                const float fx = float(x), fy = float(y);
+                if (!on(x - 1, y)) dl->AddLine(S(fx, fy), S(fx, fy + 1), line, thick), ++segments;
+                if (!on(x + 1, y))
+                    dl->AddLine(S(fx + 1, fy), S(fx + 1, fy + 1), line, thick), ++segments;
+                if (!on(x, y - 1)) dl->AddLine(S(fx, fy), S(fx + 1, fy), line, thick), ++segments;
+                if (!on(x, y + 1))
+                    dl->AddLine(S(fx, fy + 1), S(fx + 1, fy + 1), line, thick), ++segments;
+            }
+    }
+    // The overlays of the current step.
+    const StepPlace at = p.place();
+    const float fs = ImGui::GetFontSize();
+    if (at.triangle != kNone) {
+        const TriangleRecord& tr = t.triangles[at.triangle];
+        const ShadingMode mode = ShadingMode(tr.shading);
+        const auto V = [&](std::uint32_t v) { return S(t.vertices[v].x, t.vertices[v].y); };
+        if (tr.v[0] != kNone && tr.v[1] != kNone && tr.v[2] != kNone) {
+            for (int i = 0; i < 3; ++i) dl->AddLine(V(tr.v[i]), V(tr.v[(i + 1) % 3]), kEdge, 2.0f);
+            // Vertices 1, 2, 3 in their scanline roles (upper half before the first scanline).
+            std::array<std::uint32_t, 3> roles = {tr.top, tr.mid, tr.bottom};
+            if (at.scanline != kNone) roles = scanline_roles(t, t.scanlines[at.scanline]);
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = roles[std::size_t(k)];
+                if (v == kNone) continue;
+                const VertexRecord& vr = t.vertices[v];
+                std::string text = std::to_string(k + 1);
+                if (mode == ShadingMode::Gouraud)
+                    text += ": I_" + std::to_string(k + 1) + " = " + format_rgb(vr.I);
+                else if (mode == ShadingMode::Phong)
+                    text += ": N = " + format_rgb(vr.N);
+                const ImVec2 pos = V(v);
+                dl->AddCircleFilled(pos, 4.0f, kEdge);
+                tag(dl, ImVec2(pos.x + 6, pos.y - fs - 2), kEdge, text);
+            }
+        }
+        if (at.scanline != kNone) {
+            const ScanlineRecord& sl = t.scanlines[at.scanline];
+            const float yp = y_p(sl);
+            dl->AddLine(S(0, yp), S(w, yp), IM_COL32(90, 200, 255, 110), 1.0f);
+            dl->AddLine(S(sl.x_a, yp), S(sl.x_b, yp), kScan, 2.0f);
+            const bool phong = mode == ShadingMode::Phong;
+            const std::string ia = phong ? "N_a" : "I_a", ib = phong ? "N_b" : "I_b";
+            dl->AddCircleFilled(S(sl.x_a, yp), 4.5f, kScan);
+            dl->AddCircleFilled(S(sl.x_b, yp), 4.5f, kScan);
+            // a and b labelled on their outer sides, the scanline's y_p at the left edge.
+            const bool a_left = sl.x_a < sl.x_b;
+            const std::string ta =
+                "a: x_a = " + num(sl.x_a) + ", " + ia + " = " + format_rgb(sl.I_a);
+            const std::string tb =
+                "b: x_b = " + num(sl.x_b) + ", " + ib + " = " + format_rgb(sl.I_b);
+            const float wa = ImGui::CalcTextSize(ta.c_str()).x,
+                        wb = ImGui::CalcTextSize(tb.c_str()).x;
+            const ImVec2 pa = S(sl.x_a, yp), pb = S(sl.x_b, yp);
+            tag(dl, ImVec2(a_left ? pa.x - wa - 8 : pa.x + 8, pa.y - fs - 6), kScan, ta);
+            tag(dl, ImVec2(a_left ? pb.x + 8 : pb.x - wb - 8, pb.y + 6), kScan, tb);
+            tag(dl, ImVec2(std::max(origin.x + 4, S(0, yp).x + 4), S(0, yp).y - fs - 2), kScan,
+                "y_p = " + num(yp, 1));
+            if (at.pixel != kNone) {
+                const PixelRecord& px = t.pixels[at.pixel];
+                const int x = sl.first_x + int(at.pixel - sl.first_pixel);
+                dl->AddRect(S(float(x), float(sl.y)), S(x + 1.0f, sl.y + 1.0f), kPoint, 0.0f, 0,
+                            2.5f);
+                dl->AddCircleFilled(S(x + 0.5f, yp), 3.5f, kPoint);
+                const std::string tp = "P (" + std::to_string(x) + ", " + std::to_string(sl.y) +
+                                       "): I_p = " + format_rgb(px.I_p) +
+                                       ((px.flags & PixelDepthPass) ? "" : "  (hidden)");
+                tag(dl, ImVec2(S(x + 0.5f, yp).x + 8, S(x + 0.5f, yp).y - 2.2f * fs), kPoint, tp);
+            }
+        }
+    }
+    if (at.vertex != kNone) {  // a vertex step: the vertex, and its I (Gouraud)
+        const VertexRecord& vr = t.vertices[at.vertex];
+        const ImVec2 pos = S(vr.x, vr.y);
+        dl->AddCircle(pos, 7.0f, kPoint, 0, 2.5f);
+        std::string text =
+            "v" + (vr.vertex == kNone ? std::string("*") : std::to_string(vr.vertex));
+        if (vr.lighting != kNone) text += ": I = " + format_rgb(vr.I);
+        tag(dl, ImVec2(pos.x + 10, pos.y - fs - 4), kPoint, text);
+    }
+    if (ui.inspect_x >= 0)
+        dl->AddRect(S(float(ui.inspect_x), float(ui.inspect_y)),
+                    S(ui.inspect_x + 1.0f, ui.inspect_y + 1.0f), kInspect, 0.0f, 0, 2.0f);
+    dl->PopClipRect();
+    ImGui::SetCursorScreenPos(ImVec2(origin.x + 4, origin.y + avail.y - fs - 4));
+    ImGui::TextColored(kDimText, "%s  ×%.1f", label(Text::CanvasHint, lang).c_str(), double(z));
+    ImGui::EndChild();
+}
+
+void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size) {
+    draw_canvas_of(ui, *ui.player, ui.canvas, nullptr, "canvas", lang, size);
+}
+
+}  // namespace shadelab::app::player_ui

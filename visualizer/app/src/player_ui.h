@@ -1,0 +1,60 @@
+// What the player's panel files share, private to the app: the colours, the small drawing
+// helpers, and one function per panel that draw_player (player_window.cpp) calls in order.
+// Each panel draws PlayerUi (player_panel.h) with Dear ImGui; none owns data.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "shadelab/app/app.h"
+
+namespace shadelab::app::player_ui {
+
+// --- colours ---------------------------------------------------------------------------------
+inline const ImVec4 kHeading{0.55f, 0.80f, 1.00f, 1.0f};
+inline const ImVec4 kDimText{0.62f, 0.62f, 0.66f, 1.0f};
+inline const ImVec4 kError{1.00f, 0.45f, 0.40f, 1.0f};
+inline const ImVec4 kHighlight{1.00f, 0.85f, 0.30f, 1.0f};
+
+// --- texts (player_panel.cpp) ----------------------------------------------------------------
+Text grain_text(Grain g);
+// "step 12 / 99 · scanline: scanline y = 14 of triangle 0 of object 0"
+std::string step_heading(const Player& p, Language lang);
+
+// --- drawing helpers (player_widgets.cpp) ----------------------------------------------------
+// Text with a dark backing, so that it reads over any image; kept inside the clip rectangle.
+void tag(ImDrawList* dl, ImVec2 at, ImU32 colour, const std::string& text);
+// One line of text wrapped to the panel (text_wrap.h: never inside a number), its
+// continuation lines indented under its first.
+void wrapped_line(const std::string& text, const ImVec4& colour);
+void heading(const std::string& text);  // a panel's title, in kHeading, over a separator
+// Uploads a w × h RGB8 image to `texture` (made on first use, nearest filtering); tw, th: the
+// texture's size, reallocated when it changes.
+void upload(unsigned& texture, int& tw, int& th, int w, int h, const std::uint8_t* rgb);
+ImTextureID texture_id(unsigned t);
+
+// --- the panels ------------------------------------------------------------------------------
+// player_canvas.cpp: one canvas, `p`'s image and its step's overlays (`mask`: the pixels to
+// tint, side by side, or null); draw_canvas is the player's own.
+void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
+                    const std::vector<std::uint8_t>* mask, const char* id, Language lang,
+                    ImVec2 size);
+void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size);
+void draw_timeline(PlayerUi& ui, Language lang);  // player_timeline.cpp
+// player_formula_panel.cpp
+void draw_formula(PlayerUi& ui, Language lang, ImVec2 size);
+void draw_algorithm(PlayerUi& ui, Language lang, ImVec2 size);
+// player_side_views.cpp: the tabs beside the canvas, and the comparison in its place.
+void draw_inspector(PlayerUi& ui, Language lang);
+void draw_parameters(PlayerUi& ui, Language lang);
+void draw_normals(PlayerUi& ui, Language lang, ImVec2 size);
+void draw_lighting(const PlayerUi& ui, Language lang, ImVec2 size);
+void draw_compare(PlayerUi& ui, Language lang, ImVec2 size);
+// player_pair_view.cpp: side by side, the two canvases and the two derivations.
+void draw_pair(PlayerUi& ui, Language lang, ImVec2 size);
+void draw_pair_formula(PlayerUi& ui, Language lang, ImVec2 size);
+
+}  // namespace shadelab::app::player_ui

@@ -1,0 +1,295 @@
+// The step-through player's window: opening files (alone or side by side), play, and the
+// layout that calls the panels in order (player_ui.h) — the canvas or the pair or the
+// comparison over the timeline on the left; the formula, the algorithm and the views' tabs
+// on the right. The state at step k is the Player's (player.h), never a copy of the trace.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "player_ui.h"
+
+namespace shadelab::app {
+
+using namespace player_ui;  // the panels and their colours
+
+namespace {
+
+void draw_open_dialog(AppState& s, Language lang) {
+    PlayerUi& ui = s.player;
+    if (ui.open_dialog) {
+        ImGui::OpenPopup("###open");
+        ui.open_dialog = false;
+        if (ui.dialog_dir.empty()) {
+            std::error_code ec;
+            ui.dialog_dir = std::filesystem::current_path(ec).string();
+        }
+    }
+    ImGui::SetNextWindowSize(ImVec2(40.0f * ImGui::GetFontSize(), 24.0f * ImGui::GetFontSize()),
+                             ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal((label(Text::OpenTitle, lang) + "###open").c_str())) return;
+    ImGui::TextUnformatted(ui.dialog_dir.c_str());
+    ImGui::SetNextItemWidth(-8.0f * ImGui::GetFontSize());
+    const bool enter = ImGui::InputText("###path", ui.path_field.data(), ui.path_field.size(),
+                                        ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    bool open = ImGui::Button((label(Text::MenuOpen, lang) + "###openbtn").c_str()) || enter;
+    ImGui::SameLine();
+    if (ImGui::Button((label(Text::Cancel, lang) + "###cancel").c_str()))
+        ImGui::CloseCurrentPopup();
+    ImGui::BeginChild("files", ImVec2(0, 0), true);
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    std::vector<fs::directory_entry> entries;
+    for (const auto& e : fs::directory_iterator(ui.dialog_dir, ec)) entries.push_back(e);
+    std::sort(entries.begin(), entries.end(),
+              [](const auto& a, const auto& b) { return a.path() < b.path(); });
+    if (ImGui::Selectable("..")) ui.dialog_dir = fs::path(ui.dialog_dir).parent_path().string();
+    for (const auto& e : entries) {
+        const std::string name = e.path().filename().string();
+        std::error_code ec2;
+        const bool dir = e.is_directory(ec2);
+        const std::string ext = e.path().extension().string();
+        if (!dir && ext != ".json" && ext != ".sltrace") continue;
+        if (ImGui::Selectable((dir ? name + "/" : name).c_str(), false,
+                              ImGuiSelectableFlags_DontClosePopups)) {
+            if (dir) {
+                ui.dialog_dir = e.path().string();
+            } else {
+                std::snprintf(ui.path_field.data(), ui.path_field.size(), "%s",
+                              e.path().string().c_str());
+                open = true;
+            }
+        }
+    }
+    ImGui::EndChild();
+    if (open && ui.path_field[0]) {
+        open_in_player(s, ui.path_field.data());
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+}  // namespace
+
+// --- [SECTION] the window ------------------------------------------------------------------
+bool open_in_player(AppState& s, const std::string& file) {
+    try {
+        s.player.player->open_file(file);
+        s.player.pair.reset();  // another file: no longer side by side
+        s.player.message.clear();
+        s.player.playing = false;
+        s.player.inspect_x = s.player.inspect_y = -1;
+        s.player.zoom = 0.0f;
+        s.player.pan_x = s.player.pan_y = -1.0f;
+        s.tab = Tab::Player;
+        return true;
+    } catch (const std::exception& e) {  // InputError, or no memory for a huge trace
+        s.player.message = e.what();
+        std::fprintf(stderr, "shadelab app: %s\n", e.what());
+        s.tab = Tab::Player;
+        return false;
+    }
+}
+
+bool open_side_by_side(AppState& s, const std::string& reference, const std::string& student,
+                       const std::string& reference_label, const std::string& student_label) {
+    PlayerUi& ui = s.player;
+    const auto fail = [&](const std::string& why) {
+        ui.message = why;
+        std::fprintf(stderr, "shadelab app: %s\n", why.c_str());
+        return false;
+    };
+    s.tab = Tab::Player;
+    auto left = std::make_shared<Player>(), right = std::make_shared<Player>();
+    try {
+        left->open_file(reference, reference_label);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+    ui.player = left;  // the reference, alone until the other side opens too
+    ui.pair.reset();
+    ui.playing = false;
+    ui.inspect_x = ui.inspect_y = -1;
+    ui.zoom = 0.0f;
+    ui.pan_x = ui.pan_y = -1.0f;
+    ui.message.clear();
+    try {
+        right->open_file(student, student_label);
+        auto pair = std::make_shared<SideBySide>();
+        pair->open(left, right);
+        ui.pair = std::move(pair);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+    return true;
+}
+
+void advance_player(AppState& s, double dt) {
+    PlayerUi& ui = s.player;
+    Player& p = *ui.player;
+    if (!ui.playing || p.empty()) return;
+    ui.carry += std::min(dt, 0.1) * double(ui.speed);  // a stalled frame does not owe a burst
+    int steps = int(std::min(ui.carry, 1e6));
+    ui.carry -= steps;
+    // Pixels at high speed: jump straight to the n-th next pixel record.
+    if (ui.grain == Grain::Pixel && steps > 1) {
+        const Step now = p.current();
+        if (now.kind == Grain::Pixel) {
+            const std::uint64_t to = std::uint64_t(now.record) + std::uint64_t(steps);
+            if (to < p.trace().pixels.size()) {
+                p.seek(*p.step_of({RecordKind::Pixels, std::uint32_t(to)}));
+                return;
+            }
+        }
+    }
+    for (; steps > 0; --steps)
+        if (!p.step(ui.grain, +1)) {
+            ui.playing = false;
+            break;
+        }
+    if (ui.pair && ui.pair->active()) ui.pair->follow();
+}
+
+void draw_player(AppState& s) {
+    PlayerUi& ui = s.player;
+    Player& p = *ui.player;
+    const Language lang = effective_language(s);
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImVec2 pos = vp->WorkPos, size = vp->WorkSize;
+    if (s.lesson.lesson) {  // a lesson open: its panel on the left, the player beside it
+        const float lesson_width = vp->WorkSize.x * kLessonPanelShare;
+        pos.x += lesson_width;
+        size.x -= lesson_width;
+    }
+    ImGui::SetNextWindowPos(pos);
+    ImGui::SetNextWindowSize(size);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    ImGui::Begin("###player", nullptr, flags);
+    if (ui.pair && !ui.pair->active()) ui.pair.reset();
+    if (ui.pair) ui.pair->follow();  // the student's side to the reference's step
+    if (ui.retrace_requested) {
+        ui.retrace_requested = false;
+        try {
+            p.retrace();
+            ui.message.clear();
+        } catch (const std::exception& e) {
+            ui.message = e.what();
+        }
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, kHeading);
+    ImGui::TextUnformatted(label(Text::PlayerTitle, lang).c_str());
+    ImGui::PopStyleColor();
+    if (!p.empty()) {
+        ImGui::SameLine();
+        ImGui::TextColored(kDimText, "  %s · %d×%d · %llu steps · %.1f MB%s", p.label().c_str(),
+                           p.width(), p.height(), static_cast<unsigned long long>(p.step_count()),
+                           double(p.trace().byte_size()) / 1e6,
+                           p.trace().header.truncated ? " · truncated" : "");
+    }
+    if (!s.font_message.empty()) ImGui::TextColored(kDimText, "%s", s.font_message.c_str());
+    if (!ui.message.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kError);
+        ImGui::TextWrapped("%s", ui.message.c_str());
+        ImGui::PopStyleColor();
+        ImGui::SameLine();
+        if (ImGui::SmallButton("×###dismiss")) ui.message.clear();
+    }
+    if (p.empty() || p.step_count() == 0) {
+        ImGui::TextUnformatted(label(Text::NothingOpen, lang).c_str());
+        if (ImGui::Button((label(Text::MenuOpen, lang) + "###open_empty").c_str()))
+            ui.open_dialog = true;
+        draw_open_dialog(s, lang);
+        ImGui::End();
+        return;
+    }
+    if (p.trace().header.truncated)
+        ImGui::TextColored(kError, "%s", label(Text::TruncatedTrace, lang).c_str());
+    const float fs = ImGui::GetFontSize();
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float left_w = std::floor(avail.x * 0.5f);
+    const float timeline_h =
+        3.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * style.WindowPadding.y;
+    ImGui::BeginChild("left", ImVec2(left_w, 0.0f), false);
+    const float canvas_h = ImGui::GetContentRegionAvail().y - timeline_h - style.ItemSpacing.y;
+    if (ui.pair)
+        draw_pair(ui, lang, ImVec2(0.0f, canvas_h));
+    else if (ui.view == PlayerView::Compare)
+        draw_compare(ui, lang, ImVec2(0.0f, canvas_h));
+    else
+        draw_canvas(ui, lang, ImVec2(0.0f, canvas_h));
+    ImGui::BeginChild("timeline", ImVec2(0.0f, 0.0f), true);
+    draw_timeline(ui, lang);
+    ImGui::EndChild();
+    ImGui::EndChild();
+    ImGui::SameLine();
+    ImGui::BeginChild("right", ImVec2(0.0f, 0.0f), false);
+    const float right_h = ImGui::GetContentRegionAvail().y;
+    const bool big_view = ui.view == PlayerView::Normals || ui.view == PlayerView::Lighting;
+    const float algo_h = std::min(
+        big_view || ui.pair ? right_h * 0.2f : right_h * 0.3f,
+        (algorithm_lines(current_mode(p)).size() + 2.6f) * ImGui::GetTextLineHeightWithSpacing());
+    const float formula_h = std::max(right_h * (ui.pair    ? 0.55f
+                                                : big_view ? 0.32f
+                                                           : 0.40f),
+                                     8.0f * fs);
+    if (ui.pair)
+        draw_pair_formula(ui, lang, ImVec2(0.0f, formula_h));
+    else
+        draw_formula(ui, lang, ImVec2(0.0f, formula_h));
+    draw_algorithm(ui, lang, ImVec2(0.0f, algo_h));
+    if (ImGui::BeginTabBar("views")) {
+        const struct {
+            PlayerView v;
+            Text name;
+        } tabs[] = {{PlayerView::Inspector, Text::Inspector},
+                    {PlayerView::Parameters, Text::Parameters},
+                    {PlayerView::Normals, Text::NormalsView},
+                    {PlayerView::Lighting, Text::LightingView},
+                    {PlayerView::Compare, Text::Compare}};
+        for (const auto& tab : tabs) {
+            const ImGuiTabItemFlags f =
+                ui.view_requested && ui.view == tab.v ? ImGuiTabItemFlags_SetSelected : 0;
+            const std::string name = label(tab.name, lang) + "###view" + std::to_string(int(tab.v));
+            if (ImGui::BeginTabItem(name.c_str(), nullptr, f)) {
+                if (!ui.view_requested) ui.view = tab.v;
+                const ImVec2 room = ImGui::GetContentRegionAvail();
+                ImGui::BeginChild("view", ImVec2(0, 0), false,
+                                  ImGuiWindowFlags_HorizontalScrollbar);
+                switch (tab.v) {
+                    case PlayerView::Inspector:
+                        draw_inspector(ui, lang);
+                        break;
+                    case PlayerView::Parameters:
+                        draw_parameters(ui, lang);
+                        break;
+                    case PlayerView::Normals:
+                        draw_normals(
+                            ui, lang,
+                            ImVec2(0.0f,
+                                   std::max(room.y - 3.0f * ImGui::GetTextLineHeightWithSpacing(),
+                                            60.0f)));
+                        break;
+                    case PlayerView::Lighting:
+                        draw_lighting(ui, lang, room);
+                        break;
+                    case PlayerView::Compare:
+                        ImGui::TextWrapped("%s", label(Text::CompareRow, lang).c_str());
+                        break;
+                }
+                ImGui::EndChild();
+                ImGui::EndTabItem();
+            }
+        }
+        ui.view_requested = false;
+        ImGui::EndTabBar();
+    }
+    ImGui::EndChild();
+    draw_open_dialog(s, lang);
+    ImGui::End();
+}
+
+}  // namespace shadelab::app
