@@ -1,6 +1,10 @@
 # shadelab::app: the SDL2 + Dear ImGui visualizer. + SDL2, ImGui 1.86, OpenGL, fontconfig, stb.
 add_library(shadelab_app
     src/app.cpp
+    src/app_bench.cpp
+    src/app_keys.cpp
+    src/app_launch.cpp
+    src/app_menus.cpp
     src/explorer.cpp
     src/explorer_panel.cpp
     src/fonts.cpp

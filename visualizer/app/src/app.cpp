@@ -1,16 +1,14 @@
-// The visualizer's frame loop (SDL2 + OpenGL 3.3 core + Dear ImGui 1.86), its menu, the
-// keyboard shortcuts and the font atlas. Panels live in their own files.
-// Index: [SECTION] shortcuts · [SECTION] menu and help · [SECTION] fonts · [SECTION] run_app
+// The visualizer's frame loop (SDL2 + OpenGL 3.3 core + Dear ImGui 1.86) and its font atlas.
+// The keys are app_keys.cpp, the menus app_menus.cpp, the launch as the command line asks
+// app_launch.cpp, the bench clock app_bench.cpp (app_run.h); panels live in their own files.
 #include "shadelab/app/app.h"
 
 #include <algorithm>
 #include <chrono>
-#include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <vector>
 
 #include <SDL.h>
@@ -18,198 +16,15 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
-#include <imgui_internal.h>  // the popup stack: which menus are open, closing them on Esc
 
+#include "app_run.h"
 #include "shadelab/app/fonts.h"
 #include "shadelab/app/screenshot.h"
 
 namespace shadelab::app {
 
-// --- [SECTION] shortcuts -------------------------------------------------------------------
-void set_font_scale(AppState& s, float scale) {
-    // Round to the step, so that + and − return to the same sizes.
-    scale = std::round(std::clamp(scale, kMinFontScale, kMaxFontScale) / kFontScaleStep) *
-            kFontScaleStep;
-    if (std::abs(scale - s.view.font_scale) < 1e-4f) return;
-    s.view.font_scale = scale;
-    s.fonts_dirty = true;
-}
-
-EscapeAction escape_action(const AppState& s, bool popup_open) {
-    if (popup_open) return EscapeAction::ClosePopup;
-    if (s.view.show_shortcuts) return EscapeAction::CloseShortcuts;
-    if (s.view.full_screen) return EscapeAction::LeaveFullScreen;
-    return EscapeAction::Quit;
-}
-
-EscapeAction press_escape(AppState& s, bool popup_open) {
-    const EscapeAction a = escape_action(s, popup_open);
-    switch (a) {
-        case EscapeAction::ClosePopup:
-            s.close_popups = true;
-            break;
-        case EscapeAction::CloseShortcuts:
-            s.view.show_shortcuts = false;
-            break;
-        case EscapeAction::LeaveFullScreen:
-            s.view.full_screen = false;
-            break;
-        case EscapeAction::Quit:
-            s.quit = true;
-            break;
-    }
-    return a;
-}
-
-bool any_popup_open() {
-    return ImGui::GetCurrentContext() && ImGui::GetCurrentContext()->OpenPopupStack.Size > 0;
-}
-
-void apply_frame_requests(AppState& s) {
-    if (s.close_popups) {  // Esc with a menu or popup open: close it, and only it
-        ImGui::ClosePopupToLevel(0, true);
-        s.close_popups = false;
-    }
-}
-
-void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
-    switch (k) {
-        case Shortcut::Language:
-            s.view.language = next_language(s.view.language);
-            break;
-        case Shortcut::Larger:
-            set_font_scale(s, s.view.font_scale + kFontScaleStep);
-            break;
-        case Shortcut::Smaller:
-            set_font_scale(s, s.view.font_scale - kFontScaleStep);
-            break;
-        case Shortcut::ResetSize:
-            set_font_scale(s, kDefaultFontScale);
-            break;
-        case Shortcut::Help:
-            s.view.show_shortcuts = !s.view.show_shortcuts;
-            break;
-        case Shortcut::FullScreen:
-            s.view.full_screen = !s.view.full_screen;
-            break;
-        case Shortcut::Escape:
-            press_escape(s, popup_open);
-            break;
-        case Shortcut::Quit:
-            s.quit = true;
-            break;
-        case Shortcut::PlayPause:
-        case Shortcut::StepForward:
-        case Shortcut::StepBack:
-        case Shortcut::CoarserForward:
-        case Shortcut::CoarserBack:
-        case Shortcut::First:
-        case Shortcut::Last:
-        case Shortcut::FirstDifference:
-            if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
-            break;
-        case Shortcut::NewNumbers:
-            if (s.tab != Tab::Player || !can_draw_new_numbers(s.lesson)) break;
-            try {
-                new_numbers(s.lesson, s.player);
-            } catch (const std::exception& e) {  // the draw failed: the question stays
-                s.lesson.message = e.what();
-                std::fprintf(stderr, "shadelab app: %s\n", e.what());
-            }
-            break;
-    }
-}
-
 Language effective_language(const AppState& s) {
     return s.japanese_font ? s.view.language : Language::English;
-}
-
-// --- [SECTION] menu and help ---------------------------------------------------------------
-void draw_main_menu(AppState& s) {
-    // The menu bar cannot wrap: in a narrow window (large text) its labels are Japanese alone.
-    Language lang = effective_language(s);
-    if (lang == Language::JapaneseEnglish &&
-        ImGui::GetMainViewport()->WorkSize.x < 48.0f * ImGui::GetFontSize())
-        lang = Language::Japanese;
-    if (!ImGui::BeginMainMenuBar()) return;
-    if (ImGui::BeginMenu(widget_label(Text::MenuFile, lang).c_str())) {
-        if (ImGui::MenuItem(label(Text::MenuOpen, lang).c_str())) {
-            s.player.open_dialog = true;
-            s.tab = Tab::Player;  // the dialog is the player's: on the explorer it would not show
-        }
-        ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu(widget_label(Text::MenuView, lang).c_str())) {
-        if (ImGui::BeginMenu(widget_label(Text::MenuLanguage, lang).c_str(), s.japanese_font)) {
-            const struct {
-                Language l;
-                const char* name;
-            } choices[] = {{Language::JapaneseEnglish, "日本語 + English"},
-                           {Language::Japanese, "日本語"},
-                           {Language::English, "English"}};
-            for (const auto& c : choices)
-                if (ImGui::MenuItem(c.name, "L", s.view.language == c.l)) s.view.language = c.l;
-            ImGui::EndMenu();
-        }
-        if (ImGui::MenuItem(label(Text::KeyLarger, lang).c_str(), "+"))
-            apply_shortcut(s, Shortcut::Larger);
-        if (ImGui::MenuItem(label(Text::KeySmaller, lang).c_str(), "-"))
-            apply_shortcut(s, Shortcut::Smaller);
-        if (ImGui::MenuItem(label(Text::KeyReset, lang).c_str(), "0"))
-            apply_shortcut(s, Shortcut::ResetSize);
-        if (ImGui::MenuItem(label(Text::KeyFullScreen, lang).c_str(), "F11", s.view.full_screen))
-            apply_shortcut(s, Shortcut::FullScreen);
-        ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu(widget_label(Text::MenuHelp, lang).c_str())) {
-        if (ImGui::MenuItem(label(Text::MenuShortcuts, lang).c_str(), "F1", s.view.show_shortcuts))
-            apply_shortcut(s, Shortcut::Help);
-        if (ImGui::MenuItem(label(Text::MenuQuit, lang).c_str())) apply_shortcut(s, Shortcut::Quit);
-        ImGui::EndMenu();
-    }
-    // The two tabs: the player and the local-model explorer.
-    ImGui::Separator();
-    if (ImGui::MenuItem(widget_label(Text::TabPlayer, lang).c_str(), nullptr, s.tab == Tab::Player))
-        s.tab = Tab::Player;
-    if (ImGui::MenuItem(widget_label(Text::TabExplorer, lang).c_str(), nullptr,
-                        s.tab == Tab::Explorer))
-        s.tab = Tab::Explorer;
-    // Font size and language at a click, for a lecturer at the projector.
-    ImGui::Separator();
-    // The buttons stay; their caption goes when the bar is short of room.
-    if (ImGui::GetMainViewport()->WorkSize.x >= 30.0f * ImGui::GetFontSize())
-        ImGui::TextUnformatted(label(Text::MenuFontScale, lang).c_str());
-    if (ImGui::SmallButton(" \u2212 ")) apply_shortcut(s, Shortcut::Smaller);
-    ImGui::Text("%.1f\u00d7", s.view.font_scale);
-    if (ImGui::SmallButton(" + ")) apply_shortcut(s, Shortcut::Larger);
-    ImGui::Separator();
-    if (s.japanese_font) {
-        const std::string lang_button = std::string(to_string(s.view.language)) + " (L)";
-        if (ImGui::SmallButton(lang_button.c_str())) apply_shortcut(s, Shortcut::Language);
-    }
-    ImGui::EndMainMenuBar();
-}
-
-void draw_shortcuts_window(AppState& s) {
-    if (!s.view.show_shortcuts) return;
-    const Language lang = effective_language(s);
-    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
-                            ImVec2(0.5f, 0.5f));
-    const std::string title = label(Text::MenuShortcuts, lang) + "###shortcuts";
-    if (ImGui::Begin(title.c_str(), &s.view.show_shortcuts,
-                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
-            for (const ShortcutInfo& k : kShortcuts) {
-                ImGui::TableNextRow();
-                ImGui::TableSetColumnIndex(0);
-                ImGui::TextUnformatted(k.keys);
-                ImGui::TableSetColumnIndex(1);
-                ImGui::TextUnformatted(label(k.description, lang).c_str());
-            }
-            ImGui::EndTable();
-        }
-    }
-    ImGui::End();
 }
 
 // --- [SECTION] fonts -----------------------------------------------------------------------
@@ -272,214 +87,6 @@ void build_fonts(AppState& s, const Fonts& f, const ImGuiStyle& base_style) {
     s.fonts_dirty = false;
 }
 
-std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
-    if (k.mod & (KMOD_CTRL | KMOD_ALT | KMOD_GUI)) return std::nullopt;
-    switch (k.sym) {
-        case SDLK_l:
-            return Shortcut::Language;
-        case SDLK_PLUS:
-        case SDLK_EQUALS:
-        case SDLK_KP_PLUS:
-            return Shortcut::Larger;
-        case SDLK_MINUS:
-        case SDLK_KP_MINUS:
-            return Shortcut::Smaller;
-        case SDLK_0:
-        case SDLK_KP_0:
-            return Shortcut::ResetSize;
-        case SDLK_F1:
-            return Shortcut::Help;
-        case SDLK_F11:
-        case SDLK_f:
-            return Shortcut::FullScreen;
-        case SDLK_SPACE:
-            return Shortcut::PlayPause;
-        case SDLK_RIGHT:
-            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserForward : Shortcut::StepForward;
-        case SDLK_LEFT:
-            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserBack : Shortcut::StepBack;
-        case SDLK_HOME:
-            return Shortcut::First;
-        case SDLK_END:
-            return Shortcut::Last;
-        case SDLK_d:
-            return Shortcut::FirstDifference;
-        case SDLK_ESCAPE:
-            return Shortcut::Escape;
-        case SDLK_n:
-            return Shortcut::NewNumbers;
-        default:
-            return std::nullopt;
-    }
-}
-
-// Arrow keys step again while held; the other shortcuts act once per press.
-bool repeats(Shortcut k) {
-    return k == Shortcut::StepForward || k == Shortcut::StepBack || k == Shortcut::CoarserForward ||
-           k == Shortcut::CoarserBack;
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// VmRSS of this process, in bytes (0 when /proc is not there).
-std::uint64_t resident_bytes() {
-    std::FILE* f = std::fopen("/proc/self/status", "r");
-    if (!f) return 0;
-    char line[256];
-    std::uint64_t kb = 0;
-    while (std::fgets(line, sizeof line, f))
-        if (std::sscanf(line, "VmRSS: %" SCNu64 " kB", &kb) == 1) break;
-    std::fclose(f);
-    return kb * 1024;
-}
-
-// The render the command line asks for (a mode, an image size), set before opening.
-void set_render_options(Player& p, const RunOptions& o) {
-    if (!o.shading.empty())
-        p.settings().shading = o.shading == "flat"    ? ShadingMode::Flat
-                               : o.shading == "phong" ? ShadingMode::Phong
-                                                      : ShadingMode::Gouraud;
-    if (o.image_width > 0 && o.image_height > 0) {
-        p.settings().width = o.image_width;
-        p.settings().height = o.image_height;
-    }
-}
-
-// The player as the command line asks: the grain, the step, the inspected pixel, the view,
-// the zoom.
-void setup_player(AppState& s, const RunOptions& o) {
-    PlayerUi& ui = s.player;
-    Player& p = *ui.player;
-    const auto fail = [&](const std::string& m) {
-        ui.message = m;
-        std::fprintf(stderr, "shadelab app: %s\n", m.c_str());
-    };
-    if (p.empty()) return;
-    if (!o.grain.empty()) {
-        if (auto g = parse_grain(o.grain))
-            ui.grain = *g;
-        else
-            fail("--grain " + o.grain +
-                 ": expected object, normal, vertex, triangle, scanline or pixel");
-    }
-    if (!o.seek.empty()) {
-        try {
-            seek_by_text(p, o.seek);
-        } catch (const std::exception& e) {
-            fail(e.what());
-        }
-    }
-    int x = 0, y = 0;
-    if (!o.inspect.empty() && std::sscanf(o.inspect.c_str(), "%d,%d", &x, &y) == 2) {
-        ui.inspect_x = x;
-        ui.inspect_y = y;
-    }
-    const struct {
-        const char* name;
-        PlayerView view;
-    } views[] = {{"inspector", PlayerView::Inspector},
-                 {"parameters", PlayerView::Parameters},
-                 {"normals", PlayerView::Normals},
-                 {"lighting", PlayerView::Lighting},
-                 {"compare", PlayerView::Compare}};
-    for (const auto& v : views)
-        if (o.view == v.name) {
-            ui.view = v.view;
-            ui.view_requested = true;
-        }
-    ui.playing = o.play;
-    if (o.zoom > 0.0f) {
-        ui.zoom = o.zoom;
-        // Centred on what the step is about: the pixel, the scanline's span, the triangle.
-        const StepPlace at = p.place();
-        const Trace& t = p.trace();
-        if (at.pixel != kNone) {
-            const PixelPlace pp = locate_pixel(t, at.pixel);
-            ui.pan_x = float(pp.x) + 0.5f;
-            ui.pan_y = float(pp.y) + 0.5f;
-        } else if (at.scanline != kNone) {
-            ui.pan_x = 0.5f * (t.scanlines[at.scanline].x_a + t.scanlines[at.scanline].x_b);
-            ui.pan_y = y_p(t.scanlines[at.scanline]);
-        } else if (ui.inspect_x >= 0) {
-            ui.pan_x = float(ui.inspect_x) + 0.5f;
-            ui.pan_y = float(ui.inspect_y) + 0.5f;
-        }
-    }
-}
-
-// --bench-frames: scrub the whole trace one frame at a time, then change a parameter a few
-// times; frame times from the start of a frame's work to the end of its drawing (glFinish).
-struct BenchClock {
-    static constexpr int kRetraces = 9;
-    double open_ms = 0.0;
-    std::uint64_t rss_before = 0, rss_after = 0;
-    std::vector<double> scrub_ms, change_ms;
-    std::vector<double> trace_ms;  // of change_ms: the render with its trace recorder
-    std::vector<double> build_ms;  // of scrub_ms: the step's work and building the UI (CPU)
-    void ui_built() {
-        if (build_ms.size() < scrub_ms.size() + 1) build_ms.push_back(ms_since(t0));
-    }
-    std::chrono::steady_clock::time_point t0;
-    void before_frame(AppState& s, int frame, int frames) {
-        Player& p = *s.player.player;
-        t0 = std::chrono::steady_clock::now();
-        if (p.empty()) return;
-        if (frame <= frames) {
-            const std::uint64_t last = p.step_count() - 1;
-            p.seek(frames > 1 ? last * std::uint64_t(frame - 1) / std::uint64_t(frames - 1) : last);
-        } else if (p.has_scene() && !p.scene().materials.empty()) {
-            float& n = p.scene().materials[0].n;  // n: 10 → 11 → 10 …, a re-trace each time
-            n = (frame % 2) ? n + 1.0f : n - 1.0f;
-            s.player.retrace_requested = true;
-        }
-    }
-    bool after_frame(const AppState& s, int frame, int frames) {
-        glFinish();
-        const double ms = ms_since(t0);
-        if (frame <= frames)
-            scrub_ms.push_back(ms);
-        else {
-            change_ms.push_back(ms);
-            trace_ms.push_back(s.player.player->last_trace_ms());
-        }
-        const bool can_change = s.player.player->has_scene();
-        return frame >= frames + (can_change ? kRetraces : 0);
-    }
-    static double quantile(std::vector<double> v, double q) {
-        if (v.empty()) return 0.0;
-        std::sort(v.begin(), v.end());
-        return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
-    }
-    void report(const AppState& s, const RunOptions& o) const {
-        const Player& p = *s.player.player;
-        std::printf("bench: %s at %dx%d, %llu steps, trace %.1f MB\n", o.open.c_str(), p.width(),
-                    p.height(), static_cast<unsigned long long>(p.step_count()),
-                    p.empty() ? 0.0 : double(p.trace().byte_size()) / 1e6);
-        std::printf("  open (read or trace, index, final image): %.1f ms\n", open_ms);
-        // The first frames build the font atlas and the textures: left out.
-        std::vector<double> scrub(scrub_ms.begin() + (scrub_ms.size() > 3 ? 3 : 0), scrub_ms.end());
-        std::vector<double> built(build_ms.begin() + (build_ms.size() > 3 ? 3 : 0), build_ms.end());
-        std::printf(
-            "  scrubbing, %zu frames: median %.2f ms, p99 %.2f ms (seek and UI built on the CPU: "
-            "median %.2f ms, p99 %.2f ms; the rest is drawing)\n",
-            scrub.size(), quantile(scrub, 0.5), quantile(scrub, 0.99), quantile(built, 0.5),
-            quantile(built, 0.99));
-        if (!change_ms.empty())
-            std::printf(
-                "  parameter change (n) to redrawn frame, %zu times: median %.1f ms, max %.1f ms\n",
-                change_ms.size(), quantile(change_ms, 0.5), quantile(change_ms, 1.0));
-        if (!trace_ms.empty())
-            std::printf("    of which the traced render: median %.1f ms\n",
-                        quantile(trace_ms, 0.5));
-        const double beyond = double(rss_after) - double(rss_before) -
-                              (p.empty() ? 0.0 : double(p.trace().byte_size()));
-        std::printf(
-            "  resident memory: +%.1f MB on opening, of which %.1f MB beyond the trace's records\n",
-            double(rss_after - rss_before) / 1e6, beyond / 1e6);
-    }
-};
 }  // namespace
 
 // --- [SECTION] run_app ---------------------------------------------------------------------
@@ -545,46 +152,8 @@ RunResult run_app(const RunOptions& o) {
 
     // The player: open, re-trace as asked, seek, inspect. Each failure is shown in the
     // window (and printed); the player keeps what it had.
-    BenchClock bench;
-    if (!o.open.empty()) {
-        set_render_options(*s.player.player, o);
-        bench.rss_before = resident_bytes();
-        const auto t0 = std::chrono::steady_clock::now();
-        if (o.compare.empty() && !o.open_label.empty()) {  // named (an exercise's reference)
-            try {
-                s.player.player->open_file(o.open, o.open_label);
-            } catch (const std::exception& e) {
-                s.player.message = e.what();
-                std::fprintf(stderr, "shadelab app: %s\n", e.what());
-            }
-            s.tab = Tab::Player;
-        } else if (o.compare.empty())
-            open_in_player(s, o.open);
-        else if (open_side_by_side(s, o.open, o.compare, o.open_label, o.compare_label))
-            std::printf("side by side: %s\n",  // what the window's status line says, for logs
-                        difference_summary(*s.player.pair, Language::English).c_str());
-        bench.open_ms = ms_since(t0);
-        bench.rss_after = resident_bytes();
-    }
-    if (!o.lesson.empty() && !driving) {
-        try {
-            open_lesson(s.lesson, o.lesson, s.player, lessons::progress_file());
-            s.tab = Tab::Player;
-        } catch (const std::exception& e) {
-            s.player.message = e.what();
-            std::fprintf(stderr, "shadelab app: %s\n", e.what());
-        }
-    }
-    if (driving) s.tab = Tab::Player;
-    setup_player(s, o);
-    if (o.first_difference && s.player.pair)
-        player_shortcut(s.player, int(Shortcut::FirstDifference));
-    if (!o.message.empty()) {  // said by the caller (why a side is missing): shown first
-        s.tab = Tab::Player;
-        s.player.message =
-            s.player.message.empty() ? o.message : o.message + "\n" + s.player.message;
-        std::fprintf(stderr, "shadelab app: %s\n", o.message.c_str());
-    }
+    run::BenchClock bench;
+    run::launch(s, o, driving, bench);
 
     // Measuring and screenshots: the pointer out of the way (no hover, no tooltip).
     if (!o.screenshot.empty() || o.bench_frames > 0)
@@ -604,7 +173,8 @@ RunResult run_app(const RunOptions& o) {
                 ev.window.windowID == SDL_GetWindowID(window))
                 s.quit = true;
             if (ev.type == SDL_KEYDOWN && !io.WantTextInput)
-                if (auto k = shortcut_for(ev.key.keysym); k && (ev.key.repeat == 0 || repeats(*k)))
+                if (auto k = run::shortcut_for(ev.key.keysym);
+                    k && (ev.key.repeat == 0 || run::repeats(*k)))
                     apply_shortcut(s, *k, any_popup_open());
             if (ev.type == SDL_DROPFILE && ev.drop.file) {  // a scene or trace dropped on us
                 open_in_player(s, ev.drop.file);

@@ -103,10 +103,10 @@ void set_font_scale(AppState& s, float scale);   // clamps, marks the fonts dirt
 Language effective_language(const AppState& s);  // English when no Japanese font was found
 
 // --- Panels: free functions over AppState, called in order by the frame function --------
-void draw_main_menu(AppState& s);
+void draw_main_menu(AppState& s);  // app_menus.cpp
 void draw_local_model_explorer(AppState& s);
-void draw_shortcuts_window(AppState& s);
-void draw_player(AppState& s);  // player_window.cpp
+void draw_shortcuts_window(AppState& s);  // app_menus.cpp
+void draw_player(AppState& s);            // player_window.cpp
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);

@@ -1,0 +1,159 @@
+// The keyboard shortcuts: SDL's keys as Shortcuts, what each does (apply_shortcut), Esc
+// closing what is open topmost first, and the font scale they change.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+#include <imgui_internal.h>  // the popup stack: which menus are open, closing them on Esc
+
+#include "app_run.h"
+
+namespace shadelab::app {
+
+void set_font_scale(AppState& s, float scale) {
+    // Round to the step, so that + and − return to the same sizes.
+    scale = std::round(std::clamp(scale, kMinFontScale, kMaxFontScale) / kFontScaleStep) *
+            kFontScaleStep;
+    if (std::abs(scale - s.view.font_scale) < 1e-4f) return;
+    s.view.font_scale = scale;
+    s.fonts_dirty = true;
+}
+
+EscapeAction escape_action(const AppState& s, bool popup_open) {
+    if (popup_open) return EscapeAction::ClosePopup;
+    if (s.view.show_shortcuts) return EscapeAction::CloseShortcuts;
+    if (s.view.full_screen) return EscapeAction::LeaveFullScreen;
+    return EscapeAction::Quit;
+}
+
+EscapeAction press_escape(AppState& s, bool popup_open) {
+    const EscapeAction a = escape_action(s, popup_open);
+    switch (a) {
+        case EscapeAction::ClosePopup:
+            s.close_popups = true;
+            break;
+        case EscapeAction::CloseShortcuts:
+            s.view.show_shortcuts = false;
+            break;
+        case EscapeAction::LeaveFullScreen:
+            s.view.full_screen = false;
+            break;
+        case EscapeAction::Quit:
+            s.quit = true;
+            break;
+    }
+    return a;
+}
+
+bool any_popup_open() {
+    return ImGui::GetCurrentContext() && ImGui::GetCurrentContext()->OpenPopupStack.Size > 0;
+}
+
+void apply_frame_requests(AppState& s) {
+    if (s.close_popups) {  // Esc with a menu or popup open: close it, and only it
+        ImGui::ClosePopupToLevel(0, true);
+        s.close_popups = false;
+    }
+}
+
+void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
+    switch (k) {
+        case Shortcut::Language:
+            s.view.language = next_language(s.view.language);
+            break;
+        case Shortcut::Larger:
+            set_font_scale(s, s.view.font_scale + kFontScaleStep);
+            break;
+        case Shortcut::Smaller:
+            set_font_scale(s, s.view.font_scale - kFontScaleStep);
+            break;
+        case Shortcut::ResetSize:
+            set_font_scale(s, kDefaultFontScale);
+            break;
+        case Shortcut::Help:
+            s.view.show_shortcuts = !s.view.show_shortcuts;
+            break;
+        case Shortcut::FullScreen:
+            s.view.full_screen = !s.view.full_screen;
+            break;
+        case Shortcut::Escape:
+            press_escape(s, popup_open);
+            break;
+        case Shortcut::Quit:
+            s.quit = true;
+            break;
+        case Shortcut::PlayPause:
+        case Shortcut::StepForward:
+        case Shortcut::StepBack:
+        case Shortcut::CoarserForward:
+        case Shortcut::CoarserBack:
+        case Shortcut::First:
+        case Shortcut::Last:
+        case Shortcut::FirstDifference:
+            if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
+            break;
+        case Shortcut::NewNumbers:
+            if (s.tab != Tab::Player || !can_draw_new_numbers(s.lesson)) break;
+            try {
+                new_numbers(s.lesson, s.player);
+            } catch (const std::exception& e) {  // the draw failed: the question stays
+                s.lesson.message = e.what();
+                std::fprintf(stderr, "shadelab app: %s\n", e.what());
+            }
+            break;
+    }
+}
+
+namespace run {
+
+std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
+    if (k.mod & (KMOD_CTRL | KMOD_ALT | KMOD_GUI)) return std::nullopt;
+    switch (k.sym) {
+        case SDLK_l:
+            return Shortcut::Language;
+        case SDLK_PLUS:
+        case SDLK_EQUALS:
+        case SDLK_KP_PLUS:
+            return Shortcut::Larger;
+        case SDLK_MINUS:
+        case SDLK_KP_MINUS:
+            return Shortcut::Smaller;
+        case SDLK_0:
+        case SDLK_KP_0:
+            return Shortcut::ResetSize;
+        case SDLK_F1:
+            return Shortcut::Help;
+        case SDLK_F11:
+        case SDLK_f:
+            return Shortcut::FullScreen;
+        case SDLK_SPACE:
+            return Shortcut::PlayPause;
+        case SDLK_RIGHT:
+            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserForward : Shortcut::StepForward;
+        case SDLK_LEFT:
+            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserBack : Shortcut::StepBack;
+        case SDLK_HOME:
+            return Shortcut::First;
+        case SDLK_END:
+            return Shortcut::Last;
+        case SDLK_d:
+            return Shortcut::FirstDifference;
+        case SDLK_ESCAPE:
+            return Shortcut::Escape;
+        case SDLK_n:
+            return Shortcut::NewNumbers;
+        default:
+            return std::nullopt;
+    }
+}
+
+// Arrow keys step again while held; the other shortcuts act once per press.
+bool repeats(Shortcut k) {
+    return k == Shortcut::StepForward || k == Shortcut::StepBack || k == Shortcut::CoarserForward ||
+           k == Shortcut::CoarserBack;
+}
+
+}  // namespace run
+
+}  // namespace shadelab::app
