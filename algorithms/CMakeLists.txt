@@ -14,6 +14,10 @@ add_library(shadelab_algorithms
     src/raster/phong_lanes.cpp
     src/raster/workers.cpp
     src/trace.cpp
+    src/trace_query.cpp
+    src/trace_validate.cpp
+    src/trace_recorder.cpp
+    src/step_names.cpp
     src/derivation.cpp
     src/trace_compare.cpp
     src/formula.cpp

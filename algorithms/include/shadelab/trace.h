@@ -305,7 +305,7 @@ template <class T>
 inline constexpr bool kPlainRecord =
     std::is_trivially_copyable_v<T>&& std::is_standard_layout_v<T> && sizeof(T) % 4 == 0;
 
-// --- what the records' order implies (trace.cpp) ---
+// --- what the records' order implies (trace_query.cpp) ---
 inline float y_p(const ScanlineRecord& s) {
     return float(s.y) + 0.5f;
 }
@@ -326,7 +326,7 @@ inline std::size_t first_light_term(const Trace& trace, std::uint32_t lighting) 
     return std::size_t(lighting) * trace.header.light_count;
 }
 
-// --- seeking (trace.cpp) ---
+// --- seeking (trace_query.cpp) ---
 // The scanline of triangle record t at pixel row y, or nullopt: a binary search within the
 // triangle's scanlines (O(log rows)).
 std::optional<std::uint32_t> seek_scanline(const Trace& trace, std::uint32_t t, int y);
@@ -356,7 +356,7 @@ struct RecordRef {
     std::uint32_t index = kNone;
 };
 
-// --- steps named by meaning (trace.cpp) ---
+// --- steps named by meaning (step_names.cpp) ---
 // A step of the render as a lesson, the player or a figure names it: "vertex 7 of object 1",
 // "scanline y = 12 of triangle 3", "pixel (25, 19)", "the triangles of object 2".
 struct StepName {
@@ -379,7 +379,8 @@ RecordRef find_step(const Trace& trace, const StepName& name, const std::string&
 // validate_trace refuses chains deeper than this, and readers that follow them stop here.
 inline constexpr std::uint8_t kMaxClipDepth = 8;
 
-// Checks every cross-reference; throws InputError(Corrupt, place, ...) on the first bad one.
+// Checks every cross-reference; throws InputError(Corrupt, place, ...) on the first bad one
+// (trace_validate.cpp).
 void validate_trace(const Trace& trace, const std::string& place);
 
 // One-line summaries for test failures and the CLI.
