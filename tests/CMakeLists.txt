@@ -4,7 +4,8 @@
 # runs one case at a time, so a failure never returns 77.
 set(SHADELAB_SKIP_CODE 77)
 function(shadelab_add_tests name dir)
-    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+    # The test cases, and what they share apart from them (support/: an oracle, generators).
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp ${dir}/support/*.cpp)
     add_executable(${name} main.cpp ${sources})
     target_link_libraries(${name} PRIVATE ${ARGN} Catch2::Catch2 shadelab_warnings)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # check.h
