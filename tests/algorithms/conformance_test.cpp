@@ -268,10 +268,10 @@ TEST_CASE("Conformance: a screen-covering quad turned 15 ways hits every pixel o
 
 namespace {
 
-// Renders one random case (and, drawn, its other winding) and checks it. `coverage`: also
-// the footprint and the winding. Returns whether it was rendered; counts into `tally`.
-bool check_random_case(const RandomCase& c, bool coverage, Tally& tally, int& compared,
-                       int& clipped) {
+// Renders one random case (and, drawn, its other winding) and checks it, the footprint and
+// the winding too: fans reaching 1e30 px as well, since the guard band cuts from the end
+// nearer its line (see the cases below). Returns whether it was rendered; counts into `tally`.
+bool check_random_case(const RandomCase& c, Tally& tally, int& compared, int& clipped) {
     if (c.reject) {
         Image img;
         CHECK_THROWS_AS(render(c.scene, {}, img), InputError);
@@ -295,7 +295,6 @@ bool check_random_case(const RandomCase& c, bool coverage, Tally& tally, int& co
     }
     const Run f = run(flipped(c.scene));
     CHECK(first_non_finite(f) == "");
-    if (!coverage) return true;
     // Every mesh here is a tiling: no pixel may be hit twice, whatever the oracle says.
     for (std::size_t k = 0; k < r.hits.size(); ++k) {
         if (r.hits[k] > 1) {
@@ -332,12 +331,9 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
         Rng g(seed + 0x9E3779B97F4A7C15ull * std::uint64_t(i + 1));
         const RandomCase c = random_case(g, i);
         INFO("SHADELAB_SEED=" << seed << ", mesh " << i << ": " << c.what);
-        // Fans reaching 1e30 px get every check too, since the guard band cuts from the end
-        // nearer its line (see the cases below).
-        const bool coverage = true;
         far += c.far < 1e12 ? 0 : 1;
         straddling += c.straddles ? 1 : 0;
-        if (check_random_case(c, coverage, tally, compared, clipped))
+        if (check_random_case(c, tally, compared, clipped))
             ++rendered;
         else
             ++rejected;
