@@ -12,73 +12,31 @@
 // those centres are excluded from the inside/outside comparison and counted as ambiguous
 // (they must still be hit at most once). Only cases whose float arithmetic is exact (checked
 // by construction, see each case) use tol = 0, where every tie must follow the rule exactly.
+//
+// The oracle and the meshes are in support/ (conformance_oracle.h, random_meshes.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
-#include <limits>
-#include <numbers>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
-#include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
 
 #include "shadelab/error.h"
 #include "shadelab/raster.h"
 #include "shadelab/trace.h"
 
 #include "scenes.h"
+#include "support/conformance_oracle.h"
+#include "support/random_meshes.h"
 
 using namespace shadelab;
 using namespace shadelab::test;
+using namespace shadelab::test::conformance;
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-// --- counting ---------------------------------------------------------------------------------
-
-// One render with a full trace: the hits per pixel (row-major) and the mesh triangle of
-// each hit's scanline.
-struct Run {
-    Trace trace;
-    Image image;
-    RenderStats stats;
-    std::vector<int> hits;
-};
-
-void count_hits(Run& r) {
-    const int W = r.image.width, H = r.image.height;
-    r.hits.assign(std::size_t(W) * std::size_t(H), 0);
-    for (const ScanlineRecord& s : r.trace.scanlines)
-        for (int k = 0; k < s.pixel_count; ++k)
-            ++r.hits[std::size_t(s.y) * std::size_t(W) + std::size_t(s.first_x + k)];
-}
-
-Run run(const Scene& s, const RenderOptions& o = {}) {
-    Run r;
-    TraceRecorder rec(r.trace);
-    r.stats = render(s, o, r.image, rec);
-    count_hits(r);
-    return r;
-}
-
-// Hits per pixel of the mesh triangle `t` only (all its clip parts).
-std::vector<int> hits_of_triangle(const Run& r, std::uint32_t t) {
-    const int W = r.image.width;
-    std::vector<int> h(r.hits.size(), 0);
-    for (const ScanlineRecord& s : r.trace.scanlines) {
-        if (r.trace.triangles[s.triangle].triangle != t) continue;
-        for (int k = 0; k < s.pixel_count; ++k)
-            ++h[std::size_t(s.y) * std::size_t(W) + std::size_t(s.first_x + k)];
-    }
-    return h;
-}
 
 // --- no NaN, no inf ----------------------------------------------------------------------------
 
@@ -126,166 +84,6 @@ std::string first_non_finite(const Run& r) {
             return (out << "light term record " << i, out.str());
     }
     return "";
-}
-
-// --- the oracle --------------------------------------------------------------------------------
-
-using P2 = glm::dvec2;
-
-// A convex polygon (either orientation) in screen pixels, y down.
-using Polygon = std::vector<P2>;
-
-double signed_area2(const Polygon& p) {
-    double a = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const P2 u = p[i], v = p[(i + 1) % p.size()];
-        a += u.x * v.y - v.x * u.y;
-    }
-    return a;
-}
-
-enum class Side { Out, In, Near };
-
-// Where the centre q lies against the convex polygon. The signed distance to each edge is
-// taken from the edge's end nearer to q (so an edge reaching 1e30 px still gives an accurate
-// distance on screen). tol > 0: within tol of an edge (and inside all others) is Near.
-// tol == 0: exact, and a centre exactly on an edge is inside when the edge is a top or left
-// one: when moving the centre by (ε, ε²), ε → 0⁺, takes it inside — the top-left rule.
-Side classify(const Polygon& poly, double area2, P2 q, double tol) {
-    if (area2 == 0.0 || poly.size() < 3) return Side::Out;
-    const double s = area2 > 0.0 ? 1.0 : -1.0;
-    bool near = false;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const P2 a = poly[i], b = poly[(i + 1) % poly.size()];
-        if (a == b) continue;
-        const P2 d = b - a;
-        // e(q) = s · (d × (q − a)); the same line from b: s · (d × (q − b)).
-        const bool from_a = glm::length(q - a) <= glm::length(q - b);
-        const P2 o = from_a ? a : b;
-        const double e = s * (d.x * (q.y - o.y) - d.y * (q.x - o.x));
-        if (tol > 0.0) {
-            const double dist = e / glm::length(d);
-            if (dist < -tol) return Side::Out;
-            if (dist <= tol) near = true;
-        } else {
-            if (e < 0.0) return Side::Out;
-            if (e == 0.0) {
-                const double de_dx = -s * d.y, de_dy = s * d.x;
-                if (!(de_dx > 0.0 || (de_dx == 0.0 && de_dy > 0.0))) return Side::Out;
-            }
-        }
-    }
-    return near ? Side::Near : Side::In;
-}
-
-struct Tally {
-    long checked = 0;    // pixels compared with the oracle (inside or outside)
-    long ambiguous = 0;  // centres within tol of the outline: excluded
-};
-
-// Compares the hits with the footprint: 1 inside, 0 outside, at most 1 where ambiguous.
-// Returns "" or the first mismatch, with the pixel and the expected and found counts.
-std::string compare(const std::vector<int>& hits, int W, int H, const Polygon& footprint,
-                    double tol, Tally& tally) {
-    const double area2 = signed_area2(footprint);
-    for (int y = 0; y < H; ++y) {
-        for (int x = 0; x < W; ++x) {
-            const int got = hits[std::size_t(y) * std::size_t(W) + std::size_t(x)];
-            const Side side = classify(footprint, area2, {x + 0.5, y + 0.5}, tol);
-            if (side == Side::Near) {
-                ++tally.ambiguous;
-                if (got <= 1) continue;
-            } else {
-                ++tally.checked;
-                if (got == (side == Side::In ? 1 : 0)) continue;
-            }
-            std::ostringstream out;
-            out << "pixel (" << x << ", " << y << "): expected "
-                << (side == Side::In    ? "1"
-                    : side == Side::Out ? "0"
-                                        : "0 or 1")
-                << " hit, got " << got;
-            return out.str();
-        }
-    }
-    return "";
-}
-
-// The screen positions of mesh vertices as the trace records them (orthographic scenes,
-// every vertex in front of the camera).
-Polygon screen_of(const Run& r, const std::vector<std::uint32_t>& mesh_vertices) {
-    Polygon p;
-    for (std::uint32_t v : mesh_vertices) {
-        for (const VertexRecord& rec : r.trace.vertices)
-            if (rec.vertex == v) p.push_back({rec.x, rec.y});
-    }
-    return p;
-}
-
-// The tolerance for centres near the outline. The rasterizer's crossings
-// x_a = x_1 w_1 + x_2 w_2 carry a few float roundings of the coordinates' size (about
-// 5 · 2⁻²⁴ · |x|), the guard band's new vertices are rounded to float at up to 16 448 px, and
-// perspective projection and the near-plane cut add a few roundings of the clip
-// coordinates; coordinates beyond the guard band never reach the scanlines. So: 1e-4 px,
-// plus 2e-6 (orthographic) or 1e-5 (perspective) of the largest coordinate, capped at the
-// guard band's extent.
-double tolerance(const Polygon& p, double per_px) {
-    double m = 0.0;
-    for (const P2& v : p) m = std::max({m, std::abs(v.x), std::abs(v.y)});
-    return 1e-4 + per_px * std::min(m, 16384.0 + 128.0);
-}
-
-// --- shapes -----------------------------------------------------------------------------------
-
-// A fan from vertex 0 over the rim 1..n (a closed polygon), in screen coordinates of an
-// orthographic scene.
-Object fan_object(const Scene& s, P2 centre, const Polygon& rim, bool flip = false) {
-    std::vector<glm::vec3> p = {world(s, float(centre.x), float(centre.y))};
-    std::vector<Triangle> tris;
-    for (const P2& r : rim) p.push_back(world(s, float(r.x), float(r.y)));
-    const auto n = std::uint32_t(rim.size());
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const std::uint32_t a = 1 + i, b = 1 + (i + 1) % n;
-        tris.push_back(flip ? Triangle{0, b, a} : Triangle{0, a, b});
-    }
-    return triangles_object(p, tris);
-}
-
-std::vector<std::uint32_t> iota_from(std::uint32_t first, std::uint32_t count) {
-    std::vector<std::uint32_t> v(count);
-    for (std::uint32_t i = 0; i < count; ++i) v[i] = first + i;
-    return v;
-}
-
-// An n × n grid of quads (two triangles each, alternating diagonals) over the square of
-// side `side` centred at c, rotated by `angle`; its footprint is the rotated square, whose
-// corners are the vertices 0, n, (n + 1)² − 1 and n (n + 1).
-Object grid_object(const Scene& s, P2 c, double side, double angle, int n) {
-    std::vector<glm::vec3> p;
-    const double ca = std::cos(angle), sa = std::sin(angle);
-    auto at = [&](double u, double v) {  // u, v in [−1/2, 1/2]
-        const double x = c.x + side * (u * ca - v * sa), y = c.y + side * (u * sa + v * ca);
-        return P2(x, y);
-    };
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-            const P2 q = at(double(i) / n - 0.5, double(j) / n - 0.5);
-            p.push_back(world(s, float(q.x), float(q.y)));
-        }
-    std::vector<Triangle> tris;
-    const auto N = std::uint32_t(n + 1);
-    for (std::uint32_t j = 0; j < std::uint32_t(n); ++j)
-        for (std::uint32_t i = 0; i < std::uint32_t(n); ++i) {
-            const std::uint32_t a = j * N + i, b = a + 1, d = a + N, e = d + 1;
-            if ((i + j) % 2 == 0) {
-                tris.push_back({a, b, e});
-                tris.push_back({a, e, d});
-            } else {
-                tris.push_back({a, b, d});
-                tris.push_back({b, e, d});
-            }
-        }
-    return triangles_object(p, tris);
 }
 
 }  // namespace
@@ -470,397 +268,10 @@ TEST_CASE("Conformance: a screen-covering quad turned 15 ways hits every pixel o
 
 namespace {
 
-// The convex hull (monotone chain), counter-clockwise in (x, y), collinear points dropped.
-Polygon convex_hull(Polygon pts) {
-    std::sort(pts.begin(), pts.end(),
-              [](P2 a, P2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-    if (pts.size() < 3) return pts;
-    auto cross = [](P2 o, P2 a, P2 b) {
-        return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-    };
-    Polygon h(2 * pts.size());
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-        h[k++] = pts[i];
-    }
-    for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-        while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-        h[k++] = pts[i - 1];
-    }
-    h.resize(k - 1);
-    return h;
-}
-
-// The 3D polygon's part with z <= −near (the camera at the origin looking down −z), as the
-// perspective view of `fov` degrees maps it to a W × W screen, in double.
-Polygon perspective_footprint(const std::vector<glm::dvec3>& poly, double near, double fov, int W) {
-    std::vector<glm::dvec3> kept;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const glm::dvec3 a = poly[i], b = poly[(i + 1) % poly.size()];
-        const double da = -near - a.z, db = -near - b.z;  // >= 0: in front
-        if (da >= 0.0) kept.push_back(a);
-        if ((da >= 0.0) != (db >= 0.0)) kept.push_back(a + (da / (da - db)) * (b - a));
-    }
-    const double f = 1.0 / std::tan(fov * kPi / 360.0);
-    Polygon out;
-    for (const glm::dvec3& p : kept)
-        out.push_back({(p.x * f / -p.z + 1.0) * 0.5 * W, (1.0 - p.y * f / -p.z) * 0.5 * W});
-    return out;
-}
-
-// One random scene and what it must give.
-struct RandomCase {
-    Scene scene;
-    std::string what;
-    bool reject = false;          // must throw InputError
-    bool nothing = false;         // only zero-area triangles: no pixel may be hit
-    bool have_footprint = false;  // compare with `footprint` (screen polygon)
-    bool from_trace = false;      // the footprint is these mesh vertices as recorded
-    std::vector<std::uint32_t> outline;
-    Polygon footprint;
-    double per_px = 2e-6;    // tolerance's growth with the coordinates (see tolerance())
-    double far = 0.0;        // huge fans: the rim's radius in pixels
-    bool straddles = false;  // perspective: vertices on both sides of the near plane
-};
-
-using Rng = std::mt19937_64;
-
-double uni(Rng& g, double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(g);
-}
-int uni_int(Rng& g, int lo, int hi) {
-    return std::uniform_int_distribution<int>(lo, hi)(g);
-}
-double log_uni(Rng& g, double lo, double hi) {
-    return std::exp(uni(g, std::log(lo), std::log(hi)));
-}
-
-// Rounds a screen point as the generator asks: not at all, to 1/16 px, to a pixel centre, or
-// to a pixel centre ± 1/16.
-P2 snap(Rng& g, P2 p, int mode) {
-    auto r16 = [](double v) { return std::round(v * 16.0) / 16.0; };
-    auto centre = [](double v) { return std::floor(v) + 0.5; };
-    switch (mode) {
-        case 1:
-            return {r16(p.x), r16(p.y)};
-        case 2:
-            return {centre(p.x), centre(p.y)};
-        case 3:
-            return {centre(p.x) + uni_int(g, -1, 1) / 16.0, centre(p.y) + uni_int(g, -1, 1) / 16.0};
-        default:
-            return p;
-    }
-}
-
-void random_look(Rng& g, Scene& s) {
-    const ShadingMode modes[3] = {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong};
-    s.shading = modes[uni_int(g, 0, 2)];
-    s.materials[0].n = float(uni(g, 1.0, 40.0));
-    if (uni_int(g, 0, 4) == 0) {
-        s.materials[0].transparent = true;
-        s.materials[0].K_0 = 0.9f;
-        s.materials[0].K_1 = 0.2f;
-    }
-    if (uni_int(g, 0, 1) == 0) {  // a point light well away from every vertex
-        Light l;
-        l.position = {float(uni(g, -30, 30)), float(uni(g, -30, 30)), float(uni(g, 25, 60))};
-        l.shadows = false;
-        s.lights.push_back(l);
-    }
-}
-
-// Appends zero-area triangles over existing vertices (repeated indices) to a mesh.
-void add_degenerates(Rng& g, Mesh& m) {
-    const int count = uni_int(g, 1, 3);
-    const auto n = std::uint32_t(m.positions.size());
-    for (int k = 0; k < count; ++k) {
-        const auto a = std::uint32_t(uni_int(g, 0, int(n) - 1)),
-                   b = std::uint32_t(uni_int(g, 0, int(n) - 1));
-        m.triangles.push_back(k % 2 ? Triangle{a, b, a} : Triangle{a, a, b});
-    }
-}
-
-// An orthographic fan over a random convex polygon: `kind` 0 ordinary, 1 needles and slivers,
-// 2 huge (a rim 1e4, 1e6 or 1e30 px away), 3 huge (1e7 to 1e30 px, log-uniform).
-RandomCase random_fan(Rng& g, int kind) {
-    RandomCase c;
-    c.scene = ortho_scene(64, 64);
-    const Scene& s = c.scene;
-    const int snapping = kind >= 2 ? 0 : uni_int(g, 0, 3);
-    double radius = log_uni(g, 0.2, 60.0), aspect = log_uni(g, 1.0, 4.0);
-    const double huge[3] = {1e4, 1e6, 1e30};
-    if (kind == 1) aspect = log_uni(g, 30.0, 3000.0), radius = log_uni(g, 3.0, 80.0);
-    if (kind == 2) radius = huge[uni_int(g, 0, 2)];
-    if (kind == 3) radius = log_uni(g, 1e7, 1e30);
-    c.far = kind >= 2 ? radius : 0.0;
-    const P2 centre =
-        kind >= 2 ? P2(uni(g, 5, 59), uni(g, 5, 59)) : P2(uni(g, -20, 84), uni(g, -20, 84));
-    const double turn = uni(g, 0, kPi);
-    Polygon pts;
-    const int n = uni_int(g, 3, 16);
-    for (int i = 0; i < n; ++i) {
-        const double a = uni(g, 0, 2 * kPi);
-        // Huge rims mix in some points at a screen-sized radius, so edges from 1e30 px reach
-        // the screen.
-        const double r = kind >= 2 && uni_int(g, 0, 3) == 0 ? log_uni(g, 40.0, 200.0) : radius;
-        const double u = r * std::cos(a), v = r / aspect * std::sin(a);
-        const P2 p = centre + P2(u * std::cos(turn) - v * std::sin(turn),
-                                 u * std::sin(turn) + v * std::cos(turn));
-        const P2 q = snap(g, p, snapping);
-        pts.push_back({double(float(q.x)), double(float(q.y))});
-    }
-    const Polygon rim = convex_hull(pts);
-    std::ostringstream what;
-    what << "fan kind " << kind << ", snapping " << snapping << ", rim";
-    for (const P2& p : rim) what << " (" << p.x << ", " << p.y << ")";
-    if (rim.size() < 3) {
-        // Everything collapsed onto a line (in double, from the generator's points): draw
-        // them as one triangle. Its screen area need not be exactly 0 after the float
-        // projection, so only "at most one hit" and the other winding are checked.
-        std::vector<glm::vec3> p;
-        for (const P2& q : pts) p.push_back(world(s, float(q.x), float(q.y)));
-        c.scene.objects = {triangles_object(p, {{0, 1, 2}})};
-        c.what = what.str() + " (collapsed)";
-        return c;
-    }
-    // The fan's centre: a convex combination of the rim, kept well inside (1e-3 px from
-    // every edge in the generator's coordinates).
-    P2 inner(0.0);
-    for (int attempt = 0; attempt < 8; ++attempt) {
-        double total = 0.0;
-        inner = P2(0.0);
-        for (const P2& p : rim) {
-            const double w = uni(g, 0.05, 1.0);
-            inner += w * p;
-            total += w;
-        }
-        inner /= total;
-        if (attempt < 4) inner = snap(g, inner, snapping);
-        inner = {double(float(inner.x)), double(float(inner.y))};
-        if (classify(rim, signed_area2(rim), inner, 1e-3) == Side::In) break;
-    }
-    what << ", centre (" << inner.x << ", " << inner.y << ")";
-    c.scene.objects = {fan_object(s, inner, rim, uni_int(g, 0, 1) == 1)};
-    c.have_footprint = classify(rim, signed_area2(rim), inner, 1e-3) == Side::In;
-    c.from_trace = true;
-    c.outline = iota_from(1, std::uint32_t(rim.size()));
-    c.what = what.str();
-    return c;
-}
-
-// An orthographic grid of quads over a rotated rectangle, its inner vertices jittered by up
-// to 0.2 of a cell along each side: every quad stays convex (a corner would have to move 0.5
-// of a cell's diagonal to reach the line through its two neighbours), so either diagonal
-// splits it into two triangles that do not overlap. (At 0.3 a quad can fold: the first
-// version of this test found its own triple hits that way, not the rasterizer's.)
-RandomCase random_grid(Rng& g) {
-    RandomCase c;
-    c.scene = ortho_scene(64, 64);
-    const Scene& s = c.scene;
-    const int nx = uni_int(g, 1, 6), ny = uni_int(g, 1, 6);
-    const double w = log_uni(g, 1.0, 90.0), h = log_uni(g, 0.5, 90.0), turn = uni(g, 0, kPi);
-    const P2 centre(uni(g, -10, 74), uni(g, -10, 74));
-    const P2 ex(std::cos(turn), std::sin(turn)), ey(-std::sin(turn), std::cos(turn));
-    std::vector<glm::vec3> p;
-    for (int j = 0; j <= ny; ++j)
-        for (int i = 0; i <= nx; ++i) {
-            double u = double(i) / nx - 0.5, v = double(j) / ny - 0.5;
-            if (i > 0 && i < nx) u += uni(g, -0.2, 0.2) / nx;
-            if (j > 0 && j < ny) v += uni(g, -0.2, 0.2) / ny;
-            const P2 q = centre + (u * w) * ex + (v * h) * ey;
-            p.push_back(world(s, float(q.x), float(q.y)));
-        }
-    std::vector<Triangle> tris;
-    const auto N = std::uint32_t(nx + 1);
-    for (std::uint32_t j = 0; j < std::uint32_t(ny); ++j)
-        for (std::uint32_t i = 0; i < std::uint32_t(nx); ++i) {
-            const std::uint32_t a = j * N + i, b = a + 1, d = a + N, e = d + 1;
-            if (uni_int(g, 0, 1)) {
-                tris.push_back({a, b, e});
-                tris.push_back({a, e, d});
-            } else {
-                tris.push_back({a, b, d});
-                tris.push_back({b, e, d});
-            }
-        }
-    c.scene.objects = {triangles_object(p, tris)};
-    // The rectangle's sides are straight only up to the float rounding of the vertices
-    // along them (1e-5 px here), well inside the tolerance.
-    c.have_footprint = true;
-    c.from_trace = true;
-    c.outline = {0, N - 1, N * std::uint32_t(ny + 1) - 1, N * std::uint32_t(ny)};
-    std::ostringstream what;
-    what << "grid " << nx << " x " << ny << ", " << w << " x " << h << " px, turned " << turn
-         << ", centre (" << centre.x << ", " << centre.y << ")";
-    c.what = what.str();
-    return c;
-}
-
-// A perspective fan over a planar convex polygon that may cross the near plane.
-RandomCase random_perspective(Rng& g) {
-    RandomCase c;
-    c.scene = ortho_scene(64, 64);
-    Camera& cam = c.scene.camera;
-    cam.projection = Projection::Perspective;
-    cam.eye = {0, 0, 0};
-    cam.target = {0, 0, -1};
-    cam.up = {0, 1, 0};
-    cam.fov_y_degrees = float(uni(g, 40, 100));
-    cam.near = float(log_uni(g, 0.05, 1.0));
-    cam.far = 100;
-    const double radius = log_uni(g, 0.3, 8.0), aspect = log_uni(g, 1.0, 20.0);
-    // Anywhere from behind the eye to 6 in front, or (half the time) centred on the near
-    // plane, so that most such polygons cross it.
-    const double z =
-        uni_int(g, 0, 1) ? uni(g, -6, 1) : -double(cam.near) + uni(g, -0.5, 0.5) * radius;
-    const glm::dvec3 centre(uni(g, -2, 2), uni(g, -2, 2), z);
-    glm::dvec3 nrm = glm::normalize(glm::dvec3(uni(g, -1, 1), uni(g, -1, 1), uni(g, -1, 1)));
-    const glm::dvec3 e1 = glm::normalize(glm::cross(nrm, glm::dvec3(0.31, 0.77, -0.55)));
-    const glm::dvec3 e2 = glm::cross(nrm, e1);
-    const int n = uni_int(g, 3, 12);
-    std::vector<double> angles;
-    for (int i = 0; i < n; ++i) angles.push_back(uni(g, 0, 2 * kPi));
-    std::sort(angles.begin(), angles.end());
-    // A convex polygon: points of an ellipse in increasing angle (the largest gap may exceed
-    // π; the fan's centre is then the vertices' mean, still inside).
-    std::vector<glm::dvec3> rim;
-    for (double a : angles) {
-        const glm::dvec3 q =
-            centre + radius * std::cos(a) * e1 + radius / aspect * std::sin(a) * e2;
-        rim.push_back(glm::dvec3(glm::vec3(q)));  // as the mesh holds it, in float
-    }
-    glm::dvec3 inner(0.0);
-    for (const glm::dvec3& q : rim) inner += q;
-    inner = glm::dvec3(glm::vec3(inner / double(n)));
-    std::vector<glm::vec3> p = {glm::vec3(inner)};
-    for (const glm::dvec3& q : rim) p.push_back(glm::vec3(q));
-    std::vector<Triangle> tris;
-    const bool flip = uni_int(g, 0, 1) == 1;
-    for (std::uint32_t i = 0; i < std::uint32_t(n); ++i) {
-        const std::uint32_t a = 1 + i, b = 1 + (i + 1) % std::uint32_t(n);
-        tris.push_back(flip ? Triangle{0, b, a} : Triangle{0, a, b});
-    }
-    c.scene.objects = {triangles_object(p, tris)};
-    int behind = 0;
-    for (const glm::vec3& q : p) behind += q.z > -cam.near ? 1 : 0;
-    c.straddles = behind > 0 && behind < int(p.size());
-    // Three or more distinct angles make a proper polygon; the ellipse may still be seen
-    // edge on, which the footprint then is too (zero area: nothing drawn but ties).
-    c.footprint = perspective_footprint(rim, double(cam.near), double(cam.fov_y_degrees), 64);
-    c.have_footprint = std::abs(signed_area2(c.footprint)) > 1e-3;
-    c.per_px = 1e-5;
-    std::ostringstream what;
-    what << "perspective fan, fov " << cam.fov_y_degrees << ", near " << cam.near << ", centre ("
-         << centre.x << ", " << centre.y << ", " << centre.z << "), normal (" << nrm.x << ", "
-         << nrm.y << ", " << nrm.z << "), radius " << radius << ", aspect " << aspect << ", " << n
-         << " sides";
-    c.what = what.str();
-    return c;
-}
-
-// Zero-area triangles only: coincident points and points on one line, all on the 1/16 px
-// grid so that their screen positions and area are exact (area 0, nothing drawn).
-RandomCase random_degenerate(Rng& g) {
-    RandomCase c;
-    c.scene = ortho_scene(64, 64);
-    const Scene& s = c.scene;
-    std::vector<glm::vec3> p;
-    std::vector<Triangle> tris;
-    const int count = uni_int(g, 1, 6);
-    for (int k = 0; k < count; ++k) {
-        const P2 a(uni_int(g, -160, 1184) / 16.0, uni_int(g, -160, 1184) / 16.0);
-        const P2 d(uni_int(g, -64, 64) / 16.0, uni_int(g, -64, 64) / 16.0);
-        const int form = uni_int(g, 0, 2);
-        const P2 b = form == 0 ? a : a + double(uni_int(g, 1, 7)) * d;
-        const P2 e = form == 1 ? b : a + double(uni_int(g, -7, 7)) * d;
-        const auto base = std::uint32_t(p.size());
-        for (const P2& q : {a, b, e}) p.push_back(world(s, float(q.x), float(q.y)));
-        tris.push_back({base, base + 1, base + 2});
-    }
-    c.scene.objects = {triangles_object(p, tris)};
-    c.nothing = true;
-    c.what = "degenerate triangles";
-    return c;
-}
-
-// A scene the checks must refuse with InputError.
-RandomCase random_invalid(Rng& g) {
-    RandomCase c = random_fan(g, 0);
-    Mesh& m = c.scene.objects[0].mesh;
-    const float bad[3] = {std::numeric_limits<float>::quiet_NaN(),
-                          std::numeric_limits<float>::infinity(),
-                          -std::numeric_limits<float>::infinity()};
-    const int form = uni_int(g, 0, 5);
-    const std::size_t v = std::size_t(uni_int(g, 0, int(m.positions.size()) - 1));
-    if (form == 0) m.positions[v][uni_int(g, 0, 2)] = bad[uni_int(g, 0, 2)];
-    if (form == 1) m.triangles.back()[uni_int(g, 0, 2)] = std::uint32_t(m.positions.size());
-    if (form == 2) m.normals.assign(m.positions.size() + 1, glm::vec3(0, 0, 1));
-    if (form == 3) {
-        m.normals.assign(m.positions.size(), glm::vec3(0, 0, 1));
-        m.normals[v] = glm::vec3(0.0f);
-    }
-    if (form == 4) c.scene.objects[0].material = 5;
-    if (form == 5) {  // finite, but x · cot(fov/2) = 3e38 · 2.7 overflows: projects to inf
-        c.scene.camera.projection = Projection::Perspective;
-        c.scene.camera.fov_y_degrees = 40;
-        m.positions[v] = {3.0e38f, 0.0f, 0.0f};
-    }
-    c.reject = true;
-    c.what = "invalid form " + std::to_string(form) + " (" + c.what + ")";
-    return c;
-}
-
-RandomCase random_case(Rng& g, int i) {
-    RandomCase c;
-    switch (i % 10) {
-        case 0:
-        case 1:
-            c = random_fan(g, 0);
-            break;
-        case 2:
-        case 3:
-            c = random_fan(g, 1);
-            break;
-        case 4:
-            c = random_fan(g, 2);
-            break;
-        case 5:
-        case 6:
-            c = random_grid(g);
-            break;
-        case 7:
-        case 8:
-            c = random_perspective(g);
-            break;
-        default:
-            c = i % 20 == 9 ? random_degenerate(g) : random_invalid(g);
-            break;
-    }
-    random_look(g, c.scene);
-    if (!c.reject && !c.nothing && uni_int(g, 0, 3) == 0) {
-        add_degenerates(g, c.scene.objects[0].mesh);
-        c.what += ", with zero-area triangles";
-    }
-    return c;
-}
-
-Scene flipped(Scene s) {
-    for (Object& o : s.objects)
-        for (Triangle& t : o.mesh.triangles) std::swap(t[1], t[2]);
-    return s;
-}
-
-std::uint64_t seed_of_run() {
-    if (const char* env = std::getenv("SHADELAB_SEED")) return std::strtoull(env, nullptr, 0);
-    return 20261216;
-}
-
-// Renders one random case (and, drawn, its other winding) and checks it. `coverage`: also
-// the footprint and the winding. Returns whether it was rendered; counts into `tally`.
-bool check_random_case(const RandomCase& c, bool coverage, Tally& tally, int& compared,
-                       int& clipped) {
+// Renders one random case (and, drawn, its other winding) and checks it, the footprint and
+// the winding too: fans reaching 1e30 px as well, since the guard band cuts from the end
+// nearer its line (see the cases below). Returns whether it was rendered; counts into `tally`.
+bool check_random_case(const RandomCase& c, Tally& tally, int& compared, int& clipped) {
     if (c.reject) {
         Image img;
         CHECK_THROWS_AS(render(c.scene, {}, img), InputError);
@@ -884,7 +295,6 @@ bool check_random_case(const RandomCase& c, bool coverage, Tally& tally, int& co
     }
     const Run f = run(flipped(c.scene));
     CHECK(first_non_finite(f) == "");
-    if (!coverage) return true;
     // Every mesh here is a tiling: no pixel may be hit twice, whatever the oracle says.
     for (std::size_t k = 0; k < r.hits.size(); ++k) {
         if (r.hits[k] > 1) {
@@ -921,12 +331,9 @@ TEST_CASE("Random meshes: no crash, no NaN, exact-once coverage in either windin
         Rng g(seed + 0x9E3779B97F4A7C15ull * std::uint64_t(i + 1));
         const RandomCase c = random_case(g, i);
         INFO("SHADELAB_SEED=" << seed << ", mesh " << i << ": " << c.what);
-        // Fans reaching 1e30 px get every check too, since the guard band cuts from the end
-        // nearer its line (see the cases below).
-        const bool coverage = true;
         far += c.far < 1e12 ? 0 : 1;
         straddling += c.straddles ? 1 : 0;
-        if (check_random_case(c, coverage, tally, compared, clipped))
+        if (check_random_case(c, tally, compared, clipped))
             ++rendered;
         else
             ++rejected;

@@ -1,13 +1,25 @@
 # shadelab::app: the SDL2 + Dear ImGui visualizer. + SDL2, ImGui 1.86, OpenGL, fontconfig, stb.
 add_library(shadelab_app
     src/app.cpp
+    src/app_bench.cpp
+    src/app_keys.cpp
+    src/app_launch.cpp
+    src/app_menus.cpp
     src/explorer.cpp
     src/explorer_panel.cpp
     src/fonts.cpp
     src/labels.cpp
     src/lesson_panel.cpp
     src/player.cpp
+    src/player_canvas.cpp
+    src/player_formula_panel.cpp
+    src/player_pair_view.cpp
     src/player_panel.cpp
+    src/player_seek.cpp
+    src/player_side_views.cpp
+    src/player_timeline.cpp
+    src/player_widgets.cpp
+    src/player_window.cpp
     src/screenshot.cpp
     src/side_by_side.cpp
     src/text_wrap.cpp
