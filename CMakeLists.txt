@@ -52,8 +52,8 @@ add_subdirectory(visualizer/figures)    # shadelab::figures     + Cairo, Pango, 
 if(SHADELAB_BUILD_APP)
     add_subdirectory(visualizer/app)       # shadelab::app      + SDL2, ImGui, GL
 endif()
+add_subdirectory(visualizer/grading)    # shadelab::grading     + JSON; shadelab-grader + Catch2
 add_subdirectory(visualizer/cli)        # shadelab (the command line)
-add_subdirectory(lessons/exercises)     # the graded exercises: shadelab-grader + their package
 if(SHADELAB_BUILD_TESTS)
     add_subdirectory(tests)
 endif()

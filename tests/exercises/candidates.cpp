@@ -11,7 +11,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "module.h"
+#include "shadelab/grading/module.h"
 
 namespace {
 

@@ -5,9 +5,6 @@
 // formats checked against the shapes Gradescope and JUnit readers expect.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -17,40 +14,25 @@
 
 #include <nlohmann/json.hpp>
 
-#include "results.h"
+#include "shadelab/grading/exercise_list.h"
+#include "shadelab/grading/results.h"
+#include "shadelab/grading/subprocess.h"
 
 namespace {
 
 using namespace shadelab::exercises;
 
 // Runs the grader; its JSON as a result (a failed run fails the test with what it said).
+// Its standard error is the test's own (only the standard output is JSON).
 std::string run(const std::vector<std::string>& args) {
-    int fds[2];
-    REQUIRE(pipe(fds) == 0);
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-        close(fds[0]);
-        dup2(fds[1], STDOUT_FILENO);
-        close(fds[1]);
-        std::vector<char*> argv;
-        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    close(fds[1]);
-    std::string out;
-    char buffer[4096];
-    ssize_t n;
-    while ((n = read(fds[0], buffer, sizeof buffer)) > 0) out.append(buffer, std::size_t(n));
-    close(fds[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    INFO(out);
-    REQUIRE(WIFEXITED(status));
-    REQUIRE(WEXITSTATUS(status) == 0);
-    return out;
+    SubprocessOptions options;
+    options.capture_stderr = false;
+    const SubprocessResult r = run_subprocess(args, options);
+    REQUIRE(r.started);
+    INFO(r.output);
+    REQUIRE(r.exited());
+    REQUIRE(r.exit_code() == 0);
+    return r.output;
 }
 
 ExerciseResult grade(const std::string& exercise, std::vector<std::string> how) {
@@ -69,11 +51,8 @@ ExerciseResult variant(const std::string& exercise, const std::string& name,
 
 std::vector<std::string> exercise_names() {
     std::vector<std::string> names;
-    std::string list = run({SHADELAB_GRADER, "--list"});
-    for (std::size_t at = 0; (at = list.find("{\"name\": \"", at)) != std::string::npos;) {
-        at += 10;
-        names.push_back(list.substr(at, list.find('"', at) - at));
-    }
+    for (const ExerciseEntry& e : exercise_list_from_json(run({SHADELAB_GRADER, "--list"})))
+        names.push_back(e.name);
     return names;
 }
 

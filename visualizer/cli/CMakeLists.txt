@@ -19,9 +19,6 @@ target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats sh
 target_compile_definitions(shadelab PRIVATE
     SHADELAB_HAVE_APP=$<BOOL:${SHADELAB_BUILD_APP}>
     SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# grade and exercise run the grader and read the exercises' package (lessons/exercises).
-target_link_libraries(shadelab PRIVATE shadelab_exercise_results)
-target_compile_definitions(shadelab PRIVATE
-    SHADELAB_GRADER="$<TARGET_FILE:shadelab_grader>"
-    SHADELAB_EXERCISES_PACKAGE="${PROJECT_BINARY_DIR}/exercises-package")
+# grade, exercise and app --exercise run the grader (visualizer/grading): build it first.
+target_link_libraries(shadelab PRIVATE shadelab::grading)
 add_dependencies(shadelab shadelab_grader)

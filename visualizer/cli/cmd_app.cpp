@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "commands.h"
-#include "exercise_build.h"
 #include "lang.h"
 #include "options.h"
-#include "results.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/trace_file.h"
+#include "shadelab/grading/results.h"
+#include "shadelab/grading/student_build.h"
+#include "shadelab/grading/subprocess.h"
 #include "shadelab/trace_compare.h"
 
 #if SHADELAB_HAVE_APP
@@ -91,12 +92,14 @@ void add_message(Sides& s, const std::string& m) {
 // grader's forked check process (a crash, an exception or an endless loop stays there),
 // which writes each trace to `temp`; we read the files.
 Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
+    using namespace exercises;
+    const exercises::Lang grading_lang = lang_named(lang_name(lang));
     Sides sides;
     std::vector<ExerciseEntry> list;
     const ExerciseEntry* entry = nullptr;
     try {
         list = list_exercises();
-        entry = &find_entry(list, a.name, lang);
+        entry = &find_entry(list, a.name, grading_lang);
     } catch (const InputError& e) {
         add_message(sides, e.what());
         return sides;
@@ -104,8 +107,8 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
     std::string module = a.module;
     if (module.empty()) {
         try {
-            configure_exercises(a.dir, lang);
-            const ModuleBuild built = build_exercise_module(a.dir, *entry, lang);
+            configure_exercises(a.dir, grading_lang);
+            const ModuleBuild built = build_exercise_module(a.dir, *entry, grading_lang);
             if (!built.error.empty())
                 add_message(sides, built.error);
             else
@@ -120,7 +123,7 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", a.time_limit);
     const auto grade = [&](bool reference, std::string& output) {
-        std::vector<std::string> args = {SHADELAB_GRADER,
+        std::vector<std::string> args = {grader_path(),
                                          "--exercise",
                                          entry->name,
                                          "--traces",

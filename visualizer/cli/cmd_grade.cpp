@@ -1,12 +1,9 @@
 // `shadelab grade [EXERCISE…]` and `shadelab exercise list|start`: the graded exercises
-// (docs/exercises.md). grade configures and builds the student's CMake project (the
-// directory `exercise start` filled), one module per exercise, then runs shadelab-grader on
-// each (every check in its own process with a time limit) and prints or writes the results:
-// a score table with the feedback, Gradescope's results.json or JUnit XML.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
+// (docs/exercises.md). grade has the grading module (visualizer/grading) configure and build
+// the student's CMake project (the directory `exercise start` filled), one module per
+// exercise, and run shadelab-grader on each (every check in its own process with a time
+// limit), then prints or writes the results: a score table with the feedback, Gradescope's
+// results.json or JUnit XML.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,151 +15,29 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "exercise_build.h"
 #include "lang.h"
-#include "results.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/output_file.h"
+#include "shadelab/grading/exercise_list.h"
+#include "shadelab/grading/results.h"
+#include "shadelab/grading/student_build.h"
+#include "shadelab/grading/student_grade.h"
 
 namespace shadelab::cli {
 
 namespace fs = std::filesystem;
 
-// Runs a program (no shell), its standard output and error into `output`; the exit status,
-// or 127 when it could not be started.
-int run_program(const std::vector<std::string>& args, std::string& output) {
-    int fds[2];
-    if (pipe(fds) != 0) return 127;
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid < 0) return 127;
-    if (pid == 0) {
-        close(fds[0]);
-        dup2(fds[1], STDOUT_FILENO);
-        dup2(fds[1], STDERR_FILENO);
-        close(fds[1]);
-        std::vector<char*> argv;
-        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execvp(argv[0], argv.data());
-        std::fprintf(stderr, "cannot run %s\n", args[0].c_str());
-        _exit(127);
-    }
-    close(fds[1]);
-    char buffer[4096];
-    ssize_t n;
-    while ((n = read(fds[0], buffer, sizeof buffer)) > 0) output.append(buffer, std::size_t(n));
-    close(fds[0]);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// The last `count` lines of a text (a compiler's errors come last).
-std::string last_lines(const std::string& text, int count) {
-    // Back over `count` line ends (the text's own last newline ends its last line); a text of
-    // fewer lines is given whole.
-    std::size_t at = text.size();
-    for (int k = 0; k <= count; ++k) {
-        if (at == 0) return text;
-        at = text.rfind('\n', at - 1);
-        if (at == std::string::npos) return text;
-    }
-    return text.substr(at + 1);
-}
-
-// The exercises the grader knows (shadelab-grader --list: one JSON object per line).
-std::vector<ExerciseEntry> list_exercises() {
-    std::string output;
-    if (run_program({SHADELAB_GRADER, "--list"}, output) != 0)
-        throw InputError(ErrorCode::MissingFile, SHADELAB_GRADER,
-                         "the grader did not run (build it: cmake --build build/default --target "
-                         "shadelab_grader): " +
-                             output);
-    std::vector<ExerciseEntry> list;
-    std::istringstream lines(output);
-    for (std::string line; std::getline(lines, line);) {
-        // {"name": "…", "starter": "…", "title_en": "…", "title_ja": "…", "points": 10}
-        auto text = [&](const std::string& key) {
-            const std::size_t at = line.find("\"" + key + "\": \"");
-            if (at == std::string::npos) return std::string();
-            const std::size_t start = at + key.size() + 5;
-            return line.substr(start, line.find('"', start) - start);
-        };
-        ExerciseEntry e{text("name"), text("starter"), text("title_en"), text("title_ja"), 0.0};
-        const std::size_t p = line.find("\"points\": ");
-        if (p != std::string::npos) e.points = std::atof(line.c_str() + p + 10);
-        if (!e.name.empty()) list.push_back(e);
-    }
-    return list;
-}
-
-const ExerciseEntry& find_entry(const std::vector<ExerciseEntry>& list, const std::string& name,
-                                Lang lang) {
-    for (const ExerciseEntry& e : list)
-        if (e.name == name) return e;
-    std::string names;
-    for (const ExerciseEntry& e : list) names += (names.empty() ? "" : ", ") + e.name;
-    throw InputError(
-        ErrorCode::BadArgument, name,
-        tr(lang, "no such exercise; the exercises are: ", "そのような演習はない。演習: ") + names);
-}
-
-void configure_exercises(const fs::path& dir, Lang lang) {
-    if (!fs::is_regular_file(dir / "CMakeLists.txt"))
-        throw InputError(ErrorCode::MissingFile, dir.string(),
-                         tr(lang,
-                            "has no CMakeLists.txt: start an exercise first, e.g. `shadelab "
-                            "exercise start edge_I " +
-                                dir.string() + "`",
-                            "に CMakeLists.txt がない: まず演習を始める (例: `shadelab exercise "
-                            "start edge_I " +
-                                dir.string() + "`)"));
-    const fs::path build = dir / "build";
-    // Configure once (again only when the cache is missing): the package of this build.
-    if (!fs::exists(build / "CMakeCache.txt")) {
-        std::string output;
-        if (run_program({"cmake", "-S", dir.string(), "-B", build.string(),
-                         "-DShadeLabExercises_DIR=" + std::string(SHADELAB_EXERCISES_PACKAGE)},
-                        output) != 0)
-            throw InputError(ErrorCode::BadArgument, (dir / "CMakeLists.txt").string(),
-                             tr(lang, "cmake could not configure the project:\n",
-                                "cmake がプロジェクトを構成できなかった:\n") +
-                                 last_lines(output, 30));
-    }
-}
-
-ModuleBuild build_exercise_module(const fs::path& dir, const ExerciseEntry& e, Lang lang) {
-    const fs::path build = dir / "build";
-    const fs::path source = dir / e.starter;
-    if (!fs::exists(source))
-        return {{},
-                tr(lang,
-                   source.string() + " is missing: `shadelab exercise start " + e.name + " " +
-                       dir.string() + "` copies the starter there",
-                   source.string() + " がない: `shadelab exercise start " + e.name + " " +
-                       dir.string() + "` でスターターをコピーする")};
-    std::string output;
-    // A new file needs the project's list of modules re-read: cmake . does it.
-    if (run_program({"cmake", "--build", build.string(), "--target", e.name}, output) != 0) {
-        std::string again;
-        run_program({"cmake", build.string()}, again);
-        output.clear();
-        if (run_program({"cmake", "--build", build.string(), "--target", e.name}, output) != 0)
-            return {{},
-                    tr(lang, source.string() + " did not build; the compiler says:\n",
-                       source.string() + " がビルドできなかった。コンパイラの出力:\n") +
-                        last_lines(output, 40)};
-    }
-    return {build / "modules" / (e.name + ".so"), ""};
-}
-
 namespace {
 
-using exercises::CheckResult;
-using exercises::CheckStatus;
+using exercises::ExerciseEntry;
 using exercises::ExerciseResult;
+using exercises::find_entry;
+using exercises::list_exercises;
+
+// The grading module's words in the command line's language.
+exercises::Lang grading_lang(Lang lang) {
+    return exercises::lang_named(lang_name(lang));
+}
 
 std::string read_text(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -198,7 +73,7 @@ void run_list(const ExerciseArgs& a) {
 void run_start(const ExerciseArgs& a) {
     const Lang lang = parse_lang(a.lang);
     const std::vector<ExerciseEntry> list = list_exercises();
-    const ExerciseEntry& e = find_entry(list, a.name, lang);
+    const ExerciseEntry& e = find_entry(list, a.name, grading_lang(lang));
     const fs::path dir = a.dir;
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -252,27 +127,15 @@ struct GradeArgs {
     double time_limit = 10.0;
 };
 
-// One exercise's checks all at 0: its file did not build (or its module did not load).
-ExerciseResult not_built(const ExerciseEntry& e, Lang lang, const std::string& why) {
-    ExerciseResult r;
-    r.exercise = e.name;
-    r.title = tr(lang, e.title_en, e.title_ja);
-    CheckResult c;
-    c.name = tr(lang, "build", "ビルド");
-    c.max_points = e.points;
-    c.status = CheckStatus::NotBuilt;
-    c.output = why;
-    r.checks.push_back(c);
-    return r;
-}
-
 void run_grade(const GradeArgs& a) {
     const Lang lang = parse_lang(a.lang);
     const fs::path dir = a.dir;
-    if (!fs::is_regular_file(dir / "CMakeLists.txt")) configure_exercises(dir, lang);  // says why
+    if (!fs::is_regular_file(dir / "CMakeLists.txt"))
+        exercises::configure_exercises(dir, grading_lang(lang));  // says why
     const std::vector<ExerciseEntry> list = list_exercises();
     std::vector<const ExerciseEntry*> chosen;
-    for (const std::string& name : a.exercises) chosen.push_back(&find_entry(list, name, lang));
+    for (const std::string& name : a.exercises)
+        chosen.push_back(&find_entry(list, name, grading_lang(lang)));
     if (chosen.empty()) {  // every exercise with its file in DIR
         for (const ExerciseEntry& e : list)
             if (fs::exists(dir / e.starter)) chosen.push_back(&e);
@@ -281,40 +144,11 @@ void run_grade(const GradeArgs& a) {
                              tr(lang, "holds no exercise file; `shadelab exercise list` shows them",
                                 "に演習のファイルがない。`shadelab exercise list` で一覧"));
     }
-    std::error_code ec;
-    const std::string lang_name = lang == Lang::Japanese          ? "ja"
-                                  : lang == Lang::JapaneseEnglish ? "ja+en"
-                                                                  : "en";
-    configure_exercises(dir, lang);
+    exercises::configure_exercises(dir, grading_lang(lang));
+    const exercises::StudentGrading how{grading_lang(lang), a.time_limit, a.images};
     std::vector<ExerciseResult> results;
-    for (const ExerciseEntry* e : chosen) {
-        const ModuleBuild built = build_exercise_module(dir, *e, lang);
-        if (!built.error.empty()) {
-            results.push_back(not_built(*e, lang, built.error));
-            continue;
-        }
-        const fs::path& module = built.module;
-        char limit[32];
-        std::snprintf(limit, sizeof limit, "%g", a.time_limit);
-        std::string json;
-        std::vector<std::string> grader = {SHADELAB_GRADER, "--exercise",    e->name,
-                                           "--module",      module.string(), "--lang",
-                                           lang_name,       "--time-limit",  limit};
-        if (!a.images.empty()) {
-            fs::create_directories(a.images, ec);
-            grader.insert(grader.end(), {"--images", a.images});
-        }
-        const int code = run_program(grader, json);
-        try {
-            if (code != 0) throw std::runtime_error(json);
-            results.push_back(exercises::exercise_result_from_json(json));
-        } catch (const std::exception& error) {
-            results.push_back(not_built(*e, lang,
-                                        tr(lang, "the grader could not load the module: ",
-                                           "採点プログラムがモジュールを読み込めなかった: ") +
-                                            error.what()));
-        }
-    }
+    for (const ExerciseEntry* e : chosen)
+        results.push_back(exercises::grade_student_exercise(dir, *e, how));
     const std::string table =
         exercises::to_text(results, lang != Lang::English, lang != Lang::Japanese);
     if (a.format == "text") {

@@ -32,6 +32,11 @@ inline Lang parse_lang(const std::string& text) {
     return locale_lang();
 }
 
+// The value of --lang that names it: "en", "ja" or "ja+en".
+inline const char* lang_name(Lang l) {
+    return l == Lang::Japanese ? "ja" : l == Lang::JapaneseEnglish ? "ja+en" : "en";
+}
+
 // Adds --lang to a command; the value stays empty unless given.
 inline CLI::Option* add_lang_option(CLI::App* cmd, std::string& lang) {
     return cmd

@@ -1,5 +1,5 @@
 // The grading suite of exercise ambient: L_c = fraction · (L_d + L_r), or a given constant.
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -129,7 +129,7 @@ TEST_CASE("ambient: 2000 generated cases against the reference", "[ambient][poin
     v.finish();
 }
 
-TEST_CASE("ambient: inside the rasterizer, fraction and constant", "[ambient][points=3]") {
+TEST_CASE("ambient: inside the rasterizer, fraction and constant", "[ambient][points=3][render]") {
     Verdict v = verdict();
     generated(v);
     // The one-triangle lesson with a quarter for the slide's 1/10 (so that a 1/10 written into

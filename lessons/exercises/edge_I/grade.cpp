@@ -1,5 +1,5 @@
 // The grading suite of exercise edge_I: I_a = I_1 w_1 + I_2 w_2 (and I_b the same on edge 1–3).
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -111,7 +111,8 @@ TEST_CASE("edge_I: 2000 generated cases against the reference", "[edge_I][points
     v.finish();
 }
 
-TEST_CASE("edge_I: inside the rasterizer on the one-triangle lesson", "[edge_I][points=3]") {
+TEST_CASE("edge_I: inside the rasterizer on the one-triangle lesson",
+          "[edge_I][points=3][render]") {
     Verdict v = verdict();
     generated(v);
     check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint());

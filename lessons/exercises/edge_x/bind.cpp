@@ -1,5 +1,5 @@
 // Hands the student's functions to the grader (module.h). Not to be edited.
-#include "module.h"
+#include "shadelab/grading/module.h"
 
 namespace student {
 shadelab::EdgeWeights edge_weights(float y_1, float y_2, float y_p);

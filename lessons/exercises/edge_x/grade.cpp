@@ -1,6 +1,6 @@
 // The grading suite of exercise edge_x: w_1 = (y_p − y_2)/(y_1 − y_2), w_2 = (y_1 − y_p)/(y_1 −
 // y_2), x_a = x_1 w_1 + x_2 w_2.
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -149,7 +149,8 @@ TEST_CASE("edge_x: 1000 generated cases of each against the reference", "[edge_x
     v.finish();
 }
 
-TEST_CASE("edge_x: inside the rasterizer on the one-triangle lesson", "[edge_x][points=3]") {
+TEST_CASE("edge_x: inside the rasterizer on the one-triangle lesson",
+          "[edge_x][points=3][render]") {
     Verdicts v;
     generated(v);
     check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint());

@@ -1,5 +1,5 @@
 // Hands the student's function to the grader (module.h). Not to be edited.
-#include "module.h"
+#include "shadelab/grading/module.h"
 
 namespace student {
 shadelab::FaceNormal face_normal(glm::vec3 p_1, glm::vec3 p_2, glm::vec3 p_3);

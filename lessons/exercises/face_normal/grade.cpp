@@ -2,7 +2,7 @@
 // |cross|/2, unit = cross/|cross| (none for a zero area).
 #include <glm/geometric.hpp>
 
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -123,7 +123,7 @@ TEST_CASE("face_normal: 2000 generated cases against the reference", "[face_norm
 }
 
 TEST_CASE("face_normal: inside the rasterizer on the coarse sphere (flat shading)",
-          "[face_normal][points=3]") {
+          "[face_normal][points=3][render]") {
     Verdict v = verdict();
     generated(v);
     check_render(lesson_case("coarse_sphere.json", ShadingMode::Flat), v.hint());

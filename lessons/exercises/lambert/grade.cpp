@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -107,7 +107,8 @@ TEST_CASE("lambert: 2000 generated cases against the reference", "[lambert][poin
     v.finish();
 }
 
-TEST_CASE("lambert: inside the rasterizer on the coarse sphere (Gouraud)", "[lambert][points=3]") {
+TEST_CASE("lambert: inside the rasterizer on the coarse sphere (Gouraud)",
+          "[lambert][points=3][render]") {
     Verdict v = verdict();
     generated(v);
     check_render(lesson_case("coarse_sphere.json", ShadingMode::Gouraud), v.hint());

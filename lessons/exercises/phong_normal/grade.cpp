@@ -2,7 +2,7 @@
 // normal where N_p = 0.
 #include <glm/geometric.hpp>
 
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -111,7 +111,7 @@ TEST_CASE("phong_normal: 2000 generated cases against the reference", "[phong_no
 }
 
 TEST_CASE("phong_normal: inside the rasterizer on the coarse sphere (Phong shading)",
-          "[phong_normal][points=3]") {
+          "[phong_normal][points=3][render]") {
     Verdict v = verdict();
     generated(v);
     check_render(lesson_case("coarse_sphere.json", ShadingMode::Phong), v.hint());

@@ -1,5 +1,5 @@
 // Hands the student's functions to the grader (module.h). Not to be edited.
-#include "module.h"
+#include "shadelab/grading/module.h"
 
 namespace student {
 glm::vec3 reflect(glm::vec3 N, glm::vec3 L);

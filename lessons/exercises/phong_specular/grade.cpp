@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -187,7 +187,7 @@ TEST_CASE("phong_specular: 1000 generated cases of each against the reference",
 }
 
 TEST_CASE("phong_specular: inside the rasterizer on the coarse sphere (Phong shading)",
-          "[phong_specular][points=3]") {
+          "[phong_specular][points=3][render]") {
     Verdicts v;
     generated(v);
     check_render(lesson_case("coarse_sphere.json", ShadingMode::Phong), v.hint());

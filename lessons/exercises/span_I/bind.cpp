@@ -1,5 +1,5 @@
 // Hands the student's functions to the grader (module.h). Not to be edited.
-#include "module.h"
+#include "shadelab/grading/module.h"
 
 namespace student {
 shadelab::SpanWeights span_weights(float x_a, float x_b, float x_p);

@@ -1,6 +1,6 @@
 // The grading suite of exercise span_I: w_a = (x_b − x_p)/(x_b − x_a), w_b = (x_p − x_a)/(x_b −
 // x_a), I_p = I_a w_a + I_b w_b.
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -128,7 +128,8 @@ TEST_CASE("span_I: 1000 generated cases of each against the reference", "[span_I
     v.finish();
 }
 
-TEST_CASE("span_I: inside the rasterizer on the one-triangle lesson", "[span_I][points=3]") {
+TEST_CASE("span_I: inside the rasterizer on the one-triangle lesson",
+          "[span_I][points=3][render]") {
     Verdicts v;
     generated(v);
     check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint());

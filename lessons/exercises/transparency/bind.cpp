@@ -1,5 +1,5 @@
 // Hands the student's functions to the grader (module.h). Not to be edited.
-#include "module.h"
+#include "shadelab/grading/module.h"
 
 namespace student {
 float transmission(float K_0, float K_1, float p, float cos_beta);

@@ -2,7 +2,7 @@
 // L_t = K_t L_b + (1 − K_t) L_p'.
 #include <cmath>
 
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -142,7 +142,7 @@ TEST_CASE("transparency: 1000 generated cases of each against the reference",
 }
 
 TEST_CASE("transparency: inside the rasterizer, the coarse sphere made of glass",
-          "[transparency][points=3]") {
+          "[transparency][points=3][render]") {
     Verdicts v;
     generated(v);
     RenderCase c = lesson_case("coarse_sphere.json", ShadingMode::Gouraud);

@@ -1,5 +1,5 @@
 // Hands the student's function to the grader (module.h). Not to be edited.
-#include "module.h"
+#include "shadelab/grading/module.h"
 
 namespace student {
 glm::vec3 vertex_normal(std::span<const glm::vec3> N_i);

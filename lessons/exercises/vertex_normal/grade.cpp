@@ -1,7 +1,7 @@
 // The grading suite of exercise vertex_normal: N_v = (Σ N_i) / m.
 #include <glm/geometric.hpp>
 
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 using namespace shadelab;
 using namespace shadelab::exercises;
@@ -100,7 +100,7 @@ TEST_CASE("vertex_normal: 1000 generated cases against the reference",
 }
 
 TEST_CASE("vertex_normal: inside the rasterizer on the coarse sphere (Gouraud)",
-          "[vertex_normal][points=3]") {
+          "[vertex_normal][points=3][render]") {
     Verdict v = verdict();
     generated(v);
     check_render(lesson_case("coarse_sphere.json", ShadingMode::Gouraud), v.hint());

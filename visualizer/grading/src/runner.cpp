@@ -2,18 +2,16 @@
 // (the exercise's Catch2 test cases) each in its own process with a time limit, and prints
 // the results as JSON (results.h). A check's process that dies on a signal, runs past the
 // limit or exits without a verdict counts as failed with the reason; the grader goes on.
-// With --traces DIR it runs only the render checks, each writing the reference's trace and
-// the module's into DIR instead of comparing them (for `shadelab app --exercise`).
+// With --traces DIR it runs only the render checks (tagged kRenderCheckTag), each writing the
+// reference's trace and the module's into DIR instead of comparing them (for `shadelab app
+// --exercise`). --list writes the exercises as JSON lines (exercise_list.h).
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
 #include <dlfcn.h>
-#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,10 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "grader.h"
-#include "module.h"
-#include "results.h"
 #include "shadelab/formats/output_file.h"
+#include "shadelab/grading/exercise_list.h"
+#include "shadelab/grading/grader.h"
+#include "shadelab/grading/module.h"
+#include "shadelab/grading/results.h"
+#include "shadelab/grading/subprocess.h"
 
 namespace {
 
@@ -119,8 +119,8 @@ std::string check_name(const std::string& en) {
 
 constexpr std::size_t kMaxOutput = 16 * 1024;  // of a check's feedback, kept
 
-// Runs one check in a child process: the child runs the one test case with the grading
-// reporter writing into a pipe; the parent reads it until the child ends or the limit passes.
+// Runs one check in a child process with the time limit; its feedback is what the child
+// writes, at most kMaxOutput bytes of it.
 CheckResult run_check(const Catch::TestCaseInfo& info, double time_limit, const char* argv0) {
     CheckResult result;
     result.name = info.name;
@@ -128,59 +128,29 @@ CheckResult run_check(const Catch::TestCaseInfo& info, double time_limit, const 
         if (result.name.rfind(tag + ": ", 0) == 0) result.name.erase(0, tag.size() + 2);
     result.name = check_name(result.name);
     result.max_points = points_of(info);
-    int fds[2];
-    if (pipe(fds) != 0) {
-        result.output = "pipe: " + std::string(std::strerror(errno));
+    // The child runs the one test case with the grading reporter writing into the pipe.
+    const std::string name = escaped_test_name(info.name);
+    SubprocessOptions options;
+    options.time_limit = time_limit;
+    options.max_output = kMaxOutput;
+    const SubprocessResult run = run_in_subprocess(
+        [&] {
+            const char* args[] = {argv0, "--reporter", "shadelab-grade", name.c_str(), nullptr};
+            Catch::Session session;
+            int code = session.applyCommandLine(4, args);
+            if (code == 0) code = session.run();
+            return code == 0 ? 0 : 1;
+        },
+        options);
+    if (!run.started) {
+        result.output = run.error;
         return result;
     }
-    std::fflush(nullptr);
-    const auto start = std::chrono::steady_clock::now();
-    const pid_t pid = fork();
-    if (pid < 0) {
-        result.output = "fork: " + std::string(std::strerror(errno));
-        return result;
-    }
-    if (pid == 0) {
-        close(fds[0]);
-        dup2(fds[1], STDOUT_FILENO);
-        dup2(fds[1], STDERR_FILENO);
-        close(fds[1]);
-        const std::string name = escaped_test_name(info.name);
-        const char* args[] = {argv0, "--reporter", "shadelab-grade", name.c_str(), nullptr};
-        Catch::Session session;
-        int code = session.applyCommandLine(4, args);
-        if (code == 0) code = session.run();
-        std::fflush(nullptr);
-        _exit(code == 0 ? 0 : 1);
-    }
-    close(fds[1]);
-    std::string output;
-    bool timed_out = false;
-    for (;;) {
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double left = time_limit - elapsed;
-        if (left <= 0) {
-            timed_out = true;
-            kill(pid, SIGKILL);
-            break;
-        }
-        pollfd p{fds[0], POLLIN, 0};
-        const int ready = poll(&p, 1, int(left * 1000.0) + 1);
-        if (ready < 0 && errno == EINTR) continue;
-        if (ready <= 0) continue;
-        char buffer[4096];
-        const ssize_t n = read(fds[0], buffer, sizeof buffer);
-        if (n <= 0) break;  // the child closed its end: it has ended
-        if (output.size() < kMaxOutput) output.append(buffer, std::size_t(n));
-    }
-    close(fds[0]);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    result.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (output.size() > kMaxOutput) output.resize(kMaxOutput), output += "\n[…]";
+    const int status = run.wait_status;
+    const bool timed_out = run.timed_out;
+    result.seconds = run.seconds;
+    std::string output = run.output;
+    if (run.truncated) output += "\n[…]";
     while (!output.empty() && output.back() == '\n') output.pop_back();
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", time_limit);
@@ -233,19 +203,6 @@ int usage(const char* why) {
     return 2;
 }
 
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\')
-            out += '\\', out += c;
-        else if (c == '\n')
-            out += "\\n";
-        else
-            out += c;
-    }
-    return out + "\"";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -278,20 +235,14 @@ int main(int argc, char** argv) {
         else
             return usage(("unknown argument " + a).c_str());
     }
-    set_lang(lang == "ja"      ? Lang::Japanese
-             : lang == "ja+en" ? Lang::JapaneseEnglish
-                               : Lang::English);
+    set_lang(lang_named(lang));
     if (list) {  // the exercises as JSON lines: name, starter, titles, points
         for (const ExerciseInfo& e : shadelab::exercises::exercises()) {
-            double points = 0.0;
+            ExerciseEntry entry{e.name, e.starter, e.title_en, e.title_ja, 0.0};
             for (const Catch::TestCase& tc :
                  Catch::getRegistryHub().getTestCaseRegistry().getAllTests())
-                if (has_tag(tc, e.name)) points += points_of(tc);
-            std::printf(
-                "{\"name\": %s, \"starter\": %s, \"title_en\": %s, \"title_ja\": %s, "
-                "\"points\": %g}\n",
-                json_string(e.name).c_str(), json_string(e.starter).c_str(),
-                json_string(e.title_en).c_str(), json_string(e.title_ja).c_str(), points);
+                if (has_tag(tc, e.name)) entry.points += points_of(tc);
+            std::printf("%s\n", to_json(entry).c_str());
         }
         return 0;
     }
@@ -335,8 +286,7 @@ int main(int argc, char** argv) {
     result.exercise = info->name;
     result.title = say(info->title_en, info->title_ja);
     for (const Catch::TestCase& tc : Catch::getRegistryHub().getTestCaseRegistry().getAllTests())
-        if (has_tag(tc, info->name) &&
-            (traces.empty() || tc.name.find("inside the rasterizer") != std::string::npos))
+        if (has_tag(tc, info->name) && (traces.empty() || has_tag(tc, kRenderCheckTag)))
             result.checks.push_back(run_check(tc, time_limit, argv[0]));
     const std::string json = to_json(result);
     if (out.empty()) {

@@ -2,8 +2,10 @@
 // step functions (the student's), the reference ones, comparisons that say what was expected,
 // what came and for which input, typical slips recognised with a hint tied to the formula,
 // and the check that runs the candidate inside the rasterizer and compares the traces.
-// Each TEST_CASE of a suite is one check: the grader runs it in its own process with a time
-// limit (runner.h), so a crash, an exception or an endless loop fails that check alone.
+// Each TEST_CASE of a suite is one check: the grader (runner.cpp) runs it in its own process
+// with a time limit (subprocess.h), so a crash, an exception or an endless loop fails that
+// check alone. A check's tags: the exercise's name, its points ("[points=3]"), and
+// kRenderCheckTag when it renders.
 #pragma once
 
 #include <cmath>
@@ -15,6 +17,7 @@
 #include <catch2/catch.hpp>
 #include <glm/vec3.hpp>
 
+#include "shadelab/grading/lang.h"
 #include "shadelab/raster.h"
 #include "shadelab/scene.h"
 #include "shadelab/steps.h"
@@ -47,7 +50,6 @@ inline const StepFunctions& reference() {
 
 // --- words ----------------------------------------------------------------------------------
 
-enum class Lang { English, Japanese, JapaneseEnglish };
 void set_lang(Lang lang);
 // The text in the grader's language (ja+en: the Japanese, then the English on its own line).
 std::string say(const std::string& en, const std::string& ja);
@@ -129,6 +131,10 @@ private:
 };
 
 // --- inside the rasterizer ------------------------------------------------------------------
+
+// The tag of a check that calls check_render: `--traces` runs these checks alone. In a suite,
+// TEST_CASE("edge_I: inside the rasterizer …", "[edge_I][points=3][render]").
+inline constexpr const char* kRenderCheckTag = "render";
 
 // A lesson scene (lessons/scenes/<file>) as a check renders it.
 struct RenderCase {

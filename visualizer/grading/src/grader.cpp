@@ -1,6 +1,6 @@
 // The grading suites' toolkit (grader.h): the candidate, the words, comparisons with slips,
 // and the render check that compares the candidate's trace with the reference's.
-#include "grader.h"
+#include "shadelab/grading/grader.h"
 
 #include <algorithm>
 #include <cstdio>

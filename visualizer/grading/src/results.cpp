@@ -1,6 +1,6 @@
 // Grading results as JSON (the grader's output), Gradescope's results.json, JUnit XML and a
 // score table (results.h).
-#include "results.h"
+#include "shadelab/grading/results.h"
 
 #include <cstdio>
 #include <stdexcept>

@@ -1,0 +1,27 @@
+// One exercise of a student's project graded as `shadelab grade` grades it: its module built
+// (student_build.h), the grader run on it (every check in its own process with a time limit),
+// and the grader's results read back (results.h).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "shadelab/grading/exercise_list.h"
+#include "shadelab/grading/lang.h"
+#include "shadelab/grading/results.h"
+
+namespace shadelab::exercises {
+
+struct StudentGrading {
+    Lang lang = Lang::English;
+    double time_limit = 10.0;  // seconds each check may run
+    std::string images;        // where a render that differs is written as a PNG; empty: none
+};
+
+// Exercise e of the project in `dir` (configure_exercises has run). When the file does not
+// build or the grader cannot load the module, one check "build" of e's points at 0
+// (CheckStatus::NotBuilt) says why.
+ExerciseResult grade_student_exercise(const std::filesystem::path& dir, const ExerciseEntry& e,
+                                      const StudentGrading& how);
+
+}  // namespace shadelab::exercises

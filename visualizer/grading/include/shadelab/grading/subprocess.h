@@ -1,0 +1,54 @@
+// A child process whose output is read through a pipe: a program run with its arguments (no
+// shell), or a function of this program run in a fork. The one way the grading module runs
+// anything: the student's build (cmake), the grader run by the command line, and each check
+// the grader runs in a process of its own with a time limit.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace shadelab::exercises {
+
+struct SubprocessOptions {
+    // Seconds the child may run; 0: no limit. With a limit the child runs in a process group
+    // of its own, which is killed as a whole (SIGKILL) when the limit passes, and the child
+    // is killed too when this process dies first (an interrupted grader leaves no loop behind).
+    double time_limit = 0.0;
+    std::size_t max_output = 0;  // bytes of output kept (the rest is read and dropped); 0: all
+    bool capture_stderr = true;  // the child's standard error into `output` too, else inherited
+};
+
+struct SubprocessResult {
+    bool started = false;  // false: no pipe or no fork; `error` says which ("pipe: …")
+    std::string error;
+    int wait_status = 0;     // as waitpid(2) gives it: test with exited(), exit_code() …
+    bool timed_out = false;  // killed at the time limit
+    std::string output;      // standard output (and error), at most max_output bytes
+    bool truncated = false;  // more output came than max_output
+    double seconds = 0.0;    // from just before the fork to the child's end
+
+    bool exited() const;
+    int exit_code() const;  // the exit status when exited(), else -1
+    bool signaled() const;
+    int signal() const;  // the signal that ended it when signaled(), else 0
+    // The status as a shell gives it: the exit status, 128 + the signal, or 127 when the child
+    // did not start (or the program could not be run).
+    int shell_status() const;
+};
+
+// Runs the program args[0] (searched on PATH when it has no slash) with args. When it cannot
+// be run, the child writes "cannot run PROGRAM" to its standard error and exits with 127.
+SubprocessResult run_subprocess(const std::vector<std::string>& args,
+                                const SubprocessOptions& options = {});
+// Runs `body` in a forked child, which then exits with body's return value (after flushing
+// stdio); nothing is exec'd, so the child has this process's state at the fork.
+SubprocessResult run_in_subprocess(const std::function<int()>& body,
+                                   const SubprocessOptions& options = {});
+
+// A program run to its end, its standard output and error appended to `output`: the shell
+// status (the exit status, 128 + a signal, 127 when it could not be started).
+int run_program(const std::vector<std::string>& args, std::string& output);
+
+}  // namespace shadelab::exercises
