@@ -47,7 +47,7 @@ endif()
 # --- Modules: dependencies point towards algorithms ---------------------------------------
 add_subdirectory(algorithms)            # shadelab::algorithms  GLM + std only
 add_subdirectory(visualizer/formats)    # shadelab::formats     + JSON, OBJ
-add_subdirectory(visualizer/lessons)    # shadelab::lessons     + JSON (lesson files)
+add_subdirectory(visualizer/course)    # shadelab::course     + JSON (lesson files)
 add_subdirectory(visualizer/figures)    # shadelab::figures     + Cairo, Pango, giflib
 if(SHADELAB_BUILD_APP)
     add_subdirectory(visualizer/app)       # shadelab::app      + SDL2, ImGui, GL

@@ -20,7 +20,7 @@ endfunction()
 shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
 # nlohmann_json: trace_file_test parses the JSON export (formats keeps it PRIVATE).
 shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)
-shadelab_add_tests(tests_lessons lessons shadelab::lessons)
+shadelab_add_tests(tests_course course shadelab::course)
 # The figures (Cairo, Pango); stb reads the PNGs back to compare with the references.
 shadelab_add_tests(tests_figures figures shadelab::figures PkgConfig::STB)
 if(SHADELAB_BUILD_APP)
@@ -179,7 +179,7 @@ tr -d ' \n' <"$p" | grep -qF '"attempts":{"5":2}' || { echo "FAIL: attempt 2 not
 tr -d ' \n' <"$p" | grep -qF '"attempts":{"5":2}' || { echo "FAIL: show dropped attempt 2"; cat "$p"; exit 1; }
 "$exe" lesson show "$l" --step 6 --attempt 0 >/dev/null || { echo "FAIL: show --attempt 0 exited with $?"; exit 1; }
 ! grep -qF '"attempts"' "$p" || { echo "FAIL: attempt 0 not kept"; cat "$p"; exit 1; }
-err=$("$exe" lesson check tests/lessons/data/bad_reference.json 2>&1); code=$?
+err=$("$exe" lesson check tests/course/data/bad_reference.json 2>&1); code=$?
 printf '%s\n' "$err"
 [ "$code" -eq 1 ] || { echo "FAIL: bad lesson exited with $code, expected 1"; exit 1; }
 printf '%s\n' "$err" | grep -qF 'bad_reference.json: /steps/1/triangle: triangle 40 does not exist; the scene has 1' ||

@@ -75,7 +75,7 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
     std::size_t questions = 0;
     for (std::size_t k = 0; k < n; ++k) {
         REQUIRE(s.step == k);
-        const lessons::Step& st = s.lesson->steps[k];
+        const course::Step& st = s.lesson->steps[k];
         // The player shows the step's state: its target is the current step, by meaning.
         if (st.target) CHECK(to_string(player.current_name()) == to_string(*st.target));
         if (s.question) {
@@ -85,8 +85,8 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
             CHECK_FALSE(next_step(s, ui));
             // A wrong kind of answer is refused with an error, and nothing is revealed.
             CHECK_THROWS_AS(check_answer(s, "not an answer", Language::English), InputError);
-            const lessons::Feedback& f =
-                check_answer(s, lessons::answer_text(*s.question), Language::English);
+            const course::Feedback& f =
+                check_answer(s, course::answer_text(*s.question), Language::English);
             CHECK(f.correct);
             CHECK_FALSE(f.lines.empty());
         }
@@ -102,10 +102,10 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
     CHECK(s.step == n - 2);
     CHECK(next_step(s, ui));
     // The progress file holds every question answered right, and reopening resumes there.
-    const lessons::Progress p = lessons::read_progress(progress);
+    const course::Progress p = course::read_progress(progress);
     const auto& lp = p.lessons.at(s.lesson->id);
     CHECK(lp.answered.size() == questions);
-    CHECK(lessons::summary(p, *s.lesson) ==
+    CHECK(course::summary(p, *s.lesson) ==
           std::to_string(questions) + "/" + std::to_string(questions));
     LessonSession again;
     PlayerUi ui2;
@@ -116,7 +116,7 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
 
 TEST_CASE("lesson panel: every shipped lesson driven to its last step as a student would",
           "[lessons][drive]") {
-    const auto files = lessons::list_lessons(kLessons);
+    const auto files = course::list_lessons(kLessons);
     REQUIRE(files.size() == 14);
     for (const auto& file : files) {
         INFO(file.string());
@@ -133,9 +133,9 @@ TEST_CASE("lesson panel: every shipped lesson driven to its last step as a stude
         REQUIRE(lines.size() == n);
         CHECK(lines.back().rfind("step " + std::to_string(n) + "/" + std::to_string(n), 0) == 0);
         const bool last_asks = s.lesson->steps[n - 1].question.has_value();
-        CHECK(lessons::summary(s.progress, *s.lesson) ==
+        CHECK(course::summary(s.progress, *s.lesson) ==
               std::to_string(questions - (last_asks ? 1 : 0)) + "/" + std::to_string(questions));
-        const lessons::Step& last = s.lesson->steps[n - 1];
+        const course::Step& last = s.lesson->steps[n - 1];
         if (last.target) CHECK(to_string(ui.player->current_name()) == to_string(*last.target));
     }
 }
@@ -156,8 +156,8 @@ TEST_CASE("lesson panel: a wrong answer's feedback is the lessons module's, with
         CHECK_FALSE(s.feedback->correct);
         // The same lines as the lessons module grades the same question with (and as
         // `shadelab lesson answer --step 5 0.761` prints).
-        const lessons::QuestionInstance q = lessons::pose(*s.lesson, 4, 0);
-        const lessons::Feedback module = lessons::grade(q, "0.761", lesson_lang(lang));
+        const course::QuestionInstance q = course::pose(*s.lesson, 4, 0);
+        const course::Feedback module = course::grade(q, "0.761", lesson_lang(lang));
         CHECK(s.feedback->lines == module.lines);
         REQUIRE(s.feedback->slip);
         CHECK(std::abs(s.feedback->slip->value - 0.761) < 0.001);
@@ -174,18 +174,18 @@ TEST_CASE("lesson panel: a wrong answer's feedback is the lessons module's, with
         const auto lines = split_lines(log);
         REQUIRE(lines.size() == 5 + 1 + module.lines.size());
         CHECK(lines[4].rfind("step 5/6", 0) == 0);
-        CHECK(lines[5] == lessons::in_language(q.prompt, lesson_lang(lang)));
+        CHECK(lines[5] == course::in_language(q.prompt, lesson_lang(lang)));
         CHECK(std::vector<std::string>(lines.begin() + 6, lines.end()) == module.lines);
         // Steps 1 to 4 were answered right on the way; the wrong answer counts nothing.
-        CHECK(lessons::summary(s.progress, *s.lesson) == "4/6");
+        CHECK(course::summary(s.progress, *s.lesson) == "4/6");
     }
 }
 
 TEST_CASE("lesson panel: a drive the lesson cannot take is refused, naming the option",
           "[lessons][drive][errors]") {
-    const lessons::Lesson gouraud = lessons::load_lesson(kGouraud);
-    const lessons::Lesson shading = lessons::load_lesson(kLesson);
-    const auto refused = [](const lessons::Lesson& l, const LessonDrive& d,
+    const course::Lesson gouraud = course::load_lesson(kGouraud);
+    const course::Lesson shading = course::load_lesson(kLesson);
+    const auto refused = [](const course::Lesson& l, const LessonDrive& d,
                             const std::string& says) {
         INFO(says);
         CHECK_THROWS_WITH(check_drive(l, d, Language::English), Contains(says));
@@ -204,7 +204,7 @@ TEST_CASE("lesson panel: a drive the lesson cannot take is refused, naming the o
             "--answer: step 5: expected a number, got \"abc\"");
     refused(gouraud, {5, 0, std::string("")}, "expected a number");
     refused(gouraud, {2, 0, std::string("v9")}, "expected one of v");
-    const lessons::Lesson phong = lessons::load_lesson(kLessons / "05_phong_specular.json");
+    const course::Lesson phong = course::load_lesson(kLessons / "05_phong_specular.json");
     refused(phong, {4, 0, std::string("12")}, "expected a pixel x,y");
     // What can be driven is not refused.
     CHECK_NOTHROW(check_drive(gouraud, {6, 3, std::string("0.5")}, Language::English));
@@ -222,7 +222,7 @@ TEST_CASE("lesson panel: new numbers pose the next attempt, and the player follo
     (void)drive(s, a.player, {6, 0, std::nullopt}, Language::English);
     REQUIRE(s.step == 5);  // step 6: I_p (r) at pixel (24, 18) of a random triangle
     REQUIRE(can_draw_new_numbers(s));
-    const lessons::QuestionInstance first = *s.question;
+    const course::QuestionInstance first = *s.question;
     CHECK(first.attempt == 0);
     const Player& player = *a.player.player;
     // The player shows the drawn triangle, not the lesson's own: the answer read from the
@@ -238,23 +238,23 @@ TEST_CASE("lesson panel: new numbers pose the next attempt, and the player follo
     new_numbers(s, a.player);
     REQUIRE(s.question);
     CHECK(s.question->attempt == 1);
-    const lessons::QuestionInstance module = lessons::pose(*s.lesson, 5, 1);
+    const course::QuestionInstance module = course::pose(*s.lesson, 5, 1);
     CHECK(s.question->drawn == module.drawn);
     CHECK(s.question->drawn != first.drawn);
     CHECK(s.question->expected == module.expected);
     CHECK(std::abs(s.question->expected - first.expected) > 0.005);  // a different answer
-    CHECK(lessons::answer_text(*s.question) == lessons::answer_text(module));
+    CHECK(course::answer_text(*s.question) == course::answer_text(module));
     CHECK(std::abs(player_I_p() - module.expected) < 1e-5);
     CHECK(to_string(player.current_name()) == to_string(*s.lesson->steps[5].target));
     // The old answer is no longer right; the new one is.
-    CHECK_FALSE(check_answer(s, lessons::answer_text(first), Language::English).correct);
-    CHECK(check_answer(s, lessons::answer_text(module), Language::English).correct);
+    CHECK_FALSE(check_answer(s, course::answer_text(first), Language::English).correct);
+    CHECK(check_answer(s, course::answer_text(module), Language::English).correct);
 
     // The key N: attempt 2; remembered in the progress file, and reopening poses attempt 2.
     apply_shortcut(a, Shortcut::NewNumbers);
     CHECK(s.question->attempt == 2);
-    CHECK(s.question->expected == lessons::pose(*s.lesson, 5, 2).expected);
-    CHECK(lessons::attempt_of(lessons::read_progress(progress), *s.lesson, 5) == 2);
+    CHECK(s.question->expected == course::pose(*s.lesson, 5, 2).expected);
+    CHECK(course::attempt_of(course::read_progress(progress), *s.lesson, 5) == 2);
     AppState b;
     open_lesson(b.lesson, kGouraud, b.player, progress);
     CHECK(b.lesson.step == 5);
@@ -286,9 +286,9 @@ TEST_CASE("lesson panel: a calculator question's new numbers leave the player's 
     const double before = s.question->expected;
     // Attempts 0 and 1 of seed 7 both draw θ = 43° (`shadelab lesson show
     // lessons/lessons/04_lambert.json --step 4 --attempt 1`): the button skips to attempt 2.
-    CHECK_THAT(lessons::in_language(s.question->prompt, lessons::Lang::English),
+    CHECK_THAT(course::in_language(s.question->prompt, course::Lang::English),
                Contains("(θ = 43°)"));
-    REQUIRE(lessons::pose(*s.lesson, 3, 1).drawn == s.question->drawn);
+    REQUIRE(course::pose(*s.lesson, 3, 1).drawn == s.question->drawn);
     new_numbers(s, ui);
     CHECK(s.question->attempt == 2);
     CHECK(s.question->drawn == "θ = 35°");
@@ -309,7 +309,7 @@ TEST_CASE("lesson panel: a step's show mode selects the player's comparison and 
     PlayerUi ui;
     LessonSession s;
     open_lesson(s, kLessons / "08_flat_mach_bands.json", ui, {});
-    REQUIRE(s.lesson->steps[1].show == lessons::Show::RowProfile);
+    REQUIRE(s.lesson->steps[1].show == course::Show::RowProfile);
     CHECK(ui.view == PlayerView::Inspector);
     REQUIRE(next_step(s, ui));
     CHECK(ui.view == PlayerView::Compare);
@@ -322,7 +322,7 @@ TEST_CASE("lesson panel: a step's show mode selects the player's comparison and 
     CHECK(ui.view == PlayerView::Inspector);
     CHECK(ui.view_requested);
     CHECK(ui.profile_row == -1);
-    check_answer(s, lessons::answer_text(*s.question), Language::English);
+    check_answer(s, course::answer_text(*s.question), Language::English);
     REQUIRE(next_step(s, ui));  // step 4: the row profile again
     CHECK(ui.view == PlayerView::Compare);
     CHECK(ui.profile_row == 110);
@@ -346,11 +346,11 @@ TEST_CASE("lesson panel: a step's show mode selects the player's comparison and 
     CHECK(ui1.view == PlayerView::Compare);
     CHECK(ui1.profile_row == -1);
     // The mapping itself.
-    lessons::Step st;
+    course::Step st;
     CHECK_FALSE(step_view(st));
-    st.show = lessons::Show::Image;
+    st.show = course::Show::Image;
     CHECK_FALSE(step_view(st));
-    st.show = lessons::Show::RowProfile;
+    st.show = course::Show::RowProfile;
     st.row = 42;
     REQUIRE(step_view(st));
     CHECK(step_view(st)->view == PlayerView::Compare);
@@ -418,9 +418,9 @@ TEST_CASE("shadelab app --lesson-step under Xvfb: every shipped lesson stepped t
           "[app][e2e][lessons]") {
     const std::string png =
         (std::filesystem::temp_directory_path() / "shadelab_e2e_lesson.png").string();
-    for (const auto& file : lessons::list_lessons(kLessons)) {
+    for (const auto& file : course::list_lessons(kLessons)) {
         INFO(file.string());
-        const lessons::Lesson l = lessons::load_lesson(file, false);
+        const course::Lesson l = course::load_lesson(file, false);
         const std::string n = std::to_string(l.steps.size());
         std::filesystem::remove(png);
         const Run r = run_cli("--lesson \"" + file.string() + "\" --lesson-step " + n +
@@ -445,9 +445,9 @@ TEST_CASE("shadelab app --answer under Xvfb: a wrong answer's feedback, a right 
     INFO(wrong.out << wrong.err);
     REQUIRE(wrong.code == 0);
     // What the window shows is what the lessons module says (and `shadelab lesson answer`).
-    const lessons::Lesson l = lessons::load_lesson(kGouraud);
-    const lessons::QuestionInstance q = lessons::pose(l, 4, 0);
-    const lessons::Feedback f = lessons::grade(q, "0.761", lessons::Lang::English);
+    const course::Lesson l = course::load_lesson(kGouraud);
+    const course::QuestionInstance q = course::pose(l, 4, 0);
+    const course::Feedback f = course::grade(q, "0.761", course::Lang::English);
     std::string expected = q.prompt.en + "\n";
     for (const std::string& line : f.lines) expected += line + "\n";
     expected += "wrote " + wrong_png + "\n";
@@ -481,7 +481,7 @@ TEST_CASE("shadelab app --lesson-step refuses what the lesson cannot do, with ex
          "asks no question; the steps with one are 3, 4"},
         {lesson + " --lesson-step 0", "--lesson-step"},
         {"--lesson-step 2", "--lesson"},  // needs a lesson
-        {"--lesson \"" + (kSource / "tests/lessons/data/bad_reference.json").string() +
+        {"--lesson \"" + (kSource / "tests/course/data/bad_reference.json").string() +
              "\" --lesson-step 1",
          "bad_reference.json: /steps/1/triangle: triangle 40 does not exist"},
     };

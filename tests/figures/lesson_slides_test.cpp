@@ -10,12 +10,12 @@
 
 #include "figure_test_files.h"
 #include "png_compare.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/question.h"
 #include "shadelab/derivation.h"
 #include "shadelab/error.h"
 #include "shadelab/figures/figure.h"
 #include "shadelab/formats/scene_file.h"
-#include "shadelab/lessons/lesson.h"
-#include "shadelab/lessons/question.h"
 #include "shadelab/raster.h"
 
 namespace fs = std::filesystem;
@@ -113,10 +113,10 @@ TEST_CASE("lesson slides: a title page, a slide per step, and an answer slide pe
     make_figure(f, kLessons);
     CHECK(pdf_pages(f.out) == 6);
     // Every shipped lesson: the count from the lesson as loaded.
-    for (const fs::path& file : lessons::list_lessons(kLessons / "lessons")) {
-        const lessons::Lesson L = lessons::load_lesson(file);
+    for (const fs::path& file : course::list_lessons(kLessons / "lessons")) {
+        const course::Lesson L = course::load_lesson(file);
         std::size_t questions = 0;
-        for (const lessons::Step& s : L.steps) questions += s.question.has_value();
+        for (const course::Step& s : L.steps) questions += s.question.has_value();
         Request each = slides(file, Format::Pdf, "each_" + file.stem().string());
         make_figure(each, kLessons);
         INFO(file.string());
@@ -189,8 +189,8 @@ TEST_CASE(
     "prints them, in English and Japanese") {
     // 08_flat_mach_bands.json step 1: triangle 78 of the coarse sphere, flat shaded, no
     // question: the slide shows the triangle's derivation (its face's lighting, its vertices).
-    const lessons::Lesson L = lessons::load_lesson(kFlat);
-    const lessons::Rendered rendered = lessons::render_state(lessons::state_at(L, 0));
+    const course::Lesson L = course::load_lesson(kFlat);
+    const course::Rendered rendered = course::render_state(course::state_at(L, 0));
     const RecordRef ref = find_step(rendered.trace, *L.steps[0].target);
     REQUIRE(ref.kind == RecordKind::Triangles);
     // And from the algorithms alone: the face's lighting record gives the flat I.
@@ -206,8 +206,8 @@ TEST_CASE(
         const std::vector<std::string> t = test::svg_texts(w.files[1]);
         INFO(w.files[1].string());
         CHECK(has_text(t, as_drawn(ja ? L.steps[0].narration.ja : L.steps[0].narration.en)));
-        const std::vector<std::string> lines = lessons::derivation_text(
-            rendered, ref, ja ? lessons::Lang::Japanese : lessons::Lang::English);
+        const std::vector<std::string> lines = course::derivation_text(
+            rendered, ref, ja ? course::Lang::Japanese : course::Lang::English);
         REQUIRE(lines.size() >= 3);
         for (const std::string& line : lines) {
             INFO(line);

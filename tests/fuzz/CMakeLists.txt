@@ -9,7 +9,7 @@ set(SHADELAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recove
                         -fno-omit-frame-pointer)
 # The readers and everything they call are instrumented too (coverage and sanitizers), not
 # only the entry points: the flags go to every target of this build.
-foreach(lib shadelab_algorithms shadelab_formats shadelab_lessons)
+foreach(lib shadelab_algorithms shadelab_formats shadelab_course)
     if(TARGET ${lib})
         target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                               -fno-sanitize-recover=undefined
@@ -26,7 +26,7 @@ endforeach()
 target_compile_definitions(fuzz_scene PRIVATE
     SHADELAB_FUZZ_OBJ_DIR="${PROJECT_SOURCE_DIR}/tests/formats/data")
 add_executable(fuzz_lesson fuzz_lesson.cpp)
-target_link_libraries(fuzz_lesson PRIVATE shadelab::lessons shadelab_warnings)
+target_link_libraries(fuzz_lesson PRIVATE shadelab::course shadelab_warnings)
 target_compile_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
 target_link_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
 target_compile_definitions(fuzz_lesson PRIVATE

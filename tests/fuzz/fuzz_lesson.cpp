@@ -7,14 +7,14 @@
 #include <string_view>
 
 #include "fuzz_common.h"
-#include "shadelab/lessons/lesson.h"
+#include "shadelab/course/lesson.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const std::filesystem::path base_dir = SHADELAB_FUZZ_LESSON_DIR;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     try {
-        const shadelab::lessons::Lesson lesson =
-            shadelab::lessons::parse_lesson(text, shadelab::fuzz::kLabel, base_dir, false);
+        const shadelab::course::Lesson lesson =
+            shadelab::course::parse_lesson(text, shadelab::fuzz::kLabel, base_dir, false);
         (void)lesson;
     } catch (const shadelab::InputError& e) {
         shadelab::fuzz::check_error(e);

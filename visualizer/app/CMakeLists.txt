@@ -26,7 +26,7 @@ add_library(shadelab_app
 )
 add_library(shadelab::app ALIAS shadelab_app)
 target_include_directories(shadelab_app PUBLIC include)
-target_link_libraries(shadelab_app PUBLIC shadelab::algorithms shadelab::formats shadelab::lessons
+target_link_libraries(shadelab_app PUBLIC shadelab::algorithms shadelab::formats shadelab::course
                       PRIVATE PkgConfig::IMGUI PkgConfig::SDL2 PkgConfig::FREETYPE
                               PkgConfig::FONTCONFIG PkgConfig::STB OpenGL::GL ${CMAKE_DL_LIBS}
                               shadelab_warnings)

@@ -13,7 +13,7 @@ add_executable(shadelab
     options.cpp
     cmd_grade.cpp
 )
-target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats shadelab::lessons shadelab::figures
+target_link_libraries(shadelab PRIVATE shadelab::algorithms shadelab::formats shadelab::course shadelab::figures
                       CLI11::CLI11
                       $<$<BOOL:${SHADELAB_BUILD_APP}>:shadelab::app> shadelab_warnings)
 target_compile_definitions(shadelab PRIVATE

@@ -14,12 +14,12 @@
 #include "commands.h"
 #include "lang.h"
 #include "options.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/progress.h"
+#include "shadelab/course/question.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
-#include "shadelab/lessons/lesson.h"
-#include "shadelab/lessons/progress.h"
-#include "shadelab/lessons/question.h"
-#include "shadelab/lessons/step_view.h"
 
 namespace shadelab::cli {
 
@@ -44,14 +44,14 @@ std::optional<std::uint64_t> given_attempt(const LessonArgs& a) {
     return a.attempt_given ? std::optional<std::uint64_t>(a.attempt) : std::nullopt;
 }
 
-lessons::Lang lesson_lang(const std::string& text) {
+course::Lang lesson_lang(const std::string& text) {
     switch (parse_lang(text)) {
         case Lang::Japanese:
-            return lessons::Lang::Japanese;
+            return course::Lang::Japanese;
         case Lang::JapaneseEnglish:
-            return lessons::Lang::JapaneseEnglish;
+            return course::Lang::JapaneseEnglish;
         default:
-            return lessons::Lang::English;
+            return course::Lang::English;
     }
 }
 
@@ -67,7 +67,7 @@ void print(const std::string& text, const std::string& indent = "") {
     }
 }
 
-std::size_t step_index(const lessons::Lesson& lesson, int step, Lang l) {
+std::size_t step_index(const course::Lesson& lesson, int step, Lang l) {
     if (step < 1 || std::size_t(step) > lesson.steps.size())
         throw InputError(
             ErrorCode::BadArgument, "--step",
@@ -79,26 +79,26 @@ std::size_t step_index(const lessons::Lesson& lesson, int step, Lang l) {
     return std::size_t(step - 1);
 }
 
-std::string mode_name(const lessons::StepState& s) {
+std::string mode_name(const course::StepState& s) {
     return std::string(to_string(s.options.shading.value_or(s.scene.shading)));
 }
 
-void print_question(const lessons::QuestionInstance& q, lessons::Lang lang, Lang l) {
+void print_question(const course::QuestionInstance& q, course::Lang lang, Lang l) {
     std::printf("\n%s\n", tr(l, "Question:", "問題:").c_str());
     print(in_language(q.prompt, lang), "  ");
-    if (q.question.kind == lessons::QuestionKind::Choice) {
+    if (q.question.kind == course::QuestionKind::Choice) {
         for (std::size_t i = 0; i < q.choices.size(); ++i)
             std::printf(
                 "  %zu) %s  %s\n", i + 1, q.choices[i].id.c_str(),
                 in_language(q.choices[i].label,
-                            lang == lessons::Lang::JapaneseEnglish ? lessons::Lang::Japanese : lang)
+                            lang == course::Lang::JapaneseEnglish ? course::Lang::Japanese : lang)
                     .c_str());
     }
     const std::string how =
-        q.question.kind == lessons::QuestionKind::Number
+        q.question.kind == course::QuestionKind::Number
             ? tr(l, "a number, within ± " + format_number(q.question.tolerance, 4),
                  "数値（許容誤差 ± " + format_number(q.question.tolerance, 4) + "）")
-        : q.question.kind == lessons::QuestionKind::Choice
+        : q.question.kind == course::QuestionKind::Choice
             ? tr(l, "the id or number of a choice", "選択肢の id か番号")
             : tr(l, "a pixel x,y, within " + std::to_string(int(q.question.tolerance)) + " pixels",
                  "画素 x,y（" + std::to_string(int(q.question.tolerance)) + " 画素以内）");
@@ -109,13 +109,13 @@ void print_question(const lessons::QuestionInstance& q, lessons::Lang lang, Lang
 }
 
 // The profile of one row: I_p (the image's values) at up to 24 columns where something is drawn.
-void print_row_profile(const lessons::RowProfile& profile, Lang l) {
+void print_row_profile(const course::RowProfile& profile, Lang l) {
     const int row = profile.y;
     std::printf("\n%s\n", tr(l, "row profile y = " + std::to_string(row) + " (x: r g b)",
                              "行 y = " + std::to_string(row) + " の明るさ (x: r g b)")
                               .c_str());
-    std::vector<lessons::RowSample> drawn;
-    for (const lessons::RowSample& c : profile.columns)
+    std::vector<course::RowSample> drawn;
+    for (const course::RowSample& c : profile.columns)
         if (c.drawn) drawn.push_back(c);
     if (drawn.empty()) {
         std::printf(
@@ -131,12 +131,12 @@ void print_row_profile(const lessons::RowProfile& profile, Lang l) {
     }
 }
 
-void print_comparison(const std::vector<lessons::ModeRender>& modes, Lang l) {
+void print_comparison(const std::vector<course::ModeRender>& modes, Lang l) {
     std::printf(
         "\n%s\n",
         tr(l, "the three shading modes on this scene:", "この場面での 3 つのシェーディング:")
             .c_str());
-    for (const lessons::ModeRender& m : modes) {
+    for (const course::ModeRender& m : modes) {
         const RenderStats& st = m.stats;
         std::printf("  %-8s %s\n", std::string(to_string(m.mode)).c_str(),
                     tr(l,
@@ -150,7 +150,7 @@ void print_comparison(const std::vector<lessons::ModeRender>& modes, Lang l) {
 
 // The rendering equation estimated (16 paths per pixel, 3 bounces) beside the local model:
 // around the step's pixel when it points at one, and the rays traced.
-void print_path_trace(const lessons::PathTraceView& pt, const LessonArgs& a, Lang l) {
+void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Lang l) {
     if (!a.image.empty()) {
         const fs::path p(a.image);
         formats::write_png(
@@ -180,25 +180,25 @@ void print_path_trace(const lessons::PathTraceView& pt, const LessonArgs& a, Lan
                     .c_str());
 }
 
-void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
+void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
     const Lang l = parse_lang(a.lang);
-    const lessons::Lang lang = lesson_lang(a.lang);
-    const lessons::Step& s = lesson.steps[k];
-    const lessons::StepState state = lessons::state_at(lesson, k);
+    const course::Lang lang = lesson_lang(a.lang);
+    const course::Step& s = lesson.steps[k];
+    const course::StepState state = course::state_at(lesson, k);
     std::string head = tr(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
                        std::to_string(lesson.steps.size());
     if (!s.title.en.empty())
-        head += ": " + in_language(s.title, lang == lessons::Lang::JapaneseEnglish
-                                                ? lessons::Lang::Japanese
+        head += ": " + in_language(s.title, lang == course::Lang::JapaneseEnglish
+                                                ? course::Lang::Japanese
                                                 : lang);
     head +=
         "  [" + mode_name(state) + (s.target ? ", " + to_string(*s.target) : std::string()) + "]";
     std::printf("%s\n", head.c_str());
     print(in_language(s.narration, lang), "  ");
     if (!detail) return;
-    const lessons::Rendered r = lessons::render_state(state);
+    const course::Rendered r = course::render_state(state);
     if (!a.image.empty()) formats::write_png(a.image, r.image);
-    const lessons::Show show = lessons::show_of(s);
+    const course::Show show = course::show_of(s);
     std::printf("\n%s\n",
                 tr(l,
                    std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
@@ -208,24 +208,24 @@ void show_step(const lessons::Lesson& lesson, std::size_t k, const LessonArgs& a
                        mode_name(state) + " シェーディング, 照明計算 " +
                        std::to_string(r.stats.lighting_evaluations) + " 回")
                     .c_str());
-    if (s.target && show != lessons::Show::Comparison && show != lessons::Show::RowProfile) {
+    if (s.target && show != course::Show::Comparison && show != course::Show::RowProfile) {
         const RecordRef ref = find_step(r.trace, *s.target, lesson.file);
         std::printf("\n");
-        for (const std::string& line : lessons::derivation_text(r, ref, lang, a.precision))
+        for (const std::string& line : course::derivation_text(r, ref, lang, a.precision))
             std::printf("%s\n", line.c_str());
     }
-    if (show == lessons::Show::Comparison) print_comparison(lessons::step_comparison(state), l);
-    if (show == lessons::Show::RowProfile) print_row_profile(lessons::step_row_profile(s, r), l);
-    if (show == lessons::Show::PathTrace)
-        print_path_trace(lessons::step_path_trace(s, state, r), a, l);
-    if (s.question) print_question(lessons::pose(lesson, k, a.attempt), lang, l);
+    if (show == course::Show::Comparison) print_comparison(course::step_comparison(state), l);
+    if (show == course::Show::RowProfile) print_row_profile(course::step_row_profile(s, r), l);
+    if (show == course::Show::PathTrace)
+        print_path_trace(course::step_path_trace(s, state, r), a, l);
+    if (s.question) print_question(course::pose(lesson, k, a.attempt), lang, l);
 }
 
 // The student's progress (progress.h): read, changed, written back. A progress file that
 // cannot be read or written is said on stderr and otherwise left alone: the lesson goes on.
-lessons::Progress load_progress() {
+course::Progress load_progress() {
     try {
-        return lessons::read_progress(lessons::progress_file());
+        return course::read_progress(course::progress_file());
     } catch (const InputError& e) {
         std::fprintf(stderr, "shadelab: progress not read: %s\n", e.what());
         return {};
@@ -234,17 +234,17 @@ lessons::Progress load_progress() {
 // `attempt`: the attempt an explicit --attempt posed the step's question with. For a question
 // that draws random parameters it is kept as the lesson panel keeps its New numbers, so both
 // come back to the same numbers; without --attempt the kept attempt is left as it is.
-void save_progress(const lessons::Lesson& lesson, std::size_t step, bool correct,
+void save_progress(const course::Lesson& lesson, std::size_t step, bool correct,
                    std::optional<std::uint64_t> attempt) {
-    const fs::path file = lessons::progress_file();
+    const fs::path file = course::progress_file();
     if (file.empty()) return;
     try {
-        lessons::Progress p = lessons::read_progress(file);
-        lessons::record(p, lesson, step, correct);
+        course::Progress p = course::read_progress(file);
+        course::record(p, lesson, step, correct);
         const auto& question = lesson.steps[step].question;
         if (attempt && question && question->random)
-            lessons::record_attempt(p, lesson, step, *attempt);
-        lessons::write_progress(file, p);
+            course::record_attempt(p, lesson, step, *attempt);
+        course::write_progress(file, p);
     } catch (const InputError& e) {
         std::fprintf(stderr, "shadelab: progress not saved: %s\n", e.what());
     }
@@ -259,33 +259,33 @@ fs::path default_lesson_dir(const std::string& given) {
 
 void run_list(const LessonArgs& a) {
     const Lang l = parse_lang(a.lang);
-    const lessons::Lang lang = lesson_lang(a.lang);
+    const course::Lang lang = lesson_lang(a.lang);
     const fs::path dir = default_lesson_dir(a.dir);
-    const auto files = lessons::list_lessons(dir);
+    const auto files = course::list_lessons(dir);
     if (files.empty())
         throw InputError(
             ErrorCode::MissingFile, dir.string(),
             tr(l, "no lesson files (*.json) here", "レッスンファイル (*.json) がない"));
-    const lessons::Progress progress = load_progress();
+    const course::Progress progress = load_progress();
     for (const fs::path& f : files) {
-        const lessons::Lesson lesson = lessons::load_lesson(f, false);
+        const course::Lesson lesson = course::load_lesson(f, false);
         const std::string shown = fs::exists("lessons/lessons") || !a.dir.empty()
                                       ? f.string()
                                       : "lessons/lessons/" + f.filename().string();
         std::printf(
             "%-44s %-6s %s (%zu %s, %s %s)\n", shown.c_str(), lesson.section.c_str(),
             in_language(lesson.title,
-                        lang == lessons::Lang::JapaneseEnglish ? lessons::Lang::Japanese : lang)
+                        lang == course::Lang::JapaneseEnglish ? course::Lang::Japanese : lang)
                 .c_str(),
             lesson.steps.size(), tr(l, "steps", "ステップ").c_str(),
-            lessons::summary(progress, lesson).c_str(), tr(l, "answered", "正解").c_str());
+            course::summary(progress, lesson).c_str(), tr(l, "answered", "正解").c_str());
     }
 }
 
 void run_check(const LessonArgs& a) {
     const Lang l = parse_lang(a.lang);
     for (const std::string& file : a.files) {
-        const lessons::Lesson lesson = lessons::load_lesson(file);
+        const course::Lesson lesson = course::load_lesson(file);
         std::size_t questions = 0;
         for (const auto& s : lesson.steps) questions += s.question.has_value();
         std::printf(
@@ -300,8 +300,8 @@ void run_check(const LessonArgs& a) {
 }
 
 void run_show(const LessonArgs& a) {
-    const lessons::Lang lang = lesson_lang(a.lang);
-    const lessons::Lesson lesson = lessons::load_lesson(a.file);
+    const course::Lang lang = lesson_lang(a.lang);
+    const course::Lesson lesson = course::load_lesson(a.file);
     const Lang l = parse_lang(a.lang);
     if (a.step > 0) {
         const std::size_t k = step_index(lesson, a.step, l);
@@ -312,7 +312,7 @@ void run_show(const LessonArgs& a) {
     std::printf("%s  %s\n", lesson.section.c_str(), in_language(lesson.title, lang).c_str());
     if (!lesson.summary.en.empty()) print(in_language(lesson.summary, lang), "  ");
     std::printf("\n");
-    const lessons::Progress progress = load_progress();
+    const course::Progress progress = load_progress();
     const auto mine = progress.lessons.find(lesson.id);
     for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
         show_step(lesson, k, a, false);
@@ -329,16 +329,16 @@ void run_show(const LessonArgs& a) {
 
 void run_answer(const LessonArgs& a) {
     const Lang l = parse_lang(a.lang);
-    const lessons::Lang lang = lesson_lang(a.lang);
-    const lessons::Lesson lesson = lessons::load_lesson(a.file);
+    const course::Lang lang = lesson_lang(a.lang);
+    const course::Lesson lesson = course::load_lesson(a.file);
     const std::size_t k = step_index(lesson, a.step, l);
     if (!lesson.steps[k].question)
         throw InputError(ErrorCode::BadArgument, "--step",
                          tr(l, "step " + std::to_string(a.step) + " asks no question",
                             "ステップ " + std::to_string(a.step) + " には問題がない"));
-    const lessons::QuestionInstance q = lessons::pose(lesson, k, a.attempt);
+    const course::QuestionInstance q = course::pose(lesson, k, a.attempt);
     print(in_language(q.prompt, lang));
-    const lessons::Feedback f = lessons::grade(q, a.answer, lang);
+    const course::Feedback f = course::grade(q, a.answer, lang);
     for (const std::string& line : f.lines) print(line);
     save_progress(lesson, k, f.correct, given_attempt(a));
     std::fflush(stdout);

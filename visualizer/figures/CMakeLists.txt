@@ -23,6 +23,6 @@ add_library(shadelab_figures
 )
 add_library(shadelab::figures ALIAS shadelab_figures)
 target_include_directories(shadelab_figures PUBLIC include)
-target_link_libraries(shadelab_figures PUBLIC shadelab::algorithms shadelab::formats shadelab::lessons
+target_link_libraries(shadelab_figures PUBLIC shadelab::algorithms shadelab::formats shadelab::course
                       PRIVATE PkgConfig::FIGURES_DEPS GIF::GIF nlohmann_json::nlohmann_json
                               shadelab_warnings)

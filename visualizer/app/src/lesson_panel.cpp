@@ -14,24 +14,24 @@
 
 namespace shadelab::app {
 
-lessons::Lang lesson_lang(Language lang) {
+course::Lang lesson_lang(Language lang) {
     switch (lang) {
         case Language::English:
-            return lessons::Lang::English;
+            return course::Lang::English;
         case Language::Japanese:
-            return lessons::Lang::Japanese;
+            return course::Lang::Japanese;
         case Language::JapaneseEnglish:
             break;
     }
-    return lessons::Lang::JapaneseEnglish;
+    return course::Lang::JapaneseEnglish;
 }
 
 void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player,
                  const std::filesystem::path& progress_path) {
     LessonSession next;
-    next.lesson = lessons::load_lesson(file);
+    next.lesson = course::load_lesson(file);
     next.progress_path = progress_path;
-    if (!progress_path.empty()) next.progress = lessons::read_progress(progress_path);
+    if (!progress_path.empty()) next.progress = course::read_progress(progress_path);
     // Resume where the student was: every step up to the one reached is revealed.
     if (auto it = next.progress.lessons.find(next.lesson->id); it != next.progress.lessons.end())
         next.reached = std::min(it->second.step, next.lesson->steps.size() - 1);
@@ -40,9 +40,9 @@ void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& 
     go_to_step(s, s.reached, player);
 }
 
-std::optional<StepView> step_view(const lessons::Step& step) {
-    if (step.show == lessons::Show::Comparison) return StepView{PlayerView::Compare, -1};
-    if (step.show == lessons::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
+std::optional<StepView> step_view(const course::Step& step) {
+    if (step.show == course::Show::Comparison) return StepView{PlayerView::Compare, -1};
+    if (step.show == course::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
     return std::nullopt;
 }
 
@@ -50,8 +50,8 @@ namespace {
 
 // The player on a step's state: its scene (with the question's random parameters when it
 // has them), its mode, size and shadows; then its target.
-void show_state(Player& player, lessons::StepState state, const lessons::Lesson& l,
-                const lessons::Step& st) {
+void show_state(Player& player, course::StepState state, const course::Lesson& l,
+                const course::Step& st) {
     player.settings().shading = state.options.shading;
     player.settings().width = state.options.width;
     player.settings().height = state.options.height;
@@ -62,7 +62,7 @@ void show_state(Player& player, lessons::StepState state, const lessons::Lesson&
 
 // The view the step asks for; a step that asks for none leaves the comparison the lesson
 // chose for the step before, so the student is not left on a view nobody asked for.
-void show_view(LessonSession& s, const lessons::Step& st, PlayerUi& ui) {
+void show_view(LessonSession& s, const course::Step& st, PlayerUi& ui) {
     if (const std::optional<StepView> v = step_view(st)) {
         ui.view = v->view;
         ui.profile_row = v->row;
@@ -79,14 +79,14 @@ void show_view(LessonSession& s, const lessons::Step& st, PlayerUi& ui) {
 }
 
 void save(LessonSession& s) {
-    if (!s.progress_path.empty()) lessons::write_progress(s.progress_path, s.progress);
+    if (!s.progress_path.empty()) course::write_progress(s.progress_path, s.progress);
 }
 
 // Whether a question's random parameters change the scene (not only the angles of a
 // calculator question), so the player must follow them.
-bool draws_scene(const lessons::Question& q) {
+bool draws_scene(const course::Question& q) {
     if (!q.random) return false;
-    const lessons::RandomSpec& r = *q.random;
+    const course::RandomSpec& r = *q.random;
     return r.n || r.K_d || r.L_p || r.light_position || r.triangle_object;
 }
 
@@ -95,12 +95,12 @@ bool draws_scene(const lessons::Question& q) {
 void go_to_step(LessonSession& s, std::size_t k, PlayerUi& ui) {
     if (!s.lesson || s.lesson->steps.empty()) return;
     k = std::min({k, s.reached, s.lesson->steps.size() - 1});
-    const lessons::Lesson& l = *s.lesson;
-    const lessons::Step& st = l.steps[k];
+    const course::Lesson& l = *s.lesson;
+    const course::Step& st = l.steps[k];
     // Posed before anything changes: a question that cannot be posed leaves all as it was.
-    std::optional<lessons::QuestionInstance> q;
-    if (st.question) q = lessons::pose(l, k, lessons::attempt_of(s.progress, l, k));
-    show_state(*ui.player, q ? q->state : lessons::state_at(l, k), l, st);
+    std::optional<course::QuestionInstance> q;
+    if (st.question) q = course::pose(l, k, course::attempt_of(s.progress, l, k));
+    show_state(*ui.player, q ? q->state : course::state_at(l, k), l, st);
     show_view(s, st, ui);
     s.step = k;
     s.question = std::move(q);
@@ -111,7 +111,7 @@ void go_to_step(LessonSession& s, std::size_t k, PlayerUi& ui) {
     if (s.question)
         if (auto it = s.progress.lessons.find(l.id); it != s.progress.lessons.end())
             s.answered = it->second.answered.count(k) > 0;
-    lessons::record(s.progress, l, k, false);
+    course::record(s.progress, l, k, false);
     save(s);
 }
 
@@ -133,12 +133,12 @@ bool previous_step(LessonSession& s, PlayerUi& player) {
     return true;
 }
 
-const lessons::Feedback& check_answer(LessonSession& s, std::string_view answer, Language lang) {
+const course::Feedback& check_answer(LessonSession& s, std::string_view answer, Language lang) {
     if (!s.question)
         throw InputError(ErrorCode::BadArgument, "lesson", "this step asks no question");
-    s.feedback = lessons::grade(*s.question, answer, lesson_lang(lang));
+    s.feedback = course::grade(*s.question, answer, lesson_lang(lang));
     s.answered = true;
-    lessons::record(s.progress, *s.lesson, s.step, s.feedback->correct);
+    course::record(s.progress, *s.lesson, s.step, s.feedback->correct);
     save(s);
     return *s.feedback;
 }
@@ -151,14 +151,14 @@ void pose_attempt(LessonSession& s, std::uint64_t k, PlayerUi& ui) {
     if (!can_draw_new_numbers(s))
         throw InputError(ErrorCode::BadArgument, "lesson",
                          "this step's question draws no random parameters: no new numbers");
-    const lessons::Lesson& l = *s.lesson;
-    const lessons::Step& st = l.steps[s.step];
-    lessons::QuestionInstance q = lessons::pose(l, s.step, k);
+    const course::Lesson& l = *s.lesson;
+    const course::Step& st = l.steps[s.step];
+    course::QuestionInstance q = course::pose(l, s.step, k);
     if (draws_scene(q.question)) show_state(*ui.player, q.state, l, st);
     s.question = std::move(q);
     s.feedback.reset();
     s.answer.fill('\0');
-    lessons::record_attempt(s.progress, l, s.step, k);
+    course::record_attempt(s.progress, l, s.step, k);
     save(s);
 }
 
@@ -168,17 +168,17 @@ void new_numbers(LessonSession& s, PlayerUi& ui) {
     // draw the same θ twice); the attempt number stays the command line's.
     std::uint64_t k = s.question->attempt + 1;
     for (int tries = 1; tries < kNewNumbersTries; ++tries, ++k)
-        if (lessons::pose(*s.lesson, s.step, k).drawn != s.question->drawn) break;
+        if (course::pose(*s.lesson, s.step, k).drawn != s.question->drawn) break;
     pose_attempt(s, k, ui);
 }
 
-void check_drive(const lessons::Lesson& l, const LessonDrive& d, Language lang) {
+void check_drive(const course::Lesson& l, const LessonDrive& d, Language lang) {
     const std::size_t n = l.steps.size();
     const std::string steps = "; " + l.file + " has steps 1.." + std::to_string(n);
     if (d.step < 1 || d.step > n)
         throw InputError(ErrorCode::BadArgument, "--lesson-step",
                          "step " + std::to_string(d.step) + " does not exist" + steps);
-    const lessons::Step& st = l.steps[d.step - 1];
+    const course::Step& st = l.steps[d.step - 1];
     if (!st.question && (d.answer || d.attempt > 0)) {
         std::string asking;
         for (std::size_t k = 0; k < n; ++k)
@@ -193,9 +193,9 @@ void check_drive(const lessons::Lesson& l, const LessonDrive& d, Language lang) 
                          "the question of step " + std::to_string(d.step) + " of " + l.file +
                              " draws no random parameters, so it has only attempt 0");
     if (!d.answer) return;
-    const lessons::QuestionInstance q = lessons::pose(l, d.step - 1, d.attempt);
+    const course::QuestionInstance q = course::pose(l, d.step - 1, d.attempt);
     try {
-        (void)lessons::grade(q, *d.answer, lesson_lang(lang));
+        (void)course::grade(q, *d.answer, lesson_lang(lang));
     } catch (const InputError& e) {
         throw InputError(ErrorCode::BadArgument, "--answer",
                          "step " + std::to_string(d.step) + ": " + e.message());
@@ -204,25 +204,25 @@ void check_drive(const lessons::Lesson& l, const LessonDrive& d, Language lang) 
 
 std::string step_heading(const LessonSession& s, Language lang) {
     if (!s.lesson) return "";
-    const lessons::Step& st = s.lesson->steps[s.step];
+    const course::Step& st = s.lesson->steps[s.step];
     std::string line =
         "step " + std::to_string(s.step + 1) + "/" + std::to_string(s.lesson->steps.size());
-    if (!st.title.en.empty()) line += ": " + lessons::in_language(st.title, lesson_lang(lang));
+    if (!st.title.en.empty()) line += ": " + course::in_language(st.title, lesson_lang(lang));
     return line;
 }
 
 bool drive_step(LessonSession& s, const LessonDrive& d, PlayerUi& ui, Language lang,
                 std::string* log) {
     if (!s.lesson || d.step == 0) return false;
-    const lessons::Lesson& l = *s.lesson;
-    const lessons::Lang ll = lesson_lang(lang);
+    const course::Lesson& l = *s.lesson;
+    const course::Lang ll = lesson_lang(lang);
     const auto say = [&](const std::string& line) {
         if (log) *log += line + "\n";
     };
     const std::size_t target = std::min(d.step, l.steps.size()) - 1;
     if (s.step < target) {
         if (s.question && !s.answered) {  // answered as a student who knows would
-            check_answer(s, lessons::answer_text(*s.question), lang);
+            check_answer(s, course::answer_text(*s.question), lang);
             return true;
         }
         if (!next_step(s, ui))
@@ -235,12 +235,12 @@ bool drive_step(LessonSession& s, const LessonDrive& d, PlayerUi& ui, Language l
     if (s.question && s.question->attempt != d.attempt) {
         pose_attempt(s, d.attempt, ui);
         say("attempt " + std::to_string(d.attempt) + ": " +
-            lessons::in_language(s.question->prompt, ll));
+            course::in_language(s.question->prompt, ll));
         return true;
     }
     if (d.answer && s.question && !s.feedback) {
         std::snprintf(s.answer.data(), s.answer.size(), "%s", d.answer->c_str());  // typed
-        say(lessons::in_language(s.question->prompt, ll));
+        say(course::in_language(s.question->prompt, ll));
         for (const std::string& line : check_answer(s, *d.answer, lang).lines) say(line);
         return true;
     }
@@ -292,7 +292,7 @@ void draw_lesson(AppState& a) {
     LessonSession& s = a.lesson;
     PlayerUi& player = a.player;
     const Language lang = effective_language(a);
-    const lessons::Lang ll = lesson_lang(lang);
+    const course::Lang ll = lesson_lang(lang);
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(vp->WorkPos, ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x * kLessonPanelShare, vp->WorkSize.y),
@@ -316,13 +316,13 @@ void draw_lesson(AppState& a) {
         ImGui::End();
         return;
     }
-    const lessons::Lesson& l = *s.lesson;
-    const lessons::Step& st = l.steps[s.step];
-    wrapped(lessons::in_language(l.title, ll), kTitle);
+    const course::Lesson& l = *s.lesson;
+    const course::Step& st = l.steps[s.step];
+    wrapped(course::in_language(l.title, ll), kTitle);
     ImGui::Text("%s %zu / %zu", pick(lang, "ステップ", "Step"), s.step + 1, l.steps.size());
     ImGui::Separator();
-    if (!st.title.en.empty()) wrapped(lessons::in_language(st.title, ll), kTitle);
-    wrapped(lessons::in_language(st.narration, ll), text_colour);
+    if (!st.title.en.empty()) wrapped(course::in_language(st.title, ll), kTitle);
+    wrapped(course::in_language(st.narration, ll), text_colour);
     ImGui::Separator();
 
     // The footer (Previous / Next, the count) stays in view below a long feedback, which
@@ -334,17 +334,17 @@ void draw_lesson(AppState& a) {
                                (1.0f + (hint ? 1.0f : 0.0f) + (s.message.empty() ? 0 : 2)) +
                            style.ItemSpacing.y + 2.0f;
     if (s.question) {
-        const lessons::QuestionInstance& q = *s.question;
-        wrapped(lessons::in_language(q.prompt, ll), text_colour);
-        if (q.question.kind == lessons::QuestionKind::Choice) {
+        const course::QuestionInstance& q = *s.question;
+        wrapped(course::in_language(q.prompt, ll), text_colour);
+        if (q.question.kind == course::QuestionKind::Choice) {
             for (std::size_t i = 0; i < q.choices.size(); ++i) {
-                const std::string text = lessons::in_language(q.choices[i].label, ll);
+                const std::string text = course::in_language(q.choices[i].label, ll);
                 if (ImGui::RadioButton((text + "##c" + std::to_string(i)).c_str(),
                                        std::string_view(s.answer.data()) == q.choices[i].id))
                     std::snprintf(s.answer.data(), s.answer.size(), "%s", q.choices[i].id.c_str());
             }
         } else {
-            if (q.question.kind == lessons::QuestionKind::Pixel) {
+            if (q.question.kind == course::QuestionKind::Pixel) {
                 wrapped(
                     pick(lang, "x,y を入力するか、プレイヤーで画素を調べてから「調べた画素」",
                          "Type x,y, or inspect a pixel in the player, then \"Inspected pixel\""),
@@ -394,7 +394,7 @@ void draw_lesson(AppState& a) {
     if (hint)
         wrapped(pick(lang, "答えると次のステップに進めます", "Answer the question to go on"), kDim);
     ImGui::Text("%s %s", pick(lang, "正解:", "Answered right:"),
-                lessons::summary(s.progress, l).c_str());
+                course::summary(s.progress, l).c_str());
     if (!s.message.empty()) wrapped(s.message, colour_of(kFeedbackWrong));
     ImGui::End();
 }

@@ -2,7 +2,7 @@
 // the lesson's title and the step number, the narration, the picture of the step's state
 // (the render with the step's parameters and shading mode, the target marked: the pixel,
 // the scanline with a, b and x_a, x_b, the triangle's edges, the vertex and its faces) and
-// the target's derivation (lessons::derivation_text, the lines `shadelab lesson show --step N`
+// the target's derivation (course::derivation_text, the lines `shadelab lesson show --step N`
 // prints). A step that asks a question gives two slides: the question (the prompt and the
 // choices, the marks without their numbers, no derivation) and its answer (the computed
 // answer, the rule, the derivation with the numbers, the typical slips).

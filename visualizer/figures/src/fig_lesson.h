@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "figures_internal.h"
-#include "shadelab/lessons/lesson.h"
-#include "shadelab/lessons/question.h"
-#include "shadelab/lessons/step_view.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/question.h"
+#include "shadelab/course/step_view.h"
 
 namespace shadelab::figures::slides {
 
-namespace ls = shadelab::lessons;
+namespace ls = shadelab::course;
 
 enum class SlideKind { Title, Step, Question, Answer };
 struct Slide {

@@ -1,4 +1,4 @@
-// The lesson panel: a lesson (shadelab::lessons) walked step by step beside the player. Each
+// The lesson panel: a lesson (shadelab::course) walked step by step beside the player. Each
 // step is applied to the player (its scene with every earlier step's parameters, its shading
 // mode, its size and shadows, then a seek to the step's target through Player::seek_to); the
 // step's question is posed from the real render, graded with the lessons module's feedback,
@@ -20,27 +20,27 @@
 #include "shadelab/app/labels.h"
 #include "shadelab/app/player.h"
 #include "shadelab/app/player_panel.h"
-#include "shadelab/lessons/lesson.h"
-#include "shadelab/lessons/progress.h"
-#include "shadelab/lessons/question.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/progress.h"
+#include "shadelab/course/question.h"
 
 namespace shadelab::app {
 
 struct LessonSession {
-    std::optional<lessons::Lesson> lesson;
-    std::size_t step = 0;                               // the step shown
-    std::size_t reached = 0;                            // the furthest step revealed
-    std::optional<lessons::QuestionInstance> question;  // the shown step's, when it has one
-    std::optional<lessons::Feedback> feedback;          // the last Check's
+    std::optional<course::Lesson> lesson;
+    std::size_t step = 0;                              // the step shown
+    std::size_t reached = 0;                           // the furthest step revealed
+    std::optional<course::QuestionInstance> question;  // the shown step's, when it has one
+    std::optional<course::Feedback> feedback;          // the last Check's
     bool answered = false;                // the shown step's question was answered (right or not)
     std::filesystem::path progress_path;  // empty: progress is not saved
-    lessons::Progress progress;
+    course::Progress progress;
     std::array<char, 64> answer{};
     std::string message;       // the last error
     bool set_compare = false;  // the shown step put the player on the comparison view
 };
 
-lessons::Lang lesson_lang(Language lang);
+course::Lang lesson_lang(Language lang);
 
 // Loads the lesson (throws InputError naming the file), reads the progress from
 // `progress_path` (empty: none), and applies the first step to the player.
@@ -57,7 +57,7 @@ bool next_step(LessonSession& s, PlayerUi& player);
 bool previous_step(LessonSession& s, PlayerUi& player);
 // Grades an answer of the shown step's question, records it in the progress (and the file)
 // and reveals the next step. Throws InputError for text that is not an answer of its kind.
-const lessons::Feedback& check_answer(LessonSession& s, std::string_view answer, Language lang);
+const course::Feedback& check_answer(LessonSession& s, std::string_view answer, Language lang);
 
 // New numbers: whether the shown step's question draws random parameters, and posing it
 // again with the next attempt (or attempt `k`): new values from the seed, the answer computed
@@ -76,7 +76,7 @@ struct StepView {
     PlayerView view = PlayerView::Compare;
     int row = -1;  // the row profile's row; -1: the current scanline's
 };
-std::optional<StepView> step_view(const lessons::Step& step);
+std::optional<StepView> step_view(const course::Step& step);
 
 // Driving the panel without a hand on it (shadelab app --lesson FILE --lesson-step N
 // [--attempt K] [--answer TEXT]): go to step N as a student would, one action at a time —
@@ -90,7 +90,7 @@ struct LessonDrive {
 // Refuses a drive the lesson cannot do, before any window: a step out of range, an answer or
 // an attempt for a step without a question, an attempt for a question that draws nothing,
 // text that is not an answer of the question's kind. InputError names the option.
-void check_drive(const lessons::Lesson& lesson, const LessonDrive& d, Language lang);
+void check_drive(const course::Lesson& lesson, const LessonDrive& d, Language lang);
 // One action of the drive (answer, next, pose the attempt, check); returns false when there
 // is nothing left to do. `log` (may be null) is told what was done, as lines for stdout.
 // "step 3/8: x_a", the line the drive logs for each step it reaches.

@@ -8,7 +8,7 @@
 #include "shadelab/error.h"
 #include "shadelab/random.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 namespace {
 
@@ -95,4 +95,4 @@ void draw_random(QuestionInstance& q, const Lesson& lesson, const std::string& p
     for (std::size_t i = 0; i < drawn.size(); ++i) q.drawn += (i ? ", " : "") + drawn[i];
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -16,7 +16,7 @@
 
 #include "question_internal.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 namespace {
 
@@ -249,4 +249,4 @@ void diffuse_pixel_slip(QuestionInstance& q, const Trace& t, std::uint32_t best_
                            d.y});
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -1,4 +1,4 @@
-// What a lesson step shows, as data (shadelab/lessons/step_view.h): which view a step asks
+// What a lesson step shows, as data (shadelab/course/step_view.h): which view a step asks
 // for, the three shading modes compared, a row's profile, the Monte Carlo estimate beside
 // the local model.
 #include <catch2/catch.hpp>
@@ -7,13 +7,13 @@
 #include <filesystem>
 #include <limits>
 
-#include "shadelab/lessons/lesson.h"
-#include "shadelab/lessons/step_view.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/step_view.h"
 
 namespace {
 
 using namespace shadelab;
-using namespace shadelab::lessons;
+using namespace shadelab::course;
 
 const std::filesystem::path kLessons =
     std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons/lessons";

@@ -13,7 +13,7 @@
 #include "question_internal.h"
 #include "shadelab/error.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 namespace {
 
@@ -276,4 +276,4 @@ QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t atte
     return q;
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

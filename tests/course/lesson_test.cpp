@@ -1,4 +1,4 @@
-// Lessons (visualizer/lessons): every shipped lesson loads, traces its scene and is walked
+// Lessons (visualizer/course): every shipped lesson loads, traces its scene and is walked
 // to its end, each question answered right and wrong; the bad lessons give located errors;
 // the answers and slips of a few questions are worked out by hand.
 #include <catch2/catch.hpp>
@@ -8,19 +8,19 @@
 #include <string>
 
 #include "check.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/question.h"
 #include "shadelab/error.h"
-#include "shadelab/lessons/lesson.h"
-#include "shadelab/lessons/question.h"
 
 namespace {
 
 using Catch::Matchers::Contains;
 using namespace shadelab;
-using namespace shadelab::lessons;
+using namespace shadelab::course;
 
 const std::filesystem::path kRoot(SHADELAB_SOURCE_DIR);
 const std::filesystem::path kLessons = kRoot / "lessons/lessons";
-const std::filesystem::path kData = kRoot / "tests/lessons/data";
+const std::filesystem::path kData = kRoot / "tests/course/data";
 
 std::string joined(const std::vector<std::string>& lines) {
     std::string out;
@@ -98,7 +98,7 @@ TEST_CASE("every shipped lesson loads, traces its scene and is walked to its end
 
 TEST_CASE("the authoring guide's lesson, written from the guide alone, loads and runs",
           "[lessons]") {
-    const Lesson lesson = load_lesson(kRoot / "tests/lessons/data/guide_lesson.json");
+    const Lesson lesson = load_lesson(kRoot / "tests/course/data/guide_lesson.json");
     std::size_t questions = 0;
     walk(lesson, questions);
     CHECK(questions >= 2);

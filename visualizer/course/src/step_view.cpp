@@ -1,13 +1,13 @@
-// What a lesson step shows beside its narration, as data (shadelab/lessons/step_view.h): the
+// What a lesson step shows beside its narration, as data (shadelab/course/step_view.h): the
 // three shading modes compared, one row's profile, the Monte Carlo estimate of the rendering
 // equation beside the local model.
-#include "shadelab/lessons/step_view.h"
+#include "shadelab/course/step_view.h"
 
 #include <cmath>
 
 #include "shadelab/path_trace.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 Show show_of(const Step& step) {
     return step.show.value_or(step.target ? Show::Derivation : Show::Image);
@@ -78,4 +78,4 @@ PathTraceView step_path_trace(const Step& step, const StepState& state, const Re
     return v;
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -13,7 +13,7 @@
 #include "question_internal.h"
 #include "shadelab/error.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 // ------------------------------------------------------------------------------------------
 // [SECTION] Shared: the error, materials, lightings, derivations
@@ -264,4 +264,4 @@ void number_of_evaluations(QuestionInstance& q) {
     evaluation_slips(q);
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

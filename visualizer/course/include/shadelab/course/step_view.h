@@ -2,7 +2,7 @@
 // the slides (`shadelab figure lesson`), printed by `shadelab lesson show` and laid out by
 // the player. The comparison of the three shading modes, the profile of one pixel row, the
 // Monte Carlo estimate of the rendering equation beside the local model. (The derivation of
-// a step's target: derivation_text in shadelab/lessons/question.h.)
+// a step's target: derivation_text in shadelab/course/question.h.)
 #pragma once
 
 #include <cstdint>
@@ -11,11 +11,11 @@
 
 #include <glm/vec3.hpp>
 
-#include "shadelab/lessons/lesson.h"
+#include "shadelab/course/lesson.h"
 #include "shadelab/raster.h"
 #include "shadelab/scene.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 // What the step shows: its `show`, else its target's derivation when it has a target, else
 // the render.
@@ -80,4 +80,4 @@ struct PathTraceView {
 // state's shadows) at the size of `local`, the render of that state by the local model.
 PathTraceView step_path_trace(const Step& step, const StepState& state, const Rendered& local);
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -1,5 +1,5 @@
-# shadelab::lessons: lesson files, their steps and questions. + nlohmann_json; no window.
-add_library(shadelab_lessons
+# shadelab::course: lesson files, their steps and questions. + nlohmann_json; no window.
+add_library(shadelab_course
     src/lesson_file.cpp
     src/read_step.cpp
     src/read_question.cpp
@@ -14,7 +14,7 @@ add_library(shadelab_lessons
     src/step_view.cpp
     src/progress.cpp
 )
-add_library(shadelab::lessons ALIAS shadelab_lessons)
-target_include_directories(shadelab_lessons PUBLIC include)
-target_link_libraries(shadelab_lessons PUBLIC shadelab::algorithms shadelab::formats
+add_library(shadelab::course ALIAS shadelab_course)
+target_include_directories(shadelab_course PUBLIC include)
+target_link_libraries(shadelab_course PUBLIC shadelab::algorithms shadelab::formats
                       PRIVATE nlohmann_json::nlohmann_json shadelab_warnings)

@@ -25,7 +25,7 @@
 #include "shadelab/scene.h"
 #include "shadelab/trace.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 inline constexpr int kLessonFormatVersion = 1;  // the newest "shadelab_lesson" this build reads
 inline constexpr std::uintmax_t kMaxLessonFileBytes = 4u << 20;  // 4 MiB of JSON
@@ -209,4 +209,4 @@ Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
 // The lessons shipped with the source tree (lessons/lessons/*.json), sorted by name.
 std::vector<std::filesystem::path> list_lessons(const std::filesystem::path& dir);
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

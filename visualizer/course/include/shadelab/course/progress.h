@@ -13,9 +13,9 @@
 #include <set>
 #include <string>
 
-#include "shadelab/lessons/lesson.h"
+#include "shadelab/course/lesson.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 inline constexpr int kProgressFormatVersion = 1;
 
@@ -49,4 +49,4 @@ void record_attempt(Progress& progress, const Lesson& lesson, std::size_t step,
 // "3/4": questions answered right out of the lesson's questions.
 std::string summary(const Progress& progress, const Lesson& lesson);
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -1,9 +1,9 @@
 // The state of a lesson's scene at a step (every `set` of the steps up to it applied, in the
 // shading mode then in force, with the lesson's trace options) and its traced render.
+#include "shadelab/course/lesson.h"
 #include "shadelab/error.h"
-#include "shadelab/lessons/lesson.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 void apply(const Parameters& p, Scene& scene, RenderOptions& options, const std::string& place) {
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
@@ -70,4 +70,4 @@ Rendered render_state(const StepState& state) {
     return r;
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -4,10 +4,10 @@
 #include <string_view>
 
 #include "lesson_reader.h"
+#include "shadelab/course/question.h"
 #include "shadelab/error.h"
-#include "shadelab/lessons/question.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 namespace {
 
@@ -237,4 +237,4 @@ std::string_view to_string(Quantity q) {
     return "?";
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

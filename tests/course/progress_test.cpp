@@ -9,14 +9,14 @@
 #include <set>
 #include <string>
 
+#include "shadelab/course/progress.h"
 #include "shadelab/error.h"
-#include "shadelab/lessons/progress.h"
 
 namespace {
 
 using Catch::Matchers::Contains;
 using namespace shadelab;
-using namespace shadelab::lessons;
+using namespace shadelab::course;
 namespace fs = std::filesystem;
 
 const fs::path kRoot(SHADELAB_SOURCE_DIR);

@@ -2,7 +2,7 @@
 //   {"shadelab_progress": 1, "lessons": {"10_gouraud_triangle": {"step": 4, "answered": [0, 1]}}}
 // with, for a lesson whose random questions were posed with new numbers, "attempts": {"5": 2}
 // (optional: older files have none, older builds ignore it).
-#include "shadelab/lessons/progress.h"
+#include "shadelab/course/progress.h"
 
 #include <charconv>
 #include <cstdlib>
@@ -14,7 +14,7 @@
 #include "shadelab/error.h"
 #include "shadelab/formats/output_file.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -129,4 +129,4 @@ std::string summary(const Progress& progress, const Lesson& lesson) {
     return std::to_string(right) + "/" + std::to_string(questions);
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

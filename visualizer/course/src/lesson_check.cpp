@@ -5,10 +5,10 @@
 #include <utility>
 
 #include "lesson_reader.h"
+#include "shadelab/course/question.h"
 #include "shadelab/error.h"
-#include "shadelab/lessons/question.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 void check_against_trace(const Context& ctx, const Lesson& lesson) {
     std::vector<std::pair<std::string, std::shared_ptr<Rendered>>> cache;
@@ -54,4 +54,4 @@ void check_against_trace(const Context& ctx, const Lesson& lesson) {
     }
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -1,7 +1,7 @@
 // What the readers of a lesson file share (lesson_file.cpp, read_step.cpp,
 // read_question.cpp, lesson_check.cpp): the typed readers of shadelab/formats/json_reader.h
 // with the lesson's ranges, the texts, the shading modes, and the steps of the read. Private
-// to shadelab::lessons.
+// to shadelab::course.
 #pragma once
 
 #include <array>
@@ -12,10 +12,10 @@
 
 #include <glm/vec3.hpp>
 
+#include "shadelab/course/lesson.h"
 #include "shadelab/formats/json_reader.h"
-#include "shadelab/lessons/lesson.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 // Places, messages, typed readers and the parse: shadelab/formats/json_reader.h, shared with
 // the scene loader. A lesson names its intervals by their two ends.
@@ -63,4 +63,4 @@ Step read_step(const Context& ctx, const Node& n, const Scene& scene);
 // render) and resolves each target and question in it.
 void check_against_trace(const Context& ctx, const Lesson& lesson);
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

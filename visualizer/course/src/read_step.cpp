@@ -4,7 +4,7 @@
 #include "lesson_reader.h"
 #include "shadelab/error.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 namespace {
 
@@ -169,4 +169,4 @@ Step read_step(const Context& ctx, const Node& n, const Scene& scene) {
     return s;
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

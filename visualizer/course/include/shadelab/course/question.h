@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "shadelab/lessons/lesson.h"
+#include "shadelab/course/lesson.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 // A typical mistake and what it gives, recomputed from the same records.
 struct Slip {
@@ -72,4 +72,4 @@ std::string answer_text(const QuestionInstance& q);
 std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, Lang lang,
                                          int precision = 3);
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

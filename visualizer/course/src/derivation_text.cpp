@@ -1,9 +1,9 @@
 // The lines of a step's derivation, as `shadelab trace show` prints them, in a language: a
 // pixel's, a scanline's, a vertex's, a triangle's (its lighting and its vertices) or an
 // object's (what was drawn of it, then its first triangle).
-#include "shadelab/lessons/question.h"
+#include "shadelab/course/question.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, Lang lang,
                                          int precision) {
@@ -73,4 +73,4 @@ std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, La
     }
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -1,6 +1,6 @@
 // What the files of a question share (random_parameters.cpp, answer_sources.cpp,
 // typical_slips.cpp, pose.cpp, grade.cpp): the number format, the channel of a question, the
-// answer sources' error, and the steps of posing one question. Private to shadelab::lessons.
+// answer sources' error, and the steps of posing one question. Private to shadelab::course.
 #pragma once
 
 #include <cstdint>
@@ -8,10 +8,10 @@
 
 #include <glm/vec3.hpp>
 
+#include "shadelab/course/question.h"
 #include "shadelab/formula.h"
-#include "shadelab/lessons/question.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 // A number as the feedback prints it.
 inline std::string num(double v, int precision = 3) {
@@ -96,4 +96,4 @@ void diffuse_pixel_slip(QuestionInstance& q, const Trace& t, std::uint32_t best_
 void pose_choice(QuestionInstance& q, const std::string& place);
 void pose_pixel(QuestionInstance& q, const std::string& place);
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

@@ -15,7 +15,7 @@
 #include "shadelab/error.h"
 #include "shadelab/formats/scene_file.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 // ------------------------------------------------------------------------------------------
 // [SECTION] Texts and names
@@ -95,10 +95,10 @@ Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
         throw InputError(ErrorCode::LimitExceeded, file_label,
                          "lesson file of " + std::to_string(json_text.size()) +
                              " bytes, expected at most " + std::to_string(kMaxLessonFileBytes) +
-                             " (kMaxLessonFileBytes in shadelab/lessons/lesson.h)");
+                             " (kMaxLessonFileBytes in shadelab/course/lesson.h)");
     const json document = formats::json_reader::parse_json(
         json_text, file_label,
-        {kMaxLessonJsonDepth, "kMaxLessonJsonDepth in shadelab/lessons/lesson.h"});
+        {kMaxLessonJsonDepth, "kMaxLessonJsonDepth in shadelab/course/lesson.h"});
     const Node root{document, ""};
     if (!document.is_object()) ctx.wrong_type(root, "an object {\"shadelab_lesson\": 1, …}");
     check_version(ctx, document);
@@ -173,7 +173,7 @@ Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
     if (steps.value.size() > kMaxLessonSteps)
         ctx.fail(ErrorCode::LimitExceeded, steps.pointer,
                  "limit exceeded, expected at most " + std::to_string(kMaxLessonSteps) +
-                     " steps (kMaxLessonSteps in shadelab/lessons/lesson.h)");
+                     " steps (kMaxLessonSteps in shadelab/course/lesson.h)");
     for (std::size_t i = 0; i < steps.value.size(); ++i)
         lesson.steps.push_back(read_step(ctx, element(steps, i), lesson.scene));
     if (check) check_against_trace(ctx, lesson);
@@ -191,7 +191,7 @@ Lesson load_lesson(const std::filesystem::path& file, bool check) {
         throw InputError(ErrorCode::LimitExceeded, label,
                          "lesson file of " + std::to_string(size) + " bytes, expected at most " +
                              std::to_string(kMaxLessonFileBytes) +
-                             " (kMaxLessonFileBytes in shadelab/lessons/lesson.h)");
+                             " (kMaxLessonFileBytes in shadelab/course/lesson.h)");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the lesson file");
     std::ostringstream text;
@@ -208,4 +208,4 @@ std::vector<std::filesystem::path> list_lessons(const std::filesystem::path& dir
     return out;
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course

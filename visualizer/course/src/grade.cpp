@@ -10,7 +10,7 @@
 #include "question_internal.h"
 #include "shadelab/error.h"
 
-namespace shadelab::lessons {
+namespace shadelab::course {
 
 std::string answer_text(const QuestionInstance& q) {
     switch (q.question.kind) {
@@ -129,4 +129,4 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
     return f;
 }
 
-}  // namespace shadelab::lessons
+}  // namespace shadelab::course
