@@ -1,6 +1,7 @@
 # shadelab::algorithms: the instrumented rasterizer's core. GLM and the standard library only.
 add_library(shadelab_algorithms
     src/error.cpp
+    src/language.cpp
     src/geometry.cpp
     src/normals.cpp
     src/lighting.cpp

@@ -36,7 +36,7 @@ std::string vertex_name(const Trace& t, std::uint32_t v, int depth = 0) {
 
 // The words of a line in the derivation's language (the notation stays as it is).
 std::string say(const DerivationOptions& o, const std::string& en, const std::string& ja) {
-    return o.language == FormulaLanguage::English ? en : ja;
+    return o.language == Language::English ? en : ja;
 }
 
 std::string shadow_text(ShadowResult s, const DerivationOptions& o) {
@@ -509,10 +509,12 @@ std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
 // derivations have the same lines in the same order; the formulas are the same in both).
 template <class Derive>
 Lines in_language(const DerivationOptions& o, Derive derive) {
-    Lines lines = derive(o);
-    if (o.language != FormulaLanguage::Japanese || !o.with_english) return lines;
+    if (o.language != Language::JapaneseEnglish) return derive(o);
+    DerivationOptions ja = o;
+    ja.language = Language::Japanese;
+    Lines lines = derive(ja);
     DerivationOptions en = o;
-    en.language = FormulaLanguage::English;
+    en.language = Language::English;
     const Lines english = derive(en);
     for (std::size_t i = 0; i < lines.size() && i < english.size(); ++i) {
         DerivationLine& l = lines[i];

@@ -333,8 +333,8 @@ std::vector<FormulaLine> format_local_model(const Material& m, const LocalModel&
     return out;
 }
 
-std::string to_text(const FormulaLine& l, FormulaLanguage lang, int precision) {
-    const bool ja = lang == FormulaLanguage::Japanese;
+std::string to_text(const FormulaLine& l, Language lang, int precision) {
+    const bool ja = lang != Language::English;
     std::string s;
     if (l.channel) s += std::string(1, l.channel) + ": ";
     if (l.light >= 0)
@@ -343,7 +343,9 @@ std::string to_text(const FormulaLine& l, FormulaLanguage lang, int precision) {
     if (!l.symbolic.empty()) s += " = " + l.symbolic;
     if (!l.substituted.empty()) s += " = " + l.substituted;
     s += " = " + fixed(l.value, precision);
-    const std::string& note = ja && !l.note_ja.empty() ? l.note_ja : l.note;
+    const std::string note = lang == Language::English || l.note_ja.empty()
+                                 ? l.note
+                                 : pick(lang, l.note, l.note_ja, Joined::Slash);
     if (!note.empty()) s += " (" + note + ")";
     return s;
 }

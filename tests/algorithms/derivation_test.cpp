@@ -343,7 +343,7 @@ TEST_CASE("A derivation in Japanese has the same formulas and numbers, in Japane
     const Trace t = traced(gouraud_triangle_scene());
     const std::uint32_t pixel = pixel_at(t, 5, 4);
     DerivationOptions ja;
-    ja.language = FormulaLanguage::Japanese;
+    ja.language = Language::Japanese;
     const std::vector<DerivationLine> en_lines = derive_pixel_lines(t, pixel);
     const std::vector<DerivationLine> ja_lines = derive_pixel_lines(t, pixel, ja);
     REQUIRE(en_lines.size() == ja_lines.size());
@@ -361,7 +361,7 @@ TEST_CASE("A derivation in Japanese has the same formulas and numbers, in Japane
     CHECK_THAT(text, Contains("グーローシェーディング"));
     CHECK_THAT(text, Contains("深度: z_p = "));
     CHECK_THAT(text, !Contains("scanline"));
-    ja.with_english = true;
+    ja.language = Language::JapaneseEnglish;
     CHECK_THAT(joined(derive_pixel(t, pixel, ja)),
                Contains("走査線 y_p = 4.5（行 4, 上半分: 1 = v0, 2 = v2, 3 = v1)  (scanline y_p = "
                         "4.5 (row 4, upper half: 1 = v0, 2 = v2, 3 = v1))"));

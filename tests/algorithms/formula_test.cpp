@@ -134,7 +134,7 @@ TEST_CASE("A constant ambient is printed as a given value", "[formula]") {
     const LocalModel model = local_model_from_angles(m, 120.0f, 0.0f, 0.0f, glm::vec3(1.0f));
     const FormulaLine& L_c = find(keep(format_local_model(m, model)), FormulaTerm::L_c);
     CHECK(to_text(L_c) == "L_c = 0.050 (constant)");
-    CHECK(to_text(L_c, FormulaLanguage::Japanese) == "L_c = 0.050 (定数)");
+    CHECK(to_text(L_c, Language::Japanese) == "L_c = 0.050 (定数)");
 }
 
 TEST_CASE("Schlick's K_r shows its formula and the θ it used", "[formula]") {

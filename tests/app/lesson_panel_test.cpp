@@ -157,7 +157,7 @@ TEST_CASE("lesson panel: a wrong answer's feedback is the lessons module's, with
         // The same lines as the lessons module grades the same question with (and as
         // `shadelab lesson answer --step 5 0.761` prints).
         const course::QuestionInstance q = course::pose(*s.lesson, 4, 0);
-        const course::Feedback module = course::grade(q, "0.761", lesson_lang(lang));
+        const course::Feedback module = course::grade(q, "0.761", lang);
         CHECK(s.feedback->lines == module.lines);
         REQUIRE(s.feedback->slip);
         CHECK(std::abs(s.feedback->slip->value - 0.761) < 0.001);
@@ -174,7 +174,7 @@ TEST_CASE("lesson panel: a wrong answer's feedback is the lessons module's, with
         const auto lines = split_lines(log);
         REQUIRE(lines.size() == 5 + 1 + module.lines.size());
         CHECK(lines[4].rfind("step 5/6", 0) == 0);
-        CHECK(lines[5] == course::in_language(q.prompt, lesson_lang(lang)));
+        CHECK(lines[5] == course::pick(lang, q.prompt));
         CHECK(std::vector<std::string>(lines.begin() + 6, lines.end()) == module.lines);
         // Steps 1 to 4 were answered right on the way; the wrong answer counts nothing.
         CHECK(course::summary(s.progress, *s.lesson) == "4/6");
@@ -286,8 +286,7 @@ TEST_CASE("lesson panel: a calculator question's new numbers leave the player's 
     const double before = s.question->expected;
     // Attempts 0 and 1 of seed 7 both draw θ = 43° (`shadelab lesson show
     // lessons/lessons/04_lambert.json --step 4 --attempt 1`): the button skips to attempt 2.
-    CHECK_THAT(course::in_language(s.question->prompt, course::Lang::English),
-               Contains("(θ = 43°)"));
+    CHECK_THAT(course::pick(Language::English, s.question->prompt), Contains("(θ = 43°)"));
     REQUIRE(course::pose(*s.lesson, 3, 1).drawn == s.question->drawn);
     new_numbers(s, ui);
     CHECK(s.question->attempt == 2);
@@ -447,7 +446,7 @@ TEST_CASE("shadelab app --answer under Xvfb: a wrong answer's feedback, a right 
     // What the window shows is what the lessons module says (and `shadelab lesson answer`).
     const course::Lesson l = course::load_lesson(kGouraud);
     const course::QuestionInstance q = course::pose(l, 4, 0);
-    const course::Feedback f = course::grade(q, "0.761", course::Lang::English);
+    const course::Feedback f = course::grade(q, "0.761", Language::English);
     std::string expected = q.prompt.en + "\n";
     for (const std::string& line : f.lines) expected += line + "\n";
     expected += "wrote " + wrong_png + "\n";

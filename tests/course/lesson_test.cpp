@@ -56,21 +56,21 @@ void walk(const Lesson& lesson, std::size_t& questions) {
         CHECK(r.image.width == state.scene.width);
         if (step.target) {
             const RecordRef ref = find_step(r.trace, *step.target);
-            CHECK_FALSE(derivation_text(r, ref, Lang::English).empty());
-            CHECK_FALSE(derivation_text(r, ref, Lang::Japanese).empty());
+            CHECK_FALSE(derivation_text(r, ref, Language::English).empty());
+            CHECK_FALSE(derivation_text(r, ref, Language::Japanese).empty());
         }
         if (!step.question) continue;
         for (std::uint64_t attempt : {0u, 1u}) {
             const QuestionInstance q = pose(lesson, k, attempt);
             INFO("attempt " << attempt << ", answer " << answer_text(q));
             ++questions;
-            const Feedback right = grade(q, answer_text(q), Lang::English);
+            const Feedback right = grade(q, answer_text(q), Language::English);
             CHECK(right.correct);
             CHECK_THAT(right.lines.at(0), Contains("correct"));
-            const Feedback wrong = grade(q, wrong_answer(q), Lang::English);
+            const Feedback wrong = grade(q, wrong_answer(q), Language::English);
             CHECK_FALSE(wrong.correct);
             CHECK_THAT(wrong.lines.at(0), Contains("expected"));
-            const Feedback wrong_ja = grade(q, wrong_answer(q), Lang::Japanese);
+            const Feedback wrong_ja = grade(q, wrong_answer(q), Language::Japanese);
             CHECK_THAT(wrong_ja.lines.at(0), Contains("正しくは"));
             // The same question drawn twice is the same question.
             CHECK(answer_text(pose(lesson, k, attempt)) == answer_text(q));
@@ -164,12 +164,12 @@ TEST_CASE("normal averaging at the pyramid's apex, worked by hand", "[lessons][h
     const QuestionInstance n_v = pose(lesson, 1);
     CHECK(n_v.expected == Approx(2.0 / std::sqrt(5.0)).margin(1e-5));
     // The slip "no division by m" gives Σ N_i: 8/√5 = 3.5777.
-    const Feedback f = grade(n_v, "3.578", Lang::English);
+    const Feedback f = grade(n_v, "3.578", Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
     CHECK(f.slip->name.en == "no division by m");
     CHECK(f.slip->value == Approx(8.0 / std::sqrt(5.0)).margin(1e-4));
-    CHECK(grade(n_v, "0.894", Lang::English).correct);
+    CHECK(grade(n_v, "0.894", Language::English).correct);
     const QuestionInstance I = pose(lesson, 2);
     CHECK(I.expected == Approx(0.98991).margin(2e-5));
     // Vertex 1 = (−1, 0, 1) is in faces [0, 1, 2] and [0, 4, 1]:
@@ -188,7 +188,7 @@ TEST_CASE("the N_v-not-normalised slip: the mean, or the given normal, as it is,
     // (Σ N_i would give cos α = 23.142 and I ≈ 1.46 · 10^6.)
     const Lesson fan = load_lesson(kLessons / "09_normal_averaging.json");
     const QuestionInstance apex = pose(fan, 2);
-    const Feedback f = grade(apex, "0.753", Lang::English);
+    const Feedback f = grade(apex, "0.753", Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
     CHECK(f.slip->name.en == "N_v not normalised");
@@ -204,7 +204,7 @@ TEST_CASE("the N_v-not-normalised slip: the mean, or the given normal, as it is,
     const Lesson gouraud = load_lesson(kLessons / "10_gouraud_triangle.json");
     const QuestionInstance v2 = pose(gouraud, 0);
     CHECK(v2.expected == Approx(0.94128).margin(2e-5));
-    const Feedback g = grade(v2, "7.45", Lang::English);
+    const Feedback g = grade(v2, "7.45", Language::English);
     REQUIRE(g.slip);
     CHECK(g.slip->name.en == "N_v not normalised");
     CHECK(g.slip->value == Approx(7.45476).margin(2e-4));
@@ -221,7 +221,7 @@ TEST_CASE("I_p on the one triangle, and the swapped-weights slip, worked by hand
     const Lesson lesson = load_lesson(kLessons / "10_gouraud_triangle.json");
     const QuestionInstance q = pose(lesson, 4);
     CHECK(q.expected == Approx(0.860).margin(0.001));
-    const Feedback f = grade(q, "0.761", Lang::English);
+    const Feedback f = grade(q, "0.761", Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
     CHECK(f.slip->name.en == "the two weights swapped");
@@ -231,8 +231,8 @@ TEST_CASE("I_p on the one triangle, and the swapped-weights slip, worked by hand
     CHECK(pose(lesson, 2).expected == Approx(33.067).margin(0.001));
     const QuestionInstance v1 = pose(lesson, 1);
     CHECK(answer_text(v1) == "v2");
-    CHECK_FALSE(grade(v1, "v1", Lang::English).correct);
-    CHECK(grade(v1, "3", Lang::English).correct);  // the third choice, v2, by its number
+    CHECK_FALSE(grade(v1, "v1", Language::English).correct);
+    CHECK(grade(v1, "3", Language::English).correct);  // the third choice, v2, by its number
 }
 
 TEST_CASE("a degree/radian mix-up is recognised, on an inline scene", "[lessons][hand]") {
@@ -253,19 +253,19 @@ TEST_CASE("a degree/radian mix-up is recognised, on an inline scene", "[lessons]
     const Lesson lesson = parse_lesson(text, "angles.json", kLessons);
     const QuestionInstance q = pose(lesson, 0);
     CHECK(q.expected == Approx(0.56569).margin(1e-5));
-    const Feedback f = grade(q, "0.420", Lang::English);
+    const Feedback f = grade(q, "0.420", Language::English);
     REQUIRE(f.slip);
     CHECK(f.slip->name.en == "degrees taken as radians");
     CHECK(f.slip->value == Approx(0.42026).margin(1e-4));
     // The slip's formula with its numbers: K_d, L_p and the calculator's cosine.
     CHECK(f.slip->formula == "L_d = K_d · L_p · cos(45 rad) = 0.800 · 1.000 · 0.525");
-    CHECK(grade(q, "0.566", Lang::English).correct);
-    CHECK_THROWS_AS(grade(q, "zero", Lang::English), InputError);
+    CHECK(grade(q, "0.566", Language::English).correct);
+    CHECK_THROWS_AS(grade(q, "zero", Language::English), InputError);
 }
 
 TEST_CASE("an answer that is not of the question's kind is refused in one language at a time",
           "[lessons][errors]") {
-    auto refusal = [](const QuestionInstance& q, const std::string& answer, Lang lang) {
+    auto refusal = [](const QuestionInstance& q, const std::string& answer, Language lang) {
         try {
             grade(q, answer, lang);
         } catch (const InputError& e) {
@@ -292,24 +292,24 @@ TEST_CASE("an answer that is not of the question's kind is refused in one langua
     REQUIRE(choice.question.kind == QuestionKind::Choice);
     REQUIRE(pixel.question.kind == QuestionKind::Pixel);
 
-    CHECK(refusal(number, "abc", Lang::English) == "expected a number, got \"abc\"");
-    const std::string number_ja = refusal(number, "abc", Lang::Japanese);
+    CHECK(refusal(number, "abc", Language::English) == "expected a number, got \"abc\"");
+    const std::string number_ja = refusal(number, "abc", Language::Japanese);
     CHECK(number_ja == "数値を入力してください（入力: \"abc\"）");
     CHECK(latin_letters(number_ja, "abc").empty());
-    CHECK(refusal(number, "", Lang::English) == "expected a number, got \"\"");
-    CHECK(refusal(number, "abc", Lang::JapaneseEnglish) ==
+    CHECK(refusal(number, "", Language::English) == "expected a number, got \"\"");
+    CHECK(refusal(number, "abc", Language::JapaneseEnglish) ==
           number_ja + "\nexpected a number, got \"abc\"");
 
-    CHECK(refusal(choice, "v9", Lang::English) == "expected one of v0, v1, v2, got \"v9\"");
-    const std::string choice_ja = refusal(choice, "v9", Lang::Japanese);
+    CHECK(refusal(choice, "v9", Language::English) == "expected one of v0, v1, v2, got \"v9\"");
+    const std::string choice_ja = refusal(choice, "v9", Language::Japanese);
     CHECK(choice_ja == "v0, v1, v2 のいずれかを入力してください（入力: \"v9\"）");
     CHECK(latin_letters(choice_ja, "v9") == "vvv");  // the ids v0, v1, v2
 
-    CHECK(refusal(pixel, "12", Lang::English) == "expected a pixel x,y, got \"12\"");
-    const std::string pixel_ja = refusal(pixel, "12", Lang::Japanese);
+    CHECK(refusal(pixel, "12", Language::English) == "expected a pixel x,y, got \"12\"");
+    const std::string pixel_ja = refusal(pixel, "12", Language::Japanese);
     CHECK(pixel_ja == "画素の座標「x,y」を入力してください（入力: \"12\"）");
     CHECK(latin_letters(pixel_ja, "12") == "xy");
-    CHECK(refusal(pixel, "1,2z", Lang::Japanese) ==
+    CHECK(refusal(pixel, "1,2z", Language::Japanese) ==
           "画素の座標「x,y」を入力してください（入力: \"1,2z\"）");
 }
 
@@ -337,7 +337,7 @@ TEST_CASE("the highlight question: Phong's largest L_r, and the diffuse slip", "
     REQUIRE_FALSE(q.slips.empty());
     const Slip& diffuse = q.slips[0];
     const Feedback f =
-        grade(q, std::to_string(diffuse.x) + "," + std::to_string(diffuse.y), Lang::English);
+        grade(q, std::to_string(diffuse.x) + "," + std::to_string(diffuse.y), Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
     CHECK_THAT(f.slip->name.en, Contains("diffuse term is largest"));
@@ -349,7 +349,7 @@ TEST_CASE("the transparency lesson's K_t labelling question follows the formula"
     const Lesson lesson = load_lesson(kLessons / "07_transparency.json");
     const QuestionInstance q = pose(lesson, 3);
     CHECK(answer_text(q) == "K_0");
-    CHECK_THAT(in_language(q.reason, Lang::English), Contains("K_t(β = 0°) = 0.900"));
+    CHECK_THAT(pick(Language::English, q.reason), Contains("K_t(β = 0°) = 0.900"));
     const QuestionInstance K_t = pose(lesson, 1);
     CHECK(K_t.expected == Approx(0.9).margin(0.01));
 }

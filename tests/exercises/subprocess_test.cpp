@@ -108,7 +108,7 @@ TEST_CASE("The exercise list reads back as written, other lines passed over", "[
     CHECK(list[0].points == 7.5);
     CHECK(list[1].name == "edge_I");
     CHECK(list[1].points == 10.0);
-    CHECK(find_entry(list, "edge_I", Lang::English).starter == "edge_I.cpp");
-    CHECK_THROWS_WITH(find_entry(list, "no_such", Lang::English),
+    CHECK(find_entry(list, "edge_I", shadelab::Language::English).starter == "edge_I.cpp");
+    CHECK_THROWS_WITH(find_entry(list, "no_such", shadelab::Language::English),
                       Catch::Contains("no such exercise; the exercises are: odd, edge_I"));
 }

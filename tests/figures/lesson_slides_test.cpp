@@ -172,7 +172,7 @@ TEST_CASE(
         render(scene, o, image, rec);
         const RecordRef v2 = find_step(trace, {StepName::Kind::MeshVertex, 0, 2, 0, 0, 0});
         DerivationOptions d;
-        d.language = ja ? FormulaLanguage::Japanese : FormulaLanguage::English;
+        d.language = ja ? Language::Japanese : Language::English;
         const std::vector<std::string> lines = derive_vertex(trace, v2.index, d);
         REQUIRE(lines.size() >= 3);
         for (const std::string& line : lines) {
@@ -206,8 +206,8 @@ TEST_CASE(
         const std::vector<std::string> t = test::svg_texts(w.files[1]);
         INFO(w.files[1].string());
         CHECK(has_text(t, as_drawn(ja ? L.steps[0].narration.ja : L.steps[0].narration.en)));
-        const std::vector<std::string> lines = course::derivation_text(
-            rendered, ref, ja ? course::Lang::Japanese : course::Lang::English);
+        const std::vector<std::string> lines =
+            course::derivation_text(rendered, ref, ja ? Language::Japanese : Language::English);
         REQUIRE(lines.size() >= 3);
         for (const std::string& line : lines) {
             INFO(line);

@@ -91,15 +91,14 @@ void add_message(Sides& s, const std::string& m) {
 // The exercise's render case(s) traced by the grader: the student's module runs in the
 // grader's forked check process (a crash, an exception or an endless loop stays there),
 // which writes each trace to `temp`; we read the files.
-Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
+Sides exercise_sides(const ExerciseArgs& a, Language lang, const fs::path& temp) {
     using namespace exercises;
-    const exercises::Lang grading_lang = lang_named(lang_name(lang));
     Sides sides;
     std::vector<ExerciseEntry> list;
     const ExerciseEntry* entry = nullptr;
     try {
         list = list_exercises();
-        entry = &find_entry(list, a.name, grading_lang);
+        entry = &find_entry(list, a.name, lang);
     } catch (const InputError& e) {
         add_message(sides, e.what());
         return sides;
@@ -107,8 +106,8 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
     std::string module = a.module;
     if (module.empty()) {
         try {
-            configure_exercises(a.dir, grading_lang);
-            const ModuleBuild built = build_exercise_module(a.dir, *entry, grading_lang);
+            configure_exercises(a.dir, lang);
+            const ModuleBuild built = build_exercise_module(a.dir, *entry, lang);
             if (!built.error.empty())
                 add_message(sides, built.error);
             else
@@ -117,23 +116,16 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
             add_message(sides, e.what());
         }
     } else if (!fs::is_regular_file(module)) {
-        add_message(sides, module + ": " + tr(lang, "no such module file", "モジュールがない"));
+        add_message(sides, module + ": " + pick(lang, "no such module file", "モジュールがない"));
         module.clear();
     }
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", a.time_limit);
     const auto grade = [&](bool reference, std::string& output) {
-        std::vector<std::string> args = {grader_path(),
-                                         "--exercise",
-                                         entry->name,
-                                         "--traces",
-                                         temp.string(),
-                                         "--time-limit",
-                                         limit,
-                                         "--lang",
-                                         lang == Lang::English    ? "en"
-                                         : lang == Lang::Japanese ? "ja"
-                                                                  : "ja+en"};
+        std::vector<std::string> args = {
+            grader_path(), "--exercise",  entry->name,
+            "--traces",    temp.string(), "--time-limit",
+            limit,         "--lang",      std::string(to_string(lang))};
         if (reference) {
             args.push_back("--reference");
         } else {
@@ -146,8 +138,8 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
     bool student_ran = false;
     if (!module.empty()) {
         if (grade(false, output) != 0) {
-            add_message(sides, tr(lang, "the grader could not load the module: ",
-                                  "採点プログラムがモジュールを読み込めなかった: ") +
+            add_message(sides, pick(lang, "the grader could not load the module: ",
+                                    "採点プログラムがモジュールを読み込めなかった: ") +
                                    last_lines(output, 10));
         } else {
             student_ran = true;
@@ -173,8 +165,8 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
     }
     std::sort(cases.begin(), cases.end());
     if (cases.empty()) {
-        add_message(sides, tr(lang, "no render was traced for exercise ",
-                              "演習の描画をトレースできなかった: ") +
+        add_message(sides, pick(lang, "no render was traced for exercise ",
+                                "演習の描画をトレースできなかった: ") +
                                entry->name);
         return sides;
     }
@@ -198,17 +190,17 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
     scene = scene.substr(0, scene.size() - 18);
     scene = scene.substr(std::min(scene.size(), scene.find('-', entry->name.size() + 1) + 1));
     sides.reference = chosen.string();
-    sides.reference_label = tr(lang, "reference", "参照解") + " · " + entry->name +
+    sides.reference_label = pick(lang, "reference", "参照解") + " · " + entry->name +
                             " · lessons/scenes/" + scene + ".json";
     if (student_ran && fs::exists(student_of(chosen))) {
         sides.student = student_of(chosen);
-        sides.student_label = tr(lang, "yours", "あなたの関数") + " · " +
+        sides.student_label = pick(lang, "yours", "あなたの関数") + " · " +
                               (a.module.empty() ? (fs::path(a.dir) / entry->starter).string()
                                                 : fs::path(a.module).filename().string()) +
                               (a.variant.empty() ? "" : " (" + a.variant + ")");
     } else if (student_ran) {
-        add_message(sides, tr(lang, "your render did not finish: the reference is shown alone",
-                              "あなたの関数での描画が終わらなかったので参照解だけを表示"));
+        add_message(sides, pick(lang, "your render did not finish: the reference is shown alone",
+                                "あなたの関数での描画が終わらなかったので参照解だけを表示"));
     }
     return sides;
 }
@@ -360,9 +352,7 @@ void add_app_command(CLI::App& app) {
             if (!opt->file.empty() || !opt->compare.empty())
                 throw InputError(ErrorCode::BadArgument, "--exercise",
                                  "opens its own traces: give no FILE and no --compare with it");
-            const Lang lang = opt->lang == "ja"   ? Lang::Japanese
-                              : opt->lang == "en" ? Lang::English
-                                                  : Lang::JapaneseEnglish;
+            const Language lang = parse_language(opt->lang).value_or(Language::JapaneseEnglish);
             temp = std::make_unique<TempDir>();
             const Sides sides = exercise_sides(opt->exercise, lang, temp->path);
             o.open = sides.reference;
@@ -377,9 +367,7 @@ void add_app_command(CLI::App& app) {
                                  "needs FILE: shadelab app A.sltrace --compare B.sltrace");
             o.compare = opt->compare;
         }
-        o.language = opt->lang == "ja"   ? app::Language::Japanese
-                     : opt->lang == "en" ? app::Language::English
-                                         : app::Language::JapaneseEnglish;
+        o.language = parse_language(opt->lang).value_or(Language::JapaneseEnglish);
         const app::RunResult r = app::run_app(o);
         if (r.status == app::RunStatus::NoDisplay) {
             print_no_display(r.detail);

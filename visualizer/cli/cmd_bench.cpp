@@ -55,7 +55,7 @@ void run_bench(const BenchArgs& a) {
     }
     const double med = median(ms);
     // ja+en: the Japanese lines (the numbers and notation are the same in every language).
-    const bool en = parse_lang(a.lang) == Lang::English;
+    const bool en = chosen_language(a.lang) == Language::English;
     std::printf(
         en ? "%s: %dx%d, %s shading, %s, %d frames\n"
            : "%s: %dx%d, %s シェーディング, %s, %d フレーム\n",

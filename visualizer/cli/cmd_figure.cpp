@@ -33,18 +33,6 @@ struct FigureArgs {
     bool grid = false, no_formulas = false;
 };
 
-figures::Language figure_language(const std::string& text) {
-    switch (parse_lang(text)) {
-        case Lang::Japanese:
-            return figures::Language::Japanese;
-        case Lang::JapaneseEnglish:
-            return figures::Language::JapaneseEnglish;
-        case Lang::English:
-            break;
-    }
-    return figures::Language::English;
-}
-
 figures::Format format_of(const std::string& out, const std::string& asked) {
     std::string ext = std::filesystem::path(out).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -76,7 +64,7 @@ figures::ScalingPlot scaling_plot_of(const FigureArgs& a) {
     p.format = format_of(a.out, a.format);
     p.size = a.size == "column" ? figures::Size::Column : figures::Size::Slide;
     p.dpi = a.dpi;
-    p.language = figure_language(a.lang);
+    p.language = chosen_language(a.lang);
     p.font = a.font;
     refuse_same_file(a.out, "--out", a.csv, "the table (--csv)");
     return p;
@@ -118,7 +106,7 @@ figures::Request request_of(const FigureArgs& a) {
                          "'" + a.steps + "': expected scanlines or pixels");
     }
     r.dpi = a.dpi;
-    r.language = figure_language(a.lang);
+    r.language = chosen_language(a.lang);
     r.grid = a.grid;
     r.formulas = !a.no_formulas;
     r.font = a.font;

@@ -34,11 +34,6 @@ using exercises::ExerciseResult;
 using exercises::find_entry;
 using exercises::list_exercises;
 
-// The grading module's words in the command line's language.
-exercises::Lang grading_lang(Lang lang) {
-    return exercises::lang_named(lang_name(lang));
-}
-
 std::string read_text(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be read");
@@ -59,38 +54,38 @@ struct ExerciseArgs {
 };
 
 void run_list(const ExerciseArgs& a) {
-    const Lang lang = parse_lang(a.lang);
+    const Language lang = chosen_language(a.lang);
     const std::vector<ExerciseEntry> list = list_exercises();
-    std::printf("%s\n", tr(lang, "The exercises (shadelab exercise start NAME [DIR]):",
-                           "演習の一覧 (shadelab exercise start NAME [DIR]):")
+    std::printf("%s\n", pick(lang, "The exercises (shadelab exercise start NAME [DIR]):",
+                             "演習の一覧 (shadelab exercise start NAME [DIR]):")
                             .c_str());
     for (const ExerciseEntry& e : list) {
-        const std::string title = tr(lang, e.title_en, e.title_ja);
+        const std::string title = pick(lang, e.title_en, e.title_ja);
         std::printf("  %-16s %3g  %s\n", e.name.c_str(), e.points, title.c_str());
     }
 }
 
 void run_start(const ExerciseArgs& a) {
-    const Lang lang = parse_lang(a.lang);
+    const Language lang = chosen_language(a.lang);
     const std::vector<ExerciseEntry> list = list_exercises();
-    const ExerciseEntry& e = find_entry(list, a.name, grading_lang(lang));
+    const ExerciseEntry& e = find_entry(list, a.name, lang);
     const fs::path dir = a.dir;
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir))
         throw InputError(
             ErrorCode::BadArgument, dir.string(),
-            tr(lang, "cannot create the directory: ", "ディレクトリを作れない: ") + ec.message());
+            pick(lang, "cannot create the directory: ", "ディレクトリを作れない: ") + ec.message());
     const fs::path starter = dir / e.starter;
     if (fs::exists(starter) && !a.force)
         throw InputError(
             ErrorCode::BadArgument, starter.string(),
-            tr(lang,
-               "already exists (your work?); kept as it is. Grade it with `shadelab "
-               "grade " +
-                   e.name + " --dir " + dir.string() + "`, or start over with --force",
-               "すでにある (あなたの作業?) のでそのままにした。採点は `shadelab grade " + e.name +
-                   " --dir " + dir.string() + "`、やり直すなら --force"));
+            pick(lang,
+                 "already exists (your work?); kept as it is. Grade it with `shadelab "
+                 "grade " +
+                     e.name + " --dir " + dir.string() + "`, or start over with --force",
+                 "すでにある (あなたの作業?) のでそのままにした。採点は `shadelab grade " + e.name +
+                     " --dir " + dir.string() + "`、やり直すなら --force"));
     formats::write_output_file(starter, read_text(exercises_source() / e.name / e.starter));
     const fs::path project = dir / "CMakeLists.txt";
     if (!fs::exists(project))
@@ -99,22 +94,22 @@ void run_start(const ExerciseArgs& a) {
     const fs::path ignore = dir / ".gitignore";
     if (!fs::exists(ignore)) formats::write_output_file(ignore, "build/\n");
     const std::string grade = "shadelab grade " + e.name + " --dir " + dir.string();
-    std::printf("%s\n", tr(lang, "Started exercise " + e.name + ": " + e.title_en,
-                           "演習 " + e.name + " を始めました: " + e.title_ja)
+    std::printf("%s\n", pick(lang, "Started exercise " + e.name + ": " + e.title_en,
+                             "演習 " + e.name + " を始めました: " + e.title_ja)
                             .c_str());
     std::printf(
         "%s\n",
-        tr(lang, "  wrote " + starter.string() + " (and the project's " + project.string() + ")",
-           "  " + starter.string() + " を書きました (プロジェクトの " + project.string() + " も)")
+        pick(lang, "  wrote " + starter.string() + " (and the project's " + project.string() + ")",
+             "  " + starter.string() + " を書きました (プロジェクトの " + project.string() + " も)")
             .c_str());
     std::printf("%s\n",
-                tr(lang,
-                   "Next: write the formula in " + starter.string() +
-                       " where its comment says so (the comment at the top has the contract and "
-                       "the lecture's formula), then grade it:",
-                   "次に: " + starter.string() +
-                       " のコメントの場所に式を書き (冒頭のコメントに契約と講義の式があります)、"
-                       "採点します:")
+                pick(lang,
+                     "Next: write the formula in " + starter.string() +
+                         " where its comment says so (the comment at the top has the contract and "
+                         "the lecture's formula), then grade it:",
+                     "次に: " + starter.string() +
+                         " のコメントの場所に式を書き (冒頭のコメントに契約と講義の式があります)、"
+                         "採点します:")
                     .c_str());
     std::printf("  %s\n", grade.c_str());
 }
@@ -128,29 +123,29 @@ struct GradeArgs {
 };
 
 void run_grade(const GradeArgs& a) {
-    const Lang lang = parse_lang(a.lang);
+    const Language lang = chosen_language(a.lang);
     const fs::path dir = a.dir;
     if (!fs::is_regular_file(dir / "CMakeLists.txt"))
-        exercises::configure_exercises(dir, grading_lang(lang));  // says why
+        exercises::configure_exercises(dir, lang);  // says why
     const std::vector<ExerciseEntry> list = list_exercises();
     std::vector<const ExerciseEntry*> chosen;
-    for (const std::string& name : a.exercises)
-        chosen.push_back(&find_entry(list, name, grading_lang(lang)));
+    for (const std::string& name : a.exercises) chosen.push_back(&find_entry(list, name, lang));
     if (chosen.empty()) {  // every exercise with its file in DIR
         for (const ExerciseEntry& e : list)
             if (fs::exists(dir / e.starter)) chosen.push_back(&e);
         if (chosen.empty())
-            throw InputError(ErrorCode::MissingFile, dir.string(),
-                             tr(lang, "holds no exercise file; `shadelab exercise list` shows them",
-                                "に演習のファイルがない。`shadelab exercise list` で一覧"));
+            throw InputError(
+                ErrorCode::MissingFile, dir.string(),
+                pick(lang, "holds no exercise file; `shadelab exercise list` shows them",
+                     "に演習のファイルがない。`shadelab exercise list` で一覧"));
     }
-    exercises::configure_exercises(dir, grading_lang(lang));
-    const exercises::StudentGrading how{grading_lang(lang), a.time_limit, a.images};
+    exercises::configure_exercises(dir, lang);
+    const exercises::StudentGrading how{lang, a.time_limit, a.images};
     std::vector<ExerciseResult> results;
     for (const ExerciseEntry* e : chosen)
         results.push_back(exercises::grade_student_exercise(dir, *e, how));
     const std::string table =
-        exercises::to_text(results, lang != Lang::English, lang != Lang::Japanese);
+        exercises::to_text(results, lang != Language::English, lang != Language::Japanese);
     if (a.format == "text") {
         if (a.out.empty()) {
             std::fwrite(table.data(), 1, table.size(), stdout);
@@ -164,7 +159,7 @@ void run_grade(const GradeArgs& a) {
     formats::write_output_file(out, gradescope ? exercises::to_gradescope_json(results)
                                                : exercises::to_junit_xml(results));
     std::fwrite(table.data(), 1, table.size(), stdout);
-    std::printf("%s %s\n", tr(lang, "Wrote", "書き出し:").c_str(), out.c_str());
+    std::printf("%s %s\n", pick(lang, "Wrote", "書き出し:").c_str(), out.c_str());
 }
 
 }  // namespace

@@ -44,17 +44,6 @@ std::optional<std::uint64_t> given_attempt(const LessonArgs& a) {
     return a.attempt_given ? std::optional<std::uint64_t>(a.attempt) : std::nullopt;
 }
 
-course::Lang lesson_lang(const std::string& text) {
-    switch (parse_lang(text)) {
-        case Lang::Japanese:
-            return course::Lang::Japanese;
-        case Lang::JapaneseEnglish:
-            return course::Lang::JapaneseEnglish;
-        default:
-            return course::Lang::English;
-    }
-}
-
 void print(const std::string& text, const std::string& indent = "") {
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -67,15 +56,15 @@ void print(const std::string& text, const std::string& indent = "") {
     }
 }
 
-std::size_t step_index(const course::Lesson& lesson, int step, Lang l) {
+std::size_t step_index(const course::Lesson& lesson, int step, Language l) {
     if (step < 1 || std::size_t(step) > lesson.steps.size())
         throw InputError(
             ErrorCode::BadArgument, "--step",
-            tr(l,
-               "step " + std::to_string(step) + " does not exist; the lesson has steps 1.." +
-                   std::to_string(lesson.steps.size()),
-               "ステップ " + std::to_string(step) + " はない; このレッスンのステップは 1.." +
-                   std::to_string(lesson.steps.size())));
+            pick(l,
+                 "step " + std::to_string(step) + " does not exist; the lesson has steps 1.." +
+                     std::to_string(lesson.steps.size()),
+                 "ステップ " + std::to_string(step) + " はない; このレッスンのステップは 1.." +
+                     std::to_string(lesson.steps.size())));
     return std::size_t(step - 1);
 }
 
@@ -83,36 +72,34 @@ std::string mode_name(const course::StepState& s) {
     return std::string(to_string(s.options.shading.value_or(s.scene.shading)));
 }
 
-void print_question(const course::QuestionInstance& q, course::Lang lang, Lang l) {
-    std::printf("\n%s\n", tr(l, "Question:", "問題:").c_str());
-    print(in_language(q.prompt, lang), "  ");
+void print_question(const course::QuestionInstance& q, Language l) {
+    std::printf("\n%s\n", pick(l, "Question:", "問題:").c_str());
+    print(pick(l, q.prompt), "  ");
     if (q.question.kind == course::QuestionKind::Choice) {
         for (std::size_t i = 0; i < q.choices.size(); ++i)
-            std::printf(
-                "  %zu) %s  %s\n", i + 1, q.choices[i].id.c_str(),
-                in_language(q.choices[i].label,
-                            lang == course::Lang::JapaneseEnglish ? course::Lang::Japanese : lang)
-                    .c_str());
+            std::printf("  %zu) %s  %s\n", i + 1, q.choices[i].id.c_str(),
+                        pick(first_language(l), q.choices[i].label).c_str());
     }
     const std::string how =
         q.question.kind == course::QuestionKind::Number
-            ? tr(l, "a number, within ± " + format_number(q.question.tolerance, 4),
-                 "数値（許容誤差 ± " + format_number(q.question.tolerance, 4) + "）")
+            ? pick(l, "a number, within ± " + format_number(q.question.tolerance, 4),
+                   "数値（許容誤差 ± " + format_number(q.question.tolerance, 4) + "）")
         : q.question.kind == course::QuestionKind::Choice
-            ? tr(l, "the id or number of a choice", "選択肢の id か番号")
-            : tr(l, "a pixel x,y, within " + std::to_string(int(q.question.tolerance)) + " pixels",
-                 "画素 x,y（" + std::to_string(int(q.question.tolerance)) + " 画素以内）");
+            ? pick(l, "the id or number of a choice", "選択肢の id か番号")
+            : pick(l,
+                   "a pixel x,y, within " + std::to_string(int(q.question.tolerance)) + " pixels",
+                   "画素 x,y（" + std::to_string(int(q.question.tolerance)) + " 画素以内）");
     std::printf("  (%s: shadelab lesson answer FILE --step %zu ANSWER%s)\n",
-                tr(l, "answer with", "答え方").c_str(), q.step + 1,
+                pick(l, "answer with", "答え方").c_str(), q.step + 1,
                 q.attempt ? (" --attempt " + std::to_string(q.attempt)).c_str() : "");
     std::printf("  %s\n", how.c_str());
 }
 
 // The profile of one row: I_p (the image's values) at up to 24 columns where something is drawn.
-void print_row_profile(const course::RowProfile& profile, Lang l) {
+void print_row_profile(const course::RowProfile& profile, Language l) {
     const int row = profile.y;
-    std::printf("\n%s\n", tr(l, "row profile y = " + std::to_string(row) + " (x: r g b)",
-                             "行 y = " + std::to_string(row) + " の明るさ (x: r g b)")
+    std::printf("\n%s\n", pick(l, "row profile y = " + std::to_string(row) + " (x: r g b)",
+                               "行 y = " + std::to_string(row) + " の明るさ (x: r g b)")
                               .c_str());
     std::vector<course::RowSample> drawn;
     for (const course::RowSample& c : profile.columns)
@@ -120,7 +107,7 @@ void print_row_profile(const course::RowProfile& profile, Lang l) {
     if (drawn.empty()) {
         std::printf(
             "  %s\n",
-            tr(l, "(nothing drawn on this row)", "（この行には何も描かれていない）").c_str());
+            pick(l, "(nothing drawn on this row)", "（この行には何も描かれていない）").c_str());
         return;
     }
     const std::size_t stride = std::max<std::size_t>(1, (drawn.size() + 23) / 24);
@@ -131,26 +118,26 @@ void print_row_profile(const course::RowProfile& profile, Lang l) {
     }
 }
 
-void print_comparison(const std::vector<course::ModeRender>& modes, Lang l) {
+void print_comparison(const std::vector<course::ModeRender>& modes, Language l) {
     std::printf(
         "\n%s\n",
-        tr(l, "the three shading modes on this scene:", "この場面での 3 つのシェーディング:")
+        pick(l, "the three shading modes on this scene:", "この場面での 3 つのシェーディング:")
             .c_str());
     for (const course::ModeRender& m : modes) {
         const RenderStats& st = m.stats;
         std::printf("  %-8s %s\n", std::string(to_string(m.mode)).c_str(),
-                    tr(l,
-                       std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
-                           std::to_string(st.pixels_written) + " pixels written",
-                       "照明計算 " + std::to_string(st.lighting_evaluations) +
-                           " 回, 画素書き込み " + std::to_string(st.pixels_written))
+                    pick(l,
+                         std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
+                             std::to_string(st.pixels_written) + " pixels written",
+                         "照明計算 " + std::to_string(st.lighting_evaluations) +
+                             " 回, 画素書き込み " + std::to_string(st.pixels_written))
                         .c_str());
     }
 }
 
 // The rendering equation estimated (16 paths per pixel, 3 bounces) beside the local model:
 // around the step's pixel when it points at one, and the rays traced.
-void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Lang l) {
+void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Language l) {
     if (!a.image.empty()) {
         const fs::path p(a.image);
         formats::write_png(
@@ -158,67 +145,63 @@ void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Lang
             pt.image);
     }
     std::printf("\n%s\n",
-                tr(l,
-                   "the rendering equation by Monte Carlo (" + std::to_string(pt.samples) +
-                       " paths per pixel, 3 diffuse bounces) against the local model:",
-                   "レンダリング方程式のモンテカルロ推定（画素あたり " +
-                       std::to_string(pt.samples) + " 経路、拡散反射 3 回）と局所照明モデル:")
+                pick(l,
+                     "the rendering equation by Monte Carlo (" + std::to_string(pt.samples) +
+                         " paths per pixel, 3 diffuse bounces) against the local model:",
+                     "レンダリング方程式のモンテカルロ推定（画素あたり " +
+                         std::to_string(pt.samples) + " 経路、拡散反射 3 回）と局所照明モデル:")
                     .c_str());
     if (pt.around) {
         const glm::vec3 c = pt.around->local, g = pt.around->estimate;
         const std::string at =
             "(" + std::to_string(pt.around->x) + ", " + std::to_string(pt.around->y) + ")";
-        std::printf("  %s\n", tr(l,
-                                 "around pixel " + at + " (5×5 mean): local model " +
-                                     format_rgb(c) + ", rendering equation " + format_rgb(g),
-                                 "画素 " + at + " の周り（5×5 の平均）: 局所モデル " +
-                                     format_rgb(c) + ", レンダリング方程式 " + format_rgb(g))
+        std::printf("  %s\n", pick(l,
+                                   "around pixel " + at + " (5×5 mean): local model " +
+                                       format_rgb(c) + ", rendering equation " + format_rgb(g),
+                                   "画素 " + at + " の周り（5×5 の平均）: 局所モデル " +
+                                       format_rgb(c) + ", レンダリング方程式 " + format_rgb(g))
                                   .c_str());
     }
-    std::printf("  %s\n",
-                tr(l, std::to_string(pt.rays) + " rays", "光線 " + std::to_string(pt.rays) + " 本")
-                    .c_str());
+    std::printf("  %s\n", pick(l, std::to_string(pt.rays) + " rays",
+                               "光線 " + std::to_string(pt.rays) + " 本")
+                              .c_str());
 }
 
 void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
-    const Lang l = parse_lang(a.lang);
-    const course::Lang lang = lesson_lang(a.lang);
+    const Language l = chosen_language(a.lang);
     const course::Step& s = lesson.steps[k];
     const course::StepState state = course::state_at(lesson, k);
-    std::string head = tr(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
+    std::string head = pick(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
                        std::to_string(lesson.steps.size());
-    if (!s.title.en.empty())
-        head += ": " + in_language(s.title, lang == course::Lang::JapaneseEnglish
-                                                ? course::Lang::Japanese
-                                                : lang);
+    if (!s.title.en.empty()) head += ": " + pick(first_language(l), s.title);
     head +=
         "  [" + mode_name(state) + (s.target ? ", " + to_string(*s.target) : std::string()) + "]";
     std::printf("%s\n", head.c_str());
-    print(in_language(s.narration, lang), "  ");
+    print(pick(l, s.narration), "  ");
     if (!detail) return;
     const course::Rendered r = course::render_state(state);
     if (!a.image.empty()) formats::write_png(a.image, r.image);
     const course::Show show = course::show_of(s);
     std::printf("\n%s\n",
-                tr(l,
-                   std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                       mode_name(state) + " shading, " +
-                       std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
-                   std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                       mode_name(state) + " シェーディング, 照明計算 " +
-                       std::to_string(r.stats.lighting_evaluations) + " 回")
+                pick(l,
+                     std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
+                         mode_name(state) + " shading, " +
+                         std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
+                     std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
+                         mode_name(state) + " シェーディング, 照明計算 " +
+                         std::to_string(r.stats.lighting_evaluations) + " 回")
                     .c_str());
     if (s.target && show != course::Show::Comparison && show != course::Show::RowProfile) {
         const RecordRef ref = find_step(r.trace, *s.target, lesson.file);
         std::printf("\n");
-        for (const std::string& line : course::derivation_text(r, ref, lang, a.precision))
+        for (const std::string& line : course::derivation_text(r, ref, l, a.precision))
             std::printf("%s\n", line.c_str());
     }
     if (show == course::Show::Comparison) print_comparison(course::step_comparison(state), l);
     if (show == course::Show::RowProfile) print_row_profile(course::step_row_profile(s, r), l);
     if (show == course::Show::PathTrace)
         print_path_trace(course::step_path_trace(s, state, r), a, l);
-    if (s.question) print_question(course::pose(lesson, k, a.attempt), lang, l);
+    if (s.question) print_question(course::pose(lesson, k, a.attempt), l);
 }
 
 // The student's progress (progress.h): read, changed, written back. A progress file that
@@ -258,59 +241,54 @@ fs::path default_lesson_dir(const std::string& given) {
 }
 
 void run_list(const LessonArgs& a) {
-    const Lang l = parse_lang(a.lang);
-    const course::Lang lang = lesson_lang(a.lang);
+    const Language l = chosen_language(a.lang);
     const fs::path dir = default_lesson_dir(a.dir);
     const auto files = course::list_lessons(dir);
     if (files.empty())
         throw InputError(
             ErrorCode::MissingFile, dir.string(),
-            tr(l, "no lesson files (*.json) here", "レッスンファイル (*.json) がない"));
+            pick(l, "no lesson files (*.json) here", "レッスンファイル (*.json) がない"));
     const course::Progress progress = load_progress();
     for (const fs::path& f : files) {
         const course::Lesson lesson = course::load_lesson(f, false);
         const std::string shown = fs::exists("lessons/lessons") || !a.dir.empty()
                                       ? f.string()
                                       : "lessons/lessons/" + f.filename().string();
-        std::printf(
-            "%-44s %-6s %s (%zu %s, %s %s)\n", shown.c_str(), lesson.section.c_str(),
-            in_language(lesson.title,
-                        lang == course::Lang::JapaneseEnglish ? course::Lang::Japanese : lang)
-                .c_str(),
-            lesson.steps.size(), tr(l, "steps", "ステップ").c_str(),
-            course::summary(progress, lesson).c_str(), tr(l, "answered", "正解").c_str());
+        std::printf("%-44s %-6s %s (%zu %s, %s %s)\n", shown.c_str(), lesson.section.c_str(),
+                    pick(first_language(l), lesson.title).c_str(), lesson.steps.size(),
+                    pick(l, "steps", "ステップ").c_str(), course::summary(progress, lesson).c_str(),
+                    pick(l, "answered", "正解").c_str());
     }
 }
 
 void run_check(const LessonArgs& a) {
-    const Lang l = parse_lang(a.lang);
+    const Language l = chosen_language(a.lang);
     for (const std::string& file : a.files) {
         const course::Lesson lesson = course::load_lesson(file);
         std::size_t questions = 0;
         for (const auto& s : lesson.steps) questions += s.question.has_value();
         std::printf(
             "%s: %s\n", file.c_str(),
-            tr(l,
-               "ok, " + std::to_string(lesson.steps.size()) + " steps, " +
-                   std::to_string(questions) + " questions, every reference found in the trace",
-               "OK: ステップ " + std::to_string(lesson.steps.size()) + ", 問題 " +
-                   std::to_string(questions) + ", すべての参照がトレースにある")
+            pick(l,
+                 "ok, " + std::to_string(lesson.steps.size()) + " steps, " +
+                     std::to_string(questions) + " questions, every reference found in the trace",
+                 "OK: ステップ " + std::to_string(lesson.steps.size()) + ", 問題 " +
+                     std::to_string(questions) + ", すべての参照がトレースにある")
                 .c_str());
     }
 }
 
 void run_show(const LessonArgs& a) {
-    const course::Lang lang = lesson_lang(a.lang);
     const course::Lesson lesson = course::load_lesson(a.file);
-    const Lang l = parse_lang(a.lang);
+    const Language l = chosen_language(a.lang);
     if (a.step > 0) {
         const std::size_t k = step_index(lesson, a.step, l);
         show_step(lesson, k, a, true);
         save_progress(lesson, k, false, given_attempt(a));
         return;
     }
-    std::printf("%s  %s\n", lesson.section.c_str(), in_language(lesson.title, lang).c_str());
-    if (!lesson.summary.en.empty()) print(in_language(lesson.summary, lang), "  ");
+    std::printf("%s  %s\n", lesson.section.c_str(), pick(l, lesson.title).c_str());
+    if (!lesson.summary.en.empty()) print(pick(l, lesson.summary), "  ");
     std::printf("\n");
     const course::Progress progress = load_progress();
     const auto mine = progress.lessons.find(lesson.id);
@@ -319,26 +297,26 @@ void run_show(const LessonArgs& a) {
         const bool done = mine != progress.lessons.end() && mine->second.answered.count(k) > 0;
         if (lesson.steps[k].question)
             std::printf("  %s\n",
-                        done ? tr(l, "(question answered right)", "（問題: 正解済み）").c_str()
-                             : tr(l, "(a question: --step " + std::to_string(k + 1) + " shows it)",
-                                  "（問題あり: --step " + std::to_string(k + 1) + " で表示）")
-                                   .c_str());
+                        done
+                            ? pick(l, "(question answered right)", "（問題: 正解済み）").c_str()
+                            : pick(l, "(a question: --step " + std::to_string(k + 1) + " shows it)",
+                                   "（問題あり: --step " + std::to_string(k + 1) + " で表示）")
+                                  .c_str());
         std::printf("\n");
     }
 }
 
 void run_answer(const LessonArgs& a) {
-    const Lang l = parse_lang(a.lang);
-    const course::Lang lang = lesson_lang(a.lang);
+    const Language l = chosen_language(a.lang);
     const course::Lesson lesson = course::load_lesson(a.file);
     const std::size_t k = step_index(lesson, a.step, l);
     if (!lesson.steps[k].question)
         throw InputError(ErrorCode::BadArgument, "--step",
-                         tr(l, "step " + std::to_string(a.step) + " asks no question",
-                            "ステップ " + std::to_string(a.step) + " には問題がない"));
+                         pick(l, "step " + std::to_string(a.step) + " asks no question",
+                              "ステップ " + std::to_string(a.step) + " には問題がない"));
     const course::QuestionInstance q = course::pose(lesson, k, a.attempt);
-    print(in_language(q.prompt, lang));
-    const course::Feedback f = course::grade(q, a.answer, lang);
+    print(pick(l, q.prompt));
+    const course::Feedback f = course::grade(q, a.answer, l);
     for (const std::string& line : f.lines) print(line);
     save_progress(lesson, k, f.correct, given_attempt(a));
     std::fflush(stdout);

@@ -26,7 +26,7 @@ struct PathArgs {
 };
 
 void run_pathtrace(const PathArgs& a) {
-    const Lang l = parse_lang(a.lang);
+    const Language l = chosen_language(a.lang);
     refuse_same_file(a.out, "--out", a.scene, "the scene file");
     if (!a.local.empty()) refuse_same_file(a.local, "--local", a.scene, "the scene file");
     const Scene scene = formats::load_scene(a.scene);
@@ -45,34 +45,35 @@ void run_pathtrace(const PathArgs& a) {
         formats::write_png(a.out, tracer.image());
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::printf("%s\n", tr(l,
-                               std::to_string(tracer.samples_per_pixel()) + " samples per pixel, " +
-                                   std::to_string(tracer.stats().rays) + " rays, " +
-                                   std::to_string(int(s * 1000.0)) + " ms",
-                               "画素あたり " + std::to_string(tracer.samples_per_pixel()) +
-                                   " サンプル, 光線 " + std::to_string(tracer.stats().rays) +
-                                   " 本, " + std::to_string(int(s * 1000.0)) + " ms")
+        std::printf("%s\n", pick(l,
+                                 std::to_string(tracer.samples_per_pixel()) +
+                                     " samples per pixel, " + std::to_string(tracer.stats().rays) +
+                                     " rays, " + std::to_string(int(s * 1000.0)) + " ms",
+                                 "画素あたり " + std::to_string(tracer.samples_per_pixel()) +
+                                     " サンプル, 光線 " + std::to_string(tracer.stats().rays) +
+                                     " 本, " + std::to_string(int(s * 1000.0)) + " ms")
                                 .c_str());
         std::fflush(stdout);
     }
     const PathTraceStats& st = tracer.stats();
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%s: %s\n", a.out.c_str(),
-                tr(l,
-                   std::to_string(st.samples) + " paths of up to " + std::to_string(a.bounces) +
-                       " bounces, " + std::to_string(st.rays) + " rays (" +
-                       std::to_string(std::uint64_t(double(st.rays) / std::max(total, 1e-9))) +
-                       " per second), " + std::to_string(st.triangle_tests) +
-                       " triangle tests, BVH of " + std::to_string(st.bvh_nodes) +
-                       " nodes built in " + std::to_string(int(build_ms)) + " ms",
-                   "経路 " + std::to_string(st.samples) + " 本（最大 " + std::to_string(a.bounces) +
-                       " 回反射）, 光線 " + std::to_string(st.rays) + " 本（毎秒 " +
-                       std::to_string(std::uint64_t(double(st.rays) / std::max(total, 1e-9))) +
-                       "）, 三角形との交差判定 " + std::to_string(st.triangle_tests) + " 回, BVH " +
-                       std::to_string(st.bvh_nodes) + " 節点（構築 " +
-                       std::to_string(int(build_ms)) + " ms）")
-                    .c_str());
+    std::printf(
+        "%s: %s\n", a.out.c_str(),
+        pick(l,
+             std::to_string(st.samples) + " paths of up to " + std::to_string(a.bounces) +
+                 " bounces, " + std::to_string(st.rays) + " rays (" +
+                 std::to_string(std::uint64_t(double(st.rays) / std::max(total, 1e-9))) +
+                 " per second), " + std::to_string(st.triangle_tests) + " triangle tests, BVH of " +
+                 std::to_string(st.bvh_nodes) + " nodes built in " + std::to_string(int(build_ms)) +
+                 " ms",
+             "経路 " + std::to_string(st.samples) + " 本（最大 " + std::to_string(a.bounces) +
+                 " 回反射）, 光線 " + std::to_string(st.rays) + " 本（毎秒 " +
+                 std::to_string(std::uint64_t(double(st.rays) / std::max(total, 1e-9))) +
+                 "）, 三角形との交差判定 " + std::to_string(st.triangle_tests) + " 回, BVH " +
+                 std::to_string(st.bvh_nodes) + " 節点（構築 " + std::to_string(int(build_ms)) +
+                 " ms）")
+            .c_str());
     if (!a.local.empty()) {
         RenderOptions ro;
         ro.width = tracer.image().width;
@@ -82,8 +83,8 @@ void run_pathtrace(const PathArgs& a) {
         render(scene, ro, image);
         formats::write_png(a.local, image);
         std::printf("%s: %s\n", a.local.c_str(),
-                    tr(l, "the local model's image (the rasterizer, the same size)",
-                       "局所照明モデルの画像（ラスタライザ、同じ大きさ）")
+                    pick(l, "the local model's image (the rasterizer, the same size)",
+                         "局所照明モデルの画像（ラスタライザ、同じ大きさ）")
                         .c_str());
     }
 }

@@ -89,9 +89,9 @@ void run_render(const RenderArgs& a) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     formats::write_png(a.out, image);
-    const Lang lang = parse_lang(a.lang);
-    std::printf(lang == Lang::English ? "%s: %dx%d, %s shading, %.1f ms\n"
-                                      : "%s: %dx%d, %s シェーディング, %.1f ms\n",
+    const Language lang = chosen_language(a.lang);
+    std::printf(lang == Language::English ? "%s: %dx%d, %s shading, %.1f ms\n"
+                                          : "%s: %dx%d, %s シェーディング, %.1f ms\n",
                 a.out.c_str(), image.width, image.height,
                 std::string(to_string(options.shading ? *options.shading : scene.shading)).c_str(),
                 ms);
@@ -101,7 +101,7 @@ void run_render(const RenderArgs& a) {
     const char* counts_ja =
         "  三角形: 描画 %llu, 省略 %llu, クリップ %llu; 走査線 %llu; 画素: 判定 %llu, "
         "書き込み %llu; 照明計算 %llu 回\n";
-    std::printf(lang == Lang::English ? counts_en : counts_ja,
+    std::printf(lang == Language::English ? counts_en : counts_ja,
                 static_cast<unsigned long long>(stats.triangles_drawn),
                 static_cast<unsigned long long>(stats.triangles_skipped),
                 static_cast<unsigned long long>(stats.clipped),
@@ -114,13 +114,13 @@ void run_render(const RenderArgs& a) {
         wo.level = a.compression;
         const std::uint64_t file_bytes = formats::write_trace(a.trace, trace, wo);
         std::printf(
-            lang == Lang::English
+            lang == Language::English
                 ? "%s: %zu pixel, %zu scanline, %zu triangle records, %s (%s in the file)%s\n"
                 : "%s: 記録 画素 %zu, 走査線 %zu, 三角形 %zu, %s (ファイル %s)%s\n",
             a.trace.c_str(), trace.pixels.size(), trace.scanlines.size(), trace.triangles.size(),
             format_bytes(trace.byte_size()).c_str(), format_bytes(file_bytes).c_str(),
             !trace.header.truncated ? ""
-            : lang == Lang::English
+            : lang == Language::English
                 ? " (TRUNCATED at --trace-max-mb: trace a --region or raise the limit)"
                 : " (--trace-max-mb で打ち切り: --region で範囲を絞るか上限を上げる)");
     }

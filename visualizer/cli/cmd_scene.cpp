@@ -70,28 +70,28 @@ std::string specular_text(const Material& m) {
     return std::string(to_string(m.specular)) + " " + vec(m.K_r);
 }
 
-std::string ambient_text(const Material& m, Lang l) {
+std::string ambient_text(const Material& m, Language l) {
     if (m.ambient == AmbientMode::Fraction)
-        return tr(l, "fraction", "割合") + " " + num(m.ambient_fraction);
-    return tr(l, "constant", "定数") + " " + vec(m.ambient_constant);
+        return pick(l, "fraction", "割合") + " " + num(m.ambient_fraction);
+    return pick(l, "constant", "定数") + " " + vec(m.ambient_constant);
 }
 
-std::string transparency_text(const Material& m, Lang l) {
-    if (!m.transparent) return tr(l, "opaque", "不透明");
+std::string transparency_text(const Material& m, Language l) {
+    if (!m.transparent) return pick(l, "opaque", "不透明");
     return "K_0 " + num(m.K_0) + ", K_1 " + num(m.K_1) + ", p " + num(m.p);
 }
 
 // The summary's row labels, padded to one column (display width, for Japanese).
-std::string row_label(Lang l, const std::string& en, const std::string& ja) {
-    const std::string text = tr(l, en, ja);
+std::string row_label(Language l, const std::string& en, const std::string& ja) {
+    const std::string text = pick(l, en, ja);
     const std::size_t w = display_width(text);
-    const std::size_t column = l == Lang::English ? 10 : l == Lang::Japanese ? 14 : 26;
+    const std::size_t column = l == Language::English ? 10 : l == Language::Japanese ? 14 : 26;
     return "  " + text + std::string(w < column ? column - w : 1, ' ') + " ";
 }
 
-void print_summary(const Scene& scene, const std::string& file, Lang l) {
+void print_summary(const Scene& scene, const std::string& file, Language l) {
     const Camera& c = scene.camera;
-    const bool en = l == Lang::English;
+    const bool en = l == Language::English;
     // Counts: "3 objects" in English, "物体 3" in Japanese.
     auto counted = [&](std::size_t n, const std::string& noun, const std::string& ja,
                        const std::string& plural = "") {
@@ -127,12 +127,13 @@ void print_summary(const Scene& scene, const std::string& file, Lang l) {
                 counted(scene.lights.size(), "light", "光源").c_str(),
                 counted(scene.materials.size(), "material", "材質").c_str());
 
-    std::printf("\n%s\n", tr(l, "objects", "物体").c_str());
-    Table objects{{"#", tr(l, "name", "名前"), tr(l, "type", "種類"), tr(l, "triangles", "三角形"),
-                   tr(l, "vertices", "頂点"), tr(l, "material", "材質"),
-                   tr(l, "shading", "シェーディング"), tr(l, "normals", "法線")},
-                  {true, false, false, true, true, false, false, false},
-                  {}};
+    std::printf("\n%s\n", pick(l, "objects", "物体").c_str());
+    Table objects{
+        {"#", pick(l, "name", "名前"), pick(l, "type", "種類"), pick(l, "triangles", "三角形"),
+         pick(l, "vertices", "頂点"), pick(l, "material", "材質"),
+         pick(l, "shading", "シェーディング"), pick(l, "normals", "法線")},
+        {true, false, false, true, true, false, false, false},
+        {}};
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
         std::string type(to_string(o.kind));
@@ -141,37 +142,39 @@ void print_summary(const Scene& scene, const std::string& file, Lang l) {
             {std::to_string(i), shown(o.name), type, std::to_string(o.mesh.triangles.size()),
              std::to_string(o.mesh.positions.size()), shown(scene.materials[o.material].name),
              std::string(to_string(shading_of(scene, o))) +
-                 (o.shading ? " (" + tr(l, "own", "個別") + ")" : ""),
-             o.mesh.normals.empty() ? tr(l, "averaged", "平均") : tr(l, "explicit", "指定")});
+                 (o.shading ? " (" + pick(l, "own", "個別") + ")" : ""),
+             o.mesh.normals.empty() ? pick(l, "averaged", "平均") : pick(l, "explicit", "指定")});
     }
     objects.print();
 
-    std::printf("\n%s\n", tr(l, "lights", "光源").c_str());
+    std::printf("\n%s\n", pick(l, "lights", "光源").c_str());
     if (scene.lights.empty()) {
-        std::printf("  (%s)\n", tr(l, "none: only ambient light, and the fraction rule gives zero",
-                                   "なし: 環境光だけで、割合による環境光は 0")
-                                    .c_str());
+        std::printf("  (%s)\n",
+                    pick(l, "none: only ambient light, and the fraction rule gives zero",
+                         "なし: 環境光だけで、割合による環境光は 0")
+                        .c_str());
     } else {
-        Table lights{{"#", tr(l, "name", "名前"), tr(l, "type", "種類"),
-                      tr(l, "position / direction", "位置 / 方向"), "L_p", tr(l, "shadows", "影")},
-                     {true, false, false, false, false, false},
-                     {}};
+        Table lights{
+            {"#", pick(l, "name", "名前"), pick(l, "type", "種類"),
+             pick(l, "position / direction", "位置 / 方向"), "L_p", pick(l, "shadows", "影")},
+            {true, false, false, false, false, false},
+            {}};
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             const Light& li = scene.lights[i];
             const bool point = li.type == LightType::Point;
             lights.rows.push_back(
                 {std::to_string(i), shown(li.name),
-                 point ? tr(l, "point", "点光源") : tr(l, "directional", "平行光源"),
-                 point ? tr(l, "at ", "位置 ") + vec(li.position)
-                       : tr(l, "towards ", "方向 ") + vec(li.direction),
-                 vec(li.L_p), li.shadows ? tr(l, "yes", "あり") : tr(l, "no", "なし")});
+                 point ? pick(l, "point", "点光源") : pick(l, "directional", "平行光源"),
+                 point ? pick(l, "at ", "位置 ") + vec(li.position)
+                       : pick(l, "towards ", "方向 ") + vec(li.direction),
+                 vec(li.L_p), li.shadows ? pick(l, "yes", "あり") : pick(l, "no", "なし")});
         }
         lights.print();
     }
 
-    std::printf("\n%s\n", tr(l, "materials", "材質").c_str());
-    Table materials{{"#", tr(l, "name", "名前"), "K_d", "K_r", "n", tr(l, "ambient", "環境光"),
-                     tr(l, "transparency", "透過")},
+    std::printf("\n%s\n", pick(l, "materials", "材質").c_str());
+    Table materials{{"#", pick(l, "name", "名前"), "K_d", "K_r", "n", pick(l, "ambient", "環境光"),
+                     pick(l, "transparency", "透過")},
                     {true, false, false, false, true, false, false},
                     {}};
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
@@ -198,7 +201,7 @@ void add_scene_command(CLI::App& app) {
     check->callback([file, lang] {
         // Errors are InputError; main.cpp prints them as "shadelab: FILE: place: problem".
         const Scene loaded = formats::load_scene(*file);
-        print_summary(loaded, *file, parse_lang(*lang));
+        print_summary(loaded, *file, chosen_language(*lang));
     });
 }
 

@@ -135,7 +135,7 @@ void run_shade(const Options& o, const std::vector<bool>& transparency_given) {
     const glm::vec3 L_p = parse_channels("--Lp", o.L_p);
     check_range("--Lp", L_p, 0.0f, kInf, "L_p >= 0");
 
-    const Lang lang = parse_lang(o.lang);
+    const Language lang = chosen_language(o.lang);
 
     // The point: from vectors (N, L, V) or from the three angles.
     LocalModel model;
@@ -168,29 +168,30 @@ void run_shade(const Options& o, const std::vector<bool>& transparency_given) {
         }
         where = "θ = " + format_number(theta, 1) + "°, α = " + format_number(alpha, 1) +
                 "°, β = " + format_number(beta, 1) + "° (" +
-                tr(lang, "independent inputs", "独立した入力") + ")";
+                pick(lang, "independent inputs", "独立した入力") + ")";
     }
 
     // The report: inputs, then every term, in the lecture's terms.
-    std::printf("%s (lecture §4.3), %s%s: %s\n", tr(lang, "Local model", "局所照明モデル").c_str(),
-                tr(lang, "one light", "光源 1 つ").c_str(),
-                o.in_shadow ? (", " + tr(lang, "in shadow", "影の中")).c_str() : "", where.c_str());
+    std::printf(
+        "%s (lecture §4.3), %s%s: %s\n", pick(lang, "Local model", "局所照明モデル").c_str(),
+        pick(lang, "one light", "光源 1 つ").c_str(),
+        o.in_shadow ? (", " + pick(lang, "in shadow", "影の中")).c_str() : "", where.c_str());
     const std::string specular =
-        o.schlick ? tr(lang, "Schlick K_r(θ), K_r0", "シュリック近似 K_r(θ), K_r0")
-                  : tr(lang, "constant", "定数");
-    const std::string ambient = tr(lang, "ambient", "環境光") + " " + o.ambient;
+        o.schlick ? pick(lang, "Schlick K_r(θ), K_r0", "シュリック近似 K_r(θ), K_r0")
+                  : pick(lang, "constant", "定数");
+    const std::string ambient = pick(lang, "ambient", "環境光") + " " + o.ambient;
     const std::string transparency =
         m.transparent
-            ? tr(lang, "transparent", "透明") + " (K_0 = " + format_number(m.K_0) +
+            ? pick(lang, "transparent", "透明") + " (K_0 = " + format_number(m.K_0) +
                   ", K_1 = " + format_number(m.K_1) + ", p = " + format_exponent(m.p) + ")"
-            : tr(lang, "opaque", "不透明");
-    std::printf("%s: K_d %s, K_r %s (%s), n = %s, %s, %s\n", tr(lang, "Material", "材質").c_str(),
+            : pick(lang, "opaque", "不透明");
+    std::printf("%s: K_d %s, K_r %s (%s), n = %s, %s, %s\n", pick(lang, "Material", "材質").c_str(),
                 o.K_d.c_str(), o.K_r.c_str(), specular.c_str(), format_exponent(m.n).c_str(),
                 ambient.c_str(), transparency.c_str());
     FormulaOptions fo;
     fo.precision = o.precision;
     for (const FormulaLine& l : format_local_model(m, model, fo))
-        std::printf("  %s\n", formula_text(l, lang, o.precision).c_str());
+        std::printf("  %s\n", to_text(l, lang, o.precision).c_str());
 }
 
 }  // namespace

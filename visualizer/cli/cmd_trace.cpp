@@ -35,29 +35,27 @@ void run_show(const TraceArgs& a) {
     const Trace trace = formats::read_trace(a.file);
     DerivationOptions o;
     o.precision = a.precision;
-    const Lang words = parse_lang(a.lang);
-    o.language = words == Lang::English ? FormulaLanguage::English : FormulaLanguage::Japanese;
-    o.with_english = words == Lang::JapaneseEnglish;
+    o.language = chosen_language(a.lang);
     if (!a.pixel.empty()) {
         int x = 0, y = 0;
         parse_xy(a.pixel, "--pixel", x, y);
-        const Lang lang = parse_lang(a.lang);
+        const Language lang = chosen_language(a.lang);
         const std::string at = "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
         const std::string size =
             std::to_string(trace.header.width) + "×" + std::to_string(trace.header.height);
         if (std::uint32_t(x) >= trace.header.width || std::uint32_t(y) >= trace.header.height)
             throw InputError(ErrorCode::BadArgument, "--pixel",
-                             tr(lang, "pixel " + at + " is outside the " + size + " image",
-                                "画素 " + at + " は " + size + " の画像の外にある"));
+                             pick(lang, "pixel " + at + " is outside the " + size + " image",
+                                  "画素 " + at + " は " + size + " の画像の外にある"));
         const PixelIndex index = make_pixel_index(trace);
         const auto hits = seek_pixel(trace, index, x, y);
         if (hits.empty())
             throw InputError(
                 ErrorCode::BadArgument, "--pixel",
-                tr(lang,
-                   "no pixel record at " + at +
-                       ": nothing drawn there, or outside the traced region",
-                   "画素 " + at + " の記録なし: 何も描かれていないか、トレースした範囲の外"));
+                pick(lang,
+                     "no pixel record at " + at +
+                         ": nothing drawn there, or outside the traced region",
+                     "画素 " + at + " の記録なし: 何も描かれていないか、トレースした範囲の外"));
         // By default the record that decided the colour: the last one written.
         std::vector<std::uint32_t> shown;
         if (a.all) {
@@ -73,12 +71,12 @@ void run_show(const TraceArgs& a) {
         if (!a.all && hits.size() > 1)
             std::printf(
                 "(%s)\n\n",
-                tr(lang,
-                   std::to_string(hits.size()) +
-                       " triangles touch this pixel; showing the one that set its colour; --all "
-                       "shows every one",
-                   "この画素には " + std::to_string(hits.size()) +
-                       " 個の三角形が重なる; 色を決めた三角形を表示 (--all ですべて表示)")
+                pick(lang,
+                     std::to_string(hits.size()) +
+                         " triangles touch this pixel; showing the one that set its colour; --all "
+                         "shows every one",
+                     "この画素には " + std::to_string(hits.size()) +
+                         " 個の三角形が重なる; 色を決めた三角形を表示 (--all ですべて表示)")
                     .c_str());
         for (std::size_t i = 0; i < shown.size(); ++i) {
             if (i) std::printf("\n----\n\n");
@@ -113,30 +111,30 @@ void run_stats(const TraceArgs& a) {
     formats::TraceFileInfo info;
     const Trace t = formats::read_trace(a.file, &info);
     const TraceHeader& h = t.header;
-    const Lang lang = parse_lang(a.lang);
+    const Language lang = chosen_language(a.lang);
     const std::string mode(to_string(ShadingMode(h.shading)));
     const std::string level(to_string(TraceLevel(h.level)));
     const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);
     const std::string lights = std::to_string(h.light_count);
-    std::printf(
-        "%s: %s\n", a.file.c_str(),
-        tr(lang,
-           size + ", " + mode + " shading, " + lights + " light" + (h.light_count == 1 ? "" : "s") +
-               ", recorded down to " + level + (h.truncated ? " (TRUNCATED)" : ""),
-           size + ", " + mode + " シェーディング, 光源 " + lights + " 個, " + level + " まで記録" +
-               (h.truncated ? "（上限で打ち切り）" : ""))
-            .c_str());
+    std::printf("%s: %s\n", a.file.c_str(),
+                pick(lang,
+                     size + ", " + mode + " shading, " + lights + " light" +
+                         (h.light_count == 1 ? "" : "s") + ", recorded down to " + level +
+                         (h.truncated ? " (TRUNCATED)" : ""),
+                     size + ", " + mode + " シェーディング, 光源 " + lights + " 個, " + level +
+                         " まで記録" + (h.truncated ? "（上限で打ち切り）" : ""))
+                    .c_str());
     // Each section: its records, their bytes in memory, and what they take in the file
     // (compressed, from version 3 on). info.stored[0] is the header's.
     std::size_t section = 1;
     auto row = [&](const char* name, const char* name_ja, std::size_t n, std::size_t record) {
-        const std::string label = tr(lang, name, name_ja);
+        const std::string label = pick(lang, name, name_ja);
         const std::size_t pad = label.size() - display_width(label);  // wide characters
         std::printf("  %-*s %10zu %s  %10s  %10s %s\n", int(14 + pad), label.c_str(), n,
-                    tr(lang, "records", "件").c_str(),
+                    pick(lang, "records", "件").c_str(),
                     format_bytes(std::uint64_t(n) * record).c_str(),
                     format_bytes(info.stored[section++]).c_str(),
-                    tr(lang, "in the file", "(ファイル内)").c_str());
+                    pick(lang, "in the file", "(ファイル内)").c_str());
     };
     row("materials", "材質", t.materials.size(), sizeof(MaterialRecord));
     row("lights", "光源", t.lights.size(), sizeof(LightRecord));
@@ -157,22 +155,22 @@ void run_stats(const TraceArgs& a) {
         shadowed += ShadowResult(l.shadow) == ShadowResult::Blocked;
     const auto n = [](std::size_t v) { return std::to_string(v); };
     std::printf("  %s\n",
-                tr(lang,
-                   "triangles: " + n(outcome[0]) + " drawn, " + n(outcome[1]) + " zero-area, " +
-                       n(outcome[2]) + " behind the camera, " + n(outcome[3]) + " off screen",
-                   "三角形: 描画 " + n(outcome[0]) + ", 面積 0 " + n(outcome[1]) +
-                       ", カメラの後ろ " + n(outcome[2]) + ", 画面外 " + n(outcome[3]))
+                pick(lang,
+                     "triangles: " + n(outcome[0]) + " drawn, " + n(outcome[1]) + " zero-area, " +
+                         n(outcome[2]) + " behind the camera, " + n(outcome[3]) + " off screen",
+                     "三角形: 描画 " + n(outcome[0]) + ", 面積 0 " + n(outcome[1]) +
+                         ", カメラの後ろ " + n(outcome[2]) + ", 画面外 " + n(outcome[3]))
                     .c_str());
     std::printf(
         "  %s\n",
-        tr(lang, "pixels: " + n(written) + " written, " + n(hidden) + " hidden by the depth test",
-           "画素: 書き込み " + n(written) + ", 深度テストで隠れる " + n(hidden))
+        pick(lang, "pixels: " + n(written) + " written, " + n(hidden) + " hidden by the depth test",
+             "画素: 書き込み " + n(written) + ", 深度テストで隠れる " + n(hidden))
             .c_str());
-    std::printf("  %s\n", tr(lang,
-                             "lighting evaluations: " + n(t.lightings.size()) + " (" + n(shadowed) +
-                                 " light terms in shadow)",
-                             "照明計算: " + n(t.lightings.size()) + " 回（影の中の光源項 " +
-                                 n(shadowed) + "）")
+    std::printf("  %s\n", pick(lang,
+                               "lighting evaluations: " + n(t.lightings.size()) + " (" +
+                                   n(shadowed) + " light terms in shadow)",
+                               "照明計算: " + n(t.lightings.size()) + " 回（影の中の光源項 " +
+                                   n(shadowed) + "）")
                               .c_str());
     // Both sizes: the records in memory (what the player holds) and the file (version 3
     // stores the sections compressed), each per pixel record.
@@ -180,17 +178,17 @@ void run_stats(const TraceArgs& a) {
         if (t.pixels.empty()) return std::string();
         char per[64];
         std::snprintf(per, sizeof per, "%.1f", double(bytes) / double(t.pixels.size()));
-        return tr(lang, std::string(", ") + per + " bytes per pixel record",
-                  std::string(", 画素記録あたり ") + per + " バイト");
+        return pick(lang, std::string(", ") + per + " bytes per pixel record",
+                    std::string(", 画素記録あたり ") + per + " バイト");
     };
     const std::string version = std::to_string(info.version);
-    std::printf("  %s\n", (tr(lang, "total in memory ", "合計 メモリ上 ") +
+    std::printf("  %s\n", (pick(lang, "total in memory ", "合計 メモリ上 ") +
                            format_bytes(t.byte_size()) + per_pixel(t.byte_size()))
                               .c_str());
-    std::printf("  %s\n",
-                (tr(lang, "the file (version " + version + ") ", "ファイル (版 " + version + ") ") +
-                 format_bytes(info.file_bytes) + per_pixel(info.file_bytes))
-                    .c_str());
+    std::printf("  %s\n", (pick(lang, "the file (version " + version + ") ",
+                                "ファイル (版 " + version + ") ") +
+                           format_bytes(info.file_bytes) + per_pixel(info.file_bytes))
+                              .c_str());
 }
 
 void run_export(const TraceArgs& a) {

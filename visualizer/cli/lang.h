@@ -8,33 +8,24 @@
 
 #include <CLI/CLI.hpp>
 
-#include "shadelab/formula.h"
+#include "shadelab/language.h"
 
 namespace shadelab::cli {
 
-enum class Lang { English, Japanese, JapaneseEnglish };
-
 // The language the locale asks for: the first of LC_ALL, LC_MESSAGES, LANG that is set and
 // not empty decides (as setlocale does); "ja…" is Japanese, anything else English.
-inline Lang locale_lang() {
+inline Language locale_language() {
     for (const char* name : {"LC_ALL", "LC_MESSAGES", "LANG"}) {
         const char* v = std::getenv(name);
-        if (v && *v) return std::string(v).rfind("ja", 0) == 0 ? Lang::Japanese : Lang::English;
+        if (v && *v)
+            return std::string(v).rfind("ja", 0) == 0 ? Language::Japanese : Language::English;
     }
-    return Lang::English;
+    return Language::English;
 }
 
-// "ja" | "en" | "ja+en"; empty: the locale's.
-inline Lang parse_lang(const std::string& text) {
-    if (text == "ja") return Lang::Japanese;
-    if (text == "en") return Lang::English;
-    if (text == "ja+en") return Lang::JapaneseEnglish;
-    return locale_lang();
-}
-
-// The value of --lang that names it: "en", "ja" or "ja+en".
-inline const char* lang_name(Lang l) {
-    return l == Lang::Japanese ? "ja" : l == Lang::JapaneseEnglish ? "ja+en" : "en";
+// The language of --lang: "ja" | "en" | "ja+en"; empty: the locale's.
+inline Language chosen_language(const std::string& text) {
+    return parse_language(text).value_or(locale_language());
 }
 
 // Adds --lang to a command; the value stays empty unless given.
@@ -44,30 +35,6 @@ inline CLI::Option* add_lang_option(CLI::App* cmd, std::string& lang) {
                      "Language of the output: ja (Japanese), en (English) or ja+en (both); "
                      "default: Japanese when LANG/LC_ALL starts with ja, else English")
         ->check(CLI::IsMember({"ja", "en", "ja+en"}));
-}
-
-// The text in the chosen language; ja+en gives "Japanese (English)".
-inline std::string tr(Lang l, const std::string& en, const std::string& ja) {
-    switch (l) {
-        case Lang::English:
-            return en;
-        case Lang::Japanese:
-            return ja;
-        case Lang::JapaneseEnglish:
-            return ja == en ? ja : ja + " (" + en + ")";
-    }
-    return en;
-}
-
-// One formula line (formula.h) in the chosen language; ja+en gives the note as
-// "(Japanese / English)".
-inline std::string formula_text(const FormulaLine& line, Lang l, int precision) {
-    if (l == Lang::English) return to_text(line, FormulaLanguage::English, precision);
-    if (l == Lang::Japanese || line.note_ja.empty() || line.note_ja == line.note)
-        return to_text(line, FormulaLanguage::Japanese, precision);
-    FormulaLine both = line;
-    both.note_ja = line.note_ja + " / " + line.note;
-    return to_text(both, FormulaLanguage::Japanese, precision);
 }
 
 // Columns a UTF-8 text takes on a terminal: wide (2) for CJK and full-width forms, 1 else.

@@ -12,7 +12,6 @@ set(SHADELAB_EXERCISES_SOURCE_DIR ${PROJECT_SOURCE_DIR}/lessons/exercises)  # th
 set(SHADELAB_EXERCISES_PACKAGE_DIR ${PROJECT_BINARY_DIR}/exercises-package)
 
 add_library(shadelab_grading STATIC
-    src/lang.cpp
     src/results.cpp
     src/subprocess.cpp
     src/exercise_list.cpp

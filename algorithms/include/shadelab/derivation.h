@@ -42,9 +42,8 @@ struct DerivationOptions {
     int precision = 3;        // decimals
     bool local_model = true;  // include every term of the local model at each lighting
     // The words of the lines (the formulas and numbers are the same in every language);
-    // with_english: Japanese followed by the English in parentheses (`--lang ja+en`).
-    FormulaLanguage language = FormulaLanguage::English;
-    bool with_english = false;
+    // ja+en: Japanese followed by the English in parentheses (`--lang ja+en`).
+    Language language = Language::English;
 };
 
 // The whole derivation of one pixel record: its triangle and vertices, the normal

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shadelab/language.h"
 #include "shadelab/lighting.h"
 
 namespace shadelab {
@@ -84,8 +85,6 @@ enum class FormulaCase {
     Grazing,           // |cos θ| < 1e-6 (θ = 90° up to float rounding): L_d = 0
 };
 
-enum class FormulaLanguage { English, Japanese };
-
 // One line: "term = symbolic = substituted = value (note)".
 struct FormulaLine {
     FormulaTerm term = FormulaTerm::L;
@@ -111,9 +110,9 @@ std::vector<FormulaLine> format_local_model(const Material& material, const Loca
                                             const FormulaOptions& options = {});
 
 // "r: L_d = K_d · L_p · cos θ = 0.800 · 1.000 · 0.866 = 0.693"; with a note appended as
-// " (faces away: 0)" in the chosen language.
-std::string to_text(const FormulaLine& line, FormulaLanguage lang = FormulaLanguage::English,
-                    int precision = 3);
+// " (faces away: 0)" in the chosen language. ja+en: the Japanese words, the note as
+// "(Japanese / English)".
+std::string to_text(const FormulaLine& line, Language lang = Language::English, int precision = 3);
 
 // A number as the lines print it: fixed, `precision` decimals, U+2212 for a minus sign.
 std::string format_number(float v, int precision = 3);

@@ -298,7 +298,6 @@ void draw_terms(const AppState& s, Language lang, const std::vector<FormulaLine>
     ImGui::TableSetupColumn(label(Text::ColValue, lang).c_str(), ImGuiTableColumnFlags_WidthFixed,
                             value_w);
     ImGui::TableHeadersRow();
-    const FormulaLanguage flang = formula_language(lang);
     const ImVec4 text_colour = ImGui::GetStyleColorVec4(ImGuiCol_Text);
     for (const FormulaLine& l : lines) {
         ImGui::TableNextRow();
@@ -313,7 +312,7 @@ void draw_terms(const AppState& s, Language lang, const std::vector<FormulaLine>
         if (!merged) ImGui::TableSetColumnIndex(2);
         if (!l.substituted.empty()) wrapped("= " + l.substituted, text_colour);
         const std::string& note =
-            flang == FormulaLanguage::Japanese && !l.note_ja.empty() ? l.note_ja : l.note;
+            lang != Language::English && !l.note_ja.empty() ? l.note_ja : l.note;
         if (!note.empty()) {
             wrapped("(" + note + ")", kNoteColour);
             if (lang == Language::JapaneseEnglish && !l.note_ja.empty() && note != l.note)

@@ -14,18 +14,6 @@
 
 namespace shadelab::app {
 
-course::Lang lesson_lang(Language lang) {
-    switch (lang) {
-        case Language::English:
-            return course::Lang::English;
-        case Language::Japanese:
-            return course::Lang::Japanese;
-        case Language::JapaneseEnglish:
-            break;
-    }
-    return course::Lang::JapaneseEnglish;
-}
-
 void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player,
                  const std::filesystem::path& progress_path) {
     LessonSession next;
@@ -136,7 +124,7 @@ bool previous_step(LessonSession& s, PlayerUi& player) {
 const course::Feedback& check_answer(LessonSession& s, std::string_view answer, Language lang) {
     if (!s.question)
         throw InputError(ErrorCode::BadArgument, "lesson", "this step asks no question");
-    s.feedback = course::grade(*s.question, answer, lesson_lang(lang));
+    s.feedback = course::grade(*s.question, answer, lang);
     s.answered = true;
     course::record(s.progress, *s.lesson, s.step, s.feedback->correct);
     save(s);
@@ -195,7 +183,7 @@ void check_drive(const course::Lesson& l, const LessonDrive& d, Language lang) {
     if (!d.answer) return;
     const course::QuestionInstance q = course::pose(l, d.step - 1, d.attempt);
     try {
-        (void)course::grade(q, *d.answer, lesson_lang(lang));
+        (void)course::grade(q, *d.answer, lang);
     } catch (const InputError& e) {
         throw InputError(ErrorCode::BadArgument, "--answer",
                          "step " + std::to_string(d.step) + ": " + e.message());
@@ -207,7 +195,7 @@ std::string step_heading(const LessonSession& s, Language lang) {
     const course::Step& st = s.lesson->steps[s.step];
     std::string line =
         "step " + std::to_string(s.step + 1) + "/" + std::to_string(s.lesson->steps.size());
-    if (!st.title.en.empty()) line += ": " + course::in_language(st.title, lesson_lang(lang));
+    if (!st.title.en.empty()) line += ": " + course::pick(lang, st.title);
     return line;
 }
 
@@ -215,7 +203,6 @@ bool drive_step(LessonSession& s, const LessonDrive& d, PlayerUi& ui, Language l
                 std::string* log) {
     if (!s.lesson || d.step == 0) return false;
     const course::Lesson& l = *s.lesson;
-    const course::Lang ll = lesson_lang(lang);
     const auto say = [&](const std::string& line) {
         if (log) *log += line + "\n";
     };
@@ -234,13 +221,12 @@ bool drive_step(LessonSession& s, const LessonDrive& d, PlayerUi& ui, Language l
     if (s.step > target) return false;
     if (s.question && s.question->attempt != d.attempt) {
         pose_attempt(s, d.attempt, ui);
-        say("attempt " + std::to_string(d.attempt) + ": " +
-            course::in_language(s.question->prompt, ll));
+        say("attempt " + std::to_string(d.attempt) + ": " + course::pick(lang, s.question->prompt));
         return true;
     }
     if (d.answer && s.question && !s.feedback) {
         std::snprintf(s.answer.data(), s.answer.size(), "%s", d.answer->c_str());  // typed
-        say(course::in_language(s.question->prompt, ll));
+        say(course::pick(lang, s.question->prompt));
         for (const std::string& line : check_answer(s, *d.answer, lang).lines) say(line);
         return true;
     }
@@ -292,7 +278,6 @@ void draw_lesson(AppState& a) {
     LessonSession& s = a.lesson;
     PlayerUi& player = a.player;
     const Language lang = effective_language(a);
-    const course::Lang ll = lesson_lang(lang);
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(vp->WorkPos, ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x * kLessonPanelShare, vp->WorkSize.y),
@@ -318,11 +303,11 @@ void draw_lesson(AppState& a) {
     }
     const course::Lesson& l = *s.lesson;
     const course::Step& st = l.steps[s.step];
-    wrapped(course::in_language(l.title, ll), kTitle);
+    wrapped(course::pick(lang, l.title), kTitle);
     ImGui::Text("%s %zu / %zu", pick(lang, "ステップ", "Step"), s.step + 1, l.steps.size());
     ImGui::Separator();
-    if (!st.title.en.empty()) wrapped(course::in_language(st.title, ll), kTitle);
-    wrapped(course::in_language(st.narration, ll), text_colour);
+    if (!st.title.en.empty()) wrapped(course::pick(lang, st.title), kTitle);
+    wrapped(course::pick(lang, st.narration), text_colour);
     ImGui::Separator();
 
     // The footer (Previous / Next, the count) stays in view below a long feedback, which
@@ -335,10 +320,10 @@ void draw_lesson(AppState& a) {
                            style.ItemSpacing.y + 2.0f;
     if (s.question) {
         const course::QuestionInstance& q = *s.question;
-        wrapped(course::in_language(q.prompt, ll), text_colour);
+        wrapped(course::pick(lang, q.prompt), text_colour);
         if (q.question.kind == course::QuestionKind::Choice) {
             for (std::size_t i = 0; i < q.choices.size(); ++i) {
-                const std::string text = course::in_language(q.choices[i].label, ll);
+                const std::string text = course::pick(lang, q.choices[i].label);
                 if (ImGui::RadioButton((text + "##c" + std::to_string(i)).c_str(),
                                        std::string_view(s.answer.data()) == q.choices[i].id))
                     std::snprintf(s.answer.data(), s.answer.size(), "%s", q.choices[i].id.c_str());

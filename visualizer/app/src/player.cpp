@@ -637,7 +637,7 @@ std::vector<DerivationLine> Player::formula_lines(const DerivationOptions& o) co
         l.record = r;
         return l;
     };
-    const bool ja = o.language == FormulaLanguage::Japanese;
+    const bool ja = o.language != Language::English;
     switch (s.kind) {
         case Grain::Object: {
             const ObjectRecord& ob = t.objects[s.record];

@@ -75,7 +75,7 @@ void derive_why(QuestionInstance& q, RecordRef at) {
     const Trace& t = q.rendered.trace;
     for (int lang = 0; lang < 2; ++lang) {
         DerivationOptions o;
-        o.language = lang ? FormulaLanguage::Japanese : FormulaLanguage::English;
+        o.language = lang ? Language::Japanese : Language::English;
         std::vector<DerivationLine>& out = lang ? q.why_ja : q.why;
         switch (at.kind) {
             case RecordKind::Pixels:
@@ -247,7 +247,7 @@ void number_from_angles(QuestionInstance& q) {
         for (const FormulaLine& fl : format_local_model(m, model)) {
             DerivationLine l;
             l.depth = 1;
-            l.text = to_text(fl, lang ? FormulaLanguage::Japanese : FormulaLanguage::English);
+            l.text = to_text(fl, lang ? Language::Japanese : Language::English);
             out.push_back(l);
         }
     }

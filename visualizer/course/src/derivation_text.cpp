@@ -5,12 +5,11 @@
 
 namespace shadelab::course {
 
-std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, Lang lang,
+std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, Language lang,
                                          int precision) {
     DerivationOptions o;
     o.precision = precision;
-    o.language = lang == Lang::English ? FormulaLanguage::English : FormulaLanguage::Japanese;
-    o.with_english = lang == Lang::JapaneseEnglish;
+    o.language = lang;
     switch (record.kind) {
         case RecordKind::Pixels:
             return derive_pixel(r.trace, record.index, o);
@@ -28,7 +27,7 @@ std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, La
             const std::string mode(to_string(ShadingMode(ob.shading)));
             const std::string n = std::to_string(ob.object);
             std::vector<std::string> out = {
-                lang == Lang::English
+                lang == Language::English
                     ? "object " + n + ": " + std::to_string(ob.triangle_count) +
                           " triangle records (" + std::to_string(drawn) + " drawn), " +
                           std::to_string(ob.normal_count) + " vertex normals, " + mode + " shading"
@@ -51,10 +50,11 @@ std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, La
                                 ? std::string("clip")
                                 : "v" + std::to_string(r.trace.vertices[v].vertex));
             std::vector<std::string> out = {
-                (lang == Lang::English ? "triangle " + std::to_string(t.triangle) + " of object " +
-                                             std::to_string(t.object) + " (" + corners + ")"
-                                       : "物体 " + std::to_string(t.object) + " の三角形 " +
-                                             std::to_string(t.triangle) + " (" + corners + ")")};
+                (lang == Language::English
+                     ? "triangle " + std::to_string(t.triangle) + " of object " +
+                           std::to_string(t.object) + " (" + corners + ")"
+                     : "物体 " + std::to_string(t.object) + " の三角形 " +
+                           std::to_string(t.triangle) + " (" + corners + ")")};
             if (t.lighting != kNone) {
                 std::uint32_t material = 0;
                 for (const ObjectRecord& ob : r.trace.objects)

@@ -27,9 +27,9 @@ std::string answer_text(const QuestionInstance& q) {
     return "";
 }
 
-Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
+Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang) {
     auto say = [lang](const std::string& en, const std::string& ja) {
-        return in_language({ja, en}, lang);
+        return pick(lang, Text{ja, en});
     };
     // What the answer should have been, in each language: {ja, en}.
     auto bad = [&](const Text& expected) -> Feedback {
@@ -119,13 +119,12 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang) {
                 "その答えは「" + f.slip->name.ja + "」の結果: " + f.slip->formula +
                     (kind == QuestionKind::Pixel ? std::string() : " = " + num(f.slip->value, 4))));
     if (!q.reason.en.empty()) f.lines.push_back(say("why: " + q.reason.en, "理由: " + q.reason.ja));
-    const std::vector<DerivationLine>& why = lang == Lang::English ? q.why : q.why_ja;
+    const std::vector<DerivationLine>& why = lang == Language::English ? q.why : q.why_ja;
     if (!why.empty()) {
         f.lines.push_back(say("the derivation:", "導出:"));
         for (const std::string& l : to_text(why)) f.lines.push_back("  " + l);
     }
-    if (!q.question.explanation.en.empty())
-        f.lines.push_back(in_language(q.question.explanation, lang));
+    if (!q.question.explanation.en.empty()) f.lines.push_back(pick(lang, q.question.explanation));
     return f;
 }
 

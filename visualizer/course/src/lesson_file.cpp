@@ -31,16 +31,8 @@ Text read_text(const Context& ctx, const Node& n) {
     return t;
 }
 
-std::string in_language(const Text& t, Lang lang) {
-    switch (lang) {
-        case Lang::English:
-            return t.en;
-        case Lang::Japanese:
-            return t.ja;
-        case Lang::JapaneseEnglish:
-            return t.ja == t.en ? t.ja : t.ja + "\n" + t.en;
-    }
-    return t.en;
+std::string pick(Language lang, const Text& t) {
+    return shadelab::pick(lang, t.en, t.ja, Joined::Lines);
 }
 
 std::string_view to_string(Show s) {

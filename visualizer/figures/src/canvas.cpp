@@ -226,16 +226,7 @@ Canvas::Canvas(cairo_t* cr, double width, double height, std::string font, Langu
     : cr_(cr), width_(width), height_(height), font_(std::move(font)), language_(language) {}
 
 std::string Canvas::tr(const std::string& en, const std::string& ja, bool two_lines) const {
-    switch (language_) {
-        case Language::English:
-            return en;
-        case Language::Japanese:
-            return ja;
-        case Language::JapaneseEnglish:
-            if (ja == en) return ja;
-            return ja + (two_lines ? "\n" : " / ") + en;
-    }
-    return en;
+    return pick(language_, en, ja, two_lines ? Joined::Lines : Joined::Slash);
 }
 
 void Canvas::line(double x0, double y0, double x1, double y1, Rgb c, double w,

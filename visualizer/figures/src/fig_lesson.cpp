@@ -25,12 +25,6 @@ std::string shown_path(const std::string& path) {
     return path;
 }
 
-ls::Lang lang_of(Language l) {
-    return l == Language::English    ? ls::Lang::English
-           : l == Language::Japanese ? ls::Lang::Japanese
-                                     : ls::Lang::JapaneseEnglish;
-}
-
 std::string command(const LessonData& d, std::size_t k) {
     return "shadelab lesson show " + shown_path(d.label) + " --step " + std::to_string(k + 1);
 }

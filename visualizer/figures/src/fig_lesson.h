@@ -45,7 +45,6 @@ struct LessonData {
 // A path as a slide shows it: from the source tree's lessons/ on ("lessons/lessons/x.json"),
 // so a slide made from an absolute path names no directory of the machine it was made on.
 std::string shown_path(const std::string& path);
-ls::Lang lang_of(Language l);
 inline std::string mode_name(ShadingMode m) {
     return std::string(to_string(m));
 }

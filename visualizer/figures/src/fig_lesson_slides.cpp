@@ -68,8 +68,7 @@ void draw_step(Canvas& c, const LessonData& d, std::size_t k, SlideKind kind) {
     const std::string more = command(d, k);
     if (kind == SlideKind::Step) {
         if (s.target && s.show != ls::Show::Comparison && s.show != ls::Show::RowProfile) {
-            const std::vector<std::string> lines =
-                ls::derivation_text(r, *s.target, lang_of(c.language()));
+            const std::vector<std::string> lines = ls::derivation_text(r, *s.target, c.language());
             derivation(c, lines, {col.x, y, col.w, col.y + col.h - y}, more);
         } else if (s.show == ls::Show::Comparison) {
             std::string list;

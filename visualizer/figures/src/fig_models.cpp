@@ -70,10 +70,6 @@ void legend(Canvas& c, double x, double y, const std::vector<std::string>& label
     }
 }
 
-FormulaLanguage formula_language(Language l) {
-    return l == Language::English ? FormulaLanguage::English : FormulaLanguage::Japanese;
-}
-
 // --- figure 3 --------------------------------------------------------------------------------
 
 struct ReflectionData {
@@ -128,7 +124,7 @@ void draw_reflection(Canvas& c, const ReflectionData& d) {
     const double pw = wide ? box.w / 3 : box.w / 2;
     const double ph = wide ? box.h : box.h / 2;
     DerivationOptions o;
-    o.language = formula_language(c.language());
+    o.language = first_language(c.language());
     const std::vector<DerivationLine> lines = derive_lighting_lines(t, d.lighting, d.material, o);
     auto formula_rows = [&](std::initializer_list<Formula> which, double x, double y, double w) {
         for (const DerivationLine& l : lines) {

@@ -57,10 +57,6 @@ std::string_view to_string(Format f) {
 std::string_view to_string(Size s) {
     return s == Size::Slide ? "slide" : s == Size::Column ? "column" : "a4";
 }
-std::string_view to_string(Language l) {
-    return l == Language::English ? "en" : l == Language::Japanese ? "ja" : "ja+en";
-}
-
 std::filesystem::path default_scene(Kind k, const std::filesystem::path& lessons_dir) {
     const std::filesystem::path scenes = lessons_dir / "scenes";
     switch (k) {

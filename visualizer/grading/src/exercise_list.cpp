@@ -53,14 +53,14 @@ std::vector<ExerciseEntry> list_exercises() {
 }
 
 const ExerciseEntry& find_entry(const std::vector<ExerciseEntry>& list, const std::string& name,
-                                Lang lang) {
+                                Language lang) {
     for (const ExerciseEntry& e : list)
         if (e.name == name) return e;
     std::string names;
     for (const ExerciseEntry& e : list) names += (names.empty() ? "" : ", ") + e.name;
     throw InputError(
         ErrorCode::BadArgument, name,
-        words(lang, "no such exercise; the exercises are: ", "そのような演習はない。演習: ") +
+        pick(lang, "no such exercise; the exercises are: ", "そのような演習はない。演習: ") +
             names);
 }
 

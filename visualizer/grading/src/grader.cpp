@@ -41,8 +41,8 @@ TraceOutput& trace_output() {
     static TraceOutput out;
     return out;
 }
-Lang& lang_setting() {
-    static Lang lang = Lang::English;
+Language& lang_setting() {
+    static Language lang = Language::English;
     return lang;
 }
 }  // namespace
@@ -73,20 +73,12 @@ void set_candidate(const StepFunctions& table) {
 
 // [SECTION] words -----------------------------------------------------------------------------
 
-void set_lang(Lang lang) {
+void set_lang(Language lang) {
     lang_setting() = lang;
 }
 
 std::string say(const std::string& en, const std::string& ja) {
-    switch (lang_setting()) {
-        case Lang::English:
-            return en;
-        case Lang::Japanese:
-            return ja;
-        case Lang::JapaneseEnglish:
-            return ja == en ? ja : ja + "\n" + en;
-    }
-    return en;
+    return pick(lang_setting(), en, ja, Joined::Lines);
 }
 
 std::string show(float v) {

@@ -235,7 +235,7 @@ int main(int argc, char** argv) {
         else
             return usage(("unknown argument " + a).c_str());
     }
-    set_lang(lang_named(lang));
+    set_lang(parse_language(lang).value_or(Language::English));
     if (list) {  // the exercises as JSON lines: name, starter, titles, points
         for (const ExerciseInfo& e : shadelab::exercises::exercises()) {
             ExerciseEntry entry{e.name, e.starter, e.title_en, e.title_ja, 0.0};

@@ -22,16 +22,16 @@ std::string last_lines(const std::string& text, int count) {
     return text.substr(at + 1);
 }
 
-void configure_exercises(const fs::path& dir, Lang lang) {
+void configure_exercises(const fs::path& dir, Language lang) {
     if (!fs::is_regular_file(dir / "CMakeLists.txt"))
         throw InputError(ErrorCode::MissingFile, dir.string(),
-                         words(lang,
-                               "has no CMakeLists.txt: start an exercise first, e.g. `shadelab "
-                               "exercise start edge_I " +
-                                   dir.string() + "`",
-                               "に CMakeLists.txt がない: まず演習を始める (例: `shadelab "
-                               "exercise start edge_I " +
-                                   dir.string() + "`)"));
+                         pick(lang,
+                              "has no CMakeLists.txt: start an exercise first, e.g. `shadelab "
+                              "exercise start edge_I " +
+                                  dir.string() + "`",
+                              "に CMakeLists.txt がない: まず演習を始める (例: `shadelab "
+                              "exercise start edge_I " +
+                                  dir.string() + "`)"));
     const fs::path build = dir / "build";
     // Configure once (again only when the cache is missing): the package of this build.
     if (!fs::exists(build / "CMakeCache.txt")) {
@@ -40,22 +40,22 @@ void configure_exercises(const fs::path& dir, Lang lang) {
                          "-DShadeLabExercises_DIR=" + std::string(SHADELAB_EXERCISES_PACKAGE)},
                         output) != 0)
             throw InputError(ErrorCode::BadArgument, (dir / "CMakeLists.txt").string(),
-                             words(lang, "cmake could not configure the project:\n",
-                                   "cmake がプロジェクトを構成できなかった:\n") +
+                             pick(lang, "cmake could not configure the project:\n",
+                                  "cmake がプロジェクトを構成できなかった:\n") +
                                  last_lines(output, 30));
     }
 }
 
-ModuleBuild build_exercise_module(const fs::path& dir, const ExerciseEntry& e, Lang lang) {
+ModuleBuild build_exercise_module(const fs::path& dir, const ExerciseEntry& e, Language lang) {
     const fs::path build = dir / "build";
     const fs::path source = dir / e.starter;
     if (!fs::exists(source))
         return {{},
-                words(lang,
-                      source.string() + " is missing: `shadelab exercise start " + e.name + " " +
-                          dir.string() + "` copies the starter there",
-                      source.string() + " がない: `shadelab exercise start " + e.name + " " +
-                          dir.string() + "` でスターターをコピーする")};
+                pick(lang,
+                     source.string() + " is missing: `shadelab exercise start " + e.name + " " +
+                         dir.string() + "` copies the starter there",
+                     source.string() + " がない: `shadelab exercise start " + e.name + " " +
+                         dir.string() + "` でスターターをコピーする")};
     std::string output;
     // A new file needs the project's list of modules re-read: cmake . does it.
     if (run_program({"cmake", "--build", build.string(), "--target", e.name}, output) != 0) {
@@ -64,8 +64,8 @@ ModuleBuild build_exercise_module(const fs::path& dir, const ExerciseEntry& e, L
         output.clear();
         if (run_program({"cmake", "--build", build.string(), "--target", e.name}, output) != 0)
             return {{},
-                    words(lang, source.string() + " did not build; the compiler says:\n",
-                          source.string() + " がビルドできなかった。コンパイラの出力:\n") +
+                    pick(lang, source.string() + " did not build; the compiler says:\n",
+                         source.string() + " がビルドできなかった。コンパイラの出力:\n") +
                         last_lines(output, 40)};
     }
     return {build / "modules" / (e.name + ".so"), ""};

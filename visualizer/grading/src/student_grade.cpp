@@ -15,12 +15,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // One exercise's checks all at 0: its file did not build (or its module did not load).
-ExerciseResult not_built(const ExerciseEntry& e, Lang lang, const std::string& why) {
+ExerciseResult not_built(const ExerciseEntry& e, Language lang, const std::string& why) {
     ExerciseResult r;
     r.exercise = e.name;
-    r.title = words(lang, e.title_en, e.title_ja);
+    r.title = pick(lang, e.title_en, e.title_ja);
     CheckResult c;
-    c.name = words(lang, "build", "ビルド");
+    c.name = pick(lang, "build", "ビルド");
     c.max_points = e.points;
     c.status = CheckStatus::NotBuilt;
     c.output = why;
@@ -36,9 +36,15 @@ ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& 
     if (!built.error.empty()) return not_built(e, how.lang, built.error);
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", how.time_limit);
-    std::vector<std::string> grader = {grader_path(),       "--exercise",          e.name,
-                                       "--module",          built.module.string(), "--lang",
-                                       lang_name(how.lang), "--time-limit",        limit};
+    std::vector<std::string> grader = {grader_path(),
+                                       "--exercise",
+                                       e.name,
+                                       "--module",
+                                       built.module.string(),
+                                       "--lang",
+                                       std::string(to_string(how.lang)),
+                                       "--time-limit",
+                                       limit};
     if (!how.images.empty()) {
         std::error_code ec;
         fs::create_directories(how.images, ec);
@@ -51,8 +57,8 @@ ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& 
         return exercise_result_from_json(json);
     } catch (const std::exception& error) {
         return not_built(e, how.lang,
-                         words(how.lang, "the grader could not load the module: ",
-                               "採点プログラムがモジュールを読み込めなかった: ") +
+                         pick(how.lang, "the grader could not load the module: ",
+                              "採点プログラムがモジュールを読み込めなかった: ") +
                              error.what());
     }
 }

@@ -8,14 +8,13 @@
 
 #include "shadelab/derivation.h"
 #include "shadelab/formula.h"
+#include "shadelab/language.h"
 
 namespace shadelab::app {
 
-// JapaneseEnglish shows "日本語 (English)"; the default, readable by both audiences.
-enum class Language { JapaneseEnglish, Japanese, English };
-std::string_view to_string(Language l);  // "ja+en", "ja", "en"
-Language next_language(Language l);      // the L key: ja+en → ja → en → ja+en
-FormulaLanguage formula_language(Language l);
+// The interface's language (language.h): ja+en, the default, shows "日本語 (English)",
+// readable by both audiences.
+Language next_language(Language l);  // the L key: ja+en → ja → en → ja+en
 // The derivations (trace show's lines) in the interface's language; ja+en adds the English.
 DerivationOptions derivation_options(Language l);
 
@@ -206,7 +205,8 @@ static_assert(std::size(kTexts) == static_cast<std::size_t>(Text::Count));
 
 // The text in the chosen language. JapaneseEnglish gives "日本語 (English)", the Japanese
 // alone when both are the same, and states a shared leading symbol once:
-// "K_d 拡散反射係数" + "K_d diffuse coefficient" → "K_d 拡散反射係数 (diffuse coefficient)".
+// "K_d 拡散反射係数" + "K_d diffuse coefficient" → "K_d 拡散反射係数 (diffuse coefficient)"
+// (Joined::SharedLead).
 std::string label(Text t, Language l);
 // label() plus "##id", so an ImGui widget keeps its identity when the language changes.
 std::string widget_label(Text t, Language l);

@@ -40,8 +40,6 @@ struct LessonSession {
     bool set_compare = false;  // the shown step put the player on the comparison view
 };
 
-course::Lang lesson_lang(Language lang);
-
 // Loads the lesson (throws InputError naming the file), reads the progress from
 // `progress_path` (empty: none), and applies the first step to the player.
 void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player,

@@ -21,6 +21,7 @@
 #include <glm/vec3.hpp>
 
 #include "shadelab/derivation.h"
+#include "shadelab/language.h"
 #include "shadelab/raster.h"
 #include "shadelab/scene.h"
 #include "shadelab/trace.h"
@@ -36,9 +37,9 @@ inline constexpr std::size_t kMaxLessonSteps = 256;
 struct Text {
     std::string ja, en;
 };
-enum class Lang { English, Japanese, JapaneseEnglish };
-// The text in one language; ja+en gives the Japanese, a newline, then the English.
-std::string in_language(const Text& t, Lang lang);
+// The text in one language; ja+en gives the Japanese, a newline, then the English
+// (Joined::Lines).
+std::string pick(Language lang, const Text& t);
 
 // A change to the scene a step makes; it stays in force for the following steps until
 // another step changes the same thing. Unset fields change nothing.

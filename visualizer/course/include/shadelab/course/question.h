@@ -63,13 +63,13 @@ struct Feedback {
 // Grades an answer typed by the student: a number ("0.42"), a choice (its id or its
 // 1-based number), a pixel ("x,y"). Throws InputError(BadArgument) for text that is not an
 // answer of the question's kind.
-Feedback grade(const QuestionInstance& q, std::string_view answer, Lang lang);
+Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang);
 
 // The expected answer as the student would type it ("0.860", "v2", "25,19").
 std::string answer_text(const QuestionInstance& q);
 
 // The lines of the step's derivation (the same as `shadelab trace show`), in a language.
-std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, Lang lang,
+std::vector<std::string> derivation_text(const Rendered& r, RecordRef record, Language lang,
                                          int precision = 3);
 
 }  // namespace shadelab::course

@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "shadelab/language.h"
+
 namespace shadelab::figures {
 
 enum class Kind {
@@ -44,8 +46,6 @@ std::string_view to_string(Format f);  // "pdf", "svg", "png"
 // lesson slides as a handout).
 enum class Size { Slide, Column, A4 };
 std::string_view to_string(Size s);
-enum class Language { Japanese, English, JapaneseEnglish };
-std::string_view to_string(Language l);  // "ja", "en", "ja+en"
 
 // What to draw. Empty scene: the kind's shipped scene under lessons/scenes/ (default_scene).
 // The selection picks records of the trace; unset members take the kind's defaults (the

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "shadelab/grading/lang.h"
+#include "shadelab/language.h"
 
 namespace shadelab::exercises {
 
@@ -28,6 +28,6 @@ const char* grader_path();
 std::vector<ExerciseEntry> list_exercises();
 // The exercise named so; throws InputError(BadArgument) listing the exercises there are.
 const ExerciseEntry& find_entry(const std::vector<ExerciseEntry>& list, const std::string& name,
-                                Lang lang);
+                                Language lang);
 
 }  // namespace shadelab::exercises

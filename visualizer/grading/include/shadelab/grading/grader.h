@@ -17,7 +17,7 @@
 #include <catch2/catch.hpp>
 #include <glm/vec3.hpp>
 
-#include "shadelab/grading/lang.h"
+#include "shadelab/language.h"
 #include "shadelab/raster.h"
 #include "shadelab/scene.h"
 #include "shadelab/steps.h"
@@ -50,7 +50,7 @@ inline const StepFunctions& reference() {
 
 // --- words ----------------------------------------------------------------------------------
 
-void set_lang(Lang lang);
+void set_lang(Language lang);
 // The text in the grader's language (ja+en: the Japanese, then the English on its own line).
 std::string say(const std::string& en, const std::string& ja);
 

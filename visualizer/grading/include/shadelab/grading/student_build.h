@@ -8,7 +8,7 @@
 #include <string>
 
 #include "shadelab/grading/exercise_list.h"
-#include "shadelab/grading/lang.h"
+#include "shadelab/language.h"
 
 namespace shadelab::exercises {
 
@@ -18,7 +18,7 @@ std::string last_lines(const std::string& text, int count);
 
 // Configures the student's CMake project in `dir` (once: again only when its build/ has no
 // cache). Throws InputError when `dir` has no CMakeLists.txt or cmake fails, with cmake's words.
-void configure_exercises(const std::filesystem::path& dir, Lang lang);
+void configure_exercises(const std::filesystem::path& dir, Language lang);
 // Builds exercise e's module from dir/<starter> (re-reading the project once when the target
 // is new). `module` is dir/build/modules/<name>.so, or `error` says why there is none: the
 // file is missing, or the compiler's last lines.
@@ -27,6 +27,6 @@ struct ModuleBuild {
     std::string error;
 };
 ModuleBuild build_exercise_module(const std::filesystem::path& dir, const ExerciseEntry& e,
-                                  Lang lang);
+                                  Language lang);
 
 }  // namespace shadelab::exercises

@@ -7,13 +7,13 @@
 #include <string>
 
 #include "shadelab/grading/exercise_list.h"
-#include "shadelab/grading/lang.h"
 #include "shadelab/grading/results.h"
+#include "shadelab/language.h"
 
 namespace shadelab::exercises {
 
 struct StudentGrading {
-    Lang lang = Lang::English;
+    Language lang = Language::English;
     double time_limit = 10.0;  // seconds each check may run
     std::string images;        // where a render that differs is written as a PNG; empty: none
 };
