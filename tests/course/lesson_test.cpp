@@ -167,7 +167,7 @@ TEST_CASE("normal averaging at the pyramid's apex, worked by hand", "[lessons][h
     const Feedback f = grade(n_v, "3.578", Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
-    CHECK(f.slip->name.en == "no division by m");
+    CHECK(f.slip->en == "no division by m");
     CHECK(f.slip->value == Approx(8.0 / std::sqrt(5.0)).margin(1e-4));
     CHECK(grade(n_v, "0.894", Language::English).correct);
     const QuestionInstance I = pose(lesson, 2);
@@ -191,7 +191,7 @@ TEST_CASE("the N_v-not-normalised slip: the mean, or the given normal, as it is,
     const Feedback f = grade(apex, "0.753", Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
-    CHECK(f.slip->name.en == "N_v not normalised");
+    CHECK(f.slip->en == "N_v not normalised");
     CHECK(f.slip->value == Approx(0.75304).margin(2e-5));
     CHECK_THAT(f.slip->formula, Contains("|N_v| = 0.8944"));
     // Lesson 10, vertex v2 of single_triangle.json: no faces are averaged, N_v is the scene's
@@ -206,7 +206,7 @@ TEST_CASE("the N_v-not-normalised slip: the mean, or the given normal, as it is,
     CHECK(v2.expected == Approx(0.94128).margin(2e-5));
     const Feedback g = grade(v2, "7.45", Language::English);
     REQUIRE(g.slip);
-    CHECK(g.slip->name.en == "N_v not normalised");
+    CHECK(g.slip->en == "N_v not normalised");
     CHECK(g.slip->value == Approx(7.45476).margin(2e-4));
     CHECK_THAT(g.slip->formula, Contains("|N_v| = 1.2207"));
 }
@@ -224,7 +224,7 @@ TEST_CASE("I_p on the one triangle, and the swapped-weights slip, worked by hand
     const Feedback f = grade(q, "0.761", Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
-    CHECK(f.slip->name.en == "the two weights swapped");
+    CHECK(f.slip->en == "the two weights swapped");
     CHECK(f.slip->value == Approx(0.761).margin(0.001));
     CHECK_THAT(joined(f.lines), Contains("I_p = I_a (x_b − x_p)/(x_b − x_a)"));
     // x_a (step 3) and the choice of vertex 1 (step 2: v2, the top vertex, upper half).
@@ -255,7 +255,7 @@ TEST_CASE("a degree/radian mix-up is recognised, on an inline scene", "[lessons]
     CHECK(q.expected == Approx(0.56569).margin(1e-5));
     const Feedback f = grade(q, "0.420", Language::English);
     REQUIRE(f.slip);
-    CHECK(f.slip->name.en == "degrees taken as radians");
+    CHECK(f.slip->en == "degrees taken as radians");
     CHECK(f.slip->value == Approx(0.42026).margin(1e-4));
     // The slip's formula with its numbers: K_d, L_p and the calculator's cosine.
     CHECK(f.slip->formula == "L_d = K_d · L_p · cos(45 rad) = 0.800 · 1.000 · 0.525");
@@ -340,7 +340,7 @@ TEST_CASE("the highlight question: Phong's largest L_r, and the diffuse slip", "
         grade(q, std::to_string(diffuse.x) + "," + std::to_string(diffuse.y), Language::English);
     CHECK_FALSE(f.correct);
     REQUIRE(f.slip);
-    CHECK_THAT(f.slip->name.en, Contains("diffuse term is largest"));
+    CHECK_THAT(f.slip->en, Contains("diffuse term is largest"));
 }
 
 TEST_CASE("the transparency lesson's K_t labelling question follows the formula", "[lessons]") {

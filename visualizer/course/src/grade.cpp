@@ -114,9 +114,9 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang
     }
     if (f.slip)
         f.lines.push_back(
-            say("your answer is what you get with " + f.slip->name.en + ": " + f.slip->formula +
-                    " = " + (kind == QuestionKind::Pixel ? std::string() : num(f.slip->value, 4)),
-                "その答えは「" + f.slip->name.ja + "」の結果: " + f.slip->formula +
+            say("your answer is what you get with " + f.slip->en + ": " + f.slip->formula + " = " +
+                    (kind == QuestionKind::Pixel ? std::string() : num(f.slip->value, 4)),
+                "その答えは「" + f.slip->ja + "」の結果: " + f.slip->formula +
                     (kind == QuestionKind::Pixel ? std::string() : " = " + num(f.slip->value, 4))));
     if (!q.reason.en.empty()) f.lines.push_back(say("why: " + q.reason.en, "理由: " + q.reason.ja));
     const std::vector<DerivationLine>& why = lang == Language::English ? q.why : q.why_ja;

@@ -39,7 +39,7 @@ void add_slip(QuestionInstance& q, Text name, std::string formula, double value)
     if (!std::isfinite(value)) return;
     if (std::fabs(value - q.expected) <= std::max(1e-4, double(q.question.tolerance)))
         return;  // the slip gives the right answer here: it tells nothing
-    q.slips.push_back({std::move(name), std::move(formula), value});
+    q.slips.push_back({std::move(name.en), std::move(name.ja), std::move(formula), value});
 }
 
 // ------------------------------------------------------------------------------------------
@@ -241,11 +241,9 @@ void diffuse_pixel_slip(QuestionInstance& q, const Trace& t, std::uint32_t best_
     const PixelPlace d = locate_pixel(t, best_diffuse);
     const double dist = std::max(std::abs(d.x - q.x), std::abs(d.y - q.y));
     if (dist > q.question.tolerance)
-        q.slips.push_back({{"拡散反射が最大の所（N が光源を向く所）",
-                            "where the diffuse term is largest (N facing L)"},
-                           "(" + std::to_string(d.x) + ", " + std::to_string(d.y) + ")",
-                           0.0,
-                           d.x,
+        q.slips.push_back({"where the diffuse term is largest (N facing L)",
+                           "拡散反射が最大の所（N が光源を向く所）",
+                           "(" + std::to_string(d.x) + ", " + std::to_string(d.y) + ")", 0.0, d.x,
                            d.y});
 }
 

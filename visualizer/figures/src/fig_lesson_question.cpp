@@ -130,9 +130,8 @@ void draw_answer(Canvas& c, const LessonData& d, std::size_t k, const ls::Questi
     // The typical slips at the bottom, measured first so that the derivation leaves them room.
     std::string slips;
     for (std::size_t i = 0; i < q.slips.size() && i < 3; ++i) {
-        const ls::Slip& sl = q.slips[i];
-        slips += (i ? "\n" : "") +
-                 mixed(c.language() == Language::English ? sl.name.en : sl.name.ja) + ": " +
+        const Slip& sl = q.slips[i];
+        slips += (i ? "\n" : "") + mixed(c.language() == Language::English ? sl.en : sl.ja) + ": " +
                  (q.question.kind == ls::QuestionKind::Pixel
                       ? math(sl.formula)
                       : math("→ " + format_number(float(sl.value), 4)));

@@ -192,7 +192,7 @@ std::string Verdict::hint() const {
     for (std::size_t i = 0; i < slips_.size(); ++i) {
         if (slip_matches_[i] > best_count) best = i, best_count = slip_matches_[i];
     }
-    if (best < slips_.size()) return say(slips_[best].hint_en, slips_[best].hint_ja);
+    if (best < slips_.size()) return say(slips_[best].en, slips_[best].ja);
     return say(general_en_, general_ja_);
 }
 

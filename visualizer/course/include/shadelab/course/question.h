@@ -12,16 +12,9 @@
 #include <vector>
 
 #include "shadelab/course/lesson.h"
+#include "shadelab/slip.h"
 
 namespace shadelab::course {
-
-// A typical mistake and what it gives, recomputed from the same records.
-struct Slip {
-    Text name;            // "the two weights swapped"
-    std::string formula;  // the wrong formula with the numbers, "= 0.746 · 0.8804 + …"
-    double value = 0.0;
-    int x = -1, y = -1;  // a pixel question's slip: the pixel it points at
-};
 
 struct ChoiceOption {
     std::string id;  // what the student types: "v2", "K_0", "phong", "yes"
@@ -43,7 +36,7 @@ struct QuestionInstance {
     std::vector<ChoiceOption> choices;  // Choice
     std::size_t correct_choice = 0;
     int x = 0, y = 0;                    // Pixel
-    std::vector<Slip> slips;             // Number, Pixel: typical mistakes
+    std::vector<Slip> slips;             // Number, Pixel: typical mistakes (slip.h)
     std::vector<DerivationLine> why;     // the derivation (English words)
     std::vector<DerivationLine> why_ja;  // the same in Japanese
     Text reason;                         // Choice, Pixel: the rule in words

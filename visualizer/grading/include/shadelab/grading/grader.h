@@ -20,6 +20,7 @@
 #include "shadelab/language.h"
 #include "shadelab/raster.h"
 #include "shadelab/scene.h"
+#include "shadelab/slip.h"
 #include "shadelab/steps.h"
 #include "shadelab/trace_compare.h"
 
@@ -82,14 +83,10 @@ bool is_zero(const FaceNormal& f);
 bool is_zero(EdgeWeights w);
 bool is_zero(SpanWeights w);
 
-// A typical wrong answer: what it computes (the same signature as the student's function,
-// bound by the suite) and the hint that points at the formula.
-struct Slip {
-    std::string hint_en, hint_ja;
-};
-
 // Collects the cases of one check. Each compare() is one case; a failing case is kept (the
 // first few, with their inputs), and the slips whose result equals the student's are noted.
+// A slip (slip.h) is the hint that points at the formula, {en, ja}; the suite binds what the
+// slip computes, with the same signature as the student's function.
 // finish() turns what failed into one message: how many cases failed, the first ones with
 // expected and got, and the hint of the slip that explains them (or a general hint).
 class Verdict {
