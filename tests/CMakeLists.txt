@@ -17,6 +17,11 @@ function(shadelab_add_tests name dir)
         PROPERTIES SKIP_RETURN_CODE ${SHADELAB_SKIP_CODE})
 endfunction()
 
+# The modules' include rules (docs/architecture.md): the core includes GLM and the standard
+# library only, each module only the modules below it, the app no Cairo, the figures no SDL.
+add_test(NAME "every module includes only what docs/architecture.md allows it"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/architecture/includes_test.sh ${PROJECT_SOURCE_DIR})
+
 shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
 # nlohmann_json: trace_file_test parses the JSON export (formats keeps it PRIVATE).
 shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)

@@ -1,7 +1,7 @@
 // The rasterizer's entry points (docs/lecture.md §4.4): a render is its frame, its shadow
 // maps, then its objects, opaque first, each drawn by the teaching path (raster/scanline.cpp)
 // with a sink (NoTrace or a TraceRecorder) and a step policy (the reference functions or a
-// table of them). The rooms and their seams: raster/internal.h, docs/architecture.md.
+// table of them). Its files and their seams: raster/internal.h, docs/architecture.md.
 #include "shadelab/raster.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // Golden digests: every shipped scene in every shading mode renders to the same image bytes
 // and records the same trace bytes as when the digests were taken (before the rasterizer was
-// split into its rooms). A change of arithmetic, of record order or of a record's fields
+// split into its files). A change of arithmetic, of record order or of a record's fields
 // shows here as a changed digest. Refresh only for an intended change of output:
 //     SHADELAB_PRINT_DIGESTS=1 tests_formats "[golden]"   (prints the table below)
 #include <catch2/catch.hpp>
@@ -67,7 +67,7 @@ struct Golden {
 };
 
 // Taken with the single-file rasterizer of trace format 2 (commit 4d2343d); the split into
-// rooms left every digest as it was. The trace digests of the scenes with hidden pixels
+// files left every digest as it was. The trace digests of the scenes with hidden pixels
 // (Gouraud and Phong of all but the single triangle) changed once since, on purpose: a
 // hidden pixel's record now holds a defined I_p (Gouraud: its interpolation; Phong: 0)
 // instead of the scanline's I_a or N_a. The image digests changed once, on purpose, for the

@@ -1,7 +1,7 @@
 // The instrumented scanline rasterizer, docs/lecture.md §4.4: flat, Gouraud and Phong shading
 // with a depth buffer, clipping (near plane, guard band), shadow maps and transparency,
 // recording every step into a trace. The per-step formulas are in steps.h; another table of
-// them can be given in the options. Its rooms: docs/architecture.md.
+// them can be given in the options. Its files: docs/architecture.md.
 #pragma once
 
 #include <algorithm>

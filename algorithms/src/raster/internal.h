@@ -1,4 +1,4 @@
-// The rasterizer's shared internals: what its rooms hand each other. Private to
+// The rasterizer's shared internals: what its files hand each other. Private to
 // algorithms/src/raster; the public interface is shadelab/raster.h.
 //
 //   frame.cpp         the camera as matrices, the scene's checks
