@@ -70,6 +70,16 @@ TEST_CASE("The formula panel shows the step's derivation, as trace show prints i
     CHECK(any_line(ja, "(0.860, 0.576, 0.292)"));
 }
 
+TEST_CASE("--view names parse to the side views, and nothing else does", "[app][player]") {
+    CHECK(parse_player_view("inspector") == PlayerView::Inspector);
+    CHECK(parse_player_view("parameters") == PlayerView::Parameters);
+    CHECK(parse_player_view("normals") == PlayerView::Normals);
+    CHECK(parse_player_view("lighting") == PlayerView::Lighting);
+    CHECK(parse_player_view("compare") == PlayerView::Compare);
+    CHECK_FALSE(parse_player_view("Inspector"));
+    CHECK_FALSE(parse_player_view(""));
+}
+
 TEST_CASE("The algorithm panel lights the line of the current step", "[app][player][panels]") {
     // Each mode has a line for each grain, and the scanline's first line is x_a's formula.
     for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})

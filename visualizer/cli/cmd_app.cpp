@@ -339,10 +339,13 @@ void add_app_command(CLI::App& app) {
         o.lesson_drive.attempt = opt->attempt;
         if (*answer) o.lesson_drive.answer = opt->answer;
         o.seek = opt->seek;
-        o.grain = opt->grain;
-        o.inspect = opt->inspect;
-        o.view = opt->view;
-        o.shading = opt->shading;
+        // The options as typed values, parsed once here (CLI11 has checked each name).
+        if (!opt->grain.empty()) o.grain = app::parse_grain(opt->grain);
+        if (!opt->view.empty()) o.view = app::parse_player_view(opt->view);
+        if (!opt->shading.empty())
+            o.shading = opt->shading == "flat"    ? ShadingMode::Flat
+                        : opt->shading == "phong" ? ShadingMode::Phong
+                                                  : ShadingMode::Gouraud;
         o.play = opt->play;
         o.zoom = opt->zoom;
         o.bench_frames = opt->bench_frames;
@@ -353,6 +356,7 @@ void add_app_command(CLI::App& app) {
         if (!opt->inspect.empty()) {
             int x = 0, y = 0;
             parse_xy(opt->inspect, "--inspect", x, y);
+            o.inspect = glm::ivec2(x, y);
         }
         o.first_difference = opt->first_difference;
         std::unique_ptr<TempDir> temp;  // the exercise's traces, while the window is open

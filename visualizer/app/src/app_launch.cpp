@@ -10,10 +10,7 @@ namespace {
 
 // The render the command line asks for (a mode, an image size), set before opening.
 void set_render_options(Player& p, const RunOptions& o) {
-    if (!o.shading.empty())
-        p.settings().shading = o.shading == "flat"    ? ShadingMode::Flat
-                               : o.shading == "phong" ? ShadingMode::Phong
-                                                      : ShadingMode::Gouraud;
+    if (o.shading) p.settings().shading = *o.shading;
     if (o.image_width > 0 && o.image_height > 0) {
         p.settings().width = o.image_width;
         p.settings().height = o.image_height;
@@ -30,13 +27,7 @@ void setup_player(AppState& s, const RunOptions& o) {
         std::fprintf(stderr, "shadelab app: %s\n", m.c_str());
     };
     if (p.empty()) return;
-    if (!o.grain.empty()) {
-        if (auto g = parse_grain(o.grain))
-            ui.grain = *g;
-        else
-            fail("--grain " + o.grain +
-                 ": expected object, normal, vertex, triangle, scanline or pixel");
-    }
+    if (o.grain) ui.grain = *o.grain;
     if (!o.seek.empty()) {
         try {
             seek_by_text(p, o.seek);
@@ -44,24 +35,14 @@ void setup_player(AppState& s, const RunOptions& o) {
             fail(e.what());
         }
     }
-    int x = 0, y = 0;
-    if (!o.inspect.empty() && std::sscanf(o.inspect.c_str(), "%d,%d", &x, &y) == 2) {
-        ui.inspect_x = x;
-        ui.inspect_y = y;
+    if (o.inspect) {
+        ui.inspect_x = o.inspect->x;
+        ui.inspect_y = o.inspect->y;
     }
-    const struct {
-        const char* name;
-        PlayerView view;
-    } views[] = {{"inspector", PlayerView::Inspector},
-                 {"parameters", PlayerView::Parameters},
-                 {"normals", PlayerView::Normals},
-                 {"lighting", PlayerView::Lighting},
-                 {"compare", PlayerView::Compare}};
-    for (const auto& v : views)
-        if (o.view == v.name) {
-            ui.view = v.view;
-            ui.view_requested = true;
-        }
+    if (o.view) {
+        ui.view = *o.view;
+        ui.view_requested = true;
+    }
     ui.playing = o.play;
     if (o.zoom > 0.0f) {
         ui.zoom = o.zoom;

@@ -3,11 +3,25 @@
 // inspector's text, the comparison's row profile. The panels that draw them are in the
 // player_*.cpp files beside this one (player_ui.h); the window is player_window.cpp.
 #include <cstdio>
+#include <string_view>
+#include <utility>
 
 #include "player_ui.h"
 #include "shadelab/formula.h"
 
 namespace shadelab::app {
+
+std::optional<PlayerView> parse_player_view(std::string_view name) {
+    constexpr std::pair<std::string_view, PlayerView> kViews[] = {
+        {"inspector", PlayerView::Inspector},
+        {"parameters", PlayerView::Parameters},
+        {"normals", PlayerView::Normals},
+        {"lighting", PlayerView::Lighting},
+        {"compare", PlayerView::Compare}};
+    for (const auto& [n, v] : kViews)
+        if (name == n) return v;
+    return std::nullopt;
+}
 
 namespace player_ui {
 

@@ -3,7 +3,10 @@
 // (explorer.h, labels.h, formula.h) that tests call without a window.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include <glm/vec2.hpp>
 
 #include "shadelab/app/explorer.h"
 #include "shadelab/app/labels.h"
@@ -144,10 +147,10 @@ struct RunOptions {
     bool first_difference = false;  // side by side: start at the first difference
     std::string seek;               // a step number, or a step name: "pixel 20,14", "scanline 14",
                                     // "triangle 3", "vertex 2" (of object 0, or "... of object N")
-    std::string grain;              // object | normal | vertex | triangle | scanline | pixel
-    std::string inspect;            // "x,y": the inspector shows this pixel
-    std::string view;               // inspector | parameters | normals | lighting | compare
-    std::string shading;            // flat | gouraud | phong: re-trace in this mode
+    std::optional<Grain> grain;     // the stepping grain
+    std::optional<glm::ivec2> inspect;      // the inspector shows this pixel
+    std::optional<PlayerView> view;         // the side view
+    std::optional<ShadingMode> shading;     // re-trace in this mode
     int image_width = 0, image_height = 0;  // > 0: re-trace at this size
     bool play = false;                      // start playing
     float zoom = 0.0f;                      // canvas pixels per image pixel (0: fit)

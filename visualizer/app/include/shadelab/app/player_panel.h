@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shadelab/app/explorer.h"
@@ -19,6 +20,8 @@
 namespace shadelab::app {
 
 enum class PlayerView { Inspector, Parameters, Normals, Lighting, Compare };
+// "inspector", "parameters", "normals", "lighting", "compare" (the --view names); none else.
+std::optional<PlayerView> parse_player_view(std::string_view name);
 
 // Flat, Gouraud and Phong of the same scene, drawn once when asked (no trace).
 struct Comparison {
