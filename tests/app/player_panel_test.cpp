@@ -70,7 +70,7 @@ TEST_CASE("The formula panel shows the step's derivation, as trace show prints i
     CHECK(any_line(ja, "(0.860, 0.576, 0.292)"));
 }
 
-TEST_CASE("The names of --view parse to the side views, and nothing else does", "[app][player]") {
+TEST_CASE("The side views parse from their option names, and nothing else does", "[app][player]") {
     CHECK(parse_player_view("inspector") == PlayerView::Inspector);
     CHECK(parse_player_view("parameters") == PlayerView::Parameters);
     CHECK(parse_player_view("normals") == PlayerView::Normals);
