@@ -11,6 +11,7 @@ add_library(shadelab_course
     src/pose.cpp
     src/grade.cpp
     src/derivation_text.cpp
+    src/object_derivation.cpp
     src/step_view.cpp
     src/progress.cpp
 )

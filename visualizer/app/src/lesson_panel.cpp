@@ -10,6 +10,7 @@
 
 #include "shadelab/app/app.h"
 #include "shadelab/app/text_wrap.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
 
 namespace shadelab::app {
@@ -41,8 +42,9 @@ void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& 
 }
 
 std::optional<StepView> step_view(const course::Step& step) {
-    if (step.show == course::Show::Comparison) return StepView{PlayerView::Compare, -1};
-    if (step.show == course::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
+    const course::Show show = course::show_of(step);
+    if (show == course::Show::Comparison) return StepView{PlayerView::Compare, -1};
+    if (show == course::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
     return std::nullopt;
 }
 

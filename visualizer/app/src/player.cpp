@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "shadelab/course/object_derivation.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/formats/trace_file.h"
@@ -639,17 +640,9 @@ std::vector<DerivationLine> Player::formula_lines(const DerivationOptions& o) co
     };
     const bool ja = o.language == FormulaLanguage::Japanese;
     switch (s.kind) {
-        case Grain::Object: {
-            const ObjectRecord& ob = t.objects[s.record];
-            out.push_back(
-                statement((ja ? "物体 " : "object ") + std::to_string(ob.object) + ": " +
-                              std::string(to_string(ShadingMode(ob.shading))) + ", " +
-                              std::to_string(ob.normal_count) + (ja ? " 法線, " : " normals, ") +
-                              std::to_string(ob.vertex_count) + (ja ? " 頂点, " : " vertices, ") +
-                              std::to_string(ob.triangle_count) + (ja ? " 三角形" : " triangles"),
-                          {RecordKind::Objects, s.record}));
+        case Grain::Object:
+            out = course::derive_object_lines(t, s.record, o, course::DerivationForm::Step);
             break;
-        }
         case Grain::Normal: {
             // The averaging lines of derive_vertex_lines, for the vertex record of this normal.
             const NormalRecord& n = t.normals[s.record];
@@ -669,20 +662,9 @@ std::vector<DerivationLine> Player::formula_lines(const DerivationOptions& o) co
         case Grain::Vertex:
             out = derive_vertex_lines(t, s.record, o);
             break;
-        case Grain::Triangle: {
-            const TriangleRecord& tr = t.triangles[s.record];
-            for (std::uint32_t v : tr.v)
-                if (v != kNone) {
-                    auto lines = derive_vertex_lines(t, v, o);
-                    if (!lines.empty()) out.push_back(std::move(lines.front()));
-                }
-            if (tr.lighting != kNone) {
-                const ObjectRecord& ob = t.objects[place().object];
-                for (DerivationLine& l : derive_lighting_lines(t, tr.lighting, ob.material, o))
-                    out.push_back(std::move(l));
-            }
+        case Grain::Triangle:
+            out = course::derive_triangle_lines(t, s.record, o, course::DerivationForm::Step);
             break;
-        }
         case Grain::Scanline:
             out = derive_scanline_lines(t, s.record, o);
             break;
