@@ -145,7 +145,7 @@ foreach(document ${shadelab_documents})
                      ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shadelab> ${document})
     set_tests_properties("${name}" PROPERTIES TIMEOUT 900)
 endforeach()
-# The app tests that run ImGui frames headless (escape_imgui_test.cpp) include imgui.h.
+# The app tests that run ImGui frames headless (support/headless.h) include imgui.h.
 if(SHADELAB_BUILD_APP)
     target_link_libraries(tests_app PRIVATE PkgConfig::IMGUI)
 endif()
@@ -219,8 +219,9 @@ target_compile_definitions(tests_exercises PRIVATE
 # answer (the suite's mirrored I_a, an already built module) and beside a student's untouched
 # starter (built as `shadelab grade` builds it), each with its first difference and a
 # screenshot; a module that crashes in the render, and a file that does not compile, leave
-# the reference alone with the reason; two traces of different sizes and an unknown exercise open with the message on
-# stderr (and in the window) and exit 0. Skipped (77) without xvfb-run.
+# the reference alone with the reason; an unknown exercise opens with the message on stderr
+# (and in the window) and exits 0. Skipped (77) without xvfb-run. `--compare` of a trace
+# beside itself and of two sizes runs in headless frames (tests/app/side_by_side_test.cpp).
 if(SHADELAB_BUILD_APP)
 add_test(NAME "shadelab app --exercise and --compare: side by side under Xvfb"
          COMMAND sh -c [=[
@@ -250,12 +251,6 @@ app --exercise edge_I --dir work --screenshot broken.png 2> err.txt || fail "a b
 grep -qF "edge_I.cpp did not build; the compiler says:" err.txt || fail "the broken file is not said"
 grep -qF "error: " err.txt || fail "the compiler's words are not shown"
 [ -s broken.png ] || fail "no window for the broken file"
-"$exe" render lessons/scenes/single_triangle.json --out a.png --trace a.sltrace > /dev/null || fail "render a"
-"$exe" render lessons/scenes/single_triangle.json --size 96x72 --out b.png --trace b.sltrace > /dev/null || fail "render b"
-app a.sltrace --compare a.sltrace --screenshot same.png > out.txt 2> err.txt || fail "app --compare exited with $?"
-grep -qF "no difference: the traces agree record by record" out.txt || fail "a trace beside itself differs"
-app a.sltrace --compare b.sltrace --screenshot sizes.png 2> err.txt || fail "different sizes: exit $?"
-grep -qF "b.sltrace: is 96×72 pixels but a.sltrace is 48×36" err.txt || fail "different sizes not said"
 app --exercise no_such --screenshot none.png 2> err.txt || fail "unknown exercise: exit $?"
 grep -qF "no_such: no such exercise; the exercises are: ambient," err.txt || fail "unknown exercise not said"
 [ -s none.png ] || fail "no window for the unknown exercise"

@@ -1,29 +1,16 @@
 // Esc in a real ImGui frame loop, headless (no window, no renderer): with a popup open it
 // closes the popup and the application keeps running; pressed again, it quits. The frames
-// draw the real menu bar and explorer panel too, at 1024 × 768.
+// draw the real menu bar and explorer panel too, at 1024 × 768 (support/headless.h).
 #include <catch2/catch.hpp>
 
 #include <imgui.h>
 
+#include "app/support/headless.h"
 #include "shadelab/app/app.h"
 
 using namespace shadelab::app;
 
 namespace {
-
-struct HeadlessImGui {
-    HeadlessImGui() {
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(1024.0f, 768.0f);
-        io.DeltaTime = 1.0f / 60.0f;
-        unsigned char* pixels = nullptr;
-        int w = 0, h = 0;
-        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // builds the (default) font atlas
-    }
-    ~HeadlessImGui() { ImGui::DestroyContext(); }
-};
 
 // One frame as run_app draws it, with a popup (a colour picker's, say) opened on request.
 void frame(AppState& s, bool open_popup) {
@@ -44,7 +31,7 @@ void frame(AppState& s, bool open_popup) {
 }  // namespace
 
 TEST_CASE("Esc with a popup open closes it; Esc again quits", "[app][keys][imgui]") {
-    HeadlessImGui imgui;
+    const testing::HeadlessImGui imgui(1024.0f, 768.0f);
     AppState s;
     s.japanese_font = false;  // the default font has no Japanese glyphs
     frame(s, true);
@@ -64,7 +51,7 @@ TEST_CASE("Esc with a popup open closes it; Esc again quits", "[app][keys][imgui
 
 TEST_CASE("Esc closes the shortcuts window before quitting, in a real frame",
           "[app][keys][imgui]") {
-    HeadlessImGui imgui;
+    const testing::HeadlessImGui imgui(1024.0f, 768.0f);
     AppState s;
     s.japanese_font = false;
     s.view.show_shortcuts = true;

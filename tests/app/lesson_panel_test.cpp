@@ -1,13 +1,16 @@
 // The lesson panel's model without a window: shipped lessons walked step by step through a
 // player, each question answered with the answer the lessons module computes from the render;
 // the drive of `shadelab app --lesson-step` and its refusals; a wrong answer's feedback; new
-// numbers for a random question; the view a step's show mode selects. End to end under Xvfb:
-// every shipped lesson opened in the real application and driven to its last step, and a
-// wrong answer's feedback drawn in the window in its colour.
+// numbers for a random question; the view a step's show mode selects. In ImGui's frames
+// without a window (support/headless.h), as `shadelab app --lesson-step` runs them: every
+// shipped lesson driven to its last step through the lesson panel and the player, and an
+// answer's feedback drawn in its colour. End to end under Xvfb: a wrong answer's feedback
+// drawn in the real window in its colour.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,6 +28,7 @@
 #define STBI_ONLY_PNG
 #include <stb/stb_image.h>
 
+#include "app/support/headless.h"
 #include "shadelab/app/app.h"
 #include "shadelab/app/screenshot.h"
 #include "shadelab/error.h"
@@ -357,6 +362,100 @@ TEST_CASE("lesson panel: a step's show mode selects the player's comparison and 
     CHECK(step_view(st)->row == 42);
 }
 
+// --- in ImGui's frames, without a window -------------------------------------------------
+namespace {
+
+// `shadelab app --lesson FILE --lesson-step N ... --lang L --frames 3` as run_app runs it, in
+// headless frames: the lesson opened and the drive checked before any frame, then one action
+// of the drive a frame, then 3 frames more (the screenshot's). Returns what it prints.
+std::string drive_in_frames(AppState& s, const std::filesystem::path& file, const LessonDrive& d,
+                            Language lang) {
+    s.view.language = lang;
+    open_lesson(s.lesson, file, s.player, {});
+    check_drive(*s.lesson.lesson, d, lang);
+    std::string log = step_heading(s.lesson, lang) + "\n";
+    s.tab = Tab::Player;
+    bool driven = false;
+    int settled = 0;
+    for (int frame = 0; frame < 1000 && settled < 3; ++frame) {
+        if (!driven) driven = !drive_step(s.lesson, d, s.player, lang, &log);
+        settled += driven ? 1 : 0;
+        testing::headless_frame(s);
+    }
+    return log;
+}
+
+ImU32 packed(const std::array<float, 3>& c) {
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], 1.0f));
+}
+
+}  // namespace
+
+TEST_CASE("lesson panel in headless frames: every shipped lesson stepped to its end",
+          "[app][lessons][imgui]") {
+    const testing::HeadlessImGui imgui(1280.0f, 800.0f);
+    const auto files = course::list_lessons(kLessons);
+    REQUIRE(files.size() == 14);
+    for (const auto& file : files) {
+        INFO(file.string());
+        const course::Lesson l = course::load_lesson(file, false);
+        const std::size_t n = l.steps.size();
+        const std::string of_n = std::to_string(n) + "/" + std::to_string(n);
+        testing::RecordingGpu gpu;
+        AppState s;
+        s.japanese_font = false;  // the default font has no Japanese glyphs
+        s.player.gpu = &gpu;
+        const std::string out = drive_in_frames(s, file, {n, 0, std::nullopt}, Language::English);
+        INFO(out);
+        // What it prints: one heading per step, the last one "step N/N"; nothing went wrong
+        // (an error would be in the window and on stderr, "shadelab app: ...").
+        CHECK_THAT(out, Contains("step " + of_n));
+        const auto lines = split_lines(out);
+        CHECK(lines.size() == n);
+        CHECK(s.lesson.step == n - 1);
+        CHECK(s.lesson.message.empty());
+        CHECK(s.player.message.empty());
+        CHECK_FALSE(s.lesson.feedback);
+        // The frame: the lesson panel at its last step beside the player, which drew its
+        // image (the canvas, or the three modes compared), in many colours.
+        CHECK(testing::vertices_of_colour(ImGui::GetColorU32(ImGuiCol_Text)) > 0);
+        const std::set<TextureId> drawn = testing::textures_drawn();
+        CHECK(std::count_if(drawn.begin(), drawn.end(), [](TextureId t) { return t != 0; }) > 0);
+        CHECK(testing::distinct_colours(gpu) > 50);
+    }
+}
+
+TEST_CASE("lesson panel in headless frames: an answer's feedback, drawn in its colour",
+          "[app][lessons][imgui]") {
+    const testing::HeadlessImGui imgui(1280.0f, 800.0f);
+    const course::Lesson l = course::load_lesson(kGouraud);
+    const course::QuestionInstance q = course::pose(l, 4, 0);
+    for (const bool right : {true, false}) {
+        const std::string answer = right ? "0.860" : "0.761";
+        INFO(answer);
+        testing::RecordingGpu gpu;
+        AppState s;
+        s.japanese_font = false;
+        s.player.gpu = &gpu;
+        const std::string out = drive_in_frames(s, kGouraud, {5, 0, answer}, Language::English);
+        INFO(out);
+        // What it prints after the prompt is the lessons module's feedback.
+        const course::Feedback f = course::grade(q, answer, course::Lang::English);
+        std::string expected = q.prompt.en + "\n";
+        for (const std::string& line : f.lines) expected += line + "\n";
+        const std::size_t at = out.find(q.prompt.en + "\n");
+        REQUIRE(at != std::string::npos);
+        CHECK(out.substr(at) == expected);
+        CHECK(f.correct == right);
+        if (right) CHECK_THAT(out, Contains("correct: I_p = 0.8600"));
+        // Drawn in the answer's colour, none in the other's.
+        const ImU32 mine = packed(right ? kFeedbackRight : kFeedbackWrong);
+        const ImU32 other = packed(right ? kFeedbackWrong : kFeedbackRight);
+        CHECK(testing::vertices_of_colour(mine) > 0);
+        CHECK(testing::vertices_of_colour(other) == 0);
+    }
+}
+
 // --- end to end, under Xvfb ---------------------------------------------------------------
 namespace {
 
@@ -414,32 +513,10 @@ int pixels_of(const std::string& png, const std::array<float, 3>& c) {
 
 }  // namespace
 
-TEST_CASE("shadelab app --lesson-step under Xvfb: every shipped lesson stepped to its end",
-          "[app][e2e][lessons]") {
-    const std::string png =
-        (std::filesystem::temp_directory_path() / "shadelab_e2e_lesson.png").string();
-    for (const auto& file : course::list_lessons(kLessons)) {
-        INFO(file.string());
-        const course::Lesson l = course::load_lesson(file, false);
-        const std::string n = std::to_string(l.steps.size());
-        std::filesystem::remove(png);
-        const Run r = run_cli("--lesson \"" + file.string() + "\" --lesson-step " + n +
-                                  " --lang en" + window_args(png),
-                              true);
-        INFO(r.out << r.err);
-        CHECK(r.code == 0);
-        CHECK(r.err.find("shadelab app:") == std::string::npos);
-        CHECK_THAT(r.out, Contains("step " + n + "/" + n));
-        CHECK(read_png_stats(png).ok);
-        CHECK(read_png_stats(png).distinct_colours > 50);
-    }
-}
-
-TEST_CASE("shadelab app --answer under Xvfb: a wrong answer's feedback, a right one in green",
+TEST_CASE("shadelab app --answer under Xvfb: a wrong answer's feedback in its colour",
           "[app][e2e][lessons]") {
     const auto dir = std::filesystem::temp_directory_path();
     const std::string wrong_png = (dir / "shadelab_e2e_lesson_wrong.png").string();
-    const std::string right_png = (dir / "shadelab_e2e_lesson_right.png").string();
     const std::string lesson = "--lesson \"" + kGouraud.string() + "\" --lesson-step 5 --lang en";
     const Run wrong = run_cli(lesson + " --answer 0.761" + window_args(wrong_png), true);
     INFO(wrong.out << wrong.err);
@@ -459,11 +536,9 @@ TEST_CASE("shadelab app --answer under Xvfb: a wrong answer's feedback, a right 
     // way round.
     CHECK(pixels_of(wrong_png, kFeedbackWrong) > 200);
     CHECK(pixels_of(wrong_png, kFeedbackRight) == 0);
-    const Run right = run_cli(lesson + " --answer 0.860" + window_args(right_png), true);
-    REQUIRE(right.code == 0);
-    CHECK_THAT(right.out, Contains("correct: I_p = 0.8600"));
-    CHECK(pixels_of(right_png, kFeedbackRight) > 50);
-    CHECK(pixels_of(right_png, kFeedbackWrong) == 0);
+    // The screenshot is the lesson beside the player, as the headless frames draw it.
+    CHECK(read_png_stats(wrong_png).ok);
+    CHECK(read_png_stats(wrong_png).distinct_colours > 50);
 }
 
 TEST_CASE("shadelab app --lesson-step refuses what the lesson cannot do, with exit 1",

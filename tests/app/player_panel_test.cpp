@@ -1,8 +1,11 @@
 // The player's panels as plain functions (formula, algorithm, inspector, profile, keys,
-// --seek), and end to end: the real application under Xvfb opens a scene at a step, and
-// shows a bad file's message in its window instead of failing.
+// --seek); in ImGui's frames without a window (support/headless.h), the player window with a
+// bad file's message drawn instead of failing; and end to end: the real application under
+// Xvfb opens a scene at a step.
 #include <catch2/catch.hpp>
 
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,8 +18,12 @@
 #define STBI_ONLY_PNG
 #include <stb/stb_image.h>
 
+#include "app/support/headless.h"
 #include "shadelab/app/app.h"
+#include "shadelab/app/screenshot.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/scene_file.h"
 
 using namespace shadelab;
 using namespace shadelab::app;
@@ -118,6 +125,17 @@ TEST_CASE("The inspector lists every record at a pixel and derives the one that 
     CHECK(found_hidden);
 }
 
+namespace {
+// The comparison's profile (player_side_views.cpp): course::row_profile's columns, each
+// (R + G + B)/3 of its I_p.
+std::vector<float> compare_profile(const Image& image, int y) {
+    std::vector<float> out;
+    for (const course::RowSample& col : course::row_profile(image, y).columns)
+        out.push_back((col.I_p.r + col.I_p.g + col.I_p.b) / 3.0f);
+    return out;
+}
+}  // namespace
+
 TEST_CASE("The row profile is (R + G + B)/3 of each column", "[app][player][panels]") {
     Image img;
     img.width = 3;
@@ -128,14 +146,49 @@ TEST_CASE("The row profile is (R + G + B)/3 of each column", "[app][player][pane
                  glm::vec3(0.1f),
                  glm::vec3(0.2f),
                  glm::vec3(0.3f)};
+    img.depth.assign(6, 0.5f);
     // Row 0: 0, (0.3 + 0.6 + 0.9)/3 = 0.6, (1 + 0 + 0.5)/3 = 0.5.
-    const std::vector<float> r0 = row_profile(img, 0);
+    const std::vector<float> r0 = compare_profile(img, 0);
     REQUIRE(r0.size() == 3);
     CHECK(r0[0] == Approx(0.0f));
     CHECK(r0[1] == Approx(0.6f));
     CHECK(r0[2] == Approx(0.5f));
-    CHECK(row_profile(img, 1)[2] == Approx(0.3f));
-    CHECK(row_profile(img, 2).empty());
+    CHECK(compare_profile(img, 1)[2] == Approx(0.3f));
+    CHECK(compare_profile(img, 2).empty());
+}
+
+TEST_CASE("The comparison's profile is bit for bit the player's former own, on every column",
+          "[app][player][panels]") {
+    // The player's row_profile before it used the course module's, as it was written.
+    const auto former = [](const Image& image, int y) {
+        std::vector<float> out;
+        if (y < 0 || y >= image.height) return out;
+        out.reserve(std::size_t(image.width));
+        for (int x = 0; x < image.width; ++x) {
+            const glm::vec3 c = image.color[std::size_t(y) * image.width + x];
+            out.push_back((c.r + c.g + c.b) / 3.0f);
+        }
+        return out;
+    };
+    const Scene scene = formats::load_scene(kSource / "lessons/scenes/coarse_sphere.json");
+    RenderOptions ro;
+    ro.width = 96;
+    ro.height = 72;
+    ro.shadows = true;
+    std::size_t columns = 0, differing = 0;
+    for (const course::ModeRender& m : course::compare_modes(scene, ro)) {
+        INFO(to_string(m.mode));
+        for (int y = -1; y <= m.image.height; ++y) {  // and the rows outside: none
+            const std::vector<float> now = compare_profile(m.image, y), then = former(m.image, y);
+            REQUIRE(now.size() == then.size());
+            for (std::size_t x = 0; x < now.size(); ++x)
+                differing +=
+                    std::bit_cast<std::uint32_t>(now[x]) != std::bit_cast<std::uint32_t>(then[x]);
+            columns += now.size();
+        }
+    }
+    CHECK(columns == 3u * 96u * 72u);
+    CHECK(differing == 0);
 }
 
 TEST_CASE("The player's keys step at the grain and the next coarser one", "[app][player][keys]") {
@@ -243,16 +296,43 @@ int error_coloured_pixels(const std::string& png) {
 
 }  // namespace
 
-TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, not fatal",
-          "[app][e2e][player]") {
+TEST_CASE("shadelab app FILE opens the player at a step under Xvfb", "[app][e2e][player]") {
     const auto dir = std::filesystem::temp_directory_path();
     std::string err;
     const std::string good = (dir / "shadelab_e2e_player.png").string();
     REQUIRE(run_app("\"" + kTriangle + "\" --seek \"pixel 20,14\" --grain pixel", good, err) == 0);
     CHECK(err.find("shadelab app:") == std::string::npos);
     CHECK(error_coloured_pixels(good) == 0);
-    // A missing file, a non-trace and a broken scene: the window opens (the screenshot is
-    // written), stderr names the file and the problem, the message is drawn in red.
+    CHECK(read_png_stats(good).ok);
+    CHECK(read_png_stats(good).distinct_colours > 50);
+}
+
+TEST_CASE("The player window in headless frames: a bad file is shown, not fatal",
+          "[app][player][imgui]") {
+    const testing::HeadlessImGui imgui(1280.0f, 800.0f);
+    const auto dir = std::filesystem::temp_directory_path();
+    const ImU32 error_colour = ImGui::ColorConvertFloat4ToU32(ImVec4(1.00f, 0.45f, 0.40f, 1.0f));
+    // `shadelab app FILE`: the file opened (launch: open_in_player), then 3 frames.
+    const auto open_and_draw = [](AppState& s, const std::string& file) {
+        const bool opened = open_in_player(s, file);
+        for (int frame = 0; frame < 3; ++frame) testing::headless_frame(s);
+        return opened;
+    };
+    {  // A good file: the canvas drawn, no message.
+        testing::RecordingGpu gpu;
+        AppState s;
+        s.japanese_font = false;
+        s.player.gpu = &gpu;
+        REQUIRE(open_and_draw(s, kTriangle));
+        CHECK(s.player.message.empty());
+        CHECK(testing::vertices_of_colour(error_colour) == 0);
+        REQUIRE(s.player.canvas.texture != 0);
+        CHECK(testing::textures_drawn().count(s.player.canvas.texture) == 1);
+        CHECK(gpu[s.player.canvas.texture].w == s.player.player->width());
+        CHECK(gpu[s.player.canvas.texture].rgb == s.player.canvas.display);
+    }
+    // A missing file, a non-trace and a broken scene: the window draws on, the message (what
+    // stderr says after "shadelab app: ") names the file and the problem, drawn in red.
     const std::string missing = (dir / "shadelab_no_such.sltrace").string();
     std::filesystem::remove(missing);
     const std::string junk = (dir / "shadelab_e2e_junk.sltrace").string();
@@ -284,11 +364,15 @@ TEST_CASE("shadelab app FILE opens the player at a step; a bad file is shown, no
                  {newer, "version 4 is newer"}};
     for (const auto& c : cases) {
         INFO(c.file);
-        const std::string png = (dir / "shadelab_e2e_bad.png").string();
-        REQUIRE(run_app("\"" + c.file + "\"", png, err) == 0);
-        CHECK_THAT(err, Contains(c.file));
-        CHECK_THAT(err, Contains(c.says));
-        CHECK(error_coloured_pixels(png) > 20);
+        testing::RecordingGpu gpu;
+        AppState s;
+        s.japanese_font = false;
+        s.player.gpu = &gpu;
+        CHECK_FALSE(open_and_draw(s, c.file));
+        CHECK(s.tab == Tab::Player);
+        CHECK_THAT(s.player.message, Contains(c.file));
+        CHECK_THAT(s.player.message, Contains(c.says));
+        CHECK(testing::vertices_of_colour(error_colour) > 20);
     }
     for (const std::string& f : {junk, traced, cut, newer}) std::filesystem::remove(f);
 }

@@ -2,15 +2,19 @@
 // scene rendered with the reference's step functions and with a typical wrong answer plugged
 // into the real rasterizer (StepFunctions), the first difference where the grader places it,
 // the differing pixels recomputed independently, both sides on the same step while stepping,
-// and the reference against itself showing nothing.
+// and the reference against itself showing nothing; in ImGui's frames without a window
+// (support/headless.h), the window's side by side as `shadelab app A --compare B` opens it.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "app/support/headless.h"
 #include "shadelab/app/app.h"
 #include "shadelab/app/side_by_side.h"
 #include "shadelab/error.h"
@@ -285,5 +289,58 @@ TEST_CASE("The window's side by side: the keys move both; a bad pair leaves the 
     // Opening another file ends the pair.
     REQUIRE(open_in_player(s, want));
     CHECK_FALSE(s.player.pair);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Side by side in headless frames: --compare of a trace beside itself, and of two sizes",
+          "[app][side_by_side][imgui]") {
+    const testing::HeadlessImGui imgui(1600.0f, 1000.0f);
+    const ImU32 error_colour = ImGui::ColorConvertFloat4ToU32(ImVec4(1.00f, 0.45f, 0.40f, 1.0f));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "shadelab_side_by_side_frames";
+    std::filesystem::create_directories(dir);
+    // The traces as `shadelab render` writes them.
+    const auto render_cli = [&](const std::string& size, const std::string& stem) {
+        const std::string cmd = std::string("\"") + SHADELAB_CLI + "\" render \"" +
+                                kTriangle.string() + "\"" + size + " --out \"" +
+                                (dir / (stem + ".png")).string() + "\" --trace \"" +
+                                (dir / (stem + ".sltrace")).string() + "\" > /dev/null";
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        return (dir / (stem + ".sltrace")).string();
+    };
+    const std::string a = render_cli("", "a"), b = render_cli(" --size 96x72", "b");
+    const auto draw = [](AppState& s) {
+        for (int frame = 0; frame < 3; ++frame) testing::headless_frame(s);
+    };
+    {  // `app a.sltrace --compare a.sltrace`: what it prints, both canvases drawn, no message.
+        testing::RecordingGpu gpu;
+        AppState s;
+        s.japanese_font = false;
+        s.player.gpu = &gpu;
+        REQUIRE(open_side_by_side(s, a, a));
+        CHECK_THAT(difference_summary(*s.player.pair, Language::English),
+                   Catch::Matchers::Contains("no difference: the traces agree record by record"));
+        draw(s);
+        CHECK(s.player.message.empty());
+        CHECK(testing::vertices_of_colour(error_colour) == 0);
+        const std::set<TextureId> drawn = testing::textures_drawn();
+        REQUIRE(s.player.canvas.texture != 0);
+        REQUIRE(s.player.student_canvas.texture != 0);
+        CHECK(drawn.count(s.player.canvas.texture) == 1);
+        CHECK(drawn.count(s.player.student_canvas.texture) == 1);
+        CHECK(gpu[s.player.canvas.texture].rgb == gpu[s.player.student_canvas.texture].rgb);
+    }
+    {  // `app a.sltrace --compare b.sltrace`: the sizes said (on stderr and in red), a alone.
+        testing::RecordingGpu gpu;
+        AppState s;
+        s.japanese_font = false;
+        s.player.gpu = &gpu;
+        CHECK_FALSE(open_side_by_side(s, a, b));
+        draw(s);
+        CHECK_FALSE(s.player.pair);
+        CHECK_THAT(s.player.message,
+                   Catch::Matchers::Contains(b + ": is 96×72 pixels but " + a + " is 48×36"));
+        CHECK(testing::vertices_of_colour(error_colour) > 20);
+    }
     std::filesystem::remove_all(dir);
 }

@@ -8,6 +8,7 @@ add_library(shadelab_app
     src/explorer.cpp
     src/explorer_panel.cpp
     src/fonts.cpp
+    src/gpu_opengl.cpp
     src/labels.cpp
     src/lesson_panel.cpp
     src/player.cpp

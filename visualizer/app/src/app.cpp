@@ -1,6 +1,7 @@
 // The visualizer's frame loop (SDL2 + OpenGL 3.3 core + Dear ImGui 1.86) and its font atlas.
 // The keys are app_keys.cpp, the menus app_menus.cpp, the launch as the command line asks
-// app_launch.cpp, the bench clock app_bench.cpp (app_run.h); panels live in their own files.
+// app_launch.cpp, the bench clock app_bench.cpp (app_run.h), the GL calls gpu_opengl.cpp;
+// panels live in their own files, and draw_frame (app_menus.cpp) calls them in order.
 #include "shadelab/app/app.h"
 
 #include <algorithm>
@@ -12,12 +13,12 @@
 #include <vector>
 
 #include <SDL.h>
-#include <SDL_opengl.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
 
 #include "app_run.h"
+#include "gpu_opengl.h"
 #include "shadelab/app/fonts.h"
 #include "shadelab/app/screenshot.h"
 
@@ -141,6 +142,8 @@ RunResult run_app(const RunOptions& o) {
     const ImGuiStyle base_style = ImGui::GetStyle();
     ImGui_ImplSDL2_InitForOpenGL(window, gl);
     ImGui_ImplOpenGL3_Init("#version 330");
+    gl::OpenGlGpu gpu;  // the panels' textures
+    s.player.gpu = &gpu;
 
     s.view.language = o.language;
     set_font_scale(s, o.font_scale);
@@ -215,30 +218,19 @@ RunResult run_app(const RunOptions& o) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         ImGui::NewFrame();
-        apply_frame_requests(s);
-        draw_main_menu(s);
-        if (s.tab == Tab::Player)
-            draw_player(s);
-        else
-            draw_local_model_explorer(s);
-        if (s.tab == Tab::Player && s.lesson.lesson) draw_lesson(s);
-        draw_shortcuts_window(s);
+        draw_frame(s);
         ImGui::Render();
         if (o.bench_frames > 0 && frame <= o.bench_frames) bench.ui_built();
 
         // Rendering.
         int w = 0, h = 0;
         SDL_GL_GetDrawableSize(window, &w, &h);
-        glViewport(0, 0, w, h);
-        glClearColor(0.08f, 0.08f, 0.10f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
+        gl::clear_frame(w, h);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         // Screenshot mode: read the back buffer (rows bottom-up) after `frames` frames.
         if (!o.screenshot.empty() && settled >= frames) {
-            std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
-            glPixelStorei(GL_PACK_ALIGNMENT, 1);
-            glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+            const std::vector<std::uint8_t> rgba = gl::read_frame(w, h);
             const std::filesystem::path dir = std::filesystem::path(o.screenshot).parent_path();
             std::error_code ec;
             if (!dir.empty()) std::filesystem::create_directories(dir, ec);

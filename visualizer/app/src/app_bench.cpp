@@ -4,9 +4,8 @@
 #include <cinttypes>
 #include <cstdio>
 
-#include <SDL_opengl.h>
-
 #include "app_run.h"
+#include "gpu_opengl.h"
 
 namespace shadelab::app::run {
 
@@ -45,7 +44,7 @@ void BenchClock::before_frame(AppState& s, int frame, int frames) {
 }
 
 bool BenchClock::after_frame(const AppState& s, int frame, int frames) {
-    glFinish();
+    gl::finish();
     const double ms = ms_since(t0);
     if (frame <= frames)
         scrub_ms.push_back(ms);

@@ -1,5 +1,5 @@
-// The main menu bar (file, view, help, the two tabs, the font size and language at a click)
-// and the keyboard shortcuts window.
+// The main menu bar (file, view, help, the two tabs, the font size and language at a click),
+// the keyboard shortcuts window, and the frame's panels in order (draw_frame).
 #include <string>
 
 #include <imgui.h>
@@ -93,6 +93,17 @@ void draw_shortcuts_window(AppState& s) {
         }
     }
     ImGui::End();
+}
+
+void draw_frame(AppState& s) {
+    apply_frame_requests(s);
+    draw_main_menu(s);
+    if (s.tab == Tab::Player)
+        draw_player(s);
+    else
+        draw_local_model_explorer(s);
+    if (s.tab == Tab::Player && s.lesson.lesson) draw_lesson(s);
+    draw_shortcuts_window(s);
 }
 
 }  // namespace shadelab::app

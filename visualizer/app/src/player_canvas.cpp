@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include <SDL_opengl.h>
-
 #include "player_ui.h"
 
 namespace shadelab::app::player_ui {
@@ -27,7 +25,8 @@ std::string num(float v, int precision = 3) {
 // The canvas image: pixels written so far in their colours, those still to come dimmed, and
 // (side by side) the pixels whose final colours differ tinted magenta. Only the rows that
 // changed since the last frame are composed and uploaded again.
-void update_canvas_texture(CanvasCache& cache, Player& p, const std::vector<std::uint8_t>* mask) {
+void update_canvas_texture(Gpu& gpu, CanvasCache& cache, Player& p,
+                           const std::vector<std::uint8_t>* mask) {
     const int w = p.width(), h = p.height();
     const int marked = mask ? 1 : 0;
     const bool fresh = cache.shown_generation != p.generation() || cache.texture_w != w ||
@@ -56,12 +55,10 @@ void update_canvas_texture(CanvasCache& cache, Player& p, const std::vector<std:
             }
         }
     if (fresh) {
-        upload(cache.texture, cache.texture_w, cache.texture_h, w, h, cache.display.data());
+        upload(gpu, cache.texture, cache.texture_w, cache.texture_h, w, h, cache.display.data());
     } else {
-        glBindTexture(GL_TEXTURE_2D, cache.texture);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, w, y1 - y0, GL_RGB, GL_UNSIGNED_BYTE,
-                        cache.display.data() + std::size_t(y0) * w * 3);
+        gpu.update_texture(cache.texture, y0, w, y1 - y0,
+                           cache.display.data() + std::size_t(y0) * w * 3);
     }
 }
 
@@ -74,7 +71,7 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                     const std::vector<std::uint8_t>* mask, const char* id, Language lang,
                     ImVec2 size) {
     const Trace& t = p.trace();
-    update_canvas_texture(cache, p, mask);
+    update_canvas_texture(*ui.gpu, cache, p, mask);
     ImGui::BeginChild(id, size, true,
                       ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     const ImVec2 origin = ImGui::GetCursorScreenPos();

@@ -1,7 +1,7 @@
 // What the player's panels say, as plain functions (player_panel.h) that the tests call
 // without a window: the formula panel's lines, the algorithm panel's pseudocode, the
-// inspector's text, the comparison's row profile. The panels that draw them are in the
-// player_*.cpp files beside this one (player_ui.h); the window is player_window.cpp.
+// inspector's text. The panels that draw them are in the player_*.cpp files beside this one
+// (player_ui.h); the window is player_window.cpp.
 #include <cstdio>
 
 #include "player_ui.h"
@@ -165,17 +165,6 @@ std::vector<std::string> inspector_text(const Player& p, int x, int y, Language 
     out.emplace_back("");
     for (std::string& l : derive_pixel(t, decided, derivation_options(lang)))
         out.push_back(std::move(l));
-    return out;
-}
-
-std::vector<float> row_profile(const Image& image, int y) {
-    std::vector<float> out;
-    if (y < 0 || y >= image.height) return out;
-    out.reserve(std::size_t(image.width));
-    for (int x = 0; x < image.width; ++x) {
-        const glm::vec3 c = image.color[std::size_t(y) * image.width + x];
-        out.push_back((c.r + c.g + c.b) / 3.0f);
-    }
     return out;
 }
 

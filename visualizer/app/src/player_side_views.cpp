@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "player_ui.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/formula.h"
 
 namespace shadelab::app::player_ui {
@@ -294,17 +295,18 @@ void draw_compare(PlayerUi& ui, Language lang, ImVec2 size) {
     if (!ui.comparison) ui.comparison = std::make_shared<Comparison>();
     Comparison& c = *ui.comparison;
     if (c.generation != p.generation()) {
-        for (int m = 0; m < 3; ++m) {
-            RenderOptions ro;
-            ro.shading = ShadingMode(m);
-            ro.width = p.settings().width;
-            ro.height = p.settings().height;
-            ro.shadows = p.settings().shadows;
-            c.stats[std::size_t(m)] = render(p.scene(), ro, c.images[std::size_t(m)]);
-            const std::vector<std::uint8_t> rgb = to_rgb8(c.images[std::size_t(m)]);
+        RenderOptions ro;
+        ro.width = p.settings().width;
+        ro.height = p.settings().height;
+        ro.shadows = p.settings().shadows;
+        std::vector<course::ModeRender> modes = course::compare_modes(p.scene(), ro);
+        for (std::size_t m = 0; m < 3; ++m) {
+            c.stats[m] = modes[m].stats;
+            c.images[m] = std::move(modes[m].image);
+            const std::vector<std::uint8_t> rgb = to_rgb8(c.images[m]);
             int tw = 0, th = 0;
-            upload(c.textures[std::size_t(m)], tw, th, c.images[std::size_t(m)].width,
-                   c.images[std::size_t(m)].height, rgb.data());
+            upload(*ui.gpu, c.textures[m], tw, th, c.images[m].width, c.images[m].height,
+                   rgb.data());
         }
         c.generation = p.generation();
     }
@@ -356,9 +358,10 @@ void draw_compare(PlayerUi& ui, Language lang, ImVec2 size) {
     dl->AddRectFilled(pa, ImVec2(pa.x + pr.x, pa.y + pr.y), IM_COL32(20, 20, 24, 255));
     float top = 0.05f;
     std::array<std::vector<float>, 3> prof;
-    for (int m = 0; m < 3; ++m) {
-        prof[std::size_t(m)] = row_profile(c.images[std::size_t(m)], row);
-        for (float v : prof[std::size_t(m)]) top = std::max(top, v);
+    for (std::size_t m = 0; m < 3; ++m) {  // (R + G + B)/3 of each column
+        for (const course::RowSample& col : course::row_profile(c.images[m], row).columns)
+            prof[m].push_back((col.I_p.r + col.I_p.g + col.I_p.b) / 3.0f);
+        for (float v : prof[m]) top = std::max(top, v);
     }
     const auto P = [&](std::size_t x, float v) {
         return ImVec2(pa.x + (x + 0.5f) * pr.x / first.width,

@@ -31,10 +31,10 @@ void tag(ImDrawList* dl, ImVec2 at, ImU32 colour, const std::string& text);
 // continuation lines indented under its first.
 void wrapped_line(const std::string& text, const ImVec4& colour);
 void heading(const std::string& text);  // a panel's title, in kHeading, over a separator
-// Uploads a w × h RGB8 image to `texture` (made on first use, nearest filtering); tw, th: the
-// texture's size, reallocated when it changes.
-void upload(unsigned& texture, int& tw, int& th, int w, int h, const std::uint8_t* rgb);
-ImTextureID texture_id(unsigned t);
+// Uploads a w × h RGB8 image to `texture` through `gpu` (made on first use, nearest
+// filtering); tw, th: the texture's size, reallocated when it changes.
+void upload(Gpu& gpu, TextureId& texture, int& tw, int& th, int w, int h, const std::uint8_t* rgb);
+ImTextureID texture_id(TextureId t);
 
 // --- the panels ------------------------------------------------------------------------------
 // player_canvas.cpp: one canvas, `p`'s image and its step's overlays (`mask`: the pixels to

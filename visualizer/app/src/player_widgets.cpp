@@ -1,8 +1,6 @@
 // The small drawing helpers the player's panels share (player_ui.h): tags over the image,
-// wrapped lines, headings, textures.
+// wrapped lines, headings, textures (through the Gpu: gpu.h).
 #include <algorithm>
-
-#include <SDL_opengl.h>
 
 #include "player_ui.h"
 #include "shadelab/app/text_wrap.h"
@@ -47,29 +45,18 @@ void heading(const std::string& text) {
     ImGui::Separator();
 }
 
-void upload(unsigned& texture, int& tw, int& th, int w, int h, const std::uint8_t* rgb) {
-    if (!texture) {
-        GLuint t = 0;
-        glGenTextures(1, &t);
-        texture = t;
-        glBindTexture(GL_TEXTURE_2D, t);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // pixels stay pixels
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    }
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (tw != w || th != h) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
-        tw = w;
-        th = h;
-    } else {
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb);
-    }
+void upload(Gpu& gpu, TextureId& texture, int& tw, int& th, int w, int h, const std::uint8_t* rgb) {
+    if (!texture)
+        texture = gpu.create_texture(w, h, rgb);
+    else if (tw != w || th != h)
+        gpu.resize_texture(texture, w, h, rgb);
+    else
+        gpu.update_texture(texture, 0, w, h, rgb);
+    tw = w;
+    th = h;
 }
 
-ImTextureID texture_id(unsigned t) {
+ImTextureID texture_id(TextureId t) {
     return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t));
 }
 

@@ -107,6 +107,10 @@ void draw_main_menu(AppState& s);  // app_menus.cpp
 void draw_local_model_explorer(AppState& s);
 void draw_shortcuts_window(AppState& s);  // app_menus.cpp
 void draw_player(AppState& s);            // player_window.cpp
+// One frame's panels in order, between ImGui::NewFrame and ImGui::Render (app_menus.cpp):
+// the requests of the keys, the menu, the player or the explorer, the lesson beside the
+// player, the shortcuts. run_app's window draws it, and the tests' headless frames.
+void draw_frame(AppState& s);
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);

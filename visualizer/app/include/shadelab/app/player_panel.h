@@ -1,7 +1,9 @@
 // The player's window state and the plain functions behind its panels: the formula panel's
-// lines, the algorithm panel's pseudocode and highlighted line, the inspector's text, the
-// row profile of the comparison (player_panel.cpp). Tests call these without a window; the
-// player_*.cpp files beside it draw them with Dear ImGui, the window in player_window.cpp.
+// lines, the algorithm panel's pseudocode and highlighted line, the inspector's text
+// (player_panel.cpp). Tests call these without a window; the player_*.cpp files beside it
+// draw them with Dear ImGui (the comparison's renders and row profiles are the course
+// module's, step_view.h), the window in player_window.cpp. Textures go through PlayerUi's
+// Gpu (gpu.h), so the panels also run in tests, in ImGui's frames without a window.
 #pragma once
 
 #include <array>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "shadelab/app/explorer.h"
+#include "shadelab/app/gpu.h"
 #include "shadelab/app/labels.h"
 #include "shadelab/app/player.h"
 #include "shadelab/app/side_by_side.h"
@@ -25,13 +28,13 @@ struct Comparison {
     std::uint64_t generation = ~0ull;  // the player's generation it was made for
     std::array<Image, 3> images;       // flat, Gouraud, Phong
     std::array<RenderStats, 3> stats;
-    std::array<unsigned, 3> textures{};
+    std::array<TextureId, 3> textures{};
 };
 
 // One canvas's texture: the image composed for display (written pixels, those to come
 // dimmed, differing pixels tinted), uploaded again only where rows changed.
 struct CanvasCache {
-    unsigned texture = 0;
+    TextureId texture = 0;
     int texture_w = 0, texture_h = 0;
     std::uint64_t shown_k = ~0ull, shown_generation = ~0ull;
     int marked = -1;  // the tint the texture was made with (-1: none yet)
@@ -40,6 +43,7 @@ struct CanvasCache {
 
 struct PlayerUi {
     std::shared_ptr<Player> player = std::make_shared<Player>();
+    Gpu* gpu = &null_gpu();  // where the textures go: the window's OpenGL, or a test's
     bool playing = false;
     float speed = 30.0f;  // steps of the grain per second
     double carry = 0.0;   // fractional steps owed by play
@@ -103,9 +107,6 @@ ShadingMode current_mode(const Player& p);  // of the current step's object
 // The inspector at pixel (x, y): its decided derivation (trace show --pixel), then one line
 // per record at the pixel in drawing order.
 std::vector<std::string> inspector_text(const Player& p, int x, int y, Language lang);
-
-// The comparison's profile along row y: (R + G + B)/3 of each column, for one image.
-std::vector<float> row_profile(const Image& image, int y);
 
 // --- the keys and seeking (player_seek.cpp) -----------------------------------------------
 // The player's shortcuts (Space, arrows, Home/End) acting on the player's state.
