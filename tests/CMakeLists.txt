@@ -21,6 +21,9 @@ shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
 # nlohmann_json: trace_file_test parses the JSON export (formats keeps it PRIVATE).
 shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)
 shadelab_add_tests(tests_course course shadelab::course)
+# progress_test runs `shadelab lesson answer` eight at a time: build it first, and name it.
+add_dependencies(tests_course shadelab)
+target_compile_definitions(tests_course PRIVATE SHADELAB_CLI="$<TARGET_FILE:shadelab>")
 # The figures (Cairo, Pango); stb reads the PNGs back to compare with the references.
 shadelab_add_tests(tests_figures figures shadelab::figures PkgConfig::STB)
 if(SHADELAB_BUILD_APP)

@@ -114,6 +114,37 @@ TEST_CASE("lesson panel: every step of lesson 01 applied to a Player, answered, 
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("lesson panel: a save keeps what `shadelab lesson answer` recorded meanwhile",
+          "[lessons][progress]") {
+    const auto dir = fresh_dir("shadelab_lesson_panel_merge");
+    const auto progress = dir / "shadelab/lessons-progress.json";
+    PlayerUi ui;
+    LessonSession s;
+    open_lesson(s, kLesson, ui, progress);  // the window, open on lesson 01, holds its copy
+    REQUIRE(s.lesson);
+    std::size_t q = 0;
+    while (q < s.lesson->steps.size() && !s.lesson->steps[q].question) ++q;
+    REQUIRE(q < s.lesson->steps.size());
+    // Meanwhile the command line answers lesson 10's step 5, and lesson 01's first question.
+    const std::string cli =
+        "XDG_DATA_HOME='" + dir.string() + "' '" SHADELAB_CLI "' lesson answer ";
+    REQUIRE(std::system((cli + "'" + kGouraud.string() + "' --step 5 0.860 > /dev/null").c_str()) ==
+            0);
+    const std::string answer = course::answer_text(course::pose(*s.lesson, q, 0));
+    REQUIRE(std::system((cli + "'" + kLesson.string() + "' --step " + std::to_string(q + 1) + " '" +
+                         answer + "' > /dev/null")
+                            .c_str()) == 0);
+    // The window saves (its step shown again): both answers stay, and it now knows its own.
+    go_to_step(s, 0, ui);
+    const course::Progress p = course::read_progress(progress);
+    REQUIRE(p.lessons.count("10_gouraud_triangle") == 1);
+    CHECK(p.lessons.at("10_gouraud_triangle").answered.count(4) == 1);
+    CHECK(p.lessons.at(s.lesson->id).answered.count(q) == 1);
+    CHECK(s.progress.lessons.at(s.lesson->id).answered.count(q) == 1);
+    CHECK(s.progress.lessons.count("10_gouraud_triangle") == 1);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("lesson panel: every shipped lesson driven to its last step as a student would",
           "[lessons][drive]") {
     const auto files = course::list_lessons(kLessons);

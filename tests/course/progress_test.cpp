@@ -1,15 +1,19 @@
-// The student's progress file (lessons/progress.h): where it lives, a round trip, and a
-// malformed or newer file refused with its place.
+// The student's progress file (course/progress.h): where it lives, a round trip, a malformed
+// or newer file refused with its place; writers holding old copies merged, keys this build
+// does not know kept, and eight `shadelab lesson answer` runs at once losing no answer.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "shadelab/course/progress.h"
+#include "shadelab/course/question.h"
 #include "shadelab/error.h"
 
 namespace {
@@ -110,3 +114,119 @@ TEST_CASE("progress: a malformed or newer file is refused with its place", "[les
 }
 
 }  // namespace
+
+namespace {
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+}  // namespace
+
+TEST_CASE("progress: two writers holding old copies merge, on different lessons and on one",
+          "[lessons][progress]") {
+    fs::create_directories(kOut);
+    const fs::path file = kOut / "merge/lessons-progress.json";
+    fs::remove_all(file.parent_path());
+    // Two windows open at once: each read the (missing) file at start, then saves its lesson.
+    Progress a = read_progress(file), b = read_progress(file);
+    a.lessons["09_normal_averaging"].answered = {0, 1};
+    a.lessons["09_normal_averaging"].step = 1;
+    b.lessons["10_gouraud_triangle"].answered = {4};
+    b.lessons["10_gouraud_triangle"].step = 4;
+    save_progress(file, a, "09_normal_averaging");
+    const Progress merged = save_progress(file, b, "10_gouraud_triangle");
+    Progress back = read_progress(file);
+    REQUIRE(back.lessons.size() == 2);  // b's save did not erase a's lesson
+    CHECK(back.lessons.at("09_normal_averaging").answered == std::set<std::size_t>{0, 1});
+    CHECK(back.lessons.at("10_gouraud_triangle").answered == std::set<std::size_t>{4});
+    CHECK(merged.lessons.size() == 2);  // what the file holds now, returned to the writer
+    // The same lesson: the answers of both are kept; step and attempts are the writer's.
+    a.lessons["10_gouraud_triangle"].answered = {1};
+    a.lessons["10_gouraud_triangle"].step = 5;
+    a.lessons["10_gouraud_triangle"].attempts[5] = 2;
+    save_progress(file, a, "10_gouraud_triangle");
+    back = read_progress(file);
+    const LessonProgress& g = back.lessons.at("10_gouraud_triangle");
+    CHECK(g.answered == std::set<std::size_t>{1, 4});
+    CHECK(g.step == 5);
+    CHECK(g.attempts == std::map<std::size_t, std::uint64_t>{{5, 2}});
+    CHECK(back.lessons.at("09_normal_averaging").answered == std::set<std::size_t>{0, 1});
+    // merge_lesson alone: union of the answers, the writer's step and attempts.
+    LessonProgress disk{3, {0, 2}, {{2, 7}}};
+    merge_lesson(disk, LessonProgress{1, {1}, {}});
+    CHECK(disk.step == 1);
+    CHECK(disk.answered == std::set<std::size_t>{0, 1, 2});
+    CHECK(disk.attempts.empty());
+}
+
+TEST_CASE("progress: keys this build does not know survive a save", "[lessons][progress]") {
+    fs::create_directories(kOut);
+    const fs::path file = kOut / "unknown.json";
+    std::ofstream(file) << R"({"shadelab_progress": 1, "written_by": "a newer build",
+        "lessons": {"x": {"step": 1, "answered": [0], "notes": {"0": "asked twice"}},
+                    "10_gouraud_triangle": {"step": 2, "answered": [], "hints_seen": [1, 2]}}})";
+    Progress p;
+    p.lessons["10_gouraud_triangle"].answered = {4};
+    p.lessons["10_gouraud_triangle"].step = 4;
+    save_progress(file, p, "10_gouraud_triangle");
+    write_progress(file, p);  // the other writer: every lesson it holds, merged the same way
+    const std::string text = read_text(file);
+    CHECK_THAT(text, Contains("\"written_by\": \"a newer build\""));
+    CHECK_THAT(text, Contains("\"asked twice\""));
+    CHECK_THAT(text, Contains("\"hints_seen\""));
+    const Progress back = read_progress(file);
+    CHECK(back.lessons.at("x").answered == std::set<std::size_t>{0});
+    CHECK(back.lessons.at("10_gouraud_triangle").answered == std::set<std::size_t>{4});
+    // A malformed file is not replaced by a save: the student's record is theirs.
+    std::ofstream(file) << "{ not json";
+    CHECK_THROWS_AS(save_progress(file, p, "10_gouraud_triangle"), InputError);
+    CHECK(read_text(file) == "{ not json");
+}
+
+TEST_CASE("progress: eight `lesson answer` runs at once on different lessons keep every answer",
+          "[lessons][progress]") {
+    const fs::path data = kOut / "concurrent";
+    fs::remove_all(data);
+    fs::create_directories(data);
+    // Every question of the first eight lessons that have questions, with its right answer.
+    struct Answer {
+        std::string lesson_id;
+        std::size_t step;
+    };
+    std::vector<Answer> expected;
+    std::string script;
+    int lessons = 0;
+    for (const fs::path& f : list_lessons(kRoot / "lessons/lessons")) {
+        const Lesson lesson = load_lesson(f, false);
+        std::string runs;
+        for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
+            if (!lesson.steps[k].question) continue;
+            const std::string answer = answer_text(pose(lesson, k, 0));
+            runs += "\"$1\" lesson answer '" + f.string() + "' --step " + std::to_string(k + 1) +
+                    " '" + answer + "' >/dev/null || echo \"FAIL " + lesson.id + " " +
+                    std::to_string(k + 1) + "\"\n";
+            expected.push_back({lesson.id, k});
+        }
+        if (runs.empty()) continue;
+        // Each lesson's answers one after the other, twice, beside the seven other lessons'.
+        script += "(\n" + runs + runs + ") &\n";
+        if (++lessons == 8) break;
+    }
+    REQUIRE(lessons == 8);
+    REQUIRE(expected.size() >= 16);
+    script += "wait\n";
+    const fs::path script_file = data / "answers.sh";
+    std::ofstream(script_file) << script;
+    const std::string command = "XDG_DATA_HOME='" + data.string() + "' sh '" +
+                                script_file.string() + "' '" SHADELAB_CLI "'";
+    REQUIRE(std::system(command.c_str()) == 0);
+    const Progress p = read_progress(data / "shadelab/lessons-progress.json");
+    std::size_t kept = 0;
+    for (const Answer& a : expected) {
+        const auto it = p.lessons.find(a.lesson_id);
+        kept += it != p.lessons.end() && it->second.answered.count(a.step) > 0;
+    }
+    CHECK(kept == expected.size());
+}

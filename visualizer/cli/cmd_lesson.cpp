@@ -239,12 +239,13 @@ void save_progress(const course::Lesson& lesson, std::size_t step, bool correct,
     const fs::path file = course::progress_file();
     if (file.empty()) return;
     try {
-        course::Progress p = course::read_progress(file);
-        course::record(p, lesson, step, correct);
-        const auto& question = lesson.steps[step].question;
-        if (attempt && question && question->random)
-            course::record_attempt(p, lesson, step, *attempt);
-        course::write_progress(file, p);
+        // Under the file's lock, on what it holds now: another run's answers stay.
+        course::update_progress(file, lesson.id, [&](course::Progress& p) {
+            course::record(p, lesson, step, correct);
+            const auto& question = lesson.steps[step].question;
+            if (attempt && question && question->random)
+                course::record_attempt(p, lesson, step, *attempt);
+        });
     } catch (const InputError& e) {
         std::fprintf(stderr, "shadelab: progress not saved: %s\n", e.what());
     }

@@ -78,8 +78,11 @@ void show_view(LessonSession& s, const course::Step& st, PlayerUi& ui) {
     }
 }
 
+// The shown lesson's entry merged into the file as it is now (another lesson answered on the
+// command line meanwhile stays), and the progress read back with it.
 void save(LessonSession& s) {
-    if (!s.progress_path.empty()) course::write_progress(s.progress_path, s.progress);
+    if (!s.progress_path.empty())
+        s.progress = course::save_progress(s.progress_path, s.progress, s.lesson->id);
 }
 
 // Whether a question's random parameters change the scene (not only the angles of a

@@ -1,13 +1,22 @@
 // The student's progress file (progress.h): a small JSON document,
 //   {"shadelab_progress": 1, "lessons": {"10_gouraud_triangle": {"step": 4, "answered": [0, 1]}}}
 // with, for a lesson whose random questions were posed with new numbers, "attempts": {"5": 2}
-// (optional: older files have none, older builds ignore it).
+// (optional: older files have none, older builds ignore it). Written under a lock, one
+// lesson's entry at a time, merged into what the file holds then (progress.h).
 #include "shadelab/course/progress.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -28,23 +37,29 @@ fs::path progress_file() {
     return {};
 }
 
-Progress read_progress(const fs::path& file) {
-    Progress p;
+namespace {
+
+// The file's JSON document, or none when there is no file yet; `label` names it in errors.
+std::optional<json> read_document(const fs::path& file, const std::string& label) {
     std::error_code ec;
-    if (file.empty() || !fs::exists(file, ec)) return p;
-    const std::string label = file.string();
+    if (file.empty() || !fs::exists(file, ec)) return std::nullopt;
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the progress file");
     std::ostringstream text;
     text << in.rdbuf();
     if (text.str().size() > (1u << 20))
         throw InputError(ErrorCode::LimitExceeded, label, "progress file larger than 1 MiB");
-    json doc;
     try {
-        doc = json::parse(text.str());
+        return json::parse(text.str());
     } catch (const json::exception& e) {
         throw InputError(ErrorCode::ParseError, label, std::string("not JSON: ") + e.what());
     }
+}
+
+// The progress a document holds, checked key by key (keys this build does not know are
+// left to the document).
+Progress progress_of(const json& doc, const std::string& label) {
+    Progress p;
     auto fail = [&](const std::string& pointer, const std::string& what) {
         throw InputError(ErrorCode::WrongType, label + ": " + pointer, what);
     };
@@ -83,21 +98,105 @@ Progress read_progress(const fs::path& file) {
     return p;
 }
 
-void write_progress(const fs::path& file, const Progress& progress) {
-    json doc = {{"shadelab_progress", kProgressFormatVersion}, {"lessons", json::object()}};
-    for (const auto& [id, l] : progress.lessons) {
-        doc["lessons"][id] = {{"step", l.step}, {"answered", json(l.answered)}};
-        json attempts = json::object();
-        for (const auto& [k, attempt] : l.attempts)
-            if (attempt > 0) attempts[std::to_string(k)] = attempt;
-        if (!attempts.empty()) doc["lessons"][id]["attempts"] = std::move(attempts);
+// A lesson's entry written into the document's object for it, whose other keys stay.
+void put_lesson(json& entry, const LessonProgress& l) {
+    if (!entry.is_object()) entry = json::object();
+    entry["step"] = l.step;
+    entry["answered"] = json(l.answered);
+    json attempts = json::object();
+    for (const auto& [k, attempt] : l.attempts)
+        if (attempt > 0) attempts[std::to_string(k)] = attempt;
+    if (attempts.empty())
+        entry.erase("attempts");
+    else
+        entry["attempts"] = std::move(attempts);
+}
+
+// flock(2) on a lock file, held while the object lives. The lock file is never removed
+// (removing it would let two writers lock two different files).
+class FileLock {
+public:
+    explicit FileLock(const fs::path& lock_file) {
+        fd_ = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+        if (fd_ < 0)
+            throw InputError(
+                ErrorCode::MissingFile, lock_file.string(),
+                std::string("cannot open the progress file's lock: ") + std::strerror(errno));
+        while (::flock(fd_, LOCK_EX) != 0) {
+            if (errno == EINTR) continue;
+            const int error = errno;
+            ::close(fd_);
+            throw InputError(ErrorCode::MissingFile, lock_file.string(),
+                             std::string("cannot lock the progress file: ") + std::strerror(error));
+        }
     }
+    ~FileLock() { ::close(fd_); }  // closing releases the lock
+    FileLock(const FileLock&) = delete;
+    FileLock& operator=(const FileLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
+// update_progress for several lessons at once.
+Progress update_lessons(const fs::path& file, const std::vector<std::string>& ids,
+                        const std::function<void(Progress&)>& change) {
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
     if (ec)
         throw InputError(ErrorCode::MissingFile, file.parent_path().string(),
                          "cannot create the directory: " + ec.message());
+    const FileLock lock(file.string() + ".lock");
+    const std::string label = file.string();
+    json doc = read_document(file, label)
+                   .value_or(json{{"shadelab_progress", kProgressFormatVersion},
+                                  {"lessons", json::object()}});
+    Progress p = progress_of(doc, label);
+    change(p);
+    for (const std::string& id : ids) {
+        const auto it = p.lessons.find(id);
+        if (it == p.lessons.end())
+            doc["lessons"].erase(id);
+        else
+            put_lesson(doc["lessons"][id], it->second);
+    }
     formats::write_output_file(file, doc.dump(1) + "\n");
+    return progress_of(doc, label);
+}
+
+}  // namespace
+
+Progress read_progress(const fs::path& file) {
+    const std::string label = file.string();
+    const std::optional<json> doc = read_document(file, label);
+    return doc ? progress_of(*doc, label) : Progress{};
+}
+
+Progress update_progress(const fs::path& file, const std::string& lesson_id,
+                         const std::function<void(Progress&)>& change) {
+    return update_lessons(file, {lesson_id}, change);
+}
+
+void merge_lesson(LessonProgress& on_disk, const LessonProgress& mine) {
+    on_disk.answered.insert(mine.answered.begin(), mine.answered.end());
+    on_disk.step = mine.step;
+    on_disk.attempts = mine.attempts;
+}
+
+Progress save_progress(const fs::path& file, const Progress& progress,
+                       const std::string& lesson_id) {
+    return update_progress(file, lesson_id, [&](Progress& on_disk) {
+        const auto mine = progress.lessons.find(lesson_id);
+        if (mine != progress.lessons.end()) merge_lesson(on_disk.lessons[lesson_id], mine->second);
+    });
+}
+
+void write_progress(const fs::path& file, const Progress& progress) {
+    std::vector<std::string> ids;
+    for (const auto& entry : progress.lessons) ids.push_back(entry.first);
+    update_lessons(file, ids, [&](Progress& on_disk) {
+        for (const auto& [id, mine] : progress.lessons) merge_lesson(on_disk.lessons[id], mine);
+    });
 }
 
 void record(Progress& progress, const Lesson& lesson, std::size_t step, bool correct) {

@@ -1,14 +1,16 @@
 // A student's progress through the lessons, remembered per user: for each lesson (by its id)
 // the step reached, the steps whose question was answered right, and the attempt (new
 // numbers) each random question was last posed with. Kept in
-// $XDG_DATA_HOME/shadelab/lessons-progress.json (default ~/.local/share/shadelab/…), written
-// through a temporary file and a rename; `shadelab lesson answer` and the lesson panel
-// record into it.
+// $XDG_DATA_HOME/shadelab/lessons-progress.json (default ~/.local/share/shadelab/…).
+// `shadelab lesson answer` and the lesson panel both record into it, at the same time if
+// need be: every writer re-reads the file under a lock and writes back only its own lesson's
+// entry, merged, through a temporary file and a rename.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -37,7 +39,25 @@ std::filesystem::path progress_file();
 // A missing file is no progress yet; a malformed one throws InputError naming the file and
 // the JSON pointer (never silently dropped: the student's record is theirs).
 Progress read_progress(const std::filesystem::path& file);
-// Creates the directory when needed; through a temporary file and a rename.
+
+// The one way the file is written. Under the lock (flock(2) on `file` + ".lock", beside it;
+// the directory is made when needed): reads the file, lets `change` alter the entry of
+// lesson `lesson_id` in what was read, and writes that entry back through a temporary file
+// and a rename. Every other lesson's entry, and every key this build does not know (an older
+// or a newer build's), stays as it is on disk. Returns the progress the file now holds.
+// Throws InputError as read_progress does (a malformed file is left as it is), or naming the
+// file when it cannot be locked or written.
+Progress update_progress(const std::filesystem::path& file, const std::string& lesson_id,
+                         const std::function<void(Progress&)>& change);
+// How a writer's copy of a lesson's entry (one read a while ago, as the lesson panel holds it)
+// joins the entry on disk: the steps answered right in either; the writer's step and attempts.
+void merge_lesson(LessonProgress& on_disk, const LessonProgress& mine);
+// Saves `progress`'s entry for `lesson_id` as update_progress does, merged by merge_lesson;
+// returns the progress the file now holds (the other lessons as other writers left them).
+Progress save_progress(const std::filesystem::path& file, const Progress& progress,
+                       const std::string& lesson_id);
+// Every lesson of `progress` saved as save_progress saves one (a lesson the file has and
+// `progress` has not is kept).
 void write_progress(const std::filesystem::path& file, const Progress& progress);
 
 // Notes that `step` of `lesson` was reached, and answered right when `correct`.
