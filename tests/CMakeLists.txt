@@ -120,7 +120,9 @@ exit $fail
 # runs one case, checking the exit status and the output.
 foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-trace
               export-to-itself full-disk refused-export-keeps-file outputs-replace-whole
-              image-format stats-directory index-options scene-check-names app-options)
+              image-format stats-directory index-options scene-check-names app-options
+              render-obj-and-pathtrace lesson-image-is-input app-screenshot-is-input
+              figure-out-is-input grade-out-is-source)
     add_test(NAME "shadelab probe: ${probe}"
              COMMAND sh tests/formats/cli_probe.sh $<TARGET_FILE:shadelab>
                      ${PROJECT_BINARY_DIR}/test-output/cli-probe ${probe}

@@ -21,6 +21,32 @@ expect_code() { [ "$code" -eq "$1" ] || fail "exit status $code, expected $1"; }
 expect_failure() { [ "$code" -ne 0 ] || fail "exit status 0, expected a failure"; }
 expect_text() { printf '%s' "$out" | grep -q -- "$1" || fail "the output does not say '$1'"; }
 
+# Inputs to write over, copied (never the repository's own files): a lesson beside its scene,
+# and a scene naming an OBJ file, laid out as under lessons/.
+copy_inputs() {
+    mkdir -p "$work/lessons" "$work/scenes" "$work/models"
+    lesson=$work/lessons/10_gouraud_triangle.json
+    lesson_scene=$work/scenes/single_triangle.json
+    cp lessons/lessons/10_gouraud_triangle.json "$lesson"
+    cp $scene "$lesson_scene"
+    obj=$work/models/t.obj
+    printf 'v -0.8 -0.6 0\nv 0.9 -0.4 0\nv 0.1 0.8 0\nf 1 2 3\n' > "$obj"
+    obj_scene=$work/scenes/obj.json
+    sed 's|"type": "triangles",|"type": "obj", "file": "../models/t.obj",|; /"vertices"\|"triangles"\|"normals"/d' \
+        $scene > "$obj_scene"
+    XDG_DATA_HOME=$work/data; export XDG_DATA_HOME  # the run's own progress, never the user's
+}
+# refused OPTION FILE CMD...: CMD must exit 1 saying that OPTION's output would replace FILE,
+# and leave FILE byte for byte as it was.
+refused() {
+    option=$1; file=$2; shift 2
+    cp "$file" "$work/kept"
+    run "$@"
+    expect_code 1
+    expect_text "$option: '.*' is .*$(basename "$file")'), expected another file name: the output would replace it"
+    cmp -s "$file" "$work/kept" || fail "$file was changed by: $*"
+}
+
 # deep FILE PREFIX SUFFIX: a JSON text nested 100 000 deep between PREFIX and SUFFIX.
 deep() {
     { printf '%s' "$2"
@@ -143,6 +169,67 @@ index-options)
     run "$shadelab" trace show "$work/t.sltrace" --vertex -1
     expect_failure
     expect_text "--vertex: expected an index" ;;
+render-obj-and-pathtrace)
+    # The OBJ file a scene names is an input too; pathtrace's outputs are refused as render's.
+    copy_inputs
+    refused --out "$obj" "$shadelab" render "$obj_scene" --out "$obj"
+    refused --trace "$obj" "$shadelab" render "$obj_scene" --out "$work/p.png" --trace "$obj"
+    [ ! -e "$work/p.png" ] || fail "an image was written although the command was refused"
+    refused --out "$lesson_scene" "$shadelab" pathtrace "$lesson_scene" --spp 1 --out "$lesson_scene"
+    refused --local "$obj" "$shadelab" pathtrace "$obj_scene" --spp 1 --out "$work/p.png" --local "$obj"
+    ln -s ../models/t.obj "$work/scenes/link.png"
+    refused --out "$obj" "$shadelab" render "$obj_scene" --out "$work/scenes/link.png"
+    [ -L "$work/scenes/link.png" ] || fail "the link was replaced" ;;
+lesson-image-is-input)
+    copy_inputs
+    refused --image "$lesson" "$shadelab" lesson show "$lesson" --step 1 --image "$lesson"
+    refused --image "$lesson_scene" "$shadelab" lesson show "$lesson" --step 1 --image "$lesson_scene"
+    refused --image "$lesson" "$shadelab" lesson show "$lesson" --step 1 --image "$work/scenes/../lessons/10_gouraud_triangle.json"
+    ln -s ../lessons/10_gouraud_triangle.json "$work/scenes/lesson.png"
+    refused --image "$lesson" "$shadelab" lesson show "$lesson" --step 1 --image "$work/scenes/lesson.png"
+    run "$shadelab" lesson answer "$lesson" --step 5 0.860
+    expect_code 0
+    progress=$XDG_DATA_HOME/shadelab/lessons-progress.json
+    refused --image "$progress" "$shadelab" lesson show "$lesson" --step 1 --image "$progress"
+    grep -q '"answered": \[' "$progress" || fail "the progress lost its answer"
+    run "$shadelab" lesson show "$lesson" --step 1 --image "$work/step1.png"
+    expect_code 0 ;;
+app-screenshot-is-input)
+    # Refused before any window opens: no display is needed.
+    copy_inputs
+    refused --screenshot "$lesson_scene" "$shadelab" app "$lesson_scene" --screenshot "$lesson_scene"
+    refused --screenshot "$obj" "$shadelab" app "$obj_scene" --screenshot "$obj"
+    refused --screenshot "$lesson" "$shadelab" app --lesson "$lesson" --screenshot "$lesson"
+    refused --screenshot "$lesson_scene" "$shadelab" app --lesson "$lesson" --screenshot "$lesson_scene"
+    refused --screenshot "$lesson_scene" "$shadelab" app "$obj_scene" --compare "$lesson_scene" --screenshot "$lesson_scene" ;;
+figure-out-is-input)
+    copy_inputs
+    refused --out "$lesson_scene" "$shadelab" figure scanline --scene "$lesson_scene" --format pdf --out "$lesson_scene"
+    refused --out "$obj" "$shadelab" figure scanline --scene "$obj_scene" --format pdf --out "$obj"
+    refused --out "$lesson" "$shadelab" figure lesson "$lesson" --format pdf --out "$lesson"
+    refused --out "$lesson_scene" "$shadelab" figure lesson "$lesson" --format pdf --out "$lesson_scene"
+    printf 'pixels,threads\n' > "$work/scaling.csv"
+    refused --out "$work/scaling.csv" "$shadelab" figure scaling --csv "$work/scaling.csv" --format pdf --out "$work/scaling.csv"
+    # A spec: an entry's out that is the entry's scene, the spec itself, or its lesson's scene;
+    # refused before any entry is drawn.
+    printf '{"version": 1, "figures": [
+      {"kind": "scanline", "scene": "scenes/single_triangle.json", "out": "first.pdf"},
+      {"kind": "scanline", "scene": "scenes/obj.json", "format": "pdf", "out": "models/t.obj"}]}' > "$work/spec.json"
+    refused out "$obj" "$shadelab" figure --spec "$work/spec.json"
+    [ ! -e "$work/first.pdf" ] || fail "the spec's first figure was drawn although the spec was refused"
+    printf '{"version": 1, "figures": [{"kind": "lesson", "lesson": "lessons/10_gouraud_triangle.json",
+      "format": "pdf", "out": "scenes/single_triangle.json"}]}' > "$work/spec2.json"
+    refused out "$lesson_scene" "$shadelab" figure --spec "$work/spec2.json"
+    printf '{"version": 1, "figures": [{"kind": "scanline", "format": "pdf", "out": "spec3.json"}]}' > "$work/spec3.json"
+    refused out "$work/spec3.json" "$shadelab" figure --spec "$work/spec3.json" ;;
+grade-out-is-source)
+    # Refused before the student's project is configured or built.
+    run "$shadelab" exercise start edge_I "$work/g" --lang en
+    expect_code 0
+    refused --out "$work/g/edge_I.cpp" "$shadelab" grade edge_I --dir "$work/g" --out "$work/g/edge_I.cpp"
+    refused --out "$work/g/CMakeLists.txt" "$shadelab" grade edge_I --dir "$work/g" --out "$work/g/CMakeLists.txt"
+    refused --out "$work/g/edge_I.cpp" "$shadelab" grade --dir "$work/g" --format junit --out "$work/g/../g/edge_I.cpp"
+    [ ! -e "$work/g/build" ] || fail "the project was configured although the command was refused" ;;
 app-options)
     # The app's --size and --inspect are read before any window opens: a malformed value is
     # an error, not the scene's size or no pixel.

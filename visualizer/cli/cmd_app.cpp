@@ -13,6 +13,7 @@
 #include "lang.h"
 #include "options.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/trace_file.h"
 #include "shadelab/grading/results.h"
 #include "shadelab/grading/student_build.h"
@@ -21,6 +22,9 @@
 
 #if SHADELAB_HAVE_APP
 #include "shadelab/app/app.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/progress.h"
+#include "shadelab/formats/scene_file.h"
 #endif
 
 namespace shadelab::cli {
@@ -212,6 +216,34 @@ Sides exercise_sides(const ExerciseArgs& a, Lang lang, const fs::path& temp) {
     }
     return sides;
 }
+
+// --screenshot may replace no file the window reads: FILE and --compare (a scene's OBJ files
+// too), the lesson, its scene and the progress file, the student's exercise files
+// (input_files.h). Said before any window opens. The files are read here only to learn what
+// they name; the window reads them again and says what is wrong with them.
+void refuse_screenshot_over_inputs(const std::string& screenshot,
+                                   const std::vector<std::string>& opened,
+                                   const std::string& lesson, const std::string& exercise_dir) {
+    if (screenshot.empty()) return;
+    for (const std::string& f : opened) {
+        formats::note_input(f, "a file the window opens");
+        if (fs::path(f).extension() != ".json") continue;
+        try {
+            (void)formats::load_scene(f);
+        } catch (const InputError&) {
+        }
+    }
+    if (!lesson.empty()) {
+        formats::note_input(lesson, "the lesson file");
+        formats::note_input(course::progress_file(), "the progress file");
+        try {
+            (void)course::load_lesson(lesson, false);
+        } catch (const InputError&) {
+        }
+    }
+    if (!exercise_dir.empty()) note_student_sources(exercise_dir);
+    formats::refuse_overwriting_input(screenshot, "--screenshot");
+}
 #endif
 
 }  // namespace
@@ -355,6 +387,9 @@ void add_app_command(CLI::App& app) {
             parse_xy(opt->inspect, "--inspect", x, y);
         }
         o.first_difference = opt->first_difference;
+        refuse_screenshot_over_inputs(
+            opt->screenshot, {opt->file, opt->compare, opt->exercise.module}, opt->lesson,
+            opt->exercise.name.empty() || !opt->exercise.module.empty() ? "" : opt->exercise.dir);
         std::unique_ptr<TempDir> temp;  // the exercise's traces, while the window is open
         if (!opt->exercise.name.empty()) {
             if (!opt->file.empty() || !opt->compare.empty())

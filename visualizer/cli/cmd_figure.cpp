@@ -11,8 +11,11 @@
 #include "commands.h"
 #include "lang.h"
 #include "options.h"
+#include "shadelab/course/lesson.h"
 #include "shadelab/error.h"
 #include "shadelab/figures/figure.h"
+#include "shadelab/formats/input_files.h"
+#include "shadelab/formats/scene_file.h"
 
 namespace shadelab::cli {
 
@@ -78,7 +81,8 @@ figures::ScalingPlot scaling_plot_of(const FigureArgs& a) {
     p.dpi = a.dpi;
     p.language = figure_language(a.lang);
     p.font = a.font;
-    refuse_same_file(a.out, "--out", a.csv, "the table (--csv)");
+    formats::note_input(a.csv, "the table (--csv)");
+    formats::refuse_overwriting_input(a.out, "--out");
     return p;
 }
 
@@ -109,7 +113,6 @@ figures::Request request_of(const FigureArgs& a) {
                              "slides.pdf");
         r.lesson = a.lesson;
         if (!a.steps.empty()) r.lesson_steps = figures::parse_step_range(a.steps);
-        refuse_same_file(out, "--out", a.lesson, "the lesson file");
     } else if (!a.lesson.empty()) {
         throw InputError(ErrorCode::BadArgument, a.lesson,
                          "figure " + a.kind + " takes no file (only figure lesson FILE does)");
@@ -142,8 +145,23 @@ figures::Request request_of(const FigureArgs& a) {
         throw InputError(ErrorCode::BadArgument, "--first",
                          "--first and --last choose steps: give --steps scanlines|pixels too");
     }
-    if (!r.scene.empty()) refuse_same_file(a.out, "--out", a.scene, "the scene file");
     return r;
+}
+
+// What a figure reads, read before anything is drawn, so that its output is refused when it
+// would replace one of them (input_files.h): the lesson and the lesson's scene, or the scene
+// (the kind's shipped one by default); and the OBJ files the scene names.
+void refuse_overwriting_inputs(const figures::Request& r, const std::string& option) {
+    if (r.kind == figures::Kind::Lesson) {
+        formats::note_input(r.lesson, "the lesson file");
+        (void)course::load_lesson(r.lesson, false);
+    } else {
+        const std::filesystem::path scene =
+            r.scene.empty() ? figures::default_scene(r.kind, kLessons) : r.scene;
+        formats::note_input(scene, "the scene file");
+        (void)formats::load_scene(scene);
+    }
+    formats::refuse_overwriting_input(r.out, option);
 }
 
 void report(const figures::Written& w, double ms) {
@@ -159,8 +177,9 @@ void run_figure(const FigureArgs& a) {
             throw InputError(ErrorCode::BadArgument, "--spec",
                              "give either a KIND or --spec FILE, not both");
         const std::vector<figures::Request> requests = figures::load_spec(a.spec);
+        // Every entry's output against every file the spec reads, before any is drawn.
+        for (const figures::Request& r : requests) refuse_overwriting_inputs(r, "out");
         for (const figures::Request& r : requests) {
-            refuse_same_file(r.out.string(), "out", a.spec, "the figure spec");
             const figures::Written w = figures::make_figure(r, kLessons);
             for (const auto& f : w.files) std::printf("%s\n", f.string().c_str());
         }
@@ -175,7 +194,9 @@ void run_figure(const FigureArgs& a) {
         throw InputError(
             ErrorCode::BadArgument, "figure",
             "which figure? give a KIND (" + figures::kind_names() + ") or --spec FILE");
-    const figures::Written w = figures::make_figure(request_of(a), kLessons);
+    const figures::Request r = request_of(a);
+    refuse_overwriting_inputs(r, "--out");
+    const figures::Written w = figures::make_figure(r, kLessons);
     report(w, std::chrono::duration<double, std::milli>(clock::now() - start).count());
 }
 

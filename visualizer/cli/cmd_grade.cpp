@@ -16,7 +16,9 @@
 
 #include "commands.h"
 #include "lang.h"
+#include "options.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/output_file.h"
 #include "shadelab/grading/exercise_list.h"
 #include "shadelab/grading/results.h"
@@ -91,7 +93,11 @@ void run_start(const ExerciseArgs& a) {
                    e.name + " --dir " + dir.string() + "`, or start over with --force",
                "すでにある (あなたの作業?) のでそのままにした。採点は `shadelab grade " + e.name +
                    " --dir " + dir.string() + "`、やり直すなら --force"));
-    formats::write_output_file(starter, read_text(exercises_source() / e.name / e.starter));
+    // --force in the shipped exercise's own directory: the starter is not copied over itself.
+    const fs::path source = exercises_source() / e.name / e.starter;
+    formats::note_input(source, "the exercise's shipped starter");
+    formats::refuse_overwriting_input(starter, "dir");
+    formats::write_output_file(starter, read_text(source));
     const fs::path project = dir / "CMakeLists.txt";
     if (!fs::exists(project))
         formats::write_output_file(project,
@@ -127,6 +133,13 @@ struct GradeArgs {
     double time_limit = 10.0;
 };
 
+// The file written: --out, else (gradescope, junit) results.json or results.xml; none for a
+// text table on the terminal.
+std::string output_of(const GradeArgs& a) {
+    if (!a.out.empty() || a.format == "text") return a.out;
+    return a.format == "gradescope" ? "results.json" : "results.xml";
+}
+
 void run_grade(const GradeArgs& a) {
     const Lang lang = parse_lang(a.lang);
     const fs::path dir = a.dir;
@@ -144,6 +157,9 @@ void run_grade(const GradeArgs& a) {
                              tr(lang, "holds no exercise file; `shadelab exercise list` shows them",
                                 "に演習のファイルがない。`shadelab exercise list` で一覧"));
     }
+    // The score table or the results may replace none of the student's files.
+    note_student_sources(a.dir);
+    formats::refuse_overwriting_input(output_of(a), "--out");
     exercises::configure_exercises(dir, grading_lang(lang));
     const exercises::StudentGrading how{grading_lang(lang), a.time_limit, a.images};
     std::vector<ExerciseResult> results;
@@ -160,7 +176,7 @@ void run_grade(const GradeArgs& a) {
         return;
     }
     const bool gradescope = a.format == "gradescope";
-    const std::string out = !a.out.empty() ? a.out : gradescope ? "results.json" : "results.xml";
+    const std::string out = output_of(a);
     formats::write_output_file(out, gradescope ? exercises::to_gradescope_json(results)
                                                : exercises::to_junit_xml(results));
     std::fwrite(table.data(), 1, table.size(), stdout);

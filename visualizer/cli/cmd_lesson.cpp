@@ -20,6 +20,7 @@
 #include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
+#include "shadelab/formats/input_files.h"
 
 namespace shadelab::cli {
 
@@ -148,15 +149,16 @@ void print_comparison(const std::vector<course::ModeRender>& modes, Lang l) {
     }
 }
 
+// The path-traced image of a step that shows the rendering equation: beside --image.
+fs::path path_trace_image(const std::string& image) {
+    const fs::path p(image);
+    return p.parent_path() / (p.stem().string() + "-pathtrace" + p.extension().string());
+}
+
 // The rendering equation estimated (16 paths per pixel, 3 bounces) beside the local model:
 // around the step's pixel when it points at one, and the rays traced.
 void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Lang l) {
-    if (!a.image.empty()) {
-        const fs::path p(a.image);
-        formats::write_png(
-            p.parent_path() / (p.stem().string() + "-pathtrace" + p.extension().string()),
-            pt.image);
-    }
+    if (!a.image.empty()) formats::write_png(path_trace_image(a.image), pt.image);
     std::printf("\n%s\n",
                 tr(l,
                    "the rendering equation by Monte Carlo (" + std::to_string(pt.samples) +
@@ -300,12 +302,24 @@ void run_check(const LessonArgs& a) {
     }
 }
 
+// --image (and the path-traced image beside it) may replace no file the command reads: the
+// lesson, its scene and the scene's OBJ files (noted when the lesson was loaded, input_files.h),
+// nor the student's progress file.
+void refuse_overwriting_inputs(const LessonArgs& a) {
+    if (a.image.empty()) return;
+    formats::note_input(course::progress_file(), "the progress file");
+    formats::refuse_overwriting_input(a.image, "--image");
+    formats::refuse_overwriting_input(path_trace_image(a.image), "--image");
+}
+
 void run_show(const LessonArgs& a) {
     const course::Lang lang = lesson_lang(a.lang);
+    formats::note_input(a.file, "the lesson file");
     const course::Lesson lesson = course::load_lesson(a.file);
     const Lang l = parse_lang(a.lang);
     if (a.step > 0) {
         const std::size_t k = step_index(lesson, a.step, l);
+        refuse_overwriting_inputs(a);
         show_step(lesson, k, a, true);
         save_progress(lesson, k, false, given_attempt(a));
         return;

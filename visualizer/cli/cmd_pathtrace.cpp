@@ -11,6 +11,7 @@
 #include "options.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/path_trace.h"
 
@@ -27,9 +28,11 @@ struct PathArgs {
 
 void run_pathtrace(const PathArgs& a) {
     const Lang l = parse_lang(a.lang);
-    refuse_same_file(a.out, "--out", a.scene, "the scene file");
-    if (!a.local.empty()) refuse_same_file(a.local, "--local", a.scene, "the scene file");
+    // No output may replace the scene or an OBJ file it names (input_files.h).
+    formats::note_input(a.scene, "the scene file");
     const Scene scene = formats::load_scene(a.scene);
+    formats::refuse_overwriting_input(a.out, "--out");
+    formats::refuse_overwriting_input(a.local, "--local");
     PathTraceOptions o;
     if (!a.size.empty()) parse_size(a.size, "--size", o.width, o.height);
     o.bounces = a.bounces;

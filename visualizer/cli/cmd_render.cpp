@@ -13,6 +13,7 @@
 #include "options.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/formats/trace_file.h"
 
@@ -42,29 +43,20 @@ void check_image_name(const std::string& out) {
                              "written)");
 }
 
-// No output may replace an input or the other output: the scene and --out against --trace
-// (checked before loading), and the OBJ files the scene names (after).
+// No output may replace an input (input_files.h) or the other output: the scene and --out
+// against --trace (checked before loading), and the OBJ files the scene names (after).
 void check_outputs(const RenderArgs& a) {
-    refuse_same_file(a.out, "--out", a.scene, "the scene file");
-    refuse_same_file(a.trace, "--trace", a.scene, "the scene file");
+    formats::refuse_overwriting_input(a.out, "--out");
+    formats::refuse_overwriting_input(a.trace, "--trace");
     refuse_same_file(a.trace, "--trace", a.out, "also the --out image");
-}
-void check_outputs(const RenderArgs& a, const Scene& scene) {
-    const std::filesystem::path base = std::filesystem::path(a.scene).parent_path();
-    for (const Object& o : scene.objects) {
-        if (o.source.empty()) continue;
-        std::filesystem::path obj(o.source);
-        if (obj.is_relative()) obj = base / obj;
-        refuse_same_file(a.out, "--out", obj.string(), "an OBJ file of the scene");
-        refuse_same_file(a.trace, "--trace", obj.string(), "an OBJ file of the scene");
-    }
 }
 
 void run_render(const RenderArgs& a) {
+    formats::note_input(a.scene, "the scene file");
     check_outputs(a);
-    check_image_name(a.out);
     const Scene scene = load_scene(a.scene);
-    check_outputs(a, scene);
+    check_outputs(a);  // the OBJ files it names too
+    check_image_name(a.out);
     RenderOptions options = make_render_options(a.shading, a.size, a.no_shadows);
     options.threads = a.threads;
     Progress progress("render");

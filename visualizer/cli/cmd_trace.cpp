@@ -12,6 +12,7 @@
 #include "options.h"
 #include "shadelab/derivation.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/output_file.h"
 #include "shadelab/formats/trace_file.h"
 
@@ -197,7 +198,8 @@ void run_export(const TraceArgs& a) {
     if (a.format != "json")
         throw InputError(ErrorCode::BadArgument, "--format",
                          "only json is supported, got '" + a.format + "'");
-    refuse_same_file(a.out, "--out", a.file, "the trace file");
+    formats::note_input(a.file, "the trace file");
+    formats::refuse_overwriting_input(a.out, "--out");
     const Trace t = formats::read_trace(a.file);
     if (a.out.empty()) {
         formats::export_trace_json(t, std::cout);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "shadelab/error.h"
+#include "shadelab/formats/input_files.h"
 
 namespace shadelab::cli {
 
@@ -104,6 +105,17 @@ void refuse_same_file(const std::string& output, const std::string& output_optio
         throw InputError(ErrorCode::BadArgument, output_option,
                          "'" + output + "' is " + input_what + " ('" + input +
                              "'), expected another file name: the output would replace it");
+}
+
+void note_student_sources(const std::string& dir) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string ext = e.path().extension().string();
+        if (e.path().filename() == "CMakeLists.txt")
+            formats::note_input(e.path(), "the exercises' CMakeLists.txt");
+        else if (ext == ".cpp" || ext == ".cc" || ext == ".cxx" || ext == ".h" || ext == ".hpp")
+            formats::note_input(e.path(), "a source file of your exercises");
+    }
 }
 
 CLI::Validator index_validator() {

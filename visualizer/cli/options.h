@@ -33,10 +33,13 @@ TraceLevel parse_level(const std::string& text, const std::string& option);
 // their weakly canonical forms compared (two outputs not written yet).
 bool same_file(const std::string& a, const std::string& b);
 // Throws InputError(BadArgument) naming `output_option` when `output` is the same file as
-// `input` (which `input_what` describes: "the scene file"), so that an output never
-// replaces an input.
+// `other` (which `other_what` describes: "also the --out image"): two outputs of one run.
+// That no output replaces an input is formats::refuse_overwriting_input's (input_files.h).
 void refuse_same_file(const std::string& output, const std::string& output_option,
-                      const std::string& input, const std::string& input_what);
+                      const std::string& other, const std::string& other_what);
+// Notes the student's files in an exercises' directory as read (the compiler reads them, not
+// this program): its CMakeLists.txt and the C++ sources beside it (input_files.h).
+void note_student_sources(const std::string& dir);
 // Validators for CLI11 options. An index (--object, --triangle, --vertex): an integer in
 // [0, 4294967294], since records hold 32-bit indices and 4294967295 is kNone; a negative
 // or larger value is an error, never wrapped or ignored.

@@ -9,6 +9,7 @@ add_library(shadelab_formats
     src/image_file.cpp
     src/read_file.cpp
     src/output_file.cpp
+    src/input_files.cpp
     src/display_text.cpp
     src/json_reader.cpp
 )

@@ -13,6 +13,7 @@
 
 #include "lesson_reader.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/scene_file.h"
 
 namespace shadelab::course {
@@ -194,6 +195,7 @@ Lesson load_lesson(const std::filesystem::path& file, bool check) {
                              " (kMaxLessonFileBytes in shadelab/course/lesson.h)");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the lesson file");
+    formats::note_input(file, "a lesson file");
     std::ostringstream text;
     text << in.rdbuf();
     return parse_lesson(text.str(), label, file.parent_path(), check);

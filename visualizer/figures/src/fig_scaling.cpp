@@ -10,6 +10,7 @@
 #include "canvas.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/display_text.h"
+#include "shadelab/formats/input_files.h"
 
 namespace shadelab::figures {
 
@@ -82,6 +83,7 @@ std::vector<ScalingRow> read_scaling_csv(const std::filesystem::path& file) {
     if (!in || std::filesystem::is_directory(file, ec))
         throw InputError(ErrorCode::MissingFile, file.string(),
                          "cannot read the scaling table (bench/scaling.sh writes it)");
+    formats::note_input(file, "the table (--csv)");
     std::string line;
     if (!std::getline(in, line) || line != kHeader)
         throw InputError(

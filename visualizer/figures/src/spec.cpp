@@ -6,6 +6,7 @@
 
 #include "shadelab/error.h"
 #include "shadelab/figures/figure.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/json_reader.h"
 #include "shadelab/scene.h"
 
@@ -129,6 +130,7 @@ std::vector<Request> load_spec(const std::filesystem::path& file) {
     if (!in || std::filesystem::is_directory(file, ec))
         throw InputError(ErrorCode::MissingFile, file.string(),
                          "cannot read the figure spec (no such file?)");
+    formats::note_input(file, "the figure spec");
     std::ostringstream ss;
     ss << in.rdbuf();
     const std::string text = ss.str();

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "shadelab/error.h"
+#include "shadelab/formats/input_files.h"
 
 namespace shadelab::formats {
 
@@ -22,6 +23,7 @@ std::string read_whole_file(const std::filesystem::path& file, const std::string
                              std::to_string(max_bytes) + " (" + limit_name + ")");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the " + kind + " file");
+    note_input(file, std::string(kind == "OBJ" ? "an " : "a ") + kind + " file");
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();

@@ -25,6 +25,7 @@
 #include <zstd.h>
 
 #include "shadelab/error.h"
+#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/output_file.h"
 #include "shadelab/formats/trace_sections.h"
 
@@ -479,6 +480,7 @@ Trace read_trace(const std::filesystem::path& file, TraceFileInfo* info) {
                          "is a directory, expected a trace file (.sltrace)");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be opened");
+    note_input(file, "a trace file");
     // One read of the whole file when its size is known (a regular file), else byte by byte.
     std::vector<std::uint8_t> bytes;
     const std::uintmax_t known = std::filesystem::file_size(file, ec);
