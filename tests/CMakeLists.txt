@@ -26,6 +26,9 @@ shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
 # nlohmann_json: trace_file_test parses the JSON export (formats keeps it PRIVATE).
 shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)
 shadelab_add_tests(tests_course course shadelab::course)
+# progress_test runs `shadelab lesson answer` eight at a time: build it first, and name it.
+add_dependencies(tests_course shadelab)
+target_compile_definitions(tests_course PRIVATE SHADELAB_CLI="$<TARGET_FILE:shadelab>")
 # The figures (Cairo, Pango); stb reads the PNGs back to compare with the references.
 shadelab_add_tests(tests_figures figures shadelab::figures PkgConfig::STB)
 if(SHADELAB_BUILD_APP)
@@ -122,7 +125,9 @@ exit $fail
 # runs one case, checking the exit status and the output.
 foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-trace
               export-to-itself full-disk refused-export-keeps-file outputs-replace-whole
-              image-format stats-directory index-options scene-check-names app-options)
+              image-format stats-directory index-options scene-check-names app-options
+              render-obj-and-pathtrace lesson-image-is-input app-screenshot-is-input
+              figure-out-is-input grade-out-is-source)
     add_test(NAME "shadelab probe: ${probe}"
              COMMAND sh tests/formats/cli_probe.sh $<TARGET_FILE:shadelab>
                      ${PROJECT_BINARY_DIR}/test-output/cli-probe ${probe}
