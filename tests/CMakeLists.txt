@@ -17,10 +17,18 @@ function(shadelab_add_tests name dir)
         PROPERTIES SKIP_RETURN_CODE ${SHADELAB_SKIP_CODE})
 endfunction()
 
+# The modules' include rules (docs/architecture.md): the core includes GLM and the standard
+# library only, each module only the modules below it, the app no Cairo, the figures no SDL.
+add_test(NAME "every module includes only what docs/architecture.md allows it"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/architecture/includes_test.sh ${PROJECT_SOURCE_DIR})
+
 shadelab_add_tests(tests_algorithms algorithms shadelab::algorithms)
 # nlohmann_json: trace_file_test parses the JSON export (formats keeps it PRIVATE).
 shadelab_add_tests(tests_formats formats shadelab::formats nlohmann_json::nlohmann_json)
 shadelab_add_tests(tests_course course shadelab::course)
+# progress_test runs `shadelab lesson answer` eight at a time: build it first, and name it.
+add_dependencies(tests_course shadelab)
+target_compile_definitions(tests_course PRIVATE SHADELAB_CLI="$<TARGET_FILE:shadelab>")
 # The figures (Cairo, Pango); stb reads the PNGs back to compare with the references.
 shadelab_add_tests(tests_figures figures shadelab::figures PkgConfig::STB)
 if(SHADELAB_BUILD_APP)
@@ -117,7 +125,9 @@ exit $fail
 # runs one case, checking the exit status and the output.
 foreach(probe deep-json render-out-is-scene render-trace-is-scene render-out-is-trace
               export-to-itself full-disk refused-export-keeps-file outputs-replace-whole
-              image-format stats-directory index-options scene-check-names app-options)
+              image-format stats-directory index-options scene-check-names app-options
+              render-obj-and-pathtrace lesson-image-is-input app-screenshot-is-input
+              figure-out-is-input grade-out-is-source)
     add_test(NAME "shadelab probe: ${probe}"
              COMMAND sh tests/formats/cli_probe.sh $<TARGET_FILE:shadelab>
                      ${PROJECT_BINARY_DIR}/test-output/cli-probe ${probe}
@@ -145,7 +155,7 @@ foreach(document ${shadelab_documents})
                      ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shadelab> ${document})
     set_tests_properties("${name}" PROPERTIES TIMEOUT 900)
 endforeach()
-# The app tests that run ImGui frames headless (escape_imgui_test.cpp) include imgui.h.
+# The app tests that run ImGui frames headless (support/headless.h) include imgui.h.
 if(SHADELAB_BUILD_APP)
     target_link_libraries(tests_app PRIVATE PkgConfig::IMGUI)
 endif()
@@ -219,8 +229,9 @@ target_compile_definitions(tests_exercises PRIVATE
 # answer (the suite's mirrored I_a, an already built module) and beside a student's untouched
 # starter (built as `shadelab grade` builds it), each with its first difference and a
 # screenshot; a module that crashes in the render, and a file that does not compile, leave
-# the reference alone with the reason; two traces of different sizes and an unknown exercise open with the message on
-# stderr (and in the window) and exit 0. Skipped (77) without xvfb-run.
+# the reference alone with the reason; an unknown exercise opens with the message on stderr
+# (and in the window) and exits 0. Skipped (77) without xvfb-run. `--compare` of a trace
+# beside itself and of two sizes runs in headless frames (tests/app/side_by_side_test.cpp).
 if(SHADELAB_BUILD_APP)
 add_test(NAME "shadelab app --exercise and --compare: side by side under Xvfb"
          COMMAND sh -c [=[
@@ -250,12 +261,6 @@ app --exercise edge_I --dir work --screenshot broken.png 2> err.txt || fail "a b
 grep -qF "edge_I.cpp did not build; the compiler says:" err.txt || fail "the broken file is not said"
 grep -qF "error: " err.txt || fail "the compiler's words are not shown"
 [ -s broken.png ] || fail "no window for the broken file"
-"$exe" render lessons/scenes/single_triangle.json --out a.png --trace a.sltrace > /dev/null || fail "render a"
-"$exe" render lessons/scenes/single_triangle.json --size 96x72 --out b.png --trace b.sltrace > /dev/null || fail "render b"
-app a.sltrace --compare a.sltrace --screenshot same.png > out.txt 2> err.txt || fail "app --compare exited with $?"
-grep -qF "no difference: the traces agree record by record" out.txt || fail "a trace beside itself differs"
-app a.sltrace --compare b.sltrace --screenshot sizes.png 2> err.txt || fail "different sizes: exit $?"
-grep -qF "b.sltrace: is 96×72 pixels but a.sltrace is 48×36" err.txt || fail "different sizes not said"
 app --exercise no_such --screenshot none.png 2> err.txt || fail "unknown exercise: exit $?"
 grep -qF "no_such: no such exercise; the exercises are: ambient," err.txt || fail "unknown exercise not said"
 [ -s none.png ] || fail "no window for the unknown exercise"

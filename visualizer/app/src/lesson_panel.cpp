@@ -10,6 +10,7 @@
 
 #include "shadelab/app/app.h"
 #include "shadelab/app/text_wrap.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
 
 namespace shadelab::app {
@@ -29,8 +30,9 @@ void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& 
 }
 
 std::optional<StepView> step_view(const course::Step& step) {
-    if (step.show == course::Show::Comparison) return StepView{PlayerView::Compare, -1};
-    if (step.show == course::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
+    const course::Show show = course::show_of(step);
+    if (show == course::Show::Comparison) return StepView{PlayerView::Compare, -1};
+    if (show == course::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
     return std::nullopt;
 }
 
@@ -66,8 +68,11 @@ void show_view(LessonSession& s, const course::Step& st, PlayerUi& ui) {
     }
 }
 
+// The shown lesson's entry merged into the file as it is now (another lesson answered on the
+// command line meanwhile stays), and the progress read back with it.
 void save(LessonSession& s) {
-    if (!s.progress_path.empty()) course::write_progress(s.progress_path, s.progress);
+    if (!s.progress_path.empty())
+        s.progress = course::save_progress(s.progress_path, s.progress, s.lesson->id);
 }
 
 // Whether a question's random parameters change the scene (not only the angles of a

@@ -3,7 +3,10 @@
 // (explorer.h, labels.h, formula.h) that tests call without a window.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include <glm/vec2.hpp>
 
 #include "shadelab/app/explorer.h"
 #include "shadelab/app/labels.h"
@@ -107,6 +110,10 @@ void draw_main_menu(AppState& s);  // app_menus.cpp
 void draw_local_model_explorer(AppState& s);
 void draw_shortcuts_window(AppState& s);  // app_menus.cpp
 void draw_player(AppState& s);            // player_window.cpp
+// One frame's panels in order, between ImGui::NewFrame and ImGui::Render (app_menus.cpp):
+// the requests of the keys, the menu, the player or the explorer, the lesson beside the
+// player, the shortcuts. run_app's window draws it, and the tests' headless frames.
+void draw_frame(AppState& s);
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);
@@ -144,10 +151,10 @@ struct RunOptions {
     bool first_difference = false;  // side by side: start at the first difference
     std::string seek;               // a step number, or a step name: "pixel 20,14", "scanline 14",
                                     // "triangle 3", "vertex 2" (of object 0, or "... of object N")
-    std::string grain;              // object | normal | vertex | triangle | scanline | pixel
-    std::string inspect;            // "x,y": the inspector shows this pixel
-    std::string view;               // inspector | parameters | normals | lighting | compare
-    std::string shading;            // flat | gouraud | phong: re-trace in this mode
+    std::optional<Grain> grain;     // the stepping grain
+    std::optional<glm::ivec2> inspect;      // the inspector shows this pixel
+    std::optional<PlayerView> view;         // the side view
+    std::optional<ShadingMode> shading;     // re-trace in this mode
     int image_width = 0, image_height = 0;  // > 0: re-trace at this size
     bool play = false;                      // start playing
     float zoom = 0.0f;                      // canvas pixels per image pixel (0: fit)
