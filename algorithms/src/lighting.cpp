@@ -26,10 +26,6 @@ glm::vec3 reflect_about_normal(glm::vec3 N, glm::vec3 L) {
     return reflect_given_cos(N, L, glm::dot(N, L));
 }
 
-float cos_beta_of(glm::vec3 N, glm::vec3 V) {
-    return std::min(std::abs(glm::dot(N, V)), 1.0f);
-}
-
 glm::vec3 specular_coefficient(const Material& m, float cos_theta) {
     return m.specular == SpecularModel::Schlick ? schlick_K_r(m.K_r, cos_theta) : m.K_r;
 }

@@ -31,8 +31,6 @@ target_compile_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
 target_link_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
 target_compile_definitions(fuzz_lesson PRIVATE
     SHADELAB_FUZZ_LESSON_DIR="${PROJECT_SOURCE_DIR}/lessons/lessons")
-# Link-time optimisation of the core needs a linker plugin clang may not have here.
-set_property(TARGET shadelab_algorithms PROPERTY INTERPROCEDURAL_OPTIMIZATION OFF)
 # scripts/fuzz.sh renders the trace seeds with the command line of this build: it links the
 # instrumented libraries, so it needs the sanitizer runtimes too.
 if(TARGET shadelab)

@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 namespace shadelab {
@@ -167,7 +168,9 @@ inline glm::vec3 schlick_K_r(glm::vec3 K_r0, float cos_theta) {
 }
 
 // cos β = |N·V|, at most 1: the angle of incidence of the view ray.
-float cos_beta_of(glm::vec3 N, glm::vec3 V);
+inline float cos_beta_of(glm::vec3 N, glm::vec3 V) {
+    return std::min(std::abs(glm::dot(N, V)), 1.0f);
+}
 
 glm::vec3 specular_coefficient(const Material& m, float cos_theta);     // constant or Schlick
 float transmission_K_t(float K_0, float K_1, float p, float cos_beta);  // K_t

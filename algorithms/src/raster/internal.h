@@ -359,11 +359,8 @@ void prepare_scene(Context& ctx, const std::vector<std::uint32_t>& order, int ba
 // Band `band`'s rows (ctx.rows): its triangles scanned, its untouched rows cleared.
 void draw_band(Context& ctx, const PreparedScene& scene, int band);
 
-// Phong's opaque spans and their lighting in lanes (phong_lanes.cpp), reference steps only.
-template <class Sink>
-void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange cols, float x_a,
-                float x_b, float z_a, float z_b, glm::vec3 N_a, glm::vec3 N_b, glm::vec3 P_a,
-                glm::vec3 P_b, glm::vec3 face_N, Slot<ScanlineRecord> scanline);
+// Phong's opaque pixels lit in lanes (phong_lanes.cpp), reference steps only; their spans
+// (phong_span in scanline.cpp) fill the batch.
 template <class Sink>
 void light_phong_batch(Context& ctx, Sink& sink, const Material& m);
 

@@ -62,6 +62,50 @@ struct Crossing {
     float K_t = 0.0f;
 };
 
+// One span of an opaque Phong triangle: the depth test and N_p (and P_p) per pixel as in
+// draw_span below; the visible pixels join the batch (phong_lanes.cpp), which is lit whenever
+// it is full and at the end of the object. Lanes are written back in the order they joined, so a
+// nearer surface joining later still writes last: the image is as if lit one by one. Traced, every
+// pixel of the span in the region gets its record now and its I_p when its batch is lit.
+template <class Sink>
+void phong_span(Context& ctx, Sink& sink, const Material& m, int y, PixelRange cols, float x_a,
+                float x_b, float z_a, float z_b, glm::vec3 N_a, glm::vec3 N_b, glm::vec3 P_a,
+                glm::vec3 P_b, glm::vec3 face_N, Slot<ScanlineRecord> scanline) {
+    PhongBatch& b = ctx.phong;
+    const std::size_t row = std::size_t(y) * std::size_t(ctx.frame.width);
+    float* depth_row = ctx.image.depth.data() + row;
+    const float inv_dx = span_inverse(x_a, x_b);
+    for (int x = cols.first; x < cols.end; ++x) {
+        const SpanWeights w = span_weights(x_a, x_b, inv_dx, float(x) + 0.5f);
+        const float z_p = interpolate_span(z_a, z_b, w);
+        const bool beyond_far = z_p > 1.0f;
+        const bool pass = !beyond_far && z_p < depth_row[x];
+        [[maybe_unused]] std::uint32_t record = kNone;
+        if (Slot<PixelRecord> p = sink.pixel(scanline, x, y)) {
+            // A lit pixel gets its L_p' when its batch is lit; a hidden one keeps I_p = 0.
+            p->flags = pass ? PixelDepthPass | PixelLit : beyond_far ? PixelBeyondFar : 0u;
+            p->z_p = z_p;
+            record = p.index;
+        }
+        if (!pass) continue;
+        depth_row[x] = z_p;
+        const glm::vec3 N_p = phong_normal(N_a, N_b, w, face_N);
+        const int k = b.count++;
+        b.pixel[k] = row + std::size_t(x);
+        if constexpr (Sink::enabled) {
+            b.record[k] = record;
+            if (record != kNone) ++b.recorded, sink.expect_lightings(1);
+        }
+        b.Nx[k] = N_p.x, b.Ny[k] = N_p.y, b.Nz[k] = N_p.z;
+        // P_p only where the lighting reads it (untraced: else the lanes keep their zeros).
+        if (Sink::enabled || ctx.needs_surface_point) {
+            const glm::vec3 P_p = interpolate_span(P_a, P_b, w);
+            b.Px[k] = P_p.x, b.Py[k] = P_p.y, b.Pz[k] = P_p.z;
+        }
+        if (b.count == kLanes) light_phong_batch(ctx, sink, m);
+    }
+}
+
 // One scanline's pixels from x_a to x_b: the depth test, then
 //   I_p = I_a (x_b − x_p)/(x_b − x_a) + I_b (x_p − x_a)/(x_b − x_a)     (Gouraud; flat: the face's)
 //   N_p the same with N, normalised, and the local model at the pixel  (Phong)
@@ -71,7 +115,7 @@ void draw_span(Context& ctx, Sink& sink, const ObjectContext& oc, int y, PixelRa
                const Crossing& a, const Crossing& b, glm::vec3 face_N,
                Slot<ScanlineRecord> scanline) {
     if constexpr (Mode == ShadingMode::Phong && !Transparent && !Steps::kTable) {
-        // Opaque Phong pixels are lit in lanes, with the same steps (phong_lanes.cpp).
+        // Opaque Phong pixels are lit in lanes, with the same steps (phong_span above).
         phong_span(ctx, sink, *oc.material, y, cols, a.x, b.x, a.z, b.z, a.I, b.I, a.P, b.P, face_N,
                    scanline);
         return;
