@@ -3,11 +3,15 @@
 # then counts it as skipped, not passed. Catch returns the number of failed cases, and ctest
 # runs one case at a time, so a failure never returns 77.
 set(SHADELAB_SKIP_CODE 77)
+# Catch2's entry point, compiled once for every test executable.
+add_library(shadelab_test_main OBJECT main.cpp)
+target_link_libraries(shadelab_test_main PUBLIC Catch2::Catch2)
 function(shadelab_add_tests name dir)
     # The test cases, and what they share apart from them (support/: an oracle, generators).
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp ${dir}/support/*.cpp)
-    add_executable(${name} main.cpp ${sources})
-    target_link_libraries(${name} PRIVATE ${ARGN} Catch2::Catch2 shadelab_warnings)
+    add_executable(${name} ${sources})
+    target_link_libraries(${name} PRIVATE shadelab_test_main ${ARGN} Catch2::Catch2
+                          shadelab_warnings)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # check.h
     target_compile_definitions(${name} PRIVATE
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
