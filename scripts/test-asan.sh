@@ -1,7 +1,8 @@
 #!/bin/sh
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (the `asan`
 # preset, a Debug build at -O1 in build/asan: assertions on, and about three times as fast as
-# -O0): sets up, configures, builds with 2 jobs, runs ctest.
+# -O0; debug information is line tables only, which is all a sanitizer's stack needs and
+# builds faster): sets up, configures, builds with 2 jobs, runs ctest.
 set -eu
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
