@@ -72,7 +72,7 @@ TEST_CASE("figures: the scaling table is read with its sizes, and bad lines are 
                Contains("size.csv:2: size: expected WxH, got \"320\""));
     CHECK_THAT(error_of(write("empty.csv", kHeader)), Contains("empty.csv: the table has no rows"));
     CHECK_THAT(error_of(fs::temp_directory_path() / "shadelab_no_such_table.csv"),
-               Contains("cannot read the scaling table"));
+               Contains("cannot open the scaling table file, expected an existing file"));
 }
 
 TEST_CASE("figures: the scaling chart has a legend line per mode and run and decade ticks") {

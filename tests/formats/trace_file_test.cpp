@@ -98,9 +98,12 @@ void put(std::vector<std::uint8_t>& b, std::size_t at, T v) {
     std::memcpy(b.data() + at, &v, sizeof v);
 }
 
-// FNV-1a, 64 bits, written out here independently of trace_file.cpp.
-std::uint64_t fnv1a_64(const std::uint8_t* p, std::size_t n) {
-    std::uint64_t h = 1469598103934665603ull;  // offset basis
+// FNV-1a, 64 bits, written out here independently of trace_file.cpp, from the standard
+// offset basis (what version 4 files use), or from another (versions 2 and 3 began from
+// 1469598103934665603, the basis with its last decimal digit lost).
+constexpr std::uint64_t kFnvBasis = 14695981039346656037ull;  // 0xcbf29ce484222325
+constexpr std::uint64_t kOldBasis = 1469598103934665603ull;
+std::uint64_t fnv1a_64(const std::uint8_t* p, std::size_t n, std::uint64_t h = kFnvBasis) {
     for (std::size_t i = 0; i < n; ++i) {
         h ^= p[i];
         h *= 1099511628211ull;  // FNV prime
@@ -108,7 +111,10 @@ std::uint64_t fnv1a_64(const std::uint8_t* p, std::size_t n) {
     return h;
 }
 void fix_checksum(std::vector<std::uint8_t>& b) {
-    put<std::uint64_t>(b, b.size() - 8, fnv1a_64(b.data(), b.size() - 8));
+    std::uint32_t version = 0;
+    std::memcpy(&version, b.data() + 8, 4);
+    put<std::uint64_t>(b, b.size() - 8,
+                       fnv1a_64(b.data(), b.size() - 8, version >= 4 ? kFnvBasis : kOldBasis));
 }
 
 // Where a section starts (its u32 tag), found by walking the layout of docs/trace-format.md:
@@ -236,7 +242,7 @@ TEST_CASE("The file is magic, version, 13 sections of the documented sizes and a
         INFO((compressed ? "compressed" : "stored as they are"));
         const auto& b = compressed ? compressed_bytes() : good_bytes();
         CHECK(std::memcmp(b.data(), "SLTRACE\0", 8) == 0);
-        CHECK(get<std::uint32_t>(b, 8) == 3);    // version
+        CHECK(get<std::uint32_t>(b, 8) == 4);    // version
         CHECK(get<std::uint32_t>(b, 12) == 13);  // HEAD + 12 record sections
         // HEAD is the first section, always stored as it is: one 60-byte header record.
         CHECK(section_offset(b, "HEAD") == 16);
@@ -303,11 +309,92 @@ TEST_CASE("Every shipped scene in every mode round-trips bit for bit, compressed
                 if (level == 0) CHECK(size == 16 + 13 * 28 + t.byte_size() + 8);
                 shadelab::formats::TraceFileInfo info;
                 const Trace r = shadelab::formats::read_trace(file, &info);
-                CHECK(info.version == 3);
+                CHECK(info.version == 4);
                 CHECK(info.file_bytes == size);
                 require_same_trace(r, t);
             }
         }
+    }
+}
+
+TEST_CASE("The checksum is FNV-1a as defined (version 4); version 3 files are still read",
+          "[formats][trace]") {
+    // FNV-1a's published test values: "" gives the offset basis, "a" 0xaf63dc4c8601ec8c.
+    CHECK(fnv1a_64(nullptr, 0) == 0xcbf29ce484222325ull);
+    const std::uint8_t a = 'a';
+    CHECK(fnv1a_64(&a, 1) == 0xaf63dc4c8601ec8cull);
+    // A file checksummed by any standard FNV-1a (here the one above) is read.
+    std::vector<std::uint8_t> b = good_bytes();
+    REQUIRE(get<std::uint32_t>(b, 8) == 4);
+    CHECK(get<std::uint64_t>(b, b.size() - 8) == fnv1a_64(b.data(), b.size() - 8, kFnvBasis));
+    // Version 3: the same layout, checksummed from the old basis, still read; written when
+    // asked, for a build that reads up to version 3.
+    const Trace& t = single_triangle_trace();
+    const auto v3 = out_file("v3.sltrace");
+    shadelab::formats::TraceWriteOptions o;
+    o.version = 3;
+    shadelab::formats::write_trace(v3, t, o);
+    const auto b3 = read_bytes(v3);
+    CHECK(get<std::uint32_t>(b3, 8) == 3);
+    CHECK(get<std::uint64_t>(b3, b3.size() - 8) == fnv1a_64(b3.data(), b3.size() - 8, kOldBasis));
+    shadelab::formats::TraceFileInfo info;
+    CHECK(shadelab::formats::read_trace(v3, &info).pixels.size() == t.pixels.size());
+    CHECK(info.version == 3);
+    // A version 3 file carrying the version 4 checksum is damaged.
+    std::vector<std::uint8_t> mixed = b3;
+    put<std::uint64_t>(mixed, mixed.size() - 8, fnv1a_64(mixed.data(), mixed.size() - 8));
+    CHECK_THAT(read_error("v3_new_sum.sltrace", mixed).message(), Contains("checksum mismatch"));
+}
+
+TEST_CASE("A section larger than the sections before it allow is refused before it is read",
+          "[formats][trace][errors]") {
+    // Records that no earlier record owns, appended to a real trace and written with a valid
+    // checksum: the reader refuses the count itself, naming the section and the bound, before
+    // it allocates or unpacks anything (a 300 kB file used to claim gigabytes of pixels).
+    const Trace& good = single_triangle_trace();
+    auto refused = [&](const std::string& name, const Trace& t, int level) {
+        const auto file = out_file(name);
+        shadelab::formats::TraceWriteOptions o;
+        o.level = level;
+        shadelab::formats::write_trace(file, t, o);
+        try {
+            (void)shadelab::formats::read_trace(file);
+        } catch (const InputError& e) {
+            return e;
+        }
+        FAIL("expected an InputError reading " << name);
+        throw;
+    };
+    {
+        Trace t = good;
+        t.pixels.resize(t.pixels.size() + 1000000);  // 20 MB of zeros: a few kB of zstd
+        const InputError e = refused("many_pixels.sltrace", t, 3);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.message(),
+                   StartsWith("section 'pixels' (at byte ") &&
+                       Contains(std::to_string(t.pixels.size()) +
+                                " records, but the scanlines' pixel counts allow at most " +
+                                std::to_string(good.pixels.size())));
+    }
+    {
+        Trace t = good;
+        t.scanlines.resize(t.scanlines.size() + 10);
+        CHECK_THAT(refused("many_scanlines.sltrace", t, 0).message(),
+                   Contains("section 'scanlines'") &&
+                       Contains("the triangles' scanline counts allow at most " +
+                                std::to_string(good.scanlines.size())));
+    }
+    {
+        Trace t = good;
+        t.light_terms.resize(t.light_terms.size() + 1);
+        CHECK_THAT(refused("many_terms.sltrace", t, 0).message(),
+                   Contains("section 'light_terms'") && Contains("light count allow at most"));
+    }
+    {
+        Trace t = good;
+        t.composites.resize(t.pixels.size() + 1);
+        CHECK_THAT(refused("many_composites.sltrace", t, 3).message(),
+                   Contains("section 'composites'") && Contains("one per pixel record allows"));
     }
 }
 
@@ -327,7 +414,7 @@ TEST_CASE("A version 2 file (the records as they are, 16-byte section headers) i
     const std::size_t pixl = section_offset(b, "PIXL");
     CHECK(get<std::uint64_t>(b, pixl + 8) == t.pixels.size());
     CHECK(std::memcmp(b.data() + pixl + 16, t.pixels.data(), t.pixels.size() * 20) == 0);
-    CHECK(get<std::uint64_t>(b, b.size() - 8) == fnv1a_64(b.data(), b.size() - 8));
+    CHECK(get<std::uint64_t>(b, b.size() - 8) == fnv1a_64(b.data(), b.size() - 8, kOldBasis));
     shadelab::formats::TraceFileInfo info;
     const Trace r = shadelab::formats::read_trace(file, &info);
     CHECK(info.version == 2);
@@ -399,19 +486,19 @@ TEST_CASE("A changed byte fails the checksum", "[formats][trace][errors]") {
 TEST_CASE("A newer version, another file, a changed record size or extra bytes are named",
           "[formats][trace][errors]") {
     std::vector<std::uint8_t> b = good_bytes();
-    SECTION("version 4") {
-        put<std::uint32_t>(b, 8, 4);
-        const InputError e = read_error("v4.sltrace", b);
+    SECTION("version 5") {
+        put<std::uint32_t>(b, 8, 5);
+        const InputError e = read_error("v5.sltrace", b);
         CHECK(e.code() == ErrorCode::UnsupportedVersion);
-        CHECK_THAT(e.place(), Contains("v4.sltrace"));
-        CHECK(e.message() == "version 4 is newer than this build reads (up to 3)");
+        CHECK_THAT(e.place(), Contains("v5.sltrace"));
+        CHECK(e.message() == "version 5 is newer than this build reads (up to 4)");
     }
     SECTION("version 1, the layout before the compact records") {
         put<std::uint32_t>(b, 8, 1);
         const InputError e = read_error("v1.sltrace", b);
         CHECK(e.code() == ErrorCode::UnsupportedVersion);
         CHECK(e.message() ==
-              "version 1 is older than this build reads (2 and 3): render the scene "
+              "version 1 is older than this build reads (2 to 4): render the scene "
               "again to make a new trace");
     }
     SECTION("version 0") {
@@ -794,7 +881,7 @@ TEST_CASE("The JSON export is the same from a file of either version as it was b
     // format 3 (shadelab trace export t.sltrace -o t.json, a version 2 file).
     constexpr std::uint64_t kBefore = 0x4be5a9912dd62f40ull;
     const Trace& t = single_triangle_trace();
-    for (const std::uint32_t version : {2u, 3u}) {
+    for (const std::uint32_t version : {2u, 3u, 4u}) {
         INFO("version " << version);
         const auto file = out_file("json_v" + std::to_string(version) + ".sltrace");
         shadelab::formats::TraceWriteOptions o;
@@ -803,7 +890,8 @@ TEST_CASE("The JSON export is the same from a file of either version as it was b
         std::ostringstream out;
         shadelab::formats::export_trace_json(shadelab::formats::read_trace(file), out);
         const std::string json = out.str();
-        CHECK(fnv1a_64(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()) == kBefore);
+        CHECK(fnv1a_64(reinterpret_cast<const std::uint8_t*>(json.data()), json.size(),
+                       kOldBasis) == kBefore);
         CHECK_THAT(json, Contains("\"version\": 2"));
     }
 }
@@ -811,14 +899,43 @@ TEST_CASE("The JSON export is the same from a file of either version as it was b
 TEST_CASE("The JSON export refuses more pixel records than its limit",
           "[formats][trace][json][errors]") {
     const Trace& t = single_triangle_trace();
+    std::uint64_t all = 1;  // the header
+    shadelab::formats::for_each_section(
+        t, [&](std::uint32_t, const char*, const auto& v) { all += v.size(); });
     std::ostringstream out;
-    CHECK_NOTHROW(shadelab::formats::export_trace_json(t, out, t.pixels.size()));
+    CHECK_NOTHROW(shadelab::formats::export_trace_json(t, out, all));
     try {
-        shadelab::formats::export_trace_json(t, out, t.pixels.size() - 1);
+        shadelab::formats::export_trace_json(t, out, all - 1);
         FAIL("expected LimitExceeded");
     } catch (const InputError& e) {
         CHECK(e.code() == ErrorCode::LimitExceeded);
-        CHECK_THAT(e.message(), Contains(std::to_string(t.pixels.size()) + " pixel records") &&
+        CHECK_THAT(e.message(), Contains(std::to_string(t.pixels.size()) + " of them pixels") &&
                                     Contains("--region"));
+    }
+}
+
+TEST_CASE("The JSON export's limit counts every record it writes, not the pixels alone",
+          "[formats][trace][json][errors]") {
+    // A million triangles and few pixels: as large a document as a million pixels (it used to
+    // pass the limit, then take 14.5 GB and end in std::bad_alloc).
+    Trace t = single_triangle_trace();
+    std::uint64_t all = 1;  // the header
+    shadelab::formats::for_each_section(
+        t, [&](std::uint32_t, const char*, const auto& v) { all += v.size(); });
+    std::ostringstream out;
+    CHECK_NOTHROW(shadelab::formats::export_trace_json(t, out, all));
+    CHECK_THROWS_WITH(shadelab::formats::export_trace_json(t, out, all - 1),
+                      Contains(std::to_string(all) + " records"));
+    const std::uint64_t more = 1000000 - t.triangles.size();
+    t.triangles.resize(1000000);
+    REQUIRE(t.pixels.size() < 200000);
+    try {
+        std::ostringstream big;
+        shadelab::formats::export_trace_json(t, big);
+        FAIL("expected LimitExceeded");
+    } catch (const InputError& e) {
+        CHECK(e.code() == ErrorCode::LimitExceeded);
+        CHECK_THAT(e.message(), Contains(std::to_string(all + more) + " records") &&
+                                    Contains("stops at 200000"));
     }
 }

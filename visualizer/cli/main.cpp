@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <new>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,6 +74,15 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const shadelab::InputError& e) {
         std::fprintf(stderr, "shadelab: %s\n", e.what());
+        return 1;
+    } catch (const std::bad_alloc&) {
+        // A reader names the file and section it ran out of memory in (InputError); anything
+        // else still says which command could not find the memory, as a limit, not a bug.
+        const auto commands = app.get_subcommands();
+        std::fprintf(stderr,
+                     "shadelab: %s: out of memory: the input needs more memory than this machine "
+                     "has free\n",
+                     commands.empty() ? "shadelab" : commands.front()->get_name().c_str());
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "shadelab: internal error: %s\n", e.what());

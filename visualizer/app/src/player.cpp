@@ -9,6 +9,7 @@
 
 #include "shadelab/course/object_derivation.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/read_file.h"
 #include "shadelab/formats/scene_file.h"
 #include "shadelab/formats/trace_file.h"
 
@@ -80,7 +81,11 @@ Scene& Player::scene() {
 
 void Player::open_file(const std::filesystem::path& file, std::string label) {
     // A scene is JSON text (its first non-blank byte is '{'); anything else is read as a trace,
-    // whose reader names what is wrong with a file that is not one.
+    // whose reader names what is wrong with a file that is not one. A FIFO or a device is
+    // refused before it is opened (reading one would block or never end).
+    if (const std::string what = formats::not_regular_file(file); !what.empty())
+        throw InputError(ErrorCode::MissingFile, file.string(),
+                         "is " + what + ", expected a scene or a trace file");
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         std::error_code ec;

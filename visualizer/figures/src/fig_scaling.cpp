@@ -3,18 +3,20 @@
 // straight line of slope 1 and a fixed cost a flat one; docs/performance.md reads them so.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "canvas.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/display_text.h"
-#include "shadelab/formats/input_files.h"
+#include "shadelab/formats/read_file.h"
 
 namespace shadelab::figures {
 
 namespace {
+
+// 100 000 rows (the most read) of ten cells each fit in a few megabytes.
+constexpr std::uintmax_t kMaxScalingTableBytes = std::uintmax_t(32) << 20;
 
 const char* const kHeader =
     "sweep,scene,size,triangles,mode,threads,median_ms,peak_rss_mb,trace_bytes_per_pixel,rounds";
@@ -78,12 +80,9 @@ std::string decade_label(double v) {
 }  // namespace
 
 std::vector<ScalingRow> read_scaling_csv(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::error_code ec;
-    if (!in || std::filesystem::is_directory(file, ec))
-        throw InputError(ErrorCode::MissingFile, file.string(),
-                         "cannot read the scaling table (bench/scaling.sh writes it)");
-    formats::note_input(file, "the table (--csv)");
+    std::istringstream in(formats::read_whole_file(
+        file, file.string(),
+        {"scaling table", kMaxScalingTableBytes, "kMaxScalingTableBytes in fig_scaling.cpp"}));
     std::string line;
     if (!std::getline(in, line) || line != kHeader)
         throw InputError(

@@ -1,13 +1,12 @@
 // Figure specs: JSON files naming figures as data (docs/figures.md), so a course keeps its
 // figures beside its slides. Every error names the file, the JSON pointer and the problem.
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "shadelab/error.h"
 #include "shadelab/figures/figure.h"
-#include "shadelab/formats/input_files.h"
 #include "shadelab/formats/json_reader.h"
+#include "shadelab/formats/read_file.h"
 #include "shadelab/scene.h"
 
 namespace shadelab::figures {
@@ -125,20 +124,9 @@ Request read_figure(const Context& ctx, const Node& n) {
 
 std::vector<Request> load_spec(const std::filesystem::path& file) {
     const Context ctx{file.string(), file.parent_path()};
-    std::ifstream in(file, std::ios::binary);
-    std::error_code ec;
-    if (!in || std::filesystem::is_directory(file, ec))
-        throw InputError(ErrorCode::MissingFile, file.string(),
-                         "cannot read the figure spec (no such file?)");
-    formats::note_input(file, "the figure spec");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    if (text.size() > kMaxSpecFileBytes)
-        throw InputError(ErrorCode::LimitExceeded, file.string(),
-                         "figure spec of " + std::to_string(text.size()) +
-                             " bytes, expected at most " + std::to_string(kMaxSpecFileBytes) +
-                             " (kMaxSpecFileBytes in shadelab/figures/figure.h)");
+    const std::string text = formats::read_whole_file(
+        file, file.string(),
+        {"figure spec", kMaxSpecFileBytes, "kMaxSpecFileBytes in shadelab/figures/figure.h"});
     const json doc = parse_json(
         text, file.string(), {kMaxSpecJsonDepth, "kMaxSpecJsonDepth in shadelab/figures/figure.h"});
     const Node root{doc, ""};

@@ -19,9 +19,9 @@
 #include <tiny_obj_loader.h>
 
 #include "direction.h"
-#include "read_file.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/display_text.h"
+#include "shadelab/formats/read_file.h"
 
 namespace shadelab::formats {
 
@@ -265,7 +265,7 @@ std::string place_from_tinyobj(const std::string& err, const std::string& file) 
 Mesh load_obj(const std::filesystem::path& file) {
     const std::string label = file.string();
     const std::string text =
-        read_whole_file(file, label, "OBJ", kMaxObjFileBytes, "kMaxObjFileBytes in obj_file.cpp");
+        read_whole_file(file, label, {"OBJ", kMaxObjFileBytes, "kMaxObjFileBytes in obj_file.cpp"});
     return parse_obj(text, label);
 }
 

@@ -1,6 +1,7 @@
 // Output files through a temporary file and a rename (see output_file.h).
 #include "shadelab/formats/output_file.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -73,9 +74,15 @@ void write_output_file(const std::filesystem::path& file, std::span<const std::s
 
     static std::atomic<unsigned> counter{0};
     std::filesystem::path dir = target.parent_path();
-    const std::string temp_name = "." + target.filename().string() + ".tmp-" +
-                                  std::to_string(::getpid()) + "-" +
-                                  std::to_string(counter.fetch_add(1));
+    // The temporary name fits where the output's does: a name of up to 255 bytes (NAME_MAX) is
+    // cut so that the dot and the ".tmp-PID-N" it adds still fit (it used to fail for names of
+    // 241 to 255 bytes).
+    const std::string suffix =
+        ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+    const std::string name = target.filename().string();
+    constexpr std::size_t kNameMax = 255;
+    const std::string temp_name =
+        "." + name.substr(0, std::min(name.size(), kNameMax - 1 - suffix.size())) + suffix;
     const std::filesystem::path temp =
         dir.empty() ? std::filesystem::path(temp_name) : dir / temp_name;
     const mode_t mode = exists ? (st.st_mode & 07777) : 0666;  // 0666 less the umask

@@ -25,11 +25,11 @@
 #include <nlohmann/json.hpp>
 
 #include "direction.h"
-#include "read_file.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/display_text.h"
 #include "shadelab/formats/json_reader.h"
 #include "shadelab/formats/obj_file.h"
+#include "shadelab/formats/read_file.h"
 
 namespace shadelab::formats {
 
@@ -585,8 +585,9 @@ Scene parse_scene(std::string_view json_text, const std::string& file_label,
 
 Scene load_scene(const std::filesystem::path& file) {
     const std::string label = file.string();
-    const std::string text = read_whole_file(file, label, "scene", kMaxSceneFileBytes,
-                                             "kMaxSceneFileBytes in shadelab/formats/scene_file.h");
+    const std::string text = read_whole_file(
+        file, label,
+        {"scene", kMaxSceneFileBytes, "kMaxSceneFileBytes in shadelab/formats/scene_file.h"});
     return parse_scene(text, label, file.parent_path());
 }
 

@@ -1,4 +1,4 @@
-// The binary trace format, version 3 (docs/trace-format.md, "Binary layout"). Little-endian:
+// The binary trace format, version 4 (docs/trace-format.md, "Binary layout"). Little-endian:
 //   "SLTRACE\0"  u32 version  u32 section count
 //   per section: u32 tag  u32 record size  u64 record count  u32 encoding  u64 stored bytes,
 //                then the stored bytes: the records as in memory (encoding 0), or one zstd
@@ -7,7 +7,7 @@
 // Sections come in a fixed order (HEAD MATL LGHT OBJS NORM CONT VERT LITE LTRM TRIS SCAN PIXL
 // COMP; the record sections' list is trace_sections.h). Version 2 files (the same records, always
 // stored as they are, and a 16-byte section header without encoding and stored bytes) are still
-// read.
+// read, and version 3 files (the same layout, checksummed from another offset basis).
 #include "shadelab/formats/trace_file.h"
 
 #include <algorithm>
@@ -15,8 +15,7 @@
 #include <bit>
 #include <cstring>
 #include <deque>
-#include <fstream>
-#include <iterator>
+#include <limits>
 #include <memory>
 #include <new>
 #include <string_view>
@@ -27,6 +26,7 @@
 #include "shadelab/error.h"
 #include "shadelab/formats/input_files.h"
 #include "shadelab/formats/output_file.h"
+#include "shadelab/formats/read_file.h"
 #include "shadelab/formats/trace_sections.h"
 
 namespace shadelab::formats {
@@ -35,11 +35,21 @@ static_assert(std::endian::native == std::endian::little, "the trace format is l
 
 namespace {
 
+// The bytes of a file that are not records: the signature, version and count, the sections'
+// headers and the checksum.
+constexpr std::uint64_t kMaxTraceHeaderBytes = 16 + 32 * kTraceSectionCount + 8;
+
 constexpr char kMagic[8] = {'S', 'L', 'T', 'R', 'A', 'C', 'E', '\0'};
 
-// FNV-1a over n bytes, continuing from h (the offset basis to start).
-std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n,
-                    std::uint64_t h = 1469598103934665603ull) {
+// FNV-1a over n bytes, continuing from h (the offset basis to start). Versions 2 and 3 began
+// from 1469598103934665603, the offset basis with its last decimal digit lost: they are still
+// checked so; version 4 uses FNV-1a as it is defined (docs/trace-format.md, "Checksum").
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;  // 0xcbf29ce484222325
+constexpr std::uint64_t kOldFnvOffsetBasis = 1469598103934665603ull;
+constexpr std::uint64_t offset_basis(std::uint32_t version) {
+    return version >= 4 ? kFnvOffsetBasis : kOldFnvOffsetBasis;
+}
+std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n, std::uint64_t h) {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
     return h;
 }
@@ -83,7 +93,7 @@ struct DCtxFree {
 // the pieces as they are added.
 class Writer {
 public:
-    explicit Writer(const TraceWriteOptions& o) : options(o) {}
+    explicit Writer(const TraceWriteOptions& o) : options(o), hash(offset_basis(o.version)) {}
 
     void bytes(const void* p, std::size_t n) {
         hash = fnv1a(static_cast<const std::uint8_t*>(p), n, hash);
@@ -155,12 +165,49 @@ public:
     }
 
     TraceWriteOptions options;
-    std::uint64_t hash = fnv1a(nullptr, 0);  // FNV-1a of everything so far
+    std::uint64_t hash;  // FNV-1a of everything so far
     std::vector<std::string_view> pieces;
     std::deque<std::string> head, stored;
     std::unique_ptr<ZSTD_CCtx, CCtxFree> cctx;
     std::vector<std::uint8_t> block;
 };
+
+// The most records a section may hold, from the sections read before it, and the words that
+// say why ("the scanlines' pixel counts allow").
+struct SectionBound {
+    std::uint64_t most = std::numeric_limits<std::uint64_t>::max();
+    std::string why;
+};
+
+template <class Records, class F>
+std::uint64_t sum_of(const Records& records, F&& f) {
+    std::uint64_t n = 0;
+    for (const auto& r : records) n += f(r);
+    return n;
+}
+
+// The sections whose size the ones before them fix (validate_trace checks the same once
+// everything is read): the lights are the header's light count, the light terms light_count
+// per lighting, the pixels the sum of the scanlines' pixel counts, at most one composite per
+// pixel; and each scanline counts in its triangle's scanline_count (the recorder counts every
+// one). These are the sections that can be large. The objects' ranges of normals, vertices
+// and triangles are not bounds (validate_trace lets records lie outside them), so those
+// sections, and the lightings (whose pixels come later), are bounded by kMaxTraceReadBytes.
+SectionBound bound_of(const Trace& t, std::string_view name) {
+    auto is = [&](const char* n) { return name == n; };
+    if (is("lights")) return {t.header.light_count, "the header's light count allows"};
+    if (is("light_terms"))
+        return {std::uint64_t(t.lightings.size()) * t.header.light_count,
+                "the lightings × the header's light count allow"};
+    if (is("scanlines"))
+        return {sum_of(t.triangles, [](const TriangleRecord& r) { return r.scanline_count; }),
+                "the triangles' scanline counts allow"};
+    if (is("pixels"))
+        return {sum_of(t.scanlines, [](const ScanlineRecord& s) { return s.pixel_count; }),
+                "the scanlines' pixel counts allow"};
+    if (is("composites")) return {t.pixels.size(), "one per pixel record allows"};
+    return {};
+}
 
 // "section 'pixels' (at byte 1234)": where a section's tag starts.
 std::string located(const char* name, std::size_t at) {
@@ -225,8 +272,13 @@ public:
                                      " stored bytes for " + std::to_string(count) + " records of " +
                                      std::to_string(sizeof(T)) + " bytes stored as they are");
             reserve(name, at, count * sizeof(T));
+            check_bound(name, at, count);
             note_stored(count * sizeof(T));
-            out.resize(std::size_t(count));
+            try {
+                out.resize(std::size_t(count));
+            } catch (const std::bad_alloc&) {
+                throw out_of_memory(name, at, count * sizeof(T));
+            }
             bytes(out.data(), out.size() * sizeof(T), name);
             return;
         }
@@ -265,9 +317,32 @@ public:
                                  std::to_string(stored) + " stored bytes can hold (at most " +
                                  std::to_string(stored * kMaxZstdRatio) + ")");
         reserve(name, at, raw);
+        if (raw > kUncheckedUnpackBytes) verify_checksum();  // a damaged file is said so first
+        check_bound(name, at, count);
         note_stored(stored);
-        decompress(name, at, frame, std::size_t(stored), std::size_t(count), out);
+        try {
+            decompress(name, at, frame, std::size_t(stored), std::size_t(count), out);
+        } catch (const std::bad_alloc&) {
+            throw out_of_memory(name, at, raw);
+        }
         pos += std::size_t(stored);
+    }
+
+    // What the sections before this one say it can hold, checked before anything is allocated
+    // or unpacked: a few kilobytes of zstd cannot claim gigabytes of pixels no scanline owns.
+    void check_bound(const char* name, std::size_t at, std::uint64_t count) const {
+        if (count > bound.most)
+            throw InputError(ErrorCode::Corrupt, label,
+                             located(name, at) + ": " + std::to_string(count) + " records, but " +
+                                 bound.why + " at most " + std::to_string(bound.most));
+    }
+
+    // The records of a section that do not fit in this machine's memory: a located refusal,
+    // never "internal error: std::bad_alloc".
+    InputError out_of_memory(const char* name, std::size_t at, std::uint64_t raw) const {
+        return InputError(ErrorCode::LimitExceeded, label,
+                          located(name, at) + ": its records take " + std::to_string(raw) +
+                              " bytes in memory, more than this machine has free");
     }
 
     void note_stored(std::uint64_t n) {
@@ -361,7 +436,7 @@ public:
         if (checksum_verified || size + 8 > file_size) return;  // (the body's reader only)
         std::uint64_t stored_checksum;
         std::memcpy(&stored_checksum, data + size, 8);
-        if (stored_checksum != fnv1a(data, size))
+        if (stored_checksum != fnv1a(data, size, offset_basis(version)))
             throw InputError(ErrorCode::Corrupt, label,
                              "checksum mismatch: the file was changed or damaged");
         checksum_verified = true;
@@ -374,6 +449,7 @@ public:
     std::size_t file_size;  // the whole file, for messages
     std::size_t pos = 0;
     const std::string& label;
+    SectionBound bound;  // the next section's
     std::uint32_t version = kTraceFormatVersion;
     std::uint64_t total = 0;  // the records' bytes in memory so far
     TraceFileInfo* info = nullptr;
@@ -387,10 +463,10 @@ public:
 
 std::uint64_t write_trace(const std::filesystem::path& file, const Trace& trace,
                           const TraceWriteOptions& options) {
-    if (options.version != 2 && options.version != 3)
+    if (options.version < kOldestTraceFormatVersion || options.version > kTraceFormatVersion)
         throw InputError(ErrorCode::BadArgument, file.string(),
                          "trace format version " + std::to_string(options.version) +
-                             " cannot be written (2 or 3)");
+                             " cannot be written (2, 3 or 4)");
     if (options.level < 0 || options.level > kMaxTraceCompressionLevel)
         throw InputError(ErrorCode::BadArgument, file.string(),
                          "compression level " + std::to_string(options.level) + " is not 0.." +
@@ -431,7 +507,7 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
         throw InputError(ErrorCode::UnsupportedVersion, label,
                          "version " + std::to_string(version) +
                              " is older than this build reads (" +
-                             std::to_string(kOldestTraceFormatVersion) + " and " +
+                             std::to_string(kOldestTraceFormatVersion) + " to " +
                              std::to_string(kTraceFormatVersion) +
                              "): render the scene again to make a new trace");
     // The checksum covers everything before it. The file must hold the section count (4
@@ -459,13 +535,15 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
     if (header.size() != 1)
         throw InputError(ErrorCode::Corrupt, label, "expected one header record");
     t.header = header[0];
-    for_each_section(
-        t, [&](std::uint32_t tg, const char* name, auto& v) { body.section(tg, name, v); });
+    for_each_section(t, [&](std::uint32_t tg, const char* name, auto& v) {
+        body.bound = bound_of(t, name);
+        body.section(tg, name, v);
+    });
     if (body.pos != size - 8)
         throw InputError(
             ErrorCode::Corrupt, label,
             std::to_string(size - 8 - body.pos) + " unexpected bytes after the last section");
-    if (checksum != fnv1a(data, size - 8))
+    if (checksum != fnv1a(data, size - 8, offset_basis(version)))
         throw InputError(ErrorCode::Corrupt, label,
                          "checksum mismatch: the file was changed or damaged");
     validate_trace(t, label);
@@ -474,29 +552,14 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
 }
 
 Trace read_trace(const std::filesystem::path& file, TraceFileInfo* info) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(file, ec))
-        throw InputError(ErrorCode::MissingFile, file.string(),
-                         "is a directory, expected a trace file (.sltrace)");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be opened");
-    note_input(file, "a trace file");
-    // One read of the whole file when its size is known (a regular file), else byte by byte.
-    std::vector<std::uint8_t> bytes;
-    const std::uintmax_t known = std::filesystem::file_size(file, ec);
-    try {
-        if (!ec && std::filesystem::is_regular_file(file, ec)) {
-            bytes.resize(std::size_t(known));
-            in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
-            bytes.resize(std::size_t(in.gcount()));
-        } else {
-            bytes.assign(std::istreambuf_iterator<char>(in), {});
-        }
-    } catch (const std::ios_base::failure&) {
-        throw InputError(ErrorCode::MissingFile, file.string(), "cannot be read");
-    }
-    if (in.bad()) throw InputError(ErrorCode::MissingFile, file.string(), "cannot be read");
-    return parse_trace(bytes.data(), bytes.size(), file.string(), info);
+    // A trace holds at most kMaxTraceReadBytes of records, stored as they are at worst, and
+    // its headers: a file larger than that is no trace this build reads.
+    const std::string bytes =
+        read_whole_file(file, file.string(),
+                        {"trace", kMaxTraceReadBytes + kMaxTraceHeaderBytes,
+                         "kMaxTraceReadBytes in shadelab/formats/trace_file.h"});
+    return parse_trace(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(),
+                       file.string(), info);
 }
 
 }  // namespace shadelab::formats

@@ -1,11 +1,13 @@
 // The JSON export of a trace: every record with the field names of trace.h.
 #include <array>
+#include <new>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
 #include "shadelab/error.h"
 #include "shadelab/formats/trace_file.h"
+#include "shadelab/formats/trace_sections.h"
 
 namespace shadelab {
 
@@ -206,12 +208,31 @@ static json records(const std::vector<T, A>& v) {
 // changed only how the binary file stores them (compressed), so the export stayed 2.
 constexpr int kJsonVersion = 2;
 
-void formats::export_trace_json(const Trace& t, std::ostream& out, std::uint64_t max_pixels) {
-    if (t.pixels.size() > max_pixels)
+static void write_json(const Trace& t, std::ostream& out);
+
+void formats::export_trace_json(const Trace& t, std::ostream& out, std::uint64_t max_records) {
+    // Every record written counts (a million triangles with few pixels is as large a document
+    // as a million pixels), and is counted before any of the document is built.
+    std::uint64_t records = 1;  // the header
+    for_each_section(t, [&](std::uint32_t, const char*, const auto& v) { records += v.size(); });
+    if (records > max_records)
         throw InputError(ErrorCode::LimitExceeded, "trace export",
-                         std::to_string(t.pixels.size()) + " pixel records; JSON export stops at " +
-                             std::to_string(max_pixels) +
+                         std::to_string(records) + " records (" + std::to_string(t.pixels.size()) +
+                             " of them pixels); JSON export stops at " +
+                             std::to_string(max_records) +
                              " (trace a region with --region, or use the binary file)");
+    try {
+        write_json(t, out);
+    } catch (const std::bad_alloc&) {
+        throw InputError(ErrorCode::LimitExceeded, "trace export",
+                         "the JSON of " + std::to_string(records) +
+                             " records needs more memory than this machine has free (trace a "
+                             "region with --region, or use the binary file)");
+    }
+}
+
+// The document, built whole and written out.
+static void write_json(const Trace& t, std::ostream& out) {
     const TraceHeader& h = t.header;
     json doc = {
         {"format", "shadelab-trace"},

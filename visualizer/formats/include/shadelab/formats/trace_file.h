@@ -14,7 +14,7 @@ namespace shadelab::formats {
 
 // The version this build writes, and the newest it reads; it also reads every version from
 // kOldestTraceFormatVersion on (docs/trace-format.md, "Version policy").
-inline constexpr std::uint32_t kTraceFormatVersion = 3;
+inline constexpr std::uint32_t kTraceFormatVersion = 4;
 inline constexpr std::uint32_t kOldestTraceFormatVersion = 2;
 // The zstd level write_trace uses unless told otherwise (chosen by measurement,
 // docs/performance.md "Trace size and seeking"), and the highest it takes.
@@ -25,8 +25,9 @@ inline constexpr int kMaxTraceCompressionLevel = 19;
 inline constexpr std::uint64_t kMaxTraceReadBytes = 16ull << 30;  // 16 GiB
 
 struct TraceWriteOptions {
-    int level = kTraceCompressionLevel;           // zstd level 1..19; 0 stores records as they are
-    std::uint32_t version = kTraceFormatVersion;  // 2: the previous layout, never compressed
+    int level = kTraceCompressionLevel;  // zstd level 1..19; 0 stores records as they are
+    // 3: the same bytes checksummed as before version 4; 2: the layout before, never compressed
+    std::uint32_t version = kTraceFormatVersion;
 };
 
 // What a trace file held besides the trace: its version and each section's bytes in the file.
@@ -56,7 +57,9 @@ Trace parse_trace(const std::uint8_t* data, std::size_t size, const std::string&
                   TraceFileInfo* info = nullptr);
 
 // Writes the trace as one JSON document (every record, field names as in trace.h).
-// Refuses (InputError LimitExceeded) beyond `max_pixels` pixel records: use a region.
-void export_trace_json(const Trace& trace, std::ostream& out, std::uint64_t max_pixels = 200000);
+// Refuses (InputError LimitExceeded) beyond `max_records` records in all (the header and every
+// record of every section, each one JSON object of the document), counted before anything is
+// built: use a region. A document that still finds no memory is refused the same way.
+void export_trace_json(const Trace& trace, std::ostream& out, std::uint64_t max_records = 200000);
 
 }  // namespace shadelab::formats
