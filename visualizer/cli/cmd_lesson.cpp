@@ -208,7 +208,19 @@ void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a,
 
 // The student's progress (progress.h): read, changed, written back. A progress file that
 // cannot be read or written is said on stderr and otherwise left alone: the lesson goes on.
+// Whether there is a progress file at all; when there is none (no HOME), said once.
+bool progress_kept() {
+    if (!course::progress_file().empty()) return true;
+    static bool said = false;
+    if (!said)
+        std::fprintf(stderr,
+                     "shadelab: progress not kept: neither XDG_DATA_HOME (absolute) nor HOME is "
+                     "set\n");
+    said = true;
+    return false;
+}
 course::Progress load_progress() {
+    if (!progress_kept()) return {};
     try {
         return course::read_progress(course::progress_file());
     } catch (const InputError& e) {
@@ -221,8 +233,8 @@ course::Progress load_progress() {
 // come back to the same numbers; without --attempt the kept attempt is left as it is.
 void save_progress(const course::Lesson& lesson, std::size_t step, bool correct,
                    std::optional<std::uint64_t> attempt) {
+    if (!progress_kept()) return;
     const fs::path file = course::progress_file();
-    if (file.empty()) return;
     try {
         // Under the file's lock, on what it holds now: another run's answers stay.
         course::update_progress(file, lesson.id, [&](course::Progress& p) {

@@ -27,7 +27,43 @@ std::string answer_text(const QuestionInstance& q) {
     return "";
 }
 
-Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang) {
+namespace {
+
+// An answer as a Japanese input method types it, in ASCII: full-width digits and signs
+// (０-９ ． ， － ＋, U+FF10-FF19, U+FF0E, U+FF0C, U+FF0D, U+FF0B), the minus sign U+2212 and the
+// ideographic space U+3000; leading and trailing spaces dropped.
+std::string ascii_answer(std::string_view answer) {
+    std::string out;
+    for (std::size_t i = 0; i < answer.size();) {
+        const auto b = [&](std::size_t k) {
+            return i + k < answer.size() ? static_cast<unsigned char>(answer[i + k]) : 0u;
+        };
+        if (b(0) == 0xEF && b(1) == 0xBC && b(2) >= 0x90 && b(2) <= 0x99) {
+            out += char('0' + (b(2) - 0x90));
+        } else if (b(0) == 0xEF && b(1) == 0xBC &&
+                   (b(2) == 0x8E || b(2) == 0x8C || b(2) == 0x8D || b(2) == 0x8B)) {
+            out += b(2) == 0x8E ? '.' : b(2) == 0x8C ? ',' : b(2) == 0x8D ? '-' : '+';
+        } else if (b(0) == 0xE2 && b(1) == 0x88 && b(2) == 0x92) {
+            out += '-';
+        } else if (b(0) == 0xE3 && b(1) == 0x80 && b(2) == 0x80) {
+            out += ' ';
+        } else {
+            out += answer[i];
+            ++i;
+            continue;
+        }
+        i += 3;
+    }
+    const std::size_t first = out.find_first_not_of(' ');
+    if (first == std::string::npos) return "";
+    return out.substr(first, out.find_last_not_of(' ') - first + 1);
+}
+
+}  // namespace
+
+Feedback grade(const QuestionInstance& q, std::string_view typed, Language lang) {
+    const std::string ascii = ascii_answer(typed);
+    const std::string_view answer = ascii;
     auto say = [lang](const std::string& en, const std::string& ja) {
         return pick(lang, Text{ja, en});
     };
@@ -35,8 +71,8 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang
     auto bad = [&](const Text& expected) -> Feedback {
         throw InputError(
             ErrorCode::BadArgument, "answer",
-            say("expected " + expected.en + ", got \"" + std::string(answer) + "\"",
-                expected.ja + "を入力してください（入力: \"" + std::string(answer) + "\"）"));
+            say("expected " + expected.en + ", got \"" + std::string(typed) + "\"",
+                expected.ja + "を入力してください（入力: \"" + std::string(typed) + "\"）"));
     };
     Feedback f;
     std::string given;

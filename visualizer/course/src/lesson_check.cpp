@@ -1,7 +1,7 @@
 // The checks of a lesson against the trace: every step's state rendered, each target found
 // in the trace, each row of a row profile in the image, each question posed (it has an
 // answer source).
-#include <memory>
+#include <optional>
 #include <utility>
 
 #include "lesson_reader.h"
@@ -11,7 +11,10 @@
 namespace shadelab::course {
 
 void check_against_trace(const Context& ctx, const Lesson& lesson) {
-    std::vector<std::pair<std::string, std::shared_ptr<Rendered>>> cache;
+    // The render of the last state seen, shared by the steps in it (state_origin): 256 steps
+    // that set nothing are rendered once, not 256 times.
+    std::optional<std::size_t> cached_origin;
+    Rendered cached;
     for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
         const Step& s = lesson.steps[k];
         const std::string at = "/steps/" + std::to_string(k);
@@ -22,17 +25,25 @@ void check_against_trace(const Context& ctx, const Lesson& lesson) {
         } catch (const InputError& e) {
             ctx.fail(e.code(), at + "/set", e.message());
         }
-        if (s.target) {
-            Rendered r;
-            try {
-                r = render_state(state);
-            } catch (const InputError& e) {
-                ctx.fail(
-                    e.code(), at,
-                    "the scene cannot be drawn in this step's state: " + std::string(e.what()));
+        const std::size_t origin = state_origin(lesson, k);
+        auto rendered = [&]() -> Rendered& {
+            if (cached_origin != origin) {
+                cached_origin.reset();
+                cached = Rendered{};  // the old render's memory goes before the new one's
+                try {
+                    cached = render_state(state);
+                } catch (const InputError& e) {
+                    ctx.fail(
+                        e.code(), at,
+                        "the scene cannot be drawn in this step's state: " + std::string(e.what()));
+                }
+                cached_origin = origin;
             }
+            return cached;
+        };
+        if (s.target) {
             try {
-                (void)find_step(r.trace, *s.target, ctx.place(s.target_pointer));
+                (void)find_step(rendered().trace, *s.target, ctx.place(s.target_pointer));
             } catch (const InputError& e) {
                 throw InputError(ErrorCode::BadReference, e.place(), e.message());
             }
@@ -46,8 +57,19 @@ void check_against_trace(const Context& ctx, const Lesson& lesson) {
         }
         if (s.question) {
             try {
-                (void)pose(lesson, k, 0);
+                if (s.question->random) {
+                    (void)pose(lesson, k, 0);
+                } else {
+                    QuestionInstance q = pose(lesson, k, 0, &rendered());
+                    // Kept for the next step in this state; a highlight question's render is
+                    // of its Phong variant, not of the state.
+                    if (q.question.quantity == Quantity::highlight)
+                        cached_origin.reset();
+                    else
+                        cached = std::move(q.rendered);
+                }
             } catch (const InputError& e) {
+                cached_origin.reset();  // moved out, or half: rendered again when needed
                 throw InputError(ErrorCode::BadReference, e.place(), e.message());
             }
         }

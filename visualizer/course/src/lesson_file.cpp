@@ -6,14 +6,14 @@
 //   [SECTION] Texts and names
 //   [SECTION] The document
 #include <algorithm>
-#include <fstream>
+#include <cstdio>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "lesson_reader.h"
 #include "shadelab/error.h"
-#include "shadelab/formats/input_files.h"
+#include "shadelab/formats/read_file.h"
 #include "shadelab/formats/scene_file.h"
 
 namespace shadelab::course {
@@ -29,6 +29,22 @@ Text read_text(const Context& ctx, const Node& n) {
     t.en = read_string(ctx, o.require("en", "the English text"));
     if (t.ja.empty() || t.en.empty())
         ctx.fail(ErrorCode::OutOfRange, n.pointer, "empty text, expected both ja and en written");
+    // Text is shown on a terminal, in the window and on slides: a control character (a NUL,
+    // which cut the printed text, or ESC, which began a terminal's escape code) is refused;
+    // a line break and a tab are text.
+    for (const auto& [key, text] :
+         {std::pair<const char*, const std::string*>{"ja", &t.ja}, {"en", &t.en}})
+        for (std::size_t i = 0; i < text->size(); ++i) {
+            const auto c = static_cast<unsigned char>((*text)[i]);
+            if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+                char code[8];
+                std::snprintf(code, sizeof code, "U+%04X", unsigned(c));
+                ctx.fail(ErrorCode::OutOfRange, child_pointer(n.pointer, key),
+                         std::string("a control character ") + code + " at byte " +
+                             std::to_string(i) +
+                             ", expected printable text (a line break or a tab at most)");
+            }
+        }
     return t;
 }
 
@@ -79,6 +95,48 @@ void check_version(const Context& ctx, const json& root) {
                      v->dump());
 }
 
+// A file's stem as a lesson id, which the progress file (JSON, UTF-8 only) keeps: a name that
+// is not UTF-8 (Shift_JIS from a Windows zip) has each byte outside a valid sequence written
+// as %XX, and every '%' as %25, so two names never give one id.
+std::string id_of_name(const std::string& name) {
+    static const char* const hex = "0123456789ABCDEF";
+    std::string out;
+    auto escape = [&](unsigned char c) {
+        out += '%';
+        out += hex[c >> 4];
+        out += hex[c & 15];
+    };
+    const auto* p = reinterpret_cast<const unsigned char*>(name.data());
+    const std::size_t n = name.size();
+    for (std::size_t i = 0; i < n;) {
+        const unsigned char c = p[i];
+        std::size_t len = c < 0x80         ? 1
+                          : (c >> 5) == 6  ? 2
+                          : (c >> 4) == 14 ? 3
+                          : (c >> 3) == 30 ? 4
+                                           : 0;
+        bool ok = len > 0 && i + len <= n;
+        for (std::size_t k = 1; ok && k < len; ++k) ok = (p[i + k] & 0xC0) == 0x80;
+        if (ok && len > 1) {  // no overlong forms, surrogates or code points past U+10FFFF
+            std::uint32_t cp = c & (0x7F >> len);
+            for (std::size_t k = 1; k < len; ++k) cp = cp << 6 | (p[i + k] & 0x3F);
+            const std::uint32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+            ok = cp >= least[len] && cp <= 0x10FFFF && (cp < 0xD800 || cp > 0xDFFF);
+        }
+        if (!ok) {
+            escape(c);
+            ++i;
+        } else if (c == '%') {
+            escape(c);
+            ++i;
+        } else {
+            out.append(name, i, len);
+            i += len;
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
@@ -100,8 +158,14 @@ Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
                           "shading", "image", "shadows", "trace", "steps"});
     Lesson lesson;
     lesson.file = file_label;
-    lesson.id = std::filesystem::path(file_label).stem().string();
+    lesson.id = id_of_name(std::filesystem::path(file_label).stem().string());
     if (auto v = top.get("id")) lesson.id = read_string(ctx, *v);
+    if (lesson.id.size() > kMaxLessonIdBytes)
+        ctx.fail(
+            ErrorCode::LimitExceeded, top.has("id") ? "/id" : "",
+            "a lesson id of " + std::to_string(lesson.id.size()) + " bytes, expected at most " +
+                std::to_string(kMaxLessonIdBytes) +
+                " (kMaxLessonIdBytes in shadelab/course/lesson.h): the progress file keeps it");
     if (auto v = top.get("section")) lesson.section = read_string(ctx, *v);
     lesson.title = read_text(ctx, top.require("title", "{\"ja\": …, \"en\": …}"));
     if (auto v = top.get("summary")) lesson.summary = read_text(ctx, *v);
@@ -148,6 +212,14 @@ Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
             std::array<int, 4> region{};
             for (std::size_t i = 0; i < 4; ++i)
                 region[i] = int(read_int(ctx, element(*r, i), 0, kMaxImageSide));
+            // [x0, y0, x1, y1) holds no pixel unless x0 < x1 and y0 < y1 (an inverted one
+            // used to pass here and fail later as "not in the trace").
+            if (region[2] <= region[0] || region[3] <= region[1])
+                ctx.fail(ErrorCode::OutOfRange, r->pointer,
+                         "an empty region [" + std::to_string(region[0]) + ", " +
+                             std::to_string(region[1]) + ", " + std::to_string(region[2]) + ", " +
+                             std::to_string(region[3]) +
+                             "), expected [x0, y0, x1, y1] with x0 < x1 and y0 < y1");
             lesson.trace.region = region;
         }
         if (auto o = t.get("object")) {
@@ -175,22 +247,10 @@ Lesson parse_lesson(std::string_view json_text, const std::string& file_label,
 
 Lesson load_lesson(const std::filesystem::path& file, bool check) {
     const std::string label = file.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw InputError(ErrorCode::MissingFile, label,
-                         "cannot open the lesson file, expected an existing file");
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (!ec && size > kMaxLessonFileBytes)
-        throw InputError(ErrorCode::LimitExceeded, label,
-                         "lesson file of " + std::to_string(size) + " bytes, expected at most " +
-                             std::to_string(kMaxLessonFileBytes) +
-                             " (kMaxLessonFileBytes in shadelab/course/lesson.h)");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the lesson file");
-    formats::note_input(file, "a lesson file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_lesson(text.str(), label, file.parent_path(), check);
+    const std::string text = formats::read_whole_file(
+        file, label,
+        {"lesson", kMaxLessonFileBytes, "kMaxLessonFileBytes in shadelab/course/lesson.h"});
+    return parse_lesson(text, label, file.parent_path(), check);
 }
 
 std::vector<std::filesystem::path> list_lessons(const std::filesystem::path& dir) {

@@ -215,7 +215,8 @@ void pose_pixel(QuestionInstance& q, const std::string& place) {
 // [SECTION] Posing
 // ------------------------------------------------------------------------------------------
 
-QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t attempt) {
+QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t attempt,
+                      Rendered* same_state) {
     const Step& s = lesson.steps.at(step);
     const std::string place = lesson.file + ": /steps/" + std::to_string(step) + "/question";
     if (!s.question) throw InputError(ErrorCode::BadArgument, place, "the step asks no question");
@@ -230,7 +231,10 @@ QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t atte
         q.prompt.ja += "（" + q.drawn + "）";
         q.prompt.en += " (" + q.drawn + ")";
     }
-    q.rendered = render_state(q.state);
+    if (same_state && !q.question.random)
+        q.rendered = std::move(*same_state);
+    else
+        q.rendered = render_state(q.state);
     if (s.target) q.record = find_step(q.rendered.trace, *s.target, place);
     switch (q.question.kind) {
         case QuestionKind::Number:

@@ -9,19 +9,20 @@
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <vector>
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "shadelab/error.h"
+#include "shadelab/formats/json_reader.h"
 #include "shadelab/formats/output_file.h"
+#include "shadelab/formats/read_file.h"
 
 namespace shadelab::course {
 
@@ -39,21 +40,20 @@ fs::path progress_file() {
 
 namespace {
 
+constexpr std::size_t kMaxProgressJsonDepth = 8;
+
 // The file's JSON document, or none when there is no file yet; `label` names it in errors.
 std::optional<json> read_document(const fs::path& file, const std::string& label) {
     std::error_code ec;
     if (file.empty() || !fs::exists(file, ec)) return std::nullopt;
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(ErrorCode::MissingFile, label, "cannot read the progress file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (text.str().size() > (1u << 20))
-        throw InputError(ErrorCode::LimitExceeded, label, "progress file larger than 1 MiB");
-    try {
-        return json::parse(text.str());
-    } catch (const json::exception& e) {
-        throw InputError(ErrorCode::ParseError, label, std::string("not JSON: ") + e.what());
-    }
+    // A regular file only, of bounded size: a progress file linked to /dev/zero is refused at
+    // once (it used to be read without end), a directory is named as one.
+    const std::string text = formats::read_whole_file(
+        file, label,
+        {"progress", kMaxProgressFileBytes, "kMaxProgressFileBytes in shadelab/course/progress.h"});
+    // Nesting bounded before anything recursive reads it: the file needs 3 levels.
+    return formats::json_reader::parse_json(
+        text, label, {kMaxProgressJsonDepth, "kMaxProgressJsonDepth in progress.cpp"});
 }
 
 // The progress a document holds, checked key by key (keys this build does not know are
@@ -148,6 +148,12 @@ Progress update_lessons(const fs::path& file, const std::vector<std::string>& id
                          "cannot create the directory: " + ec.message());
     const FileLock lock(file.string() + ".lock");
     const std::string label = file.string();
+    // A file its owner made read-only is not replaced (a rename would do it silently).
+    struct stat st {};
+    if (::stat(file.c_str(), &st) == 0 && S_ISREG(st.st_mode) && (st.st_mode & S_IWUSR) == 0)
+        throw InputError(ErrorCode::MissingFile, label,
+                         "the progress file is read-only (its owner may not write it): not "
+                         "saved, left as it is");
     json doc = read_document(file, label)
                    .value_or(json{{"shadelab_progress", kProgressFormatVersion},
                                   {"lessons", json::object()}});
@@ -160,7 +166,16 @@ Progress update_lessons(const fs::path& file, const std::vector<std::string>& id
         else
             put_lesson(doc["lessons"][id], it->second);
     }
-    formats::write_output_file(file, doc.dump(1) + "\n");
+    const std::string text = doc.dump(1) + "\n";
+    // Never a file its own reader refuses: a lesson's entry is small (kMaxLessonIdBytes), so
+    // only thousands of lessons could reach the limit, and then the file is kept as it was.
+    if (text.size() > kMaxProgressFileBytes)
+        throw InputError(
+            ErrorCode::LimitExceeded, label,
+            "the progress would grow to " + std::to_string(text.size()) +
+                " bytes, more than its reader takes (" + std::to_string(kMaxProgressFileBytes) +
+                ", kMaxProgressFileBytes in shadelab/course/progress.h); kept as it was");
+    formats::write_output_file(file, text);
     return progress_of(doc, label);
 }
 

@@ -1,6 +1,9 @@
 // The state of a lesson's scene at a step (every `set` of the steps up to it applied, in the
 // shading mode then in force, with the lesson's trace options) and its traced render.
 #include "shadelab/course/lesson.h"
+
+#include <atomic>
+
 #include "shadelab/error.h"
 
 namespace shadelab::course {
@@ -63,7 +66,23 @@ StepState state_at(const Lesson& lesson, std::size_t step) {
     return st;
 }
 
+namespace {
+std::atomic<std::uint64_t> renders{0};
+}  // namespace
+
+std::size_t state_origin(const Lesson& lesson, std::size_t step) {
+    while (step > 0 && step < lesson.steps.size() && lesson.steps[step].set == Parameters{} &&
+           !lesson.steps[step].shading)
+        --step;
+    return step;
+}
+
+std::uint64_t render_state_count() {
+    return renders.load();
+}
+
 Rendered render_state(const StepState& state) {
+    renders.fetch_add(1);
     Rendered r;
     TraceRecorder recorder(r.trace, state.trace);
     r.stats = render(state.scene, state.options, r.image, recorder);

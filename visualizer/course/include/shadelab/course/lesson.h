@@ -32,6 +32,10 @@ inline constexpr int kLessonFormatVersion = 1;  // the newest "shadelab_lesson" 
 inline constexpr std::uintmax_t kMaxLessonFileBytes = 4u << 20;  // 4 MiB of JSON
 inline constexpr std::size_t kMaxLessonJsonDepth = 32;           // nested arrays and objects
 inline constexpr std::size_t kMaxLessonSteps = 256;
+// The longest lesson id: the progress file keeps one entry per id, and each entry stays small
+// (its id, at most kMaxLessonSteps steps answered and attempts), so no lesson can make the
+// file outgrow its reader (progress.h, kMaxProgressFileBytes).
+inline constexpr std::size_t kMaxLessonIdBytes = 255;
 
 // A text in both languages of the project. Both are required in a lesson file.
 struct Text {
@@ -56,6 +60,8 @@ struct Parameters {
     std::optional<glm::vec3> light_position;
     std::optional<glm::vec3> L_p;
     std::optional<bool> shadows;  // the render's shadows on or off
+
+    bool operator==(const Parameters&) const = default;  // every field, so a new one counts
 };
 
 // What a step shows beside its narration.
@@ -164,7 +170,7 @@ struct TraceSettings {
 
 struct Lesson {
     std::string file;  // as given, for messages
-    std::string id;    // the file's stem unless given
+    std::string id;    // the file's stem unless given (bytes not UTF-8 as %XX)
     std::string section;
     Text title, summary;
     std::string scene_label;  // the scene's file, or "FILE: /scene" when inline
@@ -195,6 +201,12 @@ struct Rendered {
     RenderStats stats;
 };
 Rendered render_state(const StepState& state);
+// The first step whose state step `step` shares: a step that sets nothing and keeps the shading
+// is in the state of the step before it, so both have one render (the lesson check renders
+// such a run of steps once).
+std::size_t state_origin(const Lesson& lesson, std::size_t step);
+// How many renders render_state has made in this process (what a test of the sharing counts).
+std::uint64_t render_state_count();
 
 // Reads a lesson file, loads its scene (relative to the lesson's directory), and checks
 // every step against the render of its state: each target must exist in the scene and in

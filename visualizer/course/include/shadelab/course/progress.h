@@ -20,6 +20,9 @@
 namespace shadelab::course {
 
 inline constexpr int kProgressFormatVersion = 1;
+// The largest progress file read, and written: a writer never leaves a file its reader would
+// refuse. One lesson's entry takes at most a few kilobytes (kMaxLessonIdBytes, kMaxLessonSteps).
+inline constexpr std::uintmax_t kMaxProgressFileBytes = std::uintmax_t(4) << 20;  // 4 MiB
 
 struct LessonProgress {
     std::size_t step = 0;            // the last step reached (0-based)

@@ -45,7 +45,11 @@ struct QuestionInstance {
 // Poses the question of `step` (which must have one). `attempt` 0 is the question as written
 // (its seed); 1, 2, … draw new random parameters. Throws InputError when the answer cannot be
 // read (the step's place in the file and why).
-QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t attempt = 0);
+// `same_state`, when given, is the render of the step's state (state_origin's), which a question
+// without random parameters takes instead of rendering it again (it is moved into the
+// instance's `rendered`; move it back to keep it).
+QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t attempt = 0,
+                      Rendered* same_state = nullptr);
 
 struct Feedback {
     bool correct = false;
@@ -54,8 +58,9 @@ struct Feedback {
 };
 
 // Grades an answer typed by the student: a number ("0.42"), a choice (its id or its
-// 1-based number), a pixel ("x,y"). Throws InputError(BadArgument) for text that is not an
-// answer of the question's kind.
+// 1-based number), a pixel ("x,y"), in ASCII or as a Japanese input method types it
+// (full-width "０．４２", "１２，３４", "−0.5"; spaces around it ignored). Throws
+// InputError(BadArgument) for text that is not an answer of the question's kind.
 Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang);
 
 // The expected answer as the student would type it ("0.860", "v2", "25,19").
