@@ -60,3 +60,40 @@ TEST_CASE("A piece wider than the line is cut between characters; empty gives no
     CHECK(wrap("   ", 10.0f).empty());
     CHECK(wrap("a b", 100.0f) == std::vector<std::string>{"a b"});
 }
+
+TEST_CASE("Wrapping is linear: a long unbreakable run and 900 000 combining marks", "[app][wrap]") {
+    // The work is counted as the bytes handed to the measure: a few per byte of text. (It
+    // was quadratic: every cut of a long piece measured every prefix of what was left, and
+    // an atom of zero-width marks was measured again whole for each mark.)
+    std::size_t measured = 0, calls = 0;
+    bool marks_have_width = true;
+    const MeasureText counting = [&](std::string_view s) {
+        measured += s.size();
+        ++calls;
+        float w = columns(s);
+        if (!marks_have_width)  // a font whose combining marks take no room
+            for (char c : s) w -= c == '\xcc' ? 1.0f : 0.0f;
+        return w;
+    };
+    const std::string run(100000, '7');
+    const auto lines = wrap_text(run, 40.0f, counting);
+    REQUIRE(lines.size() == 2500);
+    CHECK(lines.front() == std::string(40, '7'));
+    REQUIRE(measured <= 3 * run.size());
+    // "e" and 900 000 combining acute accents (U+0301, two bytes each, no width): one atom
+    // whose width never grows past the line.
+    std::string marks = "e";
+    for (int i = 0; i < 900000; ++i) marks += "\xcc\x81";
+    measured = calls = 0;
+    marks_have_width = false;
+    const auto one = wrap_text("a " + marks + " b", 40.0f, counting);
+    CHECK(one.size() == 1);
+    CHECK(measured <= 3 * marks.size());
+    CHECK(calls <= 8);
+    // The same when it is wider than the line: a font whose marks take a column each.
+    measured = calls = 0;
+    marks_have_width = true;
+    const auto cut = wrap_text(marks, 1000.0f, counting);
+    CHECK(cut.size() == 901);  // 1 + 900 000 units, 1000 a line
+    CHECK(measured <= 3 * marks.size());
+}

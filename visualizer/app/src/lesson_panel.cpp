@@ -20,7 +20,12 @@ void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& 
     LessonSession next;
     next.lesson = course::load_lesson(file);
     next.progress_path = progress_path;
-    if (!progress_path.empty()) next.progress = course::read_progress(progress_path);
+    try {
+        if (!progress_path.empty()) next.progress = course::read_progress(progress_path);
+    } catch (const InputError& e) {
+        next.progress_problem = std::string("progress not read: ") + e.what();
+        next.progress_path.clear();  // never written over what could not be read
+    }
     // Resume where the student was: every step up to the one reached is revealed.
     if (auto it = next.progress.lessons.find(next.lesson->id); it != next.progress.lessons.end())
         next.reached = std::min(it->second.step, next.lesson->steps.size() - 1);
@@ -71,8 +76,13 @@ void show_view(LessonSession& s, const course::Step& st, PlayerUi& ui) {
 // The shown lesson's entry merged into the file as it is now (another lesson answered on the
 // command line meanwhile stays), and the progress read back with it.
 void save(LessonSession& s) {
-    if (!s.progress_path.empty())
+    if (s.progress_path.empty()) return;
+    try {
         s.progress = course::save_progress(s.progress_path, s.progress, s.lesson->id);
+        s.progress_problem.clear();
+    } catch (const InputError& e) {  // the answer counts in the window all the same
+        s.progress_problem = std::string("progress not saved: ") + e.what();
+    }
 }
 
 // Whether a question's random parameters change the scene (not only the angles of a
@@ -385,6 +395,7 @@ void draw_lesson(AppState& a) {
         wrapped(pick(lang, "答えると次のステップに進めます", "Answer the question to go on"), kDim);
     ImGui::Text("%s %s", pick(lang, "正解:", "Answered right:"),
                 course::summary(s.progress, l).c_str());
+    if (!s.progress_problem.empty()) wrapped(s.progress_problem, colour_of(kFeedbackWrong));
     if (!s.message.empty()) wrapped(s.message, colour_of(kFeedbackWrong));
     ImGui::End();
 }

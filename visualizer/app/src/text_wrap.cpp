@@ -91,34 +91,57 @@ std::vector<std::string_view> atoms_of(std::string_view text) {
 
 }  // namespace
 
+// Linear in the text: each atom is measured once (and once without its trailing spaces), a
+// line's width is the sum of its atoms', and a piece wider than the line is cut by summing
+// its characters' widths, never by measuring every prefix again. (The widths of ImGui's text
+// add up: CalcTextSize sums the glyphs' advances.) 100 000 characters without a break, or
+// 900 000 combining marks, cost a few measurements per character, not one per pair.
 std::vector<std::string> wrap_text(std::string_view text, float width, const MeasureText& measure) {
     std::vector<std::string> lines;
-    std::string line;
+    std::string_view line;  // the line so far, a piece of `text` (leading spaces dropped)
+    float line_width = 0;   // its width, trailing spaces included
     auto flush = [&] {
         const std::string_view t = trim(line);
         if (!t.empty()) lines.emplace_back(t);
-        line.clear();
+        line = {};
+        line_width = 0;
+    };
+    auto trim_back = [](std::string_view s) {
+        while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+        return s;
     };
     for (std::string_view atom : atoms_of(text)) {
-        if (line.empty() || trim(line).empty()) {
-            line = std::string(atom);
-        } else if (measure(trim(line + std::string(atom))) <= width) {
-            line += atom;
+        const std::string_view word = trim_back(atom);
+        const float word_width = measure(word);
+        const float atom_width = word.size() == atom.size() ? word_width : measure(atom);
+        if (!trim(line).empty() && line_width + word_width <= width) {
+            line =
+                std::string_view(line.data(), std::size_t(atom.data() + atom.size() - line.data()));
+            line_width += atom_width;
             continue;
-        } else {
-            flush();
-            line = std::string(atom);
         }
-        // A piece wider than the whole line: cut it between characters.
-        while (measure(trim(line)) > width) {
-            const std::string_view t = trim(line);
-            const std::vector<CodePoint> cps = decode(t);
-            std::size_t fit = 1;
-            while (fit < cps.size() && measure(t.substr(0, cps[fit].end)) <= width) ++fit;
-            if (fit >= cps.size()) break;
-            lines.emplace_back(t.substr(0, cps[fit - 1].end));
-            line = std::string(t.substr(cps[fit - 1].end));
+        if (!trim(line).empty()) flush();
+        // The atom starts a line: its leading spaces are dropped.
+        std::string_view piece = atom;
+        while (!piece.empty() && piece.front() == ' ') piece.remove_prefix(1);
+        line = piece;
+        line_width = piece.size() == atom.size() ? atom_width : measure(piece);
+        const std::string_view t = trim(piece);
+        if (t.empty() || (piece.size() == atom.size() ? word_width : measure(t)) <= width) continue;
+        // A piece wider than the whole line: cut it between characters (at least one a line).
+        std::size_t start = 0;
+        float used = 0;
+        for (const CodePoint& cp : decode(t)) {
+            const float w = measure(t.substr(cp.begin, cp.end - cp.begin));
+            if (cp.begin > start && used + w > width) {
+                lines.emplace_back(t.substr(start, cp.begin - start));
+                start = cp.begin;
+                used = 0;
+            }
+            used += w;
         }
+        line = piece.substr(start);  // the last part, with the piece's trailing spaces
+        line_width = used + (piece.size() > t.size() ? measure(piece.substr(t.size())) : 0.0f);
     }
     flush();
     return lines;

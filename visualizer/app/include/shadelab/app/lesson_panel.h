@@ -36,12 +36,17 @@ struct LessonSession {
     std::filesystem::path progress_path;  // empty: progress is not saved
     course::Progress progress;
     std::array<char, 64> answer{};
-    std::string message;       // the last error
+    std::string message;  // the last error
+    // Why the progress file could not be read or written (empty: it was); the lesson goes on
+    // without it, and the panel says so.
+    std::string progress_problem;
     bool set_compare = false;  // the shown step put the player on the comparison view
 };
 
 // Loads the lesson (throws InputError naming the file), reads the progress from
-// `progress_path` (empty: none), and applies the first step to the player.
+// `progress_path` (empty: none), and applies the first step to the player. A progress file
+// that cannot be read does not keep the lesson from opening: its problem is kept in
+// `progress_problem`, and the progress is not written over it.
 void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player,
                  const std::filesystem::path& progress_path);
 // Applies step k (clamped to the steps revealed) to the player and poses its question, with
