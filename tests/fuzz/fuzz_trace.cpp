@@ -17,8 +17,12 @@
 
 namespace {
 
+// The file's checksum: FNV-1a from the standard basis in version 4, from the basis with its
+// last digit lost in versions 2 and 3 (docs/trace-format.md, "Checksum").
 std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
-    std::uint64_t h = 1469598103934665603ull;
+    std::uint32_t version = 0;
+    std::memcpy(&version, p + 8, 4);
+    std::uint64_t h = version >= 4 ? 14695981039346656037ull : 1469598103934665603ull;
     for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
     return h;
 }
