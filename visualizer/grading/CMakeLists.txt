@@ -14,7 +14,9 @@ set(SHADELAB_EXERCISES_PACKAGE_DIR ${PROJECT_BINARY_DIR}/exercises-package)
 add_library(shadelab_grading STATIC
     src/results.cpp
     src/subprocess.cpp
+    src/sandbox.cpp
     src/exercise_list.cpp
+    src/source_check.cpp
     src/student_build.cpp
     src/student_grade.cpp
 )
@@ -34,6 +36,8 @@ set_target_properties(shadelab_grader PROPERTIES OUTPUT_NAME shadelab-grader)
 target_link_libraries(shadelab_grader PRIVATE shadelab::grading shadelab::algorithms
                       shadelab::formats Catch2::Catch2 ${CMAKE_DL_LIBS} shadelab_warnings)
 target_compile_definitions(shadelab_grader PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Stripped: no symbol table that leads a student's code to the reference functions.
+target_link_options(shadelab_grader PRIVATE -s)
 
 # The package in the build tree: find_package(ShadeLabExercises) with
 # ShadeLabExercises_DIR=<build>/exercises-package (`shadelab grade` passes it). A student's

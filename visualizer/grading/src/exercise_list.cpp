@@ -17,6 +17,10 @@ std::string to_json(const ExerciseEntry& entry) {
     j["title_en"] = entry.title_en;
     j["title_ja"] = entry.title_ja;
     j["points"] = entry.points;
+    j["checks"] = nlohmann::ordered_json::array();
+    for (const CheckEntry& c : entry.checks)
+        j["checks"].push_back({{"id", c.id}, {"points", c.points}});
+    j["functions"] = entry.functions;
     return j.dump();
 }
 
@@ -30,9 +34,22 @@ std::vector<ExerciseEntry> exercise_list_from_json(const std::string& text) {
             return j.contains(key) && j[key].is_string() ? j[key].get<std::string>()
                                                          : std::string();
         };
-        ExerciseEntry e{text_of("name"), text_of("starter"), text_of("title_en"),
-                        text_of("title_ja"), 0.0};
+        ExerciseEntry e{text_of("name"),
+                        text_of("starter"),
+                        text_of("title_en"),
+                        text_of("title_ja"),
+                        0.0,
+                        {},
+                        {}};
         if (j.contains("points") && j["points"].is_number()) e.points = j["points"].get<double>();
+        if (j.contains("checks") && j["checks"].is_array())
+            for (const nlohmann::json& c : j["checks"])
+                if (c.is_object() && c.contains("id") && c["id"].is_string() &&
+                    c.contains("points") && c["points"].is_number())
+                    e.checks.push_back({c["id"].get<std::string>(), c["points"].get<double>()});
+        if (j.contains("functions") && j["functions"].is_array())
+            for (const nlohmann::json& f : j["functions"])
+                if (f.is_string()) e.functions.push_back(f.get<std::string>());
         if (!e.name.empty()) list.push_back(e);
     }
     return list;

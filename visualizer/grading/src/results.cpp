@@ -130,9 +130,13 @@ std::string to_json(const ExerciseResult& r) {
                           {"max_points", c.max_points},
                           {"status", to_string(c.status)},
                           {"output", valid_utf8(c.output)},
-                          {"seconds", c.seconds}});
+                          {"seconds", c.seconds},
+                          {"id", valid_utf8(c.id)}});
     }
-    const json j = {{"exercise", r.exercise}, {"title", valid_utf8(r.title)}, {"checks", checks}};
+    const json j = {{"exercise", r.exercise},
+                    {"title", valid_utf8(r.title)},
+                    {"checks", checks},
+                    {"sandbox", valid_utf8(r.sandbox)}};
     return j.dump(2) + "\n";
 }
 
@@ -154,8 +158,10 @@ ExerciseResult exercise_result_from_json(const std::string& text) {
         check.status = check_status_from(field<std::string>(c, "status", where));
         check.output = field<std::string>(c, "output", where);
         check.seconds = field<double>(c, "seconds", where);
+        if (c.contains("id")) check.id = field<std::string>(c, "id", where);
         r.checks.push_back(std::move(check));
     }
+    if (j.contains("sandbox")) r.sandbox = field<std::string>(j, "sandbox", "");
     return r;
 }
 

@@ -2,6 +2,7 @@
 #include "shadelab/grading/student_grade.h"
 
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -28,14 +29,42 @@ ExerciseResult not_built(const ExerciseEntry& e, Language lang, const std::strin
     return r;
 }
 
+// The grader's results checked against its own list of e's checks: the same exercise, the
+// same checks in the same order with the same points, each scored all or nothing. Throws
+// std::runtime_error naming what differs.
+void validate(const ExerciseResult& r, const ExerciseEntry& e) {
+    if (r.exercise != e.name)
+        throw std::runtime_error("results for \"" + r.exercise + "\", not \"" + e.name + "\"");
+    if (r.checks.size() != e.checks.size())
+        throw std::runtime_error(std::to_string(r.checks.size()) + " checks, not " +
+                                 std::to_string(e.checks.size()));
+    for (std::size_t i = 0; i < r.checks.size(); ++i) {
+        const CheckResult& c = r.checks[i];
+        const CheckEntry& want = e.checks[i];
+        const std::string where = "check " + std::to_string(i + 1) + " (" + want.id + ")";
+        if (c.id != want.id) throw std::runtime_error(where + " is named \"" + c.id + "\"");
+        if (c.max_points != want.points)
+            throw std::runtime_error(where + " is worth " + std::to_string(c.max_points));
+        const bool passed = c.status == CheckStatus::Passed;
+        if (c.points != (passed ? want.points : 0.0))
+            throw std::runtime_error(where + " scores " + std::to_string(c.points) + " of " +
+                                     std::to_string(want.points) + " (" + to_string(c.status) +
+                                     ")");
+    }
+}
+
+std::string limit_text(double seconds) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", seconds);
+    return limit;
+}
+
 }  // namespace
 
 ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& e,
                                       const StudentGrading& how) {
-    const ModuleBuild built = build_exercise_module(dir, e, how.lang);
+    const ModuleBuild built = build_exercise_module(dir, e, how.lang, how.build_time_limit);
     if (!built.error.empty()) return not_built(e, how.lang, built.error);
-    char limit[32];
-    std::snprintf(limit, sizeof limit, "%g", how.time_limit);
     std::vector<std::string> grader = {grader_path(),
                                        "--exercise",
                                        e.name,
@@ -44,21 +73,42 @@ ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& 
                                        "--lang",
                                        std::string(to_string(how.lang)),
                                        "--time-limit",
-                                       limit};
+                                       limit_text(how.time_limit)};
     if (!how.images.empty()) {
         std::error_code ec;
         fs::create_directories(how.images, ec);
         grader.insert(grader.end(), {"--images", how.images});
     }
-    std::string json;
-    const int code = run_program(grader, json);
+    // The grader's whole run: its checks' limits and the module's loading, with room to spare.
+    SubprocessOptions options;
+    options.capture_stderr = false;
+    options.time_limit = double(e.checks.size() + 1) * (how.time_limit + 2.0) + 20.0;
+    options.max_output = std::size_t(4) << 20;
+    const SubprocessResult run = run_subprocess(grader, options);
+    const std::string grader_fault = pick(
+        how.lang, "The grader itself failed (a fault of ShadeLab's grader, not of your file): ",
+        "採点プログラム自身が失敗しました (あなたのファイルではなく ShadeLab "
+        "の採点プログラムの不具合): ");
+    if (run.timed_out)
+        return not_built(e, how.lang,
+                         grader_fault + pick(how.lang, "it ran past its limit of ", "制限時間 ") +
+                             limit_text(options.time_limit) + pick(how.lang, " s", " 秒を超えた"));
+    if (run.signaled())
+        return not_built(e, how.lang,
+                         grader_fault + pick(how.lang, "it died on signal ", "シグナルで終了: ") +
+                             std::to_string(run.signal()) + " (" + strsignal(run.signal()) + ")");
+    if (run.shell_status() != 0)
+        return not_built(e, how.lang,
+                         grader_fault + pick(how.lang, "exit status ", "終了ステータス ") +
+                             std::to_string(run.shell_status()));
     try {
-        if (code != 0) throw std::runtime_error(json);
-        return exercise_result_from_json(json);
+        ExerciseResult r = exercise_result_from_json(run.output);
+        validate(r, e);
+        return r;
     } catch (const std::exception& error) {
         return not_built(e, how.lang,
-                         pick(how.lang, "the grader could not load the module: ",
-                              "採点プログラムがモジュールを読み込めなかった: ") +
+                         grader_fault +
+                             pick(how.lang, "its results are not valid: ", "結果が正しくない: ") +
                              error.what());
     }
 }

@@ -10,12 +10,19 @@
 
 namespace shadelab::exercises {
 
+struct CheckEntry {
+    std::string id;  // its name in English, e.g. "hand-worked cases"
+    double points = 0.0;
+};
 struct ExerciseEntry {
     std::string name, starter, title_en, title_ja;
     double points = 0.0;  // the sum of its checks' points
+    std::vector<CheckEntry> checks;
+    std::vector<std::string> functions;  // the student's functions, as the starter names them
 };
 
-// One line of --list: {"name": …, "starter": …, "title_en": …, "title_ja": …, "points": …}.
+// One line of --list: {"name": …, "starter": …, "title_en": …, "title_ja": …, "points": …,
+// "checks": [{"id": …, "points": …}, …], "functions": […]}.
 std::string to_json(const ExerciseEntry& entry);
 // The entries of --list's output. A line that is not such an object (a warning the grader
 // printed on its standard error) is passed over.

@@ -20,17 +20,19 @@ const char* to_string(CheckStatus s);
 CheckStatus check_status_from(const std::string& name);  // "passed" … ; Error when unknown
 
 struct CheckResult {
-    std::string name;  // "hand-worked cases"
+    std::string name;  // "hand-worked cases", in the chosen language
     double points = 0.0, max_points = 0.0;
     CheckStatus status = CheckStatus::Error;
     std::string output;  // the feedback: expected, got, where, hint
     double seconds = 0.0;
+    std::string id;  // the check's own name in the grader's list (English); empty: none
 };
 
 struct ExerciseResult {
     std::string exercise;  // the folder name, e.g. "edge_I"
     std::string title;     // one line, in the chosen language
     std::vector<CheckResult> checks;
+    std::string sandbox;  // what the student's code ran in (sandbox.h); empty: not said
     double points() const;
     double max_points() const;
 };

@@ -1,7 +1,8 @@
 // A child process whose output is read through a pipe: a program run with its arguments (no
 // shell), or a function of this program run in a fork. The one way the grading module runs
 // anything: the student's build (cmake), the grader run by the command line, and each check
-// the grader runs in a process of its own with a time limit.
+// the grader runs in a process of its own with a time limit, in a sandbox (sandbox.h), its
+// verdict on a channel of its own that the student's code is not told of.
 #pragma once
 
 #include <cstddef>
@@ -9,7 +10,21 @@
 #include <string>
 #include <vector>
 
+#include "shadelab/grading/sandbox.h"
+
 namespace shadelab::exercises {
+
+// Where a check writes its verdict: a pipe at a descriptor number drawn at random, and a
+// random token that must begin what is written. The student's code, in the same process, is
+// told neither; whatever ends the process without the grader's own write (exit(0), _exit(0),
+// a signal) leaves no verdict.
+struct VerdictChannel {
+    int fd = -1;
+    std::string token;
+    SandboxEntered sandbox;  // what the sandbox gave (notes, where the scratch directory is)
+};
+// Writes the token, a newline and `text` to the channel (once, at the end of a check).
+void write_verdict(const VerdictChannel& channel, const std::string& text);
 
 struct SubprocessOptions {
     // Seconds the child may run; 0: no limit. With a limit the child runs in a process group
@@ -18,6 +33,12 @@ struct SubprocessOptions {
     double time_limit = 0.0;
     std::size_t max_output = 0;  // bytes of output kept (the rest is read and dropped); 0: all
     bool capture_stderr = true;  // the child's standard error into `output` too, else inherited
+    // The child always starts with its standard input on /dev/null and every descriptor but
+    // its output (and the verdict channel) closed; with a time limit, in a group of its own
+    // that is killed as a whole when it ends, and any process it left behind is ended (this
+    // process adopts them: PR_SET_CHILD_SUBREAPER) before the result is returned.
+    SandboxLimits sandbox;
+    std::size_t max_verdict = 64 * 1024;  // bytes of the verdict kept
 };
 
 struct SubprocessResult {
@@ -28,6 +49,11 @@ struct SubprocessResult {
     std::string output;      // standard output (and error), at most max_output bytes
     bool truncated = false;  // more output came than max_output
     double seconds = 0.0;    // from just before the fork to the child's end
+    // The verdict channel (run_with_verdict): `verdict` is what followed the token, when the
+    // channel began with it; `verdict_given` says whether it did, `verdict_forged` whether
+    // something else was written there.
+    bool verdict_given = false, verdict_forged = false;
+    std::string verdict;
 
     bool exited() const;
     int exit_code() const;  // the exit status when exited(), else -1
@@ -46,6 +72,11 @@ SubprocessResult run_subprocess(const std::vector<std::string>& args,
 // stdio); nothing is exec'd, so the child has this process's state at the fork.
 SubprocessResult run_in_subprocess(const std::function<int()>& body,
                                    const SubprocessOptions& options = {});
+
+// Runs `body` in a forked child with a verdict channel (the child moves it to a descriptor
+// number of its own drawing and closes the rest but its output); `body` runs in the sandbox.
+SubprocessResult run_with_verdict(const std::function<int(const VerdictChannel&)>& body,
+                                  const SubprocessOptions& options = {});
 
 // A program run to its end, its standard output and error appended to `output`: the shell
 // status (the exit status, 128 + a signal, 127 when it could not be started).
