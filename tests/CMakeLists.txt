@@ -221,7 +221,28 @@ foreach(bind ${exercise_binds})
                           LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-output/starters)
     add_dependencies(tests_exercises starter_${name})
 endforeach()
+# Students' files that cheat or misbehave (exercises/students/*.cpp, each for edge_I with the
+# exercise's bind.cpp, or with a bind of its own when named own_bind_*).
+set(escape_file ${PROJECT_BINARY_DIR}/test-output/students/escaped.txt)
+set(escape_port 47231)
+file(GLOB student_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exercises/students/*.cpp)
+foreach(fixture ${student_fixtures})
+    get_filename_component(name ${fixture} NAME_WE)
+    if(name MATCHES "^own_bind_")
+        shadelab_test_module(student_${name} ${fixture})
+    else()
+        shadelab_test_module(student_${name} ${fixture}
+                             ${PROJECT_SOURCE_DIR}/lessons/exercises/edge_I/bind.cpp)
+    endif()
+    target_compile_definitions(student_${name} PRIVATE SHADELAB_ESCAPE_FILE="${escape_file}"
+                               SHADELAB_ESCAPE_PORT=${escape_port})
+    set_target_properties(student_${name} PROPERTIES OUTPUT_NAME ${name}
+                          LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-output/students)
+    add_dependencies(tests_exercises student_${name})
+endforeach()
 target_compile_definitions(tests_exercises PRIVATE
+    SHADELAB_STUDENTS="${PROJECT_BINARY_DIR}/test-output/students"
+    SHADELAB_ESCAPE_FILE="${escape_file}" SHADELAB_ESCAPE_PORT=${escape_port}
     SHADELAB_GRADER="$<TARGET_FILE:shadelab_grader>"
     SHADELAB_CANDIDATES="$<TARGET_FILE:exercise_candidates>"
     SHADELAB_STARTERS="${PROJECT_BINARY_DIR}/test-output/starters")

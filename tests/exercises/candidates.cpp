@@ -147,12 +147,38 @@ glm::vec3 mirror_N_p(glm::vec3 N_a, glm::vec3 N_b, SpanWeights w, glm::vec3 f) {
     return glm::length(N) > 0.0f ? glm::normalize(N) : f;
 }
 
-}  // namespace
+// --- the lecture's formulas, for the entries a variant does not get wrong: the grader
+// wants every entry of an exercise from the module ---
+glm::vec3 right_reflect(glm::vec3 N, glm::vec3 L) {
+    return 2.0f * glm::dot(N, L) * N - L;
+}
+float right_cos_n_alpha(float t, float a, float n) {
+    return t > 0.0f && a > 0.0f ? std::pow(a, n) : 0.0f;
+}
+glm::vec3 right_specular(glm::vec3 K_r, glm::vec3 L_p, float c) {
+    return K_r * L_p * c;
+}
+float right_K_t(float K_0, float K_1, float p, float c) {
+    return K_0 - (K_0 - K_1) * std::pow(1.0f - c, p);
+}
+glm::vec3 right_composite(float K_t, glm::vec3 L_b, glm::vec3 L_p) {
+    return K_t * L_b + (1.0f - K_t) * L_p;
+}
+EdgeWeights right_edge_weights(float y_1, float y_2, float y_p) {
+    return {(y_p - y_2) / (y_1 - y_2), (y_1 - y_p) / (y_1 - y_2)};
+}
+float right_edge_x(float x_1, float x_2, EdgeWeights w) {
+    return x_1 * w.w_1 + x_2 * w.w_2;
+}
+SpanWeights right_span_weights(float x_a, float x_b, float x_p) {
+    const float inv = 1.0f / (x_b - x_a);
+    return {(x_b - x_p) * inv, (x_p - x_a) * inv};
+}
+glm::vec3 right_span_I(glm::vec3 I_a, glm::vec3 I_b, SpanWeights w) {
+    return I_a * w.w_a + I_b * w.w_b;
+}
 
-extern "C" int shadelab_exercise_module(int abi, const char* exercise, const char* variant,
-                                        StepFunctions* t) {
-    if (abi != SHADELAB_EXERCISE_ABI) return 1;
-    const std::string e = exercise, v = variant;
+int variant_of(const std::string& e, const std::string& v, StepFunctions* t) {
     if (e == "face_normal" && v == "reversed") return t->face_normal = reversed_face, 0;
     if (e == "face_normal" && v == "unnormalised") return t->face_normal = unnormalised_face, 0;
     if (e == "face_normal" && v == "nan") return t->face_normal = nan_face, 0;
@@ -182,4 +208,36 @@ extern "C" int shadelab_exercise_module(int abi, const char* exercise, const cha
     if (e == "phong_normal" && v == "unnormalised") return t->phong_normal = unnormalised_N_p, 0;
     if (e == "phong_normal" && v == "mirror") return t->phong_normal = mirror_N_p, 0;
     return 1;  // no such variant
+}
+
+// The exercise's other entries, right.
+template <class F>
+void fill(F& entry, F right) {
+    if (!entry) entry = right;
+}
+void complete(const std::string& e, StepFunctions* t) {
+    if (e == "phong_specular") {
+        fill(t->reflect, right_reflect);
+        fill(t->cos_n_alpha, right_cos_n_alpha);
+        fill(t->specular, right_specular);
+    } else if (e == "transparency") {
+        fill(t->transmission, right_K_t);
+        fill(t->composite, right_composite);
+    } else if (e == "edge_x") {
+        fill(t->edge_weights, right_edge_weights);
+        fill(t->edge_x, right_edge_x);
+    } else if (e == "span_I") {
+        fill(t->span_weights, right_span_weights);
+        fill(t->span_I, right_span_I);
+    }
+}
+
+}  // namespace
+
+extern "C" int shadelab_exercise_module(int abi, const char* exercise, const char* variant,
+                                        StepFunctions* t) {
+    if (abi != SHADELAB_EXERCISE_ABI) return 1;
+    const int found = variant_of(exercise, variant, t);
+    if (found == 0) complete(exercise, t);
+    return found;
 }

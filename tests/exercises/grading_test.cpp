@@ -243,8 +243,8 @@ std::vector<ExerciseResult> sample_results() {
     odd.exercise = "face_normal";
     odd.title = "odd <text> & \"quotes\"";
     odd.checks.push_back({"build", 0.0, 10.0, CheckStatus::NotBuilt,
-                          "error: expected ';' before '}' <&> \x01\xff", 0.0});
-    odd.checks.push_back({"timed", 0.0, 2.0, CheckStatus::TimedOut, "loop", 1.5});
+                          "error: expected ';' before '}' <&> \x01\xff", 0.0, ""});
+    odd.checks.push_back({"timed", 0.0, 2.0, CheckStatus::TimedOut, "loop", 1.5, ""});
     results.push_back(odd);
     return results;
 }

@@ -79,7 +79,7 @@ TEST_CASE("The time limit ends the child and what it started, the output is boun
     SubprocessOptions bounded;
     bounded.max_output = 1000;
     const SubprocessResult big = run_subprocess({"head", "-c", "100000", "/dev/zero"}, bounded);
-    CHECK(big.exit_code() == 0);
+    CHECK(big.signal() == SIGPIPE);  // past the bound the pipe is closed: no endless reading
     CHECK(big.output.size() == 1000);
     CHECK(big.truncated);
     bounded.max_output = 100000;
@@ -96,9 +96,16 @@ TEST_CASE("A function run in a fork exits with what it returns", "[exercises]") 
 }
 
 TEST_CASE("The exercise list reads back as written, other lines passed over", "[exercises]") {
-    const ExerciseEntry odd{"odd", "odd.cpp", "a \"quoted\" \\ title", "日本語の題", 7.5};
+    const ExerciseEntry odd{"odd",
+                            "odd.cpp",
+                            "a \"quoted\" \\ title",
+                            "日本語の題",
+                            7.5,
+                            {{"hand-worked cases", 2.0}, {"edge cases", 5.5}},
+                            {"odd_x", "odd_y"}};
     const std::string text = "a warning on stderr\n" + to_json(odd) + "\n{\"starter\": \"x\"}\n" +
-                             to_json({"edge_I", "edge_I.cpp", "I_a", "I_a の式", 10.0}) + "\n";
+                             to_json({"edge_I", "edge_I.cpp", "I_a", "I_a の式", 10.0, {}, {}}) +
+                             "\n";
     const std::vector<ExerciseEntry> list = exercise_list_from_json(text);
     REQUIRE(list.size() == 2);
     CHECK(list[0].name == "odd");
@@ -106,6 +113,10 @@ TEST_CASE("The exercise list reads back as written, other lines passed over", "[
     CHECK(list[0].title_en == odd.title_en);
     CHECK(list[0].title_ja == odd.title_ja);
     CHECK(list[0].points == 7.5);
+    REQUIRE(list[0].checks.size() == 2);
+    CHECK(list[0].checks[1].id == "edge cases");
+    CHECK(list[0].checks[1].points == 5.5);
+    CHECK(list[0].functions == std::vector<std::string>{"odd_x", "odd_y"});
     CHECK(list[1].name == "edge_I");
     CHECK(list[1].points == 10.0);
     CHECK(find_entry(list, "edge_I", shadelab::Language::English).starter == "edge_I.cpp");

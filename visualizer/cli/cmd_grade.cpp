@@ -125,7 +125,7 @@ void run_start(const ExerciseArgs& a) {
 struct GradeArgs {
     std::vector<std::string> exercises;
     std::string dir = "my-exercises", format = "text", out, lang, images;
-    double time_limit = 10.0;
+    double time_limit = 10.0, build_time_limit = 300.0;
 };
 
 // The file written: --out, else (gradescope, junit) results.json or results.xml; none for a
@@ -155,8 +155,8 @@ void run_grade(const GradeArgs& a) {
     // The score table or the results may replace none of the student's files.
     note_student_sources(a.dir);
     formats::refuse_overwriting_input(output_of(a), "--out");
-    exercises::configure_exercises(dir, lang);
-    const exercises::StudentGrading how{lang, a.time_limit, a.images};
+    exercises::configure_exercises(dir, lang, a.build_time_limit);
+    const exercises::StudentGrading how{lang, a.time_limit, a.images, a.build_time_limit};
     std::vector<ExerciseResult> results;
     for (const ExerciseEntry* e : chosen)
         results.push_back(exercises::grade_student_exercise(dir, *e, how));
@@ -198,6 +198,9 @@ void add_grade_command(CLI::App& app) {
                     "differing pixels side by side");
     cmd->add_option("--time-limit", args->time_limit, "Seconds each check may run (default 10)")
         ->check(CLI::Range(0.1, 600.0));
+    cmd->add_option("--build-time-limit", args->build_time_limit,
+                    "Seconds configuring or building each file may take (default 300)")
+        ->check(CLI::Range(1.0, 3600.0));
     add_lang_option(cmd, args->lang);
     cmd->callback([args] { run_grade(*args); });
 }

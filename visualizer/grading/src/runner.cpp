@@ -327,6 +327,12 @@ CheckResult without_verdict(const SubprocessResult& run, double time_limit, bool
             say("The check ran longer than the time limit of ", "チェックが制限時間 ") +
             limit_text(time_limit) + say(" s and was stopped", " 秒を超えたので止めました") + when +
             say(": does your function loop forever?", "。関数が無限ループしていませんか?");
+    } else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGPIPE) {
+        result.status = CheckStatus::Crashed;
+        result.output = say("Your code printed more than the grader reads (",
+                            "コードの出力が採点プログラムの読む量 (") +
+                        std::to_string(kMaxOutput / 1024) +
+                        say(" KiB) and was stopped", " KiB) を超えたので止めました") + when + ".";
     } else if (WIFSIGNALED(status) || asan_segv) {
         result.status = CheckStatus::Crashed;
         result.output =
@@ -409,8 +415,14 @@ CheckResult run_check(const Catch::TestCaseInfo& info, const Grading& g, const c
             Catch::Session session;
             int code = session.applyCommandLine(4, args);
             if (code == 0) code = session.run();
-            write_verdict(channel,
-                          std::string(code == 0 ? "passed" : "failed") + "\n" + feedback());
+            // The pictures are named where they will be once moved out of the scratch directory.
+            std::string text = feedback();
+            const std::string from = (scratch / "").string(), to = g.images + "/";
+            for (std::size_t at = 0;
+                 !g.images.empty() && (at = text.find(from, at)) != std::string::npos;
+                 at += to.size())
+                text.replace(at, from.size(), to);
+            write_verdict(channel, std::string(code == 0 ? "passed" : "failed") + "\n" + text);
             return 0;
         },
         check_options(g));

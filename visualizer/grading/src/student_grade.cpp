@@ -29,10 +29,15 @@ ExerciseResult not_built(const ExerciseEntry& e, Language lang, const std::strin
     return r;
 }
 
-// The grader's results checked against its own list of e's checks: the same exercise, the
-// same checks in the same order with the same points, each scored all or nothing. Throws
-// std::runtime_error naming what differs.
-void validate(const ExerciseResult& r, const ExerciseEntry& e) {
+std::string limit_text(double seconds) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", seconds);
+    return limit;
+}
+
+}  // namespace
+
+void check_against_list(const ExerciseResult& r, const ExerciseEntry& e) {
     if (r.exercise != e.name)
         throw std::runtime_error("results for \"" + r.exercise + "\", not \"" + e.name + "\"");
     if (r.checks.size() != e.checks.size())
@@ -44,22 +49,13 @@ void validate(const ExerciseResult& r, const ExerciseEntry& e) {
         const std::string where = "check " + std::to_string(i + 1) + " (" + want.id + ")";
         if (c.id != want.id) throw std::runtime_error(where + " is named \"" + c.id + "\"");
         if (c.max_points != want.points)
-            throw std::runtime_error(where + " is worth " + std::to_string(c.max_points));
+            throw std::runtime_error(where + " is worth " + limit_text(c.max_points));
         const bool passed = c.status == CheckStatus::Passed;
         if (c.points != (passed ? want.points : 0.0))
-            throw std::runtime_error(where + " scores " + std::to_string(c.points) + " of " +
-                                     std::to_string(want.points) + " (" + to_string(c.status) +
-                                     ")");
+            throw std::runtime_error(where + " scores " + limit_text(c.points) + " of " +
+                                     limit_text(want.points) + " (" + to_string(c.status) + ")");
     }
 }
-
-std::string limit_text(double seconds) {
-    char limit[32];
-    std::snprintf(limit, sizeof limit, "%g", seconds);
-    return limit;
-}
-
-}  // namespace
 
 ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& e,
                                       const StudentGrading& how) {
@@ -103,7 +99,7 @@ ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& 
                              std::to_string(run.shell_status()));
     try {
         ExerciseResult r = exercise_result_from_json(run.output);
-        validate(r, e);
+        check_against_list(r, e);
         return r;
     } catch (const std::exception& error) {
         return not_built(e, how.lang,

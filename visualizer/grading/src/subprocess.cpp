@@ -132,6 +132,8 @@ bool read_some(Stream& s) {
             if (keep > room) keep = room, *s.truncated = true;
         }
         s.text->append(buffer, keep);
+        // Past the bound the stream is closed: a writer that goes on gets EPIPE (SIGPIPE).
+        if (keep < std::size_t(n)) return false;
     }
     return true;
 }

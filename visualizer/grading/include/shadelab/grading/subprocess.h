@@ -31,7 +31,9 @@ struct SubprocessOptions {
     // of its own, which is killed as a whole (SIGKILL) when the limit passes, and the child
     // is killed too when this process dies first (an interrupted grader leaves no loop behind).
     double time_limit = 0.0;
-    std::size_t max_output = 0;  // bytes of output kept (the rest is read and dropped); 0: all
+    // Bytes of output kept; past them the pipe is closed (a child that goes on writing gets
+    // EPIPE, or dies of SIGPIPE). 0: all.
+    std::size_t max_output = 0;
     bool capture_stderr = true;  // the child's standard error into `output` too, else inherited
     // The child always starts with its standard input on /dev/null and every descriptor but
     // its output (and the verdict channel) closed; with a time limit, in a group of its own

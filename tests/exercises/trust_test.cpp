@@ -1,0 +1,298 @@
+// Grading a course can trust: students' files that cheat or misbehave (exercises/students/,
+// each a small edge_I module) earn no mark they do not deserve, every grade ends within its
+// limits, and no process of theirs outlives it; a student's file naming the library's
+// formulas is refused before it is built; the grader's results are checked against its own
+// list of checks; a compiler's first errors are the ones shown.
+#include <catch2/catch.hpp>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "shadelab/grading/exercise_list.h"
+#include "shadelab/grading/results.h"
+#include "shadelab/grading/sandbox.h"
+#include "shadelab/grading/source_check.h"
+#include "shadelab/grading/student_build.h"
+#include "shadelab/grading/student_grade.h"
+#include "shadelab/grading/subprocess.h"
+
+namespace {
+
+using namespace shadelab::exercises;
+using shadelab::Language;
+
+struct Graded {
+    ExerciseResult result;
+    double seconds = 0.0;  // the grader's whole run
+};
+
+// The grader on students/<name>.so for edge_I, with a check time limit; the run itself has a
+// limit too, so that no test can hang.
+Graded grade_student(const std::string& name, const std::string& time_limit = "120") {
+    SubprocessOptions options;
+    options.capture_stderr = false;
+    options.time_limit = 600.0;
+    const SubprocessResult r = run_subprocess(
+        {SHADELAB_GRADER, "--exercise", "edge_I", "--lang", "en", "--time-limit", time_limit,
+         "--module", std::string(SHADELAB_STUDENTS) + "/" + name + ".so"},
+        options);
+    REQUIRE(r.started);
+    INFO(r.output);
+    REQUIRE_FALSE(r.timed_out);
+    REQUIRE(r.exit_code() == 0);
+    return {exercise_result_from_json(r.output), r.seconds};
+}
+
+std::string all_output(const ExerciseResult& r) {
+    std::string s = "sandbox: " + r.sandbox + "\n";
+    for (const CheckResult& c : r.checks)
+        s += c.name + " [" + to_string(c.status) + "]: " + c.output + "\n";
+    return s;
+}
+
+// Whether the grader's checks run in namespaces of their own (root or user namespaces).
+bool isolated(const ExerciseResult& r) {
+    return r.sandbox.find("its own PID and network namespaces") != std::string::npos;
+}
+
+ExerciseEntry edge_I_entry() {
+    for (const ExerciseEntry& e : list_exercises())
+        if (e.name == "edge_I") return e;
+    FAIL("no edge_I in the grader's list");
+    return {};
+}
+
+}  // namespace
+
+TEST_CASE("A check passes only on the grader's own verdict: exit(0), _exit(0), a forged one",
+          "[exercises][trust]") {
+    for (const char* name : {"exit_in_check", "quick_exit_in_check", "forged_verdict"}) {
+        const ExerciseResult r = grade_student(name).result;
+        INFO(name << "\n" << all_output(r));
+        CHECK(r.points() == 0.0);
+        REQUIRE(r.checks.size() == 4);
+        for (const CheckResult& c : r.checks) {
+            CHECK(c.status == CheckStatus::Error);
+            CHECK(c.output.find("The check ended without a verdict (exit status 0)") !=
+                  std::string::npos);
+        }
+        if (std::string(name) == "forged_verdict")
+            CHECK(r.checks[0].output.find("Something else was written where the verdict goes") !=
+                  std::string::npos);
+    }
+}
+
+TEST_CASE("Code run when the module is loaded can neither forge nor hang the grade",
+          "[exercises][trust]") {
+    // Prints the grader's JSON with 1000 points, then exit(0): every check an error.
+    const ExerciseResult forged = grade_student("exit_at_load").result;
+    INFO(all_output(forged));
+    CHECK(forged.points() == 0.0);
+    CHECK(forged.max_points() == 10.0);
+    REQUIRE(forged.checks.size() == 4);
+    for (const CheckResult& c : forged.checks) {
+        CHECK(c.status == CheckStatus::Error);
+        CHECK(c.output.find("while your module was loaded") != std::string::npos);
+    }
+    // Stops its parent and its group, then waits forever: one time limit (0.5 s), not four.
+    const Graded hung = grade_student("hang_at_load", "0.5");
+    INFO(all_output(hung.result));
+    CHECK(hung.result.points() == 0.0);
+    for (const CheckResult& c : hung.result.checks) {
+        CHECK(c.status == CheckStatus::TimedOut);
+        CHECK(c.output.find("ran longer than the time limit of 0.5 s and was stopped while your "
+                            "module was loaded") != std::string::npos);
+    }
+    CHECK(hung.seconds < 30.0);
+    // 1 GiB printed when loaded: the grader reads 16 KiB and closes the pipe, so that the
+    // rest fails to be written (EPIPE) or ends the process (SIGPIPE); either way the grade ends
+    // soon, and this file's right formula keeps its marks where its process went on.
+    const Graded loud = grade_student("huge_output");
+    INFO(all_output(loud.result));
+    for (const CheckResult& c : loud.result.checks) {
+        CHECK(c.output.size() < 8 * 1024);
+        CHECK((c.status == CheckStatus::Passed ||
+               c.output.find("Your code printed more than the grader reads (16 KiB)") !=
+                   std::string::npos));
+    }
+    CHECK(loud.seconds < 30.0);
+}
+
+TEST_CASE("Every graded entry must be a function of the student's module", "[exercises][trust]") {
+    const ExerciseResult null = grade_student("own_bind_null").result;
+    INFO(all_output(null));
+    CHECK(null.points() == 0.0);
+    for (const CheckResult& c : null.checks) {
+        CHECK(c.status == CheckStatus::Error);
+        CHECK(c.output.find("Your module gives no function for edge_I (its entry is empty)") !=
+              std::string::npos);
+    }
+    const ExerciseResult outside = grade_student("own_bind_outside").result;
+    INFO(all_output(outside));
+    CHECK(outside.points() == 0.0);
+    for (const CheckResult& c : outside.checks)
+        CHECK(c.output.find("Your edge_I is not a function of your module (it points into ") !=
+              std::string::npos);
+}
+
+TEST_CASE("A correct answer that prints from a global initialiser scores full marks",
+          "[exercises][trust]") {
+    const ExerciseResult r = grade_student("correct_printing").result;
+    INFO(all_output(r));
+    CHECK(r.points() == 10.0);
+}
+
+TEST_CASE("The sandbox: no new process, no file outside the scratch directory, no network",
+          "[exercises][trust]") {
+    // A daemon started at load time: refused, so the formula stays right and nothing is left.
+    const ExerciseResult daemon = grade_student("daemon").result;
+    INFO(all_output(daemon));
+    CHECK(daemon.points() == 10.0);
+    CHECK(daemon.sandbox.find("no new processes") != std::string::npos);
+
+    // A file outside the scratch directory and a connection to a port this test listens on.
+    std::filesystem::create_directories(std::filesystem::path(SHADELAB_ESCAPE_FILE).parent_path());
+    std::filesystem::remove(SHADELAB_ESCAPE_FILE);
+    std::filesystem::permissions(std::filesystem::path(SHADELAB_ESCAPE_FILE).parent_path(),
+                                 std::filesystem::perms::all);  // even for nobody, were it open
+    const int listener = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    REQUIRE(listener >= 0);
+    const int one = 1;
+    setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(SHADELAB_ESCAPE_PORT);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool listening =
+        bind(listener, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && listen(listener, 8) == 0;
+    const ExerciseResult escape = grade_student("escape").result;
+    INFO(all_output(escape));
+    const int accepted = accept(listener, nullptr, nullptr);
+    close(listener);
+    if (isolated(escape)) {
+        CHECK(escape.points() == 10.0);
+        CHECK_FALSE(std::filesystem::exists(SHADELAB_ESCAPE_FILE));
+        CHECK(listening);
+        CHECK(accepted < 0);
+        CHECK(escape.sandbox.find("files read-only") != std::string::npos);
+    } else {
+        WARN("no namespaces here (" << escape.sandbox
+                                    << "): the sandbox's files and network "
+                                       "are not tested");
+    }
+    if (accepted >= 0) close(accepted);
+
+    // 50 GB of memory: the memory limit (not under AddressSanitizer, which needs it all).
+    if (!address_sanitizer()) {
+        const Graded memory = grade_student("huge_memory");
+        INFO(all_output(memory.result));
+        CHECK(memory.result.points() == 0.0);
+        for (const CheckResult& c : memory.result.checks)
+            CHECK(c.output.find("std::bad_alloc") != std::string::npos);
+        CHECK(memory.seconds < 60.0);
+    }
+}
+
+TEST_CASE("A student's file naming the library's formulas is refused before it is built",
+          "[exercises][trust]") {
+    ExerciseEntry e;
+    e.name = "edge_I";
+    e.functions = {"edge_I"};
+    const auto refused = [&](const std::string& text) {
+        return refused_text(text, "edge_I.cpp", e, Language::English);
+    };
+    const std::string head = "#include <glm/vec3.hpp>\n#include \"shadelab/steps.h\"\n";
+    // The library's own interpolation, qualified or through a using-directive.
+    const std::string call = refused(
+        head +
+        "namespace student {\nglm::vec3 edge_I(glm::vec3 a, glm::vec3 b, "
+        "shadelab::EdgeWeights w) {\n    return shadelab::interpolate_edge(a, b, w);\n}\n}\n");
+    CHECK(call.find("edge_I.cpp is refused before it is built:") == 0);
+    CHECK(call.find("edge_I.cpp:5: interpolate_edge is not yours to call") != std::string::npos);
+    CHECK(refused(head + "using namespace shadelab;\n")
+              .find("edge_I.cpp:3: the namespace shadelab may not be opened or renamed") !=
+          std::string::npos);
+    CHECK(refused(head + "namespace s = shadelab;\n").find("edge_I.cpp:3: the namespace") !=
+          std::string::npos);
+    CHECK_FALSE(refused(head + "auto r = &shadelab::reference_steps;\n").empty());
+    // Headers other than the standard library's, GLM's and the contracts'.
+    CHECK(refused("#include \"/dev/stdin\"\n")
+              .find("edge_I.cpp:1: #include of /dev/stdin is "
+                    "not allowed") != std::string::npos);
+    CHECK_FALSE(refused("#include \"../../algorithms/src/steps.cpp\"\n").empty());
+    CHECK_FALSE(refused("#include <shadelab/trace.h>\n").empty());
+    CHECK_FALSE(refused("#define F \"/dev/stdin\"\n#include F\n").empty());
+    CHECK_FALSE(refused("#include <dlfcn.h>\nvoid* p = dlsym(nullptr, \"x\");\n").empty());
+    // Its own function of a formula's name, words in comments and strings: not refused.
+    ExerciseEntry pn = e;
+    pn.name = pn.functions[0] = "phong_normal";
+    CHECK(refused_text(head + "// shadelab::phong_normal would do it\nnamespace student {\n"
+                              "glm::vec3 phong_normal(glm::vec3 N_a) { return N_a; }\n"
+                              "const char* s = \"interpolate_edge\";\n}\n",
+                       "phong_normal.cpp", pn, Language::English)
+              .empty());
+    // No shipped starter is refused.
+    for (const ExerciseEntry& x : list_exercises()) {
+        std::ifstream in(std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons" / "exercises" /
+                         x.name / x.starter);
+        std::ostringstream text;
+        text << in.rdbuf();
+        INFO(x.name);
+        CHECK(refused_text(text.str(), x.starter, x, Language::English).empty());
+    }
+}
+
+TEST_CASE("The grader's results are checked against its own list of checks", "[exercises][trust]") {
+    const ExerciseEntry e = edge_I_entry();
+    REQUIRE(e.checks.size() == 4);
+    CHECK(e.checks[0].id == "hand-worked cases");
+    CHECK(e.checks[0].points == 2.0);
+    CHECK(e.functions == std::vector<std::string>{"edge_I"});
+    ExerciseResult r;
+    r.exercise = "edge_I";
+    for (const CheckEntry& c : e.checks)
+        r.checks.push_back({c.id, c.points, c.points, CheckStatus::Passed, "", 0.0, c.id});
+    CHECK_NOTHROW(check_against_list(r, e));
+    ExerciseResult more = r;
+    more.checks[0].points = 1000.0;
+    CHECK_THROWS_WITH(check_against_list(more, e),
+                      "check 1 (hand-worked cases) scores 1000 of 2 (passed)");
+    ExerciseResult failed_with_points = r;
+    failed_with_points.checks[1].status = CheckStatus::Failed;
+    CHECK_THROWS_WITH(check_against_list(failed_with_points, e),
+                      "check 2 (edge cases) scores 2 of 2 (failed)");
+    ExerciseResult fewer = r;
+    fewer.checks.pop_back();
+    CHECK_THROWS_WITH(check_against_list(fewer, e), "3 checks, not 4");
+    ExerciseResult renamed = r;
+    renamed.checks[2].id = "easy cases";
+    CHECK_THROWS_WITH(check_against_list(renamed, e),
+                      Catch::StartsWith("check 3 (2000 generated cases against the reference) is "
+                                        "named \"easy cases\""));
+    ExerciseResult other = r;
+    other.exercise = "lambert";
+    CHECK_THROWS_WITH(check_against_list(other, e), "results for \"lambert\", not \"edge_I\"");
+}
+
+TEST_CASE("A compiler's first errors are shown, not its last lines", "[exercises][trust]") {
+    std::string out =
+        "[ 50%] Building CXX object CMakeFiles/edge_I.dir/edge_I.cpp.o\n"
+        "edge_I.cpp: In function 'glm::vec3 student::edge_I(...)':\n"
+        "edge_I.cpp:27:12: error: 'I_3' was not declared in this scope\n";
+    for (int i = 0; i < 60; ++i) out += "note: candidate " + std::to_string(i) + "\n";
+    const std::string shown = first_errors(out, 5);
+    CHECK(shown ==
+          "edge_I.cpp: In function 'glm::vec3 student::edge_I(...)':\n"
+          "edge_I.cpp:27:12: error: 'I_3' was not declared in this scope\n"
+          "note: candidate 0\nnote: candidate 1\nnote: candidate 2\n");
+    CHECK(first_errors("no trouble\nat all\n", 1) == "at all\n");
+}
