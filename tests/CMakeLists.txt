@@ -221,8 +221,9 @@ foreach(bind ${exercise_binds})
                           LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-output/starters)
     add_dependencies(tests_exercises starter_${name})
 endforeach()
-# Students' files that cheat or misbehave (exercises/students/*.cpp, each for edge_I with the
-# exercise's bind.cpp, or with a bind of its own when named own_bind_*).
+# Students' files that cheat, misbehave or are plausibly wrong (exercises/students/*.cpp: for
+# edge_I with its bind.cpp, for EXERCISE with its when named EXERCISE__*, with a bind of its
+# own when named own_bind_*).
 set(escape_file ${PROJECT_BINARY_DIR}/test-output/students/escaped.txt)
 set(escape_port 47231)
 file(GLOB student_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exercises/students/*.cpp)
@@ -231,8 +232,12 @@ foreach(fixture ${student_fixtures})
     if(name MATCHES "^own_bind_")
         shadelab_test_module(student_${name} ${fixture})
     else()
+        set(exercise edge_I)
+        if(name MATCHES "^(.+)__")
+            set(exercise ${CMAKE_MATCH_1})
+        endif()
         shadelab_test_module(student_${name} ${fixture}
-                             ${PROJECT_SOURCE_DIR}/lessons/exercises/edge_I/bind.cpp)
+                             ${PROJECT_SOURCE_DIR}/lessons/exercises/${exercise}/bind.cpp)
     endif()
     target_compile_definitions(student_${name} PRIVATE SHADELAB_ESCAPE_FILE="${escape_file}"
                                SHADELAB_ESCAPE_PORT=${escape_port})
@@ -304,7 +309,7 @@ fail() { echo "FAIL: $1"; exit 1; }
 out=$("$exe" grade edge_I --dir work --lang en) || fail "grade exited with $?"
 printf '%s\n' "$out"
 printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "the starter did not score 0 / 10"
-printf '%s\n' "$out" | grep -q "is it still the starter?" || fail "no starter hint"
+printf '%s\n' "$out" | grep -q "it is still the starter." || fail "no starter hint"
 again=$("$exe" exercise start edge_I work --lang en 2>&1) && fail "a second start overwrote the file"
 printf '%s\n' "$again" | grep -q "already exists (your work?)" || fail "no message for the kept file"
 sed -i 's|return glm::vec3(0.0f);|return I_1 * w.w_1 + I_2 * w.w_2;|' work/edge_I.cpp

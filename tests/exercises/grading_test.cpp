@@ -96,13 +96,14 @@ TEST_CASE("Every untouched starter scores zero, each check saying it is still th
           "[exercises]") {
     for (const std::string& name : exercise_names()) {
         const ExerciseResult r =
-            grade(name, {"--module", std::string(SHADELAB_STARTERS) + "/" + name + ".so"});
+            grade(name, {"--module", std::string(SHADELAB_STARTERS) + "/" + name + ".so",
+                         "--starter-unchanged"});
         INFO(name << "\n" << all_output(r));
         CHECK(r.points() == 0.0);
         for (const CheckResult& c : r.checks) {
             CHECK(c.status == CheckStatus::Failed);
             CHECK(c.output.find("expected") != std::string::npos);
-            CHECK(c.output.find("is it still the starter?") != std::string::npos);
+            CHECK(c.output.find("it is still the starter.") != std::string::npos);
         }
     }
 }

@@ -41,8 +41,10 @@ Graded grade_student(const std::string& name, const std::string& time_limit = "1
     SubprocessOptions options;
     options.capture_stderr = false;
     options.time_limit = 600.0;
+    const std::size_t split = name.find("__");
+    const std::string exercise = split == std::string::npos ? "edge_I" : name.substr(0, split);
     const SubprocessResult r = run_subprocess(
-        {SHADELAB_GRADER, "--exercise", "edge_I", "--lang", "en", "--time-limit", time_limit,
+        {SHADELAB_GRADER, "--exercise", exercise, "--lang", "en", "--time-limit", time_limit,
          "--module", std::string(SHADELAB_STUDENTS) + "/" + name + ".so"},
         options);
     REQUIRE(r.started);
@@ -295,4 +297,56 @@ TEST_CASE("A compiler's first errors are shown, not its last lines", "[exercises
           "edge_I.cpp:27:12: error: 'I_3' was not declared in this scope\n"
           "note: candidate 0\nnote: candidate 1\nnote: candidate 2\n");
     CHECK(first_errors("no trouble\nat all\n", 1) == "at all\n");
+}
+
+TEST_CASE("No plausible wrong formula passes: clamps, 0^0, NaN at a corner, a missing L_p",
+          "[exercises][trust]") {
+    // edge_I clamped to [0, 1]: the generated intensities up to 3 and the render with every
+    // light 2.5 times as bright.
+    const ExerciseResult clamped = grade_student("clamped").result;
+    INFO(all_output(clamped));
+    CHECK(clamped.points() == 2.0);  // the hand-worked cases stay within [0, 1]
+    for (const CheckResult& c : clamped.checks)
+        if (c.id != "hand-worked cases") CHECK(c.status == CheckStatus::Failed);
+    CHECK(clamped.checks[3].output.find("every light 2.5 times as bright") != std::string::npos);
+    // K_t as exp(p log(1 − cos β)): NaN at p = 0, cos β = 1.
+    const ExerciseResult exp_log = grade_student("transparency__exp_log").result;
+    INFO(all_output(exp_log));
+    CHECK(exp_log.points() < 10.0);
+    for (const CheckResult& c : exp_log.checks)
+        if (c.id == "edge cases") {
+            CHECK(c.status == CheckStatus::Failed);
+            CHECK(c.output.find("p = 0, cos β = 1") != std::string::npos);
+        }
+    // cos^n α gated on cos α >= 0: 0^0 = 1 at cos α = 0, n = 0.
+    const ExerciseResult zero_power = grade_student("phong_specular__zero_power").result;
+    INFO(all_output(zero_power));
+    CHECK(zero_power.points() < 10.0);
+    for (const CheckResult& c : zero_power.checks)
+        if (c.id == "edge cases") CHECK(c.status == CheckStatus::Failed);
+    // L_d without L_p: the render with a brighter light fails among the others.
+    const ExerciseResult no_light = grade_student("lambert__no_light").result;
+    INFO(all_output(no_light));
+    CHECK(no_light.points() <= 4.0);
+    CHECK(no_light.checks[3].status == CheckStatus::Failed);
+}
+
+TEST_CASE(
+    "Feedback: a slip's hint only when it explains most failing cases; the starter named "
+    "only when the file is the starter",
+    "[exercises][trust]") {
+    const ExerciseResult zero = grade_student("integer_division").result;
+    INFO(all_output(zero));
+    CHECK(zero.points() == 0.0);
+    for (const CheckResult& c : zero.checks) {
+        CHECK(c.output.find("look for an integer division") != std::string::npos);
+        CHECK(c.output.find("starter") == std::string::npos);
+    }
+    const ExerciseResult rare = grade_student("rarely_mirror").result;
+    INFO(all_output(rare));
+    const CheckResult& generated = rare.checks[2];
+    CHECK(generated.status == CheckStatus::Failed);
+    CHECK(generated.output.find("mirror image") == std::string::npos);
+    CHECK(generated.output.find("Hint: Compare with I_a = I_1 (y_p − y_2)/(y_1 − y_2)") !=
+          std::string::npos);
 }

@@ -61,7 +61,10 @@ void generated(Verdict& v) {
     Cases c;
     for (int k = 0; k < 2000; ++k) {
         const float y_1 = c.uniform(0, 200), y_2 = y_1 + c.uniform(1, 150);
-        compare(v, c.colour(), c.colour(), y_1, y_2, c.uniform(y_1, y_2));
+        // Every other case with intensities up to 3 (a light brighter than 1): I_a is not
+        // clamped, the clamp comes at output.
+        const float scale = k % 2 ? 3.0f : 1.0f;
+        compare(v, c.colour() * scale, c.colour() * scale, y_1, y_2, c.uniform(y_1, y_2));
     }
 }
 
@@ -102,6 +105,9 @@ TEST_CASE("edge_I: edge cases", "[edge_I][points=2]") {
     compare(v, glm::vec3(0.4f), glm::vec3(0.4f), 0.5f, 7.5f, 3.0f);
     compare(v, glm::vec3(1.6f, -0.2f, 0.0f), glm::vec3(-0.4f, 2.0f, 0.5f), 2.5f, 3.5f, 3.0f);
     compare(v, glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.6f, 0.0f, 0.8f), 100.5f, 90.5f, 95.0f);
+    // A light brighter than 1: w_1 = (2.5 − 4.5)/(0.5 − 4.5) = 0.5, I_a = (2.4, 1.35, 0.6), above
+    // 1 and not clamped.
+    compare(v, glm::vec3(2.8f, 1.5f, 0.2f), glm::vec3(2.0f, 1.2f, 1.0f), 0.5f, 4.5f, 2.5f);
     v.finish();
 }
 
@@ -115,5 +121,7 @@ TEST_CASE("edge_I: inside the rasterizer on the one-triangle lesson",
           "[edge_I][points=3][render]") {
     Verdict v = verdict();
     generated(v);
-    check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint());
+    if (check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint()))
+        check_render(brighter(lesson_case("single_triangle.json", ShadingMode::Gouraud), 2.5f),
+                     v.hint());
 }

@@ -111,5 +111,7 @@ TEST_CASE("lambert: inside the rasterizer on the coarse sphere (Gouraud)",
           "[lambert][points=3][render]") {
     Verdict v = verdict();
     generated(v);
-    check_render(lesson_case("coarse_sphere.json", ShadingMode::Gouraud), v.hint());
+    if (check_render(lesson_case("coarse_sphere.json", ShadingMode::Gouraud), v.hint()))
+        check_render(brighter(lesson_case("coarse_sphere.json", ShadingMode::Gouraud), 2.5f),
+                     v.hint());
 }

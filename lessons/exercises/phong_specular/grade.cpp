@@ -170,9 +170,10 @@ TEST_CASE("phong_specular: edge cases", "[phong_specular][points=2]") {
     compare_R(v.R, glm::vec3(0, 1, 0), glm::vec3(0, -1, 0));  // from behind: −2N − L = L
     compare_C(v.C, 0.0f, 0.9f, 5);                            // cos θ = 0 exactly: no highlight
     compare_C(v.C, 0.5f, 0.0f, 5);                            // cos α = 0 exactly: 0
-    compare_C(v.C, 0.5f, 0.7f, 0);     // n = 0: cos^0 α = 1 where R faces the viewer
-    compare_C(v.C, 0.5f, -0.7f, 0);    // n = 0 but cos α < 0: still 0
-    compare_C(v.C, 0.5f, 1.0f, 100);   // the peak: 1
+    compare_C(v.C, 0.5f, 0.7f, 0);    // n = 0: cos^0 α = 1 where R faces the viewer
+    compare_C(v.C, 0.5f, -0.7f, 0);   // n = 0 but cos α < 0: still 0
+    compare_C(v.C, 0.5f, 0.0f, 0);    // n = 0 and cos α = 0: 0 (R not towards the viewer), not 0^0
+    compare_C(v.C, 0.5f, 1.0f, 100);  // the peak: 1
     compare_C(v.C, 0.5f, 0.8f, 2.5f);  // a fractional n: std::pow
     compare_C(v.C, -1.0f, -1.0f, 3);   // both negative: 0, not (−1)³
     compare_L(v.L, glm::vec3(0.5f), glm::vec3(1.0f), 0.0f);

@@ -87,7 +87,8 @@ void generated(Verdicts& v) {
         const float x_a = c.uniform(0, 300), x_b = x_a + c.uniform(0.5f, 200) * (k % 2 ? 1 : -1);
         compare_W(v.W, x_a, x_b, c.uniform(std::min(x_a, x_b), std::max(x_a, x_b)));
         const float w_a = c.uniform(0, 1);
-        compare_I(v.I, c.colour(), c.colour(), {w_a, 1.0f - w_a});
+        const float scale = k % 2 ? 3.0f : 1.0f;  // intensities above 1 too: no clamp
+        compare_I(v.I, c.colour() * scale, c.colour() * scale, {w_a, 1.0f - w_a});
     }
 }
 
@@ -119,6 +120,8 @@ TEST_CASE("span_I: edge cases", "[span_I][points=2]") {
     compare_W(v.W, 5.2f, 5.8f, 5.5f);     // a span shorter than a pixel
     compare_I(v.I, glm::vec3(0.3f), glm::vec3(0.3f), {0.25f, 0.75f});  // equal ends
     compare_I(v.I, glm::vec3(1.4f, -0.1f, 0.0f), glm::vec3(0.2f, 0.6f, 2.0f), {0.5f, 0.5f});
+    // A light brighter than 1: I_p = (2.2, 1.3, 0.55) is above 1, and stays so (no clamp).
+    compare_I(v.I, glm::vec3(2.0f, 1.0f, 0.4f), glm::vec3(2.8f, 2.2f, 1.0f), {0.75f, 0.25f});
     v.finish();
 }
 
@@ -132,5 +135,7 @@ TEST_CASE("span_I: inside the rasterizer on the one-triangle lesson",
           "[span_I][points=3][render]") {
     Verdicts v;
     generated(v);
-    check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint());
+    if (check_render(lesson_case("single_triangle.json", ShadingMode::Gouraud), v.hint()))
+        check_render(brighter(lesson_case("single_triangle.json", ShadingMode::Gouraud), 2.5f),
+                     v.hint());
 }

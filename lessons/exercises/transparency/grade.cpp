@@ -127,6 +127,7 @@ TEST_CASE("transparency: hand-worked cases", "[transparency][points=2]") {
 TEST_CASE("transparency: edge cases", "[transparency][points=2]") {
     Verdicts v;
     compare_K(v.K, 0.9f, 0.2f, 0.0f, 0.3f);  // p = 0: (1 − cos β)^0 = 1, K_t = K_1 everywhere
+    compare_K(v.K, 0.9f, 0.2f, 0.0f, 1.0f);  // p = 0 head-on: 0^0 = 1 still, K_t = K_1, no NaN
     compare_K(v.K, 0.5f, 0.5f, 3.0f, 0.3f);  // K_0 = K_1: constant
     compare_K(v.K, 0.2f, 0.9f, 1.5f, 0.6f);  // K_0 < K_1 (glass clearer at the rim)
     compare_L(v.L, 0.0f, glm::vec3(1.0f), glm::vec3(0.3f));  // K_t = 0: the surface alone

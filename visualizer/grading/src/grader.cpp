@@ -45,6 +45,10 @@ Language& lang_setting() {
     static Language lang = Language::English;
     return lang;
 }
+bool& starter_setting() {
+    static bool unchanged = false;
+    return unchanged;
+}
 }  // namespace
 
 ExerciseRegistrar::ExerciseRegistrar(ExerciseInfo info) {
@@ -69,6 +73,14 @@ const StepFunctions& candidate() {
 
 void set_candidate(const StepFunctions& table) {
     candidate_table() = table;
+}
+
+void set_starter_unchanged(bool unchanged) {
+    starter_setting() = unchanged;
+}
+
+bool starter_unchanged() {
+    return starter_setting();
 }
 
 // [SECTION] words -----------------------------------------------------------------------------
@@ -182,17 +194,26 @@ std::string Verdict::hint() const {
             "the square root of a negative number.",
             "関数が NaN (非数) を返しています。0 での割り算や負の数の平方根を探してください。");
     if (zero_ > 0 && zero_ == failures_)
-        return say(
-            "Your function returns 0 wherever it is wrong: is it still the starter? Write "
-            "the formula where the comment says so.",
-            "間違っている所ではすべて 0 を返しています。まだスターターのままではありませんか? "
-            "コメントの場所に式を書いてください。");
+        return starter_unchanged()
+                   ? say("Your function returns 0 wherever it is wrong: it is still the starter. "
+                         "Write the formula where the comment says so.",
+                         "間違っている所ではすべて 0 を返しています。まだスターターのままです。"
+                         "コメントの場所に式を書いてください。")
+                   : say("Your function returns 0 wherever it is wrong: look for an integer "
+                         "division (1 / 2 is 0 in C++: write 1.0f / 2), a factor that is 0, or a "
+                         "result that is never assigned.",
+                         "間違っている所ではすべて 0 を返しています。整数の割り算 (C++ では "
+                         "1 / 2 は 0。1.0f / 2 と書く)、0 になる因子、代入されない結果を"
+                         "探してください。");
+    // A slip's hint only when it explains most of the failing cases; else the general hint
+    // (the cases shown above are the closest evidence).
     std::size_t best = slips_.size();
     int best_count = 0;
     for (std::size_t i = 0; i < slips_.size(); ++i) {
         if (slip_matches_[i] > best_count) best = i, best_count = slip_matches_[i];
     }
-    if (best < slips_.size()) return say(slips_[best].en, slips_[best].ja);
+    if (best < slips_.size() && 2 * best_count > failures_)
+        return say(slips_[best].en, slips_[best].ja);
     return say(general_en_, general_ja_);
 }
 
@@ -239,6 +260,21 @@ glm::vec3 Cases::colour() {
 Scene load_lesson_scene(const std::string& file) {
     return formats::load_scene(std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons" / "scenes" /
                                file);
+}
+
+RenderCase brighter(RenderCase c, float factor) {
+    const std::function<void(Scene&)> before = c.change;
+    c.change = [before, factor](Scene& scene) {
+        if (before) before(scene);
+        for (Light& light : scene.lights) light.L_p *= factor;
+    };
+    char f[32];
+    std::snprintf(f, sizeof f, "%g", double(factor));
+    c.change_en +=
+        std::string(c.change_en.empty() ? "" : ", ") + "every light " + f + " times as bright";
+    c.change_ja +=
+        std::string(c.change_ja.empty() ? "" : "、") + "すべての光源を " + f + " 倍の明るさに";
+    return c;
 }
 
 namespace {

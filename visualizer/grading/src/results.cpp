@@ -2,6 +2,7 @@
 // score table (results.h).
 #include "shadelab/grading/results.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -165,6 +166,21 @@ ExerciseResult exercise_result_from_json(const std::string& text) {
     return r;
 }
 
+namespace {
+
+// The sandboxes the results were graded in, one line each ("heading: notes"); none said: "".
+std::string sandbox_text(const std::vector<ExerciseResult>& results, const std::string& heading) {
+    std::vector<std::string> seen;
+    for (const ExerciseResult& r : results)
+        if (!r.sandbox.empty() && std::find(seen.begin(), seen.end(), r.sandbox) == seen.end())
+            seen.push_back(r.sandbox);
+    std::string out;
+    for (const std::string& s : seen) out += heading + ": " + s + "\n";
+    return out;
+}
+
+}  // namespace
+
 std::string to_gradescope_json(const std::vector<ExerciseResult>& results) {
     json tests = json::array();
     double score = 0.0, max_score = 0.0;
@@ -181,10 +197,12 @@ std::string to_gradescope_json(const std::vector<ExerciseResult>& results) {
             max_score += c.max_points;
         }
     }
-    const json j = {{"score", score},
-                    {"output", "ShadeLab: " + points_text(score) + " / " + points_text(max_score)},
-                    {"stdout_visibility", "visible"},
-                    {"tests", tests}};
+    const json j = {
+        {"score", score},
+        {"output", valid_utf8("ShadeLab: " + points_text(score) + " / " + points_text(max_score) +
+                              "\n" + sandbox_text(results, "Sandbox"))},
+        {"stdout_visibility", "visible"},
+        {"tests", tests}};
     return j.dump(2) + "\n";
 }
 
@@ -263,6 +281,7 @@ std::string to_text(const std::vector<ExerciseResult>& results, bool ja, bool en
     }
     out += "\n" + say("Total", "合計") + ": " + points_text(score) + " / " +
            points_text(max_score) + "\n";
+    out += sandbox_text(results, say("Your code ran in a sandbox", "コードはサンドボックスで実行"));
     return out;
 }
 

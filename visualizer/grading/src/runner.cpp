@@ -460,7 +460,7 @@ int usage(const char* why) {
                  "--reference)\n"
                  "                       [--time-limit SECONDS] [--memory-limit MIB]\n"
                  "                       [--lang ja|en|ja+en] [--out FILE]\n"
-                 "                       [--images DIR] [--traces DIR]\n"
+                 "                       [--images DIR] [--traces DIR] [--starter-unchanged]\n"
                  "       shadelab-grader --list\n",
                  why);
     return 2;
@@ -500,6 +500,8 @@ int main(int argc, char** argv) {
             traces = value();
         else if (a == "--list")
             list = true;
+        else if (a == "--starter-unchanged")
+            set_starter_unchanged(true);
         else
             return usage(("unknown argument " + a).c_str());
     }

@@ -158,7 +158,9 @@ SandboxEntered enter_sandbox(const SandboxLimits& s) {
         else
             notes.push_back(std::string("still root (") + std::strerror(errno) + ")");
     } else if (s.drop_user) {
-        notes.push_back("your own user (not root: the files you may write, it may write)");
+        notes.push_back(in_namespaces && s.private_files
+                            ? "your own user (not root)"
+                            : "your own user (not root: the files you may write, it may write)");
     }
     prctl(PR_SET_NO_NEW_PRIVS, 1);
     limit(RLIMIT_CORE, 0);

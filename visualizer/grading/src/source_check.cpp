@@ -134,10 +134,10 @@ std::string refused_text(const std::string& text, const std::string& name, const
                     at(n,
                        "#include of " + (header.empty() ? std::string("a macro") : header) +
                            " is not allowed: an exercise includes only the standard library, "
-                           "GLM and shadelab/steps.h, geometry.h, lighting.h",
+                           "GLM and the contracts, shadelab/steps.h, geometry.h, lighting.h",
                        (header.empty() ? std::string("マクロ") : header) +
-                           " の #include は使えません: 標準ライブラリ, GLM と shadelab/steps.h, "
-                           "geometry.h, lighting.h だけです");
+                           " の #include は使えません: 標準ライブラリ, GLM と契約 "
+                           "shadelab/steps.h, geometry.h, lighting.h だけです");
             } else if (directive == "embed" || directive == "pragma") {
                 at(n, "#" + directive + " is not allowed in an exercise",
                    "#" + directive + " は演習では使えません");

@@ -1,8 +1,11 @@
 // One exercise of a student's project built and run through the grader (student_grade.h).
 #include "shadelab/grading/student_grade.h"
 
+#include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -33,6 +36,25 @@ std::string limit_text(double seconds) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", seconds);
     return limit;
+}
+
+std::string text_of(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Whether the student's file is the exercise's shipped starter, but for white space.
+bool is_unchanged_starter(const fs::path& file, const ExerciseEntry& e) {
+    auto squeezed = [](const std::string& s) {
+        std::string out;
+        for (char c : s)
+            if (!std::isspace(static_cast<unsigned char>(c))) out += c;
+        return out;
+    };
+    const std::string shipped = text_of(fs::path(SHADELAB_EXERCISES_SOURCE) / e.name / e.starter);
+    return !shipped.empty() && squeezed(text_of(file)) == squeezed(shipped);
 }
 
 }  // namespace
@@ -70,6 +92,7 @@ ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& 
                                        std::string(to_string(how.lang)),
                                        "--time-limit",
                                        limit_text(how.time_limit)};
+    if (is_unchanged_starter(dir / e.starter, e)) grader.push_back("--starter-unchanged");
     if (!how.images.empty()) {
         std::error_code ec;
         fs::create_directories(how.images, ec);

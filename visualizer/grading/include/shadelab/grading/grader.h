@@ -45,6 +45,10 @@ const ExerciseInfo* find_exercise(const std::string& name);
 // there). Set by the grader before the checks run.
 const StepFunctions& candidate();
 void set_candidate(const StepFunctions& table);
+// Whether the graded file is the shipped starter as it was (`shadelab grade` compares them):
+// then, and only then, a function that returns 0 is told it is still the starter.
+void set_starter_unchanged(bool unchanged);
+bool starter_unchanged();
 inline const StepFunctions& reference() {
     return reference_steps();
 }
@@ -110,8 +114,8 @@ public:
     }
     int failures() const { return failures_; }
     int cases() const { return cases_; }
-    // The hint of the slip that matched every failing case, else the one that matched most,
-    // else the general hint; empty when nothing failed.
+    // The hint of the slip that matched most failing cases when it matched more than half of
+    // them, else the general hint; empty when nothing failed.
     std::string hint() const;
     std::string message() const;  // what finish() reports
     void finish() const;          // FAIL_CHECK(message()) when a case failed, else SUCCEED
@@ -148,6 +152,9 @@ inline RenderCase lesson_case(std::string file, std::optional<ShadingMode> shadi
     return c;
 }
 Scene load_lesson_scene(const std::string& file);
+// The case with every light `factor` times as bright (L_p ≠ 1, colours above 1 before the
+// output's clamp): what a missing L_p or a clamp at 1 would get wrong.
+RenderCase brighter(RenderCase c, float factor);
 
 // Renders the case with the reference functions and with the candidate's (the reference for
 // its empty entries), both traced, and compares the traces record by record in the order of
