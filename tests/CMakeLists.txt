@@ -327,6 +327,38 @@ printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a broken file did not 
 ]=]
                  sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-cli)
 
+# The Gradescope autograder end to end: scripts/gradescope.sh --dir makes the bundle, laid out
+# in a directory as Gradescope's image holds it (/autograder/source/…), run_autograder grades a
+# submission as Gradescope lays it out (the file in a folder, a stray CMakeLists.txt of the
+# student's ignored) into results/results.json at 10 / 10; an empty submission still gets a
+# results.json, at 0.
+add_test(NAME "Gradescope: the bundle made by one command grades a submission end to end"
+         COMMAND sh -c [=[
+exe=$1; src=$2; dir=$3
+rm -rf "$dir" && mkdir -p "$dir" || exit 1
+fail() { echo "FAIL: $1"; cat "$dir/out.txt" 2> /dev/null; exit 1; }
+(cd "$src" && sh scripts/gradescope.sh --dir "$dir/bundle") > "$dir/out.txt" 2>&1 || fail "gradescope.sh exited with $?"
+for f in setup.sh run_autograder shadelab/CMakeLists.txt shadelab/lessons/exercises/student/CMakeLists.txt; do
+    [ -e "$dir/bundle/$f" ] || fail "the bundle has no $f"
+done
+root=$dir/autograder
+mkdir -p "$root/source" "$root/submission/my-exercises" "$root/results"
+cp -R "$dir/bundle/." "$root/source/"
+sed 's|return glm::vec3(0.0f);|return I_1 * w.w_1 + I_2 * w.w_2;|'     "$src/lessons/exercises/edge_I/edge_I.cpp" > "$root/submission/my-exercises/edge_I.cpp"
+echo 'message(FATAL_ERROR "the student'"'"'s own project must not be used")' > "$root/submission/CMakeLists.txt"
+AUTOGRADER_ROOT=$root SHADELAB_EXE=$exe sh "$root/source/run_autograder" > "$dir/out.txt" 2>&1 ||
+    fail "run_autograder exited with $?"
+cat "$root/results/results.json"
+grep -q '"score": 10.0' "$root/results/results.json" || fail "the submission did not score 10"
+grep -q '"name": "edge_I: hand-worked cases"' "$root/results/results.json" || fail "no tests in results.json"
+rm -rf "$root/submission" "$root/results" && mkdir -p "$root/submission"
+AUTOGRADER_ROOT=$root SHADELAB_EXE=$exe sh "$root/source/run_autograder" > "$dir/out.txt" 2>&1
+grep -q '"score": 0' "$root/results/results.json" || fail "an empty submission got no results.json"
+echo ok
+]=]
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                    ${PROJECT_BINARY_DIR}/test-output/gradescope)
+
 # What the command line prints and writes (lesson show at every step of every lesson, trace
 # show, the figure set, slides, the graded starters) against digests taken when the upper
 # modules were reorganised: moving code must leave every output as it was. Refresh the list
