@@ -218,15 +218,22 @@ struct Loaded {
     StepFunctions table{};
     std::string error;
 };
-Loaded load_candidate(const Grading& g) {
+constexpr const char* kModuleCopy = "student-module.so";  // in the scratch directory
+
+Loaded load_candidate(const Grading& g, const std::string& scratch) {
     Loaded l;
     if (g.module.empty()) {
         l.table = reference_steps();
         return l;
     }
-    void* handle = dlopen(g.module.c_str(), RTLD_NOW | RTLD_LOCAL);
+    // The module's copy in the scratch directory: where the sandbox can read it whatever
+    // its path outside (a directory under /tmp is hidden by the scratch there).
+    const std::string copy = (std::filesystem::path(scratch) / kModuleCopy).string();
+    void* handle = dlopen(copy.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
-        l.error = say("Your module does not load: ", "モジュールを読み込めません: ") + dlerror();
+        std::string why = dlerror();
+        if (why.rfind(copy, 0) == 0) why.replace(0, copy.size(), g.module);
+        l.error = say("Your module does not load: ", "モジュールを読み込めません: ") + why;
         return l;
     }
     using Entry = int (*)(int, const char*, const char*, StepFunctions*);
@@ -280,6 +287,7 @@ void collect_outputs(const Grading& g) {
         const std::string ext = p.extension().string();
         const std::string& to = ext == ".png" ? g.images : ext == ".sltrace" ? g.traces : "";
         std::error_code ignored;
+        if (p.filename() == kModuleCopy) continue;
         if (!to.empty() && e.is_regular_file(ignored) && !e.is_symlink(ignored))
             std::filesystem::copy_file(p, std::filesystem::path(to) / p.filename(),
                                        std::filesystem::copy_options::overwrite_existing, ignored);
@@ -363,7 +371,7 @@ CheckResult without_verdict(const SubprocessResult& run, double time_limit, bool
 std::optional<CheckResult> probe(const Grading& g, std::string& notes) {
     const SubprocessResult run = run_with_verdict(
         [&](const VerdictChannel& channel) {
-            const Loaded l = load_candidate(g);
+            const Loaded l = load_candidate(g, channel.sandbox.scratch);
             write_verdict(channel,
                           l.error.empty() ? "ok\n" + channel.sandbox.notes : "refused\n" + l.error);
             return 0;
@@ -399,7 +407,7 @@ CheckResult run_check(const Catch::TestCaseInfo& info, const Grading& g, const c
     const std::string name = escaped_test_name(info.name);
     const SubprocessResult run = run_with_verdict(
         [&](const VerdictChannel& channel) {
-            const Loaded l = load_candidate(g);
+            const Loaded l = load_candidate(g, channel.sandbox.scratch);
             if (!l.error.empty()) {
                 write_verdict(channel, "refused\n" + l.error);
                 return 0;
@@ -547,6 +555,17 @@ int main(int argc, char** argv) {
     if (geteuid() == 0 && chown(g.scratch.c_str(), sandbox_uid(), sandbox_uid()) != 0)
         std::fprintf(stderr, "shadelab-grader: cannot give %s to the sandbox's user\n",
                      g.scratch.c_str());
+    if (!g.module.empty()) {
+        std::error_code copied;
+        std::filesystem::copy_file(g.module, std::filesystem::path(g.scratch) / kModuleCopy,
+                                   copied);
+        if (copied) {
+            std::fprintf(stderr, "shadelab-grader: cannot read the module %s: %s\n",
+                         g.module.c_str(), copied.message().c_str());
+            std::filesystem::remove_all(g.scratch, copied);
+            return 3;
+        }
+    }
 
     ExerciseResult result;
     result.exercise = info->name;
