@@ -85,13 +85,15 @@ mkdir -p "$work/grade"
 )
 
 # Paths of this run (the work directory, the repository) and durations ("12.5 ms",
-# time="0.004") read the same in every run; images and PDFs (but their date) are compared
+# time="0.004") read the same in every run, and the score table's line on the sandbox the
+# machine gave (root or not, namespaces or not) is left out; images and PDFs (but their date) are compared
 # byte for byte.
 digests=$(cd "$out" && find . -type f ! -name '*.sltrace' | sort | while IFS= read -r f; do
     case "$f" in
     *.pdf) d=$(grep -av '/CreationDate' "$f" | sha256sum | cut -c1-16) ;;
     *.png | *.gif) d=$(sha256sum < "$f" | cut -c1-16) ;;
     *) d=$(sed -E -e "s|$work|WORK|g" -e "s|$src|SRC|g" -e 's/ *[0-9]+(\.[0-9]+)? (ms|s)([],)<.[:space:]]|$)/ T \2\3/g' \
+        -e '/^(Your code ran in a sandbox|コードはサンドボックスで実行): /d' \
         -e 's/time="[0-9.]+"/time="T"/g' "$f" | sha256sum | cut -c1-16) ;;
     esac
     echo "$d  ${f#./}"

@@ -146,8 +146,9 @@ SandboxEntered enter_sandbox(const SandboxLimits& s) {
             mount("tmpfs", "/dev/shm", "tmpfs", MS_NOSUID | MS_NODEV, "size=16m");
             mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC, nullptr);
             const auto [done, of] = remount_read_only();
-            notes.push_back("files read-only (" + std::to_string(done) + " of " +
-                            std::to_string(of) + " mounts)" +
+            notes.push_back((done == of ? std::string("files read-only")
+                                        : "files read-only but " + std::to_string(of - done) +
+                                              " of " + std::to_string(of) + " mounts") +
                             (scratch ? ", a scratch directory on /tmp" : ""));
         }
     }
