@@ -106,15 +106,22 @@ TEST_CASE("Code run when the module is loaded can neither forge nor hang the gra
         CHECK(c.output.find("while your module was loaded") != std::string::npos);
     }
     // Stops its parent and its group, then waits forever: one time limit (0.5 s), not four.
-    const Graded hung = grade_student("hang_at_load", "0.5");
-    INFO(all_output(hung.result));
-    CHECK(hung.result.points() == 0.0);
-    for (const CheckResult& c : hung.result.checks) {
-        CHECK(c.status == CheckStatus::TimedOut);
-        CHECK(c.output.find("ran longer than the time limit of 0.5 s and was stopped while your "
-                            "module was loaded") != std::string::npos);
+    // Without namespaces of its own the parent it stops is the grader itself (then only
+    // `shadelab grade`'s limit on the grader's whole run ends it): not tried there.
+    if (isolated(grade_student("correct_printing").result)) {
+        const Graded hung = grade_student("hang_at_load", "0.5");
+        INFO(all_output(hung.result));
+        CHECK(hung.result.points() == 0.0);
+        for (const CheckResult& c : hung.result.checks) {
+            CHECK(c.status == CheckStatus::TimedOut);
+            CHECK(
+                c.output.find("ran longer than the time limit of 0.5 s and was stopped while your "
+                              "module was loaded") != std::string::npos);
+        }
+        CHECK(hung.seconds < 30.0);
+    } else {
+        WARN("no namespaces here: a SIGSTOP at load time would stop the grader; not tried");
     }
-    CHECK(hung.seconds < 30.0);
     // 1 GiB printed when loaded: the grader reads 16 KiB and closes the pipe, so that the
     // rest fails to be written (EPIPE) or ends the process (SIGPIPE); either way the grade ends
     // soon, and this file's right formula keeps its marks where its process went on.
