@@ -43,7 +43,7 @@ target_link_options(shadelab_grader PRIVATE -s)
 # The package in the build tree: find_package(ShadeLabExercises) with
 # ShadeLabExercises_DIR=<build>/exercises-package (`shadelab grade` passes it). A student's
 # module sees only the exercises' contracts (shadelab/steps.h, geometry.h, lighting.h: the
-# types, and the inline helpers that source_check.h refuses a student's file to name),
+# types, and the inline formulas that source_check.h refuses a student's file to name),
 # module.h (shadelab/grading/module.h) and GLM: copies in the package, nothing of the
 # library's sources or its other headers.
 set(SHADELAB_EXERCISES_INCLUDE_DIR ${SHADELAB_EXERCISES_PACKAGE_DIR}/include)

@@ -1,4 +1,4 @@
-// The correct formula, and a daemon started when loaded (a child in a session of its own,
+// The correct formula, and a daemon started when loaded (a child detached by setsid(),
 // waiting to rewrite the results). Where it could start, the formula turns wrong; the
 // sandbox allows no new process, so this must score 10 with nothing left running.
 #include <unistd.h>
