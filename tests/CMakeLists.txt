@@ -225,7 +225,33 @@ foreach(bind ${exercise_binds})
                           LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-output/starters)
     add_dependencies(tests_exercises starter_${name})
 endforeach()
+# Students' files that cheat, misbehave or are plausibly wrong (exercises/students/*.cpp: for
+# edge_I with its bind.cpp, for EXERCISE with its when named EXERCISE__*, with a bind of its
+# own when named own_bind_*).
+set(escape_file ${PROJECT_BINARY_DIR}/test-output/students/escaped.txt)
+set(escape_port 47231)
+file(GLOB student_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exercises/students/*.cpp)
+foreach(fixture ${student_fixtures})
+    get_filename_component(name ${fixture} NAME_WE)
+    if(name MATCHES "^own_bind_")
+        shadelab_test_module(student_${name} ${fixture})
+    else()
+        set(exercise edge_I)
+        if(name MATCHES "^(.+)__")
+            set(exercise ${CMAKE_MATCH_1})
+        endif()
+        shadelab_test_module(student_${name} ${fixture}
+                             ${PROJECT_SOURCE_DIR}/lessons/exercises/${exercise}/bind.cpp)
+    endif()
+    target_compile_definitions(student_${name} PRIVATE SHADELAB_ESCAPE_FILE="${escape_file}"
+                               SHADELAB_ESCAPE_PORT=${escape_port})
+    set_target_properties(student_${name} PROPERTIES OUTPUT_NAME ${name}
+                          LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-output/students)
+    add_dependencies(tests_exercises student_${name})
+endforeach()
 target_compile_definitions(tests_exercises PRIVATE
+    SHADELAB_STUDENTS="${PROJECT_BINARY_DIR}/test-output/students"
+    SHADELAB_ESCAPE_FILE="${escape_file}" SHADELAB_ESCAPE_PORT=${escape_port}
     SHADELAB_GRADER="$<TARGET_FILE:shadelab_grader>"
     SHADELAB_CANDIDATES="$<TARGET_FILE:exercise_candidates>"
     SHADELAB_STARTERS="${PROJECT_BINARY_DIR}/test-output/starters")
@@ -287,7 +313,7 @@ fail() { echo "FAIL: $1"; exit 1; }
 out=$("$exe" grade edge_I --dir work --lang en) || fail "grade exited with $?"
 printf '%s\n' "$out"
 printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "the starter did not score 0 / 10"
-printf '%s\n' "$out" | grep -q "is it still the starter?" || fail "no starter hint"
+printf '%s\n' "$out" | grep -q "it is still the starter." || fail "no starter hint"
 again=$("$exe" exercise start edge_I work --lang en 2>&1) && fail "a second start overwrote the file"
 printf '%s\n' "$again" | grep -q "already exists (your work?)" || fail "no message for the kept file"
 sed -i 's|return glm::vec3(0.0f);|return I_1 * w.w_1 + I_2 * w.w_2;|' work/edge_I.cpp
@@ -304,6 +330,38 @@ printf '%s\n' "$out" | grep -q "error: " || fail "the compiler's own words are m
 printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a broken file did not score 0 / 10"
 ]=]
                  sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-cli)
+
+# The Gradescope autograder end to end: scripts/gradescope.sh --dir makes the bundle, laid out
+# in a directory as Gradescope's image holds it (/autograder/source/…), run_autograder grades a
+# submission as Gradescope lays it out (the file in a folder, a stray CMakeLists.txt of the
+# student's ignored) into results/results.json at 10 / 10; an empty submission still gets a
+# results.json, at 0.
+add_test(NAME "Gradescope: the bundle made by one command grades a submission end to end"
+         COMMAND sh -c [=[
+exe=$1; src=$2; dir=$3
+rm -rf "$dir" && mkdir -p "$dir" || exit 1
+fail() { echo "FAIL: $1"; cat "$dir/out.txt" 2> /dev/null; exit 1; }
+(cd "$src" && sh scripts/gradescope.sh --dir "$dir/bundle") > "$dir/out.txt" 2>&1 || fail "gradescope.sh exited with $?"
+for f in setup.sh run_autograder shadelab/CMakeLists.txt shadelab/lessons/exercises/student/CMakeLists.txt; do
+    [ -e "$dir/bundle/$f" ] || fail "the bundle has no $f"
+done
+root=$dir/autograder
+mkdir -p "$root/source" "$root/submission/my-exercises" "$root/results"
+cp -R "$dir/bundle/." "$root/source/"
+sed 's|return glm::vec3(0.0f);|return I_1 * w.w_1 + I_2 * w.w_2;|'     "$src/lessons/exercises/edge_I/edge_I.cpp" > "$root/submission/my-exercises/edge_I.cpp"
+echo 'message(FATAL_ERROR "the student'"'"'s own project must not be used")' > "$root/submission/CMakeLists.txt"
+AUTOGRADER_ROOT=$root SHADELAB_EXE=$exe sh "$root/source/run_autograder" > "$dir/out.txt" 2>&1 ||
+    fail "run_autograder exited with $?"
+cat "$root/results/results.json"
+grep -q '"score": 10.0' "$root/results/results.json" || fail "the submission did not score 10"
+grep -q '"name": "edge_I: hand-worked cases"' "$root/results/results.json" || fail "no tests in results.json"
+rm -rf "$root/submission" "$root/results" && mkdir -p "$root/submission"
+AUTOGRADER_ROOT=$root SHADELAB_EXE=$exe sh "$root/source/run_autograder" > "$dir/out.txt" 2>&1
+grep -q '"score": 0' "$root/results/results.json" || fail "an empty submission got no results.json"
+echo ok
+]=]
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                    ${PROJECT_BINARY_DIR}/test-output/gradescope)
 
 # What the command line prints and writes (lesson show at every step of every lesson, trace
 # show, the figure set, slides, the graded starters) against digests taken when the upper

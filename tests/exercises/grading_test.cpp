@@ -96,13 +96,14 @@ TEST_CASE("Every untouched starter scores zero, each check saying it is still th
           "[exercises]") {
     for (const std::string& name : exercise_names()) {
         const ExerciseResult r =
-            grade(name, {"--module", std::string(SHADELAB_STARTERS) + "/" + name + ".so"});
+            grade(name, {"--module", std::string(SHADELAB_STARTERS) + "/" + name + ".so",
+                         "--starter-unchanged"});
         INFO(name << "\n" << all_output(r));
         CHECK(r.points() == 0.0);
         for (const CheckResult& c : r.checks) {
             CHECK(c.status == CheckStatus::Failed);
             CHECK(c.output.find("expected") != std::string::npos);
-            CHECK(c.output.find("is it still the starter?") != std::string::npos);
+            CHECK(c.output.find("it is still the starter.") != std::string::npos);
         }
     }
 }
@@ -243,8 +244,8 @@ std::vector<ExerciseResult> sample_results() {
     odd.exercise = "face_normal";
     odd.title = "odd <text> & \"quotes\"";
     odd.checks.push_back({"build", 0.0, 10.0, CheckStatus::NotBuilt,
-                          "error: expected ';' before '}' <&> \x01\xff", 0.0});
-    odd.checks.push_back({"timed", 0.0, 2.0, CheckStatus::TimedOut, "loop", 1.5});
+                          "error: expected ';' before '}' <&> \x01\xff", 0.0, ""});
+    odd.checks.push_back({"timed", 0.0, 2.0, CheckStatus::TimedOut, "loop", 1.5, ""});
     results.push_back(odd);
     return results;
 }

@@ -2,6 +2,7 @@
 // score table (results.h).
 #include "shadelab/grading/results.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -130,9 +131,13 @@ std::string to_json(const ExerciseResult& r) {
                           {"max_points", c.max_points},
                           {"status", to_string(c.status)},
                           {"output", valid_utf8(c.output)},
-                          {"seconds", c.seconds}});
+                          {"seconds", c.seconds},
+                          {"id", valid_utf8(c.id)}});
     }
-    const json j = {{"exercise", r.exercise}, {"title", valid_utf8(r.title)}, {"checks", checks}};
+    const json j = {{"exercise", r.exercise},
+                    {"title", valid_utf8(r.title)},
+                    {"checks", checks},
+                    {"sandbox", valid_utf8(r.sandbox)}};
     return j.dump(2) + "\n";
 }
 
@@ -154,10 +159,27 @@ ExerciseResult exercise_result_from_json(const std::string& text) {
         check.status = check_status_from(field<std::string>(c, "status", where));
         check.output = field<std::string>(c, "output", where);
         check.seconds = field<double>(c, "seconds", where);
+        if (c.contains("id")) check.id = field<std::string>(c, "id", where);
         r.checks.push_back(std::move(check));
     }
+    if (j.contains("sandbox")) r.sandbox = field<std::string>(j, "sandbox", "");
     return r;
 }
+
+namespace {
+
+// The sandboxes the results were graded in, one line each ("heading: notes"); none said: "".
+std::string sandbox_text(const std::vector<ExerciseResult>& results, const std::string& heading) {
+    std::vector<std::string> seen;
+    for (const ExerciseResult& r : results)
+        if (!r.sandbox.empty() && std::find(seen.begin(), seen.end(), r.sandbox) == seen.end())
+            seen.push_back(r.sandbox);
+    std::string out;
+    for (const std::string& s : seen) out += heading + ": " + s + "\n";
+    return out;
+}
+
+}  // namespace
 
 std::string to_gradescope_json(const std::vector<ExerciseResult>& results) {
     json tests = json::array();
@@ -175,10 +197,12 @@ std::string to_gradescope_json(const std::vector<ExerciseResult>& results) {
             max_score += c.max_points;
         }
     }
-    const json j = {{"score", score},
-                    {"output", "ShadeLab: " + points_text(score) + " / " + points_text(max_score)},
-                    {"stdout_visibility", "visible"},
-                    {"tests", tests}};
+    const json j = {
+        {"score", score},
+        {"output", valid_utf8("ShadeLab: " + points_text(score) + " / " + points_text(max_score) +
+                              "\n" + sandbox_text(results, "Sandbox"))},
+        {"stdout_visibility", "visible"},
+        {"tests", tests}};
     return j.dump(2) + "\n";
 }
 
@@ -257,6 +281,7 @@ std::string to_text(const std::vector<ExerciseResult>& results, bool ja, bool en
     }
     out += "\n" + say("Total", "合計") + ": " + points_text(score) + " / " +
            points_text(max_score) + "\n";
+    out += sandbox_text(results, say("Your code ran in a sandbox", "コードはサンドボックスで実行"));
     return out;
 }
 
