@@ -1,13 +1,14 @@
-# shadelab::app: the SDL2 + Dear ImGui visualizer. + SDL2, ImGui 1.86, OpenGL, fontconfig, stb.
-add_library(shadelab_app
-    src/app.cpp
+# shadelab::app: the Dear ImGui visualizer. + ImGui 1.86, OpenGL; on the desktop SDL2,
+# fontconfig, stb (shadelab_app); in the browser WebGL 2 through Emscripten (shadelab_web).
+# One set of panels, two frame loops: app.cpp (SDL2) and app_web.cpp (html5.h).
+set(shadelab_app_shared
     src/app_bench.cpp
     src/app_keys.cpp
     src/app_launch.cpp
     src/app_menus.cpp
     src/explorer.cpp
     src/explorer_panel.cpp
-    src/fonts.cpp
+    src/font_atlas.cpp
     src/gpu_opengl.cpp
     src/labels.cpp
     src/lesson_panel.cpp
@@ -21,9 +22,18 @@ add_library(shadelab_app
     src/player_timeline.cpp
     src/player_widgets.cpp
     src/player_window.cpp
-    src/screenshot.cpp
     src/side_by_side.cpp
     src/text_wrap.cpp
+    src/web_address.cpp
+)
+if(EMSCRIPTEN)
+    include(web/web.cmake)
+    return()
+endif()
+add_library(shadelab_app ${shadelab_app_shared}
+    src/app.cpp
+    src/fonts.cpp
+    src/screenshot.cpp
 )
 add_library(shadelab::app ALIAS shadelab_app)
 target_include_directories(shadelab_app PUBLIC include)

@@ -1,5 +1,5 @@
-// The keyboard shortcuts: SDL's keys as Shortcuts, what each does (apply_shortcut), Esc
-// closing what is open topmost first, and the font scale they change.
+// The keyboard shortcuts: what each does (apply_shortcut), Esc closing what is open topmost
+// first, and the font scale they change. Each frame loop maps its platform's keys to them.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -106,47 +106,6 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
 }
 
 namespace run {
-
-std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
-    if (k.mod & (KMOD_CTRL | KMOD_ALT | KMOD_GUI)) return std::nullopt;
-    switch (k.sym) {
-        case SDLK_l:
-            return Shortcut::Language;
-        case SDLK_PLUS:
-        case SDLK_EQUALS:
-        case SDLK_KP_PLUS:
-            return Shortcut::Larger;
-        case SDLK_MINUS:
-        case SDLK_KP_MINUS:
-            return Shortcut::Smaller;
-        case SDLK_0:
-        case SDLK_KP_0:
-            return Shortcut::ResetSize;
-        case SDLK_F1:
-            return Shortcut::Help;
-        case SDLK_F11:
-        case SDLK_f:
-            return Shortcut::FullScreen;
-        case SDLK_SPACE:
-            return Shortcut::PlayPause;
-        case SDLK_RIGHT:
-            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserForward : Shortcut::StepForward;
-        case SDLK_LEFT:
-            return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserBack : Shortcut::StepBack;
-        case SDLK_HOME:
-            return Shortcut::First;
-        case SDLK_END:
-            return Shortcut::Last;
-        case SDLK_d:
-            return Shortcut::FirstDifference;
-        case SDLK_ESCAPE:
-            return Shortcut::Escape;
-        case SDLK_n:
-            return Shortcut::NewNumbers;
-        default:
-            return std::nullopt;
-    }
-}
 
 // Arrow keys step again while held; the other shortcuts act once per press.
 bool repeats(Shortcut k) {

@@ -1,5 +1,5 @@
 // The main menu bar (file, view, help, the two tabs, the font size and language at a click),
-// the keyboard shortcuts window, and the frame's panels in order (draw_frame).
+// the keyboard shortcuts window, the frame's panels in order (draw_frame), the language shown.
 #include <string>
 
 #include <imgui.h>
@@ -7,6 +7,10 @@
 #include "shadelab/app/app.h"
 
 namespace shadelab::app {
+
+Language effective_language(const AppState& s) {
+    return s.japanese_font ? s.view.language : Language::English;
+}
 
 void draw_main_menu(AppState& s) {
     // The menu bar cannot wrap: in a narrow window (large text) its labels are Japanese alone.
@@ -50,6 +54,7 @@ void draw_main_menu(AppState& s) {
         if (ImGui::MenuItem(label(Text::MenuQuit, lang).c_str())) apply_shortcut(s, Shortcut::Quit);
         ImGui::EndMenu();
     }
+    if (s.platform_menu) s.platform_menu(s, lang);
     // The two tabs: the player and the local-model explorer.
     ImGui::Separator();
     if (ImGui::MenuItem(widget_label(Text::TabPlayer, lang).c_str(), nullptr, s.tab == Tab::Player))
@@ -95,14 +100,21 @@ void draw_shortcuts_window(AppState& s) {
     ImGui::End();
 }
 
-void draw_frame(AppState& s) {
+void draw_frame(AppState& s, void (*before_window)()) {
+    const auto before = [&] {
+        if (before_window) before_window();
+    };
     apply_frame_requests(s);
+    before();
     draw_main_menu(s);
+    before();
     if (s.tab == Tab::Player)
         draw_player(s);
     else
         draw_local_model_explorer(s);
+    before();
     if (s.tab == Tab::Player && s.lesson.lesson) draw_lesson(s);
+    before();
     draw_shortcuts_window(s);
 }
 

@@ -1,24 +1,35 @@
-// What run_app's frame loop (app.cpp) takes from the files beside it, private to the app:
-// the SDL keys as shortcuts (app_keys.cpp), the launch as the command line asks
-// (app_launch.cpp), and the clock of --bench-frames (app_bench.cpp).
+// What the frame loops (app.cpp on SDL2, app_web.cpp in the browser) take from the files
+// beside it, private to the app: the keys that repeat (app_keys.cpp), the font atlas
+// (font_atlas.cpp), the launch as the command line asks (app_launch.cpp), and the clock of
+// --bench-frames (app_bench.cpp). Nothing here knows the platform.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
-#include <optional>
 #include <vector>
 
-#include <SDL.h>
-
 #include "shadelab/app/app.h"
+#include "shadelab/app/fonts.h"
+
+struct ImGuiStyle;
 
 namespace shadelab::app::run {
 
 // --- keys (app_keys.cpp) ---------------------------------------------------------------------
-// The shortcut of a key press (none with Ctrl, Alt or the GUI key held).
-std::optional<Shortcut> shortcut_for(const SDL_Keysym& k);
 // Arrow keys step again while held; the other shortcuts act once per press.
 bool repeats(Shortcut k);
+
+// --- the font atlas (font_atlas.cpp) --------------------------------------------------------
+struct Fonts {
+    FontFace japanese;
+    FontFace symbols;
+};
+// Rebuilds the atlas at the view's font scale (and the style's sizes with it); sets
+// s.japanese_font and s.font_message. Call between frames. `raster_scale` > 1 draws the
+// glyphs that many times larger and shows them scaled back (io.FontGlobalScale): sharp text
+// on a screen with more pixels than points (the page's devicePixelRatio).
+void build_fonts(AppState& s, const Fonts& f, const ImGuiStyle& base_style,
+                 float raster_scale = 1.0f);
 
 // --- the bench clock (app_bench.cpp) ---------------------------------------------------------
 double ms_since(std::chrono::steady_clock::time_point t0);

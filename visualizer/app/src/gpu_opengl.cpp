@@ -1,7 +1,11 @@
 // The window's Gpu in OpenGL, and the frame's clear, read-back and finish (gpu_opengl.h).
 #include "gpu_opengl.h"
 
+#ifdef __EMSCRIPTEN__
+#include <GLES3/gl3.h>  // WebGL 2 (app_web.cpp)
+#else
 #include <SDL_opengl.h>
+#endif
 
 namespace shadelab::app::gl {
 

@@ -34,7 +34,11 @@ std::optional<Grain> parse_grain(std::string_view name) {
 glm::vec3 written_colour(const Trace& t, std::uint32_t pixel) {
     const PixelRecord& p = t.pixels[pixel];
     if (p.flags & PixelTransparent) {
-        const auto it = std::ranges::lower_bound(t.composites, pixel, {}, &CompositeRecord::pixel);
+        // std::lower_bound, not std::ranges': the web build's libc++ 14 has no ranges
+        // algorithms yet (docs/web.md); the same holds for the searches below.
+        const auto it =
+            std::lower_bound(t.composites.begin(), t.composites.end(), pixel,
+                             [](const CompositeRecord& c, std::uint32_t v) { return c.pixel < v; });
         if (it != t.composites.end() && it->pixel == pixel) return it->L_t;
     }
     return p.I_p;
@@ -308,7 +312,9 @@ Step Player::step_at(std::uint64_t k) const {
     const Trace& t = *trace_;
     k = std::min(k, total_ - 1);
     const std::size_t o =
-        std::size_t(std::ranges::upper_bound(object_step_, k) - object_step_.begin()) - 1;
+        std::size_t(std::upper_bound(object_step_.begin(), object_step_.end(), k) -
+                    object_step_.begin()) -
+        1;
     const ObjectRecord& ob = t.objects[o];
     const std::uint64_t local = k - object_step_[o];
     if (local == 0) return {Grain::Object, std::uint32_t(o)};
@@ -333,7 +339,9 @@ namespace {
 // The scanline holding pixel record p: the last one starting at or before it (an empty
 // scanline starts where the next begins, so the last of equals is the one that holds p).
 std::uint32_t scanline_of_pixel(const Trace& t, std::uint32_t p) {
-    const auto it = std::ranges::upper_bound(t.scanlines, p, {}, &ScanlineRecord::first_pixel);
+    const auto it = std::upper_bound(
+        t.scanlines.begin(), t.scanlines.end(), p,
+        [](std::uint32_t v, const ScanlineRecord& r) { return v < r.first_pixel; });
     return std::uint32_t(it - t.scanlines.begin()) - 1;
 }
 
@@ -375,7 +383,9 @@ StepPlace Player::place_at(std::uint64_t k) const {
             break;
     }
     const std::uint64_t kk = std::min(k, total_ - 1);
-    p.object = std::uint32_t(std::ranges::upper_bound(object_step_, kk) - object_step_.begin()) - 1;
+    p.object = std::uint32_t(std::upper_bound(object_step_.begin(), object_step_.end(), kk) -
+                             object_step_.begin()) -
+               1;
     return p;
 }
 
@@ -528,7 +538,7 @@ std::uint32_t Player::pixels_before(std::uint64_t k) const {
     const Step s = step_at(k);
     if (s.kind == Grain::Pixel) return s.record;
     // The first scanline whose step is at or after k: its pixels are the first not before k.
-    const auto it = std::ranges::lower_bound(scanline_step_, k);
+    const auto it = std::lower_bound(scanline_step_.begin(), scanline_step_.end(), k);
     if (it == scanline_step_.end()) return std::uint32_t(t.pixels.size());
     return t.scanlines[std::size_t(it - scanline_step_.begin())].first_pixel;
 }

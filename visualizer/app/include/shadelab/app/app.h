@@ -3,6 +3,7 @@
 // (explorer.h, labels.h, formula.h) that tests call without a window.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -43,6 +44,9 @@ struct AppState {
     bool fonts_dirty = false;   // font_scale changed: rebuild the atlas before the next frame
     bool close_popups = false;  // Esc: close the open menu or popup in the next frame
     bool quit = false;
+    // What the platform adds to the menu bar after Help (the page's links); empty on the
+    // desktop.
+    std::function<void(AppState&, Language)> platform_menu;
 };
 
 // The keyboard shortcuts, independent of SDL so tests can press them. Escape is the Esc key
@@ -113,7 +117,9 @@ void draw_player(AppState& s);            // player_window.cpp
 // One frame's panels in order, between ImGui::NewFrame and ImGui::Render (app_menus.cpp):
 // the requests of the keys, the menu, the player or the explorer, the lesson beside the
 // player, the shortcuts. run_app's window draws it, and the tests' headless frames.
-void draw_frame(AppState& s);
+// `before_window`, when given, is called before each of them (the page's text dump starts
+// ImGui's log there: each window's end stops it).
+void draw_frame(AppState& s, void (*before_window)() = nullptr);
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);
