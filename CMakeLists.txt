@@ -21,6 +21,16 @@ target_compile_options(shadelab_warnings INTERFACE
     -Wshadow                   # a local hiding a member is a classic formula bug
 )
 
+# --- The web build (Emscripten, scripts/web.sh): the core, the lessons and the visualizer ----
+if(EMSCRIPTEN)
+    include(cmake/web.cmake)
+    add_subdirectory(algorithms)
+    add_subdirectory(visualizer/formats)
+    add_subdirectory(visualizer/course)
+    add_subdirectory(visualizer/app)       # shadelab_web: the page's program (docs/web.md)
+    return()
+endif()
+
 # --- Dependencies (Debian 12 packages; scripts/setup.sh installs them) ----------------------
 find_package(glm REQUIRED)                     # libglm-dev
 find_package(nlohmann_json 3.10 REQUIRED)      # nlohmann-json3-dev

@@ -1,6 +1,8 @@
 # shadelab::formats: scene, OBJ, trace and image files. + nlohmann_json, tinyobjloader, stb,
 # libzstd (the trace file's sections).
-pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # libzstd-dev
+if(NOT TARGET PkgConfig::ZSTD)  # the web build makes its own (cmake/web.cmake)
+    pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # libzstd-dev
+endif()
 add_library(shadelab_formats
     src/scene_file.cpp
     src/obj_file.cpp
