@@ -27,9 +27,11 @@ target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE "${host
 
 # The implementations Debian ships compiled (libstb, libtinyobjloader), compiled here.
 set(impl "${CMAKE_BINARY_DIR}/web-implementations")
-file(WRITE "${impl}/stb.c" "#define STB_IMAGE_WRITE_IMPLEMENTATION\n#include <stb_image_write.h>\n")
-file(WRITE "${impl}/tinyobjloader.cpp"
-     "#define TINYOBJLOADER_IMPLEMENTATION\n#include <tiny_obj_loader.h>\n")
+# (written only when they change, so that a new configure rebuilds nothing)
+file(CONFIGURE OUTPUT "${impl}/stb.c"
+     CONTENT "#define STB_IMAGE_WRITE_IMPLEMENTATION\n#include <stb_image_write.h>\n")
+file(CONFIGURE OUTPUT "${impl}/tinyobjloader.cpp"
+     CONTENT "#define TINYOBJLOADER_IMPLEMENTATION\n#include <tiny_obj_loader.h>\n")
 enable_language(C)
 add_library(web_stb STATIC "${impl}/stb.c")
 target_include_directories(web_stb SYSTEM PUBLIC "${host_include}/stb")
