@@ -68,7 +68,7 @@ async function open(context, query, viewport = { width: 1600, height: 1000, devi
   page.on("pageerror", (e) => errors.push(query + ": " + e.message));
   const t0 = Date.now();
   await page.goto(base + "/" + query, { waitUntil: "load" });
-  const first = await page.evaluate(() => window.shadelab.firstFrame);
+  const first = await page.evaluate(() => window.shadelab.firstFrame);  // its times
   page.loadMs = Date.now() - t0;
   page.firstFrameMs = first;
   return page;
@@ -161,13 +161,19 @@ try {
 
   if (measure) {
     page = await open(await browser.createBrowserContext(), "?lesson=10&step=5&lang=ja");
-    console.log(`measure: first frame ${page.firstFrameMs.toFixed(0)} ms after navigation (load event ${page.loadMs} ms)`);
+    const f = page.firstFrameMs;
+    console.log(`measure: first frame ${f.at_ms.toFixed(0)} ms after navigation: the program started at ${f.main_ms.toFixed(0)} ms, the frame took ${f.frame_ms.toFixed(0)} ms, of it the font atlas ${f.fonts_ms.toFixed(0)} ms`);
     await page.close();
     page = await open(ja, "?scene=four_spheres&bench=300");
+    page.on("console", (m) => { if (/^(bench:|  )/.test(m.text())) console.log("measure: " + m.text()); });
     const b = await page.evaluate(() => window.shadelab.bench);
     const q = (v, p) => { const s = [...v].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
-    const scrub = b.scrub_ms.slice(3);
-    console.log(`measure: scrubbing four spheres, ${scrub.length} frames: median ${q(scrub, 0.5).toFixed(1)} ms, p99 ${q(scrub, 0.99).toFixed(1)} ms; n changed and re-traced: median ${q(b.change_ms, 0.5).toFixed(1)} ms`);
+    const scrub = b.scrub_ms.slice(3), work = b.build_ms.slice(3);
+    console.log(`measure: scrubbing four spheres, ${scrub.length} frames: median ${q(scrub, 0.5).toFixed(1)} ms, p99 ${q(scrub, 0.99).toFixed(1)} ms; of it the player's work and the UI's build (CPU) median ${q(work, 0.5).toFixed(1)} ms, p99 ${q(work, 0.99).toFixed(1)} ms; n changed and re-traced: median ${q(b.change_ms, 0.5).toFixed(1)} ms`);
+    await page.close();
+    page = await open(ja, "?tab=explorer&bench=100");
+    const e = await page.evaluate(() => window.shadelab.bench);
+    console.log(`measure: the explorer alone, ${e.scrub_ms.length - 3} frames: median ${q(e.scrub_ms.slice(3), 0.5).toFixed(1)} ms, of it the UI's build (CPU) ${q(e.build_ms.slice(3), 0.5).toFixed(1)} ms`);
     await page.close();
   }
 } catch (e) {

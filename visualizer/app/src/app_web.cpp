@@ -122,9 +122,10 @@ struct Web {
     int fb_w = 0, fb_h = 0;
     float dpr = 1.0f;
     std::chrono::steady_clock::time_point last;
-    std::string address;     // the query last written to the address bar
-    std::string progress;    // the progress file's text last stored
-    std::string link_shown;  // the link the "copy link" popup shows
+    std::string address;                   // the query last written to the address bar
+    std::string progress;                  // the progress file's text last stored
+    std::string link_shown;                // the link the "copy link" popup shows
+    double main_ms = 0.0, fonts_ms = 0.0;  // ms since the page's start: main; the atlas's build
     bool dump_requested = false, dumping = false;
     std::string dump_text;      // the frame's text, window by window (ImGui's log)
     nlohmann::json dump_items;  // the labelled widgets and their places
@@ -399,6 +400,7 @@ void sync_page(Web& w) {
 
 void frame() {
     Web& w = *web;
+    const double frame_start = emscripten_get_now();
     ++w.frame;
     // A dump is of a frame drawn after all the input so far was taken: one frame later.
     w.dumping = w.dump_requested && w.events.empty();
@@ -414,18 +416,18 @@ void frame() {
     }
     sync_canvas(w);
     if (w.s.fonts_dirty) {
+        const double t0 = emscripten_get_now();
         run::build_fonts(w.s, w.fonts, w.base_style, w.dpr);
         ImGui_ImplOpenGL3_DestroyFontsTexture();
         ImGui_ImplOpenGL3_CreateFontsTexture();
+        w.fonts_ms = emscripten_get_now() - t0;
     }
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - w.last).count();
     w.last = now;
     ImGui::GetIO().DeltaTime = float(std::clamp(dt, 1e-4, 0.25));
     advance_player(w.s, dt);
-    const bool benching = w.options.bench_frames > 0 &&
-                          w.bench.scrub_ms.size() + w.bench.change_ms.size() <
-                              std::size_t(w.options.bench_frames + run::BenchClock::kRetraces);
+    const bool benching = w.options.bench_frames > 0;  // until the bench has reported
     if (benching) w.bench.before_frame(w.s, w.frame, w.options.bench_frames);
 
     if (w.dumping) {
@@ -462,12 +464,20 @@ void frame() {
         d["canvas"] = {{"width", w.fb_w}, {"height", w.fb_h}, {"dpr", w.dpr}};
         page_event("dump", d.dump().c_str());
     }
-    if (w.frame == 1) page_event("first-frame", "{}");
+    if (w.frame == 1) {  // when the program started, and how long its first frame took
+        nlohmann::json f;
+        f["main_ms"] = w.main_ms;
+        f["frame_ms"] = emscripten_get_now() - frame_start;
+        f["fonts_ms"] = w.fonts_ms;
+        page_event("first-frame", f.dump().c_str());
+    }
     if (benching && w.bench.after_frame(w.s, w.frame, w.options.bench_frames)) {
         w.bench.report(w.s, w.options);
+        w.options.bench_frames = 0;
         nlohmann::json b;
         b["scrub_ms"] = w.bench.scrub_ms;
         b["change_ms"] = w.bench.change_ms;
+        b["build_ms"] = w.bench.build_ms;
         page_event("bench", b.dump().c_str());
     }
     sync_page(w);
@@ -530,6 +540,7 @@ int main() {
     using namespace shadelab::app;
     web = new Web;
     Web& w = *web;
+    w.main_ms = emscripten_get_now();
 
     // The progress the browser kept, where progress.h's file is ($HOME/.local/share/...).
     const fs::path progress = course::progress_file();

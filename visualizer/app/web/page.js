@@ -1,6 +1,7 @@
 // The page's side of ShadeLab in the browser: the Module the program starts with, the
 // loading status, and window.shadelab for the page's tests and measurements (docs/web.md):
-//   shadelab.firstFrame   a promise of the time (ms since navigation) of the first frame
+//   shadelab.firstFrame   a promise of the first frame's times (ms since navigation): at_ms,
+//                         drawn; main_ms, the program started; fonts_ms, its font atlas
 //   shadelab.dump()       a promise of the next frame's text and widgets (JSON, app_web.cpp)
 //   shadelab.bench        a promise of the frame times of ?bench=N
 "use strict";
@@ -9,7 +10,7 @@
   const waiting = {};  // event name → resolvers
   const wait = (name) => new Promise((resolve) => (waiting[name] = waiting[name] || []).push(resolve));
   const api = {
-    firstFrame: wait("first-frame").then(() => performance.now()),
+    firstFrame: wait("first-frame").then((f) => Object.assign(f, { at_ms: performance.now() })),
     bench: wait("bench"),
     errors: [],
     dump() {

@@ -7,9 +7,11 @@ target_include_directories(shadelab_web PRIVATE include)
 target_link_libraries(shadelab_web PRIVATE shadelab::algorithms shadelab::formats
                       shadelab::course PkgConfig::IMGUI nlohmann_json::nlohmann_json
                       shadelab_warnings)
-# Exceptions are the project's errors (InputError): thrown and caught, as on the desktop.
+# Exceptions are the project's errors (InputError): thrown and caught, as on the desktop
+# (Emscripten's JavaScript-based ones: Debian's build has no wasm-exception libraries). Dear
+# ImGui throws none and none passes through it: it is built without.
 target_compile_options(shadelab_web PRIVATE -fexceptions)
-foreach(t shadelab_algorithms shadelab_formats shadelab_course web_imgui web_tinyobjloader)
+foreach(t shadelab_algorithms shadelab_formats shadelab_course web_tinyobjloader)
     target_compile_options(${t} PRIVATE -fexceptions)
 endforeach()
 set(data "${PROJECT_SOURCE_DIR}/lessons")
