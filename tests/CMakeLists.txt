@@ -187,7 +187,10 @@ p="$XDG_DATA_HOME/shadelab/lessons-progress.json"
 tr -d ' \n' <"$p" | grep -qF '"attempts":{"5":2}' || { echo "FAIL: attempt 2 not kept"; cat "$p"; exit 1; }
 "$exe" lesson show "$l" --step 6 >/dev/null || { echo "FAIL: show --step 6 exited with $?"; exit 1; }
 tr -d ' \n' <"$p" | grep -qF '"attempts":{"5":2}' || { echo "FAIL: show dropped attempt 2"; cat "$p"; exit 1; }
-"$exe" lesson show "$l" --step 6 --attempt 0 >/dev/null || { echo "FAIL: show --attempt 0 exited with $?"; exit 1; }
+out=$("$exe" lesson show "$l" --step 6 --attempt 0) || { echo "FAIL: show --attempt 0 exited with $?"; exit 1; }
+# The working shown is that of the triangle the question drew, (−0.25, 0.45, 0), …
+printf '%s\n' "$out" | grep -qF 'P = (−0.250, 0.450, 0.000)' ||
+    { echo "FAIL: show --step 6 works out another triangle than its question's"; exit 1; }
 ! grep -qF '"attempts"' "$p" || { echo "FAIL: attempt 0 not kept"; cat "$p"; exit 1; }
 err=$("$exe" lesson check tests/course/data/bad_reference.json 2>&1); code=$?
 printf '%s\n' "$err"

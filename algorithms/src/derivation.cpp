@@ -231,7 +231,21 @@ std::vector<DerivationLine> lighting_lines(const Trace& t, std::uint32_t lightin
     }
     FormulaOptions fo;
     fo.precision = o.precision;
-    for (const FormulaLine& fl : format_local_model(shown, m, fo)) {
+    for (FormulaLine fl : format_local_model(shown, m, fo)) {
+        if (mat.transparent && fl.term == FormulaTerm::L_t) continue;  // formed at the pixel
+        if (mat.transparent && fl.term == FormulaTerm::L) {
+            // A transparent surface's own light: L_p' = L_d + L_r + L_c. It is not yet what the
+            // pixel shows; L_t = K_t · L_b + (1 − K_t) · L_p' is formed where the pixel is
+            // written, over what was drawn behind it (derive_pixel's "transparent:" line).
+            const int c = fl.channel ? fl.channel == 'g' ? 1 : fl.channel == 'b' ? 2 : 0 : 0;
+            fl.name = "L_p'";
+            fl.symbolic = "L_d + L_r + L_c";
+            fl.substituted = num(r.L_d[c], o.precision) + " + " + num(r.L_r[c], o.precision) +
+                             " + " + num(r.L_c[c], o.precision);
+            fl.special = FormulaCase::Normal;
+            fl.note = "the glass's own light; L_t = K_t · L_b + (1 − K_t) · L_p' at the pixel";
+            fl.note_ja = "ガラス自身の明るさ。画素で L_t = K_t · L_b + (1 − K_t) · L_p' とする";
+        }
         DerivationLine l;
         l.formula = formula_of(fl, shown);
         l.name = fl.name;

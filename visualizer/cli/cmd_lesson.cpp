@@ -69,8 +69,39 @@ std::size_t step_index(const course::Lesson& lesson, int step, Language l) {
     return std::size_t(step - 1);
 }
 
-std::string mode_name(const course::StepState& s) {
-    return std::string(to_string(s.options.shading.value_or(s.scene.shading)));
+std::string mode_name(ShadingMode m, Language l) {
+    switch (m) {
+        case ShadingMode::Flat:
+            return pick(l, "flat", "フラット");
+        case ShadingMode::Gouraud:
+            return pick(l, "Gouraud", "グーロー");
+        case ShadingMode::Phong:
+            return pick(l, "Phong", "フォン");
+    }
+    return std::string(to_string(m));
+}
+std::string mode_name(const course::StepState& s, Language l) {
+    return mode_name(s.options.shading.value_or(s.scene.shading), l);
+}
+
+// What a step points at, in the interface's language ("vertex 2 of object 0", "物体 0 の頂点 2").
+std::string target_name(const StepName& n, Language l) {
+    if (l == Language::English) return to_string(n);
+    const std::string object = "物体 " + std::to_string(n.object);
+    switch (n.kind) {
+        case StepName::Kind::WholeObject:
+            return object;
+        case StepName::Kind::MeshVertex:
+            return object + " の頂点 " + std::to_string(n.vertex);
+        case StepName::Kind::MeshTriangle:
+            return object + " の三角形 " + std::to_string(n.triangle);
+        case StepName::Kind::Scanline:
+            return object + " の三角形 " + std::to_string(n.triangle) +
+                   " の走査線 y = " + std::to_string(n.y);
+        case StepName::Kind::Pixel:
+            return "画素 (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
+    }
+    return to_string(n);
 }
 
 void print_question(const course::QuestionInstance& q, Language l) {
@@ -126,7 +157,7 @@ void print_comparison(const std::vector<course::ModeRender>& modes, Language l) 
             .c_str());
     for (const course::ModeRender& m : modes) {
         const RenderStats& st = m.stats;
-        std::printf("  %-8s %s\n", std::string(to_string(m.mode)).c_str(),
+        std::printf("  %s  %s\n", mode_name(m.mode, first_language(l)).c_str(),
                     pick(l,
                          std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
                              std::to_string(st.pixels_written) + " pixels written",
@@ -172,25 +203,33 @@ void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Lang
 void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
     const Language l = chosen_language(a.lang);
     const course::Step& s = lesson.steps[k];
-    const course::StepState state = course::state_at(lesson, k);
+    // In detail, the question as posed (its random triangle, n or light): what the step shows
+    // is what it asks. The narration alone needs only the step's state.
+    course::ShownStep shown;
+    if (detail)
+        shown = course::shown_step(lesson, k, a.attempt);
+    else
+        shown.state = course::state_at(lesson, k);
+    const course::StepState& state = shown.state;
     std::string head = pick(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
                        std::to_string(lesson.steps.size());
     if (!s.title.en.empty()) head += ": " + pick(first_language(l), s.title);
-    head +=
-        "  [" + mode_name(state) + (s.target ? ", " + to_string(*s.target) : std::string()) + "]";
+    head += "  [" + mode_name(state, first_language(l)) +
+            pick(first_language(l), " shading", "シェーディング") +
+            (s.target ? ", " + target_name(*s.target, first_language(l)) : std::string()) + "]";
     std::printf("%s\n", head.c_str());
     print(pick(l, s.narration), "  ");
     if (!detail) return;
-    const course::Rendered r = course::render_state(state);
+    const course::Rendered& r = shown.rendered;
     if (!a.image.empty()) formats::write_png(a.image, r.image);
     const course::Show show = course::show_of(s);
     std::printf("\n%s\n",
                 pick(l,
                      std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state) + " shading, " +
+                         mode_name(state, Language::English) + " shading, " +
                          std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
                      std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state) + " シェーディング, 照明計算 " +
+                         mode_name(state, Language::Japanese) + "シェーディング, 照明計算 " +
                          std::to_string(r.stats.lighting_evaluations) + " 回")
                     .c_str());
     if (s.target && show != course::Show::Comparison && show != course::Show::RowProfile) {
@@ -203,7 +242,7 @@ void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a,
     if (show == course::Show::RowProfile) print_row_profile(course::step_row_profile(s, r), l);
     if (show == course::Show::PathTrace)
         print_path_trace(course::step_path_trace(s, state, r), a, l);
-    if (s.question) print_question(course::pose(lesson, k, a.attempt), l);
+    if (shown.question) print_question(*shown.question, l);
 }
 
 // The student's progress (progress.h): read, changed, written back. A progress file that

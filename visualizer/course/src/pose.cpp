@@ -227,7 +227,7 @@ QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t atte
     if (q.question.random) draw_random(q, lesson, place);
     q.prompt = q.question.prompt;
     if (!q.drawn.empty()) {
-        q.prompt.ja += "（" + q.drawn + "）";
+        q.prompt.ja += "（" + q.drawn_ja + "）";
         q.prompt.en += " (" + q.drawn + ")";
     }
     q.rendered = render_state(q.state);
@@ -274,6 +274,19 @@ QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t atte
     if (q.question.kind == QuestionKind::Number && !std::isfinite(q.expected))
         no_source(place, "the computed answer is not a finite number");
     return q;
+}
+
+ShownStep shown_step(const Lesson& lesson, std::size_t step, std::uint64_t attempt) {
+    ShownStep out;
+    if (lesson.steps.at(step).question) {
+        out.question = pose(lesson, step, attempt);
+        out.state = out.question->state;
+        out.rendered = out.question->rendered;
+    } else {
+        out.state = state_at(lesson, step);
+        out.rendered = render_state(out.state);
+    }
+    return out;
 }
 
 }  // namespace shadelab::course

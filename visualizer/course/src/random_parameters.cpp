@@ -25,21 +25,26 @@ void draw_random(QuestionInstance& q, const Lesson& lesson, const std::string& p
     const RandomSpec& r = *q.question.random;
     Rng rng{r.seed ^ (q.attempt * 0xD1B54A32D192ED03ull)};
     Scene& s = q.state.scene;
-    std::vector<std::string> drawn;
+    std::vector<std::string> drawn, drawn_ja;  // the same values, in English and Japanese
+    auto said = [&](const std::string& en, const std::string& ja) {
+        drawn.push_back(en);
+        drawn_ja.push_back(ja);
+    };
     if (r.n) {
         const float n = std::round(rng.uniform((*r.n)[0], (*r.n)[1] + 0.999f) - 0.4995f);
         for (Material& m : s.materials) m.n = std::clamp(n, (*r.n)[0], (*r.n)[1]);
-        drawn.push_back("n = " + format_exponent(s.materials[0].n));
+        said("n = " + format_exponent(s.materials[0].n),
+             "n = " + format_exponent(s.materials[0].n));
     }
     if (r.K_d) {
         const float k = round_to(rng.uniform((*r.K_d)[0], (*r.K_d)[1]), 0.01f);
         for (Material& m : s.materials) m.K_d = glm::vec3(k);
-        drawn.push_back("K_d = " + num(k, 2));
+        said("K_d = " + num(k, 2), "K_d = " + num(k, 2));
     }
     if (r.L_p && !s.lights.empty()) {
         const float l = round_to(rng.uniform((*r.L_p)[0], (*r.L_p)[1]), 0.01f);
         s.lights[0].L_p = glm::vec3(l);
-        drawn.push_back("L_p = " + num(l, 2));
+        said("L_p = " + num(l, 2), "L_p = " + num(l, 2));
     }
     if (r.light_position && !s.lights.empty()) {
         glm::vec3 p;
@@ -48,13 +53,14 @@ void draw_random(QuestionInstance& q, const Lesson& lesson, const std::string& p
                 round_to(rng.uniform((*r.light_position)[0][i], (*r.light_position)[1][i]), 0.1f);
         s.lights[0].position = p;
         s.lights[0].type = LightType::Point;
-        drawn.push_back("light at " + vec_text(p));
+        said("light at " + vec_text(p), "光源の位置 " + vec_text(p));
     }
     auto angle = [&](const std::optional<std::array<float, 2>>& range, float& out,
                      const char* name) {
         if (!range) return;
         out = std::round(rng.uniform((*range)[0], (*range)[1]));
-        drawn.push_back(std::string(name) + " = " + num(out, 0) + "°");
+        said(std::string(name) + " = " + num(out, 0) + "°",
+             std::string(name) + " = " + num(out, 0) + "°");
     };
     angle(r.theta, q.question.theta, "θ");
     angle(r.alpha, q.question.alpha, "α");
@@ -90,9 +96,12 @@ void draw_random(QuestionInstance& q, const Lesson& lesson, const std::string& p
         for (int k = 0; k < 3; ++k)
             v += (k ? ", " : "") +
                  vec_text(s.objects[*r.triangle_object].mesh.positions[tri[std::size_t(k)]]);
-        drawn.push_back("triangle " + v);
+        said("triangle " + v, "三角形の頂点 " + v);
     }
-    for (std::size_t i = 0; i < drawn.size(); ++i) q.drawn += (i ? ", " : "") + drawn[i];
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+        q.drawn += (i ? ", " : "") + drawn[i];
+        q.drawn_ja += (i ? "、" : "") + drawn_ja[i];
+    }
 }
 
 }  // namespace shadelab::course

@@ -201,13 +201,17 @@ void angle_slips(QuestionInstance& q, const Material& m, glm::vec3 L_p, const Lo
                             ? double(m.K_d[c]) * L_p[c] * std::cos(double(th))
                             : model_value(radians, quantity, c);
     const std::string cos_rad = "cos(" + num(th, 0) + " rad)";
-    add_slip(q, {"度とラジアンの取り違え", "degrees taken as radians"},
-             quantity == Quantity::model_L_d
-                 ? "L_d = K_d · L_p · " + cos_rad + " = " + num(m.K_d[c]) + " · " + num(L_p[c]) +
-                       " · " + num(std::cos(th))
-                 : "cos θ = " + cos_rad + " = " + num(std::cos(th)) + ", cos α = cos(" +
-                       num(al, 0) + " rad) = " + num(std::cos(al)),
-             slip);
+    // A radian-mode calculator that lands on a negative cosine gives 0 (no light reaches the
+    // point), which is also what a blank guess or "faces away" gives: 0 says nothing about
+    // the angle's unit, so it is not named as this slip.
+    if (std::fabs(slip) > std::max(1e-4, double(q.question.tolerance)))
+        add_slip(q, {"度とラジアンの取り違え", "degrees taken as radians"},
+                 quantity == Quantity::model_L_d
+                     ? "L_d = K_d · L_p · " + cos_rad + " = " + num(m.K_d[c]) + " · " +
+                           num(L_p[c]) + " · " + num(std::cos(th))
+                     : "cos θ = " + cos_rad + " = " + num(std::cos(th)) + ", cos α = cos(" +
+                           num(al, 0) + " rad) = " + num(std::cos(al)),
+                 slip);
     if (quantity == Quantity::model_L_r) {
         Material one = m;
         one.n = 1.0f;

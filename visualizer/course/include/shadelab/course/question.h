@@ -31,6 +31,7 @@ struct QuestionInstance {
     std::optional<RecordRef> record;  // the step's target in the trace
     Text prompt;                      // the question's prompt, then the drawn values
     std::string drawn;                // "n = 37, L_p = 0.8" (empty without random parameters)
+    std::string drawn_ja;             // the same in Japanese: "n = 37、L_p = 0.8"
     // The answer.
     double expected = 0.0;              // Number
     std::vector<ChoiceOption> choices;  // Choice
@@ -46,6 +47,16 @@ struct QuestionInstance {
 // (its seed); 1, 2, … draw new random parameters. Throws InputError when the answer cannot be
 // read (the step's place in the file and why).
 QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t attempt = 0);
+
+// What a step shows: the state and render of its question as posed for `attempt` (a random
+// triangle, n or light drawn) when it has one, else the step's own state. The derivation, the
+// image and the counts a step prints are those of the question the student answers.
+struct ShownStep {
+    StepState state;
+    Rendered rendered;
+    std::optional<QuestionInstance> question;
+};
+ShownStep shown_step(const Lesson& lesson, std::size_t step, std::uint64_t attempt = 0);
 
 struct Feedback {
     bool correct = false;
