@@ -153,7 +153,7 @@ TEST_CASE("lesson panel: a save keeps what `shadelab lesson answer` recorded mea
 TEST_CASE("lesson panel: every shipped lesson driven to its last step as a student would",
           "[lessons][drive]") {
     const auto files = course::list_lessons(kLessons);
-    REQUIRE(files.size() == 14);
+    REQUIRE(files.size() == 15);
     for (const auto& file : files) {
         INFO(file.string());
         PlayerUi ui;
@@ -425,7 +425,7 @@ TEST_CASE("lesson panel in headless frames: every shipped lesson stepped to its 
           "[app][lessons][imgui]") {
     const testing::HeadlessImGui imgui(1280.0f, 800.0f);
     const auto files = course::list_lessons(kLessons);
-    REQUIRE(files.size() == 14);
+    REQUIRE(files.size() == 15);
     for (const auto& file : files) {
         INFO(file.string());
         const course::Lesson l = course::load_lesson(file, false);

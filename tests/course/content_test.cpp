@@ -186,3 +186,74 @@ TEST_CASE("a glass pixel's working: L_p' of the surface, L_b seen through the ba
     CHECK_THAT(s.narration.en, Contains("back face"));
     CHECK_THAT(s.narration.ja, Contains("裏側"));
 }
+
+TEST_CASE("Gouraud meets Phong on one pixel: N_a, N_b, N_p and both I_p, worked by hand",
+          "[lessons][content][hand]") {
+    // The triangle v0 (−1, −0.7, 0), v1 (1, −0.7, 0), v2 (0, 0.8, 0) seen through the
+    // orthographic camera (24 pixels a unit): screen v0 (8, 40.8), v1 (56, 40.8), v2 (32, 4.8).
+    // Unit normals: N(v2) = (0, 0.55, 1)/1.14127 = (0, 0.48192, 0.87622),
+    // N(v0) = (−0.45, −0.3, 1)/1.13688 = (−0.39582, −0.26388, 0.87960), N(v1) its mirror.
+    const Lesson lesson = load_lesson(kLessons / "15_gouraud_meets_phong.json");
+    // Vertex v2 under Gouraud: the point light at (0, 0, 6); L = (0, −0.8, 6)/6.0531,
+    // N·L = 0.80485, R·V = 2 · 0.80485 · 0.87622 − 0.99123 = 0.41922, 0.41922^20 ≈ 3e-8: no
+    // specular. I(b) = 1.1 · 0.5 · 0.80485 = 0.44267.
+    CHECK(pose(lesson, 2).expected == Approx(0.44267).margin(0.0005));
+    // Scanline y_p = 20.5 under Phong: vertex 1 = v2, weights (20.5 − 40.8)/(4.8 − 40.8) =
+    // 0.56389 and 0.43611. N_a = (−0.17262, 0.15667, 0.87769); N_b = (0.17262, …).
+    CHECK(pose(lesson, 3).expected == Approx(0.15667).margin(0.0005));
+    CHECK(pose(lesson, 4).expected == Approx(0.17262).margin(0.0005));
+    // Pixel (32, 20): x_a = 21.533, x_b = 42.467, (x_b − x_p)/(x_b − x_a) = 0.47611;
+    // N_p = (0.00825, 0.15667, 0.87769), |N_p| = 0.89160, N_p / |N_p| = (0.00925, 0.17572,
+    // 0.98440).
+    const QuestionInstance n_p = pose(lesson, 5);
+    CHECK(n_p.expected == Approx(0.98440).margin(0.0005));
+    // Forgetting the normalisation is recognised: 0.878 is N_p's z before it.
+    const Feedback raw = grade(n_p, "0.878", Language::English);
+    REQUIRE(raw.slip.has_value());
+    CHECK(raw.slip->en == "N_p not normalised");
+    // Pixel (32, 25), y_p = 25.5, the vertex weight 0.425. Phong: N_p / |N_p| = (0.00937,
+    // 0.06034, 0.99813) at P = (0.0208, −0.0625, 0); cos θ = 0.99867, cos α = 0.99367,
+    // L_d = 0.5 · 0.99867 = 0.49933, L_r = 0.4 · 0.99367^20 = 0.35231, L_c = 0.08516:
+    // I_p(b) = 0.93681. Gouraud: I(v0) b = 1.1 · 0.5 · 0.76712 = 0.42192 (N·L = 0.76712,
+    // no specular), I_a = I_b = 0.44267 · 0.425 + 0.42192 · 0.575 = 0.43073 = I_p(b).
+    CHECK(pose(lesson, 6).expected == Approx(0.93681).margin(0.0005));
+    CHECK(pose(lesson, 7).expected == Approx(0.43073).margin(0.0005));
+    // The light moved along x: Phong's highlight moves smoothly to the right, a few pixels a
+    // step; Gouraud's brightest pixel sits at vertex v1 (56, 40.8) once the highlight reaches
+    // it.
+    const QuestionInstance first = pose(lesson, 9), third = pose(lesson, 11);
+    CHECK(first.x == 31);
+    CHECK(third.x > first.x + 8);
+    const QuestionInstance jump = pose(lesson, 12);
+    CHECK(jump.x == 55);
+    CHECK(jump.y == 40);
+    // Every conceptual question explains each of its options.
+    for (std::size_t k = 0; k < lesson.steps.size(); ++k)
+        if (lesson.steps[k].question && lesson.steps[k].question->quantity == Quantity::conceptual)
+            for (const ConceptOption& o : lesson.steps[k].question->options)
+                CHECK_FALSE(o.why.ja.empty());
+}
+
+TEST_CASE("a conceptual question: its options, the right one, and why each is or is not",
+          "[lessons][content]") {
+    const Lesson lesson = load_lesson(kLessons / "15_gouraud_meets_phong.json");
+    const QuestionInstance q = pose(lesson, 1);  // under Gouraud, what becomes of the highlight?
+    REQUIRE(q.choices.size() == 3);
+    CHECK(answer_text(q) == "b");
+    CHECK(grade(q, "b", Language::English).correct);
+    const Feedback wrong = grade(q, "a", Language::Japanese);
+    CHECK_FALSE(wrong.correct);
+    const std::string said = joined(wrong.lines);
+    CHECK_THAT(said, Contains("a: ハイライトは頂点の間にある"));      // why "a" is not it
+    CHECK_THAT(said, Contains("理由: どの頂点でも cos α は小さく"));  // why "b" is
+    // A lesson that marks no option right, or two, is refused at load time.
+    const std::string bad =
+        R"({"shadelab_lesson": 1, "title": {"ja": "t", "en": "t"},
+            "scene": "../scenes/highlight_triangle.json",
+            "steps": [{"narration": {"ja": "n", "en": "n"}, "question": {"kind": "choice",
+              "quantity": "concept", "prompt": {"ja": "p", "en": "p"}, "options": [
+              {"id": "a", "label": {"ja": "a", "en": "a"}, "why": {"ja": "w", "en": "w"}},
+              {"id": "b", "label": {"ja": "b", "en": "b"}, "why": {"ja": "w", "en": "w"}}]}}]})";
+    CHECK_THROWS_WITH(parse_lesson(bad, "x.json", kLessons, false),
+                      Contains("x.json: /steps/0/question/options: exactly one option is right"));
+}

@@ -81,7 +81,7 @@ void walk(const Lesson& lesson, std::size_t& questions) {
 TEST_CASE("every shipped lesson loads, traces its scene and is walked to its end", "[lessons]") {
     const auto files = list_lessons(kLessons);
     // One per section of the chapter (docs/lesson-format.md lists them).
-    REQUIRE(files.size() == 14);
+    REQUIRE(files.size() == 15);
     std::size_t questions = 0;
     for (const auto& file : files) {
         const Lesson lesson = load_lesson(file);

@@ -150,6 +150,35 @@ void print_row_profile(const course::RowProfile& profile, Language l) {
     }
 }
 
+// One row of every mode's image, on one table: the brightness (r + g + b)/3 at up to 24 columns
+// where something is drawn, one column of numbers per mode.
+void print_mode_rows(const std::vector<course::ModeRender>& modes, int row, Language l) {
+    std::vector<course::RowProfile> rows;
+    for (const course::ModeRender& m : modes) rows.push_back(course::row_profile(m.image, row));
+    if (rows.empty() || rows[0].columns.empty()) return;
+    std::string head = pick(l, "row y = ", "行 y = ") + std::to_string(row) +
+                       pick(l, ", brightness (r + g + b)/3:", " の明るさ (r + g + b)/3:") +
+                       "\n     x";
+    for (const course::ModeRender& m : modes) {
+        char cell[64];
+        std::snprintf(cell, sizeof cell, " %9s", mode_name(m.mode, first_language(l)).c_str());
+        head += cell;
+    }
+    std::printf("\n%s\n", head.c_str());
+    std::vector<int> drawn;
+    for (const course::RowSample& c : rows.back().columns)
+        if (c.drawn) drawn.push_back(c.x);
+    const std::size_t stride = std::max<std::size_t>(1, (drawn.size() + 23) / 24);
+    for (std::size_t i = 0; i < drawn.size(); i += stride) {
+        std::printf("  %4d", drawn[i]);
+        for (const course::RowProfile& r : rows) {
+            const glm::vec3 c = r.columns[std::size_t(drawn[i])].I_p;
+            std::printf(" %9s", format_number((c.x + c.y + c.z) / 3.0f).c_str());
+        }
+        std::printf("\n");
+    }
+}
+
 void print_comparison(const std::vector<course::ModeRender>& modes, Language l) {
     std::printf(
         "\n%s\n",
@@ -238,7 +267,11 @@ void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a,
         for (const std::string& line : course::derivation_text(r, ref, l, a.precision))
             std::printf("%s\n", line.c_str());
     }
-    if (show == course::Show::Comparison) print_comparison(course::step_comparison(state), l);
+    if (show == course::Show::Comparison) {
+        const std::vector<course::ModeRender> modes = course::step_comparison(state);
+        print_comparison(modes, l);
+        if (s.row >= 0) print_mode_rows(modes, s.row, l);
+    }
     if (show == course::Show::RowProfile) print_row_profile(course::step_row_profile(s, r), l);
     if (show == course::Show::PathTrace)
         print_path_trace(course::step_path_trace(s, state, r), a, l);

@@ -114,6 +114,24 @@ void number_at_pixel(QuestionInstance& q, const std::string& place) {
             phong_normal_slips(q, t, at.lighting, material, sl, x_p, c);
         return;
     }
+    if (q.question.quantity == Quantity::N_p) {
+        // N_p / |N_p|: the normal the Phong pixel was lit with (the lighting record's N).
+        if (ShadingMode(tri.shading) != ShadingMode::Phong || at.lighting == kNone)
+            no_source(place, "pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
+                                 ") has no N_p: only Phong shading interpolates the normal; "
+                                 "switch the step to phong");
+        q.expected = t.lightings[at.lighting].N[c];
+        const SpanWeights w = span_weights(sl.x_a, sl.x_b, x_p);
+        const glm::vec3 N_raw = interpolate_span(sl.I_a, sl.I_b, w);
+        add_slip(
+            q, {"N_p の正規化忘れ", "N_p not normalised"},
+            "N_p = N_a (x_b − x_p)/(x_b − x_a) + N_b (x_p − x_a)/(x_b − x_a) = " + vec_text(N_raw),
+            N_raw[c]);
+        add_slip(q, {"重みの入れ替え", "the two weights swapped"},
+                 "N_a (x_p − x_a)/(x_b − x_a) + N_b (x_b − x_p)/(x_b − x_a), normalised",
+                 glm::normalize(sl.I_a * w.w_b + sl.I_b * w.w_a)[c]);
+        return;
+    }
     if (q.question.quantity == Quantity::L_t) {
         if (at.composite == kNone)
             no_source(place, "pixel (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
@@ -171,7 +189,10 @@ void number_at_scanline(QuestionInstance& q, const std::string& place) {
     const VertexRecord& v3 = t.vertices[role[2]];
     const float y_p = shadelab::y_p(sl);
     const int c = channel_index(q.question.channel);
-    const bool b = q.question.quantity == Quantity::x_b || q.question.quantity == Quantity::I_b;
+    const bool b = q.question.quantity == Quantity::x_b || q.question.quantity == Quantity::I_b ||
+                   q.question.quantity == Quantity::N_b;
+    const bool normal =
+        q.question.quantity == Quantity::N_a || q.question.quantity == Quantity::N_b;
     const VertexRecord& vk = b ? v3 : v2;
     const float w_1 = b ? sl.w_b1 : sl.w_a1, w_k = b ? sl.w_b3 : sl.w_a2;
     const std::string k = b ? "3" : "2";
@@ -182,6 +203,16 @@ void number_at_scanline(QuestionInstance& q, const std::string& place) {
         at_1 = v1.x;
         at_k = vk.x;
         sym = "x";
+    } else if (normal) {
+        // Under Phong shading the scanline carries N_a and N_b (unnormalised, as interpolated).
+        if (ShadingMode(t.triangles[sl.triangle].shading) != ShadingMode::Phong)
+            no_source(place,
+                      "only Phong shading interpolates N_a and N_b along the edges; "
+                      "switch the step to phong");
+        q.expected = (b ? sl.I_b : sl.I_a)[c];
+        at_1 = v1.N[c];
+        at_k = vk.N[c];
+        sym = "N";
     } else {
         const ShadingMode mode = ShadingMode(t.triangles[sl.triangle].shading);
         if (mode == ShadingMode::Phong)

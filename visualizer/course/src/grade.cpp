@@ -84,6 +84,10 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang
                 ? say("correct: " + right_en, "正解: " + right_ja)
                 : say("not yet: you chose " + q.choices[chosen].id + "; expected " + right_en,
                       "不正解: 選んだのは " + q.choices[chosen].id + "; 正しくは " + right_ja));
+        // A conceptual question says why the option picked is not it, then why the right one is.
+        if (!f.correct && q.question.quantity == Quantity::conceptual)
+            f.lines.push_back(say(q.choices[chosen].id + ": " + q.question.options[chosen].why.en,
+                                  q.choices[chosen].id + ": " + q.question.options[chosen].why.ja));
     } else {
         int x = 0, y = 0;
         const std::string text(answer);

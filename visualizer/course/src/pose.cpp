@@ -137,6 +137,18 @@ void pose_choice(QuestionInstance& q, const std::string& place) {
                             " (flat: once per face, Gouraud: per vertex, Phong: per pixel)"};
             break;
         }
+        case Quantity::conceptual: {
+            // The lesson's own options; the feedback says why of the one picked and the right one.
+            for (std::size_t i = 0; i < q.question.options.size(); ++i) {
+                const ConceptOption& o = q.question.options[i];
+                q.choices.push_back({o.id, o.label});
+                if (o.correct) {
+                    q.correct_choice = i;
+                    q.reason = o.why;
+                }
+            }
+            break;
+        }
         case Quantity::in_shadow: {
             const std::uint32_t k = pixel_lighting(t, q.record->index, place);
             if (t.header.light_count == 0) no_source(place, "the scene has no light");
@@ -239,6 +251,8 @@ QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t atte
                 case Quantity::x_b:
                 case Quantity::I_a:
                 case Quantity::I_b:
+                case Quantity::N_a:
+                case Quantity::N_b:
                     number_at_scanline(q, place);
                     derive_why(q, *q.record);
                     break;

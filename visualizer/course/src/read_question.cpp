@@ -31,10 +31,13 @@ const std::vector<std::pair<std::string, Quantity>> kQuantities = {
     {"L_c", Quantity::L_c},
     {"K_t", Quantity::K_t},
     {"L_t", Quantity::L_t},
+    {"N_p", Quantity::N_p},
     {"x_a", Quantity::x_a},
     {"x_b", Quantity::x_b},
     {"I_a", Quantity::I_a},
     {"I_b", Quantity::I_b},
+    {"N_a", Quantity::N_a},
+    {"N_b", Quantity::N_b},
     {"I_vertex", Quantity::I_vertex},
     {"m", Quantity::m},
     {"N_v", Quantity::N_v},
@@ -50,6 +53,7 @@ const std::vector<std::pair<std::string, Quantity>> kQuantities = {
     {"transparent_end", Quantity::transparent_end},
     {"costliest_mode", Quantity::costliest_mode},
     {"in_shadow", Quantity::in_shadow},
+    {"concept", Quantity::conceptual},
     {"highlight", Quantity::highlight},
     {"brightest", Quantity::brightest},
 };
@@ -62,6 +66,7 @@ QuestionKind kind_of(Quantity q) {
         case Quantity::transparent_end:
         case Quantity::costliest_mode:
         case Quantity::in_shadow:
+        case Quantity::conceptual:
             return QuestionKind::Choice;
         case Quantity::highlight:
         case Quantity::brightest:
@@ -84,12 +89,15 @@ Needs needs_of(Quantity q) {
         case Quantity::L_c:
         case Quantity::K_t:
         case Quantity::L_t:
+        case Quantity::N_p:
         case Quantity::in_shadow:
             return Needs::Pixel;
         case Quantity::x_a:
         case Quantity::x_b:
         case Quantity::I_a:
         case Quantity::I_b:
+        case Quantity::N_a:
+        case Quantity::N_b:
         case Quantity::vertex_1:
         case Quantity::vertex_2:
         case Quantity::vertex_3:
@@ -152,13 +160,46 @@ RandomSpec read_random(const Context& ctx, const Node& n, const Scene& scene) {
     return r;
 }
 
+// The options of a conceptual question: 2 to 8, each with an id, a label, whether it is right
+// and why; exactly one right; ids distinct.
+std::vector<ConceptOption> read_concept_options(const Context& ctx, const Node& n) {
+    if (!n.value.is_array() || n.value.size() < 2 || n.value.size() > 8)
+        ctx.fail(ErrorCode::OutOfRange, n.pointer, "expected an array of 2 to 8 options");
+    std::vector<ConceptOption> out;
+    std::size_t right = 0;
+    for (std::size_t i = 0; i < n.value.size(); ++i) {
+        const Node e = element(n, i);
+        const ObjectView o(ctx, e, {"id", "label", "correct", "why"});
+        ConceptOption c;
+        const Node id = o.require("id", "what the student types, e.g. \"a\"");
+        c.id = read_string(ctx, id);
+        if (c.id.empty() || c.id.find_first_of(" ,") != std::string::npos)
+            ctx.fail(ErrorCode::OutOfRange, id.pointer,
+                     "an id is one word, got " + in_quotes(c.id));
+        for (const ConceptOption& other : out)
+            if (other.id == c.id)
+                ctx.fail(ErrorCode::OutOfRange, id.pointer,
+                         "id " + in_quotes(c.id) + " is used twice");
+        c.label = read_text(ctx, o.require("label", "{\"ja\": …, \"en\": …}"));
+        if (auto v = o.get("correct")) c.correct = read_bool(ctx, *v);
+        c.why =
+            read_text(ctx, o.require("why", "{\"ja\": …, \"en\": …}: why it is or is not right"));
+        right += c.correct ? 1 : 0;
+        out.push_back(std::move(c));
+    }
+    if (right != 1)
+        ctx.fail(ErrorCode::OutOfRange, n.pointer,
+                 "exactly one option is right (\"correct\": true), got " + std::to_string(right));
+    return out;
+}
+
 }  // namespace
 
 Question read_question(const Context& ctx, const Node& n, const Scene& scene,
                        const std::optional<StepName>& target) {
     const ObjectView o(ctx, n,
                        {"kind", "prompt", "quantity", "channel", "tolerance", "object", "random",
-                        "angles", "explanation"});
+                        "angles", "explanation", "options"});
     Question q;
     q.kind = read_enum<QuestionKind>(ctx, o.require("kind", "\"number\", \"choice\" or \"pixel\""),
                                      {{"number", QuestionKind::Number},
@@ -207,7 +248,8 @@ Question read_question(const Context& ctx, const Node& n, const Scene& scene,
                          in_quotes(c));
         q.channel = c[0];
     }
-    if (q.quantity == Quantity::N_v &&
+    if ((q.quantity == Quantity::N_v || q.quantity == Quantity::N_a ||
+         q.quantity == Quantity::N_b || q.quantity == Quantity::N_p) &&
         std::string_view("xyz").find(q.channel) == std::string_view::npos)
         q.channel = 'x';
     if (q.kind == QuestionKind::Pixel) q.tolerance = 2.0f;
@@ -228,6 +270,17 @@ Question read_question(const Context& ctx, const Node& n, const Scene& scene,
         if (auto t = a.get("beta")) q.beta = read_number(ctx, *t, -360.0, 360.0);
     }
     if (auto v = o.get("explanation")) q.explanation = read_text(ctx, *v);
+    const std::optional<Node> options = o.get("options");
+    if (options && q.quantity != Quantity::conceptual)
+        ctx.fail(ErrorCode::BadReference, options->pointer,
+                 "only a \"concept\" question lists its options; the others are computed");
+    if (q.quantity == Quantity::conceptual) {
+        if (!options)
+            ctx.fail(ErrorCode::MissingKey, quantity.pointer,
+                     "a \"concept\" question needs \"options\": [{\"id\", \"label\", "
+                     "\"correct\", \"why\"}, …]");
+        q.options = read_concept_options(ctx, *options);
+    }
     return q;
 }
 

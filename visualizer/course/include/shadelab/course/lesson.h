@@ -97,11 +97,16 @@ enum class Quantity {
     L_c,
     K_t,
     L_t,
+    // Number, at a Phong pixel: a component of N_p / |N_p|, the normal the pixel is lit with.
+    N_p,
     // Number, at a scanline.
     x_a,
     x_b,
     I_a,
     I_b,
+    // Number, at a scanline under Phong shading: a component of N_a or N_b.
+    N_a,
+    N_b,
     // Number, at a vertex: its intensity I (Gouraud), the face count m, a component of N_v.
     I_vertex,
     m,
@@ -124,12 +129,23 @@ enum class Quantity {
     costliest_mode,
     // Choice: is the target pixel in the shadow of light 0?
     in_shadow,
+    // Choice: a conceptual question; its options, and which is right, are the lesson's own
+    // (what happens if…, why…): nothing numeric, and each option says why it is or is not.
+    conceptual,
     // Pixel: where the highlight is (the largest L_r of the object, Phong) or the brightest
     // pixel of the object.
     highlight,
     brightest,
 };
 std::string_view to_string(Quantity q);
+
+// An option of a conceptual question: what the student picks, whether it is right, and why.
+struct ConceptOption {
+    std::string id;  // what the student types: "a", "b", …
+    Text label;
+    bool correct = false;
+    Text why;  // said after the answer when this option was picked (and for the right one)
+};
 
 struct Question {
     QuestionKind kind = QuestionKind::Number;
@@ -141,7 +157,8 @@ struct Question {
     std::optional<RandomSpec> random;
     // Angle questions without `random`: the angles (degrees).
     float theta = 0.0f, alpha = 0.0f, beta = 0.0f;
-    Text explanation;  // optional: said after the answer, right or wrong
+    Text explanation;                    // optional: said after the answer, right or wrong
+    std::vector<ConceptOption> options;  // quantity concept: 2 to 8 options, one of them right
 };
 
 struct Step {
