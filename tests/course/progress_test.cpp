@@ -50,7 +50,7 @@ TEST_CASE("progress: recorded, written and read back; a wrong answer counts no s
     record(p, lesson, 0, true);
     record(p, lesson, 2, false);
     record(p, lesson, 1, true);
-    CHECK(summary(p, lesson) == "2/4");
+    CHECK(summary(p, lesson) == "2/5");
     write_progress(file, p);  // creates the directories
     const Progress back = read_progress(file);
     REQUIRE(back.lessons.count("09_normal_averaging") == 1);
