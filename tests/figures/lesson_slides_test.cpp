@@ -107,11 +107,11 @@ TEST_CASE("lesson slides: a title page, a slide per step, and an answer slide pe
     Request r = slides(kGouraud, Format::Pdf, "gouraud");
     make_figure(r, kLessons);
     CHECK(pdf_pages(r.out) == 13);
-    // 08_flat_mach_bands.json: 4 steps, only step 3 asks → 1 + 4 + 1 = 6 pages.
+    // 08_flat_mach_bands.json: 4 steps, steps 3 and 4 ask → 1 + 4 + 2 = 7 pages.
     Request f = slides(kFlat, Format::Pdf, "flat");
     f.language = Language::JapaneseEnglish;
     make_figure(f, kLessons);
-    CHECK(pdf_pages(f.out) == 6);
+    CHECK(pdf_pages(f.out) == 7);
     // Every shipped lesson: the count from the lesson as loaded.
     for (const fs::path& file : course::list_lessons(kLessons / "lessons")) {
         const course::Lesson L = course::load_lesson(file);
@@ -154,10 +154,8 @@ TEST_CASE(
                                  : "Gouraud shading: scanline interpolation on one triangle"));
         // Step 1: vertex 2 of the one triangle. By hand (tests/CMakeLists.txt): under Gouraud,
         // I(v2) = (0.941, 0.632, 0.322).
-        CHECK(has_text(question,
-                       as_drawn(ja ? "各頂点で局所照明モデルを評価して I_1, I_2, I_3 を得る。"
-                                   : "The local model, evaluated at each vertex, gives "
-                                     "I_1, I_2, I_3.")));
+        CHECK(has_text(question, as_drawn(ja ? "グーローシェーディング（1971"
+                                             : "Gouraud shading (1971) first evaluates")));
         CHECK(has_text(question, ja ? "頂点 v2 の I (r) は?" : "I (r) at vertex v2?"));
         CHECK_FALSE(has_text(question, "0.941"));
         CHECK(has_text(answer, "0.941"));

@@ -36,6 +36,10 @@ DerivationLine object_drawn(const Trace& t, const ObjectRecord& ob, std::uint32_
     for (std::uint32_t k = ob.first_triangle; k < ob.first_triangle + ob.triangle_count; ++k)
         drawn += TriangleOutcome(t.triangles[k].outcome) == TriangleOutcome::Drawn;
     const std::string mode(to_string(ShadingMode(ob.shading)));
+    const ShadingMode m = ShadingMode(ob.shading);
+    const std::string mode_ja = m == ShadingMode::Flat      ? "フラット"
+                                : m == ShadingMode::Gouraud ? "グーロー"
+                                                            : "フォン";
     const std::string n = std::to_string(ob.object);
     return statement(!ja ? "object " + n + ": " + std::to_string(ob.triangle_count) +
                                " triangle records (" + std::to_string(drawn) + " drawn), " +
@@ -43,7 +47,7 @@ DerivationLine object_drawn(const Trace& t, const ObjectRecord& ob, std::uint32_
                                " shading"
                          : "物体 " + n + ": 三角形の記録 " + std::to_string(ob.triangle_count) +
                                "（描画 " + std::to_string(drawn) + "）, 頂点法線 " +
-                               std::to_string(ob.normal_count) + ", " + mode + " シェーディング",
+                               std::to_string(ob.normal_count) + ", " + mode_ja + "シェーディング",
                      {RecordKind::Objects, object});
 }
 

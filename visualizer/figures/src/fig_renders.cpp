@@ -73,20 +73,20 @@ struct SequenceData {
 };
 
 void draw_sequence(Canvas& c, const SequenceData& d) {
-    const Box box =
-        frame(c, "The local model term by term: diffuse, + specular, + ambient, + transparency",
-              "局所照明モデルを項ごとに: 拡散反射, + 鏡面反射, + 環境光, + 透過",
-              c.note("scene ", "シーン ") + escape(d.name) + " · " +
-                  c.note("transparent in step 4: ", "4 で透明: ") + escape(d.transparent_object));
+    const Box box = frame(c, "The slide's example pictures, in the slide's order",
+                          "スライドの例の絵を、スライドの順に",
+                          c.note("scene ", "シーン ") + escape(d.name) + " · " +
+                              c.note("transparent in 3 and 4: ", "3 と 4 で透明: ") +
+                              escape(d.transparent_object) + " · " +
+                              c.note("ambient ×3 in 4", "4 で環境光 ×3"));
     const bool wide = c.width() / c.height() > 1.5;
     const int cols = wide ? 4 : 2, rows = wide ? 1 : 2;
     const double gap = 10;
     const double cw = (box.w - gap * (cols - 1)) / cols;
     const double ch = (box.h - gap * (rows - 1)) / rows;
-    const char* names_en[] = {"diffuse only", "+ specular", "+ ambient", "+ transparency"};
-    const char* names_ja[] = {"拡散反射のみ", "+ 鏡面反射", "+ 環境光", "+ 透過"};
-    const char* formulas[] = {"L = L_d", "L = L_d + L_r", "L = L_d + L_r + L_c",
-                              "L = L_d + L_r + L_c + L_t"};
+    const char* names_en[] = {"diffuse only", "+ specular", "+ transparency", "stronger ambient"};
+    const char* names_ja[] = {"拡散反射のみ", "+ 鏡面反射", "+ 透過", "環境光を強く"};
+    const char* formulas[] = {"L = L_d + L_c", "L = L_d + L_r + L_c", "L = L_t", "L = L_t, L_c ×3"};
     for (int k = 0; k < 4; ++k) {
         const double x = box.x + (k % cols) * (cw + gap), y = box.y + (k / cols) * (ch + gap);
         const Box head = c.text(
@@ -107,8 +107,10 @@ Drawing prepare_reflection_sequence(const Request&, const SceneInput& in) {
     if (scene.lights.empty())
         throw InputError(ErrorCode::BadReference, in.label,
                          "the scene has no light: nothing to reflect");
-    // Step 4's transparent object: the scene's own transparent materials, or else its largest
-    // sphere made transparent with the default K_0, K_1, p.
+    // The slide's order: diffuse only, + specular, + transparency, stronger ambient (the
+    // scene's ambient in 1-3, three times it in 4). Steps 3 and 4's transparent object: the scene's
+    // own transparent materials, or else its largest sphere made transparent with the default K_0,
+    // K_1, p.
     Scene s4 = scene;
     bool any = false;
     for (const Material& m : scene.materials) any = any || m.transparent;
@@ -134,19 +136,16 @@ Drawing prepare_reflection_sequence(const Request&, const SceneInput& in) {
             scene.objects[std::size_t(best)].name + " (K_0 = " + format_number(glass.K_0, 2) +
             ", K_1 = " + format_number(glass.K_1, 2) + ", p = " + format_exponent(glass.p) + ")";
     }
-    Scene s1 = scene, s2 = scene, s3 = scene;
+    Scene s1 = scene, s2 = scene, s3 = s4;
     for (Material& m : s1.materials) {
         m.K_r = glm::vec3(0.0f);
-        m.ambient = AmbientMode::Constant;
-        m.ambient_constant = glm::vec3(0.0f);
         m.transparent = false;
     }
-    for (Material& m : s2.materials) {
-        m.ambient = AmbientMode::Constant;
-        m.ambient_constant = glm::vec3(0.0f);
-        m.transparent = false;
+    for (Material& m : s2.materials) m.transparent = false;
+    for (Material& m : s4.materials) {  // stronger ambient: three times the scene's
+        m.ambient_constant *= 3.0f;
+        m.ambient_fraction = std::min(1.0f, 3.0f * m.ambient_fraction);
     }
-    for (Material& m : s3.materials) m.transparent = false;
     const int w = 400, h = std::max(1, int(std::lround(400.0 * scene.height / scene.width)));
     for (const Scene* s : {&s1, &s2, &s3, &s4}) d->pictures.push_back(picture(*s, w, h));
     Drawing out;
