@@ -229,10 +229,10 @@ TEST_CASE("lesson panel: a drive the lesson cannot take is refused, naming the o
     refused(gouraud, {7, 0, std::nullopt},
             "--lesson-step: step 7 does not exist; " + gouraud.file + " has steps 1..6");
     refused(gouraud, {0, 0, std::nullopt}, "step 0 does not exist");
-    // Lesson 01, step 1 asks nothing; its questions are on steps 3 and 4.
-    refused(
-        shading, {1, 0, std::string("yes")},
-        "--answer: step 1 of " + shading.file + " asks no question; the steps with one are 3, 4");
+    // Lesson 01, step 2 asks nothing; its questions are on steps 1, 3 and 4.
+    refused(shading, {2, 0, std::string("yes")},
+            "--answer: step 2 of " + shading.file +
+                " asks no question; the steps with one are 1, 3, 4");
     refused(shading, {2, 1, std::nullopt}, "--attempt: step 2");
     // Step 5's question (I_p at (20, 14)) draws nothing: it has only attempt 0.
     refused(gouraud, {5, 2, std::nullopt}, "draws no random parameters");
@@ -583,7 +583,7 @@ TEST_CASE("shadelab app --lesson-step refuses what the lesson cannot do, with ex
          "--answer: step 5: expected a number, got \"abc\""},
         {lesson + " --lesson-step 5 --attempt 1", "draws no random parameters"},
         {"--lesson \"" + kLesson.string() + "\" --lesson-step 2 --answer yes",
-         "asks no question; the steps with one are 3, 4"},
+         "asks no question; the steps with one are 1, 3, 4"},
         {lesson + " --lesson-step 0", "--lesson-step"},
         {"--lesson-step 2", "--lesson"},  // needs a lesson
         {"--lesson \"" + (kSource / "tests/course/data/bad_reference.json").string() +
