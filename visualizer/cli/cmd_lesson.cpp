@@ -69,8 +69,39 @@ std::size_t step_index(const course::Lesson& lesson, int step, Language l) {
     return std::size_t(step - 1);
 }
 
-std::string mode_name(const course::StepState& s) {
-    return std::string(to_string(s.options.shading.value_or(s.scene.shading)));
+std::string mode_name(ShadingMode m, Language l) {
+    switch (m) {
+        case ShadingMode::Flat:
+            return pick(l, "flat", "フラット");
+        case ShadingMode::Gouraud:
+            return pick(l, "Gouraud", "グーロー");
+        case ShadingMode::Phong:
+            return pick(l, "Phong", "フォン");
+    }
+    return std::string(to_string(m));
+}
+std::string mode_name(const course::StepState& s, Language l) {
+    return mode_name(s.options.shading.value_or(s.scene.shading), l);
+}
+
+// What a step points at, in the interface's language ("vertex 2 of object 0", "物体 0 の頂点 2").
+std::string target_name(const StepName& n, Language l) {
+    if (l == Language::English) return to_string(n);
+    const std::string object = "物体 " + std::to_string(n.object);
+    switch (n.kind) {
+        case StepName::Kind::WholeObject:
+            return object;
+        case StepName::Kind::MeshVertex:
+            return object + " の頂点 " + std::to_string(n.vertex);
+        case StepName::Kind::MeshTriangle:
+            return object + " の三角形 " + std::to_string(n.triangle);
+        case StepName::Kind::Scanline:
+            return object + " の三角形 " + std::to_string(n.triangle) +
+                   " の走査線 y = " + std::to_string(n.y);
+        case StepName::Kind::Pixel:
+            return "画素 (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
+    }
+    return to_string(n);
 }
 
 void print_question(const course::QuestionInstance& q, Language l) {
@@ -119,6 +150,35 @@ void print_row_profile(const course::RowProfile& profile, Language l) {
     }
 }
 
+// One row of every mode's image, on one table: the brightness (r + g + b)/3 at up to 24 columns
+// where something is drawn, one column of numbers per mode.
+void print_mode_rows(const std::vector<course::ModeRender>& modes, int row, Language l) {
+    std::vector<course::RowProfile> rows;
+    for (const course::ModeRender& m : modes) rows.push_back(course::row_profile(m.image, row));
+    if (rows.empty() || rows[0].columns.empty()) return;
+    std::string head = pick(l, "row y = ", "行 y = ") + std::to_string(row) +
+                       pick(l, ", brightness (r + g + b)/3:", " の明るさ (r + g + b)/3:") +
+                       "\n     x";
+    for (const course::ModeRender& m : modes) {
+        char cell[64];
+        std::snprintf(cell, sizeof cell, " %9s", mode_name(m.mode, first_language(l)).c_str());
+        head += cell;
+    }
+    std::printf("\n%s\n", head.c_str());
+    std::vector<int> drawn;
+    for (const course::RowSample& c : rows.back().columns)
+        if (c.drawn) drawn.push_back(c.x);
+    const std::size_t stride = std::max<std::size_t>(1, (drawn.size() + 23) / 24);
+    for (std::size_t i = 0; i < drawn.size(); i += stride) {
+        std::printf("  %4d", drawn[i]);
+        for (const course::RowProfile& r : rows) {
+            const glm::vec3 c = r.columns[std::size_t(drawn[i])].I_p;
+            std::printf(" %9s", format_number((c.x + c.y + c.z) / 3.0f).c_str());
+        }
+        std::printf("\n");
+    }
+}
+
 void print_comparison(const std::vector<course::ModeRender>& modes, Language l) {
     std::printf(
         "\n%s\n",
@@ -126,7 +186,7 @@ void print_comparison(const std::vector<course::ModeRender>& modes, Language l) 
             .c_str());
     for (const course::ModeRender& m : modes) {
         const RenderStats& st = m.stats;
-        std::printf("  %-8s %s\n", std::string(to_string(m.mode)).c_str(),
+        std::printf("  %s  %s\n", mode_name(m.mode, first_language(l)).c_str(),
                     pick(l,
                          std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
                              std::to_string(st.pixels_written) + " pixels written",
@@ -172,25 +232,33 @@ void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Lang
 void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
     const Language l = chosen_language(a.lang);
     const course::Step& s = lesson.steps[k];
-    const course::StepState state = course::state_at(lesson, k);
+    // In detail, the question as posed (its random triangle, n or light): what the step shows
+    // is what it asks. The narration alone needs only the step's state.
+    course::ShownStep shown;
+    if (detail)
+        shown = course::shown_step(lesson, k, a.attempt);
+    else
+        shown.state = course::state_at(lesson, k);
+    const course::StepState& state = shown.state;
     std::string head = pick(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
                        std::to_string(lesson.steps.size());
     if (!s.title.en.empty()) head += ": " + pick(first_language(l), s.title);
-    head +=
-        "  [" + mode_name(state) + (s.target ? ", " + to_string(*s.target) : std::string()) + "]";
+    head += "  [" + mode_name(state, first_language(l)) +
+            pick(first_language(l), " shading", "シェーディング") +
+            (s.target ? ", " + target_name(*s.target, first_language(l)) : std::string()) + "]";
     std::printf("%s\n", head.c_str());
     print(pick(l, s.narration), "  ");
     if (!detail) return;
-    const course::Rendered r = course::render_state(state);
+    const course::Rendered& r = shown.rendered;
     if (!a.image.empty()) formats::write_png(a.image, r.image);
     const course::Show show = course::show_of(s);
     std::printf("\n%s\n",
                 pick(l,
                      std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state) + " shading, " +
+                         mode_name(state, Language::English) + " shading, " +
                          std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
                      std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state) + " シェーディング, 照明計算 " +
+                         mode_name(state, Language::Japanese) + "シェーディング, 照明計算 " +
                          std::to_string(r.stats.lighting_evaluations) + " 回")
                     .c_str());
     if (s.target && show != course::Show::Comparison && show != course::Show::RowProfile) {
@@ -199,11 +267,15 @@ void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a,
         for (const std::string& line : course::derivation_text(r, ref, l, a.precision))
             std::printf("%s\n", line.c_str());
     }
-    if (show == course::Show::Comparison) print_comparison(course::step_comparison(state), l);
+    if (show == course::Show::Comparison) {
+        const std::vector<course::ModeRender> modes = course::step_comparison(state);
+        print_comparison(modes, l);
+        if (s.row >= 0) print_mode_rows(modes, s.row, l);
+    }
     if (show == course::Show::RowProfile) print_row_profile(course::step_row_profile(s, r), l);
     if (show == course::Show::PathTrace)
         print_path_trace(course::step_path_trace(s, state, r), a, l);
-    if (s.question) print_question(course::pose(lesson, k, a.attempt), l);
+    if (shown.question) print_question(*shown.question, l);
 }
 
 // The student's progress (progress.h): read, changed, written back. A progress file that
