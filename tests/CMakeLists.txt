@@ -173,7 +173,7 @@ XDG_DATA_HOME=$2/test-output/lesson-progress; export XDG_DATA_HOME; rm -rf "$XDG
 out=$("$exe" lesson answer "$l" --step 5 0.761); code=$?
 printf '%s\n' "$out"
 [ "$code" -eq 3 ] || { echo "FAIL: wrong answer exited with $code, expected 3"; exit 1; }
-printf '%s\n' "$out" | grep -qF 'expected I_p = 0.8600' || { echo "FAIL: no expected value"; exit 1; }
+printf '%s\n' "$out" | grep -qF 'expected I_p (r) = 0.8600' || { echo "FAIL: no expected value"; exit 1; }
 printf '%s\n' "$out" | grep -qF 'the two weights swapped' || { echo "FAIL: no slip"; exit 1; }
 # The right answer to step 5 is remembered (0-based step 4), the wrong one is not a loss.
 grep -qF '"answered": [' "$XDG_DATA_HOME/shadelab/lessons-progress.json" &&

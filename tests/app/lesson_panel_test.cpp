@@ -200,11 +200,11 @@ TEST_CASE("lesson panel: a wrong answer's feedback is the lessons module's, with
         CHECK(std::abs(s.question->expected - 0.860) < 0.0005);
         if (lang == Language::English) {
             CHECK(s.feedback->lines[0] ==
-                  "not yet: you answered 0.761; expected I_p = 0.8600 (± 0.0050)");
+                  "not yet: you answered 0.761; expected I_p (r) = 0.8600 (± 0.0050)");
             CHECK_THAT(s.feedback->lines[1],
                        Contains("your answer is what you get with the two weights swapped"));
         } else {
-            CHECK_THAT(s.feedback->lines[0], Contains("不正解: 答え 0.761; 正しくは I_p = 0.8600"));
+            CHECK_THAT(s.feedback->lines[0], Contains("不正解: 答え 0.761; 正しくは I_p (r) = 0.8600"));
         }
         // The log (what the app prints): the headings of steps 2..5, the prompt, the lines.
         const auto lines = split_lines(log);
@@ -477,7 +477,7 @@ TEST_CASE("lesson panel in headless frames: an answer's feedback, drawn in its c
         REQUIRE(at != std::string::npos);
         CHECK(out.substr(at) == expected);
         CHECK(f.correct == right);
-        if (right) CHECK_THAT(out, Contains("correct: I_p = 0.8600"));
+        if (right) CHECK_THAT(out, Contains("correct: I_p (r) = 0.8600"));
         // Drawn in the answer's colour, none in the other's.
         const ImU32 mine = packed(right ? kFeedbackRight : kFeedbackWrong);
         const ImU32 other = packed(right ? kFeedbackWrong : kFeedbackRight);

@@ -11,6 +11,8 @@ add_library(shadelab_app
     src/gpu_opengl.cpp
     src/labels.cpp
     src/lesson_panel.cpp
+    src/lesson_course.cpp
+    src/text_log.cpp
     src/player.cpp
     src/player_canvas.cpp
     src/player_formula_panel.cpp

@@ -14,10 +14,11 @@
 #include "commands.h"
 #include "lang.h"
 #include "options.h"
+#include "shadelab/course/concealment.h"
 #include "shadelab/course/lesson.h"
 #include "shadelab/course/progress.h"
 #include "shadelab/course/question.h"
-#include "shadelab/course/step_view.h"
+#include "shadelab/course/step_text.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
 #include "shadelab/formats/input_files.h"
@@ -39,6 +40,7 @@ struct LessonArgs {
     std::string image;
     int precision = 3;
     std::string lang;
+    bool answers = false;  // show: the asked value and the whole derivation, as after Check
 };
 
 std::optional<std::uint64_t> given_attempt(const LessonArgs& a) {
@@ -69,141 +71,24 @@ std::size_t step_index(const course::Lesson& lesson, int step, Language l) {
     return std::size_t(step - 1);
 }
 
-std::string mode_name(const course::StepState& s) {
-    return std::string(to_string(s.options.shading.value_or(s.scene.shading)));
-}
-
-void print_question(const course::QuestionInstance& q, Language l) {
-    std::printf("\n%s\n", pick(l, "Question:", "問題:").c_str());
-    print(pick(l, q.prompt), "  ");
-    if (q.question.kind == course::QuestionKind::Choice) {
-        for (std::size_t i = 0; i < q.choices.size(); ++i)
-            std::printf("  %zu) %s  %s\n", i + 1, q.choices[i].id.c_str(),
-                        pick(first_language(l), q.choices[i].label).c_str());
-    }
-    const std::string how =
-        q.question.kind == course::QuestionKind::Number
-            ? pick(l, "a number, within ± " + format_number(q.question.tolerance, 4),
-                   "数値（許容誤差 ± " + format_number(q.question.tolerance, 4) + "）")
-        : q.question.kind == course::QuestionKind::Choice
-            ? pick(l, "the id or number of a choice", "選択肢の id か番号")
-            : pick(l,
-                   "a pixel x,y, within " + std::to_string(int(q.question.tolerance)) + " pixels",
-                   "画素 x,y（" + std::to_string(int(q.question.tolerance)) + " 画素以内）");
-    std::printf("  (%s: shadelab lesson answer FILE --step %zu ANSWER%s)\n",
-                pick(l, "answer with", "答え方").c_str(), q.step + 1,
-                q.attempt ? (" --attempt " + std::to_string(q.attempt)).c_str() : "");
-    std::printf("  %s\n", how.c_str());
-}
-
-// The profile of one row: I_p (the image's values) at up to 24 columns where something is drawn.
-void print_row_profile(const course::RowProfile& profile, Language l) {
-    const int row = profile.y;
-    std::printf("\n%s\n", pick(l, "row profile y = " + std::to_string(row) + " (x: r g b)",
-                               "行 y = " + std::to_string(row) + " の明るさ (x: r g b)")
-                              .c_str());
-    std::vector<course::RowSample> drawn;
-    for (const course::RowSample& c : profile.columns)
-        if (c.drawn) drawn.push_back(c);
-    if (drawn.empty()) {
-        std::printf(
-            "  %s\n",
-            pick(l, "(nothing drawn on this row)", "（この行には何も描かれていない）").c_str());
-        return;
-    }
-    const std::size_t stride = std::max<std::size_t>(1, (drawn.size() + 23) / 24);
-    for (std::size_t i = 0; i < drawn.size(); i += stride) {
-        const glm::vec3 c = drawn[i].I_p;
-        std::printf("  %4d: %s %s %s\n", drawn[i].x, format_number(c.x).c_str(),
-                    format_number(c.y).c_str(), format_number(c.z).c_str());
-    }
-}
-
-void print_comparison(const std::vector<course::ModeRender>& modes, Language l) {
-    std::printf(
-        "\n%s\n",
-        pick(l, "the three shading modes on this scene:", "この場面での 3 つのシェーディング:")
-            .c_str());
-    for (const course::ModeRender& m : modes) {
-        const RenderStats& st = m.stats;
-        std::printf("  %-8s %s\n", std::string(to_string(m.mode)).c_str(),
-                    pick(l,
-                         std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
-                             std::to_string(st.pixels_written) + " pixels written",
-                         "照明計算 " + std::to_string(st.lighting_evaluations) +
-                             " 回, 画素書き込み " + std::to_string(st.pixels_written))
-                        .c_str());
-    }
-}
-
 // The path-traced image of a step that shows the rendering equation: beside --image.
 fs::path path_trace_image(const std::string& image) {
     const fs::path p(image);
     return p.parent_path() / (p.stem().string() + "-pathtrace" + p.extension().string());
 }
 
-// The rendering equation estimated (16 paths per pixel, 3 bounces) beside the local model:
-// around the step's pixel when it points at one, and the rays traced.
-void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Language l) {
-    if (!a.image.empty()) formats::write_png(path_trace_image(a.image), pt.image);
-    std::printf("\n%s\n",
-                pick(l,
-                     "the rendering equation by Monte Carlo (" + std::to_string(pt.samples) +
-                         " paths per pixel, 3 diffuse bounces) against the local model:",
-                     "レンダリング方程式のモンテカルロ推定（画素あたり " +
-                         std::to_string(pt.samples) + " 経路、拡散反射 3 回）と局所照明モデル:")
-                    .c_str());
-    if (pt.around) {
-        const glm::vec3 c = pt.around->local, g = pt.around->estimate;
-        const std::string at =
-            "(" + std::to_string(pt.around->x) + ", " + std::to_string(pt.around->y) + ")";
-        std::printf("  %s\n", pick(l,
-                                   "around pixel " + at + " (5×5 mean): local model " +
-                                       format_rgb(c) + ", rendering equation " + format_rgb(g),
-                                   "画素 " + at + " の周り（5×5 の平均）: 局所モデル " +
-                                       format_rgb(c) + ", レンダリング方程式 " + format_rgb(g))
-                                  .c_str());
-    }
-    std::printf("  %s\n", pick(l, std::to_string(pt.rays) + " rays",
-                               "光線 " + std::to_string(pt.rays) + " 本")
-                              .c_str());
-}
-
 void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
-    const Language l = chosen_language(a.lang);
-    const course::Step& s = lesson.steps[k];
-    const course::StepState state = course::state_at(lesson, k);
-    std::string head = pick(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
-                       std::to_string(lesson.steps.size());
-    if (!s.title.en.empty()) head += ": " + pick(first_language(l), s.title);
-    head +=
-        "  [" + mode_name(state) + (s.target ? ", " + to_string(*s.target) : std::string()) + "]";
-    std::printf("%s\n", head.c_str());
-    print(pick(l, s.narration), "  ");
-    if (!detail) return;
-    const course::Rendered r = course::render_state(state);
-    if (!a.image.empty()) formats::write_png(a.image, r.image);
-    const course::Show show = course::show_of(s);
-    std::printf("\n%s\n",
-                pick(l,
-                     std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state) + " shading, " +
-                         std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
-                     std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state) + " シェーディング, 照明計算 " +
-                         std::to_string(r.stats.lighting_evaluations) + " 回")
-                    .c_str());
-    if (s.target && show != course::Show::Comparison && show != course::Show::RowProfile) {
-        const RecordRef ref = find_step(r.trace, *s.target, lesson.file);
-        std::printf("\n");
-        for (const std::string& line : course::derivation_text(r, ref, l, a.precision))
-            std::printf("%s\n", line.c_str());
-    }
-    if (show == course::Show::Comparison) print_comparison(course::step_comparison(state), l);
-    if (show == course::Show::RowProfile) print_row_profile(course::step_row_profile(s, r), l);
-    if (show == course::Show::PathTrace)
-        print_path_trace(course::step_path_trace(s, state, r), a, l);
-    if (s.question) print_question(course::pose(lesson, k, a.attempt), l);
+    course::StepTextOptions o;
+    o.language = chosen_language(a.lang);
+    o.precision = a.precision;
+    o.attempt = a.attempt;
+    o.answers = a.answers;
+    o.detail = detail;
+    const course::StepText text = course::step_text(lesson, k, o);
+    if (detail && !a.image.empty()) formats::write_png(a.image, text.image);
+    if (text.path_trace && !a.image.empty())
+        formats::write_png(path_trace_image(a.image), text.path_trace->image);
+    for (const std::string& line : text.lines) std::printf("%s\n", line.c_str());
 }
 
 // The student's progress (progress.h): read, changed, written back. A progress file that
@@ -268,6 +153,7 @@ void run_check(const LessonArgs& a) {
     const Language l = chosen_language(a.lang);
     for (const std::string& file : a.files) {
         const course::Lesson lesson = course::load_lesson(file);
+        course::check_answers_hidden(lesson);
         std::size_t questions = 0;
         for (const auto& s : lesson.steps) questions += s.question.has_value();
         std::printf(
@@ -369,6 +255,8 @@ void add_lesson_command(CLI::App& app) {
         "--attempt", show->attempt, "Practise: draw the question's random parameters anew");
     s->add_option("--image", show->image, "With --step: write the step's render to this PNG");
     s->add_option("--precision", show->precision, "Decimals (default 3)")->check(CLI::Range(1, 9));
+    s->add_flag("--answers", show->answers,
+                "With --step: show the answer and what gives it (hidden while a question is open)");
     add_lang_option(s, show->lang);
     s->callback([show, show_attempt] {
         show->attempt_given = show_attempt->count() > 0;

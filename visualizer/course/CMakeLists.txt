@@ -14,6 +14,8 @@ add_library(shadelab_course
     src/object_derivation.cpp
     src/step_view.cpp
     src/progress.cpp
+    src/concealment.cpp
+    src/step_text.cpp
 )
 add_library(shadelab::course ALIAS shadelab_course)
 target_include_directories(shadelab_course PUBLIC include)

@@ -50,6 +50,14 @@ void headless_frame(AppState& s) {
     ImGui::Render();
 }
 
+std::string frame_text(AppState& s) {
+    std::string text;
+    s.text_log = &text;
+    headless_frame(s);
+    s.text_log = nullptr;
+    return text;
+}
+
 int vertices_of_colour(ImU32 colour) {
     int n = 0;
     const ImDrawData* d = ImGui::GetDrawData();

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <set>
+#include <string>
 #include <vector>
 
 #include <imgui.h>
@@ -38,6 +39,9 @@ struct RecordingGpu : Gpu {
 
 // One frame as run_app draws it: NewFrame, draw_frame(s), Render.
 void headless_frame(AppState& s);
+// The same frame with ImGui's log on: every text it drew, as lines (the widgets' text and the
+// canvas's labels; what lies outside a panel's visible part is not drawn, so not logged).
+std::string frame_text(AppState& s);
 
 // What the last frame drew: the vertices in exactly this colour (ImGui's packed ABGR, as
 // ImGui::ColorConvertFloat4ToU32 gives); the textures its draw commands use (0: the font).

@@ -97,6 +97,8 @@ void draw_shortcuts_window(AppState& s) {
 
 void draw_frame(AppState& s) {
     apply_frame_requests(s);
+    // The player hides what the lesson's open question asks, from this frame on.
+    if (s.lesson.lesson) sync_concealment(s.lesson, s.player);
     draw_main_menu(s);
     if (s.tab == Tab::Player)
         draw_player(s);

@@ -100,12 +100,16 @@ void go_to_step(LessonSession& s, std::size_t k, PlayerUi& ui) {
     s.feedback.reset();
     s.answer.fill('\0');
     s.answered = false;
+    s.revealed = false;
+    s.answer_error.clear();
+    s.message.clear();
     // A question answered right before (the progress file) need not be answered again.
     if (s.question)
         if (auto it = s.progress.lessons.find(l.id); it != s.progress.lessons.end())
             s.answered = it->second.answered.count(k) > 0;
     course::record(s.progress, l, k, false);
     save(s);
+    sync_concealment(s, ui);
 }
 
 bool can_advance(const LessonSession& s) {
@@ -151,8 +155,40 @@ void pose_attempt(LessonSession& s, std::uint64_t k, PlayerUi& ui) {
     s.question = std::move(q);
     s.feedback.reset();
     s.answer.fill('\0');
+    s.revealed = false;
+    s.answer_error.clear();
     course::record_attempt(s.progress, l, s.step, k);
     save(s);
+    sync_concealment(s, ui);
+}
+
+bool question_open(const LessonSession& s) {
+    return s.question && !s.feedback && !s.revealed;
+}
+
+void sync_concealment(LessonSession& s, PlayerUi& ui) {
+    std::optional<std::pair<std::size_t, std::uint64_t>> want;
+    if (question_open(s)) want = std::make_pair(s.step, s.question->attempt);
+    if (want == s.concealed && want.has_value() == ui.conceal.has_value()) return;
+    set_concealment(ui, want ? std::optional(course::concealment_of(*s.question)) : std::nullopt);
+    s.concealed = want;
+}
+
+void press_check(LessonSession& s, PlayerUi& ui, Language lang) {
+    try {
+        check_answer(s, s.answer.data(), lang);
+        s.answer_error.clear();
+    } catch (const InputError& e) {
+        s.answer_error = e.message();
+    }
+    sync_concealment(s, ui);
+}
+
+void reveal_answer(LessonSession& s, PlayerUi& ui) {
+    if (!s.question) return;
+    s.revealed = true;
+    s.answered = true;  // the student may go on, having seen the answer
+    sync_concealment(s, ui);
 }
 
 void new_numbers(LessonSession& s, PlayerUi& ui) {
@@ -277,6 +313,38 @@ void wrapped(const std::string& text, const ImVec4& colour, bool hang = false) {
     ImGui::PopStyleColor();
 }
 
+// The lesson picker: every lesson of the course with its progress ("2/4 answered").
+template <class Guard>
+void draw_picker(LessonSession& s, PlayerUi& player, Language lang, const Guard& guard) {
+    if (s.course.empty()) return;
+    const auto name = [&](const CourseEntry& e) {
+        return e.file.stem().string().substr(0, 2) + "  " + course::pick(lang, e.lesson.title) +
+               "  (" + course::summary(s.progress, e.lesson) + ")";
+    };
+    std::string current;
+    for (const CourseEntry& e : s.course)
+        if (e.lesson.id == s.lesson->id) current = name(e);
+    ImGui::SetNextItemWidth(-1.0f);
+    std::optional<std::filesystem::path> chosen;
+    if (ImGui::BeginCombo("##lessons", current.c_str())) {
+        for (const CourseEntry& e : s.course) {
+            const bool open = e.lesson.id == s.lesson->id;
+            if (ImGui::Selectable(name(e).c_str(), open) && !open) chosen = e.file;
+        }
+        ImGui::EndCombo();
+    }
+    if (chosen) guard([&] { switch_lesson(s, *chosen, player); });
+}
+
+// "Show the answer": the expected answer and the derivation, as a Check would give them.
+std::vector<std::string> revealed_lines(const course::QuestionInstance& q, Language lang) {
+    std::vector<std::string> out;
+    out.push_back(pick(lang, "答え: ", "the answer: ") + course::answer_text(q));
+    for (const std::string& line : course::grade(q, course::answer_text(q), lang).lines)
+        out.push_back(line);
+    return out;
+}
+
 }  // namespace
 
 void draw_lesson(AppState& a) {
@@ -290,6 +358,7 @@ void draw_lesson(AppState& a) {
     ImGui::Begin("##lesson", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar);
+    start_text_log(a);
     const ImVec4 text_colour = ImGui::GetStyleColorVec4(ImGuiCol_Text);
     const auto guard = [&](auto&& f) {
         try {
@@ -303,9 +372,13 @@ void draw_lesson(AppState& a) {
         wrapped(pick(lang, "レッスンが開かれていません (shadelab app --lesson FILE)",
                      "No lesson is open (shadelab app --lesson FILE)"),
                 text_colour);
+        collect_text_log(a);
         ImGui::End();
         return;
     }
+    sync_concealment(s, player);
+    if (!s.course_read) load_course(s);
+    draw_picker(s, player, lang, guard);
     const course::Lesson& l = *s.lesson;
     const course::Step& st = l.steps[s.step];
     wrapped(course::pick(lang, l.title), kTitle);
@@ -325,6 +398,7 @@ void draw_lesson(AppState& a) {
                            style.ItemSpacing.y + 2.0f;
     if (s.question) {
         const course::QuestionInstance& q = *s.question;
+        bool check = false;
         wrapped(course::pick(lang, q.prompt), text_colour);
         if (q.question.kind == course::QuestionKind::Choice) {
             for (std::size_t i = 0; i < q.choices.size(); ++i) {
@@ -344,10 +418,23 @@ void draw_lesson(AppState& a) {
                     std::snprintf(s.answer.data(), s.answer.size(), "%d,%d", a.player.inspect_x,
                                   a.player.inspect_y);
             }
-            ImGui::InputText("##answer", s.answer.data(), s.answer.size());
+            // Enter checks, as the button does; an edit clears the last refusal.
+            if (ImGui::InputText("##answer", s.answer.data(), s.answer.size(),
+                                 ImGuiInputTextFlags_EnterReturnsTrue))
+                check = true;
+            if (ImGui::IsItemEdited()) s.answer_error.clear();
+            if (!s.answer_error.empty()) {
+                ImGui::SameLine();
+                ImGui::TextColored(colour_of(kFeedbackWrong), "%s", s.answer_error.c_str());
+            }
         }
-        if (ImGui::Button(pick(lang, "答え合わせ", "Check")))
-            guard([&] { check_answer(s, s.answer.data(), lang); });
+        if (ImGui::Button(pick(lang, "答え合わせ", "Check"))) check = true;
+        if (check) press_check(s, player, lang);
+        if (question_open(s)) {
+            ImGui::SameLine();
+            if (ImGui::Button(pick(lang, "答えを見る", "Show the answer")))
+                reveal_answer(s, player);
+        }
         if (can_draw_new_numbers(s)) {
             // Practise: attempt k + 1, new values from the seed (the N key does the same).
             ImGui::SameLine();
@@ -356,6 +443,12 @@ void draw_lesson(AppState& a) {
             ImGui::SameLine();
             ImGui::TextDisabled("%s %llu", pick(lang, "試行", "attempt"),
                                 static_cast<unsigned long long>(s.question->attempt));
+        }
+        if (s.revealed && !s.feedback) {
+            ImGui::BeginChild("feedback", ImVec2(0.0f, -footer_h), false);
+            for (const std::string& line : revealed_lines(q, lang))
+                wrapped(line, text_colour, true);
+            ImGui::EndChild();
         }
         if (s.feedback) {
             // The verdict and the slip in the answer's colour; the expected value's
@@ -376,16 +469,34 @@ void draw_lesson(AppState& a) {
         guard([&] { previous_step(s, player); });
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(!can_advance(s));
-    if (ImGui::Button(pick(lang, "次へ \u2192", "Next \u2192")) ||
-        (can_advance(s) && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false)))
-        guard([&] { next_step(s, player); });
-    ImGui::EndDisabled();
+    const std::optional<std::filesystem::path> after = next_lesson(s);
+    const bool last = s.step + 1 >= l.steps.size();
+    if (last && after) {
+        // At the end of a lesson, Next opens the next one of the course.
+        const bool done = !s.question || s.answered;
+        ImGui::BeginDisabled(!done);
+        if (ImGui::Button(pick(lang, "次のレッスンへ \u2192", "Next lesson \u2192")) ||
+            (done && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false)))
+            guard([&] { switch_lesson(s, *after, player); });
+        ImGui::EndDisabled();
+    } else {
+        ImGui::BeginDisabled(!can_advance(s));
+        if (ImGui::Button(pick(lang, "次へ \u2192", "Next \u2192")) ||
+            (can_advance(s) && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false)))
+            guard([&] { next_step(s, player); });
+        ImGui::EndDisabled();
+    }
+    if (!s.lesson) {
+        collect_text_log(a);
+        ImGui::End();
+        return;
+    }
     if (hint)
         wrapped(pick(lang, "答えると次のステップに進めます", "Answer the question to go on"), kDim);
     ImGui::Text("%s %s", pick(lang, "正解:", "Answered right:"),
-                course::summary(s.progress, l).c_str());
+                course::summary(s.progress, *s.lesson).c_str());
     if (!s.message.empty()) wrapped(s.message, colour_of(kFeedbackWrong));
+    collect_text_log(a);
     ImGui::End();
 }
 

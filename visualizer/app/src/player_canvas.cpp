@@ -22,6 +22,13 @@ std::string num(float v, int precision = 3) {
     return b;
 }
 
+// A label's value: "?" while the open question hides the quantity `name`.
+std::string shown(const course::Concealment* hide, const std::string& name, std::string value) {
+    if (hide && std::find(hide->hidden.begin(), hide->hidden.end(), name) != hide->hidden.end())
+        return "?";
+    return value;
+}
+
 // The canvas image: pixels written so far in their colours, those still to come dimmed, and
 // (side by side) the pixels whose final colours differ tinted magenta. Only the rows that
 // changed since the last frame are composed and uploaded again.
@@ -174,7 +181,8 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                     dl->AddLine(S(fx, fy + 1), S(fx + 1, fy + 1), line, thick), ++segments;
             }
     }
-    // The overlays of the current step.
+    // The overlays of the current step; while a question is open, without what it asks.
+    const course::Concealment* hide = ui.conceal ? &*ui.conceal : nullptr;
     const StepPlace at = p.place();
     const float fs = ImGui::GetFontSize();
     if (at.triangle != kNone) {
@@ -190,11 +198,19 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                 const std::uint32_t v = roles[std::size_t(k)];
                 if (v == kNone) continue;
                 const VertexRecord& vr = t.vertices[v];
-                std::string text = std::to_string(k + 1);
+                // While a question asks for the roles, the vertices are named by their mesh
+                // numbers (the choices' ids) and not by their roles.
+                const bool roles_hidden = hide && hide->roles;
+                const std::string mesh =
+                    "v" + (vr.vertex == kNone ? std::string("*") : std::to_string(vr.vertex));
+                std::string text = roles_hidden ? mesh : std::to_string(k + 1);
                 if (mode == ShadingMode::Gouraud)
-                    text += ": I_" + std::to_string(k + 1) + " = " + format_rgb(vr.I);
+                    text += ": " +
+                            (roles_hidden ? std::string("I") : "I_" + std::to_string(k + 1)) +
+                            " = " + shown(hide, "I", format_rgb(vr.I));
                 else if (mode == ShadingMode::Phong)
-                    text += ": N = " + format_rgb(vr.N);
+                    text += ": N = " + shown(hide, "N", format_rgb(vr.N));
+                if (hide) text = course::conceal_text(std::move(text), *hide);
                 const ImVec2 pos = V(v);
                 dl->AddCircleFilled(pos, 4.0f, kEdge);
                 tag(dl, ImVec2(pos.x + 6, pos.y - fs - 2), kEdge, text);
@@ -211,10 +227,14 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
             dl->AddCircleFilled(S(sl.x_b, yp), 4.5f, kScan);
             // a and b labelled on their outer sides, the scanline's y_p at the left edge.
             const bool a_left = sl.x_a < sl.x_b;
-            const std::string ta =
-                "a: x_a = " + num(sl.x_a) + ", " + ia + " = " + format_rgb(sl.I_a);
-            const std::string tb =
-                "b: x_b = " + num(sl.x_b) + ", " + ib + " = " + format_rgb(sl.I_b);
+            std::string ta = "a: x_a = " + shown(hide, "x_a", num(sl.x_a)) + ", " + ia + " = " +
+                             shown(hide, ia, format_rgb(sl.I_a));
+            std::string tb = "b: x_b = " + shown(hide, "x_b", num(sl.x_b)) + ", " + ib + " = " +
+                             shown(hide, ib, format_rgb(sl.I_b));
+            if (hide) {
+                ta = course::conceal_text(std::move(ta), *hide);
+                tb = course::conceal_text(std::move(tb), *hide);
+            }
             const float wa = ImGui::CalcTextSize(ta.c_str()).x,
                         wb = ImGui::CalcTextSize(tb.c_str()).x;
             const ImVec2 pa = S(sl.x_a, yp), pb = S(sl.x_b, yp);
@@ -228,9 +248,10 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                 dl->AddRect(S(float(x), float(sl.y)), S(x + 1.0f, sl.y + 1.0f), kPoint, 0.0f, 0,
                             2.5f);
                 dl->AddCircleFilled(S(x + 0.5f, yp), 3.5f, kPoint);
-                const std::string tp = "P (" + std::to_string(x) + ", " + std::to_string(sl.y) +
-                                       "): I_p = " + format_rgb(px.I_p) +
-                                       ((px.flags & PixelDepthPass) ? "" : "  (hidden)");
+                std::string tp = "P (" + std::to_string(x) + ", " + std::to_string(sl.y) +
+                                 "): I_p = " + shown(hide, "I_p", format_rgb(px.I_p)) +
+                                 ((px.flags & PixelDepthPass) ? "" : "  (hidden)");
+                if (hide) tp = course::conceal_text(std::move(tp), *hide);
                 tag(dl, ImVec2(S(x + 0.5f, yp).x + 8, S(x + 0.5f, yp).y - 2.2f * fs), kPoint, tp);
             }
         }
@@ -241,7 +262,8 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
         dl->AddCircle(pos, 7.0f, kPoint, 0, 2.5f);
         std::string text =
             "v" + (vr.vertex == kNone ? std::string("*") : std::to_string(vr.vertex));
-        if (vr.lighting != kNone) text += ": I = " + format_rgb(vr.I);
+        if (vr.lighting != kNone) text += ": I = " + shown(hide, "I", format_rgb(vr.I));
+        if (hide) text = course::conceal_text(std::move(text), *hide);
         tag(dl, ImVec2(pos.x + 10, pos.y - fs - 4), kPoint, text);
     }
     if (ui.inspect_x >= 0)

@@ -11,7 +11,7 @@ void draw_formula(PlayerUi& ui, Language lang, ImVec2 size) {
     heading(label(Text::FormulaPanel, lang));
     if (ui.formula_k != p.step_index() || ui.formula_generation != p.generation() ||
         ui.formula_lang != lang) {
-        ui.formula_text = formula_panel_text(p, lang);
+        ui.formula_text = formula_panel_text(p, lang, ui.conceal ? &*ui.conceal : nullptr);
         ui.formula_k = p.step_index();
         ui.formula_generation = p.generation();
         ui.formula_lang = lang;

@@ -41,13 +41,23 @@ std::string step_heading(const Player& p, Language lang) {
 
 }  // namespace player_ui
 
-std::vector<std::pair<bool, std::string>> formula_panel_text(const Player& p, Language lang) {
+std::vector<std::pair<bool, std::string>> formula_panel_text(const Player& p, Language lang,
+                                                             const course::Concealment* hide) {
     std::vector<std::pair<bool, std::string>> out;
     if (p.empty() || p.step_count() == 0) return out;
-    out.emplace_back(false, player_ui::step_heading(p, lang));
-    for (const DerivationLine& l : p.formula_lines(derivation_options(lang)))
+    const std::string head = player_ui::step_heading(p, lang);
+    out.emplace_back(false, hide ? course::conceal_text(head, *hide) : head);
+    std::vector<DerivationLine> lines = p.formula_lines(derivation_options(lang));
+    if (hide) lines = course::conceal(std::move(lines), *hide);
+    for (const DerivationLine& l : lines)
         for (std::string& t : to_text({l})) out.emplace_back(l.formula.has_value(), std::move(t));
     return out;
+}
+
+void set_concealment(PlayerUi& ui, std::optional<course::Concealment> c) {
+    ui.conceal = std::move(c);
+    ui.formula_k = ~0ull;  // the formula panel's cached text is remade
+    ui.compared_k = ~0ull;
 }
 
 const std::vector<AlgorithmLine>& algorithm_lines(ShadingMode mode) {
@@ -145,7 +155,8 @@ ShadingMode current_mode(const Player& p) {
     return ShadingMode(p.trace().objects[at.object].shading);
 }
 
-std::vector<std::string> inspector_text(const Player& p, int x, int y, Language lang) {
+std::vector<std::string> inspector_text(const Player& p, int x, int y, Language lang,
+                                        const course::Concealment* hide) {
     std::vector<std::string> out;
     if (p.empty()) return out;
     const Trace& t = p.trace();
@@ -172,13 +183,14 @@ std::vector<std::string> inspector_text(const Player& p, int x, int y, Language 
                       "  #%u  object %u, triangle %u  z_p = %.4f  I_p = %s  %s%s", r, tr.object,
                       tr.triangle, double(px.z_p), format_rgb(px.I_p).c_str(), what,
                       (px.flags & PixelTransparent) ? " (composited)" : "");
-        out.emplace_back(line);
+        out.emplace_back(hide ? course::conceal_text(line, *hide) : std::string(line));
     }
     std::uint32_t decided = p.final_writer(x, y);
     if (decided == kNone) decided = records.back();
     out.emplace_back("");
-    for (std::string& l : derive_pixel(t, decided, derivation_options(lang)))
-        out.push_back(std::move(l));
+    std::vector<DerivationLine> lines = derive_pixel_lines(t, decided, derivation_options(lang));
+    if (hide) lines = course::conceal(std::move(lines), *hide);
+    for (std::string& l : to_text(lines)) out.push_back(std::move(l));
     return out;
 }
 

@@ -25,7 +25,8 @@ void draw_inspector(PlayerUi& ui, Language lang) {
         ImGui::Button((label(Text::SeekToWriter, lang) + "###seekwriter").c_str()))
         p.seek(*p.step_of({RecordKind::Pixels, writer}));
     ImGui::BeginChild("inspector_text", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
-    for (const std::string& l : inspector_text(p, ui.inspect_x, ui.inspect_y, lang))
+    for (const std::string& l :
+         inspector_text(p, ui.inspect_x, ui.inspect_y, lang, ui.conceal ? &*ui.conceal : nullptr))
         ImGui::TextUnformatted(l.c_str());
     ImGui::EndChild();
 }
@@ -333,10 +334,11 @@ void draw_compare(PlayerUi& ui, Language lang, ImVec2 size) {
         if (m) ImGui::SameLine();
         ImGui::BeginGroup();
         ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + shown_w);
-        ImGui::TextColored(
-            ImGui::ColorConvertU32ToFloat4(colours[m]), "%s: %s %llu", names[m],
-            label(Text::LightingEvaluations, lang).c_str(),
-            static_cast<unsigned long long>(c.stats[std::size_t(m)].lighting_evaluations));
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colours[m]), "%s: %s %s", names[m],
+                           label(Text::LightingEvaluations, lang).c_str(),
+                           course::count_text(c.stats[std::size_t(m)].lighting_evaluations,
+                                              ui.conceal ? &*ui.conceal : nullptr)
+                               .c_str());
         ImGui::PopTextWrapPos();
         const ImVec2 a = ImGui::GetCursorScreenPos();
         ImGui::Image(texture_id(c.textures[std::size_t(m)]), ImVec2(shown_w, img_h));

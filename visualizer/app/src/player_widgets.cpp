@@ -16,6 +16,7 @@ void tag(ImDrawList* dl, ImVec2 at, ImU32 colour, const std::string& text) {
     dl->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(at.x + size.x + 2, at.y + size.y + 1),
                       IM_COL32(0, 0, 0, 170), 3.0f);
     dl->AddText(at, colour, text.c_str());
+    ImGui::LogText("%s\n", text.c_str());  // a log of the window (tests) holds the labels too
 }
 
 // One line of text wrapped to the panel (text_wrap.h: never inside a number), its

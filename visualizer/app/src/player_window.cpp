@@ -168,6 +168,7 @@ void draw_player(AppState& s) {
                                    ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("###player", nullptr, flags);
+    start_text_log(s);
     if (ui.pair && !ui.pair->active()) ui.pair.reset();
     if (ui.pair) ui.pair->follow();  // the student's side to the reference's step
     if (ui.retrace_requested) {
@@ -202,6 +203,7 @@ void draw_player(AppState& s) {
         if (ImGui::Button((label(Text::MenuOpen, lang) + "###open_empty").c_str()))
             ui.open_dialog = true;
         draw_open_dialog(s, lang);
+        collect_text_log(s);
         ImGui::End();
         return;
     }
@@ -289,6 +291,7 @@ void draw_player(AppState& s) {
     }
     ImGui::EndChild();
     draw_open_dialog(s, lang);
+    collect_text_log(s);
     ImGui::End();
 }
 

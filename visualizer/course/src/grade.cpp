@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "question_internal.h"
+#include "shadelab/course/concealment.h"
 #include "shadelab/error.h"
 
 namespace shadelab::course {
@@ -27,6 +28,49 @@ std::string answer_text(const QuestionInstance& q) {
     return "";
 }
 
+Text quantity_label(const QuestionInstance& q) {
+    const Trace& t = q.rendered.trace;
+    const std::string ch = std::string(" (") + q.question.channel + ")";
+    switch (q.question.quantity) {
+        case Quantity::cos_theta:
+            return {"cos θ", "cos θ"};
+        case Quantity::cos_alpha:
+            return {"cos α", "cos α"};
+        case Quantity::cos_n_alpha:
+            return {"cos^n α", "cos^n α"};
+        case Quantity::K_t:
+        case Quantity::model_K_t:
+            return {"K_t", "K_t"};
+        case Quantity::x_a:
+        case Quantity::x_b:
+        case Quantity::m: {
+            const std::string n(to_string(q.question.quantity));
+            return {n, n};
+        }
+        case Quantity::I_vertex: {
+            std::string v = "?";
+            if (q.record && q.record->kind == RecordKind::Vertices &&
+                q.record->index < t.vertices.size())
+                v = "v" + std::to_string(t.vertices[q.record->index].vertex);
+            return {"頂点 " + v + " の I" + ch, "I at vertex " + v + ch};
+        }
+        case Quantity::lighting_evaluations:
+            return {"照明計算の回数", "the number of lighting evaluations"};
+        case Quantity::model_L_d:
+            return {"L_d" + ch, "L_d" + ch};
+        case Quantity::model_L_r:
+            return {"L_r" + ch, "L_r" + ch};
+        case Quantity::model_L_c:
+            return {"L_c" + ch, "L_c" + ch};
+        case Quantity::model_L:
+            return {"L" + ch, "L" + ch};
+        default: {
+            const std::string n(to_string(q.question.quantity));
+            return {n + ch, n + ch};
+        }
+    }
+}
+
 Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang) {
     auto say = [lang](const std::string& en, const std::string& ja) {
         return pick(lang, Text{ja, en});
@@ -41,7 +85,7 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang
     Feedback f;
     std::string given;
     const QuestionKind kind = q.question.kind;
-    const std::string name(to_string(q.question.quantity));
+    const Text name = quantity_label(q);
     if (kind == QuestionKind::Number) {
         const std::string text(answer);
         char* end = nullptr;
@@ -54,9 +98,10 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang
             num(q.expected, 4) + " (± " + num(q.question.tolerance, 4) + ")";
         f.lines.push_back(
             f.correct
-                ? say("correct: " + name + " = " + expected, "正解: " + name + " = " + expected)
-                : say("not yet: you answered " + given + "; expected " + name + " = " + expected,
-                      "不正解: 答え " + given + "; 正しくは " + name + " = " + expected));
+                ? say("correct: " + name.en + " = " + expected,
+                      "正解: " + name.ja + " = " + expected)
+                : say("not yet: you answered " + given + "; expected " + name.en + " = " + expected,
+                      "不正解: 答え " + given + "; 正しくは " + name.ja + " = " + expected));
         if (!f.correct)
             for (const Slip& s : q.slips)
                 if (std::fabs(v - s.value) <=
@@ -121,6 +166,20 @@ Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang
     if (!q.reason.en.empty()) f.lines.push_back(say("why: " + q.reason.en, "理由: " + q.reason.ja));
     const std::vector<DerivationLine>& why = lang == Language::English ? q.why : q.why_ja;
     if (!why.empty()) {
+        // The derivation opens at the asked quantity: its lines first, then the whole.
+        const Concealment c = concealment_of(q);
+        std::vector<DerivationLine> asked;
+        for (const DerivationLine& l : why)
+            if (l.formula &&
+                std::find(c.hidden.begin(), c.hidden.end(), l.name) != c.hidden.end()) {
+                DerivationLine x = l;
+                x.depth = 0;
+                asked.push_back(std::move(x));
+            }
+        if (!asked.empty() && kind == QuestionKind::Number) {
+            f.lines.push_back(say(name.en + ", from the derivation:", name.ja + "（導出から）:"));
+            for (const std::string& l : to_text(asked)) f.lines.push_back("  " + l);
+        }
         f.lines.push_back(say("the derivation:", "導出:"));
         for (const std::string& l : to_text(why)) f.lines.push_back("  " + l);
     }

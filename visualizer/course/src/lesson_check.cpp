@@ -1,10 +1,12 @@
 // The checks of a lesson against the trace: every step's state rendered, each target found
 // in the trace, each row of a row profile in the image, each question posed (it has an
-// answer source).
+// answer source); and (`lesson check`) that no question's answer is in sight while it is open.
+#include <algorithm>
 #include <memory>
 #include <utility>
 
 #include "lesson_reader.h"
+#include "shadelab/course/concealment.h"
 #include "shadelab/course/question.h"
 #include "shadelab/error.h"
 
@@ -50,6 +52,50 @@ void check_against_trace(const Context& ctx, const Lesson& lesson) {
             } catch (const InputError& e) {
                 throw InputError(ErrorCode::BadReference, e.place(), e.message());
             }
+        }
+    }
+}
+
+void check_answers_hidden(const Lesson& lesson) {
+    for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
+        if (!lesson.steps[k].question) continue;
+        const QuestionInstance q = pose(lesson, k, 0);
+        const Step& s = lesson.steps[k];
+        const std::string at = lesson.file + ": /steps/" + std::to_string(k);
+        const Concealment c = concealment_of(q);
+        auto refuse = [&](const std::string& where, const std::string& text,
+                          const std::string& tell) {
+            throw InputError(
+                ErrorCode::BadReference, at + where,
+                "the answer (" + tell + ") would be visible while the question is open, in " +
+                    in_quotes(text) +
+                    "; name the line in the question's \"hidden\", or reword the text");
+        };
+        // The narration and the prompt: a number question's value stated in words.
+        for (const Text* t : {&s.narration, &q.question.prompt})
+            for (const std::string* text : {&t->ja, &t->en})
+                if (q.question.kind == QuestionKind::Number)
+                    if (auto tell = telltale_in(*text, c))
+                        refuse(t == &s.narration ? "/narration" : "/question/prompt", *text, *tell);
+        // A line the file gives in full that states the answer.
+        if (q.question.given)
+            for (const DerivationLine& l : q.why) {
+                if (!l.formula ||
+                    std::find(c.given.begin(), c.given.end(), l.name) == c.given.end())
+                    continue;
+                for (const std::string& line : to_text({l}))
+                    if (auto tell = telltale_in(line, c)) refuse("/question/given", line, *tell);
+            }
+        // Every line shown while the question is open: its givens and its derivation.
+        for (Language lang : {Language::English, Language::Japanese}) {
+            std::vector<std::string> lines = given_text(q, lang);
+            if (q.record && q.question.kind != QuestionKind::Pixel) {
+                const std::vector<std::string> d =
+                    concealed_derivation_text(q.rendered, *q.record, lang, 3, &c);
+                lines.insert(lines.end(), d.begin(), d.end());
+            }
+            for (const std::string& line : lines)
+                if (auto tell = telltale_in(line, c)) refuse("/question", line, *tell);
         }
     }
 }

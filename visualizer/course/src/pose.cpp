@@ -41,6 +41,62 @@ std::vector<Owner> owners(const Trace& t) {
     return out;
 }
 
+// A number read from a colour (or a vector) in one channel: the same quantity in the two
+// other channels, each the slip of a wrong channel (after the other slips: a value that is
+// both is named by its formula).
+void channel_slips(QuestionInstance& q, const std::string& place) {
+    const bool vector = q.question.quantity == Quantity::N_v;
+    switch (q.question.quantity) {
+        case Quantity::I_p:
+        case Quantity::L_d:
+        case Quantity::L_r:
+        case Quantity::L_c:
+        case Quantity::L_t:
+        case Quantity::I_a:
+        case Quantity::I_b:
+        case Quantity::I_vertex:
+        case Quantity::N_v:
+        case Quantity::model_L_d:
+        case Quantity::model_L_r:
+        case Quantity::model_L_c:
+        case Quantity::model_L:
+            break;
+        default:
+            return;
+    }
+    const std::string names = vector ? "xyz" : "rgb";
+    const char asked = q.question.channel;
+    for (char c : names) {
+        if (c == asked) continue;
+        QuestionInstance other = q;
+        other.question.channel = c;
+        other.slips.clear();
+        switch (q.question.quantity) {
+            case Quantity::I_a:
+            case Quantity::I_b:
+                number_at_scanline(other, place);
+                break;
+            case Quantity::I_vertex:
+            case Quantity::N_v:
+                number_at_vertex(other, place);
+                break;
+            case Quantity::model_L_d:
+            case Quantity::model_L_r:
+            case Quantity::model_L_c:
+            case Quantity::model_L:
+                number_from_angles(other);
+                break;
+            default:
+                number_at_pixel(other, place);
+                break;
+        }
+        add_slip(q,
+                 {std::string("別のチャンネル (") + c + "、問われたのは " + asked + ")",
+                  std::string("the ") + c + " channel for the asked " + asked},
+                 quantity_label(other).en, other.expected);
+    }
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------------------
@@ -131,6 +187,7 @@ void pose_choice(QuestionInstance& q, const std::string& place) {
                         std::to_string(counts[i]);
             }
             q.correct_choice = std::size_t(std::max_element(counts, counts + 3) - counts);
+            q.mode_counts.assign(counts, counts + 3);
             q.reason = {"局所照明モデルの評価回数: " + list +
                             "（フラットは面ごと、グーローは頂点ごと、フォンは画素ごと）",
                         "evaluations of the local model: " + list +
@@ -273,6 +330,7 @@ QuestionInstance pose(const Lesson& lesson, std::size_t step, std::uint64_t atte
     }
     if (q.question.kind == QuestionKind::Number && !std::isfinite(q.expected))
         no_source(place, "the computed answer is not a finite number");
+    if (q.question.kind == QuestionKind::Number) channel_slips(q, place);
     return q;
 }
 

@@ -1,6 +1,7 @@
 // Reading a step's question from a lesson file: its kind, the quantity the answer is read
 // from (never a number in the file) and the target that quantity needs, the channel, the
 // tolerance, the random parameters and the angles. The names of the quantities.
+#include <algorithm>
 #include <string_view>
 
 #include "lesson_reader.h"
@@ -152,13 +153,37 @@ RandomSpec read_random(const Context& ctx, const Node& n, const Scene& scene) {
     return r;
 }
 
+// The names of derivation lines (a question's "hidden" and "given"): the left-hand sides
+// the derivations print.
+std::vector<std::string> read_line_names(const Context& ctx, const Node& n) {
+    static const std::vector<std::string> kNames = {
+        "I_p", "I_a", "I_b",  "x_a",   "x_b",   "N_a",     "N_b",  "N_p", "z_p",
+        "N_v", "N",   "I",    "L",     "L_d",   "L_r",     "L_c",  "L_t", "K_t",
+        "K_r", "R",   "L_p'", "cos θ", "cos α", "cos^n α", "cos β"};
+    if (!n.value.is_array())
+        ctx.wrong_type(n, "an array of derivation line names, e.g. [\"I_p\", \"L\"]");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < n.value.size(); ++i) {
+        const Node item = element(n, i);
+        const std::string name = read_string(ctx, item);
+        if (std::find(kNames.begin(), kNames.end(), name) == kNames.end()) {
+            std::string known;
+            for (const std::string& k : kNames) known += (known.empty() ? "" : ", ") + k;
+            ctx.fail(ErrorCode::OutOfRange, item.pointer,
+                     "unknown derivation line " + in_quotes(name) + ", expected one of " + known);
+        }
+        out.push_back(name);
+    }
+    return out;
+}
+
 }  // namespace
 
 Question read_question(const Context& ctx, const Node& n, const Scene& scene,
                        const std::optional<StepName>& target) {
     const ObjectView o(ctx, n,
                        {"kind", "prompt", "quantity", "channel", "tolerance", "object", "random",
-                        "angles", "explanation"});
+                        "angles", "explanation", "hidden", "given"});
     Question q;
     q.kind = read_enum<QuestionKind>(ctx, o.require("kind", "\"number\", \"choice\" or \"pixel\""),
                                      {{"number", QuestionKind::Number},
@@ -228,6 +253,15 @@ Question read_question(const Context& ctx, const Node& n, const Scene& scene,
         if (auto t = a.get("beta")) q.beta = read_number(ctx, *t, -360.0, 360.0);
     }
     if (auto v = o.get("explanation")) q.explanation = read_text(ctx, *v);
+    if (auto v = o.get("hidden")) q.hidden = read_line_names(ctx, *v);
+    if (auto v = o.get("given")) {
+        q.given = read_line_names(ctx, *v);
+        if (q.hidden)
+            for (const std::string& name : *q.given)
+                if (std::find(q.hidden->begin(), q.hidden->end(), name) != q.hidden->end())
+                    ctx.fail(ErrorCode::BadReference, v->pointer,
+                             in_quotes(name) + " is both given and hidden");
+    }
     return q;
 }
 

@@ -117,6 +117,18 @@ void lighting_slips(QuestionInstance& q, const Trace& t, std::uint32_t k, const 
                          num(lt.cos_alpha),
                      lt.K_r[c] * L_p[c] * std::max(lt.cos_alpha, 0.0f));
             break;
+        default:
+            break;
+    }
+    // The whole sum, the ambient term included, given for one of its direct terms.
+    switch (q.question.quantity) {
+        case Quantity::L_d:
+        case Quantity::L_r:
+            add_slip(q, {"環境光を含めた和", "the sum with the ambient term included"},
+                     "L_d + L_r + L_c = " + num(r.L_d[c]) + " + " + num(r.L_r[c]) + " + " +
+                         num(r.L_c[c]),
+                     r.L_d[c] + r.L_r[c] + r.L_c[c]);
+            break;
         case Quantity::L_c:
             if (material.ambient == AmbientMode::Fraction)
                 add_slip(q, {"1/10 の掛け忘れ", "the fraction (1/10) left out"},
@@ -216,6 +228,11 @@ void angle_slips(QuestionInstance& q, const Material& m, glm::vec3 L_p, const Lo
                      num(std::cos(al * std::numbers::pi_v<float> / 180.0f)),
                  model_value(local_model_from_angles(one, th, al, be, L_p), quantity, c));
     }
+    if (quantity == Quantity::model_L_d || quantity == Quantity::model_L_r)
+        add_slip(q, {"環境光を含めた和", "the sum with the ambient term included"},
+                 "L_d + L_r + L_c = " + num(model.L_d[c]) + " + " + num(model.L_r[c]) + " + " +
+                     num(model.L_c[c]),
+                 model.L_d[c] + model.L_r[c] + model.L_c[c]);
     if (quantity == Quantity::model_L_c && m.ambient == AmbientMode::Fraction)
         add_slip(q, {"1/10 の掛け忘れ", "the fraction (1/10) left out"},
                  "L_d + L_r = " + num(model.L_d[c]) + " + " + num(model.L_r[c]),

@@ -1,7 +1,8 @@
 // A question's slide and its answer's: the question in a box (the prompt, the choices, how
-// to answer; no numbers that give it away), then the computed answer as the lecture writes
-// it, the rule, the derivation with the numbers and the typical slips.
+// to answer; no numbers that give it away) with its givens under it, then the computed answer as
+// the lecture writes it, the rule, the derivation with the numbers and the typical slips.
 #include "fig_lesson.h"
+#include "shadelab/course/concealment.h"
 
 namespace shadelab::figures::slides {
 
@@ -114,6 +115,15 @@ void draw_question(Canvas& c, const ls::QuestionInstance& q, Box col, double y) 
         qy = cb.y + cb.h + 6;
     }
     c.text(escape(how), col.x + pad, qy, {}, 9, kGrey);
+    // Under the box, the givens to work it by hand: the given lines in full, the asked one
+    // with its numbers substituted and "?" for its value (concealment.h).
+    const std::vector<std::string> given = ls::given_text(
+        q, c.language() == Language::English ? Language::English : Language::Japanese);
+    const double gy = y + total + 10, bottom = col.y + col.h;
+    if (given.empty() || gy + 40 > bottom) return;
+    const std::string title = "<b>" + escape(c.tr("Given", "与えられた値")) + "</b>";
+    const Box t = c.text(title, col.x, gy, {}, 11, okabe_ito::blue);
+    derivation(c, given, {col.x, t.y + t.h + 4, col.w, bottom - (t.y + t.h + 4)}, "");
 }
 
 void draw_answer(Canvas& c, const LessonData& d, std::size_t k, const ls::QuestionInstance& q,

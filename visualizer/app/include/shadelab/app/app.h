@@ -43,7 +43,13 @@ struct AppState {
     bool fonts_dirty = false;   // font_scale changed: rebuild the atlas before the next frame
     bool close_popups = false;  // Esc: close the open menu or popup in the next frame
     bool quit = false;
+    // When set (tests), every text the player's and the lesson's windows draw is appended,
+    // as ImGui's log writes it: one line per row of widgets, the canvas's labels included.
+    std::string* text_log = nullptr;
 };
+// The text log of one window: started after its Begin, collected before its End.
+void start_text_log(const AppState& s);
+void collect_text_log(AppState& s);
 
 // The keyboard shortcuts, independent of SDL so tests can press them. Escape is the Esc key
 // (press_escape); Quit is the menu's Help → Quit.

@@ -16,6 +16,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "shadelab/app/labels.h"
 #include "shadelab/app/player.h"
@@ -25,6 +27,12 @@
 #include "shadelab/course/question.h"
 
 namespace shadelab::app {
+
+// A lesson of the course beside the open one (the picker), read without its render checks.
+struct CourseEntry {
+    std::filesystem::path file;
+    course::Lesson lesson;
+};
 
 struct LessonSession {
     std::optional<course::Lesson> lesson;
@@ -38,6 +46,12 @@ struct LessonSession {
     std::array<char, 64> answer{};
     std::string message;       // the last error
     bool set_compare = false;  // the shown step put the player on the comparison view
+    bool revealed = false;     // "show the answer" was pressed for the shown question
+    std::string answer_error;  // the last Check's refusal, beside the answer box
+    // The question the player's panels hide (step, attempt), when they hide one.
+    std::optional<std::pair<std::size_t, std::uint64_t>> concealed;
+    std::vector<CourseEntry> course;  // the lessons in the open one's folder, by name
+    bool course_read = false;         // load_course ran (the folder is read once)
 };
 
 // Loads the lesson (throws InputError naming the file), reads the progress from
@@ -56,6 +70,17 @@ bool previous_step(LessonSession& s, PlayerUi& player);
 // Grades an answer of the shown step's question, records it in the progress (and the file)
 // and reveals the next step. Throws InputError for text that is not an answer of its kind.
 const course::Feedback& check_answer(LessonSession& s, std::string_view answer, Language lang);
+// While the shown step's question is open (not checked, the answer not shown), the player's
+// panels hide what it asks (concealment.h); this brings the player in line with the session.
+// Called by go_to_step, pose_attempt and at every frame of the lesson window.
+bool question_open(const LessonSession& s);
+void sync_concealment(LessonSession& s, PlayerUi& player);
+// The answer box's Check (its button, or Enter in the field): the answer graded, or the
+// refusal of text that is not an answer kept in answer_error, beside the field, until the
+// next edit, Check or step.
+void press_check(LessonSession& s, PlayerUi& player, Language lang);
+// "Show the answer": the question's answer and derivation shown without a Check.
+void reveal_answer(LessonSession& s, PlayerUi& player);
 
 // New numbers: whether the shown step's question draws random parameters, and posing it
 // again with the next attempt (or attempt `k`): new values from the seed, the answer computed
@@ -67,6 +92,13 @@ bool can_draw_new_numbers(const LessonSession& s);
 void new_numbers(LessonSession& s, PlayerUi& player);
 inline constexpr int kNewNumbersTries = 8;
 void pose_attempt(LessonSession& s, std::uint64_t k, PlayerUi& player);
+
+// The course (lesson_course.cpp): the lessons in the open lesson's folder, read once (a file
+// that does not read is left out); the one after the open lesson; opening another lesson
+// (its progress from the same file), which keeps the course.
+void load_course(LessonSession& s);
+std::optional<std::filesystem::path> next_lesson(const LessonSession& s);
+void switch_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player);
 
 // The player's view a step's show mode asks for: the comparison (with its row profile at the
 // step's row for `row_profile`); none for the others (the player keeps the student's view).

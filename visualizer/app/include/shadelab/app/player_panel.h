@@ -19,6 +19,7 @@
 #include "shadelab/app/labels.h"
 #include "shadelab/app/player.h"
 #include "shadelab/app/side_by_side.h"
+#include "shadelab/course/concealment.h"
 
 namespace shadelab::app {
 
@@ -84,13 +85,20 @@ struct PlayerUi {
     Language compared_lang = Language::English;
     ComparedFormulas compared;  // the pair's formula panel, remade when a step changes
     bool compared_scroll = false;
+    // While a lesson's question is open: what it hides (concealment.h), in every panel.
+    // Set and cleared through set_concealment, which also remakes the cached texts.
+    std::optional<course::Concealment> conceal;
 };
+// Hides what an open question asks in every panel (none: shows everything again).
+void set_concealment(PlayerUi& ui, std::optional<course::Concealment> c);
 
 // --- the panels' texts --------------------------------------------------------------------
 // The formula panel: the current step named ("scanline y = 14 of triangle 0 of object 0"),
 // then the derivation lines as `shadelab trace show` prints them (to_text), each with
 // whether it carries a formula. Japanese lines in Japanese (with English after them in ja+en).
-std::vector<std::pair<bool, std::string>> formula_panel_text(const Player& p, Language lang);
+// While `hide` is given, what it hides reads "?" (concealment.h).
+std::vector<std::pair<bool, std::string>> formula_panel_text(
+    const Player& p, Language lang, const course::Concealment* hide = nullptr);
 
 // The algorithm panel: the procedure of one shading mode in the lecture's terms, one line per
 // statement, each tagged with the grain of the step that runs it.
@@ -109,7 +117,8 @@ ShadingMode current_mode(const Player& p);  // of the current step's object
 
 // The inspector at pixel (x, y): its decided derivation (trace show --pixel), then one line
 // per record at the pixel in drawing order.
-std::vector<std::string> inspector_text(const Player& p, int x, int y, Language lang);
+std::vector<std::string> inspector_text(const Player& p, int x, int y, Language lang,
+                                        const course::Concealment* hide = nullptr);
 
 // --- the keys and seeking (player_seek.cpp) -----------------------------------------------
 // The player's shortcuts (Space, arrows, Home/End) acting on the player's state.

@@ -142,6 +142,9 @@ struct Question {
     // Angle questions without `random`: the angles (degrees).
     float theta = 0.0f, alpha = 0.0f, beta = 0.0f;
     Text explanation;  // optional: said after the answer, right or wrong
+    // While the question is open (concealment.h): the derivation lines hidden and those
+    // given, by name; unset: the quantity's defaults.
+    std::optional<std::vector<std::string>> hidden, given;
 };
 
 struct Step {

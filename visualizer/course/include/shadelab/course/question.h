@@ -35,11 +35,12 @@ struct QuestionInstance {
     double expected = 0.0;              // Number
     std::vector<ChoiceOption> choices;  // Choice
     std::size_t correct_choice = 0;
-    int x = 0, y = 0;                    // Pixel
-    std::vector<Slip> slips;             // Number, Pixel: typical mistakes (slip.h)
-    std::vector<DerivationLine> why;     // the derivation (English words)
-    std::vector<DerivationLine> why_ja;  // the same in Japanese
-    Text reason;                         // Choice, Pixel: the rule in words
+    int x = 0, y = 0;                        // Pixel
+    std::vector<Slip> slips;                 // Number, Pixel: typical mistakes (slip.h)
+    std::vector<DerivationLine> why;         // the derivation (English words)
+    std::vector<DerivationLine> why_ja;      // the same in Japanese
+    Text reason;                             // Choice, Pixel: the rule in words
+    std::vector<std::uint64_t> mode_counts;  // costliest_mode: flat, Gouraud, Phong's counts
 };
 
 // Poses the question of `step` (which must have one). `attempt` 0 is the question as written
@@ -57,6 +58,10 @@ struct Feedback {
 // 1-based number), a pixel ("x,y"). Throws InputError(BadArgument) for text that is not an
 // answer of the question's kind.
 Feedback grade(const QuestionInstance& q, std::string_view answer, Language lang);
+
+// The asked quantity as the lecture names it, with its channel: "I_p (r)", "cos θ",
+// "I at vertex v2 (r)" / "頂点 v2 の I (r)", "the number of lighting evaluations".
+Text quantity_label(const QuestionInstance& q);
 
 // The expected answer as the student would type it ("0.860", "v2", "25,19").
 std::string answer_text(const QuestionInstance& q);

@@ -1,0 +1,136 @@
+// Questions that hide what they ask and feedback that names what it asks: the feedback in
+// the lecture's names (never a file's quantity such as I_vertex or model_L_d), a wrong
+// channel and a sum with the ambient term recognised as slips (worked by hand), the
+// derivation opening at the asked quantity, a lesson whose answer is in sight refused,
+// `lesson show --step N` hiding the asked value and showing the question's own working.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "check.h"
+#include "shadelab/course/concealment.h"
+#include "shadelab/course/lesson.h"
+#include "shadelab/course/question.h"
+#include "shadelab/course/step_text.h"
+#include "shadelab/error.h"
+
+namespace {
+
+using Catch::Matchers::Contains;
+using namespace shadelab;
+using namespace shadelab::course;
+
+const std::filesystem::path kRoot(SHADELAB_SOURCE_DIR);
+const std::filesystem::path kLessons = kRoot / "lessons/lessons";
+const std::filesystem::path kData = kRoot / "tests/course/data";
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string out;
+    for (const std::string& l : lines) out += l + "\n";
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("quiz feedback: quantities named as the lecture names them", "[lessons][quiz]") {
+    struct Case {
+        const char* file;
+        std::size_t step;
+        const char* internal;
+        const char* en;
+        const char* ja;
+    };
+    for (const Case& c :
+         {Case{"09_normal_averaging.json", 2, "I_vertex", "I at vertex v", "頂点 v"},
+          Case{"04_lambert.json", 3, "model_L_d", "expected L_d (r) = ", "正しくは L_d (r) = "},
+          Case{"08_flat_mach_bands.json", 2, "lighting_evaluations",
+               "the number of lighting evaluations", "照明計算の回数"}}) {
+        INFO(c.file);
+        const Lesson l = load_lesson(kLessons / c.file);
+        const QuestionInstance q = pose(l, c.step);
+        for (Language lang : {Language::English, Language::Japanese, Language::JapaneseEnglish}) {
+            const std::string text = joined(grade(q, "123456", lang).lines);
+            INFO(text);
+            CHECK_THAT(text, !Contains(c.internal));
+            CHECK_THAT(text, Contains(lang == Language::English ? c.en : c.ja));
+        }
+    }
+}
+
+TEST_CASE("quiz feedback: a wrong channel is a slip, worked by hand", "[lessons][quiz]") {
+    // Lesson 10, step 5: I_p (r) at pixel (20, 14) = 0.860. By hand from the derivation's
+    // numbers, I_p = I_a · 0.1196 + I_b · 0.8804 with I_a = (0.746, 0.499, 0.253) and
+    // I_b = (0.875, 0.586, 0.297): the g channel is 0.499 · 0.1196 + 0.586 · 0.8804 = 0.5756,
+    // the b channel 0.253 · 0.1196 + 0.297 · 0.8804 = 0.2917.
+    const Lesson l = load_lesson(kLessons / "10_gouraud_triangle.json");
+    const QuestionInstance q = pose(l, 4);
+    CHECK(q.expected == Approx(0.860).margin(0.0005));
+    const Feedback g = grade(q, "0.576", Language::English);
+    CHECK_FALSE(g.correct);
+    REQUIRE(g.slip);
+    CHECK_THAT(g.slip->en, Contains("g channel"));
+    CHECK(g.slip->value == Approx(0.499 * 0.1196 + 0.586 * 0.8804).margin(0.001));
+    const Feedback b = grade(q, "0.292", Language::Japanese);
+    REQUIRE(b.slip);
+    CHECK_THAT(b.slip->ja, Contains("別のチャンネル (b"));
+    CHECK(b.slip->value == Approx(0.253 * 0.1196 + 0.297 * 0.8804).margin(0.001));
+}
+
+TEST_CASE("quiz feedback: the derivation opens at the asked quantity", "[lessons][quiz]") {
+    const Lesson l = load_lesson(kLessons / "10_gouraud_triangle.json");
+    const QuestionInstance q = pose(l, 4);
+    const std::vector<std::string> lines = grade(q, "0.761", Language::English).lines;
+    std::size_t opens = lines.size(), whole = lines.size();
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i] == "I_p (r), from the derivation:") opens = i;
+        if (lines[i] == "the derivation:") whole = i;
+    }
+    REQUIRE(opens + 1 < lines.size());
+    CHECK(opens < whole);
+    CHECK(lines[opens + 1].rfind("  I_p = I_a (x_b − x_p)/(x_b − x_a)", 0) == 0);
+    // Its last substitution ends at the value.
+    CHECK_THAT(lines[opens + 2] + lines[opens + 3], Contains("= (0.860"));
+}
+
+TEST_CASE("lesson check: a question whose answer would be visible is refused", "[lessons][quiz]") {
+    // By hand (tests/CMakeLists.txt): under Gouraud, I(v2) = (0.941, 0.632, 0.322).
+    // It loads (the window and `lesson show` can still open it), and `lesson check` refuses it.
+    const Lesson l = load_lesson(kData / "answer_in_narration.json");
+    CHECK_THROWS_WITH(check_answers_hidden(l),
+                      Contains("answer_in_narration.json: /steps/0/narration: the answer (0.941) "
+                               "would be visible while the question is open"));
+    // Every shipped lesson passes but three whose narration states the answer (left to the
+    // lessons' own revision): 06 step 3, 09 step 1, 14 step 2.
+    CHECK_THROWS_WITH(load_lesson(kData / "given_and_hidden.json"),
+                      Contains("/steps/0/question/given: \"I\" is both given and hidden"));
+}
+
+TEST_CASE("lesson show --step: the asked value hidden, the question's own working shown",
+          "[lessons][quiz]") {
+    const Lesson l = load_lesson(kLessons / "10_gouraud_triangle.json");
+    // Step 5 asks I_p (r) = 0.860: hidden in the derivation, the formula with its numbers kept.
+    StepTextOptions o;
+    const std::string open = joined(step_text(l, 4, o).lines);
+    INFO(open);
+    CHECK_THAT(open, !Contains("0.860"));
+    CHECK_THAT(open,
+               Contains("(0.746, 0.499, 0.253) · 0.1196 + (0.875, 0.586, 0.297) · 0.8804 = ?"));
+    CHECK_THAT(open, Contains("given:"));
+    o.answers = true;
+    CHECK_THAT(joined(step_text(l, 4, o).lines), Contains("= (0.860, 0.576, 0.292)"));
+    // Step 6 draws a new triangle: the working shown is that triangle's, whose I_p is the
+    // question's answer (it showed the original triangle's).
+    for (std::uint64_t attempt : {0u, 2u}) {
+        o.attempt = attempt;
+        const QuestionInstance q = pose(l, 5, attempt);
+        const std::vector<std::string> lines = step_text(l, 5, o).lines;
+        std::string working;
+        for (const std::string& line : lines) {
+            if (line == "Question:") break;
+            working += line + "\n";
+        }
+        INFO(working);
+        CHECK_THAT(working, Contains(format_number(float(q.expected), 3)));
+    }
+}
