@@ -100,8 +100,6 @@ TEST_CASE("lesson check: a question whose answer would be visible is refused", "
     CHECK_THROWS_WITH(check_answers_hidden(l),
                       Contains("answer_in_narration.json: /steps/0/narration: the answer (0.941) "
                                "would be visible while the question is open"));
-    // Every shipped lesson passes but three whose narration states the answer (left to the
-    // lessons' own revision): 06 step 3, 09 step 1, 14 step 2.
     CHECK_THROWS_WITH(load_lesson(kData / "given_and_hidden.json"),
                       Contains("/steps/0/question/given: \"I\" is both given and hidden"));
 }

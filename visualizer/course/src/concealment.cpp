@@ -47,14 +47,18 @@ std::size_t find_token(std::string_view text, std::string_view tell, std::size_t
     return std::string_view::npos;
 }
 
-void add_number(std::vector<std::string>& out, double v) {
+// A number's telltales. A small whole number (0 to 9) or a value that rounds to 0 would be
+// found everywhere (object 0, 4 faces, 0.000): its lines are hidden by name alone.
+void add_number(std::vector<std::string>& out, double v, const std::string& typed) {
     const double rounded = std::round(v);
-    if (std::abs(v - rounded) < 1e-9 && std::abs(v) >= 1.0) {
-        out.push_back(std::to_string(static_cast<long long>(rounded)));
+    if (std::abs(v - rounded) < 1e-9) {
+        if (std::abs(v) >= 10.0) out.push_back(std::to_string(static_cast<long long>(rounded)));
         return;
     }
+    if (std::abs(v) < 0.0005) return;
     out.push_back(num(v, 3));
     out.push_back(num(v, 4));
+    out.push_back(typed);  // as `lesson answer` would type it
 }
 
 // The roles 1, 2, 3 of a scanline's vertices in a statement, replaced by "?".
@@ -174,8 +178,7 @@ Concealment concealment_of(const QuestionInstance& q) {
     }
     switch (q.question.kind) {
         case QuestionKind::Number:
-            add_number(c.telltales, q.expected);
-            c.telltales.push_back(answer_text(q));  // as `lesson answer` would type it
+            add_number(c.telltales, q.expected, answer_text(q));
             break;
         case QuestionKind::Choice:
             if (c.roles) {

@@ -30,7 +30,9 @@ struct Concealment {
     bool counts = false;  // the counts of lighting evaluations
     bool shadow = false;  // the outcome of the shadow test
     // The answer as text: any text holding one of these (as a whole number or word) gives it
-    // away. Numbers at 3 and 4 decimals, a choice's telling form ("1 = v2"), a pixel "x, y".
+    // away. Numbers at 3 and 4 decimals and as typed (none for a whole number below 10 or a
+    // value that rounds to 0: those are everywhere), a choice's telling form ("1 = v2"), a
+    // pixel "x, y".
     std::vector<std::string> telltales;
 };
 
