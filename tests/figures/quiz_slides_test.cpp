@@ -53,7 +53,8 @@ TEST_CASE("quiz slides: no question's slide shows its answer, the answer's slide
             const std::string answer = joined(test::svg_texts(w.files[at + 1]));
             INFO(file.filename().string() << " step " << k + 1 << ": " << question);
             CHECK(course::telltale_in(question, c).value_or("").empty());
-            if (q.question.kind != course::QuestionKind::Choice)
+            // (A whole number below 10 or a zero has no telltale: nothing to find.)
+            if (q.question.kind != course::QuestionKind::Choice && !c.telltales.empty())
                 CHECK(course::telltale_in(answer, c).has_value());
             at += 2;
         }
