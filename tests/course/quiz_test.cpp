@@ -5,6 +5,7 @@
 // `lesson show --step N` hiding the asked value and showing the question's own working.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -131,4 +132,21 @@ TEST_CASE("lesson show --step: the asked value hidden, the question's own workin
         INFO(working);
         CHECK_THAT(working, Contains(format_number(float(q.expected), 3)));
     }
+}
+
+TEST_CASE("quiz feedback: the sum with the ambient term given for L_d is a slip, worked by hand",
+          "[lessons][quiz]") {
+    // Lesson 02, step 2: L_d (r) at the pixel. From its derivation's inputs, by hand:
+    // L_d = K_d · L_p · cos θ = 0.7 · 1 · 0.855 = 0.5985, L_r = 0.1 · 1 · 0.808^5 = 0.0344,
+    // L_c = 0.070 (constant): L_d + L_r + L_c = 0.703.
+    const Lesson l = load_lesson(kLessons / "02_rendering_equation.json");
+    const QuestionInstance q = pose(l, 1);
+    CHECK(q.expected == Approx(0.7 * 0.855).margin(0.001));
+    const double sum = 0.7 * 0.855 + 0.1 * std::pow(0.808, 5) + 0.070;
+    const Feedback f = grade(q, "0.703", Language::English);
+    CHECK_FALSE(f.correct);
+    REQUIRE(f.slip);
+    CHECK(f.slip->en == "the sum with the ambient term included");
+    CHECK(f.slip->value == Approx(sum).margin(0.002));
+    CHECK_THAT(joined(f.lines), Contains("L_d + L_r + L_c = 0.599 + 0.034 + 0.070"));
 }
