@@ -14,10 +14,11 @@
 #include "commands.h"
 #include "lang.h"
 #include "options.h"
+#include "shadelab/course/concealment.h"
 #include "shadelab/course/lesson.h"
 #include "shadelab/course/progress.h"
 #include "shadelab/course/question.h"
-#include "shadelab/course/step_view.h"
+#include "shadelab/course/step_text.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/image_file.h"
 #include "shadelab/formats/input_files.h"
@@ -39,6 +40,7 @@ struct LessonArgs {
     std::string image;
     int precision = 3;
     std::string lang;
+    bool answers = false;  // show: the asked value and the whole derivation, as after Check
 };
 
 std::optional<std::uint64_t> given_attempt(const LessonArgs& a) {
@@ -69,213 +71,24 @@ std::size_t step_index(const course::Lesson& lesson, int step, Language l) {
     return std::size_t(step - 1);
 }
 
-std::string mode_name(ShadingMode m, Language l) {
-    switch (m) {
-        case ShadingMode::Flat:
-            return pick(l, "flat", "フラット");
-        case ShadingMode::Gouraud:
-            return pick(l, "Gouraud", "グーロー");
-        case ShadingMode::Phong:
-            return pick(l, "Phong", "フォン");
-    }
-    return std::string(to_string(m));
-}
-std::string mode_name(const course::StepState& s, Language l) {
-    return mode_name(s.options.shading.value_or(s.scene.shading), l);
-}
-
-// What a step points at, in the interface's language ("vertex 2 of object 0", "物体 0 の頂点 2").
-std::string target_name(const StepName& n, Language l) {
-    if (l == Language::English) return to_string(n);
-    const std::string object = "物体 " + std::to_string(n.object);
-    switch (n.kind) {
-        case StepName::Kind::WholeObject:
-            return object;
-        case StepName::Kind::MeshVertex:
-            return object + " の頂点 " + std::to_string(n.vertex);
-        case StepName::Kind::MeshTriangle:
-            return object + " の三角形 " + std::to_string(n.triangle);
-        case StepName::Kind::Scanline:
-            return object + " の三角形 " + std::to_string(n.triangle) +
-                   " の走査線 y = " + std::to_string(n.y);
-        case StepName::Kind::Pixel:
-            return "画素 (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
-    }
-    return to_string(n);
-}
-
-void print_question(const course::QuestionInstance& q, Language l) {
-    std::printf("\n%s\n", pick(l, "Question:", "問題:").c_str());
-    print(pick(l, q.prompt), "  ");
-    if (q.question.kind == course::QuestionKind::Choice) {
-        for (std::size_t i = 0; i < q.choices.size(); ++i)
-            std::printf("  %zu) %s  %s\n", i + 1, q.choices[i].id.c_str(),
-                        pick(first_language(l), q.choices[i].label).c_str());
-    }
-    const std::string how =
-        q.question.kind == course::QuestionKind::Number
-            ? pick(l, "a number, within ± " + format_number(q.question.tolerance, 4),
-                   "数値（許容誤差 ± " + format_number(q.question.tolerance, 4) + "）")
-        : q.question.kind == course::QuestionKind::Choice
-            ? pick(l, "the id or number of a choice", "選択肢の id か番号")
-            : pick(l,
-                   "a pixel x,y, within " + std::to_string(int(q.question.tolerance)) + " pixels",
-                   "画素 x,y（" + std::to_string(int(q.question.tolerance)) + " 画素以内）");
-    std::printf("  (%s: shadelab lesson answer FILE --step %zu ANSWER%s)\n",
-                pick(l, "answer with", "答え方").c_str(), q.step + 1,
-                q.attempt ? (" --attempt " + std::to_string(q.attempt)).c_str() : "");
-    std::printf("  %s\n", how.c_str());
-}
-
-// The profile of one row: I_p (the image's values) at up to 24 columns where something is drawn.
-void print_row_profile(const course::RowProfile& profile, Language l) {
-    const int row = profile.y;
-    std::printf("\n%s\n", pick(l, "row profile y = " + std::to_string(row) + " (x: r g b)",
-                               "行 y = " + std::to_string(row) + " の明るさ (x: r g b)")
-                              .c_str());
-    std::vector<course::RowSample> drawn;
-    for (const course::RowSample& c : profile.columns)
-        if (c.drawn) drawn.push_back(c);
-    if (drawn.empty()) {
-        std::printf(
-            "  %s\n",
-            pick(l, "(nothing drawn on this row)", "（この行には何も描かれていない）").c_str());
-        return;
-    }
-    const std::size_t stride = std::max<std::size_t>(1, (drawn.size() + 23) / 24);
-    for (std::size_t i = 0; i < drawn.size(); i += stride) {
-        const glm::vec3 c = drawn[i].I_p;
-        std::printf("  %4d: %s %s %s\n", drawn[i].x, format_number(c.x).c_str(),
-                    format_number(c.y).c_str(), format_number(c.z).c_str());
-    }
-}
-
-// One row of every mode's image, on one table: the brightness (r + g + b)/3 at up to 24 columns
-// where something is drawn, one column of numbers per mode.
-void print_mode_rows(const std::vector<course::ModeRender>& modes, int row, Language l) {
-    std::vector<course::RowProfile> rows;
-    for (const course::ModeRender& m : modes) rows.push_back(course::row_profile(m.image, row));
-    if (rows.empty() || rows[0].columns.empty()) return;
-    std::string head = pick(l, "row y = ", "行 y = ") + std::to_string(row) +
-                       pick(l, ", brightness (r + g + b)/3:", " の明るさ (r + g + b)/3:") +
-                       "\n     x";
-    for (const course::ModeRender& m : modes) {
-        char cell[64];
-        std::snprintf(cell, sizeof cell, " %9s", mode_name(m.mode, first_language(l)).c_str());
-        head += cell;
-    }
-    std::printf("\n%s\n", head.c_str());
-    std::vector<int> drawn;
-    for (const course::RowSample& c : rows.back().columns)
-        if (c.drawn) drawn.push_back(c.x);
-    const std::size_t stride = std::max<std::size_t>(1, (drawn.size() + 23) / 24);
-    for (std::size_t i = 0; i < drawn.size(); i += stride) {
-        std::printf("  %4d", drawn[i]);
-        for (const course::RowProfile& r : rows) {
-            const glm::vec3 c = r.columns[std::size_t(drawn[i])].I_p;
-            std::printf(" %9s", format_number((c.x + c.y + c.z) / 3.0f).c_str());
-        }
-        std::printf("\n");
-    }
-}
-
-void print_comparison(const std::vector<course::ModeRender>& modes, Language l) {
-    std::printf(
-        "\n%s\n",
-        pick(l, "the three shading modes on this scene:", "この場面での 3 つのシェーディング:")
-            .c_str());
-    for (const course::ModeRender& m : modes) {
-        const RenderStats& st = m.stats;
-        std::printf("  %s  %s\n", mode_name(m.mode, first_language(l)).c_str(),
-                    pick(l,
-                         std::to_string(st.lighting_evaluations) + " lighting evaluations, " +
-                             std::to_string(st.pixels_written) + " pixels written",
-                         "照明計算 " + std::to_string(st.lighting_evaluations) +
-                             " 回, 画素書き込み " + std::to_string(st.pixels_written))
-                        .c_str());
-    }
-}
-
 // The path-traced image of a step that shows the rendering equation: beside --image.
 fs::path path_trace_image(const std::string& image) {
     const fs::path p(image);
     return p.parent_path() / (p.stem().string() + "-pathtrace" + p.extension().string());
 }
 
-// The rendering equation estimated (16 paths per pixel, 3 bounces) beside the local model:
-// around the step's pixel when it points at one, and the rays traced.
-void print_path_trace(const course::PathTraceView& pt, const LessonArgs& a, Language l) {
-    if (!a.image.empty()) formats::write_png(path_trace_image(a.image), pt.image);
-    std::printf("\n%s\n",
-                pick(l,
-                     "the rendering equation by Monte Carlo (" + std::to_string(pt.samples) +
-                         " paths per pixel, 3 diffuse bounces) against the local model:",
-                     "レンダリング方程式のモンテカルロ推定（画素あたり " +
-                         std::to_string(pt.samples) + " 経路、拡散反射 3 回）と局所照明モデル:")
-                    .c_str());
-    if (pt.around) {
-        const glm::vec3 c = pt.around->local, g = pt.around->estimate;
-        const std::string at =
-            "(" + std::to_string(pt.around->x) + ", " + std::to_string(pt.around->y) + ")";
-        std::printf("  %s\n", pick(l,
-                                   "around pixel " + at + " (5×5 mean): local model " +
-                                       format_rgb(c) + ", rendering equation " + format_rgb(g),
-                                   "画素 " + at + " の周り（5×5 の平均）: 局所モデル " +
-                                       format_rgb(c) + ", レンダリング方程式 " + format_rgb(g))
-                                  .c_str());
-    }
-    std::printf("  %s\n", pick(l, std::to_string(pt.rays) + " rays",
-                               "光線 " + std::to_string(pt.rays) + " 本")
-                              .c_str());
-}
-
 void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a, bool detail) {
-    const Language l = chosen_language(a.lang);
-    const course::Step& s = lesson.steps[k];
-    // In detail, the question as posed (its random triangle, n or light): what the step shows
-    // is what it asks. The narration alone needs only the step's state.
-    course::ShownStep shown;
-    if (detail)
-        shown = course::shown_step(lesson, k, a.attempt);
-    else
-        shown.state = course::state_at(lesson, k);
-    const course::StepState& state = shown.state;
-    std::string head = pick(l, "step ", "ステップ ") + std::to_string(k + 1) + "/" +
-                       std::to_string(lesson.steps.size());
-    if (!s.title.en.empty()) head += ": " + pick(first_language(l), s.title);
-    head += "  [" + mode_name(state, first_language(l)) +
-            pick(first_language(l), " shading", "シェーディング") +
-            (s.target ? ", " + target_name(*s.target, first_language(l)) : std::string()) + "]";
-    std::printf("%s\n", head.c_str());
-    print(pick(l, s.narration), "  ");
-    if (!detail) return;
-    const course::Rendered& r = shown.rendered;
-    if (!a.image.empty()) formats::write_png(a.image, r.image);
-    const course::Show show = course::show_of(s);
-    std::printf("\n%s\n",
-                pick(l,
-                     std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state, Language::English) + " shading, " +
-                         std::to_string(r.stats.lighting_evaluations) + " lighting evaluations",
-                     std::to_string(r.image.width) + "×" + std::to_string(r.image.height) + ", " +
-                         mode_name(state, Language::Japanese) + "シェーディング, 照明計算 " +
-                         std::to_string(r.stats.lighting_evaluations) + " 回")
-                    .c_str());
-    if (s.target && show != course::Show::Comparison && show != course::Show::RowProfile) {
-        const RecordRef ref = find_step(r.trace, *s.target, lesson.file);
-        std::printf("\n");
-        for (const std::string& line : course::derivation_text(r, ref, l, a.precision))
-            std::printf("%s\n", line.c_str());
-    }
-    if (show == course::Show::Comparison) {
-        const std::vector<course::ModeRender> modes = course::step_comparison(state);
-        print_comparison(modes, l);
-        if (s.row >= 0) print_mode_rows(modes, s.row, l);
-    }
-    if (show == course::Show::RowProfile) print_row_profile(course::step_row_profile(s, r), l);
-    if (show == course::Show::PathTrace)
-        print_path_trace(course::step_path_trace(s, state, r), a, l);
-    if (shown.question) print_question(*shown.question, l);
+    course::StepTextOptions o;
+    o.language = chosen_language(a.lang);
+    o.precision = a.precision;
+    o.attempt = a.attempt;
+    o.answers = a.answers;
+    o.detail = detail;
+    const course::StepText text = course::step_text(lesson, k, o);
+    if (detail && !a.image.empty()) formats::write_png(a.image, text.image);
+    if (text.path_trace && !a.image.empty())
+        formats::write_png(path_trace_image(a.image), text.path_trace->image);
+    for (const std::string& line : text.lines) std::printf("%s\n", line.c_str());
 }
 
 // The student's progress (progress.h): read, changed, written back. A progress file that
@@ -352,6 +165,7 @@ void run_check(const LessonArgs& a) {
     const Language l = chosen_language(a.lang);
     for (const std::string& file : a.files) {
         const course::Lesson lesson = course::load_lesson(file);
+        course::check_answers_hidden(lesson);
         std::size_t questions = 0;
         for (const auto& s : lesson.steps) questions += s.question.has_value();
         std::printf(
@@ -453,6 +267,8 @@ void add_lesson_command(CLI::App& app) {
         "--attempt", show->attempt, "Practise: draw the question's random parameters anew");
     s->add_option("--image", show->image, "With --step: write the step's render to this PNG");
     s->add_option("--precision", show->precision, "Decimals (default 3)")->check(CLI::Range(1, 9));
+    s->add_flag("--answers", show->answers,
+                "With --step: show the answer and what gives it (hidden while a question is open)");
     add_lang_option(s, show->lang);
     s->callback([show, show_attempt] {
         show->attempt_given = show_attempt->count() > 0;

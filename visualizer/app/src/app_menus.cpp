@@ -105,6 +105,8 @@ void draw_frame(AppState& s, void (*before_window)()) {
         if (before_window) before_window();
     };
     apply_frame_requests(s);
+    // The player hides what the lesson's open question asks, from this frame on.
+    if (s.lesson.lesson) sync_concealment(s.lesson, s.player);
     before();
     draw_main_menu(s);
     before();

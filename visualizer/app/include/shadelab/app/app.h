@@ -47,7 +47,13 @@ struct AppState {
     // What the platform adds to the menu bar after Help (the page's links); empty on the
     // desktop.
     std::function<void(AppState&, Language)> platform_menu;
+    // When set (tests), every text the player's and the lesson's windows draw is appended,
+    // as ImGui's log writes it: one line per row of widgets, the canvas's labels included.
+    std::string* text_log = nullptr;
 };
+// The text log of one window: started after its Begin, collected before its End.
+void start_text_log(const AppState& s);
+void collect_text_log(AppState& s);
 
 // The keyboard shortcuts, independent of SDL so tests can press them. Escape is the Esc key
 // (press_escape); Quit is the menu's Help → Quit.

@@ -165,6 +165,9 @@ struct Question {
     float theta = 0.0f, alpha = 0.0f, beta = 0.0f;
     Text explanation;                    // optional: said after the answer, right or wrong
     std::vector<ConceptOption> options;  // quantity concept: 2 to 8 options, one of them right
+    // While the question is open (concealment.h): the derivation lines hidden and those
+    // given, by name; unset: the quantity's defaults.
+    std::optional<std::vector<std::string>> hidden, given;
 };
 
 struct Step {
