@@ -1,4 +1,5 @@
-// The visualizer's frame loop (SDL2 + OpenGL 3.3 core + Dear ImGui 1.86) and its font atlas.
+// The visualizer's frame loop (SDL2 + OpenGL 3.3 core + Dear ImGui 1.86); its font atlas is
+// font_atlas.cpp.
 // The keys are app_keys.cpp, the menus app_menus.cpp, the launch as the command line asks
 // app_launch.cpp, the bench clock app_bench.cpp (app_run.h), the GL calls gpu_opengl.cpp;
 // panels live in their own files, and draw_frame (app_menus.cpp) calls them in order.
@@ -27,68 +28,6 @@ namespace shadelab::app {
 Language effective_language(const AppState& s) {
     return s.japanese_font ? s.view.language : Language::English;
 }
-
-// --- [SECTION] fonts -----------------------------------------------------------------------
-namespace {
-
-// Greek, punctuation (– “ ”), super/subscripts, arrows and math operators (− ≤ Σ):
-// not in ImGui's Japanese range (without them θ comes out as "?").
-const ImWchar kSymbolRanges[] = {
-    0x0020, 0x00FF,  // Basic Latin + Latin-1 (· ° ×)
-    0x0370, 0x03FF,  // Greek
-    0x2000, 0x206F,  // General punctuation
-    0x2070, 0x209F,  // Superscripts and subscripts
-    0x2190, 0x22FF,  // Arrows, mathematical operators
-    0,
-};
-
-struct Fonts {
-    FontFace japanese;
-    FontFace symbols;
-};
-
-// Rebuilds the atlas at the current font scale. Call between frames.
-void build_fonts(AppState& s, const Fonts& f, const ImGuiStyle& base_style) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.Fonts->Clear();
-    const float px = std::round(kBaseFontPixels * s.view.font_scale);
-    ImFontConfig cfg;
-    cfg.OversampleH = 1;  // the Japanese range is large; the size is big enough without
-    cfg.OversampleV = 1;
-    cfg.PixelSnapH = true;
-    bool have_base = false;
-    if (!f.japanese.path.empty()) {
-        cfg.FontNo = f.japanese.index;
-        have_base = io.Fonts->AddFontFromFileTTF(f.japanese.path.c_str(), px, &cfg,
-                                                 io.Fonts->GetGlyphRangesJapanese()) != nullptr;
-        if (have_base) {
-            cfg.MergeMode = true;  // the same face again, for its Greek and math glyphs
-            io.Fonts->AddFontFromFileTTF(f.japanese.path.c_str(), px, &cfg, kSymbolRanges);
-        }
-    }
-    s.japanese_font = have_base;
-    if (!f.symbols.path.empty()) {
-        // Fills what the first face lacks (the first face that has a glyph wins).
-        cfg.FontNo = f.symbols.index;
-        cfg.MergeMode = have_base;
-        if (io.Fonts->AddFontFromFileTTF(f.symbols.path.c_str(), px, &cfg, kSymbolRanges))
-            have_base = true;
-    }
-    if (!have_base) {
-        ImFontConfig def;
-        def.SizePixels = px;
-        io.Fonts->AddFontDefault(&def);
-    }
-    io.Fonts->Build();
-    s.font_message = s.japanese_font ? "" : label(Text::FontMissing, Language::English);
-    // Scale paddings and spacings with the text.
-    ImGuiStyle& style = ImGui::GetStyle();
-    style = base_style;
-    style.ScaleAllSizes(s.view.font_scale);
-    s.fonts_dirty = false;
-}
-
-}  // namespace
 
 // --- [SECTION] run_app ---------------------------------------------------------------------
 RunResult run_app(const RunOptions& o) {
@@ -149,8 +88,8 @@ RunResult run_app(const RunOptions& o) {
     set_font_scale(s, o.font_scale);
     if (o.theta_deg >= 0.0f) s.explorer.theta_deg = std::min(o.theta_deg, 180.0f);
     if (o.scroll_to_figures) s.view.scroll_to_figures = 3;  // the layout settles in 2 frames
-    const Fonts fonts{find_japanese_font(), find_symbol_font()};
-    build_fonts(s, fonts, base_style);
+    const FontFaces fonts{find_japanese_font(), find_symbol_font()};
+    build_font_atlas(s, fonts, base_style);
     if (!s.japanese_font) std::fprintf(stderr, "shadelab app: %s\n", s.font_message.c_str());
 
     // The player: open, re-trace as asked, seek, inspect. Each failure is shown in the
@@ -191,7 +130,7 @@ RunResult run_app(const RunOptions& o) {
         if (is_full != s.view.full_screen)
             SDL_SetWindowFullscreen(window, s.view.full_screen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0);
         if (s.fonts_dirty) {
-            build_fonts(s, fonts, base_style);
+            build_font_atlas(s, fonts, base_style);
             ImGui_ImplOpenGL3_DestroyFontsTexture();
             ImGui_ImplOpenGL3_CreateFontsTexture();
         }
