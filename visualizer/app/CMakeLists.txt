@@ -7,9 +7,12 @@ add_library(shadelab_app
     src/app_menus.cpp
     src/explorer.cpp
     src/explorer_panel.cpp
+    src/font_atlas.cpp
     src/fonts.cpp
     src/gpu_opengl.cpp
+    src/label_layout.cpp
     src/labels.cpp
+    src/layout_probe.cpp
     src/lesson_panel.cpp
     src/player.cpp
     src/player_canvas.cpp
@@ -21,6 +24,7 @@ add_library(shadelab_app
     src/player_timeline.cpp
     src/player_widgets.cpp
     src/player_window.cpp
+    src/presentation.cpp
     src/screenshot.cpp
     src/side_by_side.cpp
     src/text_wrap.cpp

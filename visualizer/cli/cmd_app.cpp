@@ -260,6 +260,7 @@ void add_app_command(CLI::App& app) {
         std::string answer;
         std::string compare;
         bool first_difference = false;
+        bool present = false;
         ExerciseArgs exercise;
     };
     auto opt = std::make_shared<Options>();
@@ -317,6 +318,9 @@ void add_app_command(CLI::App& app) {
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
     sub->add_option("--size", opt->image_size, "WxH: trace the scene at this image size");
     sub->add_flag("--play", opt->play, "Start playing");
+    sub->add_flag("--present", opt->present,
+                  "Presentation mode: the canvas and the current step's formula, large, in one "
+                  "language, with a thin timeline (the P key; Page Down / Page Up step)");
     sub->add_option("--zoom", opt->zoom, "Canvas pixels per image pixel (centred on the step)")
         ->check(CLI::Range(0.25f, 256.0f));
     sub->add_option("--bench-frames", opt->bench_frames,
@@ -383,6 +387,7 @@ void add_app_command(CLI::App& app) {
             o.inspect = glm::ivec2(x, y);
         }
         o.first_difference = opt->first_difference;
+        o.present = opt->present;
         refuse_screenshot_over_inputs(
             opt->screenshot, {opt->file, opt->compare, opt->exercise.module}, opt->lesson,
             opt->exercise.name.empty() || !opt->exercise.module.empty() ? "" : opt->exercise.dir);

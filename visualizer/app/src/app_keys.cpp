@@ -23,6 +23,7 @@ void set_font_scale(AppState& s, float scale) {
 EscapeAction escape_action(const AppState& s, bool popup_open) {
     if (popup_open) return EscapeAction::ClosePopup;
     if (s.view.show_shortcuts) return EscapeAction::CloseShortcuts;
+    if (s.view.present) return EscapeAction::LeavePresentation;
     if (s.view.full_screen) return EscapeAction::LeaveFullScreen;
     return EscapeAction::Quit;
 }
@@ -35,6 +36,9 @@ EscapeAction press_escape(AppState& s, bool popup_open) {
             break;
         case EscapeAction::CloseShortcuts:
             s.view.show_shortcuts = false;
+            break;
+        case EscapeAction::LeavePresentation:
+            s.view.present = false;
             break;
         case EscapeAction::LeaveFullScreen:
             s.view.full_screen = false;
@@ -91,7 +95,12 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
         case Shortcut::First:
         case Shortcut::Last:
         case Shortcut::FirstDifference:
+        case Shortcut::ZoomToStep:
             if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
+            break;
+        case Shortcut::Present:
+            s.view.present = !s.view.present;
+            if (s.view.present) s.tab = Tab::Player;
             break;
         case Shortcut::NewNumbers:
             if (s.tab != Tab::Player || !can_draw_new_numbers(s.lesson)) break;
@@ -133,6 +142,14 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
             return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserForward : Shortcut::StepForward;
         case SDLK_LEFT:
             return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserBack : Shortcut::StepBack;
+        case SDLK_PAGEDOWN:  // a presenter's clicker sends Page Down / Page Up
+            return Shortcut::StepForward;
+        case SDLK_PAGEUP:
+            return Shortcut::StepBack;
+        case SDLK_p:
+            return Shortcut::Present;
+        case SDLK_z:
+            return Shortcut::ZoomToStep;
         case SDLK_HOME:
             return Shortcut::First;
         case SDLK_END:

@@ -97,6 +97,7 @@ void launch(AppState& s, const RunOptions& o, bool driving, BenchClock& bench) {
     }
     if (driving) s.tab = Tab::Player;
     setup_player(s, o);
+    s.view.present = o.present;
     if (o.first_difference && s.player.pair)
         player_shortcut(s.player, int(Shortcut::FirstDifference));
     if (!o.message.empty()) {  // said by the caller (why a side is missing): shown first

@@ -1,15 +1,42 @@
 // The main menu bar (file, view, help, the two tabs, the font size and language at a click),
 // the keyboard shortcuts window, and the frame's panels in order (draw_frame).
+#include <cstdio>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
 #include "shadelab/app/app.h"
+#include "shadelab/app/layout_probe.h"
 
 namespace shadelab::app {
 
+namespace {
+
+// What the bar holds after its menus, in order: each fits on the bar or goes, with all after
+// it, into the "»" menu at the bar's end, so that nothing is cut in a narrow window.
+struct BarItem {
+    float width;                    // on the bar, with its spacing
+    std::function<void()> on_bar;   // draws it on the bar
+    std::function<void()> in_menu;  // draws it as an item of the "»" menu
+};
+
+float menu_width(const std::string& text) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    return ImGui::CalcTextSize(text.c_str(), nullptr, true).x + 2.0f * st.ItemSpacing.x;
+}
+float small_button_width(const std::string& text) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    return ImGui::CalcTextSize(text.c_str(), nullptr, true).x + 2.0f * st.FramePadding.x +
+           st.ItemSpacing.x;
+}
+
+}  // namespace
+
 void draw_main_menu(AppState& s) {
-    // The menu bar cannot wrap: in a narrow window (large text) its labels are Japanese alone.
+    // In a narrow window (large text) the bar's labels are Japanese alone; what does not fit
+    // folds into the "»" menu.
     Language lang = effective_language(s);
     if (lang == Language::JapaneseEnglish &&
         ImGui::GetMainViewport()->WorkSize.x < 48.0f * ImGui::GetFontSize())
@@ -22,6 +49,7 @@ void draw_main_menu(AppState& s) {
         }
         ImGui::EndMenu();
     }
+    probe_item("menu File");
     if (ImGui::BeginMenu(widget_label(Text::MenuView, lang).c_str())) {
         if (ImGui::BeginMenu(widget_label(Text::MenuLanguage, lang).c_str(), s.japanese_font)) {
             const struct {
@@ -42,33 +70,95 @@ void draw_main_menu(AppState& s) {
             apply_shortcut(s, Shortcut::ResetSize);
         if (ImGui::MenuItem(label(Text::KeyFullScreen, lang).c_str(), "F11", s.view.full_screen))
             apply_shortcut(s, Shortcut::FullScreen);
+        if (ImGui::MenuItem(label(Text::KeyPresent, lang).c_str(), "P", s.view.present))
+            apply_shortcut(s, Shortcut::Present);
         ImGui::EndMenu();
     }
+    probe_item("menu View");
     if (ImGui::BeginMenu(widget_label(Text::MenuHelp, lang).c_str())) {
         if (ImGui::MenuItem(label(Text::MenuShortcuts, lang).c_str(), "F1", s.view.show_shortcuts))
             apply_shortcut(s, Shortcut::Help);
         if (ImGui::MenuItem(label(Text::MenuQuit, lang).c_str())) apply_shortcut(s, Shortcut::Quit);
         ImGui::EndMenu();
     }
-    // The two tabs: the player and the local-model explorer.
-    ImGui::Separator();
-    if (ImGui::MenuItem(widget_label(Text::TabPlayer, lang).c_str(), nullptr, s.tab == Tab::Player))
-        s.tab = Tab::Player;
-    if (ImGui::MenuItem(widget_label(Text::TabExplorer, lang).c_str(), nullptr,
-                        s.tab == Tab::Explorer))
-        s.tab = Tab::Explorer;
-    // Font size and language at a click, for a lecturer at the projector.
-    ImGui::Separator();
-    // The buttons stay; their caption goes when the bar is short of room.
-    if (ImGui::GetMainViewport()->WorkSize.x >= 30.0f * ImGui::GetFontSize())
-        ImGui::TextUnformatted(label(Text::MenuFontScale, lang).c_str());
-    if (ImGui::SmallButton(" \u2212 ")) apply_shortcut(s, Shortcut::Smaller);
-    ImGui::Text("%.1f\u00d7", s.view.font_scale);
-    if (ImGui::SmallButton(" + ")) apply_shortcut(s, Shortcut::Larger);
-    ImGui::Separator();
+    probe_item("menu Help");
+    // The two tabs (the player and the local-model explorer), then the font size and the
+    // language at a click, for a lecturer at the projector.
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float separator = st.ItemSpacing.x + 1.0f;
+    std::vector<BarItem> items;
+    const auto tab = [&](Tab t, Text name, const char* id, bool first) {
+        const std::string text = widget_label(name, lang);
+        items.push_back({menu_width(text) + (first ? separator : 0.0f),
+                         [&s, t, text, id, first] {
+                             if (first) ImGui::Separator();
+                             if (ImGui::MenuItem(text.c_str(), nullptr, s.tab == t)) s.tab = t;
+                             probe_item(id);
+                         },
+                         [&s, t, text] {
+                             if (ImGui::MenuItem(text.c_str(), nullptr, s.tab == t)) s.tab = t;
+                         }});
+    };
+    tab(Tab::Player, Text::TabPlayer, "menu tab player", true);
+    tab(Tab::Explorer, Text::TabExplorer, "menu tab explorer", false);
+    const std::string caption = label(Text::MenuFontScale, lang);
+    char value[32];
+    std::snprintf(value, sizeof value, "%.1f\u00d7", double(s.view.font_scale));
+    const std::string scale_text = value;
+    items.push_back({separator + ImGui::CalcTextSize(caption.c_str()).x + st.ItemSpacing.x +
+                         small_button_width(" \u2212 ") + ImGui::CalcTextSize(value).x +
+                         st.ItemSpacing.x + small_button_width(" + "),
+                     [&s, caption, scale_text] {
+                         ImGui::Separator();
+                         ImGui::TextUnformatted(caption.c_str());
+                         probe_item("menu font caption");
+                         if (ImGui::SmallButton(" \u2212 ")) apply_shortcut(s, Shortcut::Smaller);
+                         probe_item("menu font smaller");
+                         ImGui::TextUnformatted(scale_text.c_str());
+                         probe_item("menu font scale");
+                         if (ImGui::SmallButton(" + ")) apply_shortcut(s, Shortcut::Larger);
+                         probe_item("menu font larger");
+                     },
+                     [&s, caption, scale_text, lang] {
+                         ImGui::TextDisabled("%s %s", caption.c_str(), scale_text.c_str());
+                         if (ImGui::MenuItem(label(Text::KeySmaller, lang).c_str(), "-"))
+                             apply_shortcut(s, Shortcut::Smaller);
+                         if (ImGui::MenuItem(label(Text::KeyLarger, lang).c_str(), "+"))
+                             apply_shortcut(s, Shortcut::Larger);
+                     }});
     if (s.japanese_font) {
         const std::string lang_button = std::string(to_string(s.view.language)) + " (L)";
-        if (ImGui::SmallButton(lang_button.c_str())) apply_shortcut(s, Shortcut::Language);
+        items.push_back({separator + small_button_width(lang_button),
+                         [&s, lang_button] {
+                             ImGui::Separator();
+                             if (ImGui::SmallButton(lang_button.c_str()))
+                                 apply_shortcut(s, Shortcut::Language);
+                             probe_item("menu language");
+                         },
+                         [&s, lang_button] {
+                             if (ImGui::MenuItem(lang_button.c_str()))
+                                 apply_shortcut(s, Shortcut::Language);
+                         }});
+    }
+    float room = ImGui::GetContentRegionAvail().x;
+    float all = 0.0f;
+    for (const BarItem& b : items) all += b.width;
+    std::size_t on_bar = items.size();
+    if (all > room) {  // the "»" menu takes its place at the end
+        room -= menu_width("\u00bb") + separator;
+        on_bar = 0;
+        for (float used = 0.0f; on_bar < items.size() && used + items[on_bar].width <= room;
+             ++on_bar)
+            used += items[on_bar].width;
+    }
+    for (std::size_t i = 0; i < on_bar; ++i) items[i].on_bar();
+    if (on_bar < items.size()) {
+        ImGui::Separator();
+        if (ImGui::BeginMenu("\u00bb##more")) {
+            for (std::size_t i = on_bar; i < items.size(); ++i) items[i].in_menu();
+            ImGui::EndMenu();
+        }
+        probe_item("menu more");
     }
     ImGui::EndMainMenuBar();
 }
@@ -97,12 +187,14 @@ void draw_shortcuts_window(AppState& s) {
 
 void draw_frame(AppState& s) {
     apply_frame_requests(s);
-    draw_main_menu(s);
+    // Presentation mode: the player alone, on the whole window (presentation.cpp).
+    const bool present = s.view.present && s.tab == Tab::Player;
+    if (!present) draw_main_menu(s);
     if (s.tab == Tab::Player)
         draw_player(s);
     else
         draw_local_model_explorer(s);
-    if (s.tab == Tab::Player && s.lesson.lesson) draw_lesson(s);
+    if (s.tab == Tab::Player && s.lesson.lesson && !present) draw_lesson(s);
     draw_shortcuts_window(s);
 }
 

@@ -2,10 +2,16 @@
 // the pixel grid, the step's overlays (edges, vertices 1, 2, 3, the scanline's a and b, the
 // pixel P), and side by side the differing pixels tinted and outlined.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "player_ui.h"
+#include "shadelab/app/label_layout.h"
+#include "shadelab/app/layout_probe.h"
 
 namespace shadelab::app::player_ui {
 
@@ -62,6 +68,98 @@ void update_canvas_texture(Gpu& gpu, CanvasCache& cache, Player& p,
     }
 }
 
+// What zoom-to-step frames, in image pixels: the scanline's span (a pixel's too) with room
+// for its labels, the triangle, or the vertex; none at the coarser steps.
+struct StepFrame {
+    float cx, cy, w, h;
+};
+std::optional<StepFrame> step_frame(const Player& p) {
+    const Trace& t = p.trace();
+    const StepPlace at = p.place();
+    if (at.scanline != kNone) {
+        const ScanlineRecord& sl = t.scanlines[at.scanline];
+        const float x0 = std::min(sl.x_a, sl.x_b), x1 = std::max(sl.x_a, sl.x_b);
+        const float span = std::max(x1 - x0, 4.0f);
+        return StepFrame{(x0 + x1) * 0.5f, y_p(sl), span * 1.6f, span * 0.8f};
+    }
+    if (at.triangle != kNone) {
+        const TriangleRecord& tr = t.triangles[at.triangle];
+        if (tr.v[0] == kNone || tr.v[1] == kNone || tr.v[2] == kNone) return std::nullopt;
+        float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+        for (std::uint32_t v : tr.v) {
+            x0 = std::min(x0, t.vertices[v].x), x1 = std::max(x1, t.vertices[v].x);
+            y0 = std::min(y0, t.vertices[v].y), y1 = std::max(y1, t.vertices[v].y);
+        }
+        return StepFrame{(x0 + x1) * 0.5f, (y0 + y1) * 0.5f, std::max(x1 - x0, 4.0f) * 1.4f,
+                         std::max(y1 - y0, 4.0f) * 1.4f};
+    }
+    if (at.vertex != kNone)
+        return StepFrame{t.vertices[at.vertex].x, t.vertices[at.vertex].y, 16.0f, 16.0f};
+    return std::nullopt;
+}
+
+// A label of the canvas: its point, colour, preferred side (label_layout.h) and text; the
+// second part goes on a line of its own when one line would take much of the canvas.
+struct CanvasLabel {
+    ImVec2 point;
+    ImU32 colour;
+    int prefer;
+    std::string first, second;
+};
+
+// The labels placed apart inside the canvas (`origin`, `size`): at the panel's text size when
+// they fit, else smaller; a leader line to each that had to move away from its point.
+void draw_labels(ImDrawList* dl, const std::vector<CanvasLabel>& all, ImVec2 origin, ImVec2 size,
+                 float canvas_h, float fs) {
+    if (all.empty() || size.x < 8.0f || size.y < 8.0f) return;
+    const LabelBox area{origin.x + 2.0f, origin.y + 2.0f, origin.x + size.x - 2.0f,
+                        origin.y + size.y - 2.0f};
+    ImFont* font = ImGui::GetFont();
+    // Only the labels of points on the canvas (`canvas_h` tall; zoomed in, the others are off
+    // it); the labels keep to `size`.
+    std::vector<CanvasLabel> labels;
+    for (const CanvasLabel& l : all)
+        if (l.point.x >= area.x0 && l.point.x <= area.x1 && l.point.y >= area.y0 &&
+            l.point.y <= origin.y + canvas_h)
+            labels.push_back(l);
+    std::vector<std::string> texts(labels.size());
+    std::vector<LabelPlace> places;
+    float px = fs;
+    for (int attempt = 0; attempt < 10; ++attempt, px = std::max(px * 0.85f, 9.0f)) {
+        std::vector<LabelRequest> req;
+        for (std::size_t i = 0; i < labels.size(); ++i) {
+            const CanvasLabel& l = labels[i];
+            texts[i] = l.first;
+            if (!l.second.empty()) {
+                const std::string one = l.first + " " + l.second;
+                const bool split =
+                    font->CalcTextSizeA(px, FLT_MAX, 0.0f, one.c_str()).x > 0.45f * size.x;
+                texts[i] = split ? l.first + "\n" + l.second : one;
+            }
+            const ImVec2 ts = font->CalcTextSizeA(px, FLT_MAX, 0.0f, texts[i].c_str());
+            req.push_back({l.point.x, l.point.y, ts.x + 4.0f, ts.y + 2.0f, l.prefer});
+        }
+        places = place_labels(req, area, 6.0f);
+        if (std::all_of(places.begin(), places.end(), [](const LabelPlace& p) { return p.placed; }))
+            break;
+    }
+    LayoutProbe& probe = layout_probe();
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const LabelBox& b = places[i].box;
+        if (places[i].leader) {
+            float nx = 0, ny = 0;
+            nearest_on_box(b, labels[i].point.x, labels[i].point.y, nx, ny);
+            dl->AddLine(labels[i].point, ImVec2(nx, ny), labels[i].colour, 1.5f);
+        }
+        dl->AddRectFilled(ImVec2(b.x0, b.y0), ImVec2(b.x1, b.y1), IM_COL32(0, 0, 0, 170), 3.0f);
+        dl->AddText(font, px, ImVec2(b.x0 + 2.0f, b.y0 + 1.0f), labels[i].colour, texts[i].c_str());
+        if (probe.enabled)
+            probe.labels.push_back({texts[i],
+                                    {b.x0, b.y0, b.x1, b.y1},
+                                    {origin.x, origin.y, origin.x + size.x, origin.y + size.y}});
+    }
+}
+
 }  // namespace
 
 // One canvas: `p`'s image and the overlays of its step. Side by side the two canvases share
@@ -82,6 +180,15 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
     }
     const float w = float(p.width()), h = float(p.height());
     const float fit = std::min(avail.x / w, avail.y / h);
+    if (ui.zoom_to_step_requested && &p == ui.player.get()) {  // Z: frame the current step
+        ui.zoom_to_step_requested = false;
+        if (const std::optional<StepFrame> f = step_frame(p)) {
+            ui.zoom = std::clamp(std::min(avail.x / f->w, avail.y / f->h), fit, 256.0f);
+            ui.pan_x = f->cx;
+            ui.pan_y = f->cy;
+            ui.zoomed_to_step = true;
+        }
+    }
     float z = ui.zoom > 0.0f ? ui.zoom : fit;
     float cx = ui.pan_x >= 0.0f ? ui.pan_x : w * 0.5f, cy = ui.pan_y >= 0.0f ? ui.pan_y : h * 0.5f;
     const ImVec2 centre{origin.x + avail.x * 0.5f, origin.y + avail.y * 0.5f};
@@ -113,7 +220,9 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                 ui.view = PlayerView::Inspector;
                 ui.view_requested = true;
             }
-            ImGui::SetTooltip("(%d, %d)", px, py);
+            // Not before the pointer moves: at start it may rest anywhere over the canvas.
+            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) ui.pointer_moved = true;
+            if (ui.pointer_moved) ImGui::SetTooltip("(%d, %d)", px, py);
         }
     }
     if (ImGui::IsItemActive() && (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
@@ -174,13 +283,45 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                     dl->AddLine(S(fx, fy + 1), S(fx + 1, fy + 1), line, thick), ++segments;
             }
     }
-    // The overlays of the current step.
+    // The overlays of the current step: the marks here, their labels placed after.
     const StepPlace at = p.place();
     const float fs = ImGui::GetFontSize();
+    std::vector<CanvasLabel> labels;
+    const auto add_label = [&](ImVec2 point, ImU32 colour, int prefer, std::string first,
+                               std::string second = "") {
+        labels.push_back({point, colour, prefer, std::move(first), std::move(second)});
+    };
     if (at.triangle != kNone) {
         const TriangleRecord& tr = t.triangles[at.triangle];
         const ShadingMode mode = ShadingMode(tr.shading);
         const auto V = [&](std::uint32_t v) { return S(t.vertices[v].x, t.vertices[v].y); };
+        if (at.scanline != kNone) {
+            const ScanlineRecord& sl = t.scanlines[at.scanline];
+            const float yp = y_p(sl);
+            dl->AddLine(S(0, yp), S(w, yp), IM_COL32(90, 200, 255, 110), 1.0f);
+            dl->AddLine(S(sl.x_a, yp), S(sl.x_b, yp), kScan, 2.0f);
+            const bool phong = mode == ShadingMode::Phong;
+            const std::string ia = phong ? "N_a" : "I_a", ib = phong ? "N_b" : "I_b";
+            dl->AddCircleFilled(S(sl.x_a, yp), 4.5f, kScan);
+            dl->AddCircleFilled(S(sl.x_b, yp), 4.5f, kScan);
+            if (at.pixel != kNone) {
+                const PixelRecord& px = t.pixels[at.pixel];
+                const int x = sl.first_x + int(at.pixel - sl.first_pixel);
+                dl->AddRect(S(float(x), float(sl.y)), S(x + 1.0f, sl.y + 1.0f), kPoint, 0.0f, 0,
+                            2.5f);
+                dl->AddCircleFilled(S(x + 0.5f, yp), 3.5f, kPoint);
+                add_label(S(x + 0.5f, yp), kPoint, 0,
+                          "P (" + std::to_string(x) + ", " + std::to_string(sl.y) + "):",
+                          "I_p = " + format_rgb(px.I_p) +
+                              ((px.flags & PixelDepthPass) ? "" : "  (hidden)"));
+            }
+            // a and b labelled on their outer sides, the scanline's y_p at the left edge.
+            const bool a_left = sl.x_a < sl.x_b;
+            add_label(S(sl.x_a, yp), kScan, a_left ? 2 : 0, "a: x_a = " + num(sl.x_a) + ",",
+                      ia + " = " + format_rgb(sl.I_a));
+            add_label(S(sl.x_b, yp), kScan, a_left ? 1 : 3, "b: x_b = " + num(sl.x_b) + ",",
+                      ib + " = " + format_rgb(sl.I_b));
+        }
         if (tr.v[0] != kNone && tr.v[1] != kNone && tr.v[2] != kNone) {
             for (int i = 0; i < 3; ++i) dl->AddLine(V(tr.v[i]), V(tr.v[(i + 1) % 3]), kEdge, 2.0f);
             // Vertices 1, 2, 3 in their scanline roles (upper half before the first scanline).
@@ -195,44 +336,14 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                     text += ": I_" + std::to_string(k + 1) + " = " + format_rgb(vr.I);
                 else if (mode == ShadingMode::Phong)
                     text += ": N = " + format_rgb(vr.N);
-                const ImVec2 pos = V(v);
-                dl->AddCircleFilled(pos, 4.0f, kEdge);
-                tag(dl, ImVec2(pos.x + 6, pos.y - fs - 2), kEdge, text);
+                dl->AddCircleFilled(V(v), 4.0f, kEdge);
+                add_label(V(v), kEdge, 0, text);
             }
         }
         if (at.scanline != kNone) {
-            const ScanlineRecord& sl = t.scanlines[at.scanline];
-            const float yp = y_p(sl);
-            dl->AddLine(S(0, yp), S(w, yp), IM_COL32(90, 200, 255, 110), 1.0f);
-            dl->AddLine(S(sl.x_a, yp), S(sl.x_b, yp), kScan, 2.0f);
-            const bool phong = mode == ShadingMode::Phong;
-            const std::string ia = phong ? "N_a" : "I_a", ib = phong ? "N_b" : "I_b";
-            dl->AddCircleFilled(S(sl.x_a, yp), 4.5f, kScan);
-            dl->AddCircleFilled(S(sl.x_b, yp), 4.5f, kScan);
-            // a and b labelled on their outer sides, the scanline's y_p at the left edge.
-            const bool a_left = sl.x_a < sl.x_b;
-            const std::string ta =
-                "a: x_a = " + num(sl.x_a) + ", " + ia + " = " + format_rgb(sl.I_a);
-            const std::string tb =
-                "b: x_b = " + num(sl.x_b) + ", " + ib + " = " + format_rgb(sl.I_b);
-            const float wa = ImGui::CalcTextSize(ta.c_str()).x,
-                        wb = ImGui::CalcTextSize(tb.c_str()).x;
-            const ImVec2 pa = S(sl.x_a, yp), pb = S(sl.x_b, yp);
-            tag(dl, ImVec2(a_left ? pa.x - wa - 8 : pa.x + 8, pa.y - fs - 6), kScan, ta);
-            tag(dl, ImVec2(a_left ? pb.x + 8 : pb.x - wb - 8, pb.y + 6), kScan, tb);
-            tag(dl, ImVec2(std::max(origin.x + 4, S(0, yp).x + 4), S(0, yp).y - fs - 2), kScan,
-                "y_p = " + num(yp, 1));
-            if (at.pixel != kNone) {
-                const PixelRecord& px = t.pixels[at.pixel];
-                const int x = sl.first_x + int(at.pixel - sl.first_pixel);
-                dl->AddRect(S(float(x), float(sl.y)), S(x + 1.0f, sl.y + 1.0f), kPoint, 0.0f, 0,
-                            2.5f);
-                dl->AddCircleFilled(S(x + 0.5f, yp), 3.5f, kPoint);
-                const std::string tp = "P (" + std::to_string(x) + ", " + std::to_string(sl.y) +
-                                       "): I_p = " + format_rgb(px.I_p) +
-                                       ((px.flags & PixelDepthPass) ? "" : "  (hidden)");
-                tag(dl, ImVec2(S(x + 0.5f, yp).x + 8, S(x + 0.5f, yp).y - 2.2f * fs), kPoint, tp);
-            }
+            const float yp = y_p(t.scanlines[at.scanline]);
+            add_label(ImVec2(std::max(origin.x + 2.0f, S(0, yp).x), S(0, yp).y), kScan, 0,
+                      "y_p = " + num(yp, 1));
         }
     }
     if (at.vertex != kNone) {  // a vertex step: the vertex, and its I (Gouraud)
@@ -242,14 +353,29 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
         std::string text =
             "v" + (vr.vertex == kNone ? std::string("*") : std::to_string(vr.vertex));
         if (vr.lighting != kNone) text += ": I = " + format_rgb(vr.I);
-        tag(dl, ImVec2(pos.x + 10, pos.y - fs - 4), kPoint, text);
+        add_label(pos, kPoint, 0, text);
     }
+    // The hint along the bottom (a tooltip when the canvas is too narrow for it); the labels
+    // keep above it.
+    const std::string hint = label(Text::CanvasHint, lang);
+    char zoom_text[32];
+    std::snprintf(zoom_text, sizeof zoom_text, "×%.1f", double(z));
+    const bool hint_fits =
+        ImGui::CalcTextSize((hint + "  " + zoom_text).c_str()).x + 8.0f <= avail.x;
+    const float hint_h = ImGui::GetTextLineHeight() + 6.0f;
+    draw_labels(dl, labels, origin, ImVec2(avail.x, avail.y - hint_h), avail.y, fs);
     if (ui.inspect_x >= 0)
         dl->AddRect(S(float(ui.inspect_x), float(ui.inspect_y)),
                     S(ui.inspect_x + 1.0f, ui.inspect_y + 1.0f), kInspect, 0.0f, 0, 2.0f);
     dl->PopClipRect();
-    ImGui::SetCursorScreenPos(ImVec2(origin.x + 4, origin.y + avail.y - fs - 4));
-    ImGui::TextColored(kDimText, "%s  ×%.1f", label(Text::CanvasHint, lang).c_str(), double(z));
+    ImGui::SetCursorScreenPos(ImVec2(origin.x + 4, origin.y + avail.y - hint_h + 2.0f));
+    if (hint_fits) {
+        ImGui::TextColored(kDimText, "%s  %s", hint.c_str(), zoom_text);
+    } else {
+        ImGui::TextColored(kDimText, "%s (?)", zoom_text);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", hint.c_str());
+    }
+    probe_item("canvas hint");
     ImGui::EndChild();
 }
 

@@ -1,25 +1,42 @@
 // The formula panel (the current step's derivation) and the algorithm panel (the shading
 // mode's procedure, its current line highlighted); their texts come from player_panel.cpp.
+#include <algorithm>
+#include <string>
+
 #include "player_ui.h"
 #include "shadelab/formula.h"
 
 namespace shadelab::app::player_ui {
 
-void draw_formula(PlayerUi& ui, Language lang, ImVec2 size) {
+void draw_formula(PlayerUi& ui, Language lang, ImVec2 size, bool focus_only) {
     const Player& p = *ui.player;
-    ImGui::BeginChild("formula", size, true);
-    heading(label(Text::FormulaPanel, lang));
+    ImGui::BeginChild(focus_only ? "formula_focus" : "formula", size, true);
+    if (!focus_only) heading(label(Text::FormulaPanel, lang));
     if (ui.formula_k != p.step_index() || ui.formula_generation != p.generation() ||
         ui.formula_lang != lang) {
         ui.formula_text = formula_panel_text(p, lang);
+        ui.formula_focus = formula_focus_line(p, lang);
         ui.formula_k = p.step_index();
         ui.formula_generation = p.generation();
         ui.formula_lang = lang;
+        ImGui::SetScrollY(0.0f);  // a new step opens at its own line
     }
-    for (std::size_t i = 0; i < ui.formula_text.size(); ++i) {
+    const std::size_t focus = std::min(ui.formula_focus, ui.formula_text.size());
+    const auto line = [&](std::size_t i) {
         const auto& [formula, text] = ui.formula_text[i];
         wrapped_line(text, i == 0 ? kHighlight : formula ? ImVec4(1, 1, 1, 1) : kDimText);
+    };
+    if (!ui.formula_text.empty()) line(0);
+    // The lines before the step's own folded under one heading, closed unless opened.
+    if (focus > 1 && !focus_only) {
+        const std::string fold =
+            label(Text::EarlierLines, lang) + " (" + std::to_string(focus - 1) + ")###earlier";
+        if (ImGui::TreeNode(fold.c_str())) {
+            for (std::size_t i = 1; i < focus; ++i) line(i);
+            ImGui::TreePop();
+        }
     }
+    for (std::size_t i = std::max<std::size_t>(focus, 1); i < ui.formula_text.size(); ++i) line(i);
     ImGui::EndChild();
 }
 

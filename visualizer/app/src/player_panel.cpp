@@ -50,6 +50,34 @@ std::vector<std::pair<bool, std::string>> formula_panel_text(const Player& p, La
     return out;
 }
 
+std::size_t formula_focus_line(const Player& p, Language lang) {
+    if (p.empty() || p.step_count() == 0) return 0;
+    std::vector<Formula> wanted;
+    switch (p.current().kind) {
+        case Grain::Pixel:
+            wanted = {Formula::Span, Formula::NormalSpan, Formula::Composite, Formula::Depth};
+            break;
+        case Grain::Scanline:
+            wanted = {Formula::EdgeXa};
+            break;
+        case Grain::Normal:
+            wanted = {Formula::NormalAverage};
+            break;
+        default:
+            return 1;
+    }
+    // The first line of the first of the wanted formulas that is there, in that order.
+    const std::vector<DerivationLine> lines = p.formula_lines(derivation_options(lang));
+    for (const Formula f : wanted) {
+        std::size_t at = 1;  // line 0 is the step's heading
+        for (const DerivationLine& l : lines) {
+            if (l.formula == f) return at;
+            at += to_text({l}).size();
+        }
+    }
+    return 1;
+}
+
 const std::vector<AlgorithmLine>& algorithm_lines(ShadingMode mode) {
     using G = Grain;
     using F = Formula;

@@ -42,6 +42,15 @@ void player_shortcut(PlayerUi& ui, int key) {
         case Shortcut::Last:
             p.seek(p.step_count());
             break;
+        case Shortcut::ZoomToStep:  // the canvas frames the step (it knows its size), or fits
+            if (ui.zoomed_to_step) {
+                ui.zoom = 0.0f;
+                ui.pan_x = ui.pan_y = -1.0f;
+                ui.zoomed_to_step = false;
+            } else {
+                ui.zoom_to_step_requested = true;
+            }
+            break;
         case Shortcut::FirstDifference:
             if (ui.pair && ui.pair->active()) {
                 ui.playing = false;

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "player_ui.h"
+#include "shadelab/app/layout_probe.h"
 #include "shadelab/course/step_view.h"
 #include "shadelab/formula.h"
 
@@ -21,12 +22,22 @@ void draw_inspector(PlayerUi& ui, Language lang) {
         return;
     }
     const std::uint32_t writer = p.final_writer(ui.inspect_x, ui.inspect_y);
-    if (writer != kNone &&
-        ImGui::Button((label(Text::SeekToWriter, lang) + "###seekwriter").c_str()))
-        p.seek(*p.step_of({RecordKind::Pixels, writer}));
-    ImGui::BeginChild("inspector_text", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
-    for (const std::string& l : inspector_text(p, ui.inspect_x, ui.inspect_y, lang))
-        ImGui::TextUnformatted(l.c_str());
+    if (writer != kNone) {
+        if (ImGui::Button(
+                (fit_caption(label(Text::SeekToWriter, lang), row_width()) + "###seekwriter")
+                    .c_str()))
+            p.seek(*p.step_of({RecordKind::Pixels, writer}));
+        probe_item("seek to writer");
+    }
+    // Each record line wrapped to the panel (never inside a number), so that its last word,
+    // "written" or "hidden", is never cut at the edge.
+    ImGui::BeginChild("inspector_text", ImVec2(0, 0), false);
+    for (const std::string& l : inspector_text(p, ui.inspect_x, ui.inspect_y, lang)) {
+        ImGui::BeginGroup();
+        wrapped_line(l, ImGui::GetStyle().Colors[ImGuiCol_Text]);
+        ImGui::EndGroup();
+        probe_item("inspector line");
+    }
     ImGui::EndChild();
 }
 

@@ -31,6 +31,13 @@ void tag(ImDrawList* dl, ImVec2 at, ImU32 colour, const std::string& text);
 // continuation lines indented under its first.
 void wrapped_line(const std::string& text, const ImVec4& colour);
 void heading(const std::string& text);  // a panel's title, in kHeading, over a separator
+// Between two items of a row that may wrap: the next item (`next_w` wide) goes on the same
+// line when it fits in the panel, else on the next.
+void flow(float next_w);
+float row_width();  // the current window's full content width
+// A button's caption broken onto lines (text_wrap.h) so that the button is at most `max_w`
+// wide, when it is not already.
+std::string fit_caption(const std::string& text, float max_w);
 // Uploads a w × h RGB8 image to `texture` through `gpu` (made on first use, nearest
 // filtering); tw, th: the texture's size, reallocated when it changes.
 void upload(Gpu& gpu, TextureId& texture, int& tw, int& th, int w, int h, const std::uint8_t* rgb);
@@ -43,10 +50,18 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
                     const std::vector<std::uint8_t>* mask, const char* id, Language lang,
                     ImVec2 size);
 void draw_canvas(PlayerUi& ui, Language lang, ImVec2 size);
-void draw_timeline(PlayerUi& ui, Language lang);  // player_timeline.cpp
+// player_timeline.cpp; `compact`: the grain, speed and jumps in the popup of a "…" button.
+void draw_timeline(PlayerUi& ui, Language lang, bool compact);
+void draw_timeline_bar(PlayerUi& ui, Language lang);  // presentation mode's thin bar
 // player_formula_panel.cpp
-void draw_formula(PlayerUi& ui, Language lang, ImVec2 size);
+// The formula panel opens at the step's own line (formula_focus_line), the lines before it
+// folded; `focus_only` (presentation mode): the heading and the step's own lines alone.
+void draw_formula(PlayerUi& ui, Language lang, ImVec2 size, bool focus_only = false);
 void draw_algorithm(PlayerUi& ui, Language lang, ImVec2 size);
+// player_window.cpp: the side view `v` (under its tab).
+void draw_side_view(PlayerUi& ui, Language lang, PlayerView v);
+// presentation.cpp: the canvas and the current step's formula, large, over a thin timeline.
+void draw_presentation(AppState& s, Language lang);
 // player_side_views.cpp: the tabs beside the canvas, and the comparison in its place.
 void draw_inspector(PlayerUi& ui, Language lang);
 void draw_parameters(PlayerUi& ui, Language lang);

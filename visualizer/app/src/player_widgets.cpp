@@ -38,6 +38,28 @@ void wrapped_line(const std::string& text, const ImVec4& colour) {
     ImGui::PopStyleColor();
 }
 
+void flow(float next_w) {
+    const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+    const float limit = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (right + next_w <= limit) ImGui::SameLine();
+}
+
+float row_width() {
+    return ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x;
+}
+
+std::string fit_caption(const std::string& text, float max_w) {
+    const float pad = 2.0f * ImGui::GetStyle().FramePadding.x;
+    if (ImGui::CalcTextSize(text.c_str()).x + pad <= max_w) return text;
+    const MeasureText measure = [](std::string_view t) {
+        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+    };
+    std::string out;
+    for (const std::string& l : wrap_text(text, std::max(max_w - pad, 1.0f), measure))
+        out += (out.empty() ? "" : "\n") + l;
+    return out;
+}
+
 void heading(const std::string& text) {
     ImGui::PushStyleColor(ImGuiCol_Text, kHeading);
     ImGui::TextUnformatted(text.c_str());

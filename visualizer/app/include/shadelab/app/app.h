@@ -27,6 +27,9 @@ struct ViewState {
     float font_scale = kDefaultFontScale;  // kMinFontScale–kMaxFontScale; rebuilds the font atlas
     bool show_shortcuts = false;           // the Help → Keyboard shortcuts window
     bool full_screen = false;              // F11; the frame loop applies it to the window
+    // Presentation mode (P, --present): the canvas and the current step's formula, large, in
+    // one language, the timeline a thin bar (presentation.cpp).
+    bool present = false;
     int scroll_to_figures = 0;  // > 0: scroll a compact page to the figures (for so many frames)
 };
 
@@ -66,6 +69,8 @@ enum class Shortcut {
     Last,
     NewNumbers,       // the lesson panel's random question, posed again with new numbers
     FirstDifference,  // side by side: both sides to the first difference
+    Present,          // presentation mode on / off
+    ZoomToStep,       // the canvas frames the current triangle or scanline; again: fit
 };
 struct ShortcutInfo {
     Shortcut shortcut;
@@ -83,18 +88,21 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::Escape, "Esc", Text::KeyEscape},
     {Shortcut::PlayPause, "Space", Text::KeyPlay},
     {Shortcut::StepForward, "\u2192 / \u2190", Text::KeyStep},
+    {Shortcut::StepForward, "PgDn / PgUp", Text::KeyPage},
     {Shortcut::CoarserForward, "Shift + \u2192 / \u2190", Text::KeyCoarser},
     {Shortcut::First, "Home / End", Text::KeyHomeEnd},
     {Shortcut::NewNumbers, "N", Text::KeyNewNumbers},
     {Shortcut::FirstDifference, "D", Text::KeyFirstDifference},
+    {Shortcut::Present, "P", Text::KeyPresent},
+    {Shortcut::ZoomToStep, "Z", Text::KeyZoomStep},
 };
 // Escape with `popup_open` telling whether a menu or popup is open (ImGui's popup stack);
 // other shortcuts ignore it.
 void apply_shortcut(AppState& s, Shortcut k, bool popup_open = false);
 
 // Esc closes what is open, topmost first, and quits only when nothing is: an open menu or
-// popup, then the shortcuts window, then full screen.
-enum class EscapeAction { ClosePopup, CloseShortcuts, LeaveFullScreen, Quit };
+// popup, then the shortcuts window, then presentation mode, then full screen.
+enum class EscapeAction { ClosePopup, CloseShortcuts, LeavePresentation, LeaveFullScreen, Quit };
 EscapeAction escape_action(const AppState& s, bool popup_open);
 EscapeAction press_escape(AppState& s, bool popup_open);  // does it; returns what it did
 // With an ImGui context: is a menu or popup open (the popup stack is not empty)?
@@ -149,6 +157,7 @@ struct RunOptions {
     // why the student's side could not be made.
     std::string compare, open_label, compare_label, message;
     bool first_difference = false;  // side by side: start at the first difference
+    bool present = false;           // start in presentation mode (ViewState::present)
     std::string seek;               // a step number, or a step name: "pixel 20,14", "scanline 14",
                                     // "triangle 3", "vertex 2" (of object 0, or "... of object N")
     std::optional<Grain> grain;     // the stepping grain

@@ -180,6 +180,11 @@ DerivationOptions derivation_options(Language l);
       "the right-hand trace has no such step (its span differs): showing the step that holds it")                                  \
     X(FollowMissing, "右のトレースにこのステップはない", "the right-hand trace has no such step")                                  \
     X(KeyFirstDifference, "最初の違いへ (並べて比較)", "first difference (side by side)")                                          \
+    X(KeyPresent, "プレゼンテーション モード", "presentation mode")                                                                \
+    X(KeyPage, "次 / 前のステップ (クリッカー)", "next / previous step (a clicker)")                                               \
+    X(KeyZoomStep, "現在の三角形・走査線を拡大 / 全体表示",                                                                        \
+      "zoom to the current triangle or scanline / fit")                                                                            \
+    X(EarlierLines, "前の行", "earlier lines")                                                                                     \
     X(FontMissing, "日本語のフォントが見つからないため英語のみ表示（fonts-ipaexfont-gothic）",                                     \
       "No font with Japanese glyphs was found (install fonts-ipaexfont-gothic); "                                                  \
       "showing English only.")

@@ -58,7 +58,16 @@ struct PlayerUi {
     float zoom = 0.0f;
     float pan_x = -1.0f, pan_y = -1.0f;  // < 0: the image's centre
     int inspect_x = -1, inspect_y = -1;  // the inspected pixel, or -1
-    std::string message;                 // the last error, shown until dismissed
+    // Z: frame the current triangle (or scanline) in the next frame; again: fit.
+    bool zoom_to_step_requested = false, zoomed_to_step = false;
+    bool pointer_moved = false;  // the canvas's coordinate tooltip waits for the pointer to move
+    float timeline_h = 0.0f;     // the timeline's height as last laid out (it wraps when narrow)
+    // Its height with every control on its rows, at the width and text size measured: when
+    // that takes too much of the column, the timeline is compact (player_window.cpp).
+    float timeline_full_h = 0.0f, timeline_full_w = 0.0f, timeline_full_fs = 0.0f;
+    float views_bar_h = 0.0f;     // the side views' tabs (or buttons) as last laid out
+    bool formula_scroll = false;  // scroll the formula panel to the step's own line
+    std::string message;          // the last error, shown until dismissed
     bool retrace_requested = false;
     int profile_row = -1;  // the comparison's row (-1: the current scanline's, or the middle)
     float orbit_yaw = 0.6f, orbit_pitch = 0.7f;  // the normal view: about N_v, elevation
@@ -74,6 +83,7 @@ struct PlayerUi {
     std::uint64_t formula_k = ~0ull, formula_generation = ~0ull;
     Language formula_lang = Language::English;
     std::vector<std::pair<bool, std::string>> formula_text;  // (is a formula, the line)
+    std::size_t formula_focus = 1;                           // formula_focus_line's
     int algorithm_grain = -1;  // the grain the algorithm panel last scrolled to
     // Side by side (side_by_side.h): `player` is the reference, `pair` holds the student's
     // player beside it; both canvases step together. Closed by opening another file.
@@ -91,6 +101,10 @@ struct PlayerUi {
 // then the derivation lines as `shadelab trace show` prints them (to_text), each with
 // whether it carries a formula. Japanese lines in Japanese (with English after them in ja+en).
 std::vector<std::pair<bool, std::string>> formula_panel_text(const Player& p, Language lang);
+// The line of formula_panel_text the step is about, where the panel opens (the lines before
+// it folded): I_p (or N_p, L_t) at a pixel, x_a at a scanline, N_v at a normal averaging; 1
+// (the first after the heading) at the other steps.
+std::size_t formula_focus_line(const Player& p, Language lang);
 
 // The algorithm panel: the procedure of one shading mode in the lecture's terms, one line per
 // statement, each tagged with the grain of the step that runs it.
