@@ -164,7 +164,7 @@ RunResult run_app(const RunOptions& o) {
         // Rendering.
         int w = 0, h = 0;
         SDL_GL_GetDrawableSize(window, &w, &h);
-        gl::clear_frame(w, h);
+        gl::clear_frame(w, h, s.tab == Tab::Player);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         // Screenshot mode: read the back buffer (rows bottom-up) after `frames` frames.

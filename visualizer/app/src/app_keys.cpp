@@ -98,6 +98,12 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
         case Shortcut::ZoomToStep:
             if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
             break;
+        case Shortcut::PageForward:
+        case Shortcut::PageBack:
+            if (s.tab != Tab::Player || (s.lesson.lesson && !s.view.present)) break;
+            player_shortcut(s.player, int(k == Shortcut::PageForward ? Shortcut::StepForward
+                                                                     : Shortcut::StepBack));
+            break;
         case Shortcut::Present:
             s.view.present = !s.view.present;
             if (s.view.present) s.tab = Tab::Player;
@@ -143,9 +149,9 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
         case SDLK_LEFT:
             return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserBack : Shortcut::StepBack;
         case SDLK_PAGEDOWN:  // a presenter's clicker sends Page Down / Page Up
-            return Shortcut::StepForward;
+            return Shortcut::PageForward;
         case SDLK_PAGEUP:
-            return Shortcut::StepBack;
+            return Shortcut::PageBack;
         case SDLK_p:
             return Shortcut::Present;
         case SDLK_z:
@@ -168,7 +174,7 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
 // Arrow keys step again while held; the other shortcuts act once per press.
 bool repeats(Shortcut k) {
     return k == Shortcut::StepForward || k == Shortcut::StepBack || k == Shortcut::CoarserForward ||
-           k == Shortcut::CoarserBack;
+           k == Shortcut::CoarserBack || k == Shortcut::PageForward || k == Shortcut::PageBack;
 }
 
 }  // namespace run

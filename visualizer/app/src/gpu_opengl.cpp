@@ -29,9 +29,13 @@ void OpenGlGpu::update_texture(TextureId t, int y0, int w, int rows, const std::
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, w, rows, GL_RGB, GL_UNSIGNED_BYTE, rgb);
 }
 
-void clear_frame(int w, int h) {
+void clear_frame(int w, int h, bool player) {
     glViewport(0, 0, w, h);
-    glClearColor(0.08f, 0.08f, 0.10f, 1.0f);
+    // ImGui's dark WindowBg (15, 15, 15) at alpha 240/255 over (20, 20, 26): (15, 15, 16).
+    if (player)
+        glClearColor(15.0f / 255.0f, 15.0f / 255.0f, 16.0f / 255.0f, 1.0f);
+    else
+        glClearColor(0.08f, 0.08f, 0.10f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
 }
 

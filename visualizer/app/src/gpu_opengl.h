@@ -15,8 +15,10 @@ struct OpenGlGpu : Gpu {
     void update_texture(TextureId t, int y0, int w, int rows, const std::uint8_t* rgb) override;
 };
 
-// The frame's start: the viewport w × h, cleared to the window's background.
-void clear_frame(int w, int h);
+// The frame's start: the viewport w × h, cleared to the window's background; `player`: to the
+// colour the player's full-window panel would have blended over it (that panel then draws no
+// background: 1.6 M fewer pixels a frame at 1600 × 1000 for software OpenGL to fill).
+void clear_frame(int w, int h, bool player = false);
 // The back buffer read, w × h RGBA8, bottom row first (as write_png_bottom_up takes it).
 std::vector<std::uint8_t> read_frame(int w, int h);
 void finish();  // waits until the GPU has drawn everything asked of it (glFinish)

@@ -252,10 +252,16 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
             dl->AddLine(S(float(x), float(y0)), S(float(x), float(y1)), grid);
         for (int y = y0; y <= y1; ++y)
             dl->AddLine(S(float(x0), float(y)), S(float(x1), float(y)), grid);
+        // The centres as 3 × 3 squares: two triangles each, where an anti-aliased circle
+        // took some thirty, which software OpenGL set up one by one every frame.
         if (z >= 14.0f)
             for (int y = y0; y < y1; ++y)
-                for (int x = x0; x < x1; ++x)
-                    dl->AddCircleFilled(S(x + 0.5f, y + 0.5f), 1.5f, IM_COL32(200, 200, 200, 120));
+                for (int x = x0; x < x1; ++x) {
+                    const ImVec2 c = S(x + 0.5f, y + 0.5f);
+                    dl->AddRectFilled(ImVec2(std::floor(c.x) - 1.0f, std::floor(c.y) - 1.0f),
+                                      ImVec2(std::floor(c.x) + 2.0f, std::floor(c.y) + 2.0f),
+                                      IM_COL32(200, 200, 200, 120));
+                }
     }
     // Side by side: the differing pixels' regions outlined, each edge between a differing
     // pixel and one that agrees (or the image's border), over the visible part.

@@ -26,7 +26,7 @@ void draw_formula(PlayerUi& ui, Language lang, ImVec2 size, bool focus_only) {
         const auto& [formula, text] = ui.formula_text[i];
         wrapped_line(text, i == 0 ? kHighlight : formula ? ImVec4(1, 1, 1, 1) : kDimText);
     };
-    if (!ui.formula_text.empty()) line(0);
+    if (!ui.formula_text.empty() && !focus_only) line(0);  // presenting, the title says it
     // The lines before the step's own folded under one heading, closed unless opened.
     if (focus > 1 && !focus_only) {
         const std::string fold =

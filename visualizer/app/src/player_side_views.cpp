@@ -18,7 +18,7 @@ namespace shadelab::app::player_ui {
 void draw_inspector(PlayerUi& ui, Language lang) {
     Player& p = *ui.player;
     if (ui.inspect_x < 0) {
-        ImGui::TextColored(kDimText, "%s", label(Text::InspectorHint, lang).c_str());
+        wrapped_line(label(Text::InspectorHint, lang), kDimText);
         return;
     }
     const std::uint32_t writer = p.final_writer(ui.inspect_x, ui.inspect_y);

@@ -43,7 +43,14 @@ void draw_grain_speed(PlayerUi& ui, Language lang) {
         probe_item("caption");
         return std::string("###") + id;
     };
-    const float grain_w = std::min(9.0f * fs, row_width());
+    // As wide as the longest grain's name, so that the shown one is never cut.
+    float names_w = 0.0f;
+    for (int g = 0; g < kGrainCount; ++g)
+        names_w =
+            std::max(names_w, ImGui::CalcTextSize(label(grain_text(Grain(g)), lang).c_str()).x);
+    const float grain_w =
+        std::min(std::max(9.0f * fs, names_w + ImGui::GetFrameHeight() + 2.0f * st.FramePadding.x),
+                 row_width());
     const std::string grain_caption = captioned(label(Text::GrainLabel, lang), "grain", grain_w);
     ImGui::SetNextItemWidth(grain_w);
     const std::string grain = label(grain_text(ui.grain), lang);

@@ -61,9 +61,7 @@ std::string fit_caption(const std::string& text, float max_w) {
 }
 
 void heading(const std::string& text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kHeading);
-    ImGui::TextUnformatted(text.c_str());
-    ImGui::PopStyleColor();
+    wrapped_line(text, kHeading);  // a narrow panel's title on two lines rather than cut
     ImGui::Separator();
 }
 

@@ -168,7 +168,10 @@ void draw_player(AppState& s) {
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
+    // No background: the frame is cleared to its colour (gpu_opengl.h clear_frame).
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
     ImGui::Begin("###player", nullptr, flags);
+    ImGui::PopStyleColor();
     if (ui.pair && !ui.pair->active()) ui.pair.reset();
     if (ui.pair) ui.pair->follow();  // the student's side to the reference's step
     if (ui.retrace_requested) {

@@ -37,7 +37,7 @@ void draw_presentation(AppState& s, Language view_lang) {
     const float image_aspect = float(p.width()) / float(std::max(p.height(), 1));
     if (wide) {
         const float canvas_w =
-            std::floor(std::clamp(body_h * image_aspect, avail.x * 0.45f, avail.x * 0.62f));
+            std::floor(std::clamp(body_h * image_aspect, avail.x * 0.4f, avail.x * 0.5f));
         draw_canvas(ui, lang, ImVec2(canvas_w, body_h));
         probe_item("presentation canvas");
         ImGui::SameLine();

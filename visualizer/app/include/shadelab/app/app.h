@@ -71,6 +71,8 @@ enum class Shortcut {
     FirstDifference,  // side by side: both sides to the first difference
     Present,          // presentation mode on / off
     ZoomToStep,       // the canvas frames the current triangle or scanline; again: fit
+    PageForward,      // Page Down / Up (a clicker): the next / previous step; with a lesson
+    PageBack,         // open and not presenting, the lesson panel's (it reads those keys)
 };
 struct ShortcutInfo {
     Shortcut shortcut;
@@ -88,7 +90,7 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::Escape, "Esc", Text::KeyEscape},
     {Shortcut::PlayPause, "Space", Text::KeyPlay},
     {Shortcut::StepForward, "\u2192 / \u2190", Text::KeyStep},
-    {Shortcut::StepForward, "PgDn / PgUp", Text::KeyPage},
+    {Shortcut::PageForward, "PgDn / PgUp", Text::KeyPage},
     {Shortcut::CoarserForward, "Shift + \u2192 / \u2190", Text::KeyCoarser},
     {Shortcut::First, "Home / End", Text::KeyHomeEnd},
     {Shortcut::NewNumbers, "N", Text::KeyNewNumbers},
