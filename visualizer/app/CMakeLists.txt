@@ -10,7 +10,9 @@ set(shadelab_app_shared
     src/explorer_panel.cpp
     src/font_atlas.cpp
     src/gpu_opengl.cpp
+    src/label_layout.cpp
     src/labels.cpp
+    src/layout_probe.cpp
     src/lesson_panel.cpp
     src/lesson_course.cpp
     src/text_log.cpp
@@ -24,6 +26,7 @@ set(shadelab_app_shared
     src/player_timeline.cpp
     src/player_widgets.cpp
     src/player_window.cpp
+    src/presentation.cpp
     src/side_by_side.cpp
     src/text_wrap.cpp
     src/web_address.cpp

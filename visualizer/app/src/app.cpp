@@ -56,6 +56,14 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
             return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserForward : Shortcut::StepForward;
         case SDLK_LEFT:
             return (k.mod & KMOD_SHIFT) ? Shortcut::CoarserBack : Shortcut::StepBack;
+        case SDLK_PAGEDOWN:  // a presenter's clicker sends Page Down / Page Up
+            return Shortcut::PageForward;
+        case SDLK_PAGEUP:
+            return Shortcut::PageBack;
+        case SDLK_p:
+            return Shortcut::Present;
+        case SDLK_z:
+            return Shortcut::ZoomToStep;
         case SDLK_HOME:
             return Shortcut::First;
         case SDLK_END:
@@ -132,8 +140,8 @@ RunResult run_app(const RunOptions& o) {
     set_font_scale(s, o.font_scale);
     if (o.theta_deg >= 0.0f) s.explorer.theta_deg = std::min(o.theta_deg, 180.0f);
     if (o.scroll_to_figures) s.view.scroll_to_figures = 3;  // the layout settles in 2 frames
-    const run::Fonts fonts{find_japanese_font(), find_symbol_font()};
-    run::build_fonts(s, fonts, base_style);
+    const FontFaces fonts{find_japanese_font(), find_symbol_font()};
+    build_font_atlas(s, fonts, base_style);
     if (!s.japanese_font) std::fprintf(stderr, "shadelab app: %s\n", s.font_message.c_str());
 
     // The player: open, re-trace as asked, seek, inspect. Each failure is shown in the
@@ -174,7 +182,7 @@ RunResult run_app(const RunOptions& o) {
         if (is_full != s.view.full_screen)
             SDL_SetWindowFullscreen(window, s.view.full_screen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0);
         if (s.fonts_dirty) {
-            run::build_fonts(s, fonts, base_style);
+            build_font_atlas(s, fonts, base_style);
             ImGui_ImplOpenGL3_DestroyFontsTexture();
             ImGui_ImplOpenGL3_CreateFontsTexture();
         }
@@ -208,7 +216,7 @@ RunResult run_app(const RunOptions& o) {
         // Rendering.
         int w = 0, h = 0;
         SDL_GL_GetDrawableSize(window, &w, &h);
-        gl::clear_frame(w, h);
+        gl::clear_frame(w, h, s.tab == Tab::Player);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         // Screenshot mode: read the back buffer (rows bottom-up) after `frames` frames.

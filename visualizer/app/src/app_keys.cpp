@@ -23,6 +23,7 @@ void set_font_scale(AppState& s, float scale) {
 EscapeAction escape_action(const AppState& s, bool popup_open) {
     if (popup_open) return EscapeAction::ClosePopup;
     if (s.view.show_shortcuts) return EscapeAction::CloseShortcuts;
+    if (s.view.present) return EscapeAction::LeavePresentation;
     if (s.view.full_screen) return EscapeAction::LeaveFullScreen;
     return EscapeAction::Quit;
 }
@@ -35,6 +36,9 @@ EscapeAction press_escape(AppState& s, bool popup_open) {
             break;
         case EscapeAction::CloseShortcuts:
             s.view.show_shortcuts = false;
+            break;
+        case EscapeAction::LeavePresentation:
+            s.view.present = false;
             break;
         case EscapeAction::LeaveFullScreen:
             s.view.full_screen = false;
@@ -91,7 +95,18 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
         case Shortcut::First:
         case Shortcut::Last:
         case Shortcut::FirstDifference:
+        case Shortcut::ZoomToStep:
             if (s.tab == Tab::Player) player_shortcut(s.player, int(k));
+            break;
+        case Shortcut::PageForward:
+        case Shortcut::PageBack:
+            if (s.tab != Tab::Player || (s.lesson.lesson && !s.view.present)) break;
+            player_shortcut(s.player, int(k == Shortcut::PageForward ? Shortcut::StepForward
+                                                                     : Shortcut::StepBack));
+            break;
+        case Shortcut::Present:
+            s.view.present = !s.view.present;
+            if (s.view.present) s.tab = Tab::Player;
             break;
         case Shortcut::NewNumbers:
             if (s.tab != Tab::Player || !can_draw_new_numbers(s.lesson)) break;
@@ -110,7 +125,7 @@ namespace run {
 // Arrow keys step again while held; the other shortcuts act once per press.
 bool repeats(Shortcut k) {
     return k == Shortcut::StepForward || k == Shortcut::StepBack || k == Shortcut::CoarserForward ||
-           k == Shortcut::CoarserBack;
+           k == Shortcut::CoarserBack || k == Shortcut::PageForward || k == Shortcut::PageBack;
 }
 
 }  // namespace run

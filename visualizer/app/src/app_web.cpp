@@ -113,7 +113,7 @@ InputEvent event(InputEvent::Kind kind, float x = 0.0f, float y = 0.0f) {
 
 struct Web {
     AppState s;
-    run::Fonts fonts;
+    FontFaces fonts;
     ImGuiStyle base_style;
     run::BenchClock bench;
     RunOptions options;
@@ -144,6 +144,10 @@ std::optional<Shortcut> shortcut_for(const EmscriptenKeyboardEvent& e) {
     if (key == " ") return Shortcut::PlayPause;
     if (key == "ArrowRight") return e.shiftKey ? Shortcut::CoarserForward : Shortcut::StepForward;
     if (key == "ArrowLeft") return e.shiftKey ? Shortcut::CoarserBack : Shortcut::StepBack;
+    if (key == "PageDown") return Shortcut::PageForward;  // a presenter's clicker
+    if (key == "PageUp") return Shortcut::PageBack;
+    if (key == "p" || key == "P") return Shortcut::Present;
+    if (key == "z" || key == "Z") return Shortcut::ZoomToStep;
     if (key == "Home") return Shortcut::First;
     if (key == "End") return Shortcut::Last;
     if (key == "d" || key == "D") return Shortcut::FirstDifference;
@@ -417,7 +421,7 @@ void frame() {
     sync_canvas(w);
     if (w.s.fonts_dirty) {
         const double t0 = emscripten_get_now();
-        run::build_fonts(w.s, w.fonts, w.base_style, w.dpr);
+        build_font_atlas(w.s, w.fonts, w.base_style, w.dpr);
         ImGui_ImplOpenGL3_DestroyFontsTexture();
         ImGui_ImplOpenGL3_CreateFontsTexture();
         w.fonts_ms = emscripten_get_now() - t0;

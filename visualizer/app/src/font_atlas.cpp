@@ -1,12 +1,15 @@
-// The font atlas both frame loops build (app_run.h): the Japanese face, its Greek and math
-// glyphs, the symbol face filling the gaps, at the view's font scale.
+// The font atlas at the view's font scale (fonts.h): the Japanese face with its Greek and
+// mathematical symbols merged, then a symbol face to fill the gaps; the style's sizes scaled
+// with the text. Both frame loops (app.cpp on SDL2, app_web.cpp in the browser) and the
+// tests' headless frames build it alike.
 #include <cmath>
 
 #include <imgui.h>
 
-#include "app_run.h"
+#include "shadelab/app/app.h"
+#include "shadelab/app/fonts.h"
 
-namespace shadelab::app::run {
+namespace shadelab::app {
 
 namespace {
 
@@ -23,7 +26,8 @@ const ImWchar kSymbolRanges[] = {
 
 }  // namespace
 
-void build_fonts(AppState& s, const Fonts& f, const ImGuiStyle& base_style, float raster_scale) {
+void build_font_atlas(AppState& s, const FontFaces& f, const ImGuiStyle& base_style,
+                      float raster_scale) {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     const float px = std::round(kBaseFontPixels * s.view.font_scale * raster_scale);
@@ -64,4 +68,4 @@ void build_fonts(AppState& s, const Fonts& f, const ImGuiStyle& base_style, floa
     s.fonts_dirty = false;
 }
 
-}  // namespace shadelab::app::run
+}  // namespace shadelab::app

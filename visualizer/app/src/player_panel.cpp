@@ -54,6 +54,36 @@ std::vector<std::pair<bool, std::string>> formula_panel_text(const Player& p, La
     return out;
 }
 
+std::size_t formula_focus_line(const Player& p, Language lang, const course::Concealment* hide) {
+    if (p.empty() || p.step_count() == 0) return 0;
+    std::vector<Formula> wanted;
+    switch (p.current().kind) {
+        case Grain::Pixel:
+            wanted = {Formula::Span, Formula::NormalSpan, Formula::Composite, Formula::Depth};
+            break;
+        case Grain::Scanline:
+            wanted = {Formula::EdgeXa};
+            break;
+        case Grain::Normal:
+            wanted = {Formula::NormalAverage};
+            break;
+        default:
+            return 1;
+    }
+    // The first line of the first of the wanted formulas that is there, in that order.
+    // Counted on the lines as shown: what the quiz hides may change how a line wraps.
+    std::vector<DerivationLine> lines = p.formula_lines(derivation_options(lang));
+    if (hide) lines = course::conceal(std::move(lines), *hide);
+    for (const Formula f : wanted) {
+        std::size_t at = 1;  // line 0 is the step's heading
+        for (const DerivationLine& l : lines) {
+            if (l.formula == f) return at;
+            at += to_text({l}).size();
+        }
+    }
+    return 1;
+}
+
 void set_concealment(PlayerUi& ui, std::optional<course::Concealment> c) {
     ui.conceal = std::move(c);
     ui.formula_k = ~0ull;  // the formula panel's cached text is remade

@@ -1,6 +1,8 @@
 // The small drawing helpers the player's panels share (player_ui.h): tags over the image,
 // wrapped lines, headings, textures (through the Gpu: gpu.h).
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 
 #include "player_ui.h"
 #include "shadelab/app/text_wrap.h"
@@ -24,11 +26,16 @@ void tag(ImDrawList* dl, ImVec2 at, ImU32 colour, const std::string& text) {
 void wrapped_line(const std::string& text, const ImVec4& colour) {
     const std::size_t lead = std::min(text.find_first_not_of(' '), text.size());
     const std::string indent = text.substr(0, lead), more = indent + "    ";
-    const float width =
-        std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(more.c_str()).x,
-                 4.0f * ImGui::GetFontSize());
+    // Measured unrounded, so that the pieces' widths add up to the line's; a pixel is kept
+    // for the rounding up of the line's item (CalcTextSize's + 0.99999f comes out as + 1 in
+    // float once the width is over 128), which would otherwise reach past the panel's edge.
+    const float width = std::floor(
+        std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(more.c_str()).x - 1.0f,
+                 4.0f * ImGui::GetFontSize()));
     const MeasureText measure = [](std::string_view t) {
-        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+        return ImGui::GetFont()
+            ->CalcTextSizeA(ImGui::GetFontSize(), FLT_MAX, 0.0f, t.data(), t.data() + t.size())
+            .x;
     };
     ImGui::PushStyleColor(ImGuiCol_Text, colour);
     const std::vector<std::string> lines =
@@ -39,10 +46,30 @@ void wrapped_line(const std::string& text, const ImVec4& colour) {
     ImGui::PopStyleColor();
 }
 
+void flow(float next_w) {
+    const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+    const float limit = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (right + next_w <= limit) ImGui::SameLine();
+}
+
+float row_width() {
+    return ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x;
+}
+
+std::string fit_caption(const std::string& text, float max_w) {
+    const float pad = 2.0f * ImGui::GetStyle().FramePadding.x;
+    if (ImGui::CalcTextSize(text.c_str()).x + pad <= max_w) return text;
+    const MeasureText measure = [](std::string_view t) {
+        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+    };
+    std::string out;
+    for (const std::string& l : wrap_text(text, std::max(max_w - pad, 1.0f), measure))
+        out += (out.empty() ? "" : "\n") + l;
+    return out;
+}
+
 void heading(const std::string& text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kHeading);
-    ImGui::TextUnformatted(text.c_str());
-    ImGui::PopStyleColor();
+    wrapped_line(text, kHeading);  // a narrow panel's title on two lines rather than cut
     ImGui::Separator();
 }
 
