@@ -204,7 +204,8 @@ TEST_CASE("lesson panel: a wrong answer's feedback is the lessons module's, with
             CHECK_THAT(s.feedback->lines[1],
                        Contains("your answer is what you get with the two weights swapped"));
         } else {
-            CHECK_THAT(s.feedback->lines[0], Contains("不正解: 答え 0.761; 正しくは I_p (r) = 0.8600"));
+            CHECK_THAT(s.feedback->lines[0],
+                       Contains("不正解: 答え 0.761; 正しくは I_p (r) = 0.8600"));
         }
         // The log (what the app prints): the headings of steps 2..5, the prompt, the lines.
         const auto lines = split_lines(log);
