@@ -363,7 +363,7 @@ TEST_CASE("The player window in headless frames: a bad file is shown, not fatal"
     const std::string cut = (dir / "shadelab_e2e_cut.sltrace").string();
     std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
     const std::string newer = (dir / "shadelab_e2e_newer.sltrace").string();
-    bytes[8] = 4;  // the u32 version at byte 8 (docs/trace-format.md); 2 and 3 are read
+    bytes[8] = 5;  // the u32 version at byte 8 (docs/trace-format.md); 2 to 4 are read
     std::ofstream(newer, std::ios::binary) << bytes;
     const struct {
         std::string file, says;
@@ -371,7 +371,7 @@ TEST_CASE("The player window in headless frames: a bad file is shown, not fatal"
                  {junk, "not a ShadeLab trace"},
                  {broken, "/objects/0/radius"},
                  {cut, "ends"},
-                 {newer, "version 4 is newer"}};
+                 {newer, "version 5 is newer"}};
     for (const auto& c : cases) {
         INFO(c.file);
         testing::RecordingGpu gpu;

@@ -315,9 +315,9 @@ TEST_CASE("Bad files get an error naming the file, and the player keeps what it 
     refused(cut, ErrorCode::Truncated, "");
     const auto newer = temp_file("newer.sltrace");
     std::string v4 = bytes;
-    v4[8] = 4;  // u32 version at byte 8 (docs/trace-format.md); this build reads 2 and 3
+    v4[8] = 5;  // u32 version at byte 8 (docs/trace-format.md); this build reads 2 to 4
     write(newer, v4);
-    refused(newer, ErrorCode::UnsupportedVersion, "version 4 is newer");
+    refused(newer, ErrorCode::UnsupportedVersion, "version 5 is newer");
     const auto junk = temp_file("junk.png");
     write(junk, "\x89PNG\r\n\x1a\n not a trace at all, but long enough to have a header");
     refused(junk, ErrorCode::ParseError, "not a ShadeLab trace");
