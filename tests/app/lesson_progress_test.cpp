@@ -18,7 +18,7 @@ using Catch::Matchers::Contains;
 TEST_CASE("lesson panel: an unreadable progress file keeps no lesson from opening",
           "[app][lessons][progress]") {
     const std::filesystem::path lesson =
-        std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons/lessons/01_what_is_shading.json";
+        std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons/lessons/02_rendering_equation.json";
     const std::filesystem::path dir = std::filesystem::path(SHADELAB_BINARY_DIR) /
                                       ("test-output/lesson-progress-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);

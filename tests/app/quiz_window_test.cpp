@@ -96,7 +96,7 @@ TEST_CASE("lesson window: the course's lessons in the picker, and the next lesso
     LessonSession s;
     open_lesson(s, kLessons / "01_what_is_shading.json", ui, {});
     load_course(s);
-    REQUIRE(s.course.size() == 14);
+    REQUIRE(s.course.size() == 15);
     CHECK(s.course[1].file.filename() == "02_rendering_equation.json");
     // At the last step of lesson 01, Next cannot go on within it; the next lesson is 02.
     while (true) {
@@ -111,8 +111,12 @@ TEST_CASE("lesson window: the course's lessons in the picker, and the next lesso
     switch_lesson(s, *after, ui);
     CHECK(s.lesson->id == "02_rendering_equation");
     CHECK(s.step == 0);
-    CHECK(s.course.size() == 14);  // the course is kept
-    // The last lesson has none after it.
+    CHECK(s.course.size() == 15);  // the course is kept
+    // Lesson 14 leads to 15, and the last lesson has none after it.
     switch_lesson(s, kLessons / "14_shadows.json", ui);
+    const auto last = next_lesson(s);
+    REQUIRE(last);
+    CHECK(last->filename() == "15_gouraud_meets_phong.json");
+    switch_lesson(s, *last, ui);
     CHECK_FALSE(next_lesson(s));
 }
