@@ -63,7 +63,9 @@ std::string fit_caption(const std::string& text, float max_w) {
         return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
     };
     std::string out;
-    for (const std::string& l : wrap_text(text, std::max(max_w - pad, 1.0f), measure))
+    // One pixel spare: ImGui rounds a text's width up to a whole pixel when it sizes the item,
+    // which the pieces' widths summed by wrap_text do not.
+    for (const std::string& l : wrap_text(text, std::max(max_w - pad - 1.0f, 1.0f), measure))
         out += (out.empty() ? "" : "\n") + l;
     return out;
 }
