@@ -84,7 +84,8 @@ TEST_CASE("A check passes only on the grader's own verdict: exit(0), _exit(0), a
         REQUIRE(r.checks.size() == 4);
         for (const CheckResult& c : r.checks) {
             CHECK(c.status == CheckStatus::Error);
-            CHECK(c.output.find("The check ended without a verdict (exit status 0)") !=
+            // exit status 0 (1 in the sanitizers' build, whose checks at exit end it so)
+            CHECK(c.output.find("The check ended without a verdict (exit status ") !=
                   std::string::npos);
         }
         if (std::string(name) == "forged_verdict")
