@@ -159,6 +159,7 @@ SubprocessOptions check_options(const Grading& g) {
     s.namespaces = true;
     s.private_files = true;
     s.drop_user = true;
+    s.read_dir = SHADELAB_SOURCE_DIR;
     s.scratch = g.scratch;
     return options;
 }

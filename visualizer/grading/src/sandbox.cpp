@@ -8,6 +8,7 @@
 #include <sys/mount.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,6 +24,21 @@
 namespace shadelab::exercises {
 
 namespace {
+
+// Whether a user of no group could read `dir`: every folder on its path may be entered by
+// others, and it may be read by them. An empty path needs nothing.
+bool others_may_read(const std::string& dir) {
+    if (dir.empty()) return true;
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0 || !(st.st_mode & S_IROTH) || !(st.st_mode & S_IXOTH))
+        return false;
+    for (std::string p = dir; p.size() > 1;) {
+        const std::size_t slash = p.find_last_of('/');
+        p = slash == 0 ? "/" : p.substr(0, slash);
+        if (p.empty() || ::stat(p.c_str(), &st) != 0 || !(st.st_mode & S_IXOTH)) return false;
+    }
+    return true;
+}
 
 constexpr unsigned kNobody = 65534;
 
@@ -152,7 +168,9 @@ SandboxEntered enter_sandbox(const SandboxLimits& s) {
                             (scratch ? ", a scratch directory on /tmp" : ""));
         }
     }
-    if (s.drop_user && root) {
+    if (s.drop_user && root && !others_may_read(s.read_dir)) {
+        notes.push_back("still root (" + s.read_dir + " is not readable by the user nobody)");
+    } else if (s.drop_user && root) {
         const gid_t none[1] = {kNobody};
         if (setgroups(1, none) == 0 && setgid(kNobody) == 0 && setuid(kNobody) == 0)
             notes.push_back("the user nobody");

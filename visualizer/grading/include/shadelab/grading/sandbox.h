@@ -23,6 +23,9 @@ struct SandboxLimits {
     bool private_files = false;  // with namespaces: read-only files, `scratch` on /tmp
     bool drop_user = false;      // as root: run as nobody
     std::string scratch;         // the writable directory (private_files), made by the caller
+    // What the checks read (the project's folder): as root, the code stays root, and says so,
+    // when nobody could not read it (a checkout in a folder only root may enter).
+    std::string read_dir;
 };
 
 // What the sandbox entered gave: notes for the feedback, and where the scratch directory is
