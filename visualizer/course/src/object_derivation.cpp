@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "shadelab/course/step_view.h"
+
 namespace shadelab::course {
 
 namespace {
@@ -36,10 +38,7 @@ DerivationLine object_drawn(const Trace& t, const ObjectRecord& ob, std::uint32_
     for (std::uint32_t k = ob.first_triangle; k < ob.first_triangle + ob.triangle_count; ++k)
         drawn += TriangleOutcome(t.triangles[k].outcome) == TriangleOutcome::Drawn;
     const std::string mode(to_string(ShadingMode(ob.shading)));
-    const ShadingMode m = ShadingMode(ob.shading);
-    const std::string mode_ja = m == ShadingMode::Flat      ? "フラット"
-                                : m == ShadingMode::Gouraud ? "グーロー"
-                                                            : "フォン";
+    const std::string mode_ja = mode_name_ja(ShadingMode(ob.shading));
     const std::string n = std::to_string(ob.object);
     return statement(!ja ? "object " + n + ": " + std::to_string(ob.triangle_count) +
                                " triangle records (" + std::to_string(drawn) + " drawn), " +

@@ -11,6 +11,7 @@
 #include <cstdlib>
 
 #include "question_internal.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
 
 namespace shadelab::course {
@@ -177,12 +178,9 @@ void pose_choice(QuestionInstance& q, const std::string& place) {
                 Image image;
                 counts[i] = render(q.state.scene, o, image).lighting_evaluations;
                 q.choices.push_back({std::string(to_string(modes[i])),
-                                     {i == 0   ? "フラット"
-                                      : i == 1 ? "グーロー"
-                                               : "フォン",
-                                      i == 0   ? "flat shading"
-                                      : i == 1 ? "Gouraud shading"
-                                               : "Phong shading"}});
+                                     {mode_name_ja(modes[i]), i == 0   ? "flat shading"
+                                                              : i == 1 ? "Gouraud shading"
+                                                                       : "Phong shading"}});
                 list += (i ? ", " : "") + std::string(to_string(modes[i])) + " " +
                         std::to_string(counts[i]);
             }

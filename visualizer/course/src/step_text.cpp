@@ -6,6 +6,7 @@
 
 #include "shadelab/course/concealment.h"
 #include "shadelab/course/question.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/formula.h"
 
 namespace shadelab::course {
@@ -31,15 +32,10 @@ void add(std::vector<std::string>& out, const std::string& text, const std::stri
 
 // A shading mode's name in the interface's language (one language: a name, not a pair).
 std::string mode_name(ShadingMode m, Language l) {
-    switch (m) {
-        case ShadingMode::Flat:
-            return shadelab::pick(l, "flat", "フラット");
-        case ShadingMode::Gouraud:
-            return shadelab::pick(l, "Gouraud", "グーロー");
-        case ShadingMode::Phong:
-            return shadelab::pick(l, "Phong", "フォン");
-    }
-    return std::string(to_string(m));
+    const char* en = m == ShadingMode::Flat      ? "flat"
+                     : m == ShadingMode::Gouraud ? "Gouraud"
+                                                 : "Phong";
+    return shadelab::pick(l, en, mode_name_ja(m));
 }
 std::string mode_name(const StepState& s, Language l) {
     return mode_name(s.options.shading.value_or(s.scene.shading), l);

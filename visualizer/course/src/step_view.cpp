@@ -9,6 +9,18 @@
 
 namespace shadelab::course {
 
+const char* mode_name_ja(ShadingMode m) {
+    switch (m) {
+        case ShadingMode::Flat:
+            return "フラット";
+        case ShadingMode::Gouraud:
+            return "グーロー";
+        case ShadingMode::Phong:
+            return "フォン";
+    }
+    return "?";
+}
+
 Show show_of(const Step& step) {
     return step.show.value_or(step.target ? Show::Derivation : Show::Image);
 }

@@ -17,6 +17,9 @@
 
 namespace shadelab::course {
 
+// A shading mode's Japanese name, as the lessons write it: フラット, グーロー, フォン.
+const char* mode_name_ja(ShadingMode m);
+
 // What the step shows: its `show`, else its target's derivation when it has a target, else
 // the render.
 Show show_of(const Step& step);
