@@ -3,9 +3,12 @@
 # then counts it as skipped, not passed. Catch returns the number of failed cases, and ctest
 # runs one case at a time, so a failure never returns 77.
 set(SHADELAB_SKIP_CODE 77)
-# Catch2's entry point, compiled once for every test executable.
+# Catch2's entry point, compiled once for every test executable, without optimisation or
+# debug information: it is Catch's own runner (34 s of CPU at -O2 -g, about 8 at -O0), and no
+# test's speed depends on it.
 add_library(shadelab_test_main OBJECT main.cpp)
 target_link_libraries(shadelab_test_main PUBLIC Catch2::Catch2)
+target_compile_options(shadelab_test_main PRIVATE -O0 -g0)
 function(shadelab_add_tests name dir)
     # The test cases, and what they share apart from them (support/: an oracle, generators).
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp ${dir}/support/*.cpp)
@@ -13,6 +16,8 @@ function(shadelab_add_tests name dir)
     target_link_libraries(${name} PRIVATE shadelab_test_main ${ARGN} Catch2::Catch2
                           shadelab_warnings)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # check.h
+    # Catch2's header, parsed once per executable instead of once per file (1.3 s each).
+    target_precompile_headers(${name} PRIVATE <catch2/catch.hpp>)
     target_compile_definitions(${name} PRIVATE
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SHADELAB_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -24,6 +24,14 @@ fs::path write(const std::string& name, const std::string& text) {
     return dir / name;
 }
 
+// The table's header, then `rows`. (Appended, not `std::string(kHeader) + rows`: GCC 12 at
+// -O2 warns, falsely, that the operator+ of a temporary writes out of bounds.)
+std::string table(const char* rows) {
+    std::string text = kHeader;
+    text.append(rows);
+    return text;
+}
+
 std::string error_of(const fs::path& csv) {
     try {
         read_scaling_csv(csv);
@@ -37,10 +45,9 @@ std::string error_of(const fs::path& csv) {
 
 TEST_CASE("figures: the scaling table is read with its sizes, and bad lines are named") {
     const fs::path csv =
-        write("ok.csv", std::string(kHeader) +
-                            "size,four_spheres,320x240,13440,phong,2,5.6,20.1,-,3\n"
-                            "triangles,sphere_6,640x480,100,flat,traced,2.78,37,"
-                            "23.1,3\n");
+        write("ok.csv", table("size,four_spheres,320x240,13440,phong,2,5.6,20.1,-,3\n"
+                              "triangles,sphere_6,640x480,100,flat,traced,2.78,37,"
+                              "23.1,3\n"));
     const std::vector<ScalingRow> rows = read_scaling_csv(csv);
     REQUIRE(rows.size() == 2);
     CHECK_FALSE(rows[0].over_triangles);
@@ -56,19 +63,16 @@ TEST_CASE("figures: the scaling table is read with its sizes, and bad lines are 
     using Catch::Contains;
     CHECK_THAT(error_of(write("head.csv", "a,b\n")),
                Contains("head.csv:1: not bench/scaling.sh's table"));
-    CHECK_THAT(error_of(write("cells.csv", std::string(kHeader) + "size,x,320x240,1,flat,1\n")),
+    CHECK_THAT(error_of(write("cells.csv", table("size,x,320x240,1,flat,1\n"))),
                Contains("cells.csv:2: expected 10 comma-separated cells, got 6"));
-    CHECK_THAT(
-        error_of(write("ms.csv", std::string(kHeader) + "size,x,320x240,1,flat,1,nan,20,-,3\n")),
-        Contains("ms.csv:2: median_ms: expected a positive number up to 1e12, got \"nan\""));
+    CHECK_THAT(error_of(write("ms.csv", table("size,x,320x240,1,flat,1,nan,20,-,3\n"))),
+               Contains("ms.csv:2: median_ms: expected a positive number up to 1e12, got \"nan\""));
     // A side of 1e200 pixels is refused: its decades would never end (the chart hung on it).
-    CHECK_THAT(error_of(write("huge.csv",
-                              std::string(kHeader) + "size,x,1e200x1e200,1,flat,1,5,20,-,3\n")),
+    CHECK_THAT(error_of(write("huge.csv", table("size,x,1e200x1e200,1,flat,1,5,20,-,3\n"))),
                Contains("huge.csv:2: width: expected a positive number up to 1e12, got \"1e200\""));
-    CHECK_THAT(
-        error_of(write("mode.csv", std::string(kHeader) + "size,x,320x240,1,toon,1,5,20,-,3\n")),
-        Contains("mode.csv:2: mode: expected flat, gouraud or phong, got \"toon\""));
-    CHECK_THAT(error_of(write("size.csv", std::string(kHeader) + "size,x,320,1,flat,1,5,20,-,3\n")),
+    CHECK_THAT(error_of(write("mode.csv", table("size,x,320x240,1,toon,1,5,20,-,3\n"))),
+               Contains("mode.csv:2: mode: expected flat, gouraud or phong, got \"toon\""));
+    CHECK_THAT(error_of(write("size.csv", table("size,x,320,1,flat,1,5,20,-,3\n"))),
                Contains("size.csv:2: size: expected WxH, got \"320\""));
     CHECK_THAT(error_of(write("empty.csv", kHeader)), Contains("empty.csv: the table has no rows"));
     CHECK_THAT(error_of(fs::temp_directory_path() / "shadelab_no_such_table.csv"),

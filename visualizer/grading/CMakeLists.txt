@@ -39,6 +39,10 @@ target_link_libraries(shadelab_grader PRIVATE shadelab::grading shadelab::algori
 target_compile_definitions(shadelab_grader PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Stripped: no symbol table that leads a student's code to the reference functions.
 target_link_options(shadelab_grader PRIVATE -s)
+# runner.cpp holds Catch2's whole implementation (CATCH_CONFIG_RUNNER) beside the grader's
+# process handling; neither needs the optimiser, and the program is stripped of debug
+# information anyway: 28 s of CPU at -O2, 13 s at -O0.
+set_source_files_properties(src/runner.cpp PROPERTIES COMPILE_OPTIONS "-O0;-g0")
 
 # The package in the build tree: find_package(ShadeLabExercises) with
 # ShadeLabExercises_DIR=<build>/exercises-package (`shadelab grade` passes it). A student's
