@@ -34,7 +34,7 @@ installed() {
 
 # --- the toolchain from Debian ------------------------------------------------------------
 missing=""
-for p in emscripten node-acorn dpkg-dev xz-utils python3 fonts-ipaexfont-gothic \
+for p in emscripten node-acorn dpkg-dev xz-utils python3 python3-fonttools fonts-ipaexfont-gothic fonts-dejavu-core \
     libimgui-dev libzstd-dev; do
     installed "$p" || missing="$missing $p"
 done

@@ -1,6 +1,6 @@
 #!/bin/sh
 # The page's test in a real browser (browser_test.mjs): builds the site when asked, installs
-# Debian's chromium and puppeteer-core (npm, into build/web-test/) when missing, and runs the
+# Debian's chromium, npm and puppeteer-core (npm, into build/web-test/) when missing, and runs the
 # test (which serves build/web/ itself, on a free localhost port).
 #   tests/web/browser_test.sh [--build] [--measure] [SHADELAB_CLI]
 # SHADELAB_CLI (default build/default/visualizer/cli/shadelab) prints the steps the page is
@@ -20,9 +20,16 @@ done
 [ -f build/web/index.html ] || { echo "browser_test: build/web/ is not built (scripts/web.sh)"; exit 1; }
 [ -x "$cli" ] || { echo "browser_test: $cli is not built"; exit 1; }
 
-if [ ! -x /usr/bin/chromium ]; then
+# Debian's browser, and Node's package manager for puppeteer-core.
+missing=""
+[ -x /usr/bin/chromium ] || missing="$missing chromium"
+command -v npm >/dev/null 2>&1 || missing="$missing npm"
+if [ -n "$missing" ]; then
     if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo=sudo; fi
-    $sudo apt-get update -q && $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium
+    echo "browser_test: installing$missing"
+    $sudo apt-get update -q
+    # shellcheck disable=SC2086
+    $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
 fi
 work="$root/build/web-test"
 mkdir -p "$work/screens"
