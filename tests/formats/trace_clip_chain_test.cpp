@@ -47,12 +47,15 @@ VertexRecord clip_vertex(std::uint32_t from, std::uint32_t to) {
 }
 
 // Appends `n` clip vertices; "line": each cuts the edge from the previous one to v0;
-// "fibonacci": each cuts the edge between the previous two (2^depth paths to the mesh).
+// "fibonacci": each cuts the edge between the previous two (2^depth paths to the mesh). They
+// are the last object's, as the recorder counts an object's clip vertices in its range (the
+// reader refuses vertices no object counts).
 void add_chain(Trace& t, std::size_t n, bool fibonacci) {
     for (std::size_t k = 0; k < n; ++k) {
         const auto last = std::uint32_t(t.vertices.size() - 1);
         t.vertices.push_back(fibonacci ? clip_vertex(last, last - 1) : clip_vertex(last, 0));
     }
+    t.objects.back().vertex_count += std::uint32_t(n);
 }
 
 // Writes the trace (with a valid checksum: write_trace computes it) and reads it back.

@@ -214,6 +214,40 @@ void require_same_trace(const Trace& a, const Trace& b) {
     CHECK(a.byte_size() == b.byte_size());
 }
 
+// A zstd frame by hand (RFC 8878): magic, a frame header descriptor 0xE0 (single segment, an
+// 8-byte content size, no checksum), the content size, then RLE blocks, each a 3-byte header
+// (bit 0 last block, bits 1-2 type 1 = RLE, bits 3-23 the size, at most 128 KiB) and the one
+// byte repeated.
+std::vector<std::uint8_t> rle_frame(std::uint64_t content, std::size_t blocks) {
+    std::vector<std::uint8_t> f = {0x28, 0xB5, 0x2F, 0xFD, 0xE0};
+    for (int i = 0; i < 8; ++i) f.push_back(std::uint8_t(content >> (8 * i)));
+    for (std::size_t k = 0; k < blocks; ++k) {
+        const std::uint64_t left = content - std::min<std::uint64_t>(content, k * 131072ull);
+        const auto n = std::uint32_t(std::min<std::uint64_t>(left, 131072));
+        const std::uint32_t h = (k + 1 == blocks ? 1u : 0u) | (1u << 1) | (n << 3);
+        f.push_back(std::uint8_t(h));
+        f.push_back(std::uint8_t(h >> 8));
+        f.push_back(std::uint8_t(h >> 16));
+        f.push_back(0);
+    }
+    return f;
+}
+
+// `bytes` (a compressed trace) with section `tag` made to claim `count` zero records of
+// `record_size` bytes: a valid frame of RLE blocks, a few kilobytes that unpack to hundreds of
+// megabytes, with the section's count and the file's checksum to match.
+std::vector<std::uint8_t> claiming(const std::vector<std::uint8_t>& bytes, const char (&tag)[5],
+                                   std::uint64_t count, std::size_t record_size) {
+    const std::uint64_t content = count * record_size;
+    std::vector<std::uint8_t> b =
+        with_stored(bytes, tag, rle_frame(content, std::size_t((content + 131071) / 131072)));
+    const std::size_t at = section_offset(b, tag);
+    put<std::uint64_t>(b, at + 8, count);
+    put<std::uint32_t>(b, at + 16, 1);  // zstd, also for a section written as it was (a small one)
+    fix_checksum(b);
+    return b;
+}
+
 }  // namespace
 
 // --- Round trip --------------------------------------------------------------------------
@@ -396,6 +430,82 @@ TEST_CASE("A section larger than the sections before it allow is refused before 
         CHECK_THAT(refused("many_composites.sltrace", t, 3).message(),
                    Contains("section 'composites'") && Contains("one per pixel record allows"));
     }
+}
+
+TEST_CASE(
+    "Normals, contributions, vertices, lightings and triangles are bounded by the sections "
+    "before them",
+    "[formats][trace][errors]") {
+    // A small file (a valid zstd frame of RLE blocks, checksum right) claiming ten million
+    // records of one section: refused by its count, naming the section and what allows how
+    // many, before anything is allocated or unpacked (only the read limit used to stop them).
+    const std::vector<std::uint8_t>& c = compressed_bytes();
+    const Trace& t = single_triangle_trace();  // one Gouraud object: 3 vertices, 1 triangle
+    REQUIRE(t.objects.size() == 1);
+    REQUIRE(t.objects[0].normal_count == 3);
+    REQUIRE(t.objects[0].vertex_count == 3);
+    REQUIRE(t.objects[0].triangle_count == 1);
+    REQUIRE(t.normals.size() == 3);
+    REQUIRE(t.contributions.empty());
+    const std::uint64_t claim = 10'000'000;
+    struct Case {
+        char tag[5];
+        const char* name;
+        std::size_t record_size;
+        std::string allows;
+    };
+    const Case cases[] = {
+        {"NORM", "normals", sizeof(shadelab::NormalRecord),
+         "the objects' normal counts allow at most 3"},
+        // the scene gives its vertex normals: none is averaged, m = 0 at each vertex
+        {"CONT", "contributions", sizeof(shadelab::NormalContribution),
+         "the normals' contribution counts (m) allow at most 0"},
+        {"VERT", "vertices", sizeof(shadelab::VertexRecord),
+         "the objects' vertex counts allow at most 3"},
+        // Gouraud: one per mesh vertex, counted from its normals (3) and its vertex records (3)
+        {"LITE", "lightings", sizeof(shadelab::LightingRecord), "allow at most 6"},
+        {"TRIS", "triangles", sizeof(shadelab::TriangleRecord),
+         "the objects' triangle counts allow at most 1"},
+    };
+    for (const Case& k : cases) {
+        INFO(k.name);
+        const std::vector<std::uint8_t> b = claiming(c, k.tag, claim, k.record_size);
+        CHECK(b.size() < c.size() + 40'000);  // at most 4 bytes per 128 KiB of records
+        const InputError e = read_error(std::string("claims_") + k.name + ".sltrace", b);
+        CHECK(e.code() == ErrorCode::Corrupt);
+        CHECK_THAT(e.place(), Contains(std::string("claims_") + k.name + ".sltrace"));
+        CHECK_THAT(e.message(), StartsWith(std::string("section '") + k.name + "' (at byte " +
+                                           std::to_string(section_offset(b, k.tag)) +
+                                           "): " + std::to_string(claim) + " records, but ") &&
+                                    Contains(k.allows));
+    }
+
+    // The lightings of the other modes: flat, one per face (the scene's at most
+    // kMaxSceneTriangles); Phong, one per pixel of the image per triangle (48 × 36 = 1728).
+    const shadelab::Scene scene =
+        shadelab::load_scene(kRoot / "lessons/scenes/single_triangle.json");
+    auto lightings_refused = [&](shadelab::ShadingMode mode, const std::string& name) {
+        Trace m;
+        shadelab::TraceRecorder recorder(m);
+        shadelab::Image image;
+        shadelab::RenderOptions o;
+        o.shading = mode;
+        shadelab::render(scene, o, image, recorder);
+        REQUIRE(m.header.truncated == 0);
+        const auto file = out_file(name);
+        shadelab::formats::write_trace(file, m);
+        (void)shadelab::formats::read_trace(file);  // as written, it is read
+        return read_error(name, claiming(read_bytes(file), "LITE", claim,
+                                         sizeof(shadelab::LightingRecord)))
+            .message();
+    };
+    CHECK_THAT(
+        lightings_refused(shadelab::ShadingMode::Flat, "claims_flat.sltrace"),
+        Contains(std::to_string(claim) + " records, but the objects") &&
+            Contains("allow at most " + std::to_string(shadelab::formats::kMaxSceneTriangles)));
+    CHECK_THAT(lightings_refused(shadelab::ShadingMode::Phong, "claims_phong.sltrace"),
+               Contains(std::to_string(claim) + " records, but the objects") &&
+                   Contains("allow at most 1728"));
 }
 
 TEST_CASE("A version 2 file (the records as they are, 16-byte section headers) is still read",
@@ -660,24 +770,6 @@ TEST_CASE("Damaged compressed records are located errors", "[formats][trace][err
         CHECK(e.message() ==
               at + ": the zstd frame declares 7100 bytes, expected 356 records × 20 = 7120");
     }
-    // A zstd frame by hand (RFC 8878): magic, a frame header descriptor 0xE0 (single segment,
-    // an 8-byte content size, no checksum), the content size, then RLE blocks, each a 3-byte
-    // header (bit 0 last block, bits 1-2 type 1 = RLE, bits 3-23 the size, at most 128 KiB)
-    // and the one byte repeated.
-    auto rle_frame = [](std::uint64_t content, std::size_t blocks) {
-        std::vector<std::uint8_t> f = {0x28, 0xB5, 0x2F, 0xFD, 0xE0};
-        for (int i = 0; i < 8; ++i) f.push_back(std::uint8_t(content >> (8 * i)));
-        for (std::size_t k = 0; k < blocks; ++k) {
-            const std::uint64_t left = content - std::min<std::uint64_t>(content, k * 131072ull);
-            const auto n = std::uint32_t(std::min<std::uint64_t>(left, 131072));
-            const std::uint32_t h = (k + 1 == blocks ? 1u : 0u) | (1u << 1) | (n << 3);
-            f.push_back(std::uint8_t(h));
-            f.push_back(std::uint8_t(h >> 8));
-            f.push_back(std::uint8_t(h >> 16));
-            f.push_back(0);
-        }
-        return f;
-    };
     SECTION("a bomb: a 17-byte frame that declares 100 000 pixel records, 2 MB") {
         // One block holds at most 128 KiB, and takes at least 4 bytes: 17 bytes hold at most
         // 32768 · 17 = 557 056. Refused before anything is allocated.

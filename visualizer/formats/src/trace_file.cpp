@@ -27,6 +27,7 @@
 #include "shadelab/formats/input_files.h"
 #include "shadelab/formats/output_file.h"
 #include "shadelab/formats/read_file.h"
+#include "shadelab/formats/scene_file.h"
 #include "shadelab/formats/trace_sections.h"
 
 namespace shadelab::formats {
@@ -186,19 +187,80 @@ std::uint64_t sum_of(const Records& records, F&& f) {
     return n;
 }
 
+std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) {
+    return a > std::numeric_limits<std::uint64_t>::max() - b
+               ? std::numeric_limits<std::uint64_t>::max()
+               : a + b;
+}
+std::uint64_t saturating_mul(std::uint64_t a, std::uint64_t b) {
+    return b != 0 && a > std::numeric_limits<std::uint64_t>::max() / b
+               ? std::numeric_limits<std::uint64_t>::max()
+               : a * b;
+}
+
+// The pixels one triangle record can own: one per column and row of the recorded region,
+// clipped to the image.
+std::uint64_t region_pixels(const TraceHeader& h) {
+    auto span = [](std::int64_t lo, std::int64_t hi, std::int64_t side) -> std::uint64_t {
+        lo = std::clamp<std::int64_t>(lo, 0, side);
+        hi = std::clamp<std::int64_t>(hi, 0, side);
+        return hi > lo ? std::uint64_t(hi - lo) : 0;
+    };
+    return span(h.region[0], h.region[2], h.width) * span(h.region[1], h.region[3], h.height);
+}
+
+// The lightings the objects can have been given (scanline.cpp): a Gouraud object's one per
+// mesh vertex (its normals, one per mesh vertex, or its vertex records), a flat object's one
+// per mesh face (the scene's at most kMaxSceneTriangles), a Phong object's one per lit pixel
+// (each of its triangle records owns at most the region's pixels). Recording that runs out of
+// room stops at once but for what the vectors' spare room still takes: at most as many again
+// (they grow by doubling) and 16.
+SectionBound lightings_bound(const Trace& t) {
+    std::uint64_t most = 0;
+    bool flat = false;
+    for (const ObjectRecord& o : t.objects) {
+        if (o.shading == std::uint32_t(ShadingMode::Gouraud))
+            most = saturating_add(most, std::uint64_t(o.normal_count) + o.vertex_count);
+        else if (o.shading == std::uint32_t(ShadingMode::Phong))
+            most = saturating_add(most, saturating_mul(o.triangle_count, region_pixels(t.header)));
+        else if (o.shading == std::uint32_t(ShadingMode::Flat))
+            flat = true;
+    }
+    if (flat) most = saturating_add(most, kMaxSceneTriangles);
+    if (t.header.truncated) most = saturating_add(saturating_mul(most, 2), 16);
+    return {most,
+            "the objects (a vertex each in Gouraud, a face each in flat, up to kMaxSceneTriangles, "
+            "a pixel of the region per triangle in Phong) allow"};
+}
+
 // The sections whose size the ones before them fix (validate_trace checks the same once
-// everything is read): the lights are the header's light count, the light terms light_count
-// per lighting, the pixels the sum of the scanlines' pixel counts, at most one composite per
+// everything is read), checked before anything is allocated: the recorder writes each
+// object's normals, vertices and triangles in one run between its begin and its end, so the
+// objects' counts sum to those sections' sizes; each normal's m contributions follow the
+// previous normal's; the lights are the header's light count, the light terms light_count per
+// lighting, the pixels the sum of the scanlines' pixel counts, at most one composite per
 // pixel; and each scanline counts in its triangle's scanline_count (the recorder counts every
-// one). These are the sections that can be large. The objects' ranges of normals, vertices
-// and triangles are not bounds (validate_trace lets records lie outside them), so those
-// sections, and the lightings (whose pixels come later), are bounded by kMaxTraceReadBytes.
+// one). A section none of these bound (the materials, the objects) is bounded by
+// kMaxTraceReadBytes, and every one by the 32-bit indices that name its records.
 SectionBound bound_of(const Trace& t, std::string_view name) {
     auto is = [&](const char* n) { return name == n; };
     if (is("lights")) return {t.header.light_count, "the header's light count allows"};
+    if (is("normals"))
+        return {sum_of(t.objects, [](const ObjectRecord& o) { return o.normal_count; }),
+                "the objects' normal counts allow"};
+    if (is("contributions"))
+        return {sum_of(t.normals, [](const NormalRecord& n) { return n.m; }),
+                "the normals' contribution counts (m) allow"};
+    if (is("vertices"))
+        return {sum_of(t.objects, [](const ObjectRecord& o) { return o.vertex_count; }),
+                "the objects' vertex counts allow"};
+    if (is("lightings")) return lightings_bound(t);
     if (is("light_terms"))
         return {std::uint64_t(t.lightings.size()) * t.header.light_count,
                 "the lightings × the header's light count allow"};
+    if (is("triangles"))
+        return {sum_of(t.objects, [](const ObjectRecord& o) { return o.triangle_count; }),
+                "the objects' triangle counts allow"};
     if (is("scanlines"))
         return {sum_of(t.triangles, [](const TriangleRecord& r) { return r.scanline_count; }),
                 "the triangles' scanline counts allow"};
