@@ -11,6 +11,7 @@ add_library(shadelab_formats
     src/image_file.cpp
     src/read_file.cpp
     src/output_file.cpp
+    src/live_temporaries.cpp
     src/input_files.cpp
     src/display_text.cpp
     src/json_reader.cpp

@@ -1,4 +1,6 @@
-// Output files through a temporary file and a rename (see output_file.h).
+// Output files through a temporary file and a rename (see output_file.h); the temporaries
+// are removed on SIGINT, SIGTERM and SIGHUP, and left by SIGKILL for the next writer
+// (live_temporaries.h).
 #include "shadelab/formats/output_file.h"
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "live_temporaries.h"
 #include "shadelab/error.h"
 
 namespace shadelab::formats {
@@ -85,6 +88,10 @@ void write_output_file(const std::filesystem::path& file, std::span<const std::s
         "." + name.substr(0, std::min(name.size(), kNameMax - 1 - suffix.size())) + suffix;
     const std::filesystem::path temp =
         dir.empty() ? std::filesystem::path(temp_name) : dir / temp_name;
+    // What a writer of this output ended by SIGKILL (or a crash) left is removed now; this
+    // one's temporary is removed by a SIGINT, SIGTERM or SIGHUP that ends the process.
+    detail::remove_stale_temporaries(dir, name);
+    const detail::LiveTemporary live(temp);
     const mode_t mode = exists ? (st.st_mode & 07777) : 0666;  // 0666 less the umask
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
     if (fd < 0) fail(file, reason(errno));
