@@ -334,6 +334,34 @@ printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a broken file did not 
 ]=]
                  sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-cli)
 
+# grade's argument checks, before anything is configured or built (each run takes
+# milliseconds): an exercise named twice, and links where the grader reads or builds.
+add_test(NAME "shadelab grade refuses an exercise named twice and links in the exercise directory"
+         COMMAND sh -c [=[
+exe=$1; dir=$2
+rm -rf "$dir" && mkdir -p "$dir/work" "$dir/elsewhere" && cd "$dir" || exit 1
+fail() { echo "FAIL: $1"; exit 1; }
+printf 'project(x)\n' > work/CMakeLists.txt
+printf '// mine\n' > work/edge_I.cpp
+out=$("$exe" grade edge_I edge_I --dir work --lang en 2>&1) && fail "edge_I edge_I was graded"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -qF 'the exercise edge_I is named twice ("edge_I" and "edge_I"): name each exercise once' ||
+    fail "no message for the exercise named twice"
+ln -s ../elsewhere work/build
+out=$("$exe" grade edge_I --dir work --lang en 2>&1) && fail "graded through a build link"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -qF 'work/build: is a symbolic link (to ../elsewhere)' || fail "no message for build/"
+[ -z "$(ls elsewhere)" ] || fail "something was written where build/ points"
+rm work/build
+mv work/edge_I.cpp mine.cpp && ln -s /etc/passwd work/edge_I.cpp
+out=$("$exe" grade edge_I --dir work --lang en 2>&1) && fail "graded a link to /etc/passwd"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -qF 'work/edge_I.cpp: is a symbolic link (to /etc/passwd)' || fail "no message for the link"
+printf '%s\n' "$out" | grep -q 'root:' && fail "a line of /etc/passwd reached the output"
+echo "ok"
+]=]
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-arguments)
+
 # The Gradescope autograder end to end: scripts/gradescope.sh --dir makes the bundle, laid out
 # in a directory as Gradescope's image holds it (/autograder/source/…), run_autograder grades a
 # submission as Gradescope lays it out (the file in a folder, a stray CMakeLists.txt of the

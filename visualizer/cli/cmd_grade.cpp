@@ -135,6 +135,46 @@ std::string output_of(const GradeArgs& a) {
     return a.format == "gradescope" ? "results.json" : "results.xml";
 }
 
+// The exercises named on the command line, each once: `grade edge_I edge_I` used to build and
+// grade it twice, and count it twice in the total and in the results' files.
+void refuse_named_twice(const std::vector<std::string>& names,
+                        const std::vector<const ExerciseEntry*>& chosen, Language lang) {
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (chosen[i] == chosen[j])
+                throw InputError(
+                    ErrorCode::BadArgument, "grade",
+                    pick(lang,
+                         "the exercise " + chosen[i]->name + " is named twice (\"" + names[j] +
+                             "\" and \"" + names[i] + "\"): name each exercise once",
+                         "演習 " + chosen[i]->name + " が 2 回指定された (\"" + names[j] +
+                             "\" と \"" + names[i] + "\"): 各演習は 1 回だけ指定する"));
+}
+
+// What the build reads and writes is the exercise directory's own: its build directory and
+// the chosen exercises' files may not be symbolic links (a submission's `build -> elsewhere`
+// would have the build write wherever it points; an `edge_I.cpp -> /etc/passwd` would have the
+// compiler quote that file's lines in the feedback).
+void refuse_links(const fs::path& dir, const std::vector<const ExerciseEntry*>& chosen,
+                  Language lang) {
+    std::vector<fs::path> own = {dir / "build", dir / "CMakeLists.txt"};
+    for (const ExerciseEntry* e : chosen) own.push_back(dir / e->starter);
+    for (const fs::path& p : own) {
+        std::error_code ec;
+        if (!fs::is_symlink(p, ec)) continue;
+        const std::string to = fs::read_symlink(p, ec).string();
+        throw InputError(
+            ErrorCode::BadArgument, p.string(),
+            pick(lang,
+                 "is a symbolic link (to " + to +
+                     "); the exercise directory's files and its build directory must be its "
+                     "own: replace the link by the file or directory itself",
+                 "はシンボリックリンク (" + to +
+                     " へ) です。演習ディレクトリのファイルとビルドディレクトリはそれ自身のもので"
+                     "なければならない: リンクを実物に置き換える"));
+    }
+}
+
 void run_grade(const GradeArgs& a) {
     const Language lang = chosen_language(a.lang);
     const fs::path dir = a.dir;
@@ -143,6 +183,7 @@ void run_grade(const GradeArgs& a) {
     const std::vector<ExerciseEntry> list = list_exercises();
     std::vector<const ExerciseEntry*> chosen;
     for (const std::string& name : a.exercises) chosen.push_back(&find_entry(list, name, lang));
+    refuse_named_twice(a.exercises, chosen, lang);
     if (chosen.empty()) {  // every exercise with its file in DIR
         for (const ExerciseEntry& e : list)
             if (fs::exists(dir / e.starter)) chosen.push_back(&e);
@@ -152,6 +193,7 @@ void run_grade(const GradeArgs& a) {
                 pick(lang, "holds no exercise file; `shadelab exercise list` shows them",
                      "に演習のファイルがない。`shadelab exercise list` で一覧"));
     }
+    refuse_links(dir, chosen, lang);
     // The score table or the results may replace none of the student's files.
     note_student_sources(a.dir);
     formats::refuse_overwriting_input(output_of(a), "--out");
