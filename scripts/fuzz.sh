@@ -1,6 +1,6 @@
 #!/bin/sh
 # Fuzzes one reader with libFuzzer: scripts/fuzz.sh TARGET SECONDS [extra libFuzzer flags]
-#   TARGET   fuzz_scene | fuzz_obj | fuzz_trace | fuzz_lesson
+#   TARGET   fuzz_scene | fuzz_obj | fuzz_trace | fuzz_lesson | fuzz_progress | fuzz_spec
 #   SECONDS  how long to run (-max_total_time)
 # Configures a clang build with AddressSanitizer and UBSan in build/fuzz (once), builds the
 # target, and runs it on the committed seeds (tests/fuzz/corpus/TARGET) with the format's
@@ -10,14 +10,14 @@
 set -eu
 
 usage() {
-    echo "usage: scripts/fuzz.sh fuzz_scene|fuzz_obj|fuzz_trace|fuzz_lesson SECONDS [libFuzzer flags]" >&2
+    echo "usage: scripts/fuzz.sh fuzz_scene|fuzz_obj|fuzz_trace|fuzz_lesson|fuzz_progress|fuzz_spec SECONDS [libFuzzer flags]" >&2
     exit 2
 }
 [ $# -ge 2 ] || usage
 target=$1
 seconds=$2
 shift 2
-case $target in fuzz_scene | fuzz_obj | fuzz_trace | fuzz_lesson) ;; *) usage ;; esac
+case $target in fuzz_scene | fuzz_obj | fuzz_trace | fuzz_lesson | fuzz_progress | fuzz_spec) ;; *) usage ;; esac
 case $seconds in '' | *[!0-9]*) usage ;; esac
 
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,4 +1,4 @@
-# libFuzzer targets for the four readers (opt-in: -DSHADELAB_BUILD_FUZZERS=ON, clang only).
+# libFuzzer targets for the six readers (opt-in: -DSHADELAB_BUILD_FUZZERS=ON, clang only).
 # scripts/fuzz.sh configures build/fuzz with clang and runs one target; docs/fuzzing.md.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SHADELAB_BUILD_FUZZERS needs clang (libFuzzer): "
@@ -9,7 +9,7 @@ set(SHADELAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recove
                         -fno-omit-frame-pointer)
 # The readers and everything they call are instrumented too (coverage and sanitizers), not
 # only the entry points: the flags go to every target of this build.
-foreach(lib shadelab_algorithms shadelab_formats shadelab_course)
+foreach(lib shadelab_algorithms shadelab_formats shadelab_course shadelab_figures)
     if(TARGET ${lib})
         target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                               -fno-sanitize-recover=undefined
@@ -31,6 +31,14 @@ target_compile_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
 target_link_options(fuzz_lesson PRIVATE ${SHADELAB_FUZZ_FLAGS})
 target_compile_definitions(fuzz_lesson PRIVATE
     SHADELAB_FUZZ_LESSON_DIR="${PROJECT_SOURCE_DIR}/lessons/lessons")
+add_executable(fuzz_progress fuzz_progress.cpp)
+target_link_libraries(fuzz_progress PRIVATE shadelab::course shadelab_warnings)
+add_executable(fuzz_spec fuzz_spec.cpp)
+target_link_libraries(fuzz_spec PRIVATE shadelab::figures shadelab_warnings)
+foreach(target fuzz_progress fuzz_spec)
+    target_compile_options(${target} PRIVATE ${SHADELAB_FUZZ_FLAGS})
+    target_link_options(${target} PRIVATE ${SHADELAB_FUZZ_FLAGS})
+endforeach()
 # scripts/fuzz.sh renders the trace seeds with the command line of this build: it links the
 # instrumented libraries, so it needs the sanitizer runtimes too.
 if(TARGET shadelab)

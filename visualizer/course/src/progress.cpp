@@ -42,6 +42,13 @@ namespace {
 
 constexpr std::size_t kMaxProgressJsonDepth = 8;
 
+// The document `text` holds, nesting bounded before anything recursive reads it: the file
+// needs 3 levels.
+json parse_document(std::string_view text, const std::string& label) {
+    return formats::json_reader::parse_json(
+        text, label, {kMaxProgressJsonDepth, "kMaxProgressJsonDepth in progress.cpp"});
+}
+
 // The file's JSON document, or none when there is no file yet; `label` names it in errors.
 std::optional<json> read_document(const fs::path& file, const std::string& label) {
     std::error_code ec;
@@ -51,9 +58,7 @@ std::optional<json> read_document(const fs::path& file, const std::string& label
     const std::string text = formats::read_whole_file(
         file, label,
         {"progress", kMaxProgressFileBytes, "kMaxProgressFileBytes in shadelab/course/progress.h"});
-    // Nesting bounded before anything recursive reads it: the file needs 3 levels.
-    return formats::json_reader::parse_json(
-        text, label, {kMaxProgressJsonDepth, "kMaxProgressJsonDepth in progress.cpp"});
+    return parse_document(text, label);
 }
 
 // The progress a document holds, checked key by key (keys this build does not know are
@@ -185,6 +190,10 @@ Progress read_progress(const fs::path& file) {
     const std::string label = file.string();
     const std::optional<json> doc = read_document(file, label);
     return doc ? progress_of(*doc, label) : Progress{};
+}
+
+Progress parse_progress(std::string_view text, const std::string& label) {
+    return progress_of(parse_document(text, label), label);
 }
 
 Progress update_progress(const fs::path& file, const std::string& lesson_id,

@@ -123,12 +123,17 @@ Request read_figure(const Context& ctx, const Node& n) {
 }  // namespace
 
 std::vector<Request> load_spec(const std::filesystem::path& file) {
-    const Context ctx{file.string(), file.parent_path()};
     const std::string text = formats::read_whole_file(
         file, file.string(),
         {"figure spec", kMaxSpecFileBytes, "kMaxSpecFileBytes in shadelab/figures/figure.h"});
+    return parse_spec(text, file.string(), file.parent_path());
+}
+
+std::vector<Request> parse_spec(std::string_view text, const std::string& label,
+                                const std::filesystem::path& base_dir) {
+    const Context ctx{label, base_dir};
     const json doc = parse_json(
-        text, file.string(), {kMaxSpecJsonDepth, "kMaxSpecJsonDepth in shadelab/figures/figure.h"});
+        text, label, {kMaxSpecJsonDepth, "kMaxSpecJsonDepth in shadelab/figures/figure.h"});
     const Node root{doc, ""};
     if (!doc.is_object() || !doc.contains("figures")) return {read_figure(ctx, root)};
     const ObjectView top(ctx, root, {"version", "figures"});

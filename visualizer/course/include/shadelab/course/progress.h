@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "shadelab/course/lesson.h"
 
@@ -42,6 +43,9 @@ std::filesystem::path progress_file();
 // A missing file is no progress yet; a malformed one throws InputError naming the file and
 // the JSON pointer (never silently dropped: the student's record is theirs).
 Progress read_progress(const std::filesystem::path& file);
+// What read_progress does once the file is read: the document `text` checked key by key, with
+// `label` naming it in errors (what the fuzz target tests/fuzz/fuzz_progress.cpp calls).
+Progress parse_progress(std::string_view text, const std::string& label);
 
 // The one way the file is written. Under the lock (flock(2) on `file` + ".lock", beside it;
 // the directory is made when needed): reads the file, lets `change` alter the entry of

@@ -149,6 +149,10 @@ Written plot_scaling(const ScalingPlot& plot);
 // A figure request from a spec file (JSON, docs/figures.md); relative paths are resolved
 // against the spec's directory. Errors read "FILE: /json/pointer: problem".
 std::vector<Request> load_spec(const std::filesystem::path& file);
+// What load_spec does once the file is read: the spec `text`, with `label` naming it in errors
+// and relative paths resolved against `base_dir` (what tests/fuzz/fuzz_spec.cpp calls).
+std::vector<Request> parse_spec(std::string_view text, const std::string& label,
+                                const std::filesystem::path& base_dir);
 inline constexpr std::size_t kMaxSpecFileBytes = std::size_t(1) << 20;  // 1 MiB of JSON
 inline constexpr std::size_t kMaxSpecJsonDepth = 8;                     // a spec needs 4
 
