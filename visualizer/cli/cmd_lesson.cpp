@@ -97,10 +97,7 @@ void show_step(const course::Lesson& lesson, std::size_t k, const LessonArgs& a,
 bool progress_kept() {
     if (!course::progress_file().empty()) return true;
     static bool said = false;
-    if (!said)
-        std::fprintf(stderr,
-                     "shadelab: progress not kept: neither XDG_DATA_HOME (absolute) nor HOME is "
-                     "set\n");
+    if (!said) std::fprintf(stderr, "shadelab: %s\n", course::progress_not_kept().c_str());
     said = true;
     return false;
 }

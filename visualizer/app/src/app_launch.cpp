@@ -88,7 +88,7 @@ void launch(AppState& s, const RunOptions& o, bool driving, BenchClock& bench) {
     }
     if (!o.lesson.empty() && !driving) {
         try {
-            open_lesson(s.lesson, o.lesson, s.player, course::progress_file());
+            open_student_lesson(s.lesson, o.lesson, s.player);
             s.tab = Tab::Player;
         } catch (const std::exception& e) {
             s.player.message = e.what();

@@ -302,7 +302,7 @@ const char* get_clipboard(void*) {
 // --- [SECTION] the page's menu: lessons, scenes, the link, what needs the desktop ----------
 void open_lesson_file(AppState& s, const std::string& file) {
     try {
-        open_lesson(s.lesson, file, s.player, course::progress_file());
+        open_student_lesson(s.lesson, file, s.player);
         s.tab = Tab::Player;
     } catch (const std::exception& e) {
         s.player.message = e.what();

@@ -38,6 +38,9 @@ std::optional<std::filesystem::path> next_lesson(const LessonSession& s) {
 void switch_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player) {
     std::vector<CourseEntry> kept = std::move(s.course);
     const bool read = s.course_read;
+    // A progress file that is not kept (no HOME) or could not be read is not written for the
+    // next lesson either: the reason stays in the panel.
+    const std::string unsaved = s.progress_path.empty() ? s.progress_problem : std::string();
     try {
         open_lesson(s, file, player, s.progress_path);
     } catch (...) {
@@ -46,6 +49,7 @@ void switch_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi
     }
     s.course = std::move(kept);
     s.course_read = read;
+    if (s.progress_problem.empty()) s.progress_problem = unsaved;
 }
 
 }  // namespace shadelab::app

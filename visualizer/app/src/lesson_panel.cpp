@@ -34,6 +34,12 @@ void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& 
     go_to_step(s, s.reached, player);
 }
 
+void open_student_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player) {
+    const std::filesystem::path progress = course::progress_file();
+    open_lesson(s, file, player, progress);
+    if (progress.empty()) s.progress_problem = course::progress_not_kept();
+}
+
 std::optional<StepView> step_view(const course::Step& step) {
     const course::Show show = course::show_of(step);
     if (show == course::Show::Comparison) return StepView{PlayerView::Compare, -1};

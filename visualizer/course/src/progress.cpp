@@ -38,6 +38,12 @@ fs::path progress_file() {
     return {};
 }
 
+std::string progress_not_kept() {
+    if (!progress_file().empty()) return {};
+    return "progress not kept: neither XDG_DATA_HOME (absolute) nor HOME is set, so there is no "
+           "place for the progress file (answers are not saved)";
+}
+
 namespace {
 
 constexpr std::size_t kMaxProgressJsonDepth = 8;

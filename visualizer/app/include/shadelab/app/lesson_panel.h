@@ -63,6 +63,10 @@ struct LessonSession {
 // `progress_problem`, and the progress is not written over it.
 void open_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player,
                  const std::filesystem::path& progress_path);
+// open_lesson with the student's progress file (progress.h's progress_file()), as the window
+// opens a lesson; when there is none (neither XDG_DATA_HOME nor HOME set), progress_problem
+// says so, as the command line does, and the lesson goes on without saving.
+void open_student_lesson(LessonSession& s, const std::filesystem::path& file, PlayerUi& player);
 // Applies step k (clamped to the steps revealed) to the player and poses its question, with
 // the attempt the progress remembers for it. The player shows the question's state (its
 // random parameters drawn) and its target, in the view the step's show mode asks for.

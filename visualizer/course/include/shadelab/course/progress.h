@@ -40,6 +40,9 @@ struct Progress {
 // The file: $XDG_DATA_HOME/shadelab/lessons-progress.json when XDG_DATA_HOME is set and
 // absolute, else $HOME/.local/share/shadelab/lessons-progress.json; empty when neither is.
 std::filesystem::path progress_file();
+// Why progress_file() is empty, as the command line and the lesson panel say it ("progress not
+// kept: neither XDG_DATA_HOME (absolute) nor HOME is set"); empty when there is a file.
+std::string progress_not_kept();
 // A missing file is no progress yet; a malformed one throws InputError naming the file and
 // the JSON pointer (never silently dropped: the student's record is theirs).
 Progress read_progress(const std::filesystem::path& file);
