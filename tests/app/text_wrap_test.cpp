@@ -1,10 +1,12 @@
-// The explorer's line breaking: numbers stay whole, Japanese breaks between characters.
+// The explorer's line breaking: numbers stay whole, Japanese breaks between characters; the
+// wrapped lines kept per text, width and font from one frame to the next.
 #include <catch2/catch.hpp>
 
 #include <string>
 #include <vector>
 
 #include "shadelab/app/text_wrap.h"
+#include "shadelab/app/wrap_cache.h"
 
 using namespace shadelab::app;
 
@@ -96,4 +98,46 @@ TEST_CASE("Wrapping is linear: a long unbreakable run and 900 000 combining mark
     const auto cut = wrap_text(marks, 1000.0f, counting);
     CHECK(cut.size() == 901);  // 1 + 900 000 units, 1000 a line
     CHECK(measured <= 3 * marks.size());
+}
+
+TEST_CASE("Wrapped lines are kept per text, width and font: a frame that changes none wraps none",
+          "[app][wrap]") {
+    WrapCache cache;
+    int measured = 0;
+    const MeasureText counting = [&](std::string_view s) {
+        ++measured;
+        return columns(s);
+    };
+    const std::string narration = "= 0.800 · 1.000 · 0.884";
+    const MeasureKey font{nullptr, nullptr, 13.0f, 0};
+    const std::vector<std::string> expected = {"= 0.800 · 1.000", "· 0.884"};
+    CHECK(cache.lines(narration, 19.0f, font, counting, 1) == expected);
+    const int first = measured;
+    CHECK(first > 0);
+    CHECK(cache.wraps() == 1);
+    // Frames 1 (again), 2, 3: the same text at the same width is not measured again.
+    for (std::uint64_t frame : {1u, 2u, 3u})
+        CHECK(cache.lines(narration, 19.0f, font, counting, frame) == expected);
+    CHECK(measured == first);
+    CHECK(cache.wraps() == 1);
+    // Another width, another font size, another way of measuring: wrapped anew, each once.
+    CHECK(cache.lines(narration, 40.0f, font, counting, 3) ==
+          std::vector<std::string>{"= 0.800 · 1.000 · 0.884"});
+    CHECK(cache.lines(narration, 19.0f, MeasureKey{nullptr, nullptr, 26.0f, 0}, counting, 3) ==
+          expected);
+    CHECK(cache.lines(narration, 19.0f, MeasureKey{nullptr, nullptr, 13.0f, 1}, counting, 3) ==
+          expected);
+    CHECK(cache.wraps() == 4);
+    CHECK(cache.size() == 4);
+    // Another text is another entry; the text, not where it is kept, is the key.
+    const std::string copy = narration;
+    CHECK(cache.lines(copy, 19.0f, font, counting, 4) == expected);
+    CHECK(cache.wraps() == 4);
+    // Frame 4 looked up one entry: at frame 5 the three others (last used at frame 3) are dropped.
+    CHECK(cache.lines("x", 19.0f, font, counting, 5) == std::vector<std::string>{"x"});
+    CHECK(cache.size() == 2);
+    // A frame count that goes back (a new window context counting from 0) empties the cache.
+    CHECK(cache.lines(narration, 19.0f, font, counting, 0) == expected);
+    CHECK(cache.size() == 1);
+    CHECK(cache.wraps() == 6);
 }

@@ -29,6 +29,8 @@ set(shadelab_app_shared
     src/presentation.cpp
     src/side_by_side.cpp
     src/text_wrap.cpp
+    src/wrap_cache.cpp
+    src/frame_wrap.cpp
     src/web_address.cpp
 )
 if(EMSCRIPTEN)

@@ -9,8 +9,8 @@
 
 #include <imgui.h>
 
+#include "frame_wrap.h"
 #include "shadelab/app/app.h"
-#include "shadelab/app/text_wrap.h"
 
 namespace shadelab::app {
 
@@ -30,11 +30,8 @@ ImVec4 to_imvec(glm::vec3 c) {
 // number, between Japanese characters).
 void wrapped(const std::string& text, const ImVec4& colour) {
     const float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
-    const MeasureText measure = [](std::string_view t) {
-        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
-    };
     ImGui::PushStyleColor(ImGuiCol_Text, colour);
-    for (const std::string& line : wrap_text(text, width, measure))
+    for (const std::string& line : frame_wrapped(text, width, Measure::Rounded))
         ImGui::TextUnformatted(line.c_str());
     ImGui::PopStyleColor();
 }

@@ -8,8 +8,8 @@
 
 #include <imgui.h>
 
+#include "frame_wrap.h"
 #include "shadelab/app/app.h"
-#include "shadelab/app/text_wrap.h"
 #include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
 
@@ -307,9 +307,6 @@ ImVec4 colour_of(const std::array<float, 3>& c) {
 // characters), each of its lines ('\n', as ja+en gives) on its own; with `hang`, a line's
 // continuation indented under its first, so a derivation keeps its shape.
 void wrapped(const std::string& text, const ImVec4& colour, bool hang = false) {
-    const MeasureText measure = [](std::string_view t) {
-        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
-    };
     ImGui::PushStyleColor(ImGuiCol_Text, colour);
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -320,7 +317,8 @@ void wrapped(const std::string& text, const ImVec4& colour, bool hang = false) {
         const float width =
             std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(more.c_str()).x,
                      4.0f * ImGui::GetFontSize());
-        const std::vector<std::string> parts = wrap_text(line.substr(lead), width, measure);
+        const std::vector<std::string>& parts =
+            frame_wrapped(line.substr(lead), width, Measure::Rounded);
         if (parts.empty()) ImGui::TextUnformatted("");
         for (std::size_t i = 0; i < parts.size(); ++i)
             ImGui::TextUnformatted(((i ? more : indent) + parts[i]).c_str());

@@ -4,8 +4,8 @@
 #include <cfloat>
 #include <cmath>
 
+#include "frame_wrap.h"
 #include "player_ui.h"
-#include "shadelab/app/text_wrap.h"
 
 namespace shadelab::app::player_ui {
 
@@ -32,14 +32,9 @@ void wrapped_line(const std::string& text, const ImVec4& colour) {
     const float width = std::floor(
         std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(more.c_str()).x - 1.0f,
                  4.0f * ImGui::GetFontSize()));
-    const MeasureText measure = [](std::string_view t) {
-        return ImGui::GetFont()
-            ->CalcTextSizeA(ImGui::GetFontSize(), FLT_MAX, 0.0f, t.data(), t.data() + t.size())
-            .x;
-    };
     ImGui::PushStyleColor(ImGuiCol_Text, colour);
-    const std::vector<std::string> lines =
-        wrap_text(std::string_view(text).substr(lead), width, measure);
+    const std::vector<std::string>& lines =
+        frame_wrapped(std::string_view(text).substr(lead), width, Measure::Unrounded);
     if (lines.empty()) ImGui::TextUnformatted("");
     for (std::size_t i = 0; i < lines.size(); ++i)
         ImGui::TextUnformatted(((i ? more : indent) + lines[i]).c_str());
@@ -59,13 +54,11 @@ float row_width() {
 std::string fit_caption(const std::string& text, float max_w) {
     const float pad = 2.0f * ImGui::GetStyle().FramePadding.x;
     if (ImGui::CalcTextSize(text.c_str()).x + pad <= max_w) return text;
-    const MeasureText measure = [](std::string_view t) {
-        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
-    };
     std::string out;
     // One pixel spare: ImGui rounds a text's width up to a whole pixel when it sizes the item,
     // which the pieces' widths summed by wrap_text do not.
-    for (const std::string& l : wrap_text(text, std::max(max_w - pad - 1.0f, 1.0f), measure))
+    for (const std::string& l :
+         frame_wrapped(text, std::max(max_w - pad - 1.0f, 1.0f), Measure::Rounded))
         out += (out.empty() ? "" : "\n") + l;
     return out;
 }
