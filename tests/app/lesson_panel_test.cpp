@@ -29,6 +29,7 @@
 #include <stb/stb_image.h>
 
 #include "app/support/headless.h"
+#include "app/support/scratch.h"
 #include "shadelab/app/app.h"
 #include "shadelab/app/screenshot.h"
 #include "shadelab/error.h"
@@ -44,7 +45,7 @@ const std::filesystem::path kLesson = kLessons / "01_what_is_shading.json";
 const std::filesystem::path kGouraud = kLessons / "10_gouraud_triangle.json";
 
 std::filesystem::path fresh_dir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / name;
+    const auto dir = testing::scratch_dir() / name;
     std::filesystem::remove_all(dir);
     return dir;
 }
@@ -507,7 +508,7 @@ Run run_cli(const std::string& args, bool window) {
         std::exit(SHADELAB_SKIP_CODE);
     }
     // Files of this process's own: ctest runs the test cases as processes side by side.
-    const auto dir = std::filesystem::temp_directory_path();
+    const auto dir = testing::scratch_dir();
     const std::string stem = "shadelab_e2e_lesson_" + std::to_string(getpid());
     const std::string out = (dir / (stem + ".stdout")).string();
     const std::string err = (dir / (stem + ".stderr")).string();
@@ -548,7 +549,7 @@ int pixels_of(const std::string& png, const std::array<float, 3>& c) {
 
 TEST_CASE("shadelab app --answer under Xvfb: a wrong answer's feedback in its colour",
           "[app][e2e][lessons]") {
-    const auto dir = std::filesystem::temp_directory_path();
+    const auto dir = testing::scratch_dir();
     const std::string wrong_png = (dir / "shadelab_e2e_lesson_wrong.png").string();
     const std::string lesson = "--lesson \"" + kGouraud.string() + "\" --lesson-step 5 --lang en";
     const Run wrong = run_cli(lesson + " --answer 0.761" + window_args(wrong_png), true);

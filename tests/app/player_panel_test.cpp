@@ -19,6 +19,7 @@
 #include <stb/stb_image.h>
 
 #include "app/support/headless.h"
+#include "app/support/scratch.h"
 #include "shadelab/app/app.h"
 #include "shadelab/app/screenshot.h"
 #include "shadelab/course/step_view.h"
@@ -307,7 +308,7 @@ int error_coloured_pixels(const std::string& png) {
 }  // namespace
 
 TEST_CASE("shadelab app FILE opens the player at a step under Xvfb", "[app][e2e][player]") {
-    const auto dir = std::filesystem::temp_directory_path();
+    const auto dir = testing::scratch_dir();
     std::string err;
     const std::string good = (dir / "shadelab_e2e_player.png").string();
     REQUIRE(run_app("\"" + kTriangle + "\" --seek \"pixel 20,14\" --grain pixel", good, err) == 0);
@@ -320,7 +321,7 @@ TEST_CASE("shadelab app FILE opens the player at a step under Xvfb", "[app][e2e]
 TEST_CASE("The player window in headless frames: a bad file is shown, not fatal",
           "[app][player][imgui]") {
     const testing::HeadlessImGui imgui(1280.0f, 800.0f);
-    const auto dir = std::filesystem::temp_directory_path();
+    const auto dir = testing::scratch_dir();
     const ImU32 error_colour = ImGui::ColorConvertFloat4ToU32(ImVec4(1.00f, 0.45f, 0.40f, 1.0f));
     // `shadelab app FILE`: the file opened (launch: open_in_player), then 3 frames.
     const auto open_and_draw = [](AppState& s, const std::string& file) {

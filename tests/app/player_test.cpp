@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/support/scratch.h"
 #include "shadelab/app/player.h"
 #include "shadelab/error.h"
 #include "shadelab/formats/scene_file.h"
@@ -24,7 +25,7 @@ const std::filesystem::path kSource = SHADELAB_SOURCE_DIR;
 const std::filesystem::path kTriangle = kSource / "lessons/scenes/single_triangle.json";
 
 std::filesystem::path temp_file(const std::string& name) {
-    return std::filesystem::temp_directory_path() / ("shadelab_player_test_" + name);
+    return testing::scratch_dir() / ("shadelab_player_test_" + name);
 }
 
 bool has_line(const std::vector<DerivationLine>& lines, const std::string& text) {

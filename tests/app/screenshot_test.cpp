@@ -18,6 +18,7 @@
 #define STBI_ONLY_PNG
 #include <stb/stb_image.h>
 
+#include "app/support/scratch.h"
 #include "shadelab/app/screenshot.h"
 
 using namespace shadelab::app;
@@ -27,8 +28,7 @@ TEST_CASE("A PNG written bottom-up reads back top-down", "[app][screenshot]") {
     // bottom of the picture; the second, blue, the top. In the file the top row comes first.
     const std::vector<std::uint8_t> rgba = {255, 0, 0,   255, 255, 0, 0,   255,
                                             0,   0, 255, 255, 0,   0, 255, 255};
-    const std::string path =
-        (std::filesystem::temp_directory_path() / "shadelab_screenshot_test.png").string();
+    const std::string path = (testing::scratch_dir() / "shadelab_screenshot_test.png").string();
     REQUIRE(write_png_bottom_up(path, 2, 2, rgba));
     const PngStats s = read_png_stats(path);
     CHECK(s.ok);
@@ -64,8 +64,7 @@ TEST_CASE("shadelab app --screenshot renders the explorer under Xvfb", "[app][e2
         std::fflush(stdout);
         std::exit(SHADELAB_SKIP_CODE);
     }
-    const std::string png =
-        (std::filesystem::temp_directory_path() / "shadelab_e2e_explorer.png").string();
+    const std::string png = (testing::scratch_dir() / "shadelab_e2e_explorer.png").string();
     std::filesystem::remove(png);
     const std::string cmd = "xvfb-run -a -s \"-screen 0 1280x800x24\" \"" + exe +
                             "\" app --width 1280 --height 800 --frames 3 --screenshot \"" + png +

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/support/headless.h"
+#include "app/support/scratch.h"
 #include "shadelab/app/app.h"
 #include "shadelab/app/side_by_side.h"
 #include "shadelab/error.h"
@@ -245,8 +246,7 @@ TEST_CASE("Traces of different sizes are refused naming both sizes; the pair kee
 
 TEST_CASE("The window's side by side: the keys move both; a bad pair leaves the reference alone",
           "[app][side_by_side]") {
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "shadelab_side_by_side_test";
+    const std::filesystem::path dir = testing::scratch_dir() / "shadelab_side_by_side_test";
     std::filesystem::create_directories(dir);
     const auto write = [&](const RenderOptions& o, const std::string& file) {
         const Scene scene = formats::load_scene(kTriangle);
@@ -296,8 +296,7 @@ TEST_CASE("Side by side in headless frames: --compare of a trace beside itself, 
           "[app][side_by_side][imgui]") {
     const testing::HeadlessImGui imgui(1600.0f, 1000.0f);
     const ImU32 error_colour = ImGui::ColorConvertFloat4ToU32(ImVec4(1.00f, 0.45f, 0.40f, 1.0f));
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "shadelab_side_by_side_frames";
+    const std::filesystem::path dir = testing::scratch_dir() / "shadelab_side_by_side_frames";
     std::filesystem::create_directories(dir);
     // The traces as `shadelab render` writes them.
     const auto render_cli = [&](const std::string& size, const std::string& stem) {
