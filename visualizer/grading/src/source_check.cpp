@@ -117,10 +117,19 @@ std::string refused_text(const std::string& text, const std::string& name, const
     std::istringstream raw_lines(text), code_lines(code);
     std::string raw, line;
     for (std::size_t n = 1; std::getline(code_lines, line) && std::getline(raw_lines, raw); ++n) {
-        // Preprocessor lines: #include of an allowed header only; no #embed, no #pragma.
+        // A line continued by a backslash is spliced to the next by the compiler, not here: a
+        // directive or a name split over two lines (`#\` then `include "/dev/stdin"`) would
+        // pass unseen.
+        const std::size_t code_end = line.find_last_not_of(" \t\r");
+        if (code_end != std::string::npos && line[code_end] == '\\')
+            at(n, "a line continued with a backslash is not allowed in an exercise",
+               "バックスラッシュで続ける行は演習では使えません");
+        // Preprocessor lines (`#`, or its digraph `%:`): #include of an allowed header only;
+        // no #embed, no #pragma, no #line.
         const std::size_t hash = line.find_first_not_of(" \t");
-        if (hash != std::string::npos && line[hash] == '#') {
-            std::istringstream d(line.substr(hash + 1));
+        const bool digraph = hash != std::string::npos && line.compare(hash, 2, "%:") == 0;
+        if (hash != std::string::npos && (line[hash] == '#' || digraph)) {
+            std::istringstream d(line.substr(hash + (digraph ? 2 : 1)));
             std::string directive;
             d >> directive;
             if (directive == "include" || directive == "include_next" || directive == "import") {
@@ -141,6 +150,16 @@ std::string refused_text(const std::string& text, const std::string& name, const
             } else if (directive == "embed" || directive == "pragma") {
                 at(n, "#" + directive + " is not allowed in an exercise",
                    "#" + directive + " は演習では使えません");
+            } else if (directive.rfind("line", 0) == 0 ||
+                       (!directive.empty() &&
+                        std::isdigit(static_cast<unsigned char>(directive[0])))) {
+                // `#line 1 "/etc/passwd"` (or the line marker `# 1 "/etc/passwd"`) has the
+                // compiler's messages name that file and quote its lines in the feedback.
+                at(n,
+                   "#line (or a line marker # N \"file\") is not allowed in an exercise: it "
+                   "would have the compiler's messages quote another file",
+                   "#line (または行マーカー # N \"file\") は演習では使えません: "
+                   "コンパイラのメッセージが別のファイルを引用してしまう");
             }
             continue;
         }
