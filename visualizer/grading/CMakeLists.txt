@@ -6,7 +6,8 @@
 #                      loads a student's module
 # and, in the build tree, the CMake package a student's project finds (ShadeLabExercises):
 # it builds the student's file and its exercise's bind.cpp into a small shared module
-# against the library's headers and module.h, so grading one exercise compiles two small files.
+# against the contract's type headers and module.h, so grading one exercise compiles two small
+# files.
 find_package(Catch2 2.13 REQUIRED)  # catch2 (the suites are Catch2 test cases)
 set(SHADELAB_EXERCISES_SOURCE_DIR ${PROJECT_SOURCE_DIR}/lessons/exercises)  # the content
 set(SHADELAB_EXERCISES_PACKAGE_DIR ${PROJECT_BINARY_DIR}/exercises-package)
@@ -42,14 +43,22 @@ target_link_options(shadelab_grader PRIVATE -s)
 
 # The package in the build tree: find_package(ShadeLabExercises) with
 # ShadeLabExercises_DIR=<build>/exercises-package (`shadelab grade` passes it). A student's
-# module sees only the exercises' contracts (shadelab/steps.h, geometry.h, lighting.h: the
-# types, and the inline formulas that source_check.h refuses a student's file to name),
-# module.h (shadelab/grading/module.h) and GLM: copies in the package, nothing of the
-# library's sources or its other headers.
+# module sees only the exercises' contracts, types without formulas: the headers a starter
+# includes (shadelab/steps.h, geometry.h, lighting.h) are made from contract.h.in and include
+# copies of the type headers alone (step_table.h, mesh.h, material.h); with module.h
+# (shadelab/grading/module.h) and GLM, that is all: nothing of the library's formulas, its
+# sources or its other headers.
 set(SHADELAB_EXERCISES_INCLUDE_DIR ${SHADELAB_EXERCISES_PACKAGE_DIR}/include)
-foreach(contract steps.h geometry.h lighting.h)
-    configure_file(${PROJECT_SOURCE_DIR}/algorithms/include/shadelab/${contract}
-                   ${SHADELAB_EXERCISES_INCLUDE_DIR}/shadelab/${contract} COPYONLY)
+foreach(types step_table.h mesh.h material.h)
+    configure_file(${PROJECT_SOURCE_DIR}/algorithms/include/shadelab/${types}
+                   ${SHADELAB_EXERCISES_INCLUDE_DIR}/shadelab/${types} COPYONLY)
+endforeach()
+foreach(contract steps.h:step_table.h geometry.h:mesh.h lighting.h:material.h)
+    string(REPLACE ":" ";" pair ${contract})
+    list(GET pair 0 CONTRACT_NAME)
+    list(GET pair 1 CONTRACT_TYPES)
+    configure_file(${SHADELAB_EXERCISES_SOURCE_DIR}/cmake/contract.h.in
+                   ${SHADELAB_EXERCISES_INCLUDE_DIR}/shadelab/${CONTRACT_NAME} @ONLY)
 endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/include/shadelab/grading/module.h
                ${SHADELAB_EXERCISES_INCLUDE_DIR}/shadelab/grading/module.h COPYONLY)

@@ -1,7 +1,7 @@
 # shadelab_add_exercise(NAME SOURCE): the student's SOURCE for exercise NAME, with the
 # exercise's bind.cpp, as the module NAME.so that `shadelab-grader --module` loads.
-# It may use GLM and the inline helpers of the library's headers; the library's compiled
-# functions are the grader's, not the module's (--no-undefined says so at link time).
+# It is built against GLM and the contract's types only: the library's formulas are the
+# grader's, not in its include path, and not linked in (--no-undefined says so at link time).
 function(shadelab_add_exercise name source)
     set(bind ${SHADELAB_EXERCISES_SOURCE_DIR}/${name}/bind.cpp)
     if(NOT EXISTS ${bind})

@@ -67,6 +67,9 @@ const char* const kFormulas[] = {
     "ptrace",
 };
 
+// The exercises' contracts (types only: the exercises package's include path).
+const char* const kContracts[] = {"shadelab/steps.h", "shadelab/geometry.h", "shadelab/lighting.h"};
+
 // The headers a file may include: the standard library's (no slash, no ".h" but the C
 // headers), GLM's, and the contracts'.
 bool allowed_header(const std::string& h, bool angled) {
@@ -74,9 +77,7 @@ bool allowed_header(const std::string& h, bool angled) {
     if (angled && h.rfind("glm/", 0) == 0) return true;
     if (angled && h.find('/') == std::string::npos && h.find('.') == std::string::npos)
         return true;  // <cmath>, <algorithm>, <numbers> …
-    static const char* const contracts[] = {"shadelab/steps.h", "shadelab/geometry.h",
-                                            "shadelab/lighting.h"};
-    return std::find(std::begin(contracts), std::end(contracts), h) != std::end(contracts);
+    return std::find(std::begin(kContracts), std::end(kContracts), h) != std::end(kContracts);
 }
 
 // The text with comments and string and character literals blanked (newlines kept, so that
@@ -199,7 +200,26 @@ std::string refused_source(const std::filesystem::path& source, const ExerciseEn
     if (!in) return "";
     std::ostringstream text;
     text << in.rdbuf();
-    return refused_text(text.str(), source.string(), e, lang);
+    std::string refused = refused_text(text.str(), source.string(), e, lang);
+    // A file of a contract's name beside the student's file is what a quoted #include finds
+    // first: it would take the contract's place, unchecked.
+    for (const char* contract : kContracts) {
+        const std::filesystem::path beside = source.parent_path() / contract;
+        std::error_code ec;
+        if (!std::filesystem::exists(beside, ec)) continue;
+        if (refused.empty())
+            refused = pick(lang, source.string() + " is refused before it is built:\n",
+                           source.string() + " はビルドの前に拒否されました:\n");
+        refused +=
+            "  " +
+            pick(lang,
+                 beside.string() + " would be included in place of the exercise's contract " +
+                     contract + ": remove it",
+                 beside.string() + " が演習の契約 " + contract +
+                     " の代わりに読み込まれてしまいます: 削除してください") +
+            "\n";
+    }
+    return refused;
 }
 
 }  // namespace shadelab::exercises

@@ -1,9 +1,10 @@
 // The student's side of the grader: the one function a student's module (the starter and its
 // exercise's bind.cpp, built by the student's CMake project as a shared module) exports. The
-// grader loads the module and asks it for the exercise's step functions.
+// grader loads the module and asks it for the exercise's step functions. It needs the step
+// table's types only (step_table.h), none of the library's formulas.
 #pragma once
 
-#include "shadelab/steps.h"
+#include "shadelab/step_table.h"
 
 #define SHADELAB_EXERCISE_ABI 1
 

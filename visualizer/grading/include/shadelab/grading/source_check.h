@@ -3,7 +3,8 @@
 // than the standard library's, GLM's and the exercise contracts' (no path into ShadeLab's
 // sources, no absolute path, no /dev/stdin), and the ways around the check (a `using
 // namespace shadelab`, an alias of the namespace, an include by macro, dlopen/dlsym, asm).
-// Comments and string literals are not looked at.
+// Comments and string literals are not looked at. (The contracts a student's module is built
+// against hold no formula either: the check names the line before the compiler would fail.)
 #pragma once
 
 #include <filesystem>
@@ -18,7 +19,9 @@ namespace shadelab::exercises {
 // be built.
 std::string refused_text(const std::string& text, const std::string& name, const ExerciseEntry& e,
                          Language lang);
-// The same for the file at `source` (empty when it cannot be read: the build says why).
+// The same for the file at `source` (empty when it cannot be read: the build says why), and
+// a file of a contract's name beside it (shadelab/steps.h …, which a quoted #include would
+// take in the contract's place) refused too.
 std::string refused_source(const std::filesystem::path& source, const ExerciseEntry& e,
                            Language lang);
 
