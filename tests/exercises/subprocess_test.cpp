@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -84,6 +85,31 @@ TEST_CASE("The time limit ends the child and what it started, the output is boun
     CHECK(big.truncated);
     bounded.max_output = 100000;
     CHECK_FALSE(run_subprocess({"head", "-c", "100000", "/dev/zero"}, bounded).truncated);
+
+    // A child that ignores SIGPIPE and writes forever: with a time limit, the bound ends it.
+    SubprocessOptions both;
+    both.time_limit = 120.0;
+    both.max_output = 1000;
+    const SubprocessResult endless = run_in_subprocess(
+        [] {
+            signal(SIGPIPE, SIG_IGN);
+            const char line[] = "still printing\n";
+            for (;;)
+                if (write(1, line, sizeof line - 1) < 0) continue;
+            return 0;
+        },
+        both);
+    CHECK(endless.cut_off);
+    CHECK(endless.truncated);
+    CHECK_FALSE(endless.timed_out);
+    CHECK(endless.signal() == SIGKILL);
+    CHECK(endless.output.size() == 1000);
+    CHECK(endless.output.compare(0, 15, "still printing\n") == 0);
+    CHECK(endless.seconds < 60.0);
+    // Within the bound nothing is cut.
+    const SubprocessResult quiet = run_subprocess({"sh", "-c", "echo done"}, both);
+    CHECK_FALSE(quiet.cut_off);
+    CHECK(quiet.exit_code() == 0);
 }
 
 TEST_CASE("A function run in a fork exits with what it returns", "[exercises]") {

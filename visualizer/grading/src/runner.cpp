@@ -336,7 +336,7 @@ CheckResult without_verdict(const SubprocessResult& run, double time_limit, bool
             say("The check ran longer than the time limit of ", "チェックが制限時間 ") +
             limit_text(time_limit) + say(" s and was stopped", " 秒を超えたので止めました") + when +
             say(": does your function loop forever?", "。関数が無限ループしていませんか?");
-    } else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGPIPE) {
+    } else if (run.cut_off || (WIFSIGNALED(status) && WTERMSIG(status) == SIGPIPE)) {
         result.status = CheckStatus::Crashed;
         result.output = say("Your code printed more than the grader reads (",
                             "コードの出力が採点プログラムの読む量 (") +

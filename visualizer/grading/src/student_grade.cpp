@@ -18,20 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One exercise's checks all at 0: its file did not build (or its module did not load).
-ExerciseResult not_built(const ExerciseEntry& e, Language lang, const std::string& why) {
-    ExerciseResult r;
-    r.exercise = e.name;
-    r.title = pick(lang, e.title_en, e.title_ja);
-    CheckResult c;
-    c.name = pick(lang, "build", "ビルド");
-    c.max_points = e.points;
-    c.status = CheckStatus::NotBuilt;
-    c.output = why;
-    r.checks.push_back(c);
-    return r;
-}
-
 std::string limit_text(double seconds) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", seconds);
@@ -59,6 +45,19 @@ bool is_unchanged_starter(const fs::path& file, const ExerciseEntry& e) {
 
 }  // namespace
 
+ExerciseResult not_built_result(const ExerciseEntry& e, Language lang, const std::string& why) {
+    ExerciseResult r;
+    r.exercise = e.name;
+    r.title = pick(lang, e.title_en, e.title_ja);
+    CheckResult c;
+    c.name = pick(lang, "build", "ビルド");
+    c.max_points = e.points;
+    c.status = CheckStatus::NotBuilt;
+    c.output = why;
+    r.checks.push_back(c);
+    return r;
+}
+
 void check_against_list(const ExerciseResult& r, const ExerciseEntry& e) {
     if (r.exercise != e.name)
         throw std::runtime_error("results for \"" + r.exercise + "\", not \"" + e.name + "\"");
@@ -82,7 +81,7 @@ void check_against_list(const ExerciseResult& r, const ExerciseEntry& e) {
 ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& e,
                                       const StudentGrading& how) {
     const ModuleBuild built = build_exercise_module(dir, e, how.lang, how.build_time_limit);
-    if (!built.error.empty()) return not_built(e, how.lang, built.error);
+    if (!built.error.empty()) return not_built_result(e, how.lang, built.error);
     std::vector<std::string> grader = {grader_path(),
                                        "--exercise",
                                        e.name,
@@ -109,26 +108,28 @@ ExerciseResult grade_student_exercise(const fs::path& dir, const ExerciseEntry& 
         "採点プログラム自身が失敗しました (あなたのファイルではなく ShadeLab "
         "の採点プログラムの不具合): ");
     if (run.timed_out)
-        return not_built(e, how.lang,
-                         grader_fault + pick(how.lang, "it ran past its limit of ", "制限時間 ") +
-                             limit_text(options.time_limit) + pick(how.lang, " s", " 秒を超えた"));
+        return not_built_result(
+            e, how.lang,
+            grader_fault + pick(how.lang, "it ran past its limit of ", "制限時間 ") +
+                limit_text(options.time_limit) + pick(how.lang, " s", " 秒を超えた"));
     if (run.signaled())
-        return not_built(e, how.lang,
-                         grader_fault + pick(how.lang, "it died on signal ", "シグナルで終了: ") +
-                             std::to_string(run.signal()) + " (" + strsignal(run.signal()) + ")");
+        return not_built_result(
+            e, how.lang,
+            grader_fault + pick(how.lang, "it died on signal ", "シグナルで終了: ") +
+                std::to_string(run.signal()) + " (" + strsignal(run.signal()) + ")");
     if (run.shell_status() != 0)
-        return not_built(e, how.lang,
-                         grader_fault + pick(how.lang, "exit status ", "終了ステータス ") +
-                             std::to_string(run.shell_status()));
+        return not_built_result(e, how.lang,
+                                grader_fault + pick(how.lang, "exit status ", "終了ステータス ") +
+                                    std::to_string(run.shell_status()));
     try {
         ExerciseResult r = exercise_result_from_json(run.output);
         check_against_list(r, e);
         return r;
     } catch (const std::exception& error) {
-        return not_built(e, how.lang,
-                         grader_fault +
-                             pick(how.lang, "its results are not valid: ", "結果が正しくない: ") +
-                             error.what());
+        return not_built_result(
+            e, how.lang,
+            grader_fault + pick(how.lang, "its results are not valid: ", "結果が正しくない: ") +
+                error.what());
     }
 }
 

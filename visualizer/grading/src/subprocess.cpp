@@ -132,7 +132,9 @@ bool read_some(Stream& s) {
             if (keep > room) keep = room, *s.truncated = true;
         }
         s.text->append(buffer, keep);
-        // Past the bound the stream is closed: a writer that goes on gets EPIPE (SIGPIPE).
+        // Past the bound the stream is closed: a writer that goes on gets EPIPE (SIGPIPE), and
+        // one in a group of its own is ended (run_child), as one that ignores SIGPIPE would
+        // write on until its time limit.
         if (keep < std::size_t(n)) return false;
     }
     return true;
@@ -224,6 +226,12 @@ SubprocessResult run_child(const Child& child, const SubprocessOptions& options,
         if (p[2].revents) ended = true;  // the child has ended: what is left is read below
         for (int k = 0; k < 2; ++k)
             if (p[k].revents && !read_some(streams[k])) close(streams[k].fd), streams[k].fd = -1;
+        if (limited && result.truncated && !ended) {
+            // Past the output bound: nothing more of it is read, so the child is ended now.
+            result.cut_off = true;
+            if (kill(-pid, SIGKILL) != 0) kill(pid, SIGKILL);
+            break;
+        }
     }
     // The rest of what an ended child wrote (a process it left may hold the pipes: they are
     // read as far as they hold data now, not to their end).

@@ -30,5 +30,8 @@ void check_against_list(const ExerciseResult& r, const ExerciseEntry& e);
 
 ExerciseResult grade_student_exercise(const std::filesystem::path& dir, const ExerciseEntry& e,
                                       const StudentGrading& how);
+// Exercise e's result when nothing of it could be graded: one check "build" at 0 (of e's
+// points) with `why` (the project did not configure, the file did not build).
+ExerciseResult not_built_result(const ExerciseEntry& e, Language lang, const std::string& why);
 
 }  // namespace shadelab::exercises

@@ -32,7 +32,8 @@ struct SubprocessOptions {
     // is killed too when this process dies first (an interrupted grader leaves no loop behind).
     double time_limit = 0.0;
     // Bytes of output kept; past them the pipe is closed (a child that goes on writing gets
-    // EPIPE, or dies of SIGPIPE). 0: all.
+    // EPIPE, or dies of SIGPIPE), and with a time limit the child's group is ended at once
+    // (`cut_off`): one that ignores SIGPIPE does not print on until the limit. 0: all.
     std::size_t max_output = 0;
     bool capture_stderr = true;  // the child's standard error into `output` too, else inherited
     // The child always starts with its standard input on /dev/null and every descriptor but
@@ -50,6 +51,7 @@ struct SubprocessResult {
     bool timed_out = false;  // killed at the time limit
     std::string output;      // standard output (and error), at most max_output bytes
     bool truncated = false;  // more output came than max_output
+    bool cut_off = false;    // ended (SIGKILL) for writing past max_output (with a time limit)
     double seconds = 0.0;    // from just before the fork to the child's end
     // The verdict channel (run_with_verdict): `verdict` is what followed the token, when the
     // channel began with it; `verdict_given` says whether it did, `verdict_forged` whether
