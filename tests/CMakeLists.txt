@@ -252,12 +252,18 @@ foreach(fixture ${student_fixtures})
                           LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-output/students)
     add_dependencies(tests_exercises student_${name})
 endforeach()
+# The compiler and GLM, to compile a file against the exercises' include path alone.
+get_target_property(exercise_glm_include glm::glm INTERFACE_INCLUDE_DIRECTORIES)
+list(GET exercise_glm_include 0 exercise_glm_include)
 target_compile_definitions(tests_exercises PRIVATE
     SHADELAB_STUDENTS="${PROJECT_BINARY_DIR}/test-output/students"
     SHADELAB_ESCAPE_FILE="${escape_file}" SHADELAB_ESCAPE_PORT=${escape_port}
     SHADELAB_GRADER="$<TARGET_FILE:shadelab_grader>"
     SHADELAB_CANDIDATES="$<TARGET_FILE:exercise_candidates>"
-    SHADELAB_STARTERS="${PROJECT_BINARY_DIR}/test-output/starters")
+    SHADELAB_STARTERS="${PROJECT_BINARY_DIR}/test-output/starters"
+    SHADELAB_CXX="${CMAKE_CXX_COMPILER}"
+    SHADELAB_EXERCISES_INCLUDE="${PROJECT_BINARY_DIR}/exercises-package/include"
+    SHADELAB_GLM_INCLUDE="${exercise_glm_include}")
 # Side by side through the command line, headless: an exercise's reference beside a wrong
 # answer (the suite's mirrored I_a, an already built module) and beside a student's untouched
 # starter (built as `shadelab grade` builds it), each with its first difference and a
@@ -306,8 +312,11 @@ set_tests_properties("shadelab app --exercise and --compare: side by side under 
 endif()
 # The student's path through the command line: start an exercise, grade the untouched starter
 # (0 with the starter's hint), a second start keeps the file, the lecture's formula scores 10
-# (JUnit written), and a file that does not compile scores 0 with the compiler's message.
-add_test(NAME "shadelab exercise start, then grade: starter 0, formula 10, a broken file 0 with its error"
+# (JUnit written), a file that does not compile scores 0 with the compiler's message, and one
+# that calls the library's formula is refused with the line named. Then the build's time
+# limit: a compiler made to read a FIFO (-include in the student's CMakeLists.txt) and a
+# project whose configuring reads one both end at the limit, said so in the results file.
+add_test(NAME "shadelab exercise start, then grade: starter 0, formula 10, a broken file 0 with its error, endless builds ended"
          COMMAND sh -c [=[
 exe=$1; dir=$2
 rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 1
@@ -331,6 +340,29 @@ printf '%s\n' "$out" | grep -q "build  \[not built" || fail "a broken file was n
 printf '%s\n' "$out" | grep -q "edge_I.cpp did not build; the compiler says:" || fail "no compiler message"
 printf '%s\n' "$out" | grep -q "error: " || fail "the compiler's own words are missing"
 printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a broken file did not score 0 / 10"
+sed -i 's|return I_1 \* \* w.w_1 + I_2 \* w.w_2;|return shadelab::interpolate_edge(I_1, I_2, w);|' work/edge_I.cpp
+out=$("$exe" grade edge_I --dir work --lang en) || fail "grade exited with $?"
+printf '%s\n' "$out"
+printf '%s\n' "$out" | grep -q "edge_I.cpp:[0-9]*: interpolate_edge is not yours to call" ||
+    fail "a call of the library's formula was not refused"
+printf '%s\n' "$out" | grep -q "^Total: 0 / 10$" || fail "a refused file did not score 0 / 10"
+sed -i 's|return shadelab::interpolate_edge(I_1, I_2, w);|return I_1 * w.w_1 + I_2 * w.w_2;|' work/edge_I.cpp
+mkfifo work/never.h stuck.fifo || fail "mkfifo"
+echo 'target_compile_options(edge_I PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/never.h)' >> work/CMakeLists.txt
+cmake work/build > /dev/null || fail "the project was not re-read"
+start=$(date +%s)
+out=$("$exe" grade edge_I --dir work --lang en --build-time-limit 3 --format gradescope --out build.json) ||
+    fail "grade of an endless build exited with $?"
+[ $(($(date +%s) - start)) -lt 60 ] || fail "the endless build ran past its limit"
+grep -qF 'edge_I.cpp did not build within the time limit of 3 s' build.json || fail "build.json: $(cat build.json)"
+grep -q '"score": 0' build.json || fail "the endless build scored"
+mkdir stuck && cp work/edge_I.cpp stuck/ || exit 1
+printf 'cmake_minimum_required(VERSION 3.25)\nproject(stuck NONE)\nexecute_process(COMMAND cat %s/stuck.fifo)\n' "$PWD" > stuck/CMakeLists.txt
+out=$("$exe" grade edge_I --dir stuck --lang en --build-time-limit 2 --format gradescope --out stuck.json) ||
+    fail "grade of an endless configure exited with $?"
+grep -qF 'cmake ran past the time limit of 2 s' stuck.json || fail "stuck.json: $(cat stuck.json)"
+grep -q '"score": 0' stuck.json || fail "the endless configure scored"
+echo ok
 ]=]
                  sh $<TARGET_FILE:shadelab> ${PROJECT_BINARY_DIR}/test-output/grade-cli)
 
@@ -365,6 +397,59 @@ echo ok
 ]=]
                  sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
                     ${PROJECT_BINARY_DIR}/test-output/gradescope)
+
+# GitHub Classroom end to end: scripts/classroom.sh makes the template repository (here with
+# edge_I alone); the student's repository is laid out as the workflow's checkouts leave it
+# (the template with the student's work, ShadeLab's checkout in .shadelab/), and the
+# workflow's own run: steps, read from its classroom.yml, build (SHADELAB_EXE: this build) and
+# grade into $GITHUB_OUTPUT the base64 runner result the grading reporter reads: 10 / 10 with
+# the student's CMakeLists.txt and a stray file in build/ ignored; the file deleted is 0 / 10.
+add_test(NAME "GitHub Classroom: the template's workflow grades a student's repository end to end"
+         COMMAND sh -c [=[
+exe=$1; src=$2; dir=$3
+rm -rf "$dir" && mkdir -p "$dir" || exit 1
+fail() { echo "FAIL: $1"; cat "$dir/log.txt" 2> /dev/null; exit 1; }
+(cd "$src" && sh scripts/classroom.sh template "$dir/template" --repository course/shadelab edge_I) > "$dir/log.txt" 2>&1 ||
+    fail "classroom.sh template exited with $?"
+wf=$dir/template/.github/workflows/classroom.yml
+for f in "$wf" "$dir/template/edge_I.cpp" "$dir/template/CMakeLists.txt" "$dir/template/.gitignore"; do
+    [ -s "$f" ] || fail "the template has no $f"
+done
+grep -q 'uses: classroom-resources/autograding-grading-reporter@v1' "$wf" || fail "no grading reporter"
+grep -q 'SHADELAB_RESULTS: "${{steps.shadelab.outputs.result}}"' "$wf" || fail "the reporter does not read the grade step"
+grep -q 'runners: shadelab' "$wf" || fail "no runner named"
+grep -q "ref: $(git -C "$src" rev-parse HEAD)" "$wf" || fail "ShadeLab's commit is not pinned"
+repo=$dir/workspace
+cp -R "$dir/template" "$repo" && mkdir -p "$repo/.shadelab" "$repo/build" || exit 1
+git -C "$src" archive HEAD | tar -x -C "$repo/.shadelab" || fail "no checkout of ShadeLab"
+sed -i 's|return glm::vec3(0.0f);|return I_1 * w.w_1 + I_2 * w.w_2;|' "$repo/edge_I.cpp"
+echo 'message(FATAL_ERROR "the student'"'"'s own project must not be used")' > "$repo/CMakeLists.txt"
+echo 'this does not compile' > "$repo/build/edge_I.cpp"
+sed -n 's/^      run: //p' "$wf" > "$dir/steps.txt"
+[ "$(wc -l < "$dir/steps.txt")" -eq 2 ] || fail "the workflow runs $(wc -l < "$dir/steps.txt") commands, not 2"
+run_steps() {
+    : > "$dir/output"
+    while IFS= read -r step; do
+        (cd "$repo" && GITHUB_OUTPUT=$dir/output SHADELAB_EXE=$exe sh -e -c "$step") >> "$dir/log.txt" 2>&1 ||
+            fail "the step '$step' exited with $?"
+    done < "$dir/steps.txt"
+    sed -n 's/^result=//p' "$dir/output" | base64 -d > "$dir/result.json" || fail "the step output is not base64"
+    cat "$dir/result.json"
+}
+run_steps
+grep -q '^  "max_score": 10.0,$' "$dir/result.json" || fail "max_score is not 10"
+grep -q '^  "status": "pass",$' "$dir/result.json" || fail "the submission did not pass"
+[ "$(grep -c '^      "status": "pass"$' "$dir/result.json")" -eq 4 ] || fail "not every check passed"
+grep -q '"name": "edge_I: hand-worked cases"' "$dir/result.json" || fail "the checks are not named"
+rm "$repo/edge_I.cpp"
+run_steps
+grep -q '^  "max_score": 10.0,$' "$dir/result.json" || fail "a deleted file lowered max_score"
+grep -q '^  "status": "fail",$' "$dir/result.json" || fail "a deleted file passed"
+grep -q 'edge_I.cpp is missing' "$dir/result.json" || fail "the missing file is not said"
+echo ok
+]=]
+                 sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                    ${PROJECT_BINARY_DIR}/test-output/classroom)
 
 # What the command line prints and writes (lesson show at every step of every lesson, trace
 # show, the figure set, slides, the graded starters) against digests taken when the upper

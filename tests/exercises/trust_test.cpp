@@ -135,6 +135,17 @@ TEST_CASE("Code run when the module is loaded can neither forge nor hang the gra
                    std::string::npos));
     }
     CHECK(loud.seconds < 30.0);
+    // SIGPIPE ignored and printing forever: the writes fail, the process goes on; the output
+    // bound ends it (the time limit, 120 s, would take four times as long as this allows).
+    const Graded endless = grade_student("ignore_sigpipe");
+    INFO(all_output(endless.result));
+    CHECK(endless.result.points() == 0.0);
+    for (const CheckResult& c : endless.result.checks) {
+        CHECK(c.status == CheckStatus::Crashed);
+        CHECK(c.output.find("Your code printed more than the grader reads (16 KiB) and was "
+                            "stopped while your module was loaded") != std::string::npos);
+    }
+    CHECK(endless.seconds < 30.0);
 }
 
 TEST_CASE("Every graded entry must be a function of the student's module", "[exercises][trust]") {
@@ -264,6 +275,87 @@ TEST_CASE("A student's file naming the library's formulas is refused before it i
         INFO(x.name);
         CHECK(refused_text(text.str(), x.starter, x, Language::English).empty());
     }
+}
+
+namespace {
+
+// The compiler on `text` against the exercises' include path alone (and GLM's), as a
+// student's module is built: its exit status and words.
+SubprocessResult compile_as_exercise(const std::string& name, const std::string& text) {
+    const std::filesystem::path dir =
+        std::filesystem::path(SHADELAB_STUDENTS).parent_path() / "contract";
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path file = dir / (name + ".cpp");
+    std::ofstream(file) << text;
+    SubprocessOptions options;
+    options.time_limit = 120.0;
+    return run_subprocess({"env", "LC_ALL=C", SHADELAB_CXX, "-std=c++20", "-fsyntax-only", "-I",
+                           SHADELAB_EXERCISES_INCLUDE, "-I", SHADELAB_GLM_INCLUDE, file.string()},
+                          options);
+}
+
+}  // namespace
+
+TEST_CASE("A student's include path holds the contracts' types and no formula of the library",
+          "[exercises][trust]") {
+    const std::string contracts =
+        "#include <glm/vec3.hpp>\n#include \"shadelab/steps.h\"\n"
+        "#include \"shadelab/lighting.h\"\n#include \"shadelab/geometry.h\"\n";
+    // The types a graded function takes and returns, and the table the bind fills: there.
+    const SubprocessResult types = compile_as_exercise(
+        "types",
+        contracts +
+            "#include \"shadelab/grading/module.h\"\n"
+            "shadelab::EdgeWeights e{0.25f, 0.75f};\nshadelab::SpanWeights s{0.5f, 0.5f};\n"
+            "shadelab::Material m;\nshadelab::FaceNormal f;\nshadelab::StepFunctions t{};\n"
+            "float k = m.ambient_fraction + e.w_1 + s.w_b + f.area;\n");
+    INFO(types.output);
+    CHECK(types.exit_code() == 0);
+    // The formulas: not declared there, so a call does not compile.
+    const SubprocessResult calls = compile_as_exercise(
+        "calls", contracts +
+                     "glm::vec3 a(glm::vec3 I_1, glm::vec3 I_2, shadelab::EdgeWeights w) {\n"
+                     "    return shadelab::interpolate_edge(I_1, I_2, w);\n}\n"
+                     "glm::vec3 b(glm::vec3 K_d, glm::vec3 L_p, float c) {\n"
+                     "    return shadelab::lambert_diffuse(K_d, L_p, c);\n}\n"
+                     "glm::vec3 c(const shadelab::Material& m, glm::vec3 d, glm::vec3 r) {\n"
+                     "    return shadelab::ambient_term(m, d, r);\n}\n"
+                     "auto d = &shadelab::reference_steps;\n");
+    INFO(calls.output);
+    CHECK(calls.exit_code() != 0);
+    for (const char* f : {"interpolate_edge", "lambert_diffuse", "ambient_term", "reference_steps"})
+        CHECK(calls.output.find("'" + std::string(f) + "' is not a member of 'shadelab'") !=
+              std::string::npos);
+    // The library's other headers are not there either.
+    const SubprocessResult trace = compile_as_exercise("trace", "#include \"shadelab/trace.h\"\n");
+    CHECK(trace.exit_code() != 0);
+    CHECK(trace.output.find("shadelab/trace.h: No such file or directory") != std::string::npos);
+    // No header of the package defines a function (the library's formulas were inline ones).
+    for (const auto& f :
+         std::filesystem::recursive_directory_iterator(SHADELAB_EXERCISES_INCLUDE)) {
+        if (!f.is_regular_file()) continue;
+        std::ifstream in(f.path());
+        std::ostringstream text;
+        text << in.rdbuf();
+        INFO(f.path());
+        CHECK(text.str().find("inline ") == std::string::npos);
+    }
+}
+
+TEST_CASE("A header of a contract's name beside the student's file is refused",
+          "[exercises][trust]") {
+    const std::filesystem::path dir =
+        std::filesystem::path(SHADELAB_STUDENTS).parent_path() / "shadowing";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "shadelab");
+    std::ofstream(dir / "edge_I.cpp") << "#include \"shadelab/steps.h\"\n";
+    const ExerciseEntry e = edge_I_entry();
+    CHECK(refused_source(dir / "edge_I.cpp", e, Language::English).empty());
+    std::ofstream(dir / "shadelab" / "steps.h") << "asm(\"nop\");\n";
+    const std::string refused = refused_source(dir / "edge_I.cpp", e, Language::English);
+    CHECK(refused.find("edge_I.cpp is refused before it is built:") != std::string::npos);
+    CHECK(refused.find("shadelab/steps.h would be included in place of the exercise's "
+                       "contract shadelab/steps.h: remove it") != std::string::npos);
 }
 
 TEST_CASE("The grader's results are checked against its own list of checks", "[exercises][trust]") {

@@ -3,7 +3,7 @@
 // the student's CMake project (the directory `exercise start` filled), one module per
 // exercise, and run shadelab-grader on each (every check in its own process with a time
 // limit), then prints or writes the results: a score table with the feedback, Gradescope's
-// results.json or JUnit XML.
+// results.json, GitHub Classroom's runner result or JUnit XML.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -128,11 +128,11 @@ struct GradeArgs {
     double time_limit = 10.0, build_time_limit = 300.0;
 };
 
-// The file written: --out, else (gradescope, junit) results.json or results.xml; none for a
-// text table on the terminal.
+// The file written: --out, else (gradescope, classroom, junit) results.json or results.xml;
+// none for a text table on the terminal.
 std::string output_of(const GradeArgs& a) {
     if (!a.out.empty() || a.format == "text") return a.out;
-    return a.format == "gradescope" ? "results.json" : "results.xml";
+    return a.format == "junit" ? "results.xml" : "results.json";
 }
 
 void run_grade(const GradeArgs& a) {
@@ -155,11 +155,20 @@ void run_grade(const GradeArgs& a) {
     // The score table or the results may replace none of the student's files.
     note_student_sources(a.dir);
     formats::refuse_overwriting_input(output_of(a), "--out");
-    exercises::configure_exercises(dir, lang, a.build_time_limit);
+    // A project that does not configure (within the build's time limit too) is every chosen
+    // exercise not built, with cmake's words: the results are written all the same.
+    std::string not_configured;
+    try {
+        exercises::configure_exercises(dir, lang, a.build_time_limit);
+    } catch (const InputError& e) {
+        not_configured = e.what();
+    }
     const exercises::StudentGrading how{lang, a.time_limit, a.images, a.build_time_limit};
     std::vector<ExerciseResult> results;
     for (const ExerciseEntry* e : chosen)
-        results.push_back(exercises::grade_student_exercise(dir, *e, how));
+        results.push_back(not_configured.empty()
+                              ? exercises::grade_student_exercise(dir, *e, how)
+                              : exercises::not_built_result(*e, lang, not_configured));
     const std::string table =
         exercises::to_text(results, lang != Language::English, lang != Language::Japanese);
     if (a.format == "text") {
@@ -170,10 +179,11 @@ void run_grade(const GradeArgs& a) {
         }
         return;
     }
-    const bool gradescope = a.format == "gradescope";
     const std::string out = output_of(a);
-    formats::write_output_file(out, gradescope ? exercises::to_gradescope_json(results)
-                                               : exercises::to_junit_xml(results));
+    formats::write_output_file(out,
+                               a.format == "gradescope"  ? exercises::to_gradescope_json(results)
+                               : a.format == "classroom" ? exercises::to_classroom_json(results)
+                                                         : exercises::to_junit_xml(results));
     std::fwrite(table.data(), 1, table.size(), stdout);
     std::printf("%s %s\n", pick(lang, "Wrote", "書き出し:").c_str(), out.c_str());
 }
@@ -188,8 +198,9 @@ void add_grade_command(CLI::App& app) {
                     "The exercises to grade (default: every exercise file in --dir)");
     cmd->add_option("--dir", args->dir, "Your exercises' directory (default: my-exercises)");
     cmd->add_option("--format", args->format,
-                    "text (a score table), gradescope (results.json) or junit (XML)")
-        ->check(CLI::IsMember({"text", "gradescope", "junit"}));
+                    "text (a score table), gradescope (results.json), classroom (GitHub "
+                    "Classroom's runner result) or junit (XML)")
+        ->check(CLI::IsMember({"text", "gradescope", "classroom", "junit"}));
     cmd->add_option("--out", args->out,
                     "Where to write (default: the terminal for text, results.json for gradescope, "
                     "results.xml for junit)");

@@ -206,6 +206,32 @@ std::string to_gradescope_json(const std::vector<ExerciseResult>& results) {
     return j.dump(2) + "\n";
 }
 
+std::string to_classroom_json(const std::vector<ExerciseResult>& results) {
+    json tests = json::array();
+    double max_score = 0.0;
+    bool all_passed = true;
+    for (const ExerciseResult& r : results) {
+        for (const CheckResult& c : r.checks) {
+            const bool passed = c.status == CheckStatus::Passed;
+            all_passed = all_passed && passed;
+            std::string message = std::string(to_string(c.status));
+            if (!c.output.empty()) message += "\n" + c.output;
+            tests.push_back({{"name", valid_utf8(r.exercise + ": " + c.name)},
+                             {"status", passed ? "pass" : "fail"},
+                             {"score", c.points},
+                             {"message", valid_utf8(message)},
+                             {"line_no", 0},
+                             {"execution_time", seconds_text(c.seconds) + "s"}});
+            max_score += c.max_points;
+        }
+    }
+    const json j = {{"version", 1},
+                    {"status", all_passed ? "pass" : "fail"},
+                    {"max_score", max_score},
+                    {"tests", tests}};
+    return j.dump(2) + "\n";
+}
+
 std::string to_junit_xml(const std::vector<ExerciseResult>& results) {
     std::size_t tests = 0, failures = 0, errors = 0;
     double time = 0.0;

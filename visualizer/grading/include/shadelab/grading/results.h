@@ -45,6 +45,10 @@ ExerciseResult exercise_result_from_json(const std::string& text);
 // Gradescope's results.json: {"score", "output", "tests": [{"name", "score", "max_score",
 // "output", "visibility"}], "stdout_visibility"}.
 std::string to_gradescope_json(const std::vector<ExerciseResult>& results);
+// GitHub Classroom's runner result, as its grading reporter reads it (base64-encoded, from a
+// step's output): {"version": 1, "status": "pass"|"fail", "max_score", "tests": [{"name",
+// "status", "score", "message", "line_no", "execution_time"}]}, one test per check.
+std::string to_classroom_json(const std::vector<ExerciseResult>& results);
 // JUnit XML: <testsuites name tests failures errors time><testsuite name tests failures errors
 // skipped time><testcase name classname time><failure message type>text</failure>…
 std::string to_junit_xml(const std::vector<ExerciseResult>& results);
