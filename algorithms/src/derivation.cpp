@@ -7,6 +7,7 @@
 
 #include "shadelab/formula.h"
 #include "shadelab/raster.h"
+#include "shadelab/trace_compare.h"
 
 namespace shadelab {
 
@@ -111,6 +112,28 @@ DerivationLine stacked(int depth, Formula f, std::vector<std::string> steps, std
     l.value = std::move(value);
     l.record = record;
     return l;
+}
+
+// A value as the derivation prints it: a number, or a vector (vec3_text).
+std::string text_of(float v, int precision) {
+    return num(v, precision);
+}
+std::string text_of(glm::vec3 v, int precision) {
+    return vec3_text(v, precision);
+}
+
+// A formula's result where the trace's is not what the formula gives with the trace's own
+// numbers (a step function that is not the lecture's: a student's): the formula's value, then
+// the recorded one, so that no "=" claims what does not hold.
+std::string formula_mismatch(const DerivationOptions& o, const std::string& formula_value,
+                             Formula f, const std::string& recorded) {
+    const std::string name(formula_name(f));
+    return formula_value + " ≠ " + recorded +
+           say(o,
+               " (this trace's " + name +
+                   ": the function that computed it does not follow "
+                   "this formula)",
+               " (このトレースの " + name + ": それを計算した関数はこの式に従っていない)");
 }
 
 void append(Lines& out, Lines more, int depth) {
@@ -342,19 +365,38 @@ std::vector<DerivationLine> scanline_lines(const Trace& t, std::uint32_t s,
         here));
     out.push_back(statement(
         1, "y_1 = " + num(v1.y, 3) + ", y_2 = " + num(v2.y, 3) + ", y_3 = " + num(v3.y, 3), here));
-    // Edge 1–k at y_p: the formula, its terms with y substituted, then the weights.
-    auto edge = [&](Formula f, float y_k, float w_1, float w_k, const std::string& at_1,
-                    const std::string& at_k, const std::string& result) {
-        out.push_back(
-            stacked(1, f,
-                    {at_1 + " · (" + num(y_p, 1) + " − " + num(y_k, 3) + ")/(" + num(y_1, 3) +
-                         " − " + num(y_k, 3) + ") + " + at_k + " · (" + num(y_1, 3) + " − " +
-                         num(y_p, 1) + ")/(" + num(y_1, 3) + " − " + num(y_k, 3) + ")",
-                     at_1 + " · " + num(w_1, 4) + " + " + at_k + " · " + num(w_k, 4)},
-                    result, here));
+    // Edge 1–k at y_p: the formula, its terms with y substituted, then the weights. Each "="
+    // holds of the recorded numbers: weights that are not the formula's (a step function of
+    // another's) are shown as recorded, and a result that is not the formula's is shown
+    // after what the formula gives (formula_mismatch).
+    auto edge = [&](Formula f, float y_k, float w_1, float w_k, auto v_1, auto v_k, auto v_a,
+                    const std::string& at_1, const std::string& at_k, const std::string& result) {
+        const float fw_1 = (y_p - y_k) / (y_1 - y_k), fw_k = (y_1 - y_p) / (y_1 - y_k);
+        const bool own_weights = values_agree(fw_1, w_1) && values_agree(fw_k, w_k);
+        std::vector<std::string> steps;
+        if (own_weights)
+            steps.push_back(at_1 + " · (" + num(y_p, 1) + " − " + num(y_k, 3) + ")/(" +
+                            num(y_1, 3) + " − " + num(y_k, 3) + ") + " + at_k + " · (" +
+                            num(y_1, 3) + " − " + num(y_p, 1) + ")/(" + num(y_1, 3) + " − " +
+                            num(y_k, 3) + ")");
+        steps.push_back(at_1 + " · " + num(w_1, 4) + " + " + at_k + " · " + num(w_k, 4));
+        const auto formula_value = v_1 * w_1 + v_k * w_k;
+        const bool agrees = values_agree(formula_value, v_a);
+        out.push_back(stacked(
+            1, f, std::move(steps),
+            agrees ? result : formula_mismatch(o, text_of(formula_value, p), f, result), here));
+        if (!own_weights)
+            out.push_back(
+                statement(2,
+                          say(o, "the weights as this trace records them; the formula's are ",
+                              "重みはこのトレースの記録どおり。式の重みは ") +
+                              num(fw_1, 4) + ", " + num(fw_k, 4),
+                          here));
     };
-    edge(Formula::EdgeXa, v2.y, sl.w_a1, sl.w_a2, num(v1.x, 3), num(v2.x, 3), num(sl.x_a, 3));
-    edge(Formula::EdgeXb, v3.y, sl.w_b1, sl.w_b3, num(v1.x, 3), num(v3.x, 3), num(sl.x_b, 3));
+    edge(Formula::EdgeXa, v2.y, sl.w_a1, sl.w_a2, v1.x, v2.x, sl.x_a, num(v1.x, 3), num(v2.x, 3),
+         num(sl.x_a, 3));
+    edge(Formula::EdgeXb, v3.y, sl.w_b1, sl.w_b3, v1.x, v3.x, sl.x_b, num(v1.x, 3), num(v3.x, 3),
+         num(sl.x_b, 3));
     if (flat) {
         out.push_back(statement(1,
                                 say(o, "flat shading: I_a = I_b = the face's I = ",
@@ -362,15 +404,15 @@ std::vector<DerivationLine> scanline_lines(const Trace& t, std::uint32_t s,
                                     format_rgb(sl.I_a, p),
                                 here));
     } else if (phong) {
-        edge(Formula::EdgeNa, v2.y, sl.w_a1, sl.w_a2, vec3_text(v1.N, p), vec3_text(v2.N, p),
-             vec3_text(sl.I_a, p));
-        edge(Formula::EdgeNb, v3.y, sl.w_b1, sl.w_b3, vec3_text(v1.N, p), vec3_text(v3.N, p),
-             vec3_text(sl.I_b, p));
+        edge(Formula::EdgeNa, v2.y, sl.w_a1, sl.w_a2, v1.N, v2.N, sl.I_a, vec3_text(v1.N, p),
+             vec3_text(v2.N, p), vec3_text(sl.I_a, p));
+        edge(Formula::EdgeNb, v3.y, sl.w_b1, sl.w_b3, v1.N, v3.N, sl.I_b, vec3_text(v1.N, p),
+             vec3_text(v3.N, p), vec3_text(sl.I_b, p));
     } else {
-        edge(Formula::EdgeA, v2.y, sl.w_a1, sl.w_a2, format_rgb(v1.I, p), format_rgb(v2.I, p),
-             format_rgb(sl.I_a, p));
-        edge(Formula::EdgeB, v3.y, sl.w_b1, sl.w_b3, format_rgb(v1.I, p), format_rgb(v3.I, p),
-             format_rgb(sl.I_b, p));
+        edge(Formula::EdgeA, v2.y, sl.w_a1, sl.w_a2, v1.I, v2.I, sl.I_a, format_rgb(v1.I, p),
+             format_rgb(v2.I, p), format_rgb(sl.I_a, p));
+        edge(Formula::EdgeB, v3.y, sl.w_b1, sl.w_b3, v1.I, v3.I, sl.I_b, format_rgb(v1.I, p),
+             format_rgb(v3.I, p), format_rgb(sl.I_b, p));
     }
     return out;
 }
@@ -478,12 +520,19 @@ std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
     } else if (mode == ShadingMode::Flat) {
         out.push_back(statement(1, "I_p = I_a = I_b = " + format_rgb(px.I_p, p), here));
     } else {
+        // The span's weights are not recorded: the formula's, from the recorded x_a, x_b, x_p;
+        // a recorded I_p that is not what they give is shown after it (formula_mismatch).
+        const glm::vec3 formula_value = sl.I_a * w.w_a + sl.I_b * w.w_b;
+        const bool agrees = values_agree(formula_value, px.I_p);
         out.push_back(stacked(
             1, Formula::Span,
             {format_rgb(sl.I_a, p) + " · " + xs + " + " + format_rgb(sl.I_b, p) + " · " + xs2,
              format_rgb(sl.I_a, p) + " · " + num(w.w_a, 4) + " + " + format_rgb(sl.I_b, p) + " · " +
                  num(w.w_b, 4)},
-            format_rgb(px.I_p, p), here));
+            agrees ? format_rgb(px.I_p, p)
+                   : formula_mismatch(o, format_rgb(formula_value, p), Formula::Span,
+                                      format_rgb(px.I_p, p)),
+            here));
         if (!shaded)
             out.push_back(statement(
                 1,

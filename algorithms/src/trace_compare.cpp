@@ -282,14 +282,11 @@ std::optional<TraceDifference> compare_traces(const Trace& a, const Trace& b) {
     return std::nullopt;
 }
 
-std::vector<std::uint8_t> differing_pixels(std::span<const std::uint8_t> want_rgb8,
-                                           std::span<const std::uint8_t> got_rgb8) {
-    if (want_rgb8.size() != got_rgb8.size() || want_rgb8.size() % 3 != 0) return {};
-    std::vector<std::uint8_t> mask(want_rgb8.size() / 3, 0);
-    for (std::size_t i = 0; i < mask.size(); ++i)
-        mask[i] = want_rgb8[3 * i] != got_rgb8[3 * i] ||
-                  want_rgb8[3 * i + 1] != got_rgb8[3 * i + 1] ||
-                  want_rgb8[3 * i + 2] != got_rgb8[3 * i + 2];
+std::vector<std::uint8_t> differing_pixels(std::span<const glm::vec3> want,
+                                           std::span<const glm::vec3> got) {
+    if (want.size() != got.size()) return {};
+    std::vector<std::uint8_t> mask(want.size(), 0);
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = !values_agree(want[i], got[i]);
     return mask;
 }
 
@@ -302,13 +299,15 @@ Image side_by_side(const Image& want, const Image& got, std::size_t* differing) 
     out.height = h * scale;
     out.color.assign(std::size_t(out.width) * std::size_t(out.height), glm::vec3(0.5f));
     out.depth.assign(out.color.size(), 0.0f);
+    const bool same_size = got.color.size() == want.color.size();
+    const std::vector<std::uint8_t> mask = differing_pixels(want.color, got.color);
     std::size_t count = 0;
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
             const glm::vec3 a = want.color[i];
-            const glm::vec3 b = got.color.size() == want.color.size() ? got.color[i] : glm::vec3(0);
-            const bool differs = !values_agree(a, b);
+            const glm::vec3 b = same_size ? got.color[i] : glm::vec3(0);
+            const bool differs = !same_size || mask[i] != 0;
             count += differs;
             const glm::vec3 marked = differs ? glm::vec3(1.0f, 0.0f, 1.0f) : 0.35f * a;
             for (int dy = 0; dy < scale; ++dy) {

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -82,7 +83,8 @@ TEST_CASE("A mirrored I_a: the first difference is the first scanline, and both 
     // I_a = 0.941 · 0.95833 + 0.554 · 0.04167 = 0.925 (red) and the mirror gives
     // 0.941 · 0.04167 + 0.554 · 0.95833 = 0.570.
     SideBySide pair;
-    pair.open(traced(gouraud(), "reference"), traced(gouraud(&kMirroredI), "mirror"));
+    pair.open(traced(gouraud(), "reference"), traced(gouraud(&kMirroredI), "mirror"),
+              PairRole::Graded);
     REQUIRE(pair.active());
     const std::optional<TraceDifference>& d = pair.first_difference();
     REQUIRE(d);
@@ -129,33 +131,139 @@ TEST_CASE("A mirrored I_a: the first difference is the first scanline, and both 
                     "I_a expected (0.925") != std::string::npos);
 }
 
-TEST_CASE("The mask marks exactly the pixels whose 8-bit colours differ", "[app][side_by_side]") {
+TEST_CASE("One count of differing pixels: the window's mask is the grader's",
+          "[app][side_by_side]") {
     SideBySide pair;
     pair.open(traced(gouraud(), "reference"), traced(gouraud(&kMirroredI), "mirror"));
-    // Recomputed without the players: both images rendered untraced, to 8 bits, compared
-    // byte by byte.
+    // Recomputed without the players: both images rendered untraced, their linear colours
+    // compared as every comparison does (values_agree).
     const Scene scene = formats::load_scene(kTriangle);
     Image want, got;
     render(scene, gouraud(), want);
     render(scene, gouraud(&kMirroredI), got);
-    const std::vector<std::uint8_t> a = to_rgb8(want), b = to_rgb8(got);
-    REQUIRE(a.size() == b.size());
-    REQUIRE(pair.mask().size() == a.size() / 3);
+    REQUIRE(want.color.size() == got.color.size());
+    REQUIRE(pair.mask().size() == want.color.size());
     std::size_t count = 0;
     for (std::size_t i = 0; i < pair.mask().size(); ++i) {
-        const bool differs =
-            a[3 * i] != b[3 * i] || a[3 * i + 1] != b[3 * i + 1] || a[3 * i + 2] != b[3 * i + 2];
+        const bool differs = !values_agree(want.color[i], got.color[i]);
         count += differs;
         INFO("pixel " << i % 48 << ", " << i / 48);
         CHECK(pair.mask()[i] == std::uint8_t(differs));
     }
     CHECK(pair.differing_pixel_count() == count);
+    // The grader's side-by-side image (its "N differing pixels in magenta") counts the same.
+    std::size_t graded = 0;
+    side_by_side(want, got, &graded);
+    CHECK(graded == count);
+    // The rule is the values', not their bytes': a colour that moves in its last bits is no
+    // difference, one that moves beyond the tolerance is one, whatever bytes they round to.
+    const std::vector<glm::vec3> a{glm::vec3(0.5f / 255.0f), glm::vec3(0.2f)};
+    const std::vector<glm::vec3> b{glm::vec3(std::nextafter(0.5f / 255.0f, 1.0f)),
+                                   glm::vec3(0.2001f)};
+    CHECK(differing_pixels(a, b) == std::vector<std::uint8_t>{0, 1});
     // The mirror turns the triangle's shading around: most of its pixels change, the
     // background none (the corner (0, 0) is outside the triangle).
     CHECK(count > 100);
     CHECK_FALSE(pair.differs_at(0, 0));
     CHECK_FALSE(pair.differs_at(-1, 5));
     CHECK_FALSE(pair.differs_at(48, 5));
+}
+
+TEST_CASE("Each side's derivation holds of its own numbers", "[app][side_by_side]") {
+    // The mirrored I_a at its first difference (scanline y = 4, w_1 = 0.9583, w_2 = 0.0417,
+    // I_1 = (0.941, …), I_2 = (0.554, …)): the reference's line ends in its own I_a; the
+    // student's substitutes the same recorded weights and gives what they give, 0.925, then
+    // its own recorded I_a, 0.570, marked as not the formula's (no false "=").
+    SideBySide pair;
+    pair.open(traced(gouraud(), "reference"), traced(gouraud(&kMirroredI), "mirror"),
+              PairRole::Graded);
+    REQUIRE(pair.go_to_first_difference());
+    const ComparedFormulas f =
+        compare_formula_text(pair.reference(), pair.student(), Language::English);
+    const auto line = [](const std::vector<ComparedLine>& lines, const std::string& part) {
+        for (const ComparedLine& l : lines)
+            if (l.text.find(part) != std::string::npos) return l;
+        return ComparedLine{};
+    };
+    const ComparedLine want = line(f.reference, ") · 0.9583 + (");  // I_a's, not x_a's
+    const ComparedLine got = line(f.student, ") · 0.9583 + (");
+    INFO(want.text << "\n" << got.text);
+    CHECK(want.text.ends_with("· 0.0417 = (0.925, 0.621, 0.317)"));
+    CHECK(got.text.find("· 0.0417 = (0.925, 0.621, 0.317) ≠ (0.570, 0.380") != std::string::npos);
+    CHECK(
+        got.text.ends_with("(this trace's I_a: the function that computed it does not follow "
+                           "this formula)"));
+    CHECK(want.differs);
+    CHECK(got.differs);
+    // x_a, computed by the reference's edge_x on both sides, holds as before, no mark.
+    CHECK(line(f.student, "x_a = x_1").text.find("≠") == std::string::npos);
+
+    // Weights of the student's own (edge_weights swapped): shown as recorded, the y-fractions
+    // that would not equal them left out, the formula's weights said beside.
+    const StepFunctions swapped = with([](StepFunctions& t) {
+        t.edge_weights = [](float y_1, float y_2, float y_p) {
+            return EdgeWeights{(y_1 - y_p) / (y_1 - y_2), (y_p - y_2) / (y_1 - y_2)};
+        };
+    });
+    const std::shared_ptr<Player> own = traced(gouraud(&swapped), "swapped weights");
+    StepName row;
+    row.kind = StepName::Kind::Scanline;
+    row.y = 4;
+    own->seek_to(row);
+    const std::vector<std::string> text = to_text(own->formula_lines(DerivationOptions{}));
+    std::string all;
+    for (const std::string& l : text) all += l + "\n";
+    INFO(all);
+    CHECK(all.find("· 0.0417 + ") != std::string::npos);  // the recorded w_1 = 0.0417
+    CHECK(all.find("the weights as this trace records them; the formula's are 0.9583, 0.0417") !=
+          std::string::npos);
+    CHECK(all.find("(4.5 − ") == std::string::npos);  // no fraction claimed equal to them
+}
+
+TEST_CASE("Two traces compared, not graded: neutral words, and the tint when asked for",
+          "[app][side_by_side]") {
+    // A flat render beside a Gouraud one: neither is the answer.
+    RenderOptions flat = gouraud();
+    flat.shading = ShadingMode::Flat;
+    SideBySide compared;
+    compared.open(traced(flat, "flat"), traced(gouraud(), "gouraud"));
+    CHECK(compared.role() == PairRole::Compared);
+    const std::string words = difference_summary(compared, Language::English);
+    INFO(words);
+    CHECK(words.find(" left ") != std::string::npos);
+    CHECK(words.find(", right ") != std::string::npos);
+    CHECK(words.find("expected") == std::string::npos);
+    CHECK(words.find("got") == std::string::npos);
+    const std::string ja = difference_summary(compared, Language::Japanese);
+    CHECK(ja.find("期待値") == std::string::npos);
+    CHECK(ja.find("左 ") != std::string::npos);
+    // Graded, the same pair says expected / got.
+    SideBySide graded;
+    graded.open(traced(flat, "flat"), traced(gouraud(), "gouraud"), PairRole::Graded);
+    CHECK(difference_summary(graded, Language::English).find(" expected ") != std::string::npos);
+    CHECK(difference_summary(graded, Language::English).find(", got ") != std::string::npos);
+
+    // The window: compared, the tint starts off (the checkbox turns it on); graded, on.
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "shadelab_side_by_side_roles";
+    std::filesystem::create_directories(dir);
+    const auto write = [&](const RenderOptions& o, const std::string& file) {
+        const Scene scene = formats::load_scene(kTriangle);
+        Trace trace;
+        Image image;
+        TraceRecorder recorder(trace);
+        render(scene, o, image, recorder);
+        formats::write_trace(dir / file, trace);
+        return (dir / file).string();
+    };
+    const std::string a = write(flat, "flat.sltrace"), b = write(gouraud(), "gouraud.sltrace");
+    AppState s;
+    REQUIRE(open_side_by_side(s, a, b));
+    CHECK_FALSE(s.player.mark_differences);
+    AppState t;
+    REQUIRE(open_side_by_side(t, a, b, "reference", "yours", PairRole::Graded));
+    CHECK(t.player.mark_differences);
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("Stepping keeps both sides on the same step, by name, even where spans differ",

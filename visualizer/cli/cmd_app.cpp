@@ -403,6 +403,7 @@ void add_app_command(CLI::App& app) {
             o.compare = sides.student;
             o.open_label = sides.reference_label;
             o.compare_label = sides.student_label;
+            o.graded = true;
             o.message = sides.message;
             if (o.open.empty() && o.message.empty()) o.message = "--exercise: nothing to open";
         } else if (!opt->compare.empty()) {

@@ -70,15 +70,16 @@ struct TraceDifference {
 // moved in its last bits is not a difference: pixels are compared where both spans have one.
 std::optional<TraceDifference> compare_traces(const Trace& want, const Trace& got);
 
-// The pixels whose 8-bit colours differ: one byte per pixel, 1 where any of R, G, B differs.
-// Both images are RGB8 of the same size (to_rgb8's, or a player's); an empty result when the
-// sizes differ.
-std::vector<std::uint8_t> differing_pixels(std::span<const std::uint8_t> want_rgb8,
-                                           std::span<const std::uint8_t> got_rgb8);
+// The pixels whose colours differ: one byte per pixel, 1 where the two linear colours do not
+// agree (values_agree, the rule of every comparison here). The one count of differing pixels:
+// the grader's message, its side-by-side image and the window's side by side all take it.
+// Both are width × height colours, row-major; an empty result when their sizes differ.
+std::vector<std::uint8_t> differing_pixels(std::span<const glm::vec3> want,
+                                           std::span<const glm::vec3> got);
 
-// Reference | candidate | the reference dimmed with the differing pixels (values_agree on
-// their colours) in magenta, each scaled up by a whole factor to at least 240 pixels high,
-// with 4-pixel grey gaps. `differing`, when given, receives how many pixels differ.
+// Reference | candidate | the reference dimmed with the differing pixels (differing_pixels)
+// in magenta, each scaled up by a whole factor to at least 240 pixels high, with 4-pixel
+// grey gaps. `differing`, when given, receives how many pixels differ.
 Image side_by_side(const Image& want, const Image& got, std::size_t* differing = nullptr);
 
 }  // namespace shadelab

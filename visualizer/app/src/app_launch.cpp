@@ -80,7 +80,8 @@ void launch(AppState& s, const RunOptions& o, bool driving, BenchClock& bench) {
             s.tab = Tab::Player;
         } else if (o.compare.empty())
             open_in_player(s, o.open);
-        else if (open_side_by_side(s, o.open, o.compare, o.open_label, o.compare_label))
+        else if (open_side_by_side(s, o.open, o.compare, o.open_label, o.compare_label,
+                                   o.graded ? PairRole::Graded : PairRole::Compared))
             std::printf("side by side: %s\n",  // what the window's status line says, for logs
                         difference_summary(*s.player.pair, Language::English).c_str());
         bench.open_ms = ms_since(t0);

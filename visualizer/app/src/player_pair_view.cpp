@@ -16,7 +16,9 @@ void draw_pair(PlayerUi& ui, Language lang, ImVec2 size) {
     SideBySide& pair = *ui.pair;
     ImGui::BeginChild("pair", size, false, ImGuiWindowFlags_NoScrollbar);
     const bool differs = pair.first_difference().has_value() || pair.differing_pixel_count() > 0;
-    ImGui::PushStyleColor(ImGuiCol_Text, differs ? kMagenta : kAgree);
+    // Graded, a difference is the student's to mend (magenta); compared, it is only a fact.
+    const bool graded = pair.role() == PairRole::Graded;
+    ImGui::PushStyleColor(ImGuiCol_Text, !differs ? kAgree : graded ? kMagenta : kHeading);
     ImGui::TextWrapped("%s", difference_summary(pair, lang).c_str());
     ImGui::PopStyleColor();
     ImGui::BeginDisabled(!pair.first_difference() ||

@@ -94,7 +94,8 @@ bool open_in_player(AppState& s, const std::string& file) {
 }
 
 bool open_side_by_side(AppState& s, const std::string& reference, const std::string& student,
-                       const std::string& reference_label, const std::string& student_label) {
+                       const std::string& reference_label, const std::string& student_label,
+                       PairRole role) {
     PlayerUi& ui = s.player;
     const auto fail = [&](const std::string& why) {
         ui.message = why;
@@ -118,8 +119,9 @@ bool open_side_by_side(AppState& s, const std::string& reference, const std::str
     try {
         right->open_file(student, student_label);
         auto pair = std::make_shared<SideBySide>();
-        pair->open(left, right);
+        pair->open(left, right, role);
         ui.pair = std::move(pair);
+        ui.mark_differences = role == PairRole::Graded;  // compared: the tint when asked for
     } catch (const std::exception& e) {
         return fail(e.what());
     }

@@ -101,7 +101,8 @@ StepMatch same_step(const Player& from, const Player& to) {
     return {};
 }
 
-void SideBySide::open(std::shared_ptr<Player> reference, std::shared_ptr<Player> student) {
+void SideBySide::open(std::shared_ptr<Player> reference, std::shared_ptr<Player> student,
+                      PairRole role) {
     if (!reference || !student || reference->empty() || student->empty())
         throw InputError(ErrorCode::BadArgument, "side by side", "both traces must be open");
     if (reference->width() != student->width() || reference->height() != student->height())
@@ -114,6 +115,7 @@ void SideBySide::open(std::shared_ptr<Player> reference, std::shared_ptr<Player>
                 "at one size, e.g. shadelab render --size)");
     reference_ = std::move(reference);
     student_ = std::move(student);
+    role_ = role;
     compared_generation_[0] = compared_generation_[1] = ~0ull;
     followed_k_ = followed_generation_ = ~0ull;
     compare();
@@ -130,7 +132,7 @@ void SideBySide::close() {
 
 void SideBySide::compare() {
     first_ = compare_traces(reference_->trace(), student_->trace());
-    mask_ = differing_pixels(reference_->final_rgb8(), student_->final_rgb8());
+    mask_ = differing_pixels(reference_->final_colours(), student_->final_colours());
     differing_ = std::size_t(std::count(mask_.begin(), mask_.end(), std::uint8_t(1)));
     compared_generation_[0] = reference_->generation();
     compared_generation_[1] = student_->generation();
@@ -264,8 +266,10 @@ std::string difference_summary(const SideBySide& pair, Language lang) {
               std::string(to_string(d->stage)) + ")";
         if (!d->fields.empty()) {
             const FieldDifference& f = d->fields.front();
-            out += ": " + f.field + " " + say("期待値", "expected") + " " + f.want + ", " +
-                   say("結果", "got") + " " + f.got;
+            const bool graded = pair.role() == PairRole::Graded;
+            out += ": " + f.field + " " + (graded ? say("期待値", "expected") : say("左", "left")) +
+                   " " + f.want + ", " + (graded ? say("結果", "got") : say("右", "right")) + " " +
+                   f.got;
             if (d->fields.size() > 1)
                 out += en && !ja ? " (and " + std::to_string(d->fields.size() - 1) + " more)"
                                  : " (他に " + std::to_string(d->fields.size() - 1) + " 個)";

@@ -393,13 +393,12 @@ bool check_render(const RenderCase& c, const std::string& hint) {
     }
     std::string difference = first_trace_difference(want, got);
     if (difference.empty()) {
-        // The traces agree; the image must too (the pixels' colours are the last step).
-        std::size_t differing = 0, first = 0;
-        for (std::size_t i = 0; i < want_image.color.size(); ++i) {
-            if (!close(got_image.color[i], want_image.color[i])) {
-                if (differing++ == 0) first = i;
-            }
-        }
+        // The traces agree; the image must too (the pixels' colours are the last step). The
+        // count is differing_pixels', the one the side-by-side image and the window give.
+        const std::vector<std::uint8_t> mask = differing_pixels(want_image.color, got_image.color);
+        const std::size_t differing = std::size_t(std::count(mask.begin(), mask.end(), 1));
+        const std::size_t first =
+            std::size_t(std::find(mask.begin(), mask.end(), 1) - mask.begin());
         if (differing > 0) {
             const int x = int(first % std::size_t(want_image.width));
             const int y = int(first / std::size_t(want_image.width));

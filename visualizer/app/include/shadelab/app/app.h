@@ -142,11 +142,12 @@ bool open_in_player(AppState& s, const std::string& file);
 // Opens two traces (or scenes) side by side: `reference` in the player and `student` beside
 // it, stepping together (side_by_side.h). A file that does not open, or two of different
 // sizes: the message in the window (and on stderr), and what did open is shown alone.
-// Labels, when given, name the sides instead of the files' paths. Returns whether both opened
-// as a pair.
+// Labels, when given, name the sides instead of the files' paths; `role` says whether the
+// right is graded against the left (an exercise) or the two are compared (PairRole). Returns
+// whether both opened as a pair.
 bool open_side_by_side(AppState& s, const std::string& reference, const std::string& student,
                        const std::string& reference_label = "",
-                       const std::string& student_label = "");
+                       const std::string& student_label = "", PairRole role = PairRole::Compared);
 // Play: advances by speed × dt steps of the chosen grain.
 void advance_player(AppState& s, double dt_seconds);
 
@@ -170,6 +171,7 @@ struct RunOptions {
     // the labels name them in the window; `message` is shown in the player (and printed), e.g.
     // why the student's side could not be made.
     std::string compare, open_label, compare_label, message;
+    bool graded = false;  // side by side: an exercise (graded words and tint), else compared
     bool first_difference = false;  // side by side: start at the first difference
     bool present = false;           // start in presentation mode (ViewState::present)
     std::string seek;               // a step number, or a step name: "pixel 20,14", "scanline 14",

@@ -174,8 +174,8 @@ DerivationOptions derivation_options(Language l);
       "sphere tessellation: change stacks and slices in the scene file")                                                           \
     X(FirstDifference, "最初の違いへ (D)", "Go to the first difference (D)")                                                       \
     X(MarkDifferences, "色の違う画素を示す", "mark the pixels that differ")                                                        \
-    X(DifferLegend, "マゼンタ = 最終画像で色 (8 ビット) が違う画素",                                                               \
-      "magenta = final 8-bit colour differs")                                                                                      \
+    X(DifferLegend, "マゼンタ = 最終画像で色が違う画素 (採点と同じ比較)",                                                          \
+      "magenta = the final colour differs (compared as the grader compares)")                                                      \
     X(FollowParent, "右のトレースにこのステップはない (スパンが違う): それを含むステップを表示",                                   \
       "the right-hand trace has no such step (its span differs): showing the step that holds it")                                  \
     X(FollowMissing, "右のトレースにこのステップはない", "the right-hand trace has no such step")                                  \

@@ -36,12 +36,20 @@ struct StepMatch {
 // The step of `to` that is the one `from` is at now.
 StepMatch same_step(const Player& from, const Player& to);
 
+// What the pair is for: a student's render graded against the reference (an exercise: the
+// words are "expected" and "got", the differing pixels tinted), or two traces compared, neither
+// the answer (a flat render beside a Gouraud one: neutral words, left and right, and the tint
+// off until asked for, as it would hide the very difference being looked at).
+enum class PairRole : std::uint8_t { Graded, Compared };
+
 class SideBySide {
 public:
     // The pair: both players already opened. Throws InputError(BadArgument) naming the
     // student's label when the images differ in size (they cannot be compared pixel by pixel),
     // and then keeps what it had.
-    void open(std::shared_ptr<Player> reference, std::shared_ptr<Player> student);
+    void open(std::shared_ptr<Player> reference, std::shared_ptr<Player> student,
+              PairRole role = PairRole::Compared);
+    PairRole role() const { return role_; }
     void close();
     bool active() const { return reference_ && student_; }
     Player& reference() { return *reference_; }
@@ -64,8 +72,8 @@ public:
     // Both sides to the first difference (each to its own record); false when there is
     // none, or it is a difference in the number of records (nothing to seek to).
     bool go_to_first_difference();
-    // The pixels whose final 8-bit colours differ (differing_pixels of the two players'
-    // final images): one byte per pixel, row-major from the top.
+    // The pixels whose final colours differ (differing_pixels of the two players' final
+    // colours, the grader's count too): one byte per pixel, row-major from the top.
     const std::vector<std::uint8_t>& mask() const { return mask_; }
     std::size_t differing_pixel_count() const { return differing_; }
     bool differs_at(int x, int y) const;
@@ -76,6 +84,7 @@ private:
     std::optional<TraceDifference> first_;
     std::vector<std::uint8_t> mask_;
     std::size_t differing_ = 0;
+    PairRole role_ = PairRole::Compared;
     std::uint64_t compared_generation_[2] = {~0ull, ~0ull};
     std::uint64_t followed_k_ = ~0ull, followed_generation_ = ~0ull;
     Follow follow_ = Follow::Missing;
@@ -97,8 +106,9 @@ ComparedFormulas compare_formula_text(const Player& reference, const Player& stu
                                       Language lang);
 
 // The words of the pair's status line: where the first difference is and what differs there
-// ("first difference: scanline y = 4 of triangle 0 of object 0 (scanlines): I_a expected
-// (0.925, …), got (0.570, …)"), or that the traces agree; and how many pixels differ.
+// (graded: "first difference: scanline y = 4 of triangle 0 of object 0 (scanlines): I_a
+// expected (0.925, …), got (0.570, …)"; compared: "…: I_a left (0.925, …), right (0.570,
+// …)"), or that the traces agree; and how many pixels differ.
 std::string difference_summary(const SideBySide& pair, Language lang);
 
 }  // namespace shadelab::app
