@@ -2,10 +2,13 @@
 // recorded numbers only; the formulas come from the one table in formula.h.
 #include "shadelab/derivation.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <optional>
 
 #include "shadelab/formula.h"
+#include "shadelab/lighting.h"
 #include "shadelab/raster.h"
 #include "shadelab/trace_compare.h"
 
@@ -254,7 +257,56 @@ std::vector<DerivationLine> lighting_lines(const Trace& t, std::uint32_t lightin
     }
     FormulaOptions fo;
     fo.precision = o.precision;
+    // What each term's formula gives with the numbers its line shows (the recorded inputs):
+    // a line whose recorded value is not that (a step function of another's, a student's)
+    // shows the formula's value, and the recorded one beside it.
+    const auto formula_value = [&](const FormulaLine& fl) -> std::optional<float> {
+        const int c = fl.channel == 'g' ? 1 : fl.channel == 'b' ? 2 : 0;
+        const std::size_t n = m.light_count;
+        const bool per_light = fl.light >= 0 || n == 1;
+        const LightTerms& l = m.lights[std::size_t(std::max(fl.light, 0))];
+        const auto sum = [&](glm::vec3 LightTerms::*member) {
+            float total = 0.0f;
+            for (std::size_t i = 0; i < n && i < kMaxLights; ++i) total += (m.lights[i].*member)[c];
+            return total;
+        };
+        switch (fl.term) {
+            case FormulaTerm::CosNAlpha:  // a shadowed light's is 0, as its L_d and L_r
+                if (l.in_shadow) return 0.0f;
+                return specular_gate(l.cos_theta, l.cos_alpha,
+                                     specular_power(l.cos_alpha, shown.n));
+            case FormulaTerm::L_d:
+                if (!per_light) return sum(&LightTerms::L_d);
+                return l.in_shadow ? 0.0f : lambert_diffuse(mat.K_d[c], l.L_p[c], l.cos_theta);
+            case FormulaTerm::L_r:
+                if (!per_light) return sum(&LightTerms::L_r);
+                return l.in_shadow
+                           ? 0.0f
+                           : phong_specular(l.K_r[c], l.L_p[c],
+                                            specular_gate(l.cos_theta, l.cos_alpha,
+                                                          specular_power(l.cos_alpha, shown.n)));
+            case FormulaTerm::L_c:
+                if (shown.ambient == AmbientMode::Constant) return std::nullopt;
+                return shown.ambient_fraction * (m.L_d[c] + m.L_r[c]);
+            case FormulaTerm::K_t:
+                return transmission_K_t(mat.K_0, mat.K_1, mat.p, m.cos_beta);
+            default:
+                return std::nullopt;  // given numbers, or sums formed where they are shown
+        }
+    };
     for (FormulaLine fl : format_local_model(shown, m, fo)) {
+        if (const std::optional<float> want = formula_value(fl);
+            want && !values_agree(*want, fl.value)) {
+            const std::string recorded = format_number(fl.value, o.precision);
+            const std::string name(to_string(fl.term));
+            const std::string en = "≠ " + recorded + ", this trace's " + name +
+                                   ": the function that computed it does not follow this formula";
+            const std::string ja = "≠ " + recorded + "、このトレースの " + name +
+                                   ": それを計算した関数はこの式に従っていない";
+            fl.note = fl.note.empty() ? en : fl.note + "; " + en;
+            fl.note_ja = fl.note_ja.empty() ? ja : fl.note_ja + "; " + ja;
+            fl.value = *want;
+        }
         if (mat.transparent && fl.term == FormulaTerm::L_t) continue;  // formed at the pixel
         if (mat.transparent && fl.term == FormulaTerm::L) {
             // A transparent surface's own light: L_p' = L_d + L_r + L_c. It is not yet what the
@@ -558,10 +610,15 @@ std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
     out.push_back(depth);
     if (at.composite != kNone) {
         const CompositeRecord& c = t.composites[at.composite];
+        const glm::vec3 formula_value = c.K_t * c.L_b + (1.0f - c.K_t) * px.I_p;
         DerivationLine l = stacked(0, Formula::Composite,
                                    {num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " +
                                     num(c.K_t, p) + ") · " + format_rgb(px.I_p, p)},
-                                   format_rgb(c.L_t, p), {RecordKind::Composites, at.composite});
+                                   values_agree(formula_value, c.L_t)
+                                       ? format_rgb(c.L_t, p)
+                                       : formula_mismatch(o, format_rgb(formula_value, p),
+                                                          Formula::Composite, format_rgb(c.L_t, p)),
+                                   {RecordKind::Composites, at.composite});
         l.label = say(o, "transparent: ", "透過: ");
         out.push_back(l);
     }

@@ -12,6 +12,7 @@
 #include "shadelab/derivation.h"
 #include "shadelab/formula.h"
 #include "shadelab/raster.h"
+#include "shadelab/steps.h"
 #include "shadelab/trace.h"
 
 #include "check.h"
@@ -371,4 +372,37 @@ TEST_CASE("format_rgb merges equal channels and keeps different ones", "[derivat
     CHECK(format_rgb({0.5f, 0.5f, 0.5f}) == "0.500");
     CHECK(format_rgb({0.5f, 0.25f, -1.0f}) == "(0.500, 0.250, −1.000)");
     CHECK(format_rgb({0.5f, 0.5f, 0.25f}, 2) == "(0.50, 0.50, 0.25)");
+}
+
+TEST_CASE("A student's step in the trace: the line gives the formula's value, then the trace's",
+          "[derivation]") {
+    // L_d made by a function that halves it: at T (N = L, K_d = L_p = 1) the lecture's
+    // K_d · L_p · cos θ is 1 · 1 · 1 = 1, the trace records 0.5. The line may not claim
+    // "= 0.500" after "1.000 · 1.000 · 1.000": it gives 1.000, then the recorded 0.500.
+    StepFunctions halved = reference_steps();
+    halved.diffuse = [](glm::vec3 K_d, glm::vec3 L_p, float cos_theta) {
+        return 0.5f * K_d * L_p * std::max(cos_theta, 0.0f);
+    };
+    const Scene scene = gouraud_triangle_scene();
+    RenderOptions options;
+    options.steps = &halved;
+    Trace student;
+    {
+        TraceRecorder recorder(student);
+        Image image;
+        render(scene, options, image, recorder);
+    }
+    const Trace reference = traced(scene);
+    const std::string theirs = joined(derive_vertex(student, 0));
+    const std::string ours = joined(derive_vertex(reference, 0));
+    INFO(theirs);
+    CHECK_THAT(theirs, Contains("L_d = K_d · L_p · cos θ = 1.000 · 1.000 · 1.000 = 1.000 (≠ 0.500, "
+                                "this trace's L_d: the function that computed it does not follow "
+                                "this formula)"));
+    CHECK_THAT(ours, Contains("L_d = K_d · L_p · cos θ = 1.000 · 1.000 · 1.000 = 1.000"));
+    CHECK(ours.find("≠") == std::string::npos);
+    // The interpolations downstream agree with their own (recorded) inputs: no mark there.
+    const std::string pixel = joined(derive_pixel(student, pixel_at(student, 5, 4)));
+    INFO(pixel);
+    CHECK(pixel.find("this trace's I_") == std::string::npos);
 }
