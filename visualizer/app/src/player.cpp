@@ -642,20 +642,6 @@ std::uint32_t Player::final_writer(int x, int y) const {
 }
 
 // --- formulas ------------------------------------------------------------------------------
-std::vector<glm::vec3> Player::final_colours() const {
-    if (empty()) return {};
-    if (image_ && image_->width == int(w_) && image_->height == int(h_)) return image_->color;
-    const Trace& t = *trace_;
-    std::vector<glm::vec3> colours(std::size_t(w_) * h_, background_);
-    for (const ScanlineRecord& sl : t.scanlines)
-        for (std::uint32_t j = 0; j < sl.pixel_count; ++j) {
-            const std::uint32_t i = sl.first_pixel + j, x = sl.first_x + j;
-            if (!(t.pixels[i].flags & PixelDepthPass) || x >= w_ || sl.y >= h_) continue;
-            colours[std::size_t(sl.y) * w_ + x] = written_colour(t, i);
-        }
-    return colours;
-}
-
 std::vector<DerivationLine> Player::formula_lines(const DerivationOptions& o) const {
     std::vector<DerivationLine> out;
     if (!trace_ || total_ == 0) return out;

@@ -22,6 +22,25 @@ std::optional<std::uint32_t> same_triangle(const Trace& a, std::uint32_t i, cons
     return std::nullopt;
 }
 
+// A player's final image as linear colours (the render's own image, else the last
+// depth-passing pixel record of each pixel, the background elsewhere): what differing_pixels
+// compares, as the grader does.
+std::vector<glm::vec3> final_colours(const Player& p) {
+    const std::size_t w = std::size_t(p.width()), h = std::size_t(p.height());
+    const Image* image = p.rendered();
+    if (image && std::size_t(image->width) == w && std::size_t(image->height) == h)
+        return image->color;
+    const Trace& t = p.trace();
+    std::vector<glm::vec3> colours(w * h, p.background());
+    for (const ScanlineRecord& sl : t.scanlines)
+        for (std::uint32_t j = 0; j < sl.pixel_count; ++j) {
+            const std::uint32_t i = sl.first_pixel + j, x = sl.first_x + j;
+            if (!(t.pixels[i].flags & PixelDepthPass) || x >= w || sl.y >= h) continue;
+            colours[std::size_t(sl.y) * w + x] = written_colour(t, i);
+        }
+    return colours;
+}
+
 std::optional<std::uint32_t> same_object(const Trace& a, std::uint32_t i, const Trace& b) {
     const std::uint32_t object = a.objects[i].object;
     if (i < b.objects.size() && b.objects[i].object == object) return i;
@@ -132,7 +151,7 @@ void SideBySide::close() {
 
 void SideBySide::compare() {
     first_ = compare_traces(reference_->trace(), student_->trace());
-    mask_ = differing_pixels(reference_->final_colours(), student_->final_colours());
+    mask_ = differing_pixels(final_colours(*reference_), final_colours(*student_));
     differing_ = std::size_t(std::count(mask_.begin(), mask_.end(), std::uint8_t(1)));
     compared_generation_[0] = reference_->generation();
     compared_generation_[1] = student_->generation();

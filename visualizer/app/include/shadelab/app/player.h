@@ -127,10 +127,7 @@ public:
     // it (the last depth-passing one so far), kNone where none, outside the image or when empty.
     const std::vector<std::uint8_t>& image_rgb8() const { return rgb_; }
     const std::vector<std::uint8_t>& final_rgb8() const { return final_rgb_; }  // at the end
-    // The final image's linear colours (the render's own image, else the last depth-passing
-    // pixel record of each pixel, the background elsewhere), as differing_pixels compares
-    // them; made when asked for.
-    std::vector<glm::vec3> final_colours() const;
+    glm::vec3 background() const { return background_; }  // linear, where nothing is drawn
     std::uint32_t written_by(int x, int y) const {
         if (x < 0 || y < 0 || std::uint32_t(x) >= w_ || std::uint32_t(y) >= h_) return kNone;
         return writer_[std::size_t(y) * w_ + x];
