@@ -22,6 +22,25 @@ std::optional<std::uint32_t> same_triangle(const Trace& a, std::uint32_t i, cons
     return std::nullopt;
 }
 
+// A player's final image as linear colours (the render's own image, else the last
+// depth-passing pixel record of each pixel, the background elsewhere): what differing_pixels
+// compares, as the grader does.
+std::vector<glm::vec3> final_colours(const Player& p) {
+    const std::size_t w = std::size_t(p.width()), h = std::size_t(p.height());
+    const Image* image = p.rendered();
+    if (image && std::size_t(image->width) == w && std::size_t(image->height) == h)
+        return image->color;
+    const Trace& t = p.trace();
+    std::vector<glm::vec3> colours(w * h, p.background());
+    for (const ScanlineRecord& sl : t.scanlines)
+        for (std::uint32_t j = 0; j < sl.pixel_count; ++j) {
+            const std::uint32_t i = sl.first_pixel + j, x = sl.first_x + j;
+            if (!(t.pixels[i].flags & PixelDepthPass) || x >= w || sl.y >= h) continue;
+            colours[std::size_t(sl.y) * w + x] = written_colour(t, i);
+        }
+    return colours;
+}
+
 std::optional<std::uint32_t> same_object(const Trace& a, std::uint32_t i, const Trace& b) {
     const std::uint32_t object = a.objects[i].object;
     if (i < b.objects.size() && b.objects[i].object == object) return i;
@@ -101,7 +120,8 @@ StepMatch same_step(const Player& from, const Player& to) {
     return {};
 }
 
-void SideBySide::open(std::shared_ptr<Player> reference, std::shared_ptr<Player> student) {
+void SideBySide::open(std::shared_ptr<Player> reference, std::shared_ptr<Player> student,
+                      PairRole role) {
     if (!reference || !student || reference->empty() || student->empty())
         throw InputError(ErrorCode::BadArgument, "side by side", "both traces must be open");
     if (reference->width() != student->width() || reference->height() != student->height())
@@ -114,6 +134,7 @@ void SideBySide::open(std::shared_ptr<Player> reference, std::shared_ptr<Player>
                 "at one size, e.g. shadelab render --size)");
     reference_ = std::move(reference);
     student_ = std::move(student);
+    role_ = role;
     compared_generation_[0] = compared_generation_[1] = ~0ull;
     followed_k_ = followed_generation_ = ~0ull;
     compare();
@@ -130,7 +151,7 @@ void SideBySide::close() {
 
 void SideBySide::compare() {
     first_ = compare_traces(reference_->trace(), student_->trace());
-    mask_ = differing_pixels(reference_->final_rgb8(), student_->final_rgb8());
+    mask_ = differing_pixels(final_colours(*reference_), final_colours(*student_));
     differing_ = std::size_t(std::count(mask_.begin(), mask_.end(), std::uint8_t(1)));
     compared_generation_[0] = reference_->generation();
     compared_generation_[1] = student_->generation();
@@ -264,8 +285,10 @@ std::string difference_summary(const SideBySide& pair, Language lang) {
               std::string(to_string(d->stage)) + ")";
         if (!d->fields.empty()) {
             const FieldDifference& f = d->fields.front();
-            out += ": " + f.field + " " + say("期待値", "expected") + " " + f.want + ", " +
-                   say("結果", "got") + " " + f.got;
+            const bool graded = pair.role() == PairRole::Graded;
+            out += ": " + f.field + " " + (graded ? say("期待値", "expected") : say("左", "left")) +
+                   " " + f.want + ", " + (graded ? say("結果", "got") : say("右", "right")) + " " +
+                   f.got;
             if (d->fields.size() > 1)
                 out += en && !ja ? " (and " + std::to_string(d->fields.size() - 1) + " more)"
                                  : " (他に " + std::to_string(d->fields.size() - 1) + " 個)";
