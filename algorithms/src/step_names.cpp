@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "shadelab/error.h"
+#include "shadelab/step_name_text.h"
 #include "shadelab/trace.h"
 
 namespace shadelab {
@@ -23,6 +24,25 @@ std::string to_string(const StepName& n) {
             return "pixel (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
     }
     return "?";
+}
+
+std::string to_string(const StepName& n, Language l) {
+    if (l == Language::English) return to_string(n);
+    const std::string object = "物体 " + std::to_string(n.object);
+    switch (n.kind) {
+        case StepName::Kind::WholeObject:
+            return object;
+        case StepName::Kind::MeshVertex:
+            return object + " の頂点 " + std::to_string(n.vertex);
+        case StepName::Kind::MeshTriangle:
+            return object + " の三角形 " + std::to_string(n.triangle);
+        case StepName::Kind::Scanline:
+            return object + " の三角形 " + std::to_string(n.triangle) +
+                   " の走査線 y = " + std::to_string(n.y);
+        case StepName::Kind::Pixel:
+            return "画素 (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
+    }
+    return to_string(n);
 }
 
 namespace {

@@ -77,6 +77,55 @@ TEST_CASE("The formula panel shows the step's derivation, as trace show prints i
     CHECK(any_line(ja, "(0.860, 0.576, 0.292)"));
 }
 
+// A run of two or more Latin letters: an English word (notation such as "y" or "I_p" is one
+// letter, or a letter and a subscript).
+bool has_english_word(const std::string& text) {
+    int run = 0;
+    for (const char c : text) {
+        run = ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z')) ? run + 1 : 0;
+        if (run >= 2) return true;
+    }
+    return false;
+}
+
+TEST_CASE("The step's heading in Japanese names the step in Japanese, as lesson show does",
+          "[app][player][panels]") {
+    Player p;
+    p.open_file(kTriangle);
+    const auto heading = [&](Language l) { return formula_panel_text(p, l).at(0).second; };
+    const std::string of = " / " + std::to_string(p.step_count() - 1) + " · ";
+    seek_by_text(p, "scanline 14");
+    const std::string k = "ステップ " + std::to_string(p.step_index());
+    CHECK(heading(Language::Japanese) == k + of + "走査線: 物体 0 の三角形 0 の走査線 y = 14");
+    CHECK(heading(Language::English) == "step " + std::to_string(p.step_index()) + of +
+                                            "scanline: scanline y = 14 of triangle 0 of object 0");
+    // ja+en: the Japanese first, the English after it.
+    CHECK_THAT(heading(Language::JapaneseEnglish),
+               Contains("物体 0 の三角形 0 の走査線 y = 14 (scanline y = 14 of triangle 0 of "
+                        "object 0)"));
+    // Every kind of step, in Japanese: no English word.
+    for (const char* at : {"object 0", "vertex 1", "triangle 0", "scanline 14", "pixel 20,14"}) {
+        seek_by_text(p, at);
+        INFO(at << ": " << heading(Language::Japanese));
+        CHECK_FALSE(has_english_word(heading(Language::Japanese)));
+    }
+    p.seek(1);  // a normal averaging
+    CHECK_FALSE(has_english_word(heading(Language::Japanese)));
+    // Presentation mode's own heading, as drawn in a headless frame in Japanese.
+    const testing::HeadlessImGui imgui(1024.0f, 768.0f);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.player.gpu = &gpu;
+    REQUIRE(open_in_player(s, kTriangle));
+    seek_by_text(*s.player.player, "scanline 14");
+    s.view.language = Language::Japanese;
+    apply_shortcut(s, Shortcut::Present);
+    const std::string text = testing::frame_text(s);
+    const std::string first = text.substr(0, text.find('\n'));
+    CHECK_THAT(first, Contains("走査線: 物体 0 の三角形 0 の走査線 y = 14"));
+    CHECK_FALSE(has_english_word(first));
+}
+
 TEST_CASE("The side views parse from their option names, and nothing else does", "[app][player]") {
     CHECK(parse_player_view("inspector") == PlayerView::Inspector);
     CHECK(parse_player_view("parameters") == PlayerView::Parameters);

@@ -8,6 +8,7 @@
 
 #include "player_ui.h"
 #include "shadelab/formula.h"
+#include "shadelab/step_name_text.h"
 
 namespace shadelab::app {
 
@@ -34,9 +35,12 @@ Text grain_text(Grain g) {
 
 std::string step_heading(const Player& p, Language lang) {
     const Step s = p.current();
+    const StepName n = p.current_name();
+    // The step's name in the heading's language (ja+en: both, the Japanese first).
+    const std::string name = pick(lang, to_string(n), to_string(n, Language::Japanese));
     return label(Text::StepLabel, lang) + " " + std::to_string(p.step_index()) + " / " +
            std::to_string(p.step_count() ? p.step_count() - 1 : 0) + " · " +
-           label(grain_text(s.kind), lang) + ": " + to_string(p.current_name());
+           label(grain_text(s.kind), lang) + ": " + name;
 }
 
 }  // namespace player_ui
