@@ -6,6 +6,8 @@ set(shadelab_app_shared
     src/app_keys.cpp
     src/app_launch.cpp
     src/app_menus.cpp
+    src/bookmark_panel.cpp
+    src/bookmarks.cpp
     src/explorer.cpp
     src/explorer_panel.cpp
     src/font_atlas.cpp
@@ -15,6 +17,7 @@ set(shadelab_app_shared
     src/layout_probe.cpp
     src/lesson_panel.cpp
     src/lesson_course.cpp
+    src/open_dialog.cpp
     src/text_log.cpp
     src/player.cpp
     src/player_canvas.cpp

@@ -2,7 +2,6 @@
 // (shadelab::InputError) is printed as "shadelab: place: message" with exit status 1.
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 #include <new>
 #include <string>
 #include <string_view>
@@ -14,14 +13,16 @@
 
 #include "commands.h"
 #include "shadelab/error.h"
+#include "shadelab/formats/project_files.h"
 
 namespace {
 
 // The lessons of this checkout from any directory: for render, bench, scene check and figure, an
 // input path "lessons/…" that does not exist in the working directory is read from the
-// source tree's lessons/ (so `shadelab render lessons/scenes/four_spheres.json …` works
-// anywhere, and `shadelab app --lesson lessons/…` too). Outputs (--out, -o, --trace,
-// --screenshot) are never redirected.
+// source tree's lessons/ (formats::resolve_input_path, the rule the app's File → Open also
+// follows; so `shadelab render lessons/scenes/four_spheres.json …` works anywhere, and
+// `shadelab app --lesson lessons/…` too). Outputs (--out, -o, --trace, --screenshot) are never
+// redirected.
 std::vector<std::string> with_lessons_found(int argc, char** argv) {
     std::vector<std::string> args(argv, argv + argc);
     if (argc < 2) return args;
@@ -29,17 +30,12 @@ std::vector<std::string> with_lessons_found(int argc, char** argv) {
     if (command != "render" && command != "bench" && command != "scene" && command != "lesson" &&
         command != "figure" && command != "pathtrace" && command != "app")
         return args;
-    namespace fs = std::filesystem;
-    const fs::path source = SHADELAB_SOURCE_DIR;
-    std::error_code ec;
     for (std::size_t i = 2; i < args.size(); ++i) {
         const std::string_view before = args[i - 1];
         if (before == "--out" || before == "-o" || before == "--trace" || before == "--image" ||
             before == "--local" || before == "--screenshot")
             continue;
-        if (args[i].rfind("lessons/", 0) != 0 || fs::exists(args[i], ec)) continue;
-        const fs::path found = source / args[i];
-        if (fs::is_regular_file(found, ec)) args[i] = found.string();
+        args[i] = shadelab::formats::resolve_input_path(args[i]);
     }
     return args;
 }

@@ -12,6 +12,7 @@ add_library(shadelab_formats
     src/read_file.cpp
     src/output_file.cpp
     src/input_files.cpp
+    src/project_files.cpp
     src/display_text.cpp
     src/json_reader.cpp
 )
@@ -21,3 +22,5 @@ target_include_directories(shadelab_formats PUBLIC include)
 target_link_libraries(shadelab_formats PUBLIC shadelab::algorithms nlohmann_json::nlohmann_json
                       PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB PkgConfig::ZSTD
                               shadelab_warnings)
+# project_files.cpp: the source tree's lessons/, for inputs given as "lessons/…" anywhere.
+target_compile_definitions(shadelab_formats PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

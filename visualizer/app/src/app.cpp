@@ -31,6 +31,8 @@ namespace {
 
 // The shortcut of a key press (none with Ctrl, Alt or the GUI key held).
 std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
+    if ((k.mod & KMOD_CTRL) && !(k.mod & (KMOD_ALT | KMOD_GUI)) && k.sym == SDLK_s)
+        return Shortcut::SaveBookmarks;
     if (k.mod & (KMOD_CTRL | KMOD_ALT | KMOD_GUI)) return std::nullopt;
     switch (k.sym) {
         case SDLK_l:
@@ -74,6 +76,12 @@ std::optional<Shortcut> shortcut_for(const SDL_Keysym& k) {
             return Shortcut::Escape;
         case SDLK_n:
             return Shortcut::NewNumbers;
+        case SDLK_b:
+            return Shortcut::Bookmark;
+        case SDLK_RIGHTBRACKET:
+            return Shortcut::NextBookmark;
+        case SDLK_LEFTBRACKET:
+            return Shortcut::PreviousBookmark;
         default:
             return std::nullopt;
     }
@@ -171,10 +179,11 @@ RunResult run_app(const RunOptions& o) {
                     k && (ev.key.repeat == 0 || run::repeats(*k)))
                     apply_shortcut(s, *k, any_popup_open());
             if (ev.type == SDL_DROPFILE && ev.drop.file) {  // a scene or trace dropped on us
-                open_in_player(s, ev.drop.file);
+                open_path(s, ev.drop.file);
                 SDL_free(ev.drop.file);
             }
         }
+        if (s.quit) may_quit(s);  // bookmarks not saved: not yet, the prompt asks (once)
         if (s.quit) break;
         // Full screen as the view asks (F11, Esc).
         const bool is_full = (SDL_GetWindowFlags(window) & SDL_WINDOW_FULLSCREEN_DESKTOP) ==

@@ -104,6 +104,17 @@ void apply_shortcut(AppState& s, Shortcut k, bool popup_open) {
             player_shortcut(s.player, int(k == Shortcut::PageForward ? Shortcut::StepForward
                                                                      : Shortcut::StepBack));
             break;
+        case Shortcut::Bookmark:
+            if (s.tab == Tab::Player) s.player.bookmark_popup = true;
+            break;
+        case Shortcut::NextBookmark:
+        case Shortcut::PreviousBookmark:
+            if (s.tab == Tab::Player)
+                jump_to_bookmark(s.player, k == Shortcut::NextBookmark ? 1 : -1);
+            break;
+        case Shortcut::SaveBookmarks:
+            if (s.player.bookmarks.unsaved) save_bookmarks(s.player);
+            break;
         case Shortcut::Present:
             s.view.present = !s.view.present;
             if (s.view.present) s.tab = Tab::Player;

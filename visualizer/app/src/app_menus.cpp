@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "player_ui.h"
 #include "shadelab/app/app.h"
 #include "shadelab/app/layout_probe.h"
 
@@ -51,6 +52,7 @@ void draw_main_menu(AppState& s) {
             s.player.open_dialog = true;
             s.tab = Tab::Player;  // the dialog is the player's: on the explorer it would not show
         }
+        player_ui::bookmark_menu_items(s, lang);
         ImGui::EndMenu();
     }
     probe_item("menu File");
@@ -209,6 +211,7 @@ void draw_frame(AppState& s, void (*before_window)()) {
     before();
     if (s.tab == Tab::Player && s.lesson.lesson && !present) draw_lesson(s);
     before();
+    if (s.tab == Tab::Player) player_ui::draw_bookmark_popups(s, effective_language(s));
     draw_shortcuts_window(s);
 }
 

@@ -153,6 +153,9 @@ std::optional<Shortcut> shortcut_for(const EmscriptenKeyboardEvent& e) {
     if (key == "d" || key == "D") return Shortcut::FirstDifference;
     if (key == "Escape") return Shortcut::Escape;
     if (key == "n" || key == "N") return Shortcut::NewNumbers;
+    if (key == "b" || key == "B") return Shortcut::Bookmark;
+    if (key == "]") return Shortcut::NextBookmark;
+    if (key == "[") return Shortcut::PreviousBookmark;
     return std::nullopt;
 }
 

@@ -24,6 +24,9 @@ Text grain_text(Grain g);
 // "step 12 / 99 · scanline: scanline y = 14 of triangle 0 of object 0"
 std::string step_heading(const Player& p, Language lang);
 
+// "» NAME" when the current step is bookmarked, else "" (bookmark_panel.cpp).
+std::string bookmark_heading(const PlayerUi& ui);
+
 // --- drawing helpers (player_widgets.cpp) ----------------------------------------------------
 // Text with a dark backing, so that it reads over any image; kept inside the clip rectangle.
 void tag(ImDrawList* dl, ImVec2 at, ImU32 colour, const std::string& text);
@@ -60,6 +63,12 @@ void draw_formula(PlayerUi& ui, Language lang, ImVec2 size, bool focus_only = fa
 void draw_algorithm(PlayerUi& ui, Language lang, ImVec2 size);
 // player_window.cpp: the side view `v` (under its tab).
 void draw_side_view(PlayerUi& ui, Language lang, PlayerView v);
+// open_dialog.cpp: File → Open's dialog (opened by PlayerUi::open_dialog).
+void draw_open_dialog(AppState& s, Language lang);
+// bookmark_panel.cpp: File's bookmark items (mark, next, previous, save, the list), and the
+// popups (a bookmark's name; save before quitting?), drawn over the player.
+void bookmark_menu_items(AppState& s, Language lang);
+void draw_bookmark_popups(AppState& s, Language lang);
 // presentation.cpp: the canvas and the current step's formula, large, over a thin timeline.
 void draw_presentation(AppState& s, Language lang);
 // player_side_views.cpp: the tabs beside the canvas, and the comparison in its place.

@@ -14,65 +14,6 @@ namespace shadelab::app {
 
 using namespace player_ui;  // the panels and their colours
 
-namespace {
-
-void draw_open_dialog(AppState& s, Language lang) {
-    PlayerUi& ui = s.player;
-    if (ui.open_dialog) {
-        ImGui::OpenPopup("###open");
-        ui.open_dialog = false;
-        if (ui.dialog_dir.empty()) {
-            std::error_code ec;
-            ui.dialog_dir = std::filesystem::current_path(ec).string();
-        }
-    }
-    ImGui::SetNextWindowSize(ImVec2(40.0f * ImGui::GetFontSize(), 24.0f * ImGui::GetFontSize()),
-                             ImGuiCond_Appearing);
-    if (!ImGui::BeginPopupModal((label(Text::OpenTitle, lang) + "###open").c_str())) return;
-    ImGui::TextUnformatted(ui.dialog_dir.c_str());
-    ImGui::SetNextItemWidth(-8.0f * ImGui::GetFontSize());
-    const bool enter = ImGui::InputText("###path", ui.path_field.data(), ui.path_field.size(),
-                                        ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::SameLine();
-    bool open = ImGui::Button((label(Text::MenuOpen, lang) + "###openbtn").c_str()) || enter;
-    ImGui::SameLine();
-    if (ImGui::Button((label(Text::Cancel, lang) + "###cancel").c_str()))
-        ImGui::CloseCurrentPopup();
-    ImGui::BeginChild("files", ImVec2(0, 0), true);
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    std::vector<fs::directory_entry> entries;
-    for (const auto& e : fs::directory_iterator(ui.dialog_dir, ec)) entries.push_back(e);
-    std::sort(entries.begin(), entries.end(),
-              [](const auto& a, const auto& b) { return a.path() < b.path(); });
-    if (ImGui::Selectable("..")) ui.dialog_dir = fs::path(ui.dialog_dir).parent_path().string();
-    for (const auto& e : entries) {
-        const std::string name = e.path().filename().string();
-        std::error_code ec2;
-        const bool dir = e.is_directory(ec2);
-        const std::string ext = e.path().extension().string();
-        if (!dir && ext != ".json" && ext != ".sltrace") continue;
-        if (ImGui::Selectable((dir ? name + "/" : name).c_str(), false,
-                              ImGuiSelectableFlags_DontClosePopups)) {
-            if (dir) {
-                ui.dialog_dir = e.path().string();
-            } else {
-                std::snprintf(ui.path_field.data(), ui.path_field.size(), "%s",
-                              e.path().string().c_str());
-                open = true;
-            }
-        }
-    }
-    ImGui::EndChild();
-    if (open && ui.path_field[0]) {
-        open_in_player(s, ui.path_field.data());
-        ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-}
-
-}  // namespace
-
 // --- [SECTION] the window ------------------------------------------------------------------
 bool open_in_player(AppState& s, const std::string& file) {
     try {
@@ -84,6 +25,7 @@ bool open_in_player(AppState& s, const std::string& file) {
         s.player.zoom = 0.0f;
         s.player.pan_x = s.player.pan_y = -1.0f;
         s.tab = Tab::Player;
+        open_bookmarks_of(s.player, file);
         return true;
     } catch (const std::exception& e) {  // InputError, or no memory for a huge trace
         s.player.message = e.what();

@@ -18,7 +18,10 @@ void draw_presentation(AppState& s, Language view_lang) {
     const std::string leave = "\u00d7###leave";
     const float leave_w = ImGui::CalcTextSize("\u00d7").x + 2.0f * st.FramePadding.x;
     ImGui::PushTextWrapPos(ImGui::GetContentRegionMax().x - leave_w - st.ItemSpacing.x);
-    ImGui::TextColored(kHighlight, "%s", step_heading(p, lang).c_str());
+    const std::string mark = bookmark_heading(ui);
+    ImGui::TextColored(
+        kHighlight, "%s",
+        (mark.empty() ? step_heading(p, lang) : mark + " · " + step_heading(p, lang)).c_str());
     ImGui::PopTextWrapPos();
     probe_item("presentation heading");
     ImGui::SameLine(ImGui::GetContentRegionMax().x - leave_w);

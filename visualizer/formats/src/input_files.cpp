@@ -52,6 +52,15 @@ void refuse_overwriting_input(const std::filesystem::path& output, const std::st
                                  "'), expected another file name: the output would replace it");
 }
 
+void forget_input(const std::filesystem::path& file) {
+    struct stat st {};
+    if (file.empty() || ::stat(file.c_str(), &st) != 0) return;
+    Inputs& in = inputs();
+    const std::lock_guard<std::mutex> lock(in.mutex);
+    std::erase_if(in.files,
+                  [&](const Input& i) { return i.device == st.st_dev && i.inode == st.st_ino; });
+}
+
 void forget_inputs() {
     Inputs& in = inputs();
     const std::lock_guard<std::mutex> lock(in.mutex);

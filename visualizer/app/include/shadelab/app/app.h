@@ -3,6 +3,7 @@
 // (explorer.h, labels.h, formula.h) that tests call without a window.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -47,6 +48,8 @@ struct AppState {
     bool fonts_dirty = false;   // font_scale changed: rebuild the atlas before the next frame
     bool close_popups = false;  // Esc: close the open menu or popup in the next frame
     bool quit = false;
+    // Quitting with bookmarks not saved asks once (may_quit); the prompt opens next frame.
+    bool quit_asked = false, ask_save_bookmarks = false;
     // What the platform adds to the menu bar after Help (the page's links); empty on the
     // desktop.
     std::function<void(AppState&, Language)> platform_menu;
@@ -77,12 +80,16 @@ enum class Shortcut {
     CoarserBack,
     First,
     Last,
-    NewNumbers,       // the lesson panel's random question, posed again with new numbers
-    FirstDifference,  // side by side: both sides to the first difference
-    Present,          // presentation mode on / off
-    ZoomToStep,       // the canvas frames the current triangle or scanline; again: fit
-    PageForward,      // Page Down / Up (a clicker): the next / previous step; with a lesson
-    PageBack,         // open and not presenting, the lesson panel's (it reads those keys)
+    NewNumbers,        // the lesson panel's random question, posed again with new numbers
+    FirstDifference,   // side by side: both sides to the first difference
+    Present,           // presentation mode on / off
+    ZoomToStep,        // the canvas frames the current triangle or scanline; again: fit
+    PageForward,       // Page Down / Up (a clicker): the next / previous step; with a lesson
+    PageBack,          // open and not presenting, the lesson panel's (it reads those keys)
+    Bookmark,          // B: bookmark the current step (a popup asks its name)
+    NextBookmark,      // ]: the next bookmark's step
+    PreviousBookmark,  // [: the previous bookmark's step
+    SaveBookmarks,     // Ctrl+S: the bookmarks written beside the opened file
 };
 struct ShortcutInfo {
     Shortcut shortcut;
@@ -107,6 +114,9 @@ inline constexpr ShortcutInfo kShortcuts[] = {
     {Shortcut::FirstDifference, "D", Text::KeyFirstDifference},
     {Shortcut::Present, "P", Text::KeyPresent},
     {Shortcut::ZoomToStep, "Z", Text::KeyZoomStep},
+    {Shortcut::Bookmark, "B", Text::KeyBookmark},
+    {Shortcut::NextBookmark, "] / [", Text::KeyBookmarkJump},
+    {Shortcut::SaveBookmarks, "Ctrl+S", Text::SaveBookmarks},
 };
 // Escape with `popup_open` telling whether a menu or popup is open (ImGui's popup stack);
 // other shortcuts ignore it.
@@ -139,6 +149,13 @@ void draw_frame(AppState& s, void (*before_window)() = nullptr);
 // Opens a scene or trace in the player and shows its tab; a bad file leaves the player as it
 // was, with the message in the window (and on stderr). Returns whether it opened.
 bool open_in_player(AppState& s, const std::string& file);
+// Opens what File → Open or a drop names: `typed` resolved as the command line resolves its
+// inputs (formats::resolve_input_path: "lessons/…" from any working directory), a lesson
+// file as a lesson (its panel beside the player), else a scene or trace (closing the lesson
+// open, if any). A failure is as for open_in_player. Returns whether it opened.
+bool open_path(AppState& s, const std::string& typed);
+// Whether `file` starts as a lesson file does ({ … "shadelab_lesson" … }).
+bool is_lesson_file(const std::filesystem::path& file);
 // Opens two traces (or scenes) side by side: `reference` in the player and `student` beside
 // it, stepping together (side_by_side.h). A file that does not open, or two of different
 // sizes: the message in the window (and on stderr), and what did open is shown alone.
@@ -147,6 +164,17 @@ bool open_in_player(AppState& s, const std::string& file);
 bool open_side_by_side(AppState& s, const std::string& reference, const std::string& student,
                        const std::string& reference_label = "",
                        const std::string& student_label = "");
+// --- Bookmarks (bookmark_panel.cpp; the file and the list are bookmarks.h's) ---------------
+// To the next (dir > 0) or previous bookmark of the current step; none: stays.
+void jump_to_bookmark(PlayerUi& ui, int dir);
+// Writes the bookmarks beside the opened file; a failure goes to the window's message.
+bool save_bookmarks(PlayerUi& ui);
+// The bookmarks kept for `opened` (just opened in ui's player); a bad file: none, and why in
+// the window's message.
+void open_bookmarks_of(PlayerUi& ui, const std::filesystem::path& opened);
+// Call when s.quit is set: false (and quit cleared) the first time bookmarks are not saved,
+// after opening the prompt that asks whether to save them; else true.
+bool may_quit(AppState& s);
 // Play: advances by speed × dt steps of the chosen grain.
 void advance_player(AppState& s, double dt_seconds);
 

@@ -166,6 +166,7 @@ DerivationOptions derivation_options(Language l);
     X(TracedIn, "トレース時間", "traced in")                                                                                       \
     X(OpenTitle, "ファイルを開く（シーン .json / トレース .sltrace）",                                                             \
       "Open a file (scene .json / trace .sltrace)")                                                                                \
+    X(OpenLessons, "レッスン", "Lessons")                                                                                          \
     X(Cancel, "キャンセル", "cancel")                                                                                              \
     X(TruncatedTrace, "このトレースは max_bytes で打ち切られている（一部のみ）",                                                   \
       "this trace was cut at max_bytes (partial)")                                                                                 \
@@ -184,6 +185,17 @@ DerivationOptions derivation_options(Language l);
     X(KeyPage, "次 / 前のステップ (クリッカー)", "next / previous step (a clicker)")                                               \
     X(KeyZoomStep, "現在の三角形・走査線を拡大 / 全体表示",                                                                        \
       "zoom to the current triangle or scanline / fit")                                                                            \
+    X(KeyBookmark, "このステップにしおりを付ける", "bookmark this step")                                                           \
+    X(KeyBookmarkJump, "次 / 前のしおりへ", "next / previous bookmark")                                                            \
+    X(NextBookmark, "次のしおり", "next bookmark")                                                                                 \
+    X(PreviousBookmark, "前のしおり", "previous bookmark")                                                                         \
+    X(SaveBookmarks, "しおりを保存", "save the bookmarks")                                                                         \
+    X(Mark, "付ける", "mark")                                                                                                      \
+    X(BookmarksNeedFile, "しおりはファイルから開いたシーンかトレースに付けられる",                                                 \
+      "bookmarks are kept beside a scene or trace opened from a file")                                                             \
+    X(UnsavedBookmarks, "保存していないしおりがある:", "bookmarks not saved:")                                                     \
+    X(SaveAndQuit, "保存して終了", "save and quit")                                                                                \
+    X(QuitWithoutSaving, "保存せずに終了", "quit without saving")                                                                  \
     X(EarlierLines, "前の行", "earlier lines")                                                                                     \
     X(FontMissing, "日本語のフォントが見つからないため英語のみ表示（fonts-ipaexfont-gothic）",                                     \
       "No font with Japanese glyphs was found (install fonts-ipaexfont-gothic); "                                                  \

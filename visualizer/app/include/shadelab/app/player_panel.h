@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shadelab/app/bookmarks.h"
 #include "shadelab/app/explorer.h"
 #include "shadelab/app/gpu.h"
 #include "shadelab/app/labels.h"
@@ -74,11 +75,17 @@ struct PlayerUi {
     float orbit_yaw = 0.6f, orbit_pitch = 0.7f;  // the normal view: about N_v, elevation
     int jump_triangle = 0, jump_y = 0, jump_x = 0, jump_py = 0;
     bool open_dialog = false;
-    std::string dialog_dir;
+    std::string dialog_dir;  // the folder listed (empty: the project's lessons/scenes)
+    std::vector<std::pair<std::string, std::string>> dialog_lessons;  // (file, title)
+    std::string dialog_message;  // why the last path typed or chosen did not open
     std::array<char, 1024> path_field{};
     std::array<int, 2> size_field{};  // the image-size field, set from the trace when it changes
     std::uint64_t size_generation = ~0ull;
     std::shared_ptr<Comparison> comparison;
+    // The lecture's bookmarks of the file open (bookmarks.h); B asks a name in a popup.
+    BookmarkList bookmarks;
+    bool bookmark_popup = false;  // open the naming popup in the next frame
+    std::array<char, 256> bookmark_name{};
     // Caches: the canvas texture and the formula text, remade when the step changes.
     CanvasCache canvas;
     std::uint64_t formula_k = ~0ull, formula_generation = ~0ull;

@@ -20,6 +20,9 @@ void note_input(const std::filesystem::path& file, const std::string& what);
 // name: the output would replace it". A device or a FIFO (/dev/null) is written, not replaced,
 // and never refused.
 void refuse_overwriting_input(const std::filesystem::path& output, const std::string& option);
+// Forgets `file` as read (a file a command reads and then writes again on purpose: the
+// player's bookmarks); the other files noted stay.
+void forget_input(const std::filesystem::path& file);
 // Forgets every file noted (a test's own run).
 void forget_inputs();
 

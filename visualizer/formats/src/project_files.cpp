@@ -1,0 +1,31 @@
+// The project's own files from any working directory (project_files.h).
+#include "shadelab/formats/project_files.h"
+
+namespace shadelab::formats {
+
+namespace fs = std::filesystem;
+
+const fs::path& project_dir() {
+    static const fs::path dir = SHADELAB_SOURCE_DIR;
+    return dir;
+}
+
+std::string resolve_input_path(const std::string& given, const fs::path& project) {
+    std::error_code ec;
+    if (given.rfind("lessons/", 0) != 0 || fs::exists(given, ec)) return given;
+    const fs::path found = project / given;
+    return fs::is_regular_file(found, ec) ? found.string() : given;
+}
+
+std::string resolve_input_path(const std::string& given) {
+    return resolve_input_path(given, project_dir());
+}
+
+fs::path lessons_folder(const std::string& name) {
+    const fs::path here = fs::path("lessons") / name;
+    std::error_code ec;
+    if (fs::is_directory(here, ec)) return fs::absolute(here, ec);
+    return project_dir() / "lessons" / name;
+}
+
+}  // namespace shadelab::formats
