@@ -165,3 +165,59 @@ TEST_CASE("Presentation mode: nothing cut from 1024 × 768 to 4K at font scales 
     // Esc leaves it (before quitting), Page Down is the next step.
     CHECK(escape_action(s, false) == EscapeAction::LeavePresentation);
 }
+
+TEST_CASE("Canvas labels at zoom 1, 2, 4 and 8: apart and on the canvas, two scenes",
+          "[app][player][layout][labels][imgui]") {
+    const testing::HeadlessImGui imgui(1600.0f, 1000.0f);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.player.gpu = &gpu;
+    const struct {
+        const char* scene;
+        int x, y;  // the pixel step, and its scanline
+    } cases[] = {{"lessons/scenes/single_triangle.json", 20, 14},
+                 {"lessons/scenes/four_spheres.json", 300, 380}};
+    // The normal window, and presentation mode at a projector's size and text.
+    const struct {
+        bool present;
+        float w, h, scale;
+    } windows[] = {{false, 1600, 1000, 1.0f}, {true, 1024, 768, 1.5f}};
+    for (const auto& c : cases) {
+        REQUIRE(open_in_player(s, (kSource / c.scene).string()));
+        for (const auto& win : windows) {
+            fonts_at(s, win.scale);
+            s.view.present = win.present;
+            for (const char* grain : {"pixel", "scanline"}) {
+                const std::string pixel =
+                    "pixel " + std::to_string(c.x) + "," + std::to_string(c.y);
+                const std::string at = std::string(grain) + " of " + pixel;
+                seek_by_text(*s.player.player, pixel);
+                if (std::string(grain) == "scanline")  // the pixel's own scanline
+                    REQUIRE(s.player.player->step(Grain::Scanline, -1));
+                for (float zoom : {1.0f, 2.0f, 4.0f, 8.0f}) {
+                    s.player.zoom = zoom;  // canvas pixels per image pixel, centred on P
+                    s.player.pan_x = float(c.x) + 0.5f;
+                    s.player.pan_y = float(c.y) + 0.5f;
+                    frames_at(s, win.w, win.h);
+                    const LayoutProbe& p = layout_probe();
+                    INFO(c.scene << " at " << at << ", zoom " << zoom
+                                 << (win.present ? ", presenting" : "") << ": " << p.labels.size()
+                                 << " labels");
+                    // At least P (at a pixel), y_p, a and b: the labels whose points are on
+                    // the canvas (zoomed in, a vertex may be off it).
+                    CHECK(p.labels.size() >= (std::string(grain) == "pixel" ? 4u : 3u));
+                    for (std::size_t i = 0; i < p.labels.size(); ++i) {
+                        const ProbedLabel& a = p.labels[i];
+                        if (!inside(a.rect, a.canvas))
+                            FAIL_CHECK("label \"" << a.text << "\" " << str(a.rect)
+                                                  << " leaves the canvas " << str(a.canvas));
+                        for (std::size_t j = i + 1; j < p.labels.size(); ++j)
+                            if (overlap(a.rect, p.labels[j].rect))
+                                FAIL_CHECK("labels \"" << a.text << "\" and \"" << p.labels[j].text
+                                                       << "\" overlap");
+                    }
+                }
+            }
+        }
+    }
+}

@@ -20,6 +20,7 @@
 
 #include "app/support/headless.h"
 #include "shadelab/app/app.h"
+#include "shadelab/app/layout_probe.h"
 #include "shadelab/app/screenshot.h"
 #include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
@@ -124,6 +125,76 @@ TEST_CASE("The step's heading in Japanese names the step in Japanese, as lesson 
     const std::string first = text.substr(0, text.find('\n'));
     CHECK_THAT(first, Contains("走査線: 物体 0 の三角形 0 の走査線 y = 14"));
     CHECK_FALSE(has_english_word(first));
+}
+
+// A line without its indentation.
+std::string trimmed(const std::string& line) {
+    const std::size_t start = line.find_first_not_of(' ');
+    return start == std::string::npos ? "" : line.substr(start);
+}
+
+TEST_CASE("The formula panel opens at the step's own line: I_p, x_a, N_v",
+          "[app][player][panels]") {
+    const struct {
+        const char* scene;
+        const char* at;  // a --seek text, or "normal" for the first normal averaging
+        const char* opens;
+    } cases[] = {{"single_triangle", "pixel 20,14", "I_p = "},
+                 {"single_triangle", "scanline 14", "x_a = x_1 (y_p"},
+                 {"four_spheres", "pixel 300,380", "I_p = "},
+                 {"four_spheres", "scanline of pixel 300,380", "x_a = x_1 (y_p"},
+                 {"four_spheres", "normal", "N_v = "}};
+    for (const auto& c : cases)
+        for (Language lang : {Language::English, Language::Japanese}) {
+            Player p;
+            p.open_file(kSource / "lessons/scenes" / (std::string(c.scene) + ".json"));
+            if (std::string(c.at) == "normal") {
+                p.seek(0);
+                REQUIRE(p.step(Grain::Normal, 1));
+            } else if (std::string(c.at).rfind("scanline of ", 0) == 0) {
+                seek_by_text(p, std::string(c.at).substr(12));
+                REQUIRE(p.step(Grain::Scanline, -1));  // the pixel's own scanline
+            } else {
+                seek_by_text(p, c.at);
+            }
+            const auto lines = formula_panel_text(p, lang);
+            const std::size_t focus = formula_focus_line(p, lang);
+            INFO(c.scene << " at " << c.at << ", " << to_string(lang));
+            REQUIRE(focus >= 1);  // 0 is the heading; the lines before it are folded
+            REQUIRE(focus < lines.size());
+            CHECK_THAT(trimmed(lines[focus].second), Catch::Matchers::StartsWith(c.opens));
+            CHECK(lines[focus].first);               // a formula's line
+            for (std::size_t i = 1; i < focus; ++i)  // the first of its kind
+                CHECK_THAT(trimmed(lines[i].second), !Catch::Matchers::StartsWith(c.opens));
+        }
+    // Drawn (the normal window and presentation mode): the step's own line is in view as the
+    // panel opens, right under its heading, the step's name and the fold.
+    const testing::HeadlessImGui imgui(1600.0f, 1000.0f);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.player.gpu = &gpu;
+    s.view.language = Language::English;
+    REQUIRE(open_in_player(s, kTriangle));
+    seek_by_text(*s.player.player, "pixel 20,14");
+    layout_probe().enabled = true;
+    for (bool present : {false, true}) {
+        s.view.present = present;
+        for (int i = 0; i < 2; ++i) {
+            layout_probe().clear();
+            testing::headless_frame(s);
+        }
+        INFO((present ? "presenting" : "the window"));
+        const ProbedControl* focus = nullptr;
+        for (const ProbedControl& c : layout_probe().controls)
+            if (c.id == "formula focus line") focus = &c;
+        REQUIRE(focus);
+        const float line = ImGui::GetTextLineHeightWithSpacing();
+        CHECK(focus->rect.y0 >= focus->visible.y0);
+        // Heading, separator, step name (two rows at most), fold: at most 6 lines down.
+        CHECK(focus->rect.y0 <= focus->visible.y0 + 6.0f * line);
+        CHECK(focus->rect.y1 <= focus->visible.y1);
+    }
+    layout_probe().enabled = false;
 }
 
 TEST_CASE("The side views parse from their option names, and nothing else does", "[app][player]") {

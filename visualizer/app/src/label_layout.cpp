@@ -1,5 +1,6 @@
 // The canvas labels' places (label_layout.h): the four places beside the point first, then
-// the free place nearest to it on a grid over the canvas.
+// the free place nearest to it on a grid over the canvas; with the image given, the cheapest
+// of them all, covering the image counted as distance.
 #include "shadelab/app/label_layout.h"
 
 #include <algorithm>
@@ -16,6 +17,12 @@ bool overlap(const LabelBox& a, const LabelBox& b) {
 bool inside(const LabelBox& b, const LabelBox& area) {
     return b.x0 >= area.x0 && b.y0 >= area.y0 && b.x1 <= area.x1 && b.y1 <= area.y1;
 }
+float covered(const LabelBox& b, const LabelBox* image) {
+    if (!image) return 0.0f;
+    const float w = std::min(b.x1, image->x1) - std::max(b.x0, image->x0);
+    const float h = std::min(b.y1, image->y1) - std::max(b.y0, image->y0);
+    return w > 0.0f && h > 0.0f ? w * h : 0.0f;
+}
 float distance_to(const LabelBox& b, float x, float y) {
     float nx = 0, ny = 0;
     nearest_on_box(b, x, y, nx, ny);
@@ -30,7 +37,7 @@ void nearest_on_box(const LabelBox& b, float x, float y, float& out_x, float& ou
 }
 
 std::vector<LabelPlace> place_labels(const std::vector<LabelRequest>& labels, LabelBox area,
-                                     float gap) {
+                                     float gap, const LabelBox* image) {
     std::vector<LabelPlace> out(labels.size());
     std::vector<LabelBox> taken;
     // Every point a label names, kept clear of the other labels (a small square about it).
@@ -54,30 +61,37 @@ std::vector<LabelPlace> place_labels(const std::vector<LabelRequest>& labels, La
         const LabelBox beside[4] = {box_at(ax + gap, ay - gap - l.h), box_at(ax + gap, ay + gap),
                                     box_at(ax - gap - l.w, ay - gap - l.h),
                                     box_at(ax - gap - l.w, ay + gap)};
+        // Covering the image costs its width covered, as if the label were that much further.
+        const auto image_cost = [&](const LabelBox& b) { return covered(b, image) / l.h; };
         bool done = false;
-        for (int k = 0; k < 4 && !done; ++k) {
+        float best = std::numeric_limits<float>::max();
+        for (int k = 0; k < 4; ++k) {
             const LabelBox& b = beside[(l.prefer + k) % 4];
-            if (free(b)) {
-                out[i] = {b, false, true};
-                done = true;
-            }
+            const float cost = image_cost(b);
+            if (cost >= best || !free(b)) continue;
+            best = cost;
+            out[i] = {b, false, true, covered(b, image)};
+            done = true;
+            if (cost == 0.0f) break;  // the preferred side that covers nothing
         }
-        // Else the free place nearest the point, on a grid a fraction of the label's size.
-        if (!done) {
+        // Else (or, with the image, when that is cheaper) the free place nearest the point, on
+        // a grid a fraction of the label's size, clear of its own point too.
+        if (!done || best > 0.0f) {
+            const LabelBox own = points[i];
             const float step_x = std::max(l.w / 8.0f, 4.0f), step_y = std::max(l.h / 4.0f, 3.0f);
-            float best = std::numeric_limits<float>::max();
             for (float y = area.y0; y + l.h <= area.y1; y += step_y)
                 for (float x = area.x0; x + l.w <= area.x1; x += step_x) {
                     const LabelBox b = box_at(x, y);
                     const float d = distance_to(b, ax, ay);
-                    if (d >= best || !free(b)) continue;
-                    best = d;
-                    out[i] = {b, true, true};
+                    if (d >= best) continue;
+                    const float cost = d + image_cost(b);
+                    if (cost >= best || overlap(b, own) || !free(b)) continue;
+                    best = cost;
+                    out[i] = {b, d > 1.5f * gap, true, covered(b, image)};
                     done = true;
                 }
-            if (done && best <= 1.5f * gap) out[i].leader = false;  // as good as beside it
         }
-        if (!done) out[i] = {beside[l.prefer % 4], false, false};
+        if (!done) out[i] = {beside[l.prefer % 4], false, false, 0.0f};
         taken.push_back(out[i].box);
     }
     return out;

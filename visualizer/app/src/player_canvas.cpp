@@ -115,9 +115,12 @@ struct CanvasLabel {
 };
 
 // The labels placed apart inside the canvas (`origin`, `size`): at the panel's text size when
-// they fit, else smaller; a leader line to each that had to move away from its point.
+// they fit, else smaller; a leader line to each that had to move away from its point. When
+// the image (`image`, on screen) leaves room on the canvas, the labels keep off it where they
+// can, in text down to 0.7 of the panel's size if that uncovers it (presentation mode's
+// half-width canvas, a small image in a large panel).
 void draw_labels(ImDrawList* dl, const std::vector<CanvasLabel>& all, ImVec2 origin, ImVec2 size,
-                 float canvas_h, float fs) {
+                 float canvas_h, float fs, LabelBox image) {
     if (all.empty() || size.x < 8.0f || size.y < 8.0f) return;
     const LabelBox area{origin.x + 2.0f, origin.y + 2.0f, origin.x + size.x - 2.0f,
                         origin.y + size.y - 2.0f};
@@ -129,9 +132,15 @@ void draw_labels(ImDrawList* dl, const std::vector<CanvasLabel>& all, ImVec2 ori
         if (l.point.x >= area.x0 && l.point.x <= area.x1 && l.point.y >= area.y0 &&
             l.point.y <= origin.y + canvas_h)
             labels.push_back(l);
-    std::vector<std::string> texts(labels.size());
-    std::vector<LabelPlace> places;
-    float px = fs;
+    image = {std::max(image.x0, area.x0), std::max(image.y0, area.y0), std::min(image.x1, area.x1),
+             std::min(image.y1, area.y1)};
+    const float area_size = (area.x1 - area.x0) * (area.y1 - area.y0);
+    const float image_size =
+        std::max(image.x1 - image.x0, 0.0f) * std::max(image.y1 - image.y0, 0.0f);
+    const bool room = area_size - image_size >= 0.15f * area_size;  // else covering is no choice
+    std::vector<std::string> texts(labels.size()), best_texts;
+    std::vector<LabelPlace> places, best;
+    float px = fs, best_px = fs, best_cover = FLT_MAX;
     for (int attempt = 0; attempt < 10; ++attempt, px = std::max(px * 0.85f, 9.0f)) {
         std::vector<LabelRequest> req;
         for (std::size_t i = 0; i < labels.size(); ++i) {
@@ -146,10 +155,18 @@ void draw_labels(ImDrawList* dl, const std::vector<CanvasLabel>& all, ImVec2 ori
             const ImVec2 ts = font->CalcTextSizeA(px, FLT_MAX, 0.0f, texts[i].c_str());
             req.push_back({l.point.x, l.point.y, ts.x + 4.0f, ts.y + 2.0f, l.prefer});
         }
-        places = place_labels(req, area, 6.0f);
-        if (std::all_of(places.begin(), places.end(), [](const LabelPlace& p) { return p.placed; }))
-            break;
+        places = place_labels(req, area, 6.0f, room ? &image : nullptr);
+        if (!std::all_of(places.begin(), places.end(),
+                         [](const LabelPlace& p) { return p.placed; }))
+            continue;
+        float cover = 0.0f;
+        for (const LabelPlace& p : places) cover += p.covers;
+        if (cover < best_cover) {
+            best_cover = cover, best = places, best_texts = texts, best_px = px;
+        }
+        if (cover <= 0.02f * image_size || px * 0.85f < 0.7f * fs) break;
     }
+    if (!best.empty()) places = best, texts = best_texts, px = best_px;
     LayoutProbe& probe = layout_probe();
     for (std::size_t i = 0; i < labels.size(); ++i) {
         const LabelBox& b = places[i].box;
@@ -392,7 +409,9 @@ void draw_canvas_of(PlayerUi& ui, Player& p, CanvasCache& cache,
     const bool hint_fits =
         ImGui::CalcTextSize((hint + "  " + zoom_text).c_str()).x + 8.0f <= avail.x;
     const float hint_h = ImGui::GetTextLineHeight() + 6.0f;
-    draw_labels(dl, labels, origin, ImVec2(avail.x, avail.y - hint_h), avail.y, fs);
+    const ImVec2 image0 = S(0, 0), image1 = S(w, h);
+    draw_labels(dl, labels, origin, ImVec2(avail.x, avail.y - hint_h), avail.y, fs,
+                LabelBox{image0.x, image0.y, image1.x, image1.y});
     if (ui.inspect_x >= 0)
         dl->AddRect(S(float(ui.inspect_x), float(ui.inspect_y)),
                     S(ui.inspect_x + 1.0f, ui.inspect_y + 1.0f), kInspect, 0.0f, 0, 2.0f);

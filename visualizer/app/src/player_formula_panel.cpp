@@ -4,6 +4,7 @@
 #include <string>
 
 #include "player_ui.h"
+#include "shadelab/app/layout_probe.h"
 #include "shadelab/formula.h"
 
 namespace shadelab::app::player_ui {
@@ -37,7 +38,10 @@ void draw_formula(PlayerUi& ui, Language lang, ImVec2 size, bool focus_only) {
             ImGui::TreePop();
         }
     }
-    for (std::size_t i = std::max<std::size_t>(focus, 1); i < ui.formula_text.size(); ++i) line(i);
+    for (std::size_t i = std::max<std::size_t>(focus, 1); i < ui.formula_text.size(); ++i) {
+        line(i);
+        if (i == focus) probe_item("formula focus line");  // where the panel opens (tests)
+    }
     ImGui::EndChild();
 }
 

@@ -1,7 +1,9 @@
 // Where the canvas's labels go, without a window: each label wants a place beside its point
 // (the vertex, a, b, P) and may not overlap another label, cover another label's point or
 // leave the canvas. A label that cannot sit beside its point moves to the nearest free place
-// and gets a leader line back to it. Screen pixels, y down.
+// and gets a leader line back to it. Given the image's place on the canvas, a label keeps off
+// the image when there is room beside it: covering the image costs as much as moving that much
+// further away. Screen pixels, y down.
 #pragma once
 
 #include <vector>
@@ -23,11 +25,14 @@ struct LabelPlace {
     LabelBox box;
     bool leader = false;  // moved away from its point: draw a line back to it
     bool placed = false;  // false: no free place (the caller shrinks the text and tries again)
+    float covers = 0;     // the area of the image it covers (square pixels)
 };
 
 // Places the labels in order (earlier ones first choose), each at least `gap` from its point.
+// `image` (may be null): the image's box; a place costs its distance from the point plus the
+// width of image it covers (its covered area over its height), and the cheapest free one wins.
 std::vector<LabelPlace> place_labels(const std::vector<LabelRequest>& labels, LabelBox area,
-                                     float gap);
+                                     float gap, const LabelBox* image = nullptr);
 
 // The point on `b` nearest to (x, y): where a leader line meets the label.
 void nearest_on_box(const LabelBox& b, float x, float y, float& out_x, float& out_y);
