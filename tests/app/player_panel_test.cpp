@@ -100,10 +100,10 @@ TEST_CASE("The step's heading in Japanese names the step in Japanese, as lesson 
     CHECK(heading(Language::Japanese) == k + of + "走査線: 物体 0 の三角形 0 の走査線 y = 14");
     CHECK(heading(Language::English) == "step " + std::to_string(p.step_index()) + of +
                                             "scanline: scanline y = 14 of triangle 0 of object 0");
-    // ja+en: the Japanese first, the English after it.
-    CHECK_THAT(heading(Language::JapaneseEnglish),
-               Contains("物体 0 の三角形 0 の走査線 y = 14 (scanline y = 14 of triangle 0 of "
-                        "object 0)"));
+    // ja+en: the grain in both languages, the name (which has room for one) in Japanese.
+    CHECK(heading(Language::JapaneseEnglish) ==
+          "ステップ (step) " + std::to_string(p.step_index()) + of +
+              "走査線 (scanline): 物体 0 の三角形 0 の走査線 y = 14");
     // Every kind of step, in Japanese: no English word.
     for (const char* at : {"object 0", "vertex 1", "triangle 0", "scanline 14", "pixel 20,14"}) {
         seek_by_text(p, at);

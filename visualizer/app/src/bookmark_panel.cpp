@@ -2,6 +2,7 @@
 // step and asks its name in a small popup (the step's name by default), ] and [ jump to the
 // next and previous bookmark, Ctrl+S (or File → Save bookmarks) writes them beside the opened
 // file, and quitting with bookmarks not saved asks once whether to save them.
+#include <algorithm>
 #include <cstdio>
 
 #include "player_ui.h"
@@ -137,27 +138,44 @@ void draw_bookmark_popups(AppState& s, Language lang) {
                             ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal((label(Text::SaveBookmarks, lang) + "###save_bookmarks").c_str(),
                                nullptr, flags)) {
-        ImGui::PushTextWrapPos(30.0f * ImGui::GetFontSize());
+        ImGui::PushTextWrapPos(
+            std::min(30.0f * ImGui::GetFontSize(), ImGui::GetMainViewport()->WorkSize.x * 0.8f));
         ImGui::TextWrapped("%s %s", label(Text::UnsavedBookmarks, lang).c_str(),
                            ui.bookmarks.file.string().c_str());
         ImGui::PopTextWrapPos();
-        if (ImGui::Button((label(Text::SaveAndQuit, lang) + "###save_quit").c_str())) {
+        // The three answers on one row when they fit in the window, else one under another.
+        const std::string answers[3] = {label(Text::SaveAndQuit, lang),
+                                        label(Text::QuitWithoutSaving, lang),
+                                        label(Text::Cancel, lang)};
+        const ImGuiStyle& st = ImGui::GetStyle();
+        float row = 0.0f;
+        for (const std::string& a : answers)
+            row += ImGui::CalcTextSize(a.c_str()).x + 2.0f * st.FramePadding.x + st.ItemSpacing.x;
+        const bool one_row = row + 2.0f * st.WindowPadding.x <=
+                             ImGui::GetMainViewport()->WorkSize.x - 2.0f * ImGui::GetFontSize();
+        const auto next = [&] {
+            if (one_row) ImGui::SameLine();
+        };
+        if (ImGui::Button((answers[0] + "###save_quit").c_str())) {
             if (save_bookmarks(ui))
                 s.quit = true;
             else
                 s.quit_asked = false;  // not saved (the message says why): ask again
             ImGui::CloseCurrentPopup();
         }
-        ImGui::SameLine();
-        if (ImGui::Button((label(Text::QuitWithoutSaving, lang) + "###discard_quit").c_str())) {
+        probe_item("save and quit");
+        next();
+        if (ImGui::Button((answers[1] + "###discard_quit").c_str())) {
             s.quit = true;
             ImGui::CloseCurrentPopup();
         }
-        ImGui::SameLine();
-        if (ImGui::Button((label(Text::Cancel, lang) + "###cancel_quit").c_str())) {
+        probe_item("quit without saving");
+        next();
+        if (ImGui::Button((answers[2] + "###cancel_quit").c_str())) {
             s.quit_asked = false;  // the next quit asks again
             ImGui::CloseCurrentPopup();
         }
+        probe_item("cancel quit");
         ImGui::EndPopup();
     }
 }

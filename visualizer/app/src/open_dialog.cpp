@@ -3,6 +3,7 @@
 // open_path, which opens what the dialog or a drop names: the path resolved as the command
 // line resolves it (formats::resolve_input_path), a lesson as a lesson, else a scene or trace.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -86,39 +87,53 @@ void draw_open_dialog(AppState& s, Language lang) {
         ui.dialog_lessons = lesson_list(lang);
         ui.dialog_message.clear();
     }
-    ImGui::SetNextWindowSize(ImVec2(40.0f * ImGui::GetFontSize(), 24.0f * ImGui::GetFontSize()),
-                             ImGuiCond_Appearing);
-    if (!ImGui::BeginPopupModal((label(Text::OpenTitle, lang) + "###open").c_str())) return;
+    // As wide as its title (within the window), as tall as two lists need.
+    const float fs = ImGui::GetFontSize();
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const ImVec2 view = ImGui::GetMainViewport()->WorkSize;
+    std::string title = label(Text::OpenTitle, lang);
+    if (ImGui::CalcTextSize(title.c_str()).x > view.x - 4.0f * fs)  // one language then
+        title = label(Text::OpenTitle, first_language(lang));
+    ImGui::SetNextWindowSize(
+        ImVec2(std::min(std::max(40.0f * fs, ImGui::CalcTextSize(title.c_str()).x + 4.0f * fs),
+                        view.x - 2.0f * fs),
+               std::min(28.0f * fs, view.y - 2.0f * fs)),
+        ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal((title + "###open").c_str())) return;
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextUnformatted(ui.dialog_dir.c_str());
     ImGui::PopTextWrapPos();
     if (appearing) ImGui::SetKeyboardFocusHere();  // type a path at once; Return opens it
-    ImGui::SetNextItemWidth(-8.0f * ImGui::GetFontSize());
+    const std::string open_text = label(Text::MenuOpen, lang),
+                      cancel_text = label(Text::Cancel, lang);
+    const float buttons = ImGui::CalcTextSize(open_text.c_str()).x +
+                          ImGui::CalcTextSize(cancel_text.c_str()).x + 4.0f * st.FramePadding.x +
+                          2.0f * st.ItemSpacing.x;
+    ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - buttons, 8.0f * fs));
     const bool enter =
         ImGui::InputText("###path", ui.path_field.data(), ui.path_field.size(),
                          ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     probe_item("open path");
     ImGui::SameLine();
-    bool open = ImGui::Button((label(Text::MenuOpen, lang) + "###openbtn").c_str()) || enter;
+    bool open = ImGui::Button((open_text + "###openbtn").c_str()) || enter;
+    probe_item("open button");
     ImGui::SameLine();
-    if (ImGui::Button((label(Text::Cancel, lang) + "###cancel").c_str()))
-        ImGui::CloseCurrentPopup();
+    if (ImGui::Button((cancel_text + "###cancel").c_str())) ImGui::CloseCurrentPopup();
+    probe_item("open cancel");
     if (!ui.dialog_message.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kError);
         ImGui::TextWrapped("%s", ui.dialog_message.c_str());
         ImGui::PopStyleColor();
     }
-    ImGui::BeginChild("files", ImVec2(0, 0), true);
+    // The folder's scenes and traces above, the project's lessons below, each scrolling.
     std::string chosen;
-    if (!ui.dialog_lessons.empty()) {
-        ImGui::TextColored(kHeading, "%s", label(Text::OpenLessons, lang).c_str());
-        for (std::size_t i = 0; i < ui.dialog_lessons.size(); ++i) {
-            const std::string item = ui.dialog_lessons[i].second + "###lesson" + std::to_string(i);
-            if (ImGui::Selectable(item.c_str(), false, ImGuiSelectableFlags_DontClosePopups))
-                chosen = ui.dialog_lessons[i].first;
-        }
-        ImGui::Separator();
-    }
+    const float lessons_h = ui.dialog_lessons.empty()
+                                ? 0.0f
+                                : std::floor(0.5f * (ImGui::GetContentRegionAvail().y -
+                                                     ImGui::GetTextLineHeightWithSpacing()));
+    ImGui::BeginChild("files", ImVec2(0, ui.dialog_lessons.empty() ? 0.0f : lessons_h), true);
     std::error_code ec;
     std::vector<fs::directory_entry> entries;
     for (const auto& e : fs::directory_iterator(ui.dialog_dir, ec)) entries.push_back(e);
@@ -142,6 +157,16 @@ void draw_open_dialog(AppState& s, Language lang) {
         }
     }
     ImGui::EndChild();
+    if (!ui.dialog_lessons.empty()) {
+        ImGui::TextColored(kHeading, "%s", label(Text::OpenLessons, lang).c_str());
+        ImGui::BeginChild("lessons", ImVec2(0, 0), true);
+        for (std::size_t i = 0; i < ui.dialog_lessons.size(); ++i) {
+            const std::string item = ui.dialog_lessons[i].second + "###lesson" + std::to_string(i);
+            if (ImGui::Selectable(item.c_str(), false, ImGuiSelectableFlags_DontClosePopups))
+                chosen = ui.dialog_lessons[i].first;
+        }
+        ImGui::EndChild();
+    }
     if (!chosen.empty()) {
         std::snprintf(ui.path_field.data(), ui.path_field.size(), "%s", chosen.c_str());
         open = true;

@@ -35,9 +35,8 @@ Text grain_text(Grain g) {
 
 std::string step_heading(const Player& p, Language lang) {
     const Step s = p.current();
-    const StepName n = p.current_name();
-    // The step's name in the heading's language (ja+en: both, the Japanese first).
-    const std::string name = pick(lang, to_string(n), to_string(n, Language::Japanese));
+    // The step's name in one language (ja+en: Japanese; the grain's name says it in both).
+    const std::string name = to_string(p.current_name(), lang);
     return label(Text::StepLabel, lang) + " " + std::to_string(p.step_index()) + " / " +
            std::to_string(p.step_count() ? p.step_count() - 1 : 0) + " · " +
            label(grain_text(s.kind), lang) + ": " + name;
