@@ -278,6 +278,18 @@ TEST_CASE("Bookmarks in the window: B names and marks, Ctrl+S saves, reopened, ]
     CHECK(s.player.player->step_index() == pixel);
     CHECK_THAT(testing::frame_text(s), Contains("\u00bb I_p の値 · "));
     CHECK(s.player.message.empty());
+    // A bad bookmarks file: said in the window; marks may be made, but never saved over it.
+    const std::string bad = R"({"shadelab_bookmarks": 1, "bookmarks": [{"name": "", "step": 1}]})";
+    std::ofstream(s.player.bookmarks.file) << bad;
+    s.view.present = false;
+    REQUIRE(open_in_player(s, scene.string()));
+    CHECK_THAT(s.player.message, Contains("single_triangle.bookmarks.json: /bookmarks/0/name:"));
+    CHECK(s.player.bookmarks.marks.empty());
+    mark_step(s.player.bookmarks, *s.player.player, "new");
+    apply_shortcut(s, Shortcut::SaveBookmarks);
+    CHECK(s.player.bookmarks.unsaved);
+    CHECK_THAT(s.player.message, Contains("not saved over it"));
+    CHECK(slurp(s.player.bookmarks.file) == bad);
     // The shortcut list names the keys.
     bool b = false, jump = false;
     for (const ShortcutInfo& k : kShortcuts) {

@@ -25,6 +25,10 @@ void jump_to_bookmark(PlayerUi& ui, int dir) {
 
 bool save_bookmarks(PlayerUi& ui) {
     if (ui.bookmarks.file.empty()) return false;
+    if (!ui.bookmarks.problem.empty()) {
+        ui.message = ui.bookmarks.problem + " (the bookmarks were not saved over it)";
+        return false;
+    }
     try {
         write_bookmarks(ui.bookmarks.file, ui.bookmarks.marks);
         ui.bookmarks.unsaved = false;
@@ -39,8 +43,10 @@ bool save_bookmarks(PlayerUi& ui) {
 void open_bookmarks_of(PlayerUi& ui, const std::filesystem::path& opened) {
     try {
         ui.bookmarks = load_bookmarks(opened, *ui.player);
-    } catch (const std::exception& e) {  // the file opened; its bookmarks stay as they are
-        ui.bookmarks = BookmarkList{};   // (not kept, so never written over)
+    } catch (const std::exception& e) {  // the file opened; its bookmarks file is left alone
+        ui.bookmarks = BookmarkList{};
+        ui.bookmarks.file = bookmarks_file_for(opened);
+        ui.bookmarks.problem = e.what();
         ui.message = e.what();
         std::fprintf(stderr, "shadelab app: %s\n", e.what());
     }

@@ -37,6 +37,8 @@ struct BookmarkList {
     std::filesystem::path file;  // where they are kept (empty: nothing open from a file)
     std::vector<Bookmark> marks;
     bool unsaved = false;  // changed since read or written
+    // Why `file` could not be read (then it is never written over: the lecturer mends it).
+    std::string problem;
 };
 
 // Where the bookmarks of `opened` are kept: beside it, "four_spheres.json" →
