@@ -3,6 +3,7 @@
 // beside it (presentation mode's half-width canvas), and never over another label or point.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #include "shadelab/app/label_layout.h"
@@ -66,8 +67,37 @@ TEST_CASE("Labels: beside their points, or moved with a leader; off the image wh
             CHECK_FALSE(overlap(places[i].box, point));
         }
     }
-    // Ten rows of 36 px fit in the two bands (5 + 5): the image is left uncovered.
-    CHECK(covered == 0.0f);
+    // The bands are used before the image: less of it covered than by the same labels placed
+    // beside their points regardless of it.
+    float covered_beside = 0.0f;
+    for (const LabelPlace& p : place_labels(seven, area, 6.0f)) {
+        const float w = std::min(p.box.x1, image.x1) - std::max(p.box.x0, image.x0);
+        const float h = std::min(p.box.y1, image.y1) - std::max(p.box.y0, image.y0);
+        if (w > 0 && h > 0) covered_beside += w * h;
+    }
+    INFO("covered " << covered << " px², beside their points " << covered_beside << " px²");
+    CHECK(covered_beside > 7 * 260 * 36 * 0.5f);
+    // At most two of the seven stay over it: the bands' other places would put a label over
+    // a leader line, or a leader over a label.
+    CHECK(covered <= 2 * 260 * 36);
+    // No leader line runs through another label (sampled along each line, 1 px inside).
+    for (std::size_t i = 0; i < places.size(); ++i) {
+        if (!places[i].leader) continue;
+        float nx = 0, ny = 0;
+        nearest_on_box(places[i].box, seven[i].anchor_x, seven[i].anchor_y, nx, ny);
+        for (std::size_t j = 0; j < places.size(); ++j) {
+            if (j == i) continue;
+            const LabelBox& b = places[j].box;
+            bool through = false;
+            for (float t = 0.0f; t <= 1.0f; t += 0.002f) {
+                const float x = seven[i].anchor_x + t * (nx - seven[i].anchor_x);
+                const float y = seven[i].anchor_y + t * (ny - seven[i].anchor_y);
+                through |= x > b.x0 + 1 && x < b.x1 - 1 && y > b.y0 + 1 && y < b.y1 - 1;
+            }
+            INFO("the leader of label " << i << " and label " << j);
+            CHECK_FALSE(through);
+        }
+    }
     // No room at all: the caller is told (placed false) to shrink the text.
     const auto none = place_labels({{10, 10, 600, 30, 0}}, area, 6.0f);
     CHECK_FALSE(none[0].placed);

@@ -117,7 +117,7 @@ struct CanvasLabel {
 // The labels placed apart inside the canvas (`origin`, `size`): at the panel's text size when
 // they fit, else smaller; a leader line to each that had to move away from its point. When
 // the image (`image`, on screen) leaves room on the canvas, the labels keep off it where they
-// can, in text down to 0.7 of the panel's size if that uncovers it (presentation mode's
+// can, in text down to 0.85 of the panel's size if that uncovers it (presentation mode's
 // half-width canvas, a small image in a large panel).
 void draw_labels(ImDrawList* dl, const std::vector<CanvasLabel>& all, ImVec2 origin, ImVec2 size,
                  float canvas_h, float fs, LabelBox image) {
@@ -164,7 +164,7 @@ void draw_labels(ImDrawList* dl, const std::vector<CanvasLabel>& all, ImVec2 ori
         if (cover < best_cover) {
             best_cover = cover, best = places, best_texts = texts, best_px = px;
         }
-        if (cover <= 0.02f * image_size || px * 0.85f < 0.7f * fs) break;
+        if (cover <= 0.02f * image_size || px * 0.85f < 0.8f * fs) break;
     }
     if (!best.empty()) places = best, texts = best_texts, px = best_px;
     LayoutProbe& probe = layout_probe();
