@@ -139,7 +139,10 @@ TEST_CASE("Opening a lesson file opens it as a lesson; a scene closes it", "[app
     setenv("XDG_DATA_HOME", home.path.c_str(), 1);  // no one's own progress file
     CHECK(is_lesson_file(kSource / "lessons/lessons/10_gouraud_triangle.json"));
     CHECK_FALSE(is_lesson_file(kSource / "lessons/scenes/single_triangle.json"));
+    REQUIRE(open_path(s, "lessons/scenes/single_triangle.json"));
+    CHECK_FALSE(s.player.bookmarks.file.empty());
     REQUIRE(open_path(s, "lessons/lessons/10_gouraud_triangle.json"));
+    CHECK(s.player.bookmarks.file.empty());  // a lesson's steps keep no bookmarks
     REQUIRE(s.lesson.lesson);
     CHECK(s.lesson.lesson->id == "10_gouraud_triangle");
     CHECK(s.tab == Tab::Player);

@@ -41,6 +41,7 @@ bool open_path(AppState& s, const std::string& typed) {
     }
     try {
         open_lesson(s.lesson, file, s.player, course::progress_file());
+        s.player.bookmarks = BookmarkList{};  // a lesson's steps are not the file's steps
         s.player.message.clear();
         s.tab = Tab::Player;
         return true;

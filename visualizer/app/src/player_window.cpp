@@ -52,6 +52,7 @@ bool open_side_by_side(AppState& s, const std::string& reference, const std::str
     }
     ui.player = left;  // the reference, alone until the other side opens too
     ui.pair.reset();
+    ui.bookmarks = BookmarkList{};  // kept for a file opened alone
     ui.playing = false;
     ui.inspect_x = ui.inspect_y = -1;
     ui.zoom = 0.0f;
