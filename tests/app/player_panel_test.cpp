@@ -144,10 +144,12 @@ TEST_CASE("The formula panel opens at the step's own line: I_p, x_a, N_v",
                  {"four_spheres", "pixel 300,380", "I_p = "},
                  {"four_spheres", "scanline of pixel 300,380", "x_a = x_1 (y_p"},
                  {"four_spheres", "normal", "N_v = "}};
+    Player triangle, spheres;  // each traced once
+    triangle.open_file(kSource / "lessons/scenes/single_triangle.json");
+    spheres.open_file(kSource / "lessons/scenes/four_spheres.json");
     for (const auto& c : cases)
         for (Language lang : {Language::English, Language::Japanese}) {
-            Player p;
-            p.open_file(kSource / "lessons/scenes" / (std::string(c.scene) + ".json"));
+            Player& p = std::string(c.scene) == "four_spheres" ? spheres : triangle;
             if (std::string(c.at) == "normal") {
                 p.seek(0);
                 REQUIRE(p.step(Grain::Normal, 1));
