@@ -62,7 +62,7 @@ std::vector<std::pair<std::string, std::string>> lesson_list(Language lang) {
     std::vector<std::pair<std::string, std::string>> out;
     std::error_code ec;
     const fs::path dir = formats::lessons_folder("lessons");
-    if (!fs::is_directory(dir, ec)) return out;
+    if (dir.filename() != "lessons" || !fs::is_directory(dir, ec)) return out;  // none found
     for (const fs::path& f : course::list_lessons(dir)) {
         try {
             const course::Lesson l = course::load_lesson(f, false);

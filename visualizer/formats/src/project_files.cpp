@@ -25,7 +25,9 @@ fs::path lessons_folder(const std::string& name) {
     const fs::path here = fs::path("lessons") / name;
     std::error_code ec;
     if (fs::is_directory(here, ec)) return fs::absolute(here, ec);
-    return project_dir() / "lessons" / name;
+    const fs::path project = project_dir() / "lessons" / name;
+    if (fs::is_directory(project, ec)) return project;
+    return fs::current_path(ec);  // neither (an installed copy, the browser's files)
 }
 
 }  // namespace shadelab::formats

@@ -19,7 +19,7 @@ std::string resolve_input_path(const std::string& given, const std::filesystem::
 std::string resolve_input_path(const std::string& given);  // in project_dir()
 
 // A folder of the project's lessons/ ("scenes", "lessons"): the working directory's when it
-// has one, else the source tree's.
+// has one, else the source tree's, else (neither there) the working directory itself.
 std::filesystem::path lessons_folder(const std::string& name);
 
 }  // namespace shadelab::formats
