@@ -21,6 +21,7 @@
 #include "app/support/headless.h"
 #include "app/support/scratch.h"
 #include "shadelab/app/app.h"
+#include "shadelab/app/layout_probe.h"
 #include "shadelab/app/screenshot.h"
 #include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
@@ -76,6 +77,127 @@ TEST_CASE("The formula panel shows the step's derivation, as trace show prints i
     const auto ja = texts(formula_panel_text(p, Language::Japanese));
     CHECK(any_line(ja, "画素 (20, 14)"));
     CHECK(any_line(ja, "(0.860, 0.576, 0.292)"));
+}
+
+// A run of two or more Latin letters: an English word (notation such as "y" or "I_p" is one
+// letter, or a letter and a subscript).
+bool has_english_word(const std::string& text) {
+    int run = 0;
+    for (const char c : text) {
+        run = ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z')) ? run + 1 : 0;
+        if (run >= 2) return true;
+    }
+    return false;
+}
+
+TEST_CASE("The step's heading in Japanese names the step in Japanese, as lesson show does",
+          "[app][player][panels]") {
+    Player p;
+    p.open_file(kTriangle);
+    const auto heading = [&](Language l) { return formula_panel_text(p, l).at(0).second; };
+    const std::string of = " / " + std::to_string(p.step_count() - 1) + " · ";
+    seek_by_text(p, "scanline 14");
+    const std::string k = "ステップ " + std::to_string(p.step_index());
+    CHECK(heading(Language::Japanese) == k + of + "走査線: 物体 0 の三角形 0 の走査線 y = 14");
+    CHECK(heading(Language::English) == "step " + std::to_string(p.step_index()) + of +
+                                            "scanline: scanline y = 14 of triangle 0 of object 0");
+    // ja+en: the grain in both languages, the name (which has room for one) in Japanese.
+    CHECK(heading(Language::JapaneseEnglish) ==
+          "ステップ (step) " + std::to_string(p.step_index()) + of +
+              "走査線 (scanline): 物体 0 の三角形 0 の走査線 y = 14");
+    // Every kind of step, in Japanese: no English word.
+    for (const char* at : {"object 0", "vertex 1", "triangle 0", "scanline 14", "pixel 20,14"}) {
+        seek_by_text(p, at);
+        INFO(at << ": " << heading(Language::Japanese));
+        CHECK_FALSE(has_english_word(heading(Language::Japanese)));
+    }
+    p.seek(1);  // a normal averaging
+    CHECK_FALSE(has_english_word(heading(Language::Japanese)));
+    // Presentation mode's own heading, as drawn in a headless frame in Japanese.
+    const testing::HeadlessImGui imgui(1024.0f, 768.0f);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.player.gpu = &gpu;
+    REQUIRE(open_in_player(s, kTriangle));
+    seek_by_text(*s.player.player, "scanline 14");
+    s.view.language = Language::Japanese;
+    apply_shortcut(s, Shortcut::Present);
+    const std::string text = testing::frame_text(s);
+    const std::string first = text.substr(0, text.find('\n'));
+    CHECK_THAT(first, Contains("走査線: 物体 0 の三角形 0 の走査線 y = 14"));
+    CHECK_FALSE(has_english_word(first));
+}
+
+// A line without its indentation.
+std::string trimmed(const std::string& line) {
+    const std::size_t start = line.find_first_not_of(' ');
+    return start == std::string::npos ? "" : line.substr(start);
+}
+
+TEST_CASE("The formula panel opens at the step's own line: I_p, x_a, N_v",
+          "[app][player][panels]") {
+    const struct {
+        const char* scene;
+        const char* at;  // a --seek text, or "normal" for the first normal averaging
+        const char* opens;
+    } cases[] = {{"single_triangle", "pixel 20,14", "I_p = "},
+                 {"single_triangle", "scanline 14", "x_a = x_1 (y_p"},
+                 {"four_spheres", "pixel 300,380", "I_p = "},
+                 {"four_spheres", "scanline of pixel 300,380", "x_a = x_1 (y_p"},
+                 {"four_spheres", "normal", "N_v = "}};
+    Player triangle, spheres;  // each traced once
+    triangle.open_file(kSource / "lessons/scenes/single_triangle.json");
+    spheres.open_file(kSource / "lessons/scenes/four_spheres.json");
+    for (const auto& c : cases)
+        for (Language lang : {Language::English, Language::Japanese}) {
+            Player& p = std::string(c.scene) == "four_spheres" ? spheres : triangle;
+            if (std::string(c.at) == "normal") {
+                p.seek(0);
+                REQUIRE(p.step(Grain::Normal, 1));
+            } else if (std::string(c.at).rfind("scanline of ", 0) == 0) {
+                seek_by_text(p, std::string(c.at).substr(12));
+                REQUIRE(p.step(Grain::Scanline, -1));  // the pixel's own scanline
+            } else {
+                seek_by_text(p, c.at);
+            }
+            const auto lines = formula_panel_text(p, lang);
+            const std::size_t focus = formula_focus_line(p, lang);
+            INFO(c.scene << " at " << c.at << ", " << to_string(lang));
+            REQUIRE(focus >= 1);  // 0 is the heading; the lines before it are folded
+            REQUIRE(focus < lines.size());
+            CHECK_THAT(trimmed(lines[focus].second), Catch::Matchers::StartsWith(c.opens));
+            CHECK(lines[focus].first);               // a formula's line
+            for (std::size_t i = 1; i < focus; ++i)  // the first of its kind
+                CHECK_THAT(trimmed(lines[i].second), !Catch::Matchers::StartsWith(c.opens));
+        }
+    // Drawn (the normal window and presentation mode): the step's own line is in view as the
+    // panel opens, right under its heading, the step's name and the fold.
+    const testing::HeadlessImGui imgui(1600.0f, 1000.0f);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.player.gpu = &gpu;
+    s.view.language = Language::English;
+    REQUIRE(open_in_player(s, kTriangle));
+    seek_by_text(*s.player.player, "pixel 20,14");
+    layout_probe().enabled = true;
+    for (bool present : {false, true}) {
+        s.view.present = present;
+        for (int i = 0; i < 2; ++i) {
+            layout_probe().clear();
+            testing::headless_frame(s);
+        }
+        INFO((present ? "presenting" : "the window"));
+        const ProbedControl* focus = nullptr;
+        for (const ProbedControl& c : layout_probe().controls)
+            if (c.id == "formula focus line") focus = &c;
+        REQUIRE(focus);
+        const float line = ImGui::GetTextLineHeightWithSpacing();
+        CHECK(focus->rect.y0 >= focus->visible.y0);
+        // Heading, separator, step name (two rows at most), fold: at most 6 lines down.
+        CHECK(focus->rect.y0 <= focus->visible.y0 + 6.0f * line);
+        CHECK(focus->rect.y1 <= focus->visible.y1);
+    }
+    layout_probe().enabled = false;
 }
 
 TEST_CASE("The side views parse from their option names, and nothing else does", "[app][player]") {

@@ -8,6 +8,7 @@
 
 #include "player_ui.h"
 #include "shadelab/formula.h"
+#include "shadelab/step_name_text.h"
 
 namespace shadelab::app {
 
@@ -34,9 +35,11 @@ Text grain_text(Grain g) {
 
 std::string step_heading(const Player& p, Language lang) {
     const Step s = p.current();
+    // The step's name in one language (ja+en: Japanese; the grain's name says it in both).
+    const std::string name = to_string(p.current_name(), lang);
     return label(Text::StepLabel, lang) + " " + std::to_string(p.step_index()) + " / " +
            std::to_string(p.step_count() ? p.step_count() - 1 : 0) + " · " +
-           label(grain_text(s.kind), lang) + ": " + to_string(p.current_name());
+           label(grain_text(s.kind), lang) + ": " + name;
 }
 
 }  // namespace player_ui
