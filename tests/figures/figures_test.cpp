@@ -107,6 +107,7 @@ TEST_CASE("figures: averaging figure: each N_i and N_v are the face normals and 
     // Vertex 34 of the coarse sphere (8 stacks × 12 slices, r = 1 at the origin), recomputed
     // here with the algorithms' own averaging, independent of the trace and the figure.
     Request r = svg_request(Kind::Averaging, "averaging_34");
+    r.scene = kLessons / "scenes" / "coarse_sphere.json";
     r.selection.vertex = 34;
     make_figure(r, kLessons);
     const std::vector<std::string> t = test::svg_texts(r.out);
@@ -128,6 +129,24 @@ TEST_CASE("figures: averaging figure: each N_i and N_v are the face normals and 
     for (std::uint32_t k = 0; k < v.m; ++k) sum += avg.contributions[v.first_contribution + k].N_i;
     CHECK(has_text(t, "= " + vec(sum / 6.0f)));
     CHECK(has_text(t, "N = Nv / |Nv| = " + vec(glm::normalize(sum))));
+}
+
+TEST_CASE("figures: averaging figure: by default a clean fan, four faces with four normals") {
+    // The pyramid's apex (lessons/scenes/normal_fan.json): apex (0, 0.5, 0), base corners
+    // (±1, 0, ±1). Face 0 = (apex, (−1, 0, 1), (1, 0, 1)): (−1, −0.5, 1) × (1, −0.5, 1) =
+    // (0, 2, 1), unit (0, 0.894, 0.447); the others turned by 90° about y. Their mean is
+    // (0, 0.894, 0), unit (0, 1, 0). No two faces share a normal (a sphere's quads split in
+    // two would show each normal twice).
+    Request r = svg_request(Kind::Averaging, "averaging_default");
+    make_figure(r, kLessons);
+    const std::vector<std::string> t = test::svg_texts(r.out);
+    CHECK(has_text(t, "N1 = (0.000, 0.894, 0.447)"));
+    CHECK(has_text(t, "N2 = (0.447, 0.894, 0.000)"));
+    CHECK(has_text(t, "N3 = (0.000, 0.894, −0.447)"));
+    CHECK(has_text(t, "N4 = (−0.447, 0.894, 0.000)"));
+    CHECK(has_text(t, "= (0.000, 0.894, 0.000)"));
+    CHECK(has_text(t, "N = Nv / |Nv| = (0.000, 1.000, 0.000)"));
+    CHECK_FALSE(has_text(t, "N5 ="));
 }
 
 TEST_CASE("figures: every figure's SVG holds its labels as text, in Japanese and in English") {

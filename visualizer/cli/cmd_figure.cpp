@@ -266,7 +266,8 @@ void add_figure_command(CLI::App& app) {
     CLI::App* set = app.add_subcommand(
         "figures",
         "Write every figure in Japanese and English as PDF, SVG and PNG, with index.html");
-    set->add_option("--out,-o", *dir, "Directory to write into (must exist)")->required();
+    set->add_option("--out,-o", *dir, "Directory to write into (made when it does not exist)")
+        ->required();
     set->add_option("--size", *size, "slide | column")->check(CLI::IsMember({"slide", "column"}));
     set->add_option("--dpi", *dpi, "PNG resolution (default 150)")
         ->check(finite_validator())

@@ -483,7 +483,10 @@ std::vector<TextItem> write_pages(const std::filesystem::path& out, Format forma
         cairo_paint(cr.get());
         Canvas canvas(cr.get(), page.design_w, page.design_h, font, language);
         draw(canvas, k);
-        texts.insert(texts.end(), canvas.texts().begin(), canvas.texts().end());
+        for (TextItem t : canvas.texts()) {
+            t.page = k;
+            texts.push_back(std::move(t));
+        }
         cairo_restore(cr.get());
         if (format == Format::Pdf) cairo_show_page(cr.get());
     }

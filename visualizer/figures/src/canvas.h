@@ -53,6 +53,7 @@ struct Box {
 struct TextItem {
     std::string text;
     double x = 0, y = 0, w = 0, h = 0, size = 0;  // box in points, font size in points
+    int page = 0;
 };
 
 enum class Face { Text, Math };  // the text face (Japanese and Latin), the formulas' serif

@@ -117,24 +117,66 @@ void draw(Canvas& c, const AveragingData& d) {
         c.polygon({X(f.p[0]), Y(f.p[0]), X(f.p[1]), Y(f.p[1]), X(f.p[2]), Y(f.p[2])}, &fill, &kInk,
                   0.9, 0.55);
     }
+    // The arrows first, then their labels, each at the first place around its tip that is
+    // free of the labels already placed (N_v first: it is the figure's point).
+    struct Label {
+        std::string markup;
+        double x, y, dx, dy;  // the tip, and the arrow's direction on the page
+        double size;
+        Rgb colour;
+    };
+    std::vector<Label> labels;
+    const glm::vec3 tip_v = P + n.N_v * arrow_len * 1.2f;
+    const glm::vec3 tip_u = P + n.unit * arrow_len * 1.2f;
+    labels.push_back({math("N_v"), X(tip_v), Y(tip_v), X(tip_v) - X(P), Y(tip_v) - Y(P), 13,
+                      okabe_ito::vermillion});
     for (const Face3& f : faces) {
         const Rgb col = kFaceColours[f.k % 7];
         const glm::vec3 N_i = t.contributions[n.first_contribution + f.k].N_i;
         const glm::vec3 tip = f.centre + N_i * arrow_len * 0.8f;
         c.circle(X(f.centre), Y(f.centre), 2, &col, nullptr);
         c.arrow(X(f.centre), Y(f.centre), X(tip), Y(tip), col, 1.6, 7);
-        c.text(math("N_" + std::to_string(f.k + 1)), X(tip), Y(tip) - 2, {0.5, 1}, 10.5, kInk,
-               Face::Math, 0, true);
+        labels.push_back({math("N_" + std::to_string(f.k + 1)), X(tip), Y(tip),
+                          X(tip) - X(f.centre), Y(tip) - Y(f.centre), 10.5, kInk});
     }
     // N_v (the mean, shorter than 1) solid, the unit normal N dashed beyond it.
-    const glm::vec3 tip_v = P + n.N_v * arrow_len * 1.2f;
-    const glm::vec3 tip_u = P + n.unit * arrow_len * 1.2f;
     c.line(X(P), Y(P), X(tip_u), Y(tip_u), okabe_ito::vermillion, 1.2, {3, 3});
     c.arrow(X(P), Y(P), X(tip_v), Y(tip_v), okabe_ito::vermillion, 2.8, 10);
     c.circle(X(P), Y(P), 3.5, &okabe_ito::vermillion, &kWhite, 1);
-    c.text(math("N_v"), X(tip_v) + 6, Y(tip_v), {0, 0.5}, 13, okabe_ito::vermillion, Face::Math, 0,
-           true);
-    c.text(c.tr("3-D view", "立体図"), view.x, view.y, {}, 10, kGrey);
+    std::vector<Box> placed;
+    const Box heading = c.measure(escape(c.tr("3-D view", "立体図")), 10);
+    placed.push_back({view.x, view.y, heading.w, heading.h});
+    auto free_at = [&](const Box& b) {
+        for (const Box& o : placed)
+            if (b.x < o.x + o.w && o.x < b.x + b.w && b.y < o.y + o.h && o.y < b.y + b.h)
+                return false;
+        return b.x >= view.x && b.x + b.w <= view.x + view.w + 4 && b.y >= view.y;
+    };
+    for (const Label& l : labels) {
+        const Box m = c.measure(l.markup, l.size, Face::Math);
+        const double len = std::max(1e-6, std::hypot(l.dx, l.dy));
+        const double ux = l.dx / len, uy = l.dy / len;
+        // Beyond the tip along the arrow, then turned to either side, then further out.
+        Box best{l.x + ux * 9 - m.w / 2, l.y + uy * 9 - m.h / 2, m.w, m.h};
+        bool found = false;
+        for (double reach : {9.0, 16.0, 24.0}) {
+            for (double turn : {0.0, 0.6, -0.6, 1.2, -1.2, 1.8, -1.8, 2.6, -2.6}) {
+                const double cx = std::cos(turn) * ux - std::sin(turn) * uy;
+                const double cy = std::sin(turn) * ux + std::cos(turn) * uy;
+                const double r = reach + std::abs(cx) * m.w / 2 + std::abs(cy) * m.h / 2;
+                const Box b{l.x + cx * r - m.w / 2, l.y + cy * r - m.h / 2, m.w, m.h};
+                if (free_at(b)) {
+                    best = b;
+                    found = true;
+                    break;
+                }
+            }
+            if (found) break;
+        }
+        placed.push_back(best);
+        c.text(l.markup, best.x, best.y, {}, l.size, l.colour, Face::Math, 0, true);
+    }
+    c.text(escape(c.tr("3-D view", "立体図")), view.x, view.y, {}, 10, kGrey);
 
     // --- the flattened fan: each face's angle at the vertex laid around a circle.
     std::vector<double> by_k(n.m, 0.0);
@@ -176,10 +218,12 @@ void draw(Canvas& c, const AveragingData& d) {
         const NormalContribution& nc = t.contributions[n.first_contribution + k];
         const Rgb col = kFaceColours[k % 7];
         c.rect(table.x, y + 3, 8, 8, &col, nullptr);
-        const Box b = c.text(math("N_" + std::to_string(k + 1) + " = " + vec_text(nc.N_i)) +
-                                 "  <span foreground=\"#777777\" size=\"smaller\">" +
-                                 c.tr("face ", "面 ") + std::to_string(nc.face) + "</span>",
-                             table.x + 13, y, {}, size, kInk, Face::Math);
+        const Box b =
+            c.text(math("N_" + std::to_string(k + 1) + " = " + vec_text(nc.N_i)) +
+                       "  <span foreground=\"#777777\" size=\"smaller\">" +
+                       c.tr("face " + std::to_string(nc.face), "面 " + std::to_string(nc.face)) +
+                       "</span>",
+                   table.x + 13, y, {}, size, kInk, Face::Math);
         y += b.h + 1;
     }
     y += 6;
@@ -239,8 +283,19 @@ Drawing prepare_averaging(const Request& r, const SceneInput& in) {
     d->trace = std::move(traced.trace);
     const Trace& t = d->trace;
     const glm::vec3 eye = scene.camera.eye;
+    // A clean fan: no two of its faces have the same normal (two halves of one flat quad
+    // would show one arrow twice). The best faces the camera most; a fan with repeated normals
+    // only when the scene has no clean one.
+    auto clean = [&](const NormalRecord& n) {
+        for (std::uint32_t i = 0; i < n.m; ++i)
+            for (std::uint32_t j = i + 1; j < n.m; ++j)
+                if (glm::dot(t.contributions[n.first_contribution + i].N_i,
+                             t.contributions[n.first_contribution + j].N_i) > 0.9998f)
+                    return false;
+        return true;
+    };
     std::optional<std::uint32_t> best;
-    float best_score = -2;
+    float best_score = -4;
     for (std::uint32_t k = 0; k < t.normals.size(); ++k) {
         const NormalRecord& n = t.normals[k];
         if (r.selection.object && n.object != *r.selection.object) continue;
@@ -253,7 +308,7 @@ Drawing prepare_averaging(const Request& r, const SceneInput& in) {
         }
         if (NormalOutcome(n.outcome) != NormalOutcome::Averaged || n.m < 3 || n.m > 8) continue;
         const glm::vec3 P = scene.objects[n.object].mesh.positions[n.vertex];
-        const float score = glm::dot(n.unit, glm::normalize(eye - P));
+        const float score = glm::dot(n.unit, glm::normalize(eye - P)) + (clean(n) ? 2.0f : 0.0f);
         if (score > best_score) best_score = score, best = k;
     }
     if (r.selection.vertex && !best) {

@@ -122,7 +122,10 @@ void draw_reflection(Canvas& c, const ReflectionData& d) {
                           "局所照明モデル: ランバートの拡散反射とフォンの鏡面反射", caption);
     const bool wide = c.width() / c.height() > 1.5;
     const double pw = wide ? box.w / 3 : box.w / 2;
-    const double ph = wide ? box.h : box.h / 2;
+    // A column stacks the two diagrams (with their formulas under them) over the plot.
+    const double ph = wide ? box.h : box.h * 0.33;
+    const double plot_top = wide ? box.y : box.y + box.h * 0.45;
+    const double title_size = wide ? 12 : 8.5;
     DerivationOptions o;
     o.language = first_language(c.language());
     const std::vector<DerivationLine> lines = derive_lighting_lines(t, d.lighting, d.material, o);
@@ -130,28 +133,30 @@ void draw_reflection(Canvas& c, const ReflectionData& d) {
         for (const DerivationLine& l : lines) {
             if (!l.formula || std::find(which.begin(), which.end(), *l.formula) == which.end())
                 continue;
-            const Box b = c.text(math(l.text), x, y, {}, 9.5, kInk, Face::Math, w);
+            const Box b = c.text(math(l.text), x, y, {}, wide ? 9.5 : 7, kInk, Face::Math, w);
             y += b.h + 1;
         }
     };
 
     // Lambert: N up, L at θ.
     {
-        const double ox = box.x + pw / 2, oy = box.y + ph * 0.62, len = std::min(pw, ph) * 0.36;
-        c.text("<b>" + escape(c.tr("Diffuse (Lambert)", "拡散反射（ランバート）")) + "</b>", box.x,
-               box.y + 2, {}, 12, kInk);
+        const double ox = box.x + pw / 2, oy = box.y + ph * (wide ? 0.62 : 0.9);
+        const double len = std::min(pw, ph) * (wide ? 0.36 : 0.5);
+        c.text("<b>" + escape(c.tr("Diffuse (Lambert)", "拡散反射（ランバート）", true)) + "</b>",
+               box.x, box.y + 2, {}, title_size, kInk, Face::Text, pw - 8);
         surface(c, ox, oy, pw * 0.42);
         ray(c, ox, oy, 0, len, kInk, "N");
         ray(c, ox, oy, -theta, len, okabe_ito::orange, "L");
         angle_mark(c, ox, oy, -theta, 0, len * 0.4, okabe_ito::orange, "θ");
-        formula_rows({Formula::CosTheta, Formula::L_d}, box.x + 4, oy + 18, pw - 8);
+        formula_rows({Formula::CosTheta, Formula::L_d}, box.x + 4, oy + (wide ? 18 : 6), pw - 8);
     }
     // Phong: N up, L at −θ, R at +θ, V at α from R.
     {
         const double px = wide ? box.x + pw : box.x + pw;
-        const double ox = px + pw / 2, oy = box.y + ph * 0.62, len = std::min(pw, ph) * 0.36;
-        c.text("<b>" + escape(c.tr("Specular (Phong)", "鏡面反射（フォン）")) + "</b>", px,
-               box.y + 2, {}, 12, kInk);
+        const double ox = px + pw / 2, oy = box.y + ph * (wide ? 0.62 : 0.9);
+        const double len = std::min(pw, ph) * (wide ? 0.36 : 0.5);
+        c.text("<b>" + escape(c.tr("Specular (Phong)", "鏡面反射（フォン）", true)) + "</b>", px,
+               box.y + 2, {}, title_size, kInk, Face::Text, pw - 8);
         surface(c, ox, oy, pw * 0.42);
         // V on the side of R that matches its recorded angle to N.
         const double v_angle = std::abs(theta - alpha - nv) < std::abs(theta + alpha - nv)
@@ -166,14 +171,16 @@ void draw_reflection(Canvas& c, const ReflectionData& d) {
         angle_mark(c, ox, oy, std::min(theta, v_angle), std::max(theta, v_angle), len * 0.62,
                    okabe_ito::green, "α");
         formula_rows({Formula::Reflection, Formula::CosAlpha, Formula::CosNAlpha, Formula::L_r},
-                     px + 4, oy + 18, pw - 8);
+                     px + 4, oy + (wide ? 18 : 6), pw - 8);
     }
     // cos^n α against α.
     {
-        const Box pb = wide ? Box{box.x + 2 * pw + 8, box.y + 34, pw - 8, box.h * 0.74}
-                            : Box{box.x + 8, box.y + ph + 14, box.w - 8, ph - 20};
-        c.text("<b>" + mixed(c.tr("cos^n α against α", "α に対する cos^n α")) + "</b>", pb.x,
-               box.y + (wide ? 2 : ph), {}, 12, kInk);
+        const double below_title = c.language() == Language::JapaneseEnglish ? 48 : 34;
+        const Box pb =
+            wide ? Box{box.x + 2 * pw + 8, box.y + below_title, pw - 8, box.h * 0.74}
+                 : Box{box.x + 8, plot_top + 32, box.w * 0.62, box.y + box.h - plot_top - 32};
+        c.text("<b>" + mixed(c.tr("cos^n α against α", "α に対する cos^n α", true)) + "</b>", pb.x,
+               plot_top + 2, {}, title_size, kInk, Face::Text, pb.w);
         const Plot p =
             axes(c, pb, 0, 90, 0, 1, {0, 30, 60, 90}, {0, 0.5, 1}, math("α"), math("cos^n α"), "°");
         std::vector<float> ns = {1, 2, 5, 10, 50};
@@ -189,24 +196,34 @@ void draw_reflection(Canvas& c, const ReflectionData& d) {
             const bool own = ns[k] == d.n;
             c.polyline(xy, kCurveColours[k % 6], own ? 2.6 : 1.5, kDashes[k % 6]);
         }
+        std::vector<std::string> names;
+        std::vector<bool> own;
         {
-            std::vector<std::string> names;
-            std::vector<bool> own;
             for (float n : ns) {
                 names.push_back(math("n = " + format_exponent(n)) + (n == d.n ? " ★" : ""));
                 own.push_back(n == d.n);
             }
-            legend(c, p.area.x + p.area.w - 2, p.area.y + 22, names, own);
         }
         // The recorded point on the material's curve.
         const double a_rec = std::min(90.0, alpha / kDeg);
         c.circle(p.X(a_rec), p.Y(lt.cos_n_alpha), 4, &okabe_ito::black, &kWhite, 1);
-        c.text(c.tr("small n: broad highlight,  large n: sharp",
-                    "n が小さい: 広いハイライト,  大きい: 鋭い"),
-               p.area.x, p.area.y + p.area.h + 30, {}, 9.5, kInk, Face::Text, p.area.w + 40);
+        // The notes: under the plot on a slide, right of it (under the legend) in a column.
+        const double note_x = wide ? p.area.x : pb.x + pb.w + 8;
+        const double note_y = wide ? p.area.y + p.area.h + 30 : plot_top + 2;
+        const double note_w =
+            wide ? std::min(p.area.w + 40, c.width() - 6 - p.area.x) : box.x + box.w - note_x;
+        const Box note = c.text(escape(c.tr("small n: broad highlight,  large n: sharp",
+                                            "n が小さい: 広いハイライト,  大きい: 鋭い", true)),
+                                note_x, note_y, {}, wide ? 9.5 : 7.5, kInk, Face::Text, note_w);
         c.text("● " + c.tr("this pixel", "この画素") + " (n = " + format_exponent(d.n) + ", " +
                    math("cos^n α") + " = " + format_number(lt.cos_n_alpha, 3) + ")",
-               p.area.x, p.area.y + p.area.h + 44, {0, 0}, 9, kInk, Face::Text, 0, true);
+               note_x, note.y + note.h + 2, {0, 0}, wide ? 9 : 7.5, kInk, Face::Text, note_w, true);
+        // The legend: on a slide inside the plot's upper right; in a column right of the plot,
+        // under the notes.
+        if (wide)
+            legend(c, p.area.x + p.area.w - 2, p.area.y + 22, names, own);
+        else
+            legend(c, box.x + box.w, note.y + note.h + 18, names, own);
     }
 }
 
@@ -327,9 +344,10 @@ void draw_transparency(Canvas& c, const TransparencyData& d) {
                    "スライドは K_t = 1 を「不透明」、K_0 を「不透明に近い」、K_1 を「透明に近い」"
                    "とする。式のとおりなら、どちらの端が透明で、どちらが不透明か？ p を大きくすると"
                    "より透明に見えるか？"));
-    const Box qm = c.measure(question, 10, Face::Text, q.w - 16);
+    const double qsize = wide ? 10 : 7.5;
+    const Box qm = c.measure(question, qsize, Face::Text, q.w - 16);
     c.rect(q.x, y, q.w, qm.h + 14, &pale, &okabe_ito::orange, 1);
-    c.text(question, q.x + 8, y + 7, {}, 10, kInk, Face::Text, q.w - 16);
+    c.text(question, q.x + 8, y + 7, {}, qsize, kInk, Face::Text, q.w - 16);
 }
 
 }  // namespace
@@ -382,7 +400,7 @@ void draw_rendering_equation(Canvas& c) {
         c.text(eq, box.x + box.w / 2, box.y + 4, {0.5, 0}, wide ? 17 : 14, kInk, Face::Math);
     const double top = e.y + e.h + 10;
     const Box left = wide ? Box{box.x, top, box.w * 0.55, box.y + box.h - top}
-                          : Box{box.x, top, box.w, (box.y + box.h - top) * 0.55};
+                          : Box{box.x, top, box.w, (box.y + box.h - top) * 0.42};
     const Box right = wide ? Box{box.x + left.w + 14, top, box.w - left.w - 14, left.h}
                            : Box{box.x, top + left.h + 6, box.w, box.y + box.h - top - left.h - 6};
     // Three surfaces: x (where light arrives, seen by the eye), x′ (reflecting), x″ (the rest of
@@ -390,16 +408,18 @@ void draw_rendering_equation(Canvas& c) {
     const double W = left.w, H = left.h;
     const double xx = left.x + W * 0.16, xy = left.y + H * 0.78;
     const double px = left.x + W * 0.58, py = left.y + H * 0.78;
-    const double qx = left.x + W * 0.86, qy = left.y + H * 0.16;
+    // x″'s surface: a square of side 2 · half, inside the panel.
+    const double half = std::min(30.0, H * 0.22);
+    const double qx = left.x + W * 0.86, qy = left.y + std::max(H * 0.16, half + 2);
     const Rgb ground{0.90, 0.90, 0.91};
     c.rect(left.x, xy + 4, W * 0.95, 10, &ground, nullptr);
     c.line(left.x, xy + 4, left.x + W * 0.95, xy + 4, kInk, 1.2);
-    c.polygon({qx - 40, qy - 30, qx + 30, qy - 30, qx + 30, qy + 30, qx - 40, qy + 30}, &ground,
-              &kInk, 1.2);
+    c.polygon({qx - 40, qy - half, qx + 30, qy - half, qx + 30, qy + half, qx - 40, qy + half},
+              &ground, &kInk, 1.2);
     // A few of the other x″ (the integral gathers them all).
     for (int k = 0; k < 4; ++k) {
         const double a = (150 + 28 * k) * kDeg;
-        const double sx = qx - 40, sy = qy - 24 + 16 * k;
+        const double sx = qx - 40, sy = qy - half * 0.8 + half * 0.53 * k;
         (void)a;
         c.arrow(sx, sy, px + 6 * (k - 1.5), py - 10, kLight, 1.0, 6);
     }
@@ -415,8 +435,8 @@ void draw_rendering_equation(Canvas& c) {
     c.text("<i>x</i>″", qx - 48, qy, {1, 0.5}, 15, kInk, Face::Math);
     c.text("<i>I</i>(<i>x</i>, <i>x</i>′), <i>g</i>, <i>ε</i>", (xx + px) / 2, (xy + py) / 2 - 12,
            {0.5, 1}, 12, okabe_ito::blue, Face::Math, 0, true);
-    c.text("<i>I</i>(<i>x</i>′, <i>x</i>″)", (px + qx) / 2 - 14, (py + qy) / 2, {1, 0.5}, 12,
-           okabe_ito::orange, Face::Math, 0, true);
+    c.text("<i>I</i>(<i>x</i>′, <i>x</i>″)", (px + qx) / 2 - 14, (py + qy) / 2 - (wide ? 0 : 8),
+           {1, 0.5}, 12, okabe_ito::orange, Face::Math, 0, true);
     c.text("<i>ρ</i>(<i>x</i>, <i>x</i>′, <i>x</i>″)", px + 8, py - 22, {0, 1}, 12, kInk,
            Face::Math, 0, true);
     // The eye looking at x.
@@ -439,7 +459,7 @@ void draw_rendering_equation(Canvas& c) {
         {"<i>ρ</i>(<i>x</i>, <i>x</i>′, <i>x</i>″)", "three-point reflectance", "3点間反射伝達率"},
         {"∫ … d<i>x</i>″", "the light reflected from the whole scene", "世界中反射光"},
     };
-    const double size = wide ? 10.5 : 9;
+    const double size = wide ? 10.5 : 7.5;
     for (const Term& t : terms) {
         const Box s = c.text(t.sym, right.x, y, {}, size, kInk, Face::Math);
         const Box b = c.text(escape(c.tr(t.en, t.ja)), right.x + 92, y, {}, size, kInk, Face::Text,
@@ -447,11 +467,11 @@ void draw_rendering_equation(Canvas& c) {
         y += std::max(s.h, b.h) + 2;
     }
     y += 8;
-    y += c.text(
-              "<b>" +
-                  escape(c.tr("The local model: direct light only", "局所照明モデル: 直接光のみ")) +
-                  "</b>",
-              right.x, y, {}, size + 1.5, okabe_ito::blue)
+    y += c.text("<b>" +
+                    escape(c.tr("The local model: direct light only", "局所照明モデル: 直接光のみ",
+                                true)) +
+                    "</b>",
+                right.x, y, {}, size + 1.5, okabe_ito::blue, Face::Text, right.w)
              .h +
          3;
     for (Formula f :

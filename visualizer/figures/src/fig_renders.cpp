@@ -73,28 +73,34 @@ struct SequenceData {
 };
 
 void draw_sequence(Canvas& c, const SequenceData& d) {
-    const Box box = frame(c, "The slide's example pictures, in the slide's order",
-                          "スライドの例の絵を、スライドの順に",
-                          c.note("scene ", "シーン ") + escape(d.name) + " · " +
-                              c.note("transparent in 3 and 4: ", "3 と 4 で透明: ") +
-                              escape(d.transparent_object) + " · " +
-                              c.note("ambient ×3 in 4", "4 で環境光 ×3"));
+    const Box box =
+        frame(c, "The slide's example pictures, in the slide's order",
+              "スライドの例の絵を、スライドの順に",
+              c.note("scene ", "シーン ") + escape(d.name) + " · " +
+                  c.note("transparent in 3 and 4: ", "3 と 4 で透明: ") +
+                  mixed(d.transparent_object) + " · " + c.note("ambient ×3 in 4", "4 で環境光 ×3"));
+    // Two by two. On a slide each picture takes its cell's height and its heading stands
+    // beside it (the pictures are 4:3, the cells wider); in a column the heading is above.
     const bool wide = c.width() / c.height() > 1.5;
-    const int cols = wide ? 4 : 2, rows = wide ? 1 : 2;
     const double gap = 10;
-    const double cw = (box.w - gap * (cols - 1)) / cols;
-    const double ch = (box.h - gap * (rows - 1)) / rows;
+    const double cw = (box.w - gap) / 2, ch = (box.h - gap) / 2;
     const char* names_en[] = {"diffuse only", "+ specular", "+ transparency", "stronger ambient"};
     const char* names_ja[] = {"拡散反射のみ", "+ 鏡面反射", "+ 透過", "環境光を強く"};
     const char* formulas[] = {"L = L_d + L_c", "L = L_d + L_r + L_c", "L = L_t", "L = L_t, L_c ×3"};
     for (int k = 0; k < 4; ++k) {
-        const double x = box.x + (k % cols) * (cw + gap), y = box.y + (k / cols) * (ch + gap);
+        const double x = box.x + (k % 2) * (cw + gap), y = box.y + (k / 2) * (ch + gap);
+        const Picture& p = d.pictures[std::size_t(k)];
+        const double pic_w = wide ? std::min(cw * 0.66, ch * p.w / p.h) : 0;
+        const double tx = wide ? x + pic_w + 8 : x, tw = wide ? cw - pic_w - 8 : cw;
         const Box head = c.text(
-            "<b>" + std::to_string(k + 1) + "</b>  " + escape(c.tr(names_en[k], names_ja[k])), x, y,
-            {}, wide ? 12 : 10.5, kInk);
-        const Box f = c.text(math(formulas[k]), x, y + head.h + 1, {}, wide ? 11 : 9.5,
-                             okabe_ito::blue, Face::Math);
-        place(c, d.pictures[std::size_t(k)], {x, f.y + f.h + 4, cw, y + ch - (f.y + f.h + 4)});
+            "<b>" + std::to_string(k + 1) + "</b>  " + escape(c.tr(names_en[k], names_ja[k], true)),
+            tx, y, {}, wide ? 12.5 : 10, kInk, Face::Text, tw);
+        const Box f = c.text(math(formulas[k]), tx, head.y + head.h + 2, {}, wide ? 11.5 : 9,
+                             okabe_ito::blue, Face::Math, tw);
+        if (wide)
+            place(c, p, {x, y, pic_w, ch});
+        else
+            place(c, p, {x, f.y + f.h + 3, cw, y + ch - (f.y + f.h + 3)});
     }
 }
 
@@ -146,7 +152,8 @@ Drawing prepare_reflection_sequence(const Request&, const SceneInput& in) {
         m.ambient_constant *= 3.0f;
         m.ambient_fraction = std::min(1.0f, 3.0f * m.ambient_fraction);
     }
-    const int w = 400, h = std::max(1, int(std::lround(400.0 * scene.height / scene.width)));
+    // Wide enough to stay sharp on a projected slide (a quarter of a 1920-pixel page).
+    const int w = 560, h = std::max(1, int(std::lround(560.0 * scene.height / scene.width)));
     for (const Scene* s : {&s1, &s2, &s3, &s4}) d->pictures.push_back(picture(*s, w, h));
     Drawing out;
     out.draw = [d](Canvas& c, int) { draw_sequence(c, *d); };
@@ -176,6 +183,7 @@ void draw_shadings(Canvas& c, const ShadingsData& d) {
                           c.note("scene ", "シーン ") + escape(d.name) + " · " +
                               c.note("lighting evaluations: the renderer's own count",
                                      "照明計算の回数はレンダラーの計数"));
+    const bool wide = c.width() / c.height() > 1.5;
     const double label_w = 78;
     const double cw = (box.w - label_w) / 3, top = box.y + 16;
     const double ch = (box.y + box.h - top) / 2;
@@ -192,10 +200,11 @@ void draw_shadings(Canvas& c, const ShadingsData& d) {
         for (int m = 0; m < 3; ++m) {
             const Picture& p = d.pictures[t][m];
             const double x = box.x + label_w + cw * m;
-            const Box at = place(c, p, {x + 4, y + 2, cw - 8, ch - 22});
-            c.text(c.tr("lighting evaluations: ", "照明計算: ") +
+            const double below = c.language() == Language::JapaneseEnglish ? 30 : 22;
+            const Box at = place(c, p, {x + 4, y + 2, cw - 8, ch - below});
+            c.text(escape(c.tr("lighting evaluations:", "照明計算:", true)) + " " +
                        count_text(p.stats.lighting_evaluations),
-                   x + cw / 2, at.y + at.h + 3, {0.5, 0}, 9, kInk);
+                   x + cw / 2, at.y + at.h + 3, {0.5, 0}, wide ? 9 : 7, kInk, Face::Text, cw - 4);
             if (t == 0 && m >= 1) {
                 // Where Phong's highlight is; Gouraud misses it between the vertices.
                 const double hx = at.x + (d.hx + 0.5) * at.w / p.w;
@@ -273,6 +282,7 @@ struct MachData {
     int row = 0, width = 0, height = 0;
     Picture flat, gouraud;
     std::vector<float> flat_profile, gouraud_profile;  // per column; < 0: background
+    std::vector<float> flat_perceived;                 // the illustration (perceived())
     std::vector<int> flat_edges;                       // columns where a flat span starts
 };
 
@@ -293,15 +303,48 @@ std::vector<float> profile(const Trace& t, int width, std::vector<int>* edges) {
     return out;
 }
 
+// What the eye makes of a row (an illustration, not a measurement): each column's intensity
+// plus `gain` times its difference from a Gaussian-weighted mean of its neighbours (σ =
+// `sigma` columns), a centre-surround model of lateral inhibition. At a step it overshoots on
+// the bright side and undershoots on the dark side: the Mach bands. Background columns (< 0)
+// count as black, as the picture shows them; they get no value (-1).
+std::vector<float> perceived(const std::vector<float>& row, double sigma, double gain) {
+    const int n = int(row.size()), r = int(std::ceil(3 * sigma));
+    std::vector<float> out(row.size(), -1.0f);
+    for (int x = 0; x < n; ++x) {
+        if (row[std::size_t(x)] < 0) continue;
+        double sum = 0, weight = 0;
+        for (int k = -r; k <= r; ++k) {
+            const int at = std::clamp(x + k, 0, n - 1);
+            const double w = std::exp(-0.5 * k * k / (sigma * sigma));
+            sum += w * std::max(0.0f, row[std::size_t(at)]);
+            weight += w;
+        }
+        const double v = row[std::size_t(x)];
+        out[std::size_t(x)] = float(v + gain * (v - sum / weight));
+    }
+    return out;
+}
+
 void draw_mach(Canvas& c, const MachData& d) {
     const Box box = frame(c, "Mach bands: one row's intensity under flat and Gouraud shading",
                           "マッハバンド: フラットとグーローでの 1 行の明るさ",
                           c.note("scene ", "シーン ") + escape(d.name) + " · " +
                               c.note("row ", "行 ") + std::to_string(d.row) + " · " +
-                              c.note("the profile is the trace's pixel records of that row",
-                                     "明るさの曲線はその行の画素の記録"));
+                              c.note("the profiles are the trace's pixel records of that row; "
+                                     "the perceived brightness is a schematic (lateral "
+                                     "inhibition), not a measurement",
+                                     "明るさの曲線はその行の画素の記録; 知覚される明るさは側抑制の"
+                                     "模式図で、測ったものではない"));
+    const bool wide = c.width() / c.height() > 1.5;
+    const double label_size = wide ? 10 : 8;
+    // The strips' names on two lines in ja+en, and the strips start after the longer one.
+    const std::string flat_label = escape(c.tr("flat", "フラット", true));
+    const std::string gouraud_label = escape(c.tr("Gouraud", "グーロー", true));
+    const double label_w =
+        std::max(c.measure(flat_label, label_size).w, c.measure(gouraud_label, label_size).w);
     const double strip_h = box.h * 0.17;
-    const double x0 = box.x + 40, w = box.w - 50;
+    const double x0 = box.x + std::max(30.0, label_w + 12), w = box.x + box.w - 8 - x0;
     // The strips: the rows around `row`, full width, the row marked.
     const int half = std::max(4, int(std::lround(double(d.width) * strip_h / w / 2)));
     const int y0 = std::clamp(d.row - half, 0, std::max(0, d.height - 2 * half));
@@ -314,62 +357,88 @@ void draw_mach(Canvas& c, const MachData& d) {
         const double ry = y + (d.row - y0 + 0.5) * strip_h / rows;
         c.line(x0 - 6, ry, x0, ry, okabe_ito::vermillion, 1.6);
         c.line(x0 + w, ry, x0 + w + 6, ry, okabe_ito::vermillion, 1.6);
-        c.text(label, x0 - 8, y + strip_h / 2, {1, 0.5}, 10, kInk);
+        c.text(label, x0 - 8, y + strip_h / 2, {1, 0.5}, label_size, kInk);
     };
-    strip(d.flat, box.y, c.tr("flat", "フラット"));
-    strip(d.gouraud, box.y + strip_h + 4, c.tr("Gouraud", "グーロー"));
-    // The profile.
-    const double py = box.y + 2 * strip_h + 16, ph = box.y + box.h - py - 30;
+    strip(d.flat, box.y, flat_label);
+    strip(d.gouraud, box.y + strip_h + 4, gouraud_label);
+    // The profile, with room above it for the axis's name and below for the ticks' note.
+    const double axis_size = wide ? 10 : 8;
+    const Box axis_name =
+        c.measure(escape(c.tr("intensity (mean of r, g, b)", "明るさ（r, g, b の平均）")),
+                  axis_size, Face::Text, w - 8);
+    // The legend's entries, under the plot side by side: their height is the plot's loss.
+    const double size = wide ? 9.5 : 7, sample = 22, pad = 5, gap = 12, legend_top = 22;
+    const std::string entries[] = {
+        escape(c.tr("flat: a step at every edge", "フラット: 辺ごとに段差")),
+        escape(
+            c.tr("Gouraud: continuous, its slope still jumps", "グーロー: 連続だが傾きが変わる")),
+        escape(c.tr("flat as the eye sees it (schematic): a bright and a dark band at each "
+                    "edge, the Mach bands",
+                    "目に見えるフラットの明るさ（模式図）: 各辺に明暗の帯、マッハバンド")),
+    };
+    const Rgb seen = okabe_ito::green;
+    const Rgb colours[] = {okabe_ito::vermillion, okabe_ito::blue, seen};
+    const std::vector<double> dashes[] = {{}, {5, 2.5}, {}};
+    const double widths[] = {2.6, 1.8, 1.2};
+    const double entry_w = (w - 2 * gap) / 3, text_w = entry_w - sample - pad;
+    double legend_h = 0;
+    for (const std::string& e : entries)
+        legend_h = std::max(legend_h, c.measure(e, size, Face::Text, text_w).h);
+    const double py = box.y + 2 * strip_h + 10 + axis_name.h;
+    const double ph = box.y + box.h - py - legend_top - legend_h - 2;
     const Box area{x0, py, w, ph};
+    const double top = 1.1;  // room for the perceived overshoot
+    auto Y = [&](double v) { return area.y + area.h * (1 - v / top); };
     for (double v : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const double y = area.y + area.h * (1 - v);
+        const double y = Y(v);
         c.line(area.x, y, area.x + area.w, y, kLight, 0.6);
         char buf[32];
         std::snprintf(buf, sizeof buf, "%g", v);
-        c.text(buf, area.x - 4, y, {1, 0.5}, 9, kGrey);
+        c.text(buf, area.x - 4, y, {1, 0.5}, wide ? 9 : 7.5, kGrey);
     }
     c.line(area.x, area.y + area.h, area.x + area.w, area.y + area.h, kInk, 1);
     c.line(area.x, area.y, area.x, area.y + area.h, kInk, 1);
     auto X = [&](double col) { return area.x + col / d.width * area.w; };
-    auto Y = [&](double v) { return area.y + area.h * (1 - v); };
     for (int e : d.flat_edges) c.line(X(e), area.y + area.h, X(e), area.y + area.h + 4, kGrey, 0.7);
-    auto curve = [&](const std::vector<float>& pr, Rgb col, std::vector<double> dash, bool steps) {
+    auto curve = [&](const std::vector<float>& pr, Rgb col, double lw, std::vector<double> dash,
+                     bool steps) {
         std::vector<double> xy;
         for (std::size_t k = 0; k < pr.size(); ++k) {
             if (pr[k] < 0) {
-                c.polyline(xy, col, 1.8, dash);
+                c.polyline(xy, col, lw, dash);
                 xy.clear();
                 continue;
             }
+            const double v = std::min(double(pr[k]), top);
             if (steps) {
                 xy.push_back(X(double(k)));
-                xy.push_back(Y(pr[k]));
+                xy.push_back(Y(v));
                 xy.push_back(X(double(k) + 1));
-                xy.push_back(Y(pr[k]));
+                xy.push_back(Y(v));
             } else {
                 xy.push_back(X(double(k) + 0.5));
-                xy.push_back(Y(pr[k]));
+                xy.push_back(Y(v));
             }
         }
-        c.polyline(xy, col, 1.8, dash);
+        c.polyline(xy, col, lw, dash);
     };
-    curve(d.flat_profile, okabe_ito::vermillion, {}, true);
-    curve(d.gouraud_profile, okabe_ito::blue, {5, 2.5}, false);
-    c.text(c.tr("x (pixel column)", "x（画素の列）"), area.x + area.w, area.y + area.h + 6, {1, 0},
-           10, kInk);
-    c.text(c.tr("intensity (mean of r, g, b)", "明るさ（r, g, b の平均）"), area.x + 4, area.y - 2,
-           {0, 1}, 10, kInk);
-    // Legend.
-    const double lx = area.x + area.w - 230, ly = area.y + area.h - 46;
-    c.rect(lx - 6, ly - 3, 236, 38, &kWhite, &kLight, 0.6, 0.9);
-    c.line(lx, ly + 7, lx + 24, ly + 7, okabe_ito::vermillion, 1.8);
-    c.text(c.tr("flat: a step at every edge", "フラット: 辺ごとに段差"), lx + 30, ly + 7, {0, 0.5},
-           9.5, kInk);
-    c.line(lx, ly + 23, lx + 24, ly + 23, okabe_ito::blue, 1.8, {5, 2.5});
-    c.text(c.tr("Gouraud: continuous, its slope still jumps", "グーロー: 連続だが傾きが変わる"),
-           lx + 30, ly + 23, {0, 0.5}, 9.5, kInk);
-    c.text(c.tr("ticks: where a triangle's span starts", "目盛り: 三角形の区間の始まり"), area.x,
-           area.y + area.h + 6, {0, 0}, 8.5, kGrey);
+    curve(d.flat_profile, okabe_ito::vermillion, 2.6, {}, true);
+    curve(d.gouraud_profile, okabe_ito::blue, 1.8, {5, 2.5}, false);
+    curve(d.flat_perceived, seen, 1.2, {}, false);
+    c.text(escape(c.tr("x (pixel column)", "x（画素の列）")), area.x + area.w, area.y + area.h + 6,
+           {1, 0}, axis_size, kInk);
+    c.text(escape(c.tr("intensity (mean of r, g, b)", "明るさ（r, g, b の平均）")), area.x + 4,
+           area.y - 2, {0, 1}, axis_size, kInk, Face::Text, w - 8);
+    c.text(escape(c.tr("ticks: where a triangle's span starts", "目盛り: 三角形の区間の始まり")),
+           area.x, area.y + area.h + 6, {0, 0}, wide ? 8.5 : 7, kGrey, Face::Text, area.w * 0.55);
+    // The legend under the plot, its entries side by side.
+    double y = area.y + area.h + legend_top;
+    for (int k = 0; k < 3; ++k) {
+        const double lx = area.x + k * (entry_w + gap);
+        const double mid = y + size * 0.65;
+        c.line(lx, mid, lx + sample, mid, colours[k], widths[k], dashes[k]);
+        c.text(entries[k], lx + sample + pad, y, {}, size, kInk, Face::Text, text_w);
+    }
 }
 
 }  // namespace
@@ -400,6 +469,7 @@ Drawing prepare_mach_bands(const Request& r, const SceneInput& in) {
         if (m == ShadingMode::Flat) {
             d->flat = std::move(p);
             d->flat_profile = profile(t.trace, scene.width, &d->flat_edges);
+            d->flat_perceived = perceived(d->flat_profile, 2.5, 0.9);
         } else {
             d->gouraud = std::move(p);
             d->gouraud_profile = profile(t.trace, scene.width, nullptr);
@@ -430,7 +500,8 @@ void draw_flagship(Canvas& c, const FlagshipData& d) {
     const Rgb dark{0.06, 0.07, 0.10};
     c.rect(0, 0, c.width(), c.height(), &dark, nullptr);
     const Box pic = wide ? Box{0, 0, c.height() * d.picture.w / d.picture.h, c.height()}
-                         : Box{0, 0, c.width(), c.width() * d.picture.h / d.picture.w};
+                         : Box{(c.width() - c.height() * 0.6 * d.picture.w / d.picture.h) / 2, 0,
+                               c.height() * 0.6 * d.picture.w / d.picture.h, c.height() * 0.6};
     c.image(d.picture.rgb, d.picture.w, d.picture.h, pic.x, pic.y, pic.w, pic.h, false);
     const Box side = wide ? Box{pic.w + 22, 28, c.width() - pic.w - 40, c.height() - 50}
                           : Box{18, pic.h + 10, c.width() - 36, c.height() - pic.h - 16};

@@ -63,7 +63,8 @@ std::filesystem::path default_scene(Kind k, const std::filesystem::path& lessons
         case Kind::Scanline:
         case Kind::Reflection:
             return scenes / "single_triangle.json";
-        case Kind::Averaging:
+        case Kind::Averaging:  // the pyramid's apex: four faces, four different normals
+            return scenes / "normal_fan.json";
         case Kind::Shadings:
         case Kind::MachBands:
             return scenes / "coarse_sphere.json";
@@ -251,8 +252,19 @@ void check_request(const Request& r) {
 
 Written write_drawing(const Request& r, const Drawing& d) {
     Written w;
+    const Page page = page_of(r.size);
+    w.page_width = page.width_pt;
+    w.page_height = page.height_pt;
+    // A PNG's boxes are in its pixels: back to points, as the PDF's and the SVG's are.
+    const double to_pt = r.format == Format::Png ? 72.0 / r.dpi : 1.0;
+    int pages_kept = 0;
     auto keep = [&](const std::vector<TextItem>& texts) {
-        for (const TextItem& t : texts) w.texts.push_back(t.text);
+        for (const TextItem& t : texts) {
+            w.texts.push_back(t.text);
+            w.boxes.push_back(
+                {t.text, t.x * to_pt, t.y * to_pt, t.w * to_pt, t.h * to_pt, pages_kept + t.page});
+        }
+        ++pages_kept;
     };
     if (lower_extension(r.out) == ".gif") {
         std::vector<std::vector<std::uint8_t>> frames;
@@ -333,13 +345,20 @@ std::string command_line(const Request& r) {
     return s + " --out " + shell_word(r.out.string());
 }
 
+void prepare_set_directory(const std::filesystem::path& dir) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir, ec)) return;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw InputError(
+            ErrorCode::MissingFile, dir.string(),
+            "cannot make the figures' folder" + (ec ? ": " + ec.message() : std::string()));
+}
+
 std::vector<SetEntry> make_figure_set(
     const std::filesystem::path& dir, const std::filesystem::path& lessons_dir, Size size,
     double dpi, const std::function<void(const SetEntry&, int, int)>& progress) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec))
-        throw InputError(ErrorCode::MissingFile, dir.string(),
-                         "cannot write the figures: no such directory (create it first)");
+    prepare_set_directory(dir);
     require_font(Request{}.font);
     const Language languages[] = {Language::Japanese, Language::English};
     const Format formats[] = {Format::Pdf, Format::Svg, Format::Png};

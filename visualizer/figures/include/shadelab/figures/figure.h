@@ -95,10 +95,20 @@ std::array<int, 2> parse_step_range(std::string_view text);
 // The shipped scene a kind draws by default, relative to the source tree's lessons/.
 std::filesystem::path default_scene(Kind k, const std::filesystem::path& lessons_dir);
 
+// One text as laid out on its page: its plain text and its box in points from the page's
+// top-left corner (what the layout tests measure: inside the page, apart from the others).
+struct TextBox {
+    std::string text;
+    double x = 0, y = 0, w = 0, h = 0;
+    int page = 0;  // the page (or frame) it was drawn on, 0-based
+};
+
 // What a call wrote.
 struct Written {
     std::vector<std::filesystem::path> files;
-    std::vector<std::string> texts;  // every text drawn (plain, without markup), in order
+    std::vector<std::string> texts;          // every text drawn (plain, without markup), in order
+    std::vector<TextBox> boxes;              // the same texts with their boxes (PDF, SVG, PNG)
+    double page_width = 0, page_height = 0;  // the page in points
 };
 
 // Draws the figure and writes it to request.out (for steps with PNG: out_001.png, …; with
@@ -119,6 +129,9 @@ struct SetEntry {
     double seconds = 0;  // preparing (shared by a kind's files, counted on its first) + drawing
     std::vector<std::filesystem::path> files;  // what it wrote (several for numbered pages)
 };
+// The set's folder: made (with its parents) when it does not exist yet; InputError naming it
+// when it cannot be made or is not a folder.
+void prepare_set_directory(const std::filesystem::path& dir);
 std::vector<SetEntry> make_figure_set(
     const std::filesystem::path& dir, const std::filesystem::path& lessons_dir, Size size,
     double dpi, const std::function<void(const SetEntry&, int index, int total)>& progress);
