@@ -149,6 +149,18 @@ TEST_CASE("figures: averaging figure: by default a clean fan, four faces with fo
     CHECK_FALSE(has_text(t, "N5 ="));
 }
 
+TEST_CASE("figures: Gouraud meets Phong: the same pixel's I_p under both, as lesson 15 works it") {
+    // Lesson 15, steps 7 and 8: pixel (32, 25) of the highlight triangle, I_p (b) = 0.93681
+    // under Phong (the local model at N_p) and 0.43073 under Gouraud (the vertices' I
+    // interpolated); r and g as the trace records them.
+    Request r = svg_request(Kind::GouraudPhong, "gouraud_phong");
+    make_figure(r, kLessons);
+    const std::vector<std::string> t = test::svg_texts(r.out);
+    CHECK(has_text(t, "Ip at P (32, 25) = (0.552, 0.717, 0.937)"));
+    CHECK(has_text(t, "Ip at P (32, 25) = (0.129, 0.258, 0.431)"));
+    CHECK(has_text(t, "row 25: brightness"));
+}
+
 TEST_CASE("figures: every figure's SVG holds its labels as text, in Japanese and in English") {
     struct Want {
         Kind kind;
@@ -165,6 +177,7 @@ TEST_CASE("figures: every figure's SVG holds its labels as text, in Japanese and
         {Kind::MachBands, "Mach bands", "マッハバンド"},
         {Kind::Flagship, "4. Shading", "4. シェーディング"},
         {Kind::RenderingEquation, "three-point reflectance", "3点間反射伝達率"},
+        {Kind::GouraudPhong, "Gouraud meets Phong", "グーローとフォン"},
     };
     for (const Want& w : wants) {
         for (Language l : {Language::English, Language::Japanese}) {

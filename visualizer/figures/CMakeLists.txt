@@ -10,6 +10,7 @@ add_library(shadelab_figures
     src/fig_averaging.cpp
     src/fig_models.cpp
     src/fig_renders.cpp
+    src/fig_gouraud_phong.cpp
     src/fig_scaling.cpp
     src/fig_lesson.cpp
     src/fig_lesson_text.cpp

@@ -286,9 +286,9 @@ struct MachData {
     std::vector<int> flat_edges;                       // columns where a flat span starts
 };
 
-// The row's intensity per column from the trace's pixel records (the last one written at each
-// column wins, as in the image), the channels' mean.
-std::vector<float> profile(const Trace& t, int width, std::vector<int>* edges) {
+}  // namespace
+
+std::vector<float> row_profile(const Trace& t, int width, std::vector<int>* edges) {
     std::vector<float> out(std::size_t(width), -1.0f);
     for (const ScanlineRecord& s : t.scanlines) {
         if (s.pixel_count == 0) continue;
@@ -302,6 +302,8 @@ std::vector<float> profile(const Trace& t, int width, std::vector<int>* edges) {
     }
     return out;
 }
+
+namespace {
 
 // What the eye makes of a row (an illustration, not a measurement): each column's intensity
 // plus `gain` times its difference from a Gaussian-weighted mean of its neighbours (σ =
@@ -468,11 +470,11 @@ Drawing prepare_mach_bands(const Request& r, const SceneInput& in) {
         p.stats = t.stats;
         if (m == ShadingMode::Flat) {
             d->flat = std::move(p);
-            d->flat_profile = profile(t.trace, scene.width, &d->flat_edges);
+            d->flat_profile = row_profile(t.trace, scene.width, &d->flat_edges);
             d->flat_perceived = perceived(d->flat_profile, 2.5, 0.9);
         } else {
             d->gouraud = std::move(p);
-            d->gouraud_profile = profile(t.trace, scene.width, nullptr);
+            d->gouraud_profile = row_profile(t.trace, scene.width, nullptr);
         }
     }
     if (std::all_of(d->flat_profile.begin(), d->flat_profile.end(), [](float v) { return v < 0; }))

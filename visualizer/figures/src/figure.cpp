@@ -28,6 +28,7 @@ constexpr KindName kKindNames[] = {
     {Kind::MachBands, "mach-bands"},
     {Kind::Flagship, "flagship"},
     {Kind::RenderingEquation, "rendering-equation"},
+    {Kind::GouraudPhong, "gouraud-phong"},
     {Kind::Lesson, "lesson"},
 };
 
@@ -68,6 +69,8 @@ std::filesystem::path default_scene(Kind k, const std::filesystem::path& lessons
         case Kind::Shadings:
         case Kind::MachBands:
             return scenes / "coarse_sphere.json";
+        case Kind::GouraudPhong:  // lesson 15's triangle, its highlight between the vertices
+            return scenes / "highlight_triangle.json";
         case Kind::ReflectionSequence:
         case Kind::Flagship:
         case Kind::Transparency:
@@ -184,6 +187,8 @@ Drawing prepare(const Request& r, const SceneInput& in) {
             return prepare_flagship(r, in);
         case Kind::RenderingEquation:
             return prepare_rendering_equation(r, in);
+        case Kind::GouraudPhong:
+            return prepare_gouraud_phong(r, in);
         case Kind::Lesson:
             return prepare_lesson(r);
     }

@@ -59,6 +59,11 @@ Drawing prepare_shadings(const Request& r, const SceneInput& in);
 Drawing prepare_mach_bands(const Request& r, const SceneInput& in);
 Drawing prepare_flagship(const Request& r, const SceneInput& in);
 Drawing prepare_rendering_equation(const Request& r, const SceneInput& in);
+Drawing prepare_gouraud_phong(const Request& r, const SceneInput& in);
+// One image row's intensity per column from a trace of that row (the last pixel record written
+// at a column wins, as in the image), the channels' mean; -1 where nothing was drawn. `edges`:
+// the columns where a span starts.
+std::vector<float> row_profile(const Trace& t, int width, std::vector<int>* edges);
 // The lesson's slides (fig_lesson.cpp): loads the lesson, poses its questions, renders each
 // step's state; throws the lessons module's located errors and a bad range's.
 Drawing prepare_lesson(const Request& r);

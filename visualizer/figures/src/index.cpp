@@ -35,6 +35,8 @@ Title title_of(Kind k, bool steps) {
             return {"8. The opening picture", "8. 扉の絵"};
         case Kind::RenderingEquation:
             return {"9. The rendering equation", "9. レンダリング方程式"};
+        case Kind::GouraudPhong:
+            return {"10. Gouraud meets Phong", "10. グーローとフォン"};
         case Kind::Lesson:
             return {"Lesson slides: Gouraud shading on one triangle",
                     "レッスンのスライド: 1 つの三角形のグーローシェーディング"};

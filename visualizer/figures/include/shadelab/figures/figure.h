@@ -28,12 +28,13 @@ enum class Kind {
     MachBands,           // 7: a row's intensity under flat and Gouraud, under the strip
     Flagship,            // 8: the plane with four spheres and shadows
     RenderingEquation,   // 9: x, x′, x″ with g, ε, ρ, I beside the local model
+    GouraudPhong,        // 10: one pixel and one row under Gouraud and Phong (lesson 15)
     Lesson,              // a lesson's steps as slides (Request::lesson); not in the set's loop
 };
 inline constexpr Kind kAllKinds[] = {
-    Kind::Scanline,     Kind::Averaging,          Kind::Reflection,
-    Kind::Transparency, Kind::ReflectionSequence, Kind::Shadings,
-    Kind::MachBands,    Kind::Flagship,           Kind::RenderingEquation};
+    Kind::Scanline,           Kind::Averaging,   Kind::Reflection, Kind::Transparency,
+    Kind::ReflectionSequence, Kind::Shadings,    Kind::MachBands,  Kind::Flagship,
+    Kind::RenderingEquation,  Kind::GouraudPhong};
 std::string_view to_string(Kind k);  // "scanline", "averaging", ..., "lesson"
 // The kind named `name`, or nullopt.
 std::optional<Kind> parse_kind(std::string_view name);
