@@ -40,15 +40,7 @@ TEST_CASE("quiz: no shipped question shows its answer before Check, and every on
     const testing::HeadlessImGui imgui(1600.0f, 4000.0f);
     std::size_t questions = 0, walked = 0;
     for (const auto& file : course::list_lessons(kLessons)) {
-        course::Lesson lesson = course::load_lesson(file, false);
-        // Three narrations state their question's answer (what the rule gives: L_c = 0 and
-        // L_d = 0 in shadow, m = 4 triangles); `lesson check` refuses them (course/quiz_test),
-        // and their rewording is the lessons' own revision. Until then they are left out here.
-        const std::string name = file.filename().string();
-        std::vector<std::size_t> told_steps;
-        if (name == "06_ambient.json") told_steps = {2};
-        if (name == "09_normal_averaging.json") told_steps = {0};
-        if (name == "14_shadows.json") told_steps = {1};
+        const course::Lesson lesson = course::load_lesson(file, false);
         testing::RecordingGpu gpu;
         AppState s;
         s.japanese_font = false;
@@ -56,11 +48,6 @@ TEST_CASE("quiz: no shipped question shows its answer before Check, and every on
         s.tab = Tab::Player;
         s.view.language = Language::English;
         open_lesson(s.lesson, file, s.player, {});
-        for (std::size_t k : told_steps)
-            if (course::telltale_in(
-                    lesson.steps[k].narration.en + " " + lesson.steps[k].narration.ja,
-                    course::concealment_of(course::pose(lesson, k))))
-                lesson.steps[k].narration = s.lesson.lesson->steps[k].narration = {"-", "-"};
         for (std::size_t k = 0; k < lesson.steps.size(); ++k) {
             if (k > 0) {
                 if (s.lesson.question && !s.lesson.answered)
@@ -75,6 +62,14 @@ TEST_CASE("quiz: no shipped question shows its answer before Check, and every on
             INFO(file.filename().string()
                  << " step " << k + 1 << ": " << to_string(q.question.quantity) << ", answer "
                  << course::answer_text(q));
+            // The step's title, narration and prompt do not state a number's answer, also when
+            // it is 0 or a whole number below 10, which has no telltale ("L_c = 0", "m = 4").
+            for (const course::Text* t :
+                 {&lesson.steps[k].title, &lesson.steps[k].narration, &q.question.prompt})
+                for (const std::string* text : {&t->en, &t->ja}) {
+                    INFO(*text);
+                    CHECK(course::statement_in(*text, q).value_or("") == "");
+                }
             // (A whole number below 10 or a zero has no telltale: its lines are hidden by name.)
             if (c.telltales.empty()) continue;
             ++walked;

@@ -94,6 +94,43 @@ TEST_CASE("quiz feedback: the derivation opens at the asked quantity", "[lessons
     CHECK_THAT(lines[opens + 2] + lines[opens + 3], Contains("= (0.860"));
 }
 
+TEST_CASE("lesson check: an answer of 0 or below 10 stated in words is found, a formula is not",
+          "[lessons][quiz]") {
+    // The shipped questions: 06/3 asks L_c (r) in shadow (0 by the 1/10 rule), 09/1 the face
+    // count m at the pyramid's apex (4), 14/2 L_d (r) in shadow (0). Their old narrations and
+    // title stated the answer; none of these has a telltale to search for.
+    const QuestionInstance lc = pose(load_lesson(kLessons / "06_ambient.json"), 2);
+    const QuestionInstance m = pose(load_lesson(kLessons / "09_normal_averaging.json"), 0);
+    const QuestionInstance ld = pose(load_lesson(kLessons / "14_shadows.json"), 1);
+    REQUIRE(lc.expected == Approx(0).margin(1e-9));
+    REQUIRE(m.expected == 4);
+    REQUIRE(ld.expected == Approx(0).margin(1e-9));
+    REQUIRE(concealment_of(lc).telltales.empty());
+    REQUIRE(concealment_of(m).telltales.empty());
+    auto said = [](const std::string& text, const QuestionInstance& q) {
+        return statement_in(text, q).value_or("");
+    };
+    CHECK(said("In shadow L_d = L_r = 0, so the 1/10 rule gives L_c = 0 too: the ambient", lc) ==
+          "L_c = 0");
+    CHECK(said("影の中では L_d = L_r = 0 なので、1/10 の規則では L_c も 0: 環境光が", lc) ==
+          "L_c も 0");
+    CHECK(said("The apex of the low pyramid, vertex 0, is shared by four triangles.", m) == "four");
+    CHECK(said("低いピラミッドの頂点 0 は 4 つの三角形が共有する。", m) == "4 つ");
+    CHECK(said("頂点 0 を共有する 4 面", m) == "4 面");
+    CHECK(said("so m = 4 here", m) == "m = 4");
+    CHECK(said("In shadow, L_d = L_r = 0.", ld) == "L_d = L_r = 0");
+    CHECK(said("影の中では L_d ＝ 0.000。", ld) == "L_d ＝ 0.000");
+    // What does not state it: the formulas, a coefficient, another value, another symbol,
+    // the vertex's number, the count of something else.
+    CHECK(said("L_c = (1/10)(L_d + L_r)", lc) == "");
+    CHECK(said("L_c = 0.1 K_d: a constant", lc) == "");
+    CHECK(said("L_c = 0.05 here", lc) == "");
+    CHECK(said("L_cx = 0 and L_d = 0", lc) == "");
+    CHECK(said("m at vertex 0 (the number of faces sharing it)?", m) == "");
+    CHECK(said("the four spheres", ld) == "");
+    CHECK(said("L_d = K_d · L_p · cos θ", ld) == "");
+}
+
 TEST_CASE("lesson check: a question whose answer would be visible is refused", "[lessons][quiz]") {
     // By hand (tests/CMakeLists.txt): under Gouraud, I(v2) = (0.941, 0.632, 0.322).
     // It loads (the window and `lesson show` can still open it), and `lesson check` refuses it.

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 
 #include "question_internal.h"
 
@@ -201,6 +203,166 @@ Concealment concealment_of(const QuestionInstance& q) {
             break;
     }
     return c;
+}
+
+std::string asked_symbol(Quantity q) {
+    switch (q) {
+        case Quantity::cos_theta:
+            return "cos θ";
+        case Quantity::cos_alpha:
+            return "cos α";
+        case Quantity::cos_n_alpha:
+            return "cos^n α";
+        case Quantity::I_vertex:
+            return "I";
+        case Quantity::model_L_d:
+            return "L_d";
+        case Quantity::model_L_r:
+            return "L_r";
+        case Quantity::model_L_c:
+            return "L_c";
+        case Quantity::model_K_t:
+            return "K_t";
+        case Quantity::model_L:
+            return "L";
+        default:
+            return std::string(to_string(q));
+    }
+}
+
+namespace {
+
+bool ascii_word(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// Skips spaces (ASCII and the ideographic space U+3000) from `at`.
+std::size_t skip_spaces(std::string_view t, std::size_t at) {
+    for (;;) {
+        if (at < t.size() && t[at] == ' ') {
+            ++at;
+        } else if (t.compare(at, 3, "\u3000") == 0) {
+            at += 3;
+        } else {
+            return at;
+        }
+    }
+}
+
+// A connector of an equation chain at `at`: its length, or 0.
+std::size_t connector(std::string_view t, std::size_t at) {
+    for (std::string_view c : {"=", "\uFF1D", "\u2248", "\u306F", "\u3082", "\u304C"})
+        if (t.compare(at, c.size(), c) == 0) return c.size();
+    return 0;
+}
+
+// A term of the chain at `at`: a number (its value in `value`) or a symbol (letters, digits,
+// _ and ^, an optional prime); its length, 0 when neither.
+std::size_t term(std::string_view t, std::size_t at, std::optional<double>& value) {
+    value.reset();
+    std::size_t i = at;
+    std::string number;
+    if (t.compare(i, 3, "\u2212") == 0)
+        number = "-", i += 3;
+    else if (i < t.size() && t[i] == '-')
+        number = "-", ++i;
+    std::size_t digits = i;
+    while (digits < t.size() && (std::isdigit(static_cast<unsigned char>(t[digits])) ||
+                                 (t[digits] == '.' && digits + 1 < t.size() &&
+                                  std::isdigit(static_cast<unsigned char>(t[digits + 1])))))
+        ++digits;
+    if (digits > i && (digits >= t.size() || !ascii_word(t[digits]))) {
+        number += std::string(t.substr(i, digits - i));
+        value = std::strtod(number.c_str(), nullptr);
+        return digits - at;
+    }
+    std::size_t j = at;
+    while (j < t.size() && (ascii_word(t[j]) || t[j] == '^')) ++j;
+    if (j == at) return 0;
+    if (j < t.size() && t[j] == '\'') ++j;
+    return j - at;
+}
+
+// The decimals a number is written with ("0.50": 2).
+int decimals(std::string_view number) {
+    const std::size_t dot = number.find('.');
+    return dot == std::string_view::npos ? 0 : int(number.size() - dot - 1);
+}
+
+}  // namespace
+
+std::optional<std::string> statement_in(std::string_view text, const QuestionInstance& q) {
+    if (q.question.kind != QuestionKind::Number) return std::nullopt;
+    const std::string symbol = asked_symbol(q.question.quantity);
+    const double tolerance = std::max(double(q.question.tolerance), 1e-9);
+    for (std::size_t at = text.find(symbol); at != std::string_view::npos;
+         at = text.find(symbol, at + 1)) {
+        const std::size_t end = at + symbol.size();
+        if ((at > 0 && ascii_word(text[at - 1])) || (end < text.size() && ascii_word(text[end])))
+            continue;
+        // Along the chain: connector, term, connector, term, … until a number or a break.
+        std::size_t i = end;
+        for (int links = 0; links < 8; ++links) {
+            i = skip_spaces(text, i);
+            const std::size_t c = connector(text, i);
+            if (c == 0) break;
+            i = skip_spaces(text, i + c);
+            std::optional<double> value;
+            const std::size_t n = term(text, i, value);
+            if (n == 0) break;
+            if (value) {
+                // A coefficient ("L_c = 0.1 K_d", "0.5 · L_p") is not the value: after it comes
+                // a symbol (one letter, or a name with _ or ^), a bracket or a product sign.
+                const std::size_t next = skip_spaces(text, i + n);
+                std::size_t word = next;
+                while (word < text.size() && (ascii_word(text[word]) || text[word] == '^')) ++word;
+                const std::string_view after = text.substr(next, word - next);
+                const bool a_symbol =
+                    !after.empty() && std::isalpha(static_cast<unsigned char>(after[0])) &&
+                    (after.size() == 1 || after.find_first_of("_^") != std::string_view::npos);
+                if (a_symbol || (next < text.size() && text[next] == '(') ||
+                    text.compare(next, 2, "\u00B7") == 0 || text.compare(next, 2, "\u00D7") == 0)
+                    break;
+                // Within the tolerance, or within the rounding of a decimal as written
+                // ("0.83" for 0.829); a whole number only within the tolerance ("1" is not
+                // 0.95).
+                const int places = decimals(text.substr(i, n));
+                const double written = places > 0 ? std::pow(10.0, -places) / 2 : 0.0;
+                if (std::abs(*value - q.expected) <= std::max(tolerance, written))
+                    return std::string(text.substr(at, i + n - at));
+                break;
+            }
+            i += n;
+        }
+    }
+    // A count of faces, said in words.
+    const double rounded = std::round(q.expected);
+    if (q.question.quantity == Quantity::m && std::abs(q.expected - rounded) < 1e-9 &&
+        rounded >= 0 && rounded <= 9) {
+        static const char* const kWords[] = {"zero", "one", "two",   "three", "four",
+                                             "five", "six", "seven", "eight", "nine"};
+        static const char* const kKanji[] = {"零", "一", "二", "三", "四",
+                                             "五", "六", "七", "八", "九"};
+        const int v = int(rounded);
+        std::string lower(text);
+        for (char& ch : lower) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        const std::string word = kWords[v];
+        for (std::size_t at = lower.find(word); at != std::string::npos;
+             at = lower.find(word, at + 1))
+            if ((at == 0 || !ascii_word(lower[at - 1])) &&
+                (at + word.size() >= lower.size() || !ascii_word(lower[at + word.size()])))
+                return std::string(text.substr(at, word.size()));
+        for (const std::string& digit : {std::to_string(v), std::string(kKanji[v])})
+            for (const char* counter : {"つ", "個", "面", "枚", "本"})
+                for (const char* gap : {"", " "}) {
+                    const std::string said = digit + gap + counter;
+                    const std::size_t at = text.find(said);
+                    if (at != std::string_view::npos &&
+                        (at == 0 || !std::isdigit(static_cast<unsigned char>(text[at - 1]))))
+                        return said;
+                }
+    }
+    return std::nullopt;
 }
 
 std::optional<std::string> telltale_in(std::string_view text, const Concealment& c) {

@@ -94,12 +94,17 @@ void check_answers_hidden(const Lesson& lesson) {
                     in_quotes(text) +
                     "; name the line in the question's \"hidden\", or reword the text");
         };
-        // The narration and the prompt: a number question's value stated in words.
-        for (const Text* t : {&s.narration, &q.question.prompt})
+        // The title, the narration and the prompt: a number question's value stated in words,
+        // by its telltale or (0 or a whole number below 10, which have none) as a statement.
+        for (const Text* t : {&s.title, &s.narration, &q.question.prompt})
             for (const std::string* text : {&t->ja, &t->en})
-                if (q.question.kind == QuestionKind::Number)
-                    if (auto tell = telltale_in(*text, c))
-                        refuse(t == &s.narration ? "/narration" : "/question/prompt", *text, *tell);
+                if (q.question.kind == QuestionKind::Number) {
+                    const char* where = t == &s.title       ? "/title"
+                                        : t == &s.narration ? "/narration"
+                                                            : "/question/prompt";
+                    if (auto tell = telltale_in(*text, c)) refuse(where, *text, *tell);
+                    if (auto said = statement_in(*text, q)) refuse(where, *text, *said);
+                }
         // A line the file gives in full that states the answer.
         if (q.question.given)
             for (const DerivationLine& l : q.why) {

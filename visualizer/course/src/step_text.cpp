@@ -41,26 +41,6 @@ std::string mode_name(const StepState& s, Language l) {
     return mode_name(s.options.shading.value_or(s.scene.shading), l);
 }
 
-// What a step points at, in the interface's language ("vertex 2 of object 0", "物体 0 の頂点 2").
-std::string target_name(const StepName& n, Language l) {
-    if (l == Language::English) return to_string(n);
-    const std::string object = "物体 " + std::to_string(n.object);
-    switch (n.kind) {
-        case StepName::Kind::WholeObject:
-            return object;
-        case StepName::Kind::MeshVertex:
-            return object + " の頂点 " + std::to_string(n.vertex);
-        case StepName::Kind::MeshTriangle:
-            return object + " の三角形 " + std::to_string(n.triangle);
-        case StepName::Kind::Scanline:
-            return object + " の三角形 " + std::to_string(n.triangle) +
-                   " の走査線 y = " + std::to_string(n.y);
-        case StepName::Kind::Pixel:
-            return "画素 (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
-    }
-    return to_string(n);
-}
-
 void question_lines(std::vector<std::string>& out, const QuestionInstance& q, Language l,
                     bool answers) {
     out.push_back("");

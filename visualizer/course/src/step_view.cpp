@@ -21,6 +21,25 @@ const char* mode_name_ja(ShadingMode m) {
     return "?";
 }
 
+std::string target_name(const StepName& n, Language l) {
+    if (l == Language::English) return to_string(n);
+    const std::string object = "物体 " + std::to_string(n.object);
+    switch (n.kind) {
+        case StepName::Kind::WholeObject:
+            return object;
+        case StepName::Kind::MeshVertex:
+            return object + " の頂点 " + std::to_string(n.vertex);
+        case StepName::Kind::MeshTriangle:
+            return object + " の三角形 " + std::to_string(n.triangle);
+        case StepName::Kind::Scanline:
+            return object + " の三角形 " + std::to_string(n.triangle) +
+                   " の走査線 y = " + std::to_string(n.y);
+        case StepName::Kind::Pixel:
+            return "画素 (" + std::to_string(n.x) + ", " + std::to_string(n.y) + ")";
+    }
+    return to_string(n);
+}
+
 Show show_of(const Step& step) {
     return step.show.value_or(step.target ? Show::Derivation : Show::Image);
 }

@@ -49,6 +49,18 @@ Concealment concealment_of(const QuestionInstance& q);
 // "10.8601"), or none.
 std::optional<std::string> telltale_in(std::string_view text, const Concealment& c);
 
+// The lecture's symbol of a number question's quantity ("L_c", "m", "cos θ", "I"), the name
+// a text would state its value with.
+std::string asked_symbol(Quantity q);
+
+// A text that states a number question's answer although the answer has no telltale (0, or
+// a whole number below 10): the asked symbol followed, through a chain of "=" (or "＝", "≈",
+// the particles は, も, が) and other symbols, by a number within the answer's tolerance
+// ("L_d = L_r = 0", "L_c も 0", "m = 4"); for a count of faces (m) also the number as a
+// word ("four") or a digit with a counter ("4 つ", "4 面"). Returns the words that state it,
+// or none. Choice and pixel questions: none (their telltales cover them).
+std::optional<std::string> statement_in(std::string_view text, const QuestionInstance& q);
+
 // The lines with what the question hides replaced by "?": the hidden names' values, any
 // formula line that states a telltale, the roles, the shadow outcome.
 std::vector<DerivationLine> conceal(std::vector<DerivationLine> lines, const Concealment& c);

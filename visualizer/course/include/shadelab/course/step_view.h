@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -19,6 +20,9 @@ namespace shadelab::course {
 
 // A shading mode's Japanese name, as the lessons write it: フラット, グーロー, フォン.
 const char* mode_name_ja(ShadingMode m);
+// What a step points at, in one language ("vertex 2 of object 0", "物体 0 の頂点 2"; ja+en:
+// the Japanese): the lesson panel, the player's step heading, `lesson show` and the slides.
+std::string target_name(const StepName& n, Language l);
 
 // What the step shows: its `show`, else its target's derivation when it has a target, else
 // the render.
