@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "player_ui.h"
+#include "shadelab/course/step_view.h"
 #include "shadelab/formula.h"
 
 namespace shadelab::app {
@@ -36,7 +37,8 @@ std::string step_heading(const Player& p, Language lang) {
     const Step s = p.current();
     return label(Text::StepLabel, lang) + " " + std::to_string(p.step_index()) + " / " +
            std::to_string(p.step_count() ? p.step_count() - 1 : 0) + " · " +
-           label(grain_text(s.kind), lang) + ": " + to_string(p.current_name());
+           label(grain_text(s.kind), lang) + ": " +
+           course::target_name(p.current_name(), first_language(lang));
 }
 
 }  // namespace player_ui

@@ -48,6 +48,10 @@ std::string shown_path(const std::string& path);
 inline std::string mode_name(ShadingMode m) {
     return std::string(to_string(m));
 }
+// The mode's name as a slide's label gives it: English for en, Japanese for ja and ja+en.
+inline std::string local_mode_name(const Canvas& c, ShadingMode m) {
+    return c.language() == Language::English ? mode_name(m) : ls::mode_name_ja(m);
+}
 inline ShadingMode mode_of(const ls::StepState& s) {
     return s.options.shading.value_or(s.scene.shading);
 }

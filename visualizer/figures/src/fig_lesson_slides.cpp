@@ -60,7 +60,8 @@ void draw_step(Canvas& c, const LessonData& d, std::size_t k, SlideKind kind) {
     if (across) col = {box.x, below + 10, box.w, box.y + box.h - below - 10};
     // Under the picture: what is marked.
     if (step.target && s.show != ls::Show::Comparison && s.show != ls::Show::RowProfile)
-        c.text(escape(to_string(*step.target)) + " · " + escape(mode_name(mode_of(s.state))),
+        c.text(escape(ls::target_name(*step.target, first_language(c.language())) + " · " +
+                      local_mode_name(c, mode_of(s.state))),
                pic.x + pic.w / 2, below, {0.5, 0}, 8.5, kGrey, Face::Text, pic.w);
 
     double y = col.y;
