@@ -130,6 +130,73 @@ $cmd") > "$f.log" 2>&1; then
         fi
     done
 done
+# The printed outputs: in the other code blocks (```text, ```), a line "$ shadelab …" and the
+# lines under it up to the next "$ " line or the block's end are a command and what it prints.
+# Each runs from its own temporary directory and must print those lines (standard output and
+# error together; the checkout's path, which the program prints for an input it found there,
+# read as the path the docs give; "…" for what is left out). The block's other "$ " commands
+# before it (a file damaged with head, …) run first. `shadelab app` and commands shown
+# without their output are not run here.
+mkdir -p "$tmp/outputs"
+awk -v out="$tmp/outputs" '
+    BEGIN { n = 0 }
+    /^```sh[[:space:]]*$/ { skip = 1; next }
+    /^```/ {
+        if (inside || skip) { inside = 0; skip = 0; cmd = ""; next }
+        inside = 1; cmd = ""; setup = ""; next
+    }
+    !inside { next }
+    /^\$ / {
+        cmd = ""
+        if ($0 ~ /^\$ shadelab / && $0 !~ /^\$ shadelab app /) {
+            n++; cmd = sprintf("%s/O%03d", out, n)
+            printf "%s:%d\n", FILENAME, FNR > (cmd ".where")
+            printf "%s%s\n", setup, substr($0, 3) > (cmd ".cmd")
+            printf "" > (cmd ".want")
+        } else if ($0 !~ /^\$ (echo|shadelab)/) {
+            setup = setup substr($0, 3) "\n"  # set-up of the block (a damaged copy, …)
+        }
+        next
+    }
+    cmd != "" { print > (cmd ".want") }
+' $(echo "$documents") || true
+for c in "$tmp"/outputs/O*.cmd; do
+    [ -f "$c" ] || continue
+    base=${c%.cmd}
+    where=$(sed "s|^$src/||" "$base.where")
+    [ -s "$base.want" ] || continue
+    work="$tmp/work/output-$(basename "$base")"
+    mkdir -p "$work"
+    (cd "$work" && sh -c "$(cat "$c")") 2>&1 | sed "s|$src/||g" > "$base.got"
+    # Each wanted line must be printed, in order; a line of "…" alone stands for lines left
+    # out (any number, then the next wanted line), and a line ending in "…" for its rest.
+    if awk 'function same(line, have,   k) {
+                sub(/[[:space:]]+$/, "", line); sub(/[[:space:]]+$/, "", have)
+                k = index(line, "…")
+                if (k > 0) return substr(have, 1, k - 1) == substr(line, 1, k - 1)
+                return have == line
+            }
+            NR == FNR { want[FNR] = $0; w = FNR; next }
+            { got[FNR] = $0; g = FNR }
+            END {
+                j = 1; gap = 0
+                for (i = 1; i <= w; i++) {
+                    line = want[i]
+                    if (line ~ /^[[:space:]]*…[[:space:]]*$/) { gap = 1; continue }
+                    while (gap && j <= g && !same(line, got[j])) j++
+                    if (j > g || !same(line, got[j])) exit 1
+                    j++; gap = 0
+                }
+            }' "$base.want" "$base.got"; then
+        echo "ok (output): $where: $(cat "$c")"
+    else
+        echo "FAIL (output differs): $where: $(cat "$c")"
+        diff "$base.want" "$base.got" | head -n 12 | sed 's/^/    /'
+        failures=$((failures + 1))
+    fi
+    ran=$((ran + 1))
+done
+
 after=$(repo_state)
 if [ "$before" != "$after" ]; then
     echo "FAIL: the commands changed the repository (git status --porcelain --ignored):"

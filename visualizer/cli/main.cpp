@@ -20,8 +20,10 @@ namespace {
 // The lessons of this checkout from any directory: for render, bench, scene check and figure, an
 // input path "lessons/…" that does not exist in the working directory is read from the
 // source tree's lessons/ (so `shadelab render lessons/scenes/four_spheres.json …` works
-// anywhere, and `shadelab app --lesson lessons/…` too). Outputs (--out, -o, --trace,
-// --screenshot) are never redirected.
+// anywhere, and `shadelab app --lesson lessons/…` too). So are "tests/…" (the test data the
+// docs check, e.g. `lesson check tests/course/data/guide_lesson.json`) and "build/…" (a module
+// of the preset's build, `app --exercise edge_I --module build/default/tests/…`). Outputs (--out,
+// -o, --trace, --screenshot) are never redirected.
 std::vector<std::string> with_lessons_found(int argc, char** argv) {
     std::vector<std::string> args(argv, argv + argc);
     if (argc < 2) return args;
@@ -37,7 +39,11 @@ std::vector<std::string> with_lessons_found(int argc, char** argv) {
         if (before == "--out" || before == "-o" || before == "--trace" || before == "--image" ||
             before == "--local" || before == "--screenshot")
             continue;
-        if (args[i].rfind("lessons/", 0) != 0 || fs::exists(args[i], ec)) continue;
+        // The source tree's lessons and test data, and the preset's build (a module the
+        // docs name), as the documentation prints them, from any directory.
+        const bool ours = args[i].rfind("lessons/", 0) == 0 || args[i].rfind("tests/", 0) == 0 ||
+                          args[i].rfind("build/", 0) == 0;
+        if (!ours || fs::exists(args[i], ec)) continue;
         const fs::path found = source / args[i];
         if (fs::is_regular_file(found, ec)) args[i] = found.string();
     }
