@@ -21,8 +21,10 @@ namespace {
 // input path "lessons/…" that does not exist in the working directory is read from the
 // source tree's lessons/ (formats::resolve_input_path, the rule the app's File → Open also
 // follows; so `shadelab render lessons/scenes/four_spheres.json …` works anywhere, and
-// `shadelab app --lesson lessons/…` too). Outputs (--out, -o, --trace, --screenshot) are never
-// redirected.
+// `shadelab app --lesson lessons/…` too). So are "tests/…" (the test data the docs check, e.g.
+// `lesson check tests/course/data/guide_lesson.json`) and "build/…" (a module of the preset's
+// build, `app --exercise edge_I --module build/default/tests/…`). Outputs (--out, -o, --trace,
+// --screenshot) are never redirected.
 std::vector<std::string> with_lessons_found(int argc, char** argv) {
     std::vector<std::string> args(argv, argv + argc);
     if (argc < 2) return args;

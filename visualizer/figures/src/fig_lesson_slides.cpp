@@ -3,6 +3,7 @@
 // derivation of its target or the counts of the three shadings; a question's and an
 // answer's slides go on in fig_lesson_question.cpp).
 #include "fig_lesson.h"
+#include "shadelab/step_name_text.h"
 
 namespace shadelab::figures::slides {
 
@@ -60,7 +61,8 @@ void draw_step(Canvas& c, const LessonData& d, std::size_t k, SlideKind kind) {
     if (across) col = {box.x, below + 10, box.w, box.y + box.h - below - 10};
     // Under the picture: what is marked.
     if (step.target && s.show != ls::Show::Comparison && s.show != ls::Show::RowProfile)
-        c.text(escape(to_string(*step.target)) + " · " + escape(mode_name(mode_of(s.state))),
+        c.text(escape(to_string(*step.target, first_language(c.language())) + " · " +
+                      local_mode_name(c, mode_of(s.state))),
                pic.x + pic.w / 2, below, {0.5, 0}, 8.5, kGrey, Face::Text, pic.w);
 
     double y = col.y;

@@ -12,7 +12,10 @@ const fs::path& project_dir() {
 
 std::string resolve_input_path(const std::string& given, const fs::path& project) {
     std::error_code ec;
-    if (given.rfind("lessons/", 0) != 0 || fs::exists(given, ec)) return given;
+    // The lessons, the test data the docs name and the preset's build (a module the docs name).
+    const bool ours = given.rfind("lessons/", 0) == 0 || given.rfind("tests/", 0) == 0 ||
+                      given.rfind("build/", 0) == 0;
+    if (!ours || fs::exists(given, ec)) return given;
     const fs::path found = project / given;
     return fs::is_regular_file(found, ec) ? found.string() : given;
 }

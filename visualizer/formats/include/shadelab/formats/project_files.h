@@ -12,7 +12,8 @@ namespace shadelab::formats {
 // The source tree this build was made from (its lessons/ holds the scenes and lessons).
 const std::filesystem::path& project_dir();
 
-// `given` as an input is read: itself when it exists (or does not start with "lessons/"),
+// `given` as an input is read: itself when it exists (or does not start with "lessons/",
+// "tests/" or "build/"),
 // else `project / given` when that is a regular file, else `given` unchanged (its reader then
 // says it is missing). Outputs are never resolved so.
 std::string resolve_input_path(const std::string& given, const std::filesystem::path& project);
