@@ -31,6 +31,7 @@
 #include "app/support/headless.h"
 #include "app/support/scratch.h"
 #include "shadelab/app/app.h"
+#include "shadelab/app/layout_probe.h"
 #include "shadelab/app/screenshot.h"
 #include "shadelab/error.h"
 
@@ -488,6 +489,55 @@ TEST_CASE("lesson panel in headless frames: an answer's feedback, drawn in its c
         CHECK(testing::vertices_of_colour(mine) > 0);
         CHECK(testing::vertices_of_colour(other) == 0);
     }
+}
+
+TEST_CASE("lesson panel in headless frames: Enter in the answer field checks, as Check does",
+          "[app][lessons][imgui]") {
+    const testing::HeadlessImGui imgui(1280.0f, 800.0f);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.japanese_font = false;
+    s.player.gpu = &gpu;
+    drive_in_frames(s, kGouraud, {5, 0, std::nullopt}, Language::English);  // asks I_p (r)
+    REQUIRE(question_open(s.lesson));
+    ImGuiIO& io = ImGui::GetIO();
+    constexpr int kEnter = 300;  // any free index of io.KeysDown
+    io.KeyMap[ImGuiKey_Enter] = kEnter;
+    const auto frame = [&] { testing::headless_frame(s); };
+    // A click in the field (found where the panel laid it out), the keys, then Return.
+    const auto answer_with_return = [&](const char* typed) {
+        layout_probe().enabled = true;
+        layout_probe().clear();
+        frame();
+        layout_probe().enabled = false;
+        const auto& controls = layout_probe().controls;
+        const auto field = std::find_if(controls.begin(), controls.end(),
+                                        [](const ProbedControl& c) { return c.id == "answer"; });
+        REQUIRE(field != controls.end());
+        io.MousePos =
+            ImVec2((field->rect.x0 + field->rect.x1) / 2, (field->rect.y0 + field->rect.y1) / 2);
+        io.MouseDown[0] = true;
+        frame();
+        io.MouseDown[0] = false;
+        frame();
+        io.AddInputCharactersUTF8(typed);
+        frame();
+        io.KeysDown[kEnter] = true;
+        frame();
+        io.KeysDown[kEnter] = false;
+        frame();
+    };
+    // Not a number: refused beside the field, nothing graded, the question still open.
+    answer_with_return("abc");
+    CHECK_FALSE(s.lesson.answer_error.empty());
+    CHECK_FALSE(s.lesson.feedback);
+    CHECK(question_open(s.lesson));
+    // The right value, typed after the refused text is cleared: graded right on Return alone.
+    std::snprintf(s.lesson.answer.data(), s.lesson.answer.size(), "%s", "");
+    answer_with_return("0.860");
+    REQUIRE(s.lesson.feedback);
+    CHECK(s.lesson.feedback->correct);
+    CHECK(s.lesson.answered);
 }
 
 // --- end to end, under Xvfb ---------------------------------------------------------------

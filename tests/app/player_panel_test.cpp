@@ -99,12 +99,18 @@ TEST_CASE("The step's heading in Japanese names the step in Japanese, as lesson 
     seek_by_text(p, "scanline 14");
     const std::string k = "ステップ " + std::to_string(p.step_index());
     CHECK(heading(Language::Japanese) == k + of + "走査線: 物体 0 の三角形 0 の走査線 y = 14");
+    // The grain is not said twice when the name starts with it.
     CHECK(heading(Language::English) == "step " + std::to_string(p.step_index()) + of +
-                                            "scanline: scanline y = 14 of triangle 0 of object 0");
+                                            "scanline y = 14 of triangle 0 of object 0");
     // ja+en: the grain in both languages, the name (which has room for one) in Japanese.
     CHECK(heading(Language::JapaneseEnglish) ==
           "ステップ (step) " + std::to_string(p.step_index()) + of +
               "走査線 (scanline): 物体 0 の三角形 0 の走査線 y = 14");
+    seek_by_text(p, "pixel 20,14");
+    CHECK(heading(Language::Japanese) ==
+          "ステップ " + std::to_string(p.step_index()) + of + "画素 (20, 14)");
+    CHECK(heading(Language::English) ==
+          "step " + std::to_string(p.step_index()) + of + "pixel (20, 14)");
     // Every kind of step, in Japanese: no English word.
     for (const char* at : {"object 0", "vertex 1", "triangle 0", "scanline 14", "pixel 20,14"}) {
         seek_by_text(p, at);

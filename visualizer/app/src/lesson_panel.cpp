@@ -10,6 +10,7 @@
 
 #include "frame_wrap.h"
 #include "shadelab/app/app.h"
+#include "shadelab/app/layout_probe.h"
 #include "shadelab/course/step_view.h"
 #include "shadelab/error.h"
 
@@ -436,6 +437,7 @@ void draw_lesson(AppState& a) {
             if (ImGui::InputText("##answer", s.answer.data(), s.answer.size(),
                                  ImGuiInputTextFlags_EnterReturnsTrue))
                 check = true;
+            probe_item("answer");
             if (ImGui::IsItemEdited()) s.answer_error.clear();
             if (!s.answer_error.empty()) {
                 ImGui::SameLine();

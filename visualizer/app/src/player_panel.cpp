@@ -37,9 +37,11 @@ std::string step_heading(const Player& p, Language lang) {
     const Step s = p.current();
     // The step's name in one language (ja+en: Japanese; the grain's name says it in both).
     const std::string name = to_string(p.current_name(), lang);
+    // The grain first, unless the name starts with it ("画素 (20, 14)", not "画素: 画素 …").
+    const bool named = name.rfind(label(grain_text(s.kind), first_language(lang)), 0) == 0;
     return label(Text::StepLabel, lang) + " " + std::to_string(p.step_index()) + " / " +
            std::to_string(p.step_count() ? p.step_count() - 1 : 0) + " · " +
-           label(grain_text(s.kind), lang) + ": " + name;
+           (named ? name : label(grain_text(s.kind), lang) + ": " + name);
 }
 
 }  // namespace player_ui
