@@ -69,16 +69,29 @@ bool sphere_of(const Object& o, glm::vec3& centre, float& radius) {
 struct SequenceData {
     std::string name;
     std::vector<Picture> pictures;  // 4
-    std::string transparent_object;
+    // Made transparent in 3 and 4: the largest sphere (its index, its scene name, its
+    // coefficients), or, index -1, the scene's own transparent materials.
+    int transparent_index = -1;
+    std::string transparent_name, transparent_params;
 };
+
+// The object made transparent: its scene name in English (scene names are English),
+// "物体 N" in Japanese.
+std::string transparent_words(const Canvas& c, const SequenceData& d) {
+    if (d.transparent_index < 0)
+        return c.note("the scene's transparent materials", "シーンの透明な材質");
+    const std::string index = std::to_string(d.transparent_index);
+    return c.note(escape(d.transparent_name) + " (object " + index + ", ", "物体 " + index + " (") +
+           mixed(d.transparent_params) + ")";
+}
 
 void draw_sequence(Canvas& c, const SequenceData& d) {
     const Box box =
         frame(c, "The slide's example pictures, in the slide's order",
               "スライドの例の絵を、スライドの順に",
               c.note("scene ", "シーン ") + escape(d.name) + " · " +
-                  c.note("transparent in 3 and 4: ", "3 と 4 で透明: ") +
-                  mixed(d.transparent_object) + " · " + c.note("ambient ×3 in 4", "4 で環境光 ×3"));
+                  c.note("transparent in 3 and 4: ", "3 と 4 で透明: ") + transparent_words(c, d) +
+                  " · " + c.note("ambient ×3 in 4", "4 で環境光 ×3"));
     // Two by two. On a slide each picture takes its cell's height and its heading stands
     // beside it (the pictures are 4:3, the cells wider); in a column the heading is above.
     const bool wide = c.width() / c.height() > 1.5;
@@ -121,7 +134,7 @@ Drawing prepare_reflection_sequence(const Request&, const SceneInput& in) {
     bool any = false;
     for (const Material& m : scene.materials) any = any || m.transparent;
     if (any) {
-        d->transparent_object = "the scene's transparent materials";
+        d->transparent_index = -1;
     } else {
         int best = -1;
         float best_r = 0;
@@ -138,9 +151,11 @@ Drawing prepare_reflection_sequence(const Request&, const SceneInput& in) {
         glass.name += " (transparent)";
         s4.materials.push_back(glass);
         s4.objects[std::size_t(best)].material = std::uint32_t(s4.materials.size() - 1);
-        d->transparent_object =
-            scene.objects[std::size_t(best)].name + " (K_0 = " + format_number(glass.K_0, 2) +
-            ", K_1 = " + format_number(glass.K_1, 2) + ", p = " + format_exponent(glass.p) + ")";
+        d->transparent_index = best;
+        d->transparent_name = scene.objects[std::size_t(best)].name;
+        d->transparent_params = "K_0 = " + format_number(glass.K_0, 2) +
+                                ", K_1 = " + format_number(glass.K_1, 2) +
+                                ", p = " + format_exponent(glass.p);
     }
     Scene s1 = scene, s2 = scene, s3 = s4;
     for (Material& m : s1.materials) {
