@@ -14,6 +14,7 @@
 #include <imgui.h>
 
 #include "app/support/headless.h"
+#include "app/support/scratch.h"
 #include "shadelab/app/app.h"
 #include "shadelab/app/bookmarks.h"
 #include "shadelab/error.h"
@@ -23,23 +24,11 @@ using namespace shadelab;
 using namespace shadelab::app;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
+using testing::ScratchDir;
 
 namespace {
 
 const fs::path kSource = SHADELAB_SOURCE_DIR;
-
-struct ScratchDir {
-    fs::path path;
-    explicit ScratchDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("shadelab-" + name)) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~ScratchDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 // The message parse_bookmarks gives for `text` (labelled "b.json"), or "" when it reads.
 std::string error_of(const std::string& text) {

@@ -12,6 +12,7 @@
 #include <imgui.h>
 
 #include "app/support/headless.h"
+#include "app/support/scratch.h"
 #include "shadelab/app/app.h"
 #include "shadelab/formats/project_files.h"
 
@@ -19,24 +20,11 @@ using namespace shadelab;
 using namespace shadelab::app;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
+using testing::ScratchDir;
 
 namespace {
 
 const fs::path kSource = SHADELAB_SOURCE_DIR;
-
-// A fresh directory under the system's temporary one, removed at the end.
-struct ScratchDir {
-    fs::path path;
-    explicit ScratchDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("shadelab-" + name)) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~ScratchDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 // The working directory changed for a scope.
 struct InDirectory {

@@ -36,4 +36,14 @@ const std::filesystem::path& scratch_dir() {
     return scratch.path;
 }
 
+ScratchDir::ScratchDir(const std::string& name) : path(scratch_dir() / name) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+}
+
+ScratchDir::~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+}
+
 }  // namespace shadelab::app::testing

@@ -5,9 +5,20 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace shadelab::app::testing {
 
 const std::filesystem::path& scratch_dir();
+
+// A fresh folder `name` in scratch_dir() (emptied if it was there), removed at the end of
+// its scope.
+struct ScratchDir {
+    std::filesystem::path path;
+    explicit ScratchDir(const std::string& name);
+    ~ScratchDir();
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+};
 
 }  // namespace shadelab::app::testing
