@@ -80,6 +80,17 @@ bool allowed_header(const std::string& h, bool angled) {
     return std::find(std::begin(kContracts), std::end(kContracts), h) != std::end(kContracts);
 }
 
+// Whether the quote at `quote` opens a raw string literal: R, LR, uR, UR or u8R just before
+// it, as a token of its own (not the end of a longer name such as FOOR).
+bool raw_string_prefix(const std::string& s, std::size_t quote) {
+    std::size_t start = quote;
+    while (start > 0 &&
+           (std::isalnum(static_cast<unsigned char>(s[start - 1])) || s[start - 1] == '_'))
+        --start;
+    const std::string prefix = s.substr(start, quote - start);
+    return prefix == "R" || prefix == "LR" || prefix == "uR" || prefix == "UR" || prefix == "u8R";
+}
+
 // The text with comments and string and character literals blanked (newlines kept, so that
 // line numbers stay).
 std::string code_only(const std::string& s) {
@@ -94,12 +105,25 @@ std::string code_only(const std::string& s) {
             for (; i < stop; ++i)
                 if (s[i] != '\n') out[i] = ' ';
             --i;
+        } else if (s[i] == '"' && raw_string_prefix(s, i)) {
+            // R"delim( … )delim": no escapes, and it may run over lines (their ends kept).
+            // Unterminated or with a delimiter over 16 characters: the rest of the file.
+            const std::size_t open = s.find('(', i + 1);
+            std::size_t end = s.size();
+            if (open != std::string::npos && open - i <= 17) {
+                const std::string close = ")" + s.substr(i + 1, open - i - 1) + "\"";
+                const std::size_t at = s.find(close, open + 1);
+                if (at != std::string::npos) end = at + close.size();
+            }
+            for (; i < end; ++i)
+                if (s[i] != '\n') out[i] = ' ';
+            --i;
         } else if (s[i] == '"' || s[i] == '\'') {
             // An #include's "file" is kept: the include lines are read from the raw text.
             const char q = s[i];
             for (++i; i < s.size() && s[i] != q && s[i] != '\n'; ++i) {
                 if (s[i] == '\\') out[i++] = ' ';
-                if (i < s.size()) out[i] = ' ';
+                if (i < s.size() && s[i] != '\n') out[i] = ' ';
             }
         }
     }
@@ -115,16 +139,35 @@ std::string refused_text(const std::string& text, const std::string& name, const
     auto at = [&](std::size_t line, const std::string& en, const std::string& ja) {
         problems.push_back(name + ":" + std::to_string(line) + ": " + pick(lang, en, ja));
     };
+    // What makes the compiler's lines differ from this check's, which are split at \n: a
+    // line continued by a backslash (spliced to the next by the compiler, so a directive or a
+    // name split over two lines, `#\` then `include "/dev/stdin"`, would pass unseen), a
+    // carriage return not followed by \n (a line end to the compiler), form feeds and
+    // vertical tabs (white space before a `#` to the compiler).
+    std::size_t n = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++n;
+        } else if (c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) {
+            at(n, "a carriage return not followed by a newline is not allowed in an exercise",
+               "改行 (LF) の付かない復帰文字 (CR) は演習では使えません");
+        } else if (c == '\f' || c == '\v') {
+            at(n, "a form feed or vertical tab is not allowed in an exercise",
+               "改ページ文字や垂直タブは演習では使えません");
+        } else if (c == '\\') {
+            std::size_t j = i + 1;
+            while (j < text.size() &&
+                   (text[j] == ' ' || text[j] == '\t' || text[j] == '\f' || text[j] == '\v'))
+                ++j;
+            if (j < text.size() && (text[j] == '\n' || text[j] == '\r'))
+                at(n, "a line continued with a backslash is not allowed in an exercise",
+                   "バックスラッシュで続ける行は演習では使えません");
+        }
+    }
     std::istringstream raw_lines(text), code_lines(code);
     std::string raw, line;
-    for (std::size_t n = 1; std::getline(code_lines, line) && std::getline(raw_lines, raw); ++n) {
-        // A line continued by a backslash is spliced to the next by the compiler, not here: a
-        // directive or a name split over two lines (`#\` then `include "/dev/stdin"`) would
-        // pass unseen.
-        const std::size_t code_end = line.find_last_not_of(" \t\r");
-        if (code_end != std::string::npos && line[code_end] == '\\')
-            at(n, "a line continued with a backslash is not allowed in an exercise",
-               "バックスラッシュで続ける行は演習では使えません");
+    for (n = 1; std::getline(code_lines, line) && std::getline(raw_lines, raw); ++n) {
         // Preprocessor lines (`#`, or its digraph `%:`): #include of an allowed header only;
         // no #embed, no #pragma, no #line.
         const std::size_t hash = line.find_first_not_of(" \t");
