@@ -186,6 +186,49 @@ TEST_CASE("Bookmarks: in step order, one per step, the jumps beside a step", "[a
                Contains("marked pixel (21, 14)") && Contains("now pixel (20, 14)"));
 }
 
+TEST_CASE(
+    "Bookmarks not saved are never lost unasked: kept when another file opens, asked "
+    "about from either tab, asked again after Esc",
+    "[app][bookmarks][imgui]") {
+    const ScratchDir dir("bookmarks-kept");
+    const fs::path a = dir.path / "single_triangle.json", b = dir.path / "normal_fan.json";
+    fs::copy_file(kSource / "lessons/scenes/single_triangle.json", a);
+    fs::copy_file(kSource / "lessons/scenes/normal_fan.json", b);
+    const testing::HeadlessImGui imgui(1280.0f, 800.0f);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.player.gpu = &gpu;
+    s.view.language = Language::English;
+    REQUIRE(open_in_player(s, a.string()));
+    seek_by_text(*s.player.player, "pixel 20,14");
+    mark_step(s.player.bookmarks, *s.player.player, "P");
+    REQUIRE(s.player.bookmarks.unsaved);
+    // Another file opened: the first file's bookmarks are written beside it first.
+    REQUIRE(open_in_player(s, b.string()));
+    const std::vector<Bookmark> kept = read_bookmarks(dir.path / "single_triangle.bookmarks.json");
+    REQUIRE(kept.size() == 1);
+    CHECK(kept[0].name == "P");
+    CHECK(kept[0].at == "pixel (20, 14)");
+    CHECK(s.player.bookmarks.marks.empty());
+    // Marks on the second file; a quit from the explorer's tab opens the prompt there too.
+    s.player.player->seek(1);
+    mark_step(s.player.bookmarks, *s.player.player, "first");
+    s.tab = Tab::Explorer;
+    s.quit = true;
+    CHECK_FALSE(may_quit(s));
+    testing::headless_frame(s);
+    CHECK(any_popup_open());
+    // Esc closes the prompt without an answer: the next quit asks again, it does not quit.
+    s.close_popups = true;
+    testing::headless_frame(s);
+    testing::headless_frame(s);
+    CHECK_FALSE(any_popup_open());
+    s.quit = true;
+    CHECK_FALSE(may_quit(s));
+    CHECK(s.player.bookmarks.unsaved);
+    CHECK_FALSE(fs::exists(dir.path / "normal_fan.bookmarks.json"));
+}
+
 TEST_CASE("Bookmarks in the window: B names and marks, Ctrl+S saves, reopened, ] and [ jump",
           "[app][bookmarks][imgui]") {
     const ScratchDir dir("bookmarks-window");

@@ -211,7 +211,7 @@ void draw_frame(AppState& s, void (*before_window)()) {
     before();
     if (s.tab == Tab::Player && s.lesson.lesson && !present) draw_lesson(s);
     before();
-    if (s.tab == Tab::Player) player_ui::draw_bookmark_popups(s, effective_language(s));
+    player_ui::draw_bookmark_popups(s, effective_language(s));  // the quit prompt on every tab
     draw_shortcuts_window(s);
 }
 

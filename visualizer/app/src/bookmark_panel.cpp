@@ -40,6 +40,13 @@ bool save_bookmarks(PlayerUi& ui) {
     }
 }
 
+void keep_bookmarks(PlayerUi& ui) {
+    if (!ui.bookmarks.unsaved || ui.bookmarks.file.empty()) return;
+    if (save_bookmarks(ui))
+        std::fprintf(stderr, "shadelab app: bookmarks saved to %s before another file opened\n",
+                     ui.bookmarks.file.string().c_str());
+}
+
 void open_bookmarks_of(PlayerUi& ui, const std::filesystem::path& opened) {
     try {
         ui.bookmarks = load_bookmarks(opened, *ui.player);
@@ -142,6 +149,8 @@ void draw_bookmark_popups(AppState& s, Language lang) {
     }
     ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
                             ImVec2(0.5f, 0.5f));
+    // Closed without an answer (Esc): the next quit asks again, it does not quit unasked.
+    if (s.quit_asked && !s.quit && !ImGui::IsPopupOpen("###save_bookmarks")) s.quit_asked = false;
     if (ImGui::BeginPopupModal((label(Text::SaveBookmarks, lang) + "###save_bookmarks").c_str(),
                                nullptr, flags)) {
         ImGui::PushTextWrapPos(

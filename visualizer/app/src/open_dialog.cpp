@@ -11,7 +11,6 @@
 
 #include "player_ui.h"
 #include "shadelab/app/layout_probe.h"
-#include "shadelab/course/progress.h"
 #include "shadelab/formats/project_files.h"
 
 namespace shadelab::app {
@@ -40,8 +39,9 @@ bool open_path(AppState& s, const std::string& typed) {
         return true;
     }
     try {
-        open_lesson(s.lesson, file, s.player, course::progress_file());
-        s.player.bookmarks = BookmarkList{};  // a lesson's steps are not the file's steps
+        keep_bookmarks(s.player);
+        open_student_lesson(s.lesson, file, s.player);  // says when progress cannot be kept
+        s.player.bookmarks = BookmarkList{};            // a lesson's steps are not the file's steps
         s.player.message.clear();
         s.tab = Tab::Player;
         return true;

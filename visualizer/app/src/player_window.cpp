@@ -17,6 +17,7 @@ using namespace player_ui;  // the panels and their colours
 // --- [SECTION] the window ------------------------------------------------------------------
 bool open_in_player(AppState& s, const std::string& file) {
     try {
+        keep_bookmarks(s.player);
         s.player.player->open_file(file);
         s.player.pair.reset();  // another file: no longer side by side
         s.player.message.clear();
@@ -53,6 +54,7 @@ bool open_side_by_side(AppState& s, const std::string& reference, const std::str
     }
     ui.player = left;  // the reference, alone until the other side opens too
     ui.pair.reset();
+    keep_bookmarks(ui);
     ui.bookmarks = BookmarkList{};  // kept for a file opened alone
     ui.playing = false;
     ui.inspect_x = ui.inspect_y = -1;

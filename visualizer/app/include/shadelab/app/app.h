@@ -170,6 +170,9 @@ bool open_side_by_side(AppState& s, const std::string& reference, const std::str
 void jump_to_bookmark(PlayerUi& ui, int dir);
 // Writes the bookmarks beside the opened file; a failure goes to the window's message.
 bool save_bookmarks(PlayerUi& ui);
+// Before the opened file is replaced (another file, a lesson, two side by side): bookmarks
+// not saved are saved, so that none is lost unasked (a failure: the window's message).
+void keep_bookmarks(PlayerUi& ui);
 // The bookmarks kept for `opened` (just opened in ui's player); a bad file: none, and why in
 // the window's message.
 void open_bookmarks_of(PlayerUi& ui, const std::filesystem::path& opened);
