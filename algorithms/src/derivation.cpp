@@ -10,6 +10,7 @@
 #include "shadelab/formula.h"
 #include "shadelab/lighting.h"
 #include "shadelab/raster.h"
+#include "shadelab/steps.h"
 #include "shadelab/trace_compare.h"
 
 namespace shadelab {
@@ -287,7 +288,7 @@ std::vector<DerivationLine> lighting_lines(const Trace& t, std::uint32_t lightin
                                                           specular_power(l.cos_alpha, shown.n)));
             case FormulaTerm::L_c:
                 if (shown.ambient == AmbientMode::Constant) return std::nullopt;
-                return shown.ambient_fraction * (m.L_d[c] + m.L_r[c]);
+                return ambient_term(shown, m.L_d, m.L_r)[c];
             case FormulaTerm::K_t:
                 return transmission_K_t(mat.K_0, mat.K_1, mat.p, m.cos_beta);
             default:
@@ -423,8 +424,8 @@ std::vector<DerivationLine> scanline_lines(const Trace& t, std::uint32_t s,
     // after what the formula gives (formula_mismatch).
     auto edge = [&](Formula f, float y_k, float w_1, float w_k, auto v_1, auto v_k, auto v_a,
                     const std::string& at_1, const std::string& at_k, const std::string& result) {
-        const float fw_1 = (y_p - y_k) / (y_1 - y_k), fw_k = (y_1 - y_p) / (y_1 - y_k);
-        const bool own_weights = values_agree(fw_1, w_1) && values_agree(fw_k, w_k);
+        const EdgeWeights fw = edge_weights(y_1, y_k, y_p);
+        const bool own_weights = values_agree(fw.w_1, w_1) && values_agree(fw.w_2, w_k);
         std::vector<std::string> steps;
         if (own_weights)
             steps.push_back(at_1 + " · (" + num(y_p, 1) + " − " + num(y_k, 3) + ")/(" +
@@ -432,7 +433,7 @@ std::vector<DerivationLine> scanline_lines(const Trace& t, std::uint32_t s,
                             num(y_1, 3) + " − " + num(y_p, 1) + ")/(" + num(y_1, 3) + " − " +
                             num(y_k, 3) + ")");
         steps.push_back(at_1 + " · " + num(w_1, 4) + " + " + at_k + " · " + num(w_k, 4));
-        const auto formula_value = v_1 * w_1 + v_k * w_k;
+        const auto formula_value = interpolate_edge(v_1, v_k, EdgeWeights{w_1, w_k});
         const bool agrees = values_agree(formula_value, v_a);
         out.push_back(stacked(
             1, f, std::move(steps),
@@ -442,7 +443,7 @@ std::vector<DerivationLine> scanline_lines(const Trace& t, std::uint32_t s,
                 statement(2,
                           say(o, "the weights as this trace records them; the formula's are ",
                               "重みはこのトレースの記録どおり。式の重みは ") +
-                              num(fw_1, 4) + ", " + num(fw_k, 4),
+                              num(fw.w_1, 4) + ", " + num(fw.w_2, 4),
                           here));
     };
     edge(Formula::EdgeXa, v2.y, sl.w_a1, sl.w_a2, v1.x, v2.x, sl.x_a, num(v1.x, 3), num(v2.x, 3),
@@ -574,7 +575,7 @@ std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
     } else {
         // The span's weights are not recorded: the formula's, from the recorded x_a, x_b, x_p;
         // a recorded I_p that is not what they give is shown after it (formula_mismatch).
-        const glm::vec3 formula_value = sl.I_a * w.w_a + sl.I_b * w.w_b;
+        const glm::vec3 formula_value = interpolate_span(sl.I_a, sl.I_b, w);
         const bool agrees = values_agree(formula_value, px.I_p);
         out.push_back(stacked(
             1, Formula::Span,
@@ -610,7 +611,7 @@ std::vector<DerivationLine> pixel_lines(const Trace& t, std::uint32_t pixel,
     out.push_back(depth);
     if (at.composite != kNone) {
         const CompositeRecord& c = t.composites[at.composite];
-        const glm::vec3 formula_value = c.K_t * c.L_b + (1.0f - c.K_t) * px.I_p;
+        const glm::vec3 formula_value = composite_transparent(c.K_t, c.L_b, px.I_p);
         DerivationLine l = stacked(0, Formula::Composite,
                                    {num(c.K_t, p) + " · " + format_rgb(c.L_b, p) + " + (1 − " +
                                     num(c.K_t, p) + ") · " + format_rgb(px.I_p, p)},
