@@ -227,6 +227,16 @@ TEST_CASE(
     CHECK_FALSE(may_quit(s));
     CHECK(s.player.bookmarks.unsaved);
     CHECK_FALSE(fs::exists(dir.path / "normal_fan.bookmarks.json"));
+    // A name longer than the popup's field ("x" and 100 × "あ", 301 bytes) is offered cut
+    // before a character, never inside one: "x" and 84 whole characters, 253 bytes.
+    s.quit = false;
+    s.tab = Tab::Player;
+    std::string long_name = "x";
+    for (int i = 0; i < 100; ++i) long_name += "あ";
+    mark_step(s.player.bookmarks, *s.player.player, long_name);
+    apply_shortcut(s, Shortcut::Bookmark);
+    testing::headless_frame(s);
+    CHECK(std::string(s.player.bookmark_name.data()) == long_name.substr(0, 253));
 }
 
 TEST_CASE("Bookmarks in the window: B names and marks, Ctrl+S saves, reopened, ] and [ jump",

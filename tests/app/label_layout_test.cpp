@@ -39,8 +39,11 @@ TEST_CASE("Labels: beside their points, or moved with a leader; off the image wh
     REQUIRE(off[0].placed);
     CHECK(off[0].covers == 0.0f);
     CHECK(off[0].leader);
-    CHECK((off[0].box.y1 <= image.y0 || off[0].box.y0 >= image.y1));
-    CHECK((off[0].box.y1 >= image.y0 - 1.0f || off[0].box.y0 <= image.y1 + 5.0f));  // at its edge
+    // Just off the image, at its edge (within the grid's step, 30 / 4), above or below it.
+    const bool above = off[0].box.y1 <= image.y0 && off[0].box.y1 >= image.y0 - 8.0f;
+    const bool below = off[0].box.y0 >= image.y1 && off[0].box.y0 <= image.y1 + 8.0f;
+    INFO("box y " << off[0].box.y0 << " .. " << off[0].box.y1);
+    CHECK((above || below));
     // A point near the image's top edge: the box beside it would reach 9 px into the image
     // (costing 200 · 9 / 30 = 60 px); just above the image instead, 15 px from its point.
     const auto near = place_labels({{250, 215, 200, 30, 0}}, area, 6.0f, &image);

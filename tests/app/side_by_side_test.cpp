@@ -245,8 +245,7 @@ TEST_CASE("Two traces compared, not graded: neutral words, and the tint when ask
     CHECK(difference_summary(graded, Language::English).find(", got ") != std::string::npos);
 
     // The window: compared, the tint starts off (the checkbox turns it on); graded, on.
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "shadelab_side_by_side_roles";
+    const std::filesystem::path dir = testing::scratch_dir() / "shadelab_side_by_side_roles";
     std::filesystem::create_directories(dir);
     const auto write = [&](const RenderOptions& o, const std::string& file) {
         const Scene scene = formats::load_scene(kTriangle);

@@ -114,7 +114,13 @@ void draw_bookmark_popups(AppState& s, Language lang) {
             const int at = bookmark_at(ui.bookmarks, p.step_index());
             const std::string name = at >= 0 ? ui.bookmarks.marks[std::size_t(at)].name
                                              : to_string(p.current_name(), first_language(lang));
-            std::snprintf(ui.bookmark_name.data(), ui.bookmark_name.size(), "%s", name.c_str());
+            // A name longer than the field (the file allows 400 bytes) is cut before a
+            // character, never inside one: the name is saved as UTF-8.
+            std::size_t n = std::min(name.size(), ui.bookmark_name.size() - 1);
+            while (n > 0 && n < name.size() && (static_cast<unsigned char>(name[n]) & 0xC0) == 0x80)
+                --n;
+            name.copy(ui.bookmark_name.data(), n);
+            ui.bookmark_name[n] = '\0';
             ImGui::OpenPopup("###bookmark");
             naming = true;
         } else if (!p.empty()) {
