@@ -79,4 +79,17 @@ std::vector<std::uint32_t> seek_pixel(const Trace& trace, const PixelIndex& inde
     return out;
 }
 
+glm::vec3 written_colour(const Trace& t, std::uint32_t pixel) {
+    const PixelRecord& p = t.pixels[pixel];
+    if (p.flags & PixelTransparent) {
+        // std::lower_bound, not std::ranges': the web build's libc++ 14 has no ranges
+        // algorithms yet (docs/web.md).
+        const auto it =
+            std::lower_bound(t.composites.begin(), t.composites.end(), pixel,
+                             [](const CompositeRecord& c, std::uint32_t v) { return c.pixel < v; });
+        if (it != t.composites.end() && it->pixel == pixel) return it->L_t;
+    }
+    return p.I_p;
+}
+
 }  // namespace shadelab

@@ -321,6 +321,18 @@ struct PixelPlace {
     std::uint32_t composite = kNone;  // PixelTransparent: its CompositeRecord
 };
 PixelPlace locate_pixel(const Trace& trace, std::uint32_t pixel);
+// The colour pixel record i writes: I_p, or L_t where a transparent surface was composited.
+glm::vec3 written_colour(const Trace& trace, std::uint32_t pixel);
+// Each depth-passing pixel record in the order written, as f(x, y, record): the last one at an
+// (x, y) is what the image shows there.
+template <class F>
+void for_each_written_pixel(const Trace& trace, F&& f) {
+    for (const ScanlineRecord& sl : trace.scanlines)
+        for (std::uint32_t j = 0; j < sl.pixel_count; ++j) {
+            const std::uint32_t i = sl.first_pixel + j;
+            if (trace.pixels[i].flags & PixelDepthPass) f(int(sl.first_x + j), int(sl.y), i);
+        }
+}
 // The light terms of lighting record k: light_terms[first_light_term(k) + i], i < light_count.
 inline std::size_t first_light_term(const Trace& trace, std::uint32_t lighting) {
     return std::size_t(lighting) * trace.header.light_count;

@@ -32,19 +32,6 @@ std::optional<Grain> parse_grain(std::string_view name) {
     return std::nullopt;
 }
 
-glm::vec3 written_colour(const Trace& t, std::uint32_t pixel) {
-    const PixelRecord& p = t.pixels[pixel];
-    if (p.flags & PixelTransparent) {
-        // std::lower_bound, not std::ranges': the web build's libc++ 14 has no ranges
-        // algorithms yet (docs/web.md); the same holds for the searches below.
-        const auto it =
-            std::lower_bound(t.composites.begin(), t.composites.end(), pixel,
-                             [](const CompositeRecord& c, std::uint32_t v) { return c.pixel < v; });
-        if (it != t.composites.end() && it->pixel == pixel) return it->L_t;
-    }
-    return p.I_p;
-}
-
 // What one opening or re-trace made, installed only once it is whole.
 struct Player::Loaded {
     std::unique_ptr<Trace> trace;
@@ -241,17 +228,15 @@ void Player::install(std::unique_ptr<Loaded> next, const std::optional<StepName>
         // No render to show the end: every depth-passing pixel record, in order.
         final_writer = writer;
         final_rgb = rgb;
-        for (const ScanlineRecord& sl : t.scanlines)
-            for (std::uint32_t j = 0; j < sl.pixel_count; ++j) {
-                const std::uint32_t i = sl.first_pixel + j, x = sl.first_x + j;
-                if (!(t.pixels[i].flags & PixelDepthPass) || x >= w || sl.y >= h) continue;
-                const std::size_t xy = std::size_t(sl.y) * w + x;
-                final_writer[xy] = i;
-                const glm::vec3 c = written_colour(t, i);
-                final_rgb[3 * xy + 0] = to_byte(c.r);
-                final_rgb[3 * xy + 1] = to_byte(c.g);
-                final_rgb[3 * xy + 2] = to_byte(c.b);
-            }
+        for_each_written_pixel(t, [&](int x, int y, std::uint32_t i) {
+            if (x < 0 || y < 0 || std::uint32_t(x) >= w || std::uint32_t(y) >= h) return;
+            const std::size_t xy = std::size_t(y) * w + std::size_t(x);
+            final_writer[xy] = i;
+            const glm::vec3 c = written_colour(t, i);
+            final_rgb[3 * xy + 0] = to_byte(c.r);
+            final_rgb[3 * xy + 1] = to_byte(c.g);
+            final_rgb[3 * xy + 2] = to_byte(c.b);
+        });
     }
 
     if (!have_final) {

@@ -32,12 +32,10 @@ std::vector<glm::vec3> final_colours(const Player& p) {
         return image->color;
     const Trace& t = p.trace();
     std::vector<glm::vec3> colours(w * h, p.background());
-    for (const ScanlineRecord& sl : t.scanlines)
-        for (std::uint32_t j = 0; j < sl.pixel_count; ++j) {
-            const std::uint32_t i = sl.first_pixel + j, x = sl.first_x + j;
-            if (!(t.pixels[i].flags & PixelDepthPass) || x >= w || sl.y >= h) continue;
-            colours[std::size_t(sl.y) * w + x] = written_colour(t, i);
-        }
+    for_each_written_pixel(t, [&](int x, int y, std::uint32_t i) {
+        if (x >= 0 && y >= 0 && std::size_t(x) < w && std::size_t(y) < h)
+            colours[std::size_t(y) * w + std::size_t(x)] = written_colour(t, i);
+    });
     return colours;
 }
 

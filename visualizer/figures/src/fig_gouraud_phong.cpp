@@ -29,10 +29,9 @@ struct GouraudPhongData {
 // the depth test, as the image shows it.
 std::optional<glm::vec3> pixel_at(const Trace& t, int x) {
     std::optional<glm::vec3> out;
-    for (const ScanlineRecord& s : t.scanlines)
-        for (std::uint32_t i = 0; i < s.pixel_count; ++i)
-            if (s.first_x + int(i) == x && (t.pixels[s.first_pixel + i].flags & PixelDepthPass))
-                out = t.pixels[s.first_pixel + i].I_p;
+    for_each_written_pixel(t, [&](int px, int, std::uint32_t i) {
+        if (px == x) out = written_colour(t, i);
+    });
     return out;
 }
 

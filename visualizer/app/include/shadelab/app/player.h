@@ -180,7 +180,4 @@ private:
     std::vector<std::uint8_t> rgb_, final_rgb_;
 };
 
-// The colour a pixel record writes (I_p, or L_t for a composite), as 8-bit RGB (to_rgb8's).
-glm::vec3 written_colour(const Trace& trace, std::uint32_t pixel);
-
 }  // namespace shadelab::app
