@@ -239,6 +239,24 @@ TEST_CASE(
     CHECK(std::string(s.player.bookmark_name.data()) == long_name.substr(0, 253));
 }
 
+TEST_CASE("Bookmarks in the page: kept while it is open, and Save says no file is written",
+          "[app][bookmarks]") {
+    const ScratchDir dir("bookmarks-page");
+    const fs::path scene = dir.path / "single_triangle.json";
+    fs::copy_file(kSource / "lessons/scenes/single_triangle.json", scene);
+    testing::RecordingGpu gpu;
+    AppState s;
+    s.player.gpu = &gpu;
+    s.player.bookmarks_persist = false;  // as app_web.cpp sets it
+    REQUIRE(open_in_player(s, scene.string()));
+    mark_step(s.player.bookmarks, *s.player.player, "P");
+    CHECK_FALSE(save_bookmarks(s.player));
+    CHECK_THAT(s.player.message, Contains("the page keeps bookmarks until it is reloaded"));
+    keep_bookmarks(s.player);  // another file opening: nothing written either
+    CHECK_FALSE(fs::exists(dir.path / "single_triangle.bookmarks.json"));
+    CHECK(s.player.bookmarks.marks.size() == 1);
+}
+
 TEST_CASE("Bookmarks in the window: B names and marks, Ctrl+S saves, reopened, ] and [ jump",
           "[app][bookmarks][imgui]") {
     const ScratchDir dir("bookmarks-window");

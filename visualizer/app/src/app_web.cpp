@@ -587,6 +587,7 @@ int main() {
     ImGui_ImplOpenGL3_Init("#version 300 es");
     static gl::OpenGlGpu gpu;
     w.s.player.gpu = &gpu;
+    w.s.player.bookmarks_persist = false;  // the page's files are in memory (MEMFS)
     w.s.platform_menu = draw_page_menu;
 
     // The language: the address's, else the browser's (Japanese for ja-*, else English).

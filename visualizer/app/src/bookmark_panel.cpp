@@ -25,6 +25,12 @@ void jump_to_bookmark(PlayerUi& ui, int dir) {
 
 bool save_bookmarks(PlayerUi& ui) {
     if (ui.bookmarks.file.empty()) return false;
+    if (!ui.bookmarks_persist) {
+        ui.message =
+            "the page keeps bookmarks until it is reloaded; the desktop app saves them beside "
+            "the file (docs/web.md)";
+        return false;
+    }
     if (!ui.bookmarks.problem.empty()) {
         ui.message = ui.bookmarks.problem + " (the bookmarks were not saved over it)";
         return false;
@@ -41,7 +47,7 @@ bool save_bookmarks(PlayerUi& ui) {
 }
 
 void keep_bookmarks(PlayerUi& ui) {
-    if (!ui.bookmarks.unsaved || ui.bookmarks.file.empty()) return;
+    if (!ui.bookmarks.unsaved || ui.bookmarks.file.empty() || !ui.bookmarks_persist) return;
     if (save_bookmarks(ui))
         std::fprintf(stderr, "shadelab app: bookmarks saved to %s before another file opened\n",
                      ui.bookmarks.file.string().c_str());

@@ -85,6 +85,9 @@ struct PlayerUi {
     // The lecture's bookmarks of the file open (bookmarks.h); B asks a name in a popup.
     BookmarkList bookmarks;
     bool bookmark_popup = false;  // open the naming popup in the next frame
+    // False in the browser, whose files are in memory: bookmarks last until the page reloads,
+    // and Save says so instead of writing a file that would vanish.
+    bool bookmarks_persist = true;
     std::array<char, 256> bookmark_name{};
     // Caches: the canvas texture and the formula text, remade when the step changes.
     CanvasCache canvas;
