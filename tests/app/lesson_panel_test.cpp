@@ -393,6 +393,14 @@ TEST_CASE("lesson panel: a step's show mode selects the player's comparison and 
     REQUIRE(step_view(st));
     CHECK(step_view(st)->view == PlayerView::Compare);
     CHECK(step_view(st)->row == 42);
+    // A comparison with a row (lesson 15's steps): its profile along that row; without one,
+    // the default (-1: the current scanline, else the middle row).
+    st.show = course::Show::Comparison;
+    REQUIRE(step_view(st));
+    CHECK(step_view(st)->view == PlayerView::Compare);
+    CHECK(step_view(st)->row == 42);
+    st.row = -1;
+    CHECK(step_view(st)->row == -1);
 }
 
 // --- in ImGui's frames, without a window -------------------------------------------------

@@ -43,7 +43,8 @@ void open_student_lesson(LessonSession& s, const std::filesystem::path& file, Pl
 
 std::optional<StepView> step_view(const course::Step& step) {
     const course::Show show = course::show_of(step);
-    if (show == course::Show::Comparison) return StepView{PlayerView::Compare, -1};
+    // A comparison's profile runs along its row when the step gives one (else the default).
+    if (show == course::Show::Comparison) return StepView{PlayerView::Compare, step.row};
     if (show == course::Show::RowProfile) return StepView{PlayerView::Compare, step.row};
     return std::nullopt;
 }

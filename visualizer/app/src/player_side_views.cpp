@@ -338,15 +338,20 @@ void draw_compare(PlayerUi& ui, Language lang, ImVec2 size) {
     const float img_w = (avail.x - 2 * gap) / 3.0f;
     const float img_h = std::min(img_w * first.height / float(first.width), avail.y * 0.55f);
     const float shown_w = img_h * first.width / float(first.height);
-    const char* names[3] = {"flat", "Gouraud", "Phong"};
+    // The modes as the lessons name them (フラット, グーロー, フォン; ja+en both).
+    const ShadingMode modes[3] = {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong};
+    const char* names_en[3] = {"flat", "Gouraud", "Phong"};
+    std::string names[3];
+    for (int m = 0; m < 3; ++m)
+        names[m] = pick(lang, names_en[m], course::mode_name_ja(modes[m]), Joined::Parentheses);
     const ImU32 colours[3] = {IM_COL32(255, 120, 90, 255), IM_COL32(90, 200, 255, 255),
                               IM_COL32(140, 255, 120, 255)};
     for (int m = 0; m < 3; ++m) {
         if (m) ImGui::SameLine();
         ImGui::BeginGroup();
         ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + shown_w);
-        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colours[m]), "%s: %s %s", names[m],
-                           label(Text::LightingEvaluations, lang).c_str(),
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colours[m]), "%s: %s %s",
+                           names[m].c_str(), label(Text::LightingEvaluations, lang).c_str(),
                            course::count_text(c.stats[std::size_t(m)].lighting_evaluations,
                                               ui.conceal ? &*ui.conceal : nullptr)
                                .c_str());

@@ -178,7 +178,7 @@ struct Step {
     Parameters set;
     std::optional<ShadingMode> shading;
     std::optional<Show> show;
-    int row = -1;  // RowProfile
+    int row = -1;  // RowProfile's row; a Comparison's profile row when given
     std::optional<Question> question;
 };
 
