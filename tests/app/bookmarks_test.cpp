@@ -47,14 +47,6 @@ std::string slurp(const fs::path& f) {
     return s.str();
 }
 
-void press(AppState& s, int key_index) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.KeysDown[key_index] = true;
-    testing::headless_frame(s);
-    io.KeysDown[key_index] = false;
-    testing::headless_frame(s);
-}
-
 }  // namespace
 
 TEST_CASE("Bookmarks: the file read back as written, one a line, in step order",
@@ -267,8 +259,6 @@ TEST_CASE("Bookmarks in the window: B names and marks, Ctrl+S saves, reopened, ]
     AppState s;
     s.player.gpu = &gpu;
     s.view.language = Language::English;
-    constexpr int kEnter = 300;
-    ImGui::GetIO().KeyMap[ImGuiKey_Enter] = kEnter;
     REQUIRE(open_in_player(s, scene.string()));
     CHECK(s.player.bookmarks.marks.empty());
     CHECK(s.player.bookmarks.file == dir.path / "single_triangle.bookmarks.json");
@@ -281,7 +271,7 @@ TEST_CASE("Bookmarks in the window: B names and marks, Ctrl+S saves, reopened, ]
     CHECK(std::string(s.player.bookmark_name.data()) ==
           "scanline y = 14 of triangle 0 of object 0");
     testing::headless_frame(s);  // the field takes the keyboard focus
-    press(s, kEnter);
+    testing::press_return(s);
     CHECK_FALSE(any_popup_open());
     REQUIRE(s.player.bookmarks.marks.size() == 1);
     // B at a pixel, named by typing over the default (selected when the popup opens).
@@ -292,7 +282,7 @@ TEST_CASE("Bookmarks in the window: B names and marks, Ctrl+S saves, reopened, ]
     testing::headless_frame(s);  // the field takes the keyboard focus
     ImGui::GetIO().AddInputCharactersUTF8("I_p の値");
     testing::headless_frame(s);
-    press(s, kEnter);
+    testing::press_return(s);
     REQUIRE(s.player.bookmarks.marks.size() == 2);
     CHECK(s.player.bookmarks.marks[1] == Bookmark{"I_p の値", pixel, "pixel (20, 14)"});
     CHECK(s.player.bookmarks.unsaved);

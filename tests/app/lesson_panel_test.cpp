@@ -509,8 +509,6 @@ TEST_CASE("lesson panel in headless frames: Enter in the answer field checks, as
     drive_in_frames(s, kGouraud, {5, 0, std::nullopt}, Language::English);  // asks I_p (r)
     REQUIRE(question_open(s.lesson));
     ImGuiIO& io = ImGui::GetIO();
-    constexpr int kEnter = 300;  // any free index of io.KeysDown
-    io.KeyMap[ImGuiKey_Enter] = kEnter;
     const auto frame = [&] { testing::headless_frame(s); };
     // A click in the field (found where the panel laid it out), the keys, then Return.
     const auto answer_with_return = [&](const char* typed) {
@@ -530,10 +528,7 @@ TEST_CASE("lesson panel in headless frames: Enter in the answer field checks, as
         frame();
         io.AddInputCharactersUTF8(typed);
         frame();
-        io.KeysDown[kEnter] = true;
-        frame();
-        io.KeysDown[kEnter] = false;
-        frame();
+        testing::press_return(s);
     };
     // Not a number: refused beside the field, nothing graded, the question still open.
     answer_with_return("abc");

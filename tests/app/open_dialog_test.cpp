@@ -39,12 +39,7 @@ void type_and_return(AppState& s, const std::string& text) {
     testing::headless_frame(s);  // the field takes the keyboard focus asked on opening
     io.AddInputCharactersUTF8(text.c_str());
     testing::headless_frame(s);
-    constexpr int kEnter = 300;  // any free index of io.KeysDown
-    io.KeyMap[ImGuiKey_Enter] = kEnter;
-    io.KeysDown[kEnter] = true;
-    testing::headless_frame(s);
-    io.KeysDown[kEnter] = false;
-    testing::headless_frame(s);
+    testing::press_return(s);
 }
 
 }  // namespace

@@ -50,6 +50,16 @@ void headless_frame(AppState& s) {
     ImGui::Render();
 }
 
+void press_return(AppState& s) {
+    constexpr int kEnter = 300;  // any free index of io.KeysDown
+    ImGuiIO& io = ImGui::GetIO();
+    io.KeyMap[ImGuiKey_Enter] = kEnter;
+    io.KeysDown[kEnter] = true;
+    headless_frame(s);
+    io.KeysDown[kEnter] = false;
+    headless_frame(s);
+}
+
 std::string frame_text(AppState& s) {
     std::string text;
     s.text_log = &text;

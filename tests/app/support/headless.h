@@ -39,6 +39,8 @@ struct RecordingGpu : Gpu {
 
 // One frame as run_app draws it: NewFrame, draw_frame(s), Render.
 void headless_frame(AppState& s);
+// Return pressed and released, a frame each (Return mapped to a free key index).
+void press_return(AppState& s);
 // The same frame with ImGui's log on: every text it drew, as lines (the widgets' text and the
 // canvas's labels; what lies outside a panel's visible part is not drawn, so not logged).
 std::string frame_text(AppState& s);
